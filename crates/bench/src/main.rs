@@ -1,0 +1,210 @@
+//! Side-by-side benchmarks of casteljau against peer libraries.
+//!
+//! `cargo run --release -p casteljau-bench -- [FILTER]` runs every measure
+//! whose name contains FILTER, ours and the peer's on the same data in the
+//! same run, and prints one line per measure:
+//! `<measure> ours=<value>/s peer=<value>/s ratio=<ours/peer>`.
+//! The peers are Python packages pinned in `crates/bench/peers/requirements.txt`,
+//! installed into a virtual environment under `target/` on first use
+//! (or taken from `CASTELJAU_BENCH_PYTHON`).
+
+mod peer;
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use casteljau::glam::{DVec2, DVec3};
+use casteljau::{BezierCurve, Vector};
+use serde_json::{Value, json};
+
+/// A small deterministic generator (SplitMix64) for benchmark data.
+struct Rng(u64);
+
+impl Rng {
+    fn next_f64(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        (z >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// The best wall time of `repeats` runs of `f`, in seconds.
+fn best_of(repeats: usize, mut f: impl FnMut()) -> f64 {
+    (0..repeats)
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            t.elapsed().as_secs_f64()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The correctly rounded sum of all coordinates (Neumaier summation is
+/// close enough to compare with the peer's `math.fsum` at 1e-9).
+fn checksum<V: Vector>(points: &[V]) -> f64 {
+    let (mut s, mut c) = (0.0f64, 0.0f64);
+    for p in points {
+        for i in 0..V::DIM {
+            let x = p.coord(i);
+            let t = s + x;
+            c += if s.abs() >= x.abs() {
+                (s - t) + x
+            } else {
+                (x - t) + s
+            };
+            s = t;
+        }
+    }
+    s + c
+}
+
+struct Measure {
+    name: &'static str,
+    ours_per_s: f64,
+    peer_per_s: f64,
+    peer: String,
+    agree: bool,
+}
+
+fn nodes_json<V: Vector>(points: &[V]) -> Value {
+    Value::Array(
+        points
+            .iter()
+            .map(|p| Value::Array((0..V::DIM).map(|i| json!(p.coord(i))).collect()))
+            .collect(),
+    )
+}
+
+fn bezier_eval<V: Vector>(
+    name: &'static str,
+    python: &std::path::Path,
+    curve: &BezierCurve<V>,
+    params: &[f64],
+    single: bool,
+) -> Result<Measure, String> {
+    let file = peer::write_params(name, params)?;
+    let task = if single {
+        "evaluate_single"
+    } else {
+        "evaluate_multi"
+    };
+    let repeats = if single { 5 } else { 10 };
+    let answer = peer::call(
+        python,
+        "bezier_peer.py",
+        &json!({"task": task, "nodes": nodes_json(curve.points()), "params_file": file,
+                "count": params.len(), "repeats": repeats}),
+    )?;
+    let peer_s = answer["best_seconds"].as_f64().ok_or("no best_seconds")?;
+    let peer_sum = answer["checksum"].as_f64().ok_or("no checksum")?;
+    let mut out = vec![V::zero(); params.len()];
+    let ours_s = if single {
+        best_of(repeats, || {
+            for (o, &t) in out.iter_mut().zip(params) {
+                *o = curve.eval(black_box(t));
+            }
+            black_box(&out);
+        })
+    } else {
+        best_of(repeats, || {
+            curve.eval_many(black_box(params), &mut out).ok();
+            black_box(&out);
+        })
+    };
+    let ours_sum = checksum(&out);
+    let agree = (ours_sum - peer_sum).abs() <= 1e-9 * ours_sum.abs().max(1.0);
+    Ok(Measure {
+        name,
+        ours_per_s: params.len() as f64 / ours_s,
+        peer_per_s: params.len() as f64 / peer_s,
+        peer: format!(
+            "bezier {} (numpy {})",
+            answer["version"].as_str().unwrap_or("?"),
+            answer["numpy"].as_str().unwrap_or("?")
+        ),
+        agree,
+    })
+}
+
+fn random_points<V: Vector>(rng: &mut Rng, n: usize) -> Vec<V> {
+    (0..n)
+        .map(|_| {
+            let c: Vec<f64> = (0..V::DIM).map(|_| 20.0 * rng.next_f64() - 10.0).collect();
+            V::from_coords(&c)
+        })
+        .collect()
+}
+
+fn main() {
+    let filter = std::env::args().nth(1).unwrap_or_default();
+    let mut rng = Rng(20261214);
+    let many: Vec<f64> = (0..1_000_000).map(|_| rng.next_f64()).collect();
+    let few: Vec<f64> = many[..10_000].to_vec();
+    let cubic2 = BezierCurve::new(random_points::<DVec2>(&mut rng, 4)).expect("finite data");
+    let cubic3 = BezierCurve::new(random_points::<DVec3>(&mut rng, 4)).expect("finite data");
+    let deg7 = BezierCurve::new(random_points::<DVec3>(&mut rng, 8)).expect("finite data");
+
+    type Job<'a> = Box<dyn Fn(&std::path::Path) -> Result<Measure, String> + 'a>;
+    let jobs: Vec<(&str, Job<'_>)> = vec![
+        (
+            "bezier_eval_many_cubic_2d",
+            Box::new(|py| bezier_eval("bezier_eval_many_cubic_2d", py, &cubic2, &many, false)),
+        ),
+        (
+            "bezier_eval_many_cubic_3d",
+            Box::new(|py| bezier_eval("bezier_eval_many_cubic_3d", py, &cubic3, &many, false)),
+        ),
+        (
+            "bezier_eval_many_deg7_3d",
+            Box::new(|py| bezier_eval("bezier_eval_many_deg7_3d", py, &deg7, &many, false)),
+        ),
+        (
+            "bezier_eval_single_cubic_2d",
+            Box::new(|py| bezier_eval("bezier_eval_single_cubic_2d", py, &cubic2, &few, true)),
+        ),
+    ];
+    let selected: Vec<_> = jobs.iter().filter(|(n, _)| n.contains(&filter)).collect();
+    if selected.is_empty() {
+        eprintln!("no measure matches {filter:?}");
+        std::process::exit(2);
+    }
+    let python = match peer::python() {
+        Ok(p) => p,
+        Err(e) => {
+            eprintln!("cannot set up the peers: {e}");
+            std::process::exit(1);
+        }
+    };
+    let mut peers = std::collections::BTreeSet::new();
+    let mut failed = false;
+    for (name, job) in selected {
+        match job(&python) {
+            Ok(m) => {
+                println!(
+                    "{} ours={:.4e}/s peer={:.4e}/s ratio={:.2}{}",
+                    m.name,
+                    m.ours_per_s,
+                    m.peer_per_s,
+                    m.ours_per_s / m.peer_per_s,
+                    if m.agree { "" } else { " (RESULTS DIFFER)" }
+                );
+                failed |= !m.agree;
+                peers.insert(m.peer);
+            }
+            Err(e) => {
+                eprintln!("{name}: {e}");
+                failed = true;
+            }
+        }
+    }
+    for p in peers {
+        println!("peer: {p}");
+    }
+    peer::cleanup();
+    if failed {
+        std::process::exit(1);
+    }
+}

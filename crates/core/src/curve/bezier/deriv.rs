@@ -1,0 +1,98 @@
+//! Derivatives: hodographs of any order and end tangents (lecture Thm. 3.2,
+//! Cor. 3.1, L1135; chapter §6.4, eq. 6.13).
+
+use super::{BezierCurve, de_casteljau_in_place, with_scratch};
+use crate::vector::Vector;
+
+/// Replaces `w[0..len]` by its `k`-th forward differences scaled by
+/// `n!/((n−k)! h^k)`, returning the new length `len − k` (0 if `k ≥ len`).
+#[inline]
+fn difference_in_place<V: Vector>(w: &mut [V], k: usize, h: f64) -> usize {
+    let n = w.len() - 1;
+    if k > n {
+        return 0;
+    }
+    let mut len = w.len();
+    for j in 0..k {
+        let f = (n - j) as f64 / h;
+        for i in 0..len - 1 {
+            w[i] = (w[i + 1] - w[i]) * f;
+        }
+        len -= 1;
+    }
+    len
+}
+
+impl<V: Vector> BezierCurve<V> {
+    /// The derivative curve (hodograph) `F'(u) = n/(t−s) Σ B_i^{Δ,n−1}(u) (b_{i+1} − b_i)`
+    /// of degree `n − 1` over the same interval (lecture Thm. 3.2; chapter
+    /// eq. 6.13). A constant curve has the zero constant as derivative. O(n).
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// // chapter L112: P'(t) = (33t²/5 − 33t/5 + 21/10, 3 − 6t)
+    /// let c = BezierCurve::new(vec![
+    ///     DVec2::new(0.0, 0.0), DVec2::new(0.7, 1.0), DVec2::new(0.3, 1.0), DVec2::new(1.0, 0.0),
+    /// ])?;
+    /// let d = c.hodograph();
+    /// assert!((d.eval(0.0) - DVec2::new(2.1, 3.0)).length() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    pub fn hodograph(&self) -> BezierCurve<V> {
+        self.derivative_curve(1)
+    }
+
+    /// The `k`-th derivative curve, of degree `max(n − k, 0)`:
+    /// `F^(k) = n!/((n−k)!(t−s)^k) Σ_i B_i^{Δ,n−k} Σ_j C(k,j)(−1)^(k−j) b_{i+j}`
+    /// (lecture L1135). For `k > n` it is the zero constant. O(nk).
+    pub fn derivative_curve(&self, k: usize) -> BezierCurve<V> {
+        let mut w = self.points.clone();
+        let len = difference_in_place(&mut w, k, self.interval.len());
+        if len == 0 {
+            w.truncate(1);
+            w[0] = V::zero();
+        } else {
+            w.truncate(len);
+        }
+        BezierCurve::from_parts(w, self.interval)
+    }
+
+    /// The `k`-th derivative at `u` (`k = 0` gives the point). O(n²), no
+    /// allocation below degree 16.
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// assert_eq!(c.deriv(0.0, 1), DVec2::new(3.0, 6.0)); // n (b1 − b0)
+    /// assert_eq!(c.deriv(0.3, 4), DVec2::ZERO);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    pub fn deriv(&self, u: f64, k: usize) -> V {
+        let x = self.interval.local(u);
+        let h = self.interval.len();
+        with_scratch(&self.points, |w| {
+            let len = difference_in_place(w, k, h);
+            if len == 0 {
+                V::zero()
+            } else {
+                de_casteljau_in_place(&mut w[..len], x)
+            }
+        })
+    }
+
+    /// The end tangents `(F'(s), F'(t)) = (n/(t−s)(b_1 − b_0), n/(t−s)(b_n − b_{n−1}))`
+    /// (lecture Thm. 3.3.3; chapter §6.4.6). Zero for degree 0.
+    pub fn end_tangents(&self) -> (V, V) {
+        let n = self.degree();
+        if n == 0 {
+            return (V::zero(), V::zero());
+        }
+        let f = n as f64 / self.interval.len();
+        (
+            (self.points[1] - self.points[0]) * f,
+            (self.points[n] - self.points[n - 1]) * f,
+        )
+    }
+}

@@ -1,0 +1,313 @@
+//! Evaluation: de Casteljau, its scheme, the Bernstein sum, batches
+//! (lecture §3.2.1, Algorithm 3.1; chapter §6.2, §6.6).
+
+use alloc::vec::Vec;
+
+use super::{BezierCurve, de_casteljau_in_place, with_scratch};
+use crate::error::{Error, Result};
+use crate::interval::Interval;
+use crate::poly::{MonomialCurve, bernstein_to_monomial, monomial_to_bernstein};
+use crate::vector::{Vector, check_scalar, check_scalars};
+
+/// The whole de Casteljau scheme at one parameter (lecture Algorithm 3.1,
+/// Fig. 3.4; chapter §6.6, the scaffolding): level `j` holds
+/// `b_0^j, …, b_{n−j}^j`, where `b_i^j = f(u^j, s^(n−j−i), t^i)` (lecture L790).
+///
+/// ```
+/// use casteljau::BezierCurve;
+/// use glam::DVec2;
+/// // lecture L799-L809: the parabola over [-1, 1] at u = 0
+/// let c = BezierCurve::with_interval(
+///     vec![DVec2::new(-1.0, 1.0), DVec2::new(0.0, -1.0), DVec2::new(1.0, 1.0)],
+///     casteljau::Interval::new(-1.0, 1.0)?,
+/// )?;
+/// let s = c.de_casteljau(0.0)?;
+/// assert_eq!(s.level(1), &[DVec2::new(-0.5, 0.0), DVec2::new(0.5, 0.0)]);
+/// assert_eq!(s.point(), DVec2::new(0.0, 0.0));
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct DeCasteljauScheme<V: Vector> {
+    degree: usize,
+    param: f64,
+    /// Levels 0..=n stored one after the other.
+    points: Vec<V>,
+}
+
+impl<V: Vector> DeCasteljauScheme<V> {
+    fn offset(&self, level: usize) -> usize {
+        // Σ_{k<level} (n + 1 − k)
+        level * (self.degree + 1) - level * level.saturating_sub(1) / 2
+    }
+
+    /// The degree `n` of the curve.
+    pub fn degree(&self) -> usize {
+        self.degree
+    }
+
+    /// The (global) parameter the scheme was built at.
+    pub fn param(&self) -> f64 {
+        self.param
+    }
+
+    /// Level `j` (`0..=n`), holding `n + 1 − j` points; empty for `j > n`.
+    pub fn level(&self, j: usize) -> &[V] {
+        if j > self.degree {
+            return &[];
+        }
+        let o = self.offset(j);
+        &self.points[o..o + self.degree + 1 - j]
+    }
+
+    /// The curve point `b_0^n`.
+    pub fn point(&self) -> V {
+        self.points[self.points.len() - 1]
+    }
+
+    /// The control points of the left part (the upper edge `b_0^i`,
+    /// lecture Thm. 3.4).
+    pub fn left(&self) -> Vec<V> {
+        (0..=self.degree).map(|j| self.level(j)[0]).collect()
+    }
+
+    /// The control points of the right part (the diagonal `b_i^{n−i}`,
+    /// lecture Thm. 3.4).
+    pub fn right(&self) -> Vec<V> {
+        (0..=self.degree)
+            .map(|i| {
+                let l = self.level(self.degree - i);
+                l[l.len() - 1]
+            })
+            .collect()
+    }
+
+    /// The last segment of the scaffolding `(b_0^{n−1}, b_1^{n−1})`, which
+    /// touches the curve at the point (chapter §6.6, the sliding segment);
+    /// `None` for degree 0.
+    pub fn tangent_segment(&self) -> Option<(V, V)> {
+        (self.degree >= 1).then(|| {
+            let l = self.level(self.degree - 1);
+            (l[0], l[1])
+        })
+    }
+}
+
+impl<V: Vector> BezierCurve<V> {
+    /// `F(u)` by de Casteljau (lecture Algorithm 3.1): convex combinations
+    /// only for `u ∈ [s, t]`, hence numerically stable; O(n²), no allocation
+    /// below degree 16. Outside the interval it extrapolates; a non-finite
+    /// `u` gives a non-finite point (use [`BezierCurve::eval_checked`] to
+    /// get an error instead).
+    #[inline]
+    pub fn eval(&self, u: f64) -> V {
+        let x = self.interval.local(u);
+        with_scratch(&self.points, |w| de_casteljau_in_place(w, x))
+    }
+
+    /// [`BezierCurve::eval`] with checks.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite `u`; [`Error::NumericOverflow`]
+    /// if the point overflows (far extrapolation).
+    pub fn eval_checked(&self, u: f64) -> Result<V> {
+        check_scalar("parameter", u)?;
+        let p = self.eval(u);
+        if p.is_finite_vec() {
+            Ok(p)
+        } else {
+            Err(Error::NumericOverflow {
+                what: "curve evaluation",
+            })
+        }
+    }
+
+    /// The whole de Casteljau scheme at `u` (for drawing the construction).
+    /// O(n²) time and memory.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite `u`.
+    pub fn de_casteljau(&self, u: f64) -> Result<DeCasteljauScheme<V>> {
+        check_scalar("parameter", u)?;
+        let x = self.interval.local(u);
+        let n = self.degree();
+        let mut points = Vec::with_capacity((n + 1) * (n + 2) / 2);
+        points.extend_from_slice(&self.points);
+        let mut start = 0;
+        for level in 1..=n {
+            let len = n + 2 - level;
+            for i in 0..len - 1 {
+                let p = V::lerp(points[start + i], points[start + i + 1], x);
+                points.push(p);
+            }
+            start += len;
+        }
+        Ok(DeCasteljauScheme {
+            degree: n,
+            param: u,
+            points,
+        })
+    }
+
+    /// `F(u) = Σ B_i^{Δ,n}(u) b_i` with the Bernstein values from their
+    /// recursion (lecture Def. 3.1; chapter eq. 6.5). O(n²); agrees with
+    /// de Casteljau up to rounding.
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec3;
+    /// // chapter Ex. 6.10: P(1/2) = (21/8, 11/8, 1/4)
+    /// let c = BezierCurve::new(vec![
+    ///     DVec3::new(0.0, 1.0, 1.0), DVec3::new(1.0, 1.0, 0.0),
+    ///     DVec3::new(4.0, 2.0, 0.0), DVec3::new(6.0, 1.0, 1.0),
+    /// ])?;
+    /// assert_eq!(c.eval_bernstein(0.5), DVec3::new(21.0 / 8.0, 11.0 / 8.0, 0.25));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    pub fn eval_bernstein(&self, u: f64) -> V {
+        let x = self.interval.local(u);
+        let mut b = [0.0; 16];
+        if self.points.len() <= b.len() {
+            let b = &mut b[..self.points.len()];
+            crate::poly::bernstein_all_unchecked(x, b);
+            dot(b, &self.points)
+        } else {
+            let mut b = alloc::vec![0.0; self.points.len()];
+            crate::poly::bernstein_all_unchecked(x, &mut b);
+            dot(&b, &self.points)
+        }
+    }
+
+    /// Evaluates at every parameter of `params` into `out` (same length).
+    /// Cubics use the Bernstein sum with the basis written out; other
+    /// degrees use Horner's scheme in Bernstein form (O(n) per point, ratios
+    /// of magnitude at most 1). Results agree with de Casteljau to rounding.
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// let c = BezierCurve::new(vec![0.0, 1.0, 4.0, 6.0])?; // chapter §6.14
+    /// let mut out = [0.0; 3];
+    /// c.eval_many(&[0.0, 0.5, 1.0], &mut out)?;
+    /// assert_eq!(out, [0.0, 2.625, 6.0]);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] if the lengths differ; [`Error::NonFinite`]
+    /// for a non-finite parameter; [`Error::NumericOverflow`] if a point
+    /// overflows.
+    pub fn eval_many(&self, params: &[f64], out: &mut [V]) -> Result<()> {
+        if params.len() != out.len() {
+            return Err(Error::LengthMismatch {
+                what: "output points",
+                expected: params.len(),
+                got: out.len(),
+            });
+        }
+        check_scalars("parameters", params)?;
+        let (s, h) = (self.interval.start(), 1.0 / self.interval.len());
+        match self.points.len() {
+            1 => out.iter_mut().for_each(|o| *o = self.points[0]),
+            2 => {
+                let [p0, p1] = [self.points[0], self.points[1]];
+                for (o, &u) in out.iter_mut().zip(params) {
+                    *o = V::lerp(p0, p1, (u - s) * h);
+                }
+            }
+            4 => {
+                // The cubic Bernstein sum with the basis written out (chapter eq. 6.7).
+                let [p0, p1, p2, p3] = [
+                    self.points[0],
+                    self.points[1],
+                    self.points[2],
+                    self.points[3],
+                ];
+                for (o, &u) in out.iter_mut().zip(params) {
+                    let x = (u - s) * h;
+                    let y = 1.0 - x;
+                    let (x2, y2) = (x * x, y * y);
+                    *o = p0 * (y2 * y) + p1 * (3.0 * x * y2) + p2 * (3.0 * x2 * y) + p3 * (x2 * x);
+                }
+            }
+            _ => {
+                // Horner in Bernstein form (the Volk-Schumaker scheme): with
+                // y = 1 − x, F = y^n Σ C(n,i) b_i (x/y)^i for x < 1/2 and
+                // F = x^n Σ C(n,i) b_i (y/x)^(n−i) otherwise, so |ratio| ≤ 1. O(n) per point.
+                let n = self.points.len() - 1;
+                let scaled: Vec<V> = self
+                    .points
+                    .iter()
+                    .enumerate()
+                    .map(|(i, p)| *p * crate::poly::binomial(n, i))
+                    .collect();
+                for (o, &u) in out.iter_mut().zip(params) {
+                    let x = (u - s) * h;
+                    let y = 1.0 - x;
+                    *o = if x < 0.5 {
+                        let r = x / y;
+                        let mut acc = scaled[n];
+                        for p in scaled[..n].iter().rev() {
+                            acc = acc * r + *p;
+                        }
+                        acc * crate::math::powi(y, n)
+                    } else {
+                        let r = y / x;
+                        let mut acc = scaled[0];
+                        for p in &scaled[1..] {
+                            acc = acc * r + *p;
+                        }
+                        acc * crate::math::powi(x, n)
+                    };
+                }
+            }
+        }
+        crate::vector::check_result("batch evaluation", out)
+    }
+
+    /// The monomial form in the global parameter `u`, `F(u) = Σ a_k u^k`,
+    /// for Horner evaluation (lecture §2.2.4, Algorithm 2.1; chapter eq. 6.9).
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// // chapter §6.7: the x-coordinates 0, 1, 4, 6 give -3t³ + 6t² + 3t
+    /// let m = BezierCurve::new(vec![0.0, 1.0, 4.0, 6.0])?.to_monomial()?;
+    /// assert_eq!(m.coeffs(), &[0.0, 3.0, 6.0, -3.0]);
+    /// assert_eq!(m.eval(0.5), 2.625);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::NumericOverflow`] if the coefficients overflow.
+    pub fn to_monomial(&self) -> Result<MonomialCurve<V>> {
+        let m = bernstein_to_monomial(self.degree(), self.interval)?;
+        let coeffs = m.apply(&self.points)?;
+        crate::vector::check_result("monomial coefficients", &coeffs)?;
+        MonomialCurve::new(coeffs)
+    }
+
+    /// The Bézier form over `interval` of a monomial curve (lecture Thm. 3.1:
+    /// `b_i = f(s^(n−i), t^i)`).
+    ///
+    /// ```
+    /// use casteljau::{BezierCurve, Interval, MonomialCurve};
+    /// use glam::DVec2;
+    /// // lecture L665: F = (u, u²) over [-1, 1] has b = (-1,1), (0,-1), (1,1)
+    /// let f = MonomialCurve::new(vec![DVec2::ZERO, DVec2::X, DVec2::Y])?;
+    /// let c = BezierCurve::from_monomial(&f, Interval::new(-1.0, 1.0)?)?;
+    /// assert_eq!(c.points(), &[DVec2::new(-1.0, 1.0), DVec2::new(0.0, -1.0), DVec2::new(1.0, 1.0)]);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::NumericOverflow`] if the points overflow.
+    pub fn from_monomial(curve: &MonomialCurve<V>, interval: Interval) -> Result<Self> {
+        let m = monomial_to_bernstein(curve.degree(), interval)?;
+        let points = m.apply(curve.coeffs())?;
+        crate::vector::check_result("control points", &points)?;
+        Ok(BezierCurve::from_parts(points, interval))
+    }
+}
+
+#[inline]
+fn dot<V: Vector>(w: &[f64], p: &[V]) -> V {
+    w.iter().zip(p).fold(V::zero(), |acc, (w, p)| acc + *p * *w)
+}

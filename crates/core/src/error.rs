@@ -1,0 +1,196 @@
+//! The one error type of the crate.
+//!
+//! Every public function that takes user data validates it and reports a
+//! problem as a variant of [`Error`]; nothing in the crate panics on bad input.
+
+use core::fmt;
+
+/// Everything that can be wrong with the data handed to casteljau.
+///
+/// The enum is `non_exhaustive`: later algorithms add variants without
+/// breaking `match` statements that end in a wildcard arm.
+///
+/// ```
+/// use casteljau::{BezierCurve, Error};
+/// use glam::DVec2;
+/// let err = BezierCurve::<DVec2>::new(vec![]).unwrap_err();
+/// assert!(matches!(err, Error::Empty { .. }));
+/// assert_eq!(err.to_string(), "control points must not be empty");
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum Error {
+    /// A list that must hold at least one item is empty.
+    Empty {
+        /// What the list holds.
+        what: &'static str,
+    },
+    /// A list is shorter than the operation needs.
+    TooShort {
+        /// What the list holds.
+        what: &'static str,
+        /// The minimum length.
+        needed: usize,
+        /// The length given.
+        got: usize,
+    },
+    /// Two lengths that must agree do not.
+    LengthMismatch {
+        /// What is being compared.
+        what: &'static str,
+        /// The length expected.
+        expected: usize,
+        /// The length given.
+        got: usize,
+    },
+    /// A coordinate, weight or parameter is NaN or infinite.
+    NonFinite {
+        /// What holds the value.
+        what: &'static str,
+        /// The position of the offending item in its list.
+        index: usize,
+    },
+    /// A parameter interval `[start, end]` is empty, reversed or not finite.
+    InvalidInterval {
+        /// The start given.
+        start: f64,
+        /// The end given.
+        end: f64,
+    },
+    /// A tolerance or accuracy is not a positive finite number.
+    InvalidTolerance {
+        /// The value given.
+        value: f64,
+    },
+    /// A tolerance is so small that meeting it would need more work than
+    /// floating point can represent (more than about 2^30 pieces).
+    ToleranceTooSmall {
+        /// The value given.
+        value: f64,
+    },
+    /// A degree change is impossible, for example reducing a degree-0 curve.
+    InvalidDegree {
+        /// The degree of the object.
+        degree: usize,
+        /// The degree asked for.
+        requested: usize,
+    },
+    /// Interpolation or basis nodes coincide.
+    DuplicateNodes {
+        /// The position of the second of two equal nodes.
+        index: usize,
+    },
+    /// Nodes or parameters that must increase strictly do not.
+    NotIncreasing {
+        /// What the values are.
+        what: &'static str,
+        /// The position of the first value that does not exceed its predecessor.
+        index: usize,
+    },
+    /// The parameter intervals of consecutive spline segments do not chain:
+    /// segment `index` does not start where segment `index - 1` ends.
+    IntervalsDoNotChain {
+        /// The segment whose start differs from its predecessor's end.
+        index: usize,
+    },
+    /// An index (of a join, a control point, a segment) is out of range.
+    IndexOutOfRange {
+        /// What is indexed.
+        what: &'static str,
+        /// The index given.
+        index: usize,
+        /// The number of items.
+        len: usize,
+    },
+    /// A parameter value lies outside the allowed range.
+    ParameterOutOfRange {
+        /// What the parameter is.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// The input is degenerate for the operation: a zero normal, a curve that
+    /// lies on the line it is intersected with, coincident points.
+    Degenerate {
+        /// What is degenerate.
+        what: &'static str,
+    },
+    /// A linear system has no unique solution.
+    Singular {
+        /// The system that failed.
+        what: &'static str,
+    },
+    /// A number does not fit the type that must hold it exactly.
+    Overflow {
+        /// What overflowed.
+        what: &'static str,
+    },
+    /// A computation produced a non-finite value from finite input
+    /// (the input is too large for f64 arithmetic).
+    NumericOverflow {
+        /// The computation.
+        what: &'static str,
+    },
+}
+
+impl fmt::Display for Error {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Error::Empty { what } => write!(f, "{what} must not be empty"),
+            Error::TooShort { what, needed, got } => {
+                write!(f, "{what}: at least {needed} needed, {got} given")
+            }
+            Error::LengthMismatch {
+                what,
+                expected,
+                got,
+            } => write!(f, "{what}: expected length {expected}, got {got}"),
+            Error::NonFinite { what, index } => {
+                write!(f, "{what}: item {index} is NaN or infinite")
+            }
+            Error::InvalidInterval { start, end } => {
+                write!(
+                    f,
+                    "invalid parameter interval [{start}, {end}]: need finite start < end"
+                )
+            }
+            Error::InvalidTolerance { value } => {
+                write!(f, "tolerance {value} must be positive and finite")
+            }
+            Error::ToleranceTooSmall { value } => {
+                write!(f, "tolerance {value} is too small for this object")
+            }
+            Error::InvalidDegree { degree, requested } => {
+                write!(f, "cannot change degree {degree} to {requested}")
+            }
+            Error::DuplicateNodes { index } => {
+                write!(f, "node {index} equals an earlier node")
+            }
+            Error::NotIncreasing { what, index } => {
+                write!(f, "{what} must increase strictly; item {index} does not")
+            }
+            Error::IntervalsDoNotChain { index } => write!(
+                f,
+                "segment {index} does not start where segment {} ends",
+                index.saturating_sub(1)
+            ),
+            Error::IndexOutOfRange { what, index, len } => {
+                write!(f, "{what} index {index} out of range (0..{len})")
+            }
+            Error::ParameterOutOfRange { what, value } => {
+                write!(f, "{what} {value} is out of range")
+            }
+            Error::Degenerate { what } => write!(f, "degenerate input: {what}"),
+            Error::Singular { what } => write!(f, "{what}: the linear system is singular"),
+            Error::Overflow { what } => write!(f, "{what} overflows"),
+            Error::NumericOverflow { what } => {
+                write!(f, "{what} overflowed f64 arithmetic")
+            }
+        }
+    }
+}
+
+impl core::error::Error for Error {}
+
+/// The crate's result type.
+pub type Result<T, E = Error> = core::result::Result<T, E>;

@@ -1,0 +1,85 @@
+//! # casteljau
+//!
+//! Geometric modelling done exactly: polynomial bases and blossoms, Bézier
+//! curves and splines, and (in later modules) B-splines, NURBS, patches and
+//! meshes. Every algorithm names its source: the lecture course on
+//! geometric modelling (`lecture §n`) or the textbook chapter on Bézier
+//! methods (`chapter §6.n`).
+//!
+//! ## A guided tour
+//!
+//! **Vectors.** Geometry is `f64`. Every algorithm is generic over
+//! [`Vector`], implemented for `f64` (function graphs), [`glam::DVec2`],
+//! [`glam::DVec3`] and [`glam::DVec4`] (homogeneous points).
+//!
+//! **Polynomials** ([`poly`]): [`MonomialCurve`] with Horner's scheme,
+//! [`LagrangeBasis`] and [`LagrangeCurve`], the Bernstein basis on any
+//! interval ([`poly::bernstein_all`]), basis-change matrices in every
+//! direction, the chapter's `N_n` ([`poly::chapter_basis_matrix`]) and
+//! blossoms ([`poly::blossom_monomial`], [`poly::blossom_bezier`]).
+//!
+//! **Bézier curves** ([`BezierCurve`]): evaluation by de Casteljau (with the
+//! whole scheme on request), the Bernstein sum, Horner on the monomial form,
+//! forward differences and Bernstein tables; derivatives of any order;
+//! subdivision, restriction and extrapolation, reversal and affine maps;
+//! degree elevation and reduction; boxes, hulls and crossings; sampling,
+//! recursive subdivision and adaptive flattening; tension; function graphs.
+//!
+//! ```
+//! use casteljau::BezierCurve;
+//! use glam::DVec2;
+//! let c = BezierCurve::new(vec![
+//!     DVec2::new(0.0, 0.0), DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0),
+//! ])?;
+//! let scheme = c.de_casteljau(0.5)?;            // the scaffolding, level by level
+//! let (left, right) = c.subdivide(0.5)?;         // two halves, same curve
+//! let higher = c.elevate()?;                     // chapter Ex. 6.14
+//! let polyline = c.flatten(1e-3)?;               // within 1e-3 of the curve
+//! assert_eq!(scheme.point(), c.eval(0.5));
+//! assert_eq!(left.end_point(), right.start_point());
+//! assert_eq!(higher.degree(), 4);
+//! assert!(polyline.len() > 4);
+//! # Ok::<(), casteljau::Error>(())
+//! ```
+//!
+//! **Bézier splines** ([`BezierSpline`]): piecewise curves with an interval
+//! per segment, C^k tests at the joins, C^k continuation by extrapolated de
+//! Casteljau, the C1 and C2 (A-frame) constructions and the C2 cubic spline
+//! from de Boor points. **Interpolation** ([`curve::interpolate`]):
+//! Catmull-Rom with any parameters, open or closed, and the chapter's two
+//! interpolating Bézier curves.
+//!
+//! ## Errors
+//! Every function that takes user data validates it and returns
+//! [`Error`]; nothing panics on bad input, loops forever or returns NaN
+//! silently. Infallible evaluators (`eval`) document what a non-finite
+//! parameter gives; their `_checked` siblings return errors.
+//!
+//! ## Features
+//! `std` (default), `libm` (no_std maths), `serde` (every public data type,
+//! validated when read), `parallel` (rayon for batch work).
+#![cfg_attr(not(feature = "std"), no_std)]
+#![forbid(unsafe_code)]
+
+#[cfg(not(any(feature = "std", feature = "libm")))]
+compile_error!("casteljau needs the `std` or the `libm` feature for float maths");
+
+extern crate alloc;
+
+pub mod curve;
+mod error;
+mod interval;
+mod linalg;
+mod math;
+pub mod poly;
+mod vector;
+
+pub use curve::bezier::BezierCurve;
+pub use curve::bezier_spline::BezierSpline;
+pub use curve::{ParamCurve, ParamCurveDeriv};
+pub use error::{Error, Result};
+pub use glam;
+pub use interval::Interval;
+pub use linalg::Matrix;
+pub use poly::{LagrangeBasis, LagrangeCurve, MonomialCurve};
+pub use vector::Vector;

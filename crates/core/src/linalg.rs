@@ -1,0 +1,263 @@
+//! Small dense solvers for the systems of the texts
+//! (degree reduction, interpolation). Right-hand sides may be any [`Vector`].
+
+use alloc::vec::Vec;
+
+use crate::error::{Error, Result};
+use crate::vector::Vector;
+
+/// A dense row-major matrix of `f64`.
+///
+/// Basis changes (lecture §2.2.4, Thm. 2.4) and the chapter's `N_n`
+/// (chapter §6.2, eq. 6.10) are returned as `Matrix` values.
+///
+/// ```
+/// use casteljau::Matrix;
+/// let m = Matrix::from_rows(2, 2, vec![1.0, 2.0, 3.0, 4.0])?;
+/// assert_eq!(m.get(1, 0), 3.0);
+/// assert_eq!(m.apply(&[1.0, 1.0])?, vec![3.0, 7.0]);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Matrix {
+    rows: usize,
+    cols: usize,
+    data: Vec<f64>,
+}
+
+impl Matrix {
+    /// A `rows × cols` matrix of zeros.
+    pub fn zeros(rows: usize, cols: usize) -> Self {
+        Matrix {
+            rows,
+            cols,
+            data: alloc::vec![0.0; rows * cols],
+        }
+    }
+
+    /// The `n × n` identity.
+    pub fn identity(n: usize) -> Self {
+        let mut m = Matrix::zeros(n, n);
+        for i in 0..n {
+            m.set(i, i, 1.0);
+        }
+        m
+    }
+
+    /// A matrix from its entries in row-major order.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] if `data.len() != rows·cols`;
+    /// [`Error::NonFinite`] for a NaN or infinite entry.
+    pub fn from_rows(rows: usize, cols: usize, data: Vec<f64>) -> Result<Self> {
+        if data.len() != rows * cols {
+            return Err(Error::LengthMismatch {
+                what: "matrix entries",
+                expected: rows * cols,
+                got: data.len(),
+            });
+        }
+        crate::vector::check_scalars("matrix entries", &data)?;
+        Ok(Matrix { rows, cols, data })
+    }
+
+    /// The number of rows.
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// The number of columns.
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+
+    /// Entry `(r, c)`; 0 outside the matrix.
+    pub fn get(&self, r: usize, c: usize) -> f64 {
+        if r < self.rows && c < self.cols {
+            self.data[r * self.cols + c]
+        } else {
+            0.0
+        }
+    }
+
+    pub(crate) fn set(&mut self, r: usize, c: usize, v: f64) {
+        self.data[r * self.cols + c] = v;
+    }
+
+    /// Row `r` as a slice (empty outside the matrix).
+    pub fn row(&self, r: usize) -> &[f64] {
+        if r < self.rows {
+            &self.data[r * self.cols..(r + 1) * self.cols]
+        } else {
+            &[]
+        }
+    }
+
+    /// The entries in row-major order.
+    pub fn as_slice(&self) -> &[f64] {
+        &self.data
+    }
+
+    /// The transpose.
+    pub fn transpose(&self) -> Matrix {
+        let mut t = Matrix::zeros(self.cols, self.rows);
+        for r in 0..self.rows {
+            for c in 0..self.cols {
+                t.set(c, r, self.get(r, c));
+            }
+        }
+        t
+    }
+
+    /// The product `self · other`.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] if the inner dimensions differ.
+    pub fn mul(&self, other: &Matrix) -> Result<Matrix> {
+        if self.cols != other.rows {
+            return Err(Error::LengthMismatch {
+                what: "matrix product",
+                expected: self.cols,
+                got: other.rows,
+            });
+        }
+        let mut p = Matrix::zeros(self.rows, other.cols);
+        for r in 0..self.rows {
+            for k in 0..self.cols {
+                let a = self.get(r, k);
+                if a != 0.0 {
+                    for c in 0..other.cols {
+                        p.data[r * other.cols + c] += a * other.get(k, c);
+                    }
+                }
+            }
+        }
+        Ok(p)
+    }
+
+    /// `self · x` for a column `x` of vectors (coefficients of a curve).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] if `x.len() != cols`.
+    pub fn apply<V: Vector>(&self, x: &[V]) -> Result<Vec<V>> {
+        if x.len() != self.cols {
+            return Err(Error::LengthMismatch {
+                what: "matrix times vector",
+                expected: self.cols,
+                got: x.len(),
+            });
+        }
+        Ok((0..self.rows)
+            .map(|r| {
+                self.row(r)
+                    .iter()
+                    .zip(x)
+                    .fold(V::zero(), |acc, (a, v)| acc + *v * *a)
+            })
+            .collect())
+    }
+
+    /// Solves `self · X = B` for a column `B` of vectors by Gaussian
+    /// elimination with partial pivoting. Cost O(n³).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] if the matrix is not square or `b` has the
+    /// wrong length; [`Error::Singular`] if a pivot vanishes relative to the
+    /// size of the matrix's entries.
+    pub fn solve<V: Vector>(&self, b: &[V]) -> Result<Vec<V>> {
+        if self.rows != self.cols {
+            return Err(Error::LengthMismatch {
+                what: "square matrix",
+                expected: self.rows,
+                got: self.cols,
+            });
+        }
+        if b.len() != self.rows {
+            return Err(Error::LengthMismatch {
+                what: "right-hand side",
+                expected: self.rows,
+                got: b.len(),
+            });
+        }
+        let mut a = self.data.clone();
+        let mut x = b.to_vec();
+        lu_solve_in_place(&mut a, self.rows, &mut x)?;
+        Ok(x)
+    }
+
+    /// The inverse, by [`Matrix::solve`] on the columns of the identity.
+    ///
+    /// # Errors
+    /// As [`Matrix::solve`].
+    pub fn inverse(&self) -> Result<Matrix> {
+        let n = self.rows;
+        let mut inv = Matrix::zeros(n, self.cols);
+        for c in 0..self.cols {
+            let mut e = alloc::vec![0.0; n];
+            if c < n {
+                e[c] = 1.0;
+            }
+            let col = self.solve(&e)?;
+            for (r, v) in col.into_iter().enumerate() {
+                inv.set(r, c, v);
+            }
+        }
+        Ok(inv)
+    }
+}
+
+/// Gaussian elimination with partial pivoting on a row-major `n × n` matrix.
+pub(crate) fn lu_solve_in_place<V: Vector>(a: &mut [f64], n: usize, x: &mut [V]) -> Result<()> {
+    let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let tiny = scale * n as f64 * f64::EPSILON;
+    if scale == 0.0 && n > 0 {
+        return Err(Error::Singular {
+            what: "dense solve",
+        });
+    }
+    for k in 0..n {
+        let (p, pv) = (k..n)
+            .map(|r| (r, a[r * n + k].abs()))
+            .fold(
+                (k, -1.0),
+                |best, cur| if cur.1 > best.1 { cur } else { best },
+            );
+        if pv <= tiny {
+            return Err(Error::Singular {
+                what: "dense solve",
+            });
+        }
+        if p != k {
+            for c in 0..n {
+                a.swap(k * n + c, p * n + c);
+            }
+            x.swap(k, p);
+        }
+        let d = a[k * n + k];
+        for r in k + 1..n {
+            let f = a[r * n + k] / d;
+            if f != 0.0 {
+                for c in k..n {
+                    a[r * n + c] -= f * a[k * n + c];
+                }
+                let xk = x[k];
+                x[r] -= xk * f;
+            }
+        }
+    }
+    for k in (0..n).rev() {
+        let mut s = x[k];
+        for c in k + 1..n {
+            s -= x[c] * a[k * n + c];
+        }
+        x[k] = s * (1.0 / a[k * n + k]);
+    }
+    if x.iter().all(Vector::is_finite_vec) {
+        Ok(())
+    } else {
+        Err(Error::NumericOverflow {
+            what: "dense solve",
+        })
+    }
+}

@@ -1,0 +1,51 @@
+//! Float functions that `core` lacks, from std or libm.
+
+#[cfg(feature = "std")]
+#[inline]
+pub(crate) fn sqrt(x: f64) -> f64 {
+    x.sqrt()
+}
+
+#[cfg(all(not(feature = "std"), feature = "libm"))]
+#[inline]
+pub(crate) fn sqrt(x: f64) -> f64 {
+    libm::sqrt(x)
+}
+
+#[cfg(feature = "std")]
+#[inline]
+pub(crate) fn log2(x: f64) -> f64 {
+    x.log2()
+}
+
+#[cfg(all(not(feature = "std"), feature = "libm"))]
+#[inline]
+pub(crate) fn log2(x: f64) -> f64 {
+    libm::log2(x)
+}
+
+#[cfg(feature = "std")]
+#[inline]
+pub(crate) fn ceil(x: f64) -> f64 {
+    x.ceil()
+}
+
+#[cfg(all(not(feature = "std"), feature = "libm"))]
+#[inline]
+pub(crate) fn ceil(x: f64) -> f64 {
+    libm::ceil(x)
+}
+
+/// `x^k` by repeated squaring, with `0^0 = 1` (chapter §6.4, L436-L448).
+#[inline]
+pub(crate) fn powi(mut x: f64, mut k: usize) -> f64 {
+    let mut r = 1.0;
+    while k > 0 {
+        if k & 1 == 1 {
+            r *= x;
+        }
+        x *= x;
+        k >>= 1;
+    }
+    r
+}

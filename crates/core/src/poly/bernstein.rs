@@ -1,0 +1,136 @@
+//! Bernstein polynomials (lecture §2.2.2, Defs. 2.3-2.4, Thm. 2.2; chapter §6.2, eq. 6.4).
+
+use crate::error::{Error, Result};
+use crate::interval::Interval;
+use crate::math::powi;
+use crate::poly::binomial::binomial;
+
+/// `B_i^n(x) = C(n, i) x^i (1 − x)^(n−i)` on `[0, 1]`, with `0^0 = 1`
+/// (chapter §6.4, L436-L448) and `B_i^n = 0` for `i > n` (lecture L403).
+///
+/// Any real `x` is allowed (extrapolation). Cost O(log n).
+///
+/// ```
+/// use casteljau::poly::bernstein;
+/// assert_eq!(bernstein(3, 0, 0.0), 1.0); // 0^0 = 1
+/// assert_eq!(bernstein(4, 1, 0.25), 27.0 / 64.0); // chapter Ex. 6.5
+/// assert_eq!(bernstein(2, 3, 0.5), 0.0);
+/// ```
+pub fn bernstein(n: usize, i: usize, x: f64) -> f64 {
+    if i > n {
+        return 0.0;
+    }
+    binomial(n, i) * powi(x, i) * powi(1.0 - x, n - i)
+}
+
+/// The generalized Bernstein polynomial on `Δ = [s, t]` (lecture Def. 2.4):
+/// `B_i^{Δ,n}(u) = C(n, i) (u − s)^i (t − u)^(n−i) / (t − s)^n`.
+///
+/// ```
+/// use casteljau::{poly::bernstein_on, Interval};
+/// let d = Interval::new(-1.0, 1.0)?;
+/// assert_eq!(bernstein_on(2, 1, 0.0, d), 0.5);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+pub fn bernstein_on(n: usize, i: usize, u: f64, interval: Interval) -> f64 {
+    bernstein(n, i, interval.local(u))
+}
+
+/// All `B_0^n(x) … B_n^n(x)` at once into `out` (length `n + 1`), by the
+/// recursion `B_i^n = x B_{i−1}^{n−1} + (1 − x) B_i^{n−1}` (lecture Thm. 2.2.4).
+///
+/// Cost O(n²) additions, no allocation. The values sum to 1 up to rounding
+/// (partition of unity, lecture Thm. 2.2.2).
+///
+/// ```
+/// let mut b = [0.0; 4];
+/// casteljau::poly::bernstein_all(3, 1.0 / 3.0, &mut b)?;
+/// let expect = [8.0 / 27.0, 12.0 / 27.0, 6.0 / 27.0, 1.0 / 27.0];
+/// for (x, y) in b.iter().zip(expect) { assert!((x - y).abs() < 1e-15); }
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::LengthMismatch`] if `out.len() != n + 1`; [`Error::NonFinite`] if `x` is not finite.
+pub fn bernstein_all(n: usize, x: f64, out: &mut [f64]) -> Result<()> {
+    if out.len() != n + 1 {
+        return Err(Error::LengthMismatch {
+            what: "Bernstein values",
+            expected: n + 1,
+            got: out.len(),
+        });
+    }
+    crate::vector::check_scalar("parameter", x)?;
+    bernstein_all_unchecked(x, out);
+    Ok(())
+}
+
+/// The recursion of [`bernstein_all`] without checks; `out.len() = n + 1`.
+#[inline]
+pub(crate) fn bernstein_all_unchecked(x: f64, out: &mut [f64]) {
+    let y = 1.0 - x;
+    out[0] = 1.0;
+    for j in 1..out.len() {
+        // Level j from level j-1, right to left so that out[i-1] is still level j-1.
+        out[j] = x * out[j - 1];
+        for i in (1..j).rev() {
+            out[i] = x * out[i - 1] + y * out[i];
+        }
+        out[0] *= y;
+    }
+}
+
+/// The `k`-th derivatives of all `B_i^{Δ,n}` at `u` into `out` (length `n + 1`):
+/// `(B_i^n)^(k) = n!/((n−k)! (t−s)^k) Σ_j (−1)^(k−j) C(k, j) B_{i−j}^{n−k}`
+/// (lecture Thm. 3.2, eq. L680, and the proof of Thm. 3.7, L1135).
+///
+/// For `k > n` every derivative is 0. Cost O(n² + nk).
+///
+/// ```
+/// use casteljau::{poly::bernstein_deriv_all, Interval};
+/// let mut d = [0.0; 3];
+/// // (B_0^2)' = -2(1-u), (B_1^2)' = 2 - 4u, (B_2^2)' = 2u at u = 1/4
+/// bernstein_deriv_all(2, 1, 0.25, Interval::UNIT, &mut d)?;
+/// assert_eq!(d, [-1.5, 1.0, 0.5]);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::LengthMismatch`] if `out.len() != n + 1`; [`Error::NonFinite`] if `u` is not finite.
+pub fn bernstein_deriv_all(
+    n: usize,
+    k: usize,
+    u: f64,
+    interval: Interval,
+    out: &mut [f64],
+) -> Result<()> {
+    if out.len() != n + 1 {
+        return Err(Error::LengthMismatch {
+            what: "Bernstein derivatives",
+            expected: n + 1,
+            got: out.len(),
+        });
+    }
+    crate::vector::check_scalar("parameter", u)?;
+    out.iter_mut().for_each(|v| *v = 0.0);
+    if k > n {
+        return Ok(());
+    }
+    let m = n - k;
+    bernstein_all_unchecked(interval.local(u), &mut out[..=m]);
+    // Apply the difference operator k times: c_i <- c_{i-1} - c_i, growing the support by one.
+    for level in 0..k {
+        let len = m + level + 1;
+        out[len] = out[len - 1];
+        for i in (1..len).rev() {
+            out[i] = out[i - 1] - out[i];
+        }
+        out[0] = -out[0];
+    }
+    let mut scale = 1.0;
+    for j in 0..k {
+        scale *= (n - j) as f64 / interval.len();
+    }
+    out.iter_mut().for_each(|v| *v *= scale);
+    Ok(())
+}

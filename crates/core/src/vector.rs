@@ -1,0 +1,203 @@
+//! The vector space all algorithms are generic over.
+//!
+//! Geometry is `f64`. A 1-D function graph, a planar curve, a space curve and
+//! a homogeneous (rational) curve share one code path by being generic over
+//! [`Vector`], which is implemented for `f64`, [`DVec2`], [`DVec3`] and
+//! [`DVec4`].
+
+use core::fmt::Debug;
+use core::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
+use glam::{DVec2, DVec3, DVec4};
+
+use crate::error::{Error, Result};
+
+/// A point or vector of a real affine space of fixed dimension.
+///
+/// Points and vectors share the type, as in glam; affine combinations are
+/// written with [`Vector::lerp`] or as `a * α + b * β` with `α + β = 1`.
+///
+/// ```
+/// use casteljau::Vector;
+/// use glam::DVec2;
+/// let a = DVec2::new(0.0, 0.0);
+/// let b = DVec2::new(2.0, 4.0);
+/// assert_eq!(Vector::lerp(a, b, 0.25), DVec2::new(0.5, 1.0));
+/// assert_eq!(<DVec2 as Vector>::DIM, 2);
+/// assert_eq!(b.coord(1), 4.0);
+/// ```
+pub trait Vector:
+    Copy
+    + Debug
+    + PartialEq
+    + Default
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<f64, Output = Self>
+    + Neg<Output = Self>
+    + AddAssign
+    + SubAssign
+    + Send
+    + Sync
+    + 'static
+{
+    /// The number of coordinates.
+    const DIM: usize;
+
+    /// The zero vector (the origin).
+    fn zero() -> Self;
+
+    /// Coordinate `i` (`i < DIM`); out-of-range indices give 0.
+    fn coord(&self, i: usize) -> f64;
+
+    /// Builds a vector from its coordinates; missing ones are 0.
+    fn from_coords(coords: &[f64]) -> Self;
+
+    /// The Euclidean inner product.
+    fn dot(self, other: Self) -> f64;
+
+    /// Whether every coordinate is finite.
+    fn is_finite_vec(&self) -> bool;
+
+    /// `(1 - t) a + t b`, the affine combination of the de Casteljau step
+    /// (lecture §3.2.1, Algorithm 3.1; chapter §6.6, the mediation operator).
+    #[inline]
+    fn lerp(a: Self, b: Self, t: f64) -> Self {
+        a * (1.0 - t) + b * t
+    }
+
+    /// The squared Euclidean norm.
+    #[inline]
+    fn norm_squared(self) -> f64 {
+        self.dot(self)
+    }
+
+    /// The Euclidean norm.
+    #[inline]
+    fn norm(self) -> f64 {
+        crate::math::sqrt(self.dot(self))
+    }
+
+    /// The largest absolute coordinate (the max norm).
+    #[inline]
+    fn max_abs(self) -> f64 {
+        (0..Self::DIM).fold(0.0, |m: f64, i| m.max(self.coord(i).abs()))
+    }
+
+    /// Coordinate-wise minimum.
+    fn min_vec(self, other: Self) -> Self;
+
+    /// Coordinate-wise maximum.
+    fn max_vec(self, other: Self) -> Self;
+}
+
+impl Vector for f64 {
+    const DIM: usize = 1;
+    #[inline]
+    fn zero() -> Self {
+        0.0
+    }
+    #[inline]
+    fn coord(&self, i: usize) -> f64 {
+        if i == 0 { *self } else { 0.0 }
+    }
+    fn from_coords(coords: &[f64]) -> Self {
+        coords.first().copied().unwrap_or(0.0)
+    }
+    #[inline]
+    fn dot(self, other: Self) -> f64 {
+        self * other
+    }
+    #[inline]
+    fn is_finite_vec(&self) -> bool {
+        self.is_finite()
+    }
+    #[inline]
+    fn min_vec(self, other: Self) -> Self {
+        self.min(other)
+    }
+    #[inline]
+    fn max_vec(self, other: Self) -> Self {
+        self.max(other)
+    }
+}
+
+macro_rules! impl_glam_vector {
+    ($t:ty, $dim:expr) => {
+        impl Vector for $t {
+            const DIM: usize = $dim;
+            #[inline]
+            fn zero() -> Self {
+                <$t>::ZERO
+            }
+            #[inline]
+            fn coord(&self, i: usize) -> f64 {
+                if i < $dim { self[i] } else { 0.0 }
+            }
+            fn from_coords(coords: &[f64]) -> Self {
+                let mut v = <$t>::ZERO;
+                for (i, c) in coords.iter().take($dim).enumerate() {
+                    v[i] = *c;
+                }
+                v
+            }
+            #[inline]
+            fn dot(self, other: Self) -> f64 {
+                <$t>::dot(self, other)
+            }
+            #[inline]
+            fn is_finite_vec(&self) -> bool {
+                <$t>::is_finite(*self)
+            }
+            #[inline]
+            fn min_vec(self, other: Self) -> Self {
+                <$t>::min(self, other)
+            }
+            #[inline]
+            fn max_vec(self, other: Self) -> Self {
+                <$t>::max(self, other)
+            }
+        }
+    };
+}
+
+impl_glam_vector!(DVec2, 2);
+impl_glam_vector!(DVec3, 3);
+impl_glam_vector!(DVec4, 4);
+
+/// Checks that every point of `points` is finite.
+///
+/// # Errors
+/// [`Error::NonFinite`] naming `what` and the first offending index.
+pub(crate) fn check_finite<V: Vector>(what: &'static str, points: &[V]) -> Result<()> {
+    match points.iter().position(|p| !p.is_finite_vec()) {
+        Some(index) => Err(Error::NonFinite { what, index }),
+        None => Ok(()),
+    }
+}
+
+/// Checks that a scalar is finite.
+pub(crate) fn check_scalar(what: &'static str, value: f64) -> Result<()> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::NonFinite { what, index: 0 })
+    }
+}
+
+/// Checks that every scalar of `values` is finite.
+pub(crate) fn check_scalars(what: &'static str, values: &[f64]) -> Result<()> {
+    match values.iter().position(|v| !v.is_finite()) {
+        Some(index) => Err(Error::NonFinite { what, index }),
+        None => Ok(()),
+    }
+}
+
+/// Checks a freshly computed list of points: a non-finite result from finite
+/// input means f64 overflowed.
+pub(crate) fn check_result<V: Vector>(what: &'static str, points: &[V]) -> Result<()> {
+    if points.iter().all(Vector::is_finite_vec) {
+        Ok(())
+    } else {
+        Err(Error::NumericOverflow { what })
+    }
+}

@@ -1,0 +1,177 @@
+//! The scene document: named objects wrapping core types, as plain serde data.
+
+use std::path::Path;
+
+use casteljau::glam::DVec2;
+use casteljau::{BezierCurve, BezierSpline};
+use serde::{Deserialize, Serialize};
+
+/// The file format's identifier, written into every scene file.
+pub const FORMAT: &str = "casteljau-scene";
+/// The version of the file format.
+pub const VERSION: u32 = 1;
+
+/// One object of a scene.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum SceneObject {
+    /// A planar Bézier curve.
+    Bezier {
+        /// The name shown in the object list.
+        name: String,
+        /// The curve.
+        curve: BezierCurve<DVec2>,
+    },
+    /// A planar Bézier spline.
+    BezierSpline {
+        /// The name shown in the object list.
+        name: String,
+        /// The spline.
+        spline: BezierSpline<DVec2>,
+    },
+}
+
+/// A scene: the document the editor edits.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Scene {
+    /// The objects, in drawing order.
+    pub objects: Vec<SceneObject>,
+}
+
+/// Why a scene could not be read or written.
+#[derive(Debug)]
+pub enum SceneError {
+    /// The file could not be read or written.
+    Io(std::io::Error),
+    /// The text is not a scene of this format (or its data is invalid).
+    Format(String),
+}
+
+impl std::fmt::Display for SceneError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SceneError::Io(e) => write!(f, "file error: {e}"),
+            SceneError::Format(m) => write!(f, "not a valid scene: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for SceneError {}
+
+#[derive(Serialize, Deserialize)]
+struct SceneFile {
+    format: String,
+    version: u32,
+    scene: Scene,
+}
+
+impl Scene {
+    /// The scene as JSON text.
+    pub fn to_json(&self) -> String {
+        let file = SceneFile {
+            format: FORMAT.to_owned(),
+            version: VERSION,
+            scene: self.clone(),
+        };
+        // Serializing plain data with finite floats cannot fail.
+        serde_json::to_string_pretty(&file).unwrap_or_default()
+    }
+
+    /// A scene from JSON text. Every curve is validated as it is read.
+    ///
+    /// # Errors
+    /// [`SceneError::Format`] for malformed JSON, another format or version,
+    /// or invalid curve data.
+    pub fn from_json(text: &str) -> Result<Scene, SceneError> {
+        let file: SceneFile =
+            serde_json::from_str(text).map_err(|e| SceneError::Format(e.to_string()))?;
+        if file.format != FORMAT {
+            return Err(SceneError::Format(format!(
+                "unknown format {:?}",
+                file.format
+            )));
+        }
+        if file.version != VERSION {
+            return Err(SceneError::Format(format!(
+                "unsupported version {}",
+                file.version
+            )));
+        }
+        Ok(file.scene)
+    }
+
+    /// Writes the scene atomically: a temporary file beside `path`, then a rename.
+    ///
+    /// # Errors
+    /// [`SceneError::Io`].
+    pub fn save(&self, path: &Path) -> Result<(), SceneError> {
+        let mut tmp = path.as_os_str().to_owned();
+        tmp.push(".tmp");
+        let tmp = std::path::PathBuf::from(tmp);
+        std::fs::write(&tmp, self.to_json()).map_err(SceneError::Io)?;
+        std::fs::rename(&tmp, path).map_err(SceneError::Io)
+    }
+
+    /// Reads a scene file.
+    ///
+    /// # Errors
+    /// [`SceneError::Io`] or [`SceneError::Format`].
+    pub fn load(path: &Path) -> Result<Scene, SceneError> {
+        let text = std::fs::read_to_string(path).map_err(SceneError::Io)?;
+        Scene::from_json(&text)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> Scene {
+        Scene {
+            objects: vec![SceneObject::Bezier {
+                name: "cubic".into(),
+                curve: BezierCurve::new(vec![
+                    DVec2::ZERO,
+                    DVec2::new(1.0, 2.0),
+                    DVec2::new(3.0, 2.0),
+                    DVec2::new(2.0, 0.0),
+                ])
+                .unwrap(),
+            }],
+        }
+    }
+
+    #[test]
+    fn save_then_load_gives_an_equal_scene() {
+        let dir = std::env::temp_dir().join(format!("casteljau-scene-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("scene.json");
+        let scene = sample();
+        scene.save(&path).unwrap();
+        assert_eq!(Scene::load(&path).unwrap(), scene);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn corrupt_and_foreign_files_are_errors() {
+        assert!(matches!(
+            Scene::from_json("{not json"),
+            Err(SceneError::Format(_))
+        ));
+        let foreign = r#"{"format":"other","version":1,"scene":{"objects":[]}}"#;
+        assert!(matches!(
+            Scene::from_json(foreign),
+            Err(SceneError::Format(_))
+        ));
+        // An empty control polygon is rejected by the core's validation.
+        let bad = r#"{"format":"casteljau-scene","version":1,"scene":{"objects":[
+            {"kind":"bezier","name":"x","curve":{"points":[],"interval":[0.0,1.0]}}]}}"#;
+        assert!(matches!(Scene::from_json(bad), Err(SceneError::Format(_))));
+        let reversed = r#"{"format":"casteljau-scene","version":1,"scene":{"objects":[
+            {"kind":"bezier","name":"x","curve":{"points":[[0.0,0.0]],"interval":[1.0,0.0]}}]}}"#;
+        assert!(matches!(
+            Scene::from_json(reversed),
+            Err(SceneError::Format(_))
+        ));
+    }
+}
