@@ -251,7 +251,7 @@ pub(crate) fn lu_solve_in_place<V: Vector>(a: &mut [f64], n: usize, x: &mut [V])
         for c in k + 1..n {
             s -= x[c] * a[k * n + c];
         }
-        x[k] = s * (1.0 / a[k * n + k]);
+        x[k] = s / a[k * n + k];
     }
     if x.iter().all(Vector::is_finite_vec) {
         Ok(())

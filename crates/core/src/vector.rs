@@ -6,7 +6,7 @@
 //! [`DVec4`].
 
 use core::fmt::Debug;
-use core::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
+use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 use glam::{DVec2, DVec3, DVec4};
 
 use crate::error::{Error, Result};
@@ -15,6 +15,8 @@ use crate::error::{Error, Result};
 ///
 /// Points and vectors share the type, as in glam; affine combinations are
 /// written with [`Vector::lerp`] or as `a * α + b * β` with `α + β = 1`.
+/// Division by a scalar divides each coordinate (correctly rounded, unlike
+/// multiplication by a rounded reciprocal).
 ///
 /// ```
 /// use casteljau::Vector;
@@ -33,6 +35,7 @@ pub trait Vector:
     + Add<Output = Self>
     + Sub<Output = Self>
     + Mul<f64, Output = Self>
+    + Div<f64, Output = Self>
     + Neg<Output = Self>
     + AddAssign
     + SubAssign

@@ -5,7 +5,7 @@ use casteljau::glam::DVec2;
 use casteljau::{BezierCurve, Error};
 
 fn points_of(coords: &[f64]) -> Result<Vec<DVec2>, Error> {
-    if coords.len() % 2 != 0 {
+    if !coords.len().is_multiple_of(2) {
         return Err(Error::LengthMismatch {
             what: "flat 2-D coordinates",
             expected: coords.len() + 1,

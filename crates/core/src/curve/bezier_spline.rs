@@ -377,12 +377,12 @@ impl<V: Vector> BezierSpline<V> {
         for i in 0..l as isize {
             let (dm, d0, dp) = (delta(i - 1), delta(i), delta(i + 1));
             let sum = dm + d0 + dp;
-            b[(3 * i + 1) as usize] = (d(i) * (d0 + dp) + d(i + 1) * dm) * (1.0 / sum);
-            b[(3 * i + 2) as usize] = (d(i) * dp + d(i + 1) * (dm + d0)) * (1.0 / sum);
+            b[(3 * i + 1) as usize] = (d(i) * (d0 + dp) + d(i + 1) * dm) / sum;
+            b[(3 * i + 2) as usize] = (d(i) * dp + d(i + 1) * (dm + d0)) / sum;
         }
         for i in 1..l {
             let (dm, d0) = (delta(i as isize - 1), delta(i as isize));
-            b[3 * i] = (b[3 * i - 1] * d0 + b[3 * i + 1] * dm) * (1.0 / (dm + d0));
+            b[3 * i] = (b[3 * i - 1] * d0 + b[3 * i + 1] * dm) / (dm + d0);
         }
         b[0] = d(-1);
         b[3 * l] = d(l as isize + 1);

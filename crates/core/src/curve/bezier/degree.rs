@@ -27,20 +27,10 @@ fn elevate_points<V: Vector>(b: &[V]) -> Vec<V> {
     let mut out = Vec::with_capacity(n + 2);
     out.push(b[0]);
     for i in 1..=n {
-        out.push(div(b[i - 1] * i as f64 + b[i] * (n + 1 - i) as f64, m));
+        out.push((b[i - 1] * i as f64 + b[i] * (n + 1 - i) as f64) / m);
     }
     out.push(b[n]);
     out
-}
-
-/// `v / m` coordinate by coordinate (exactly rounded, unlike `v * (1/m)`).
-#[inline]
-fn div<V: Vector>(v: V, m: f64) -> V {
-    let mut c = [0.0; 4];
-    for (i, ci) in c.iter_mut().enumerate().take(V::DIM) {
-        *ci = v.coord(i) / m;
-    }
-    V::from_coords(&c[..V::DIM])
 }
 
 impl<V: Vector> BezierCurve<V> {
@@ -223,10 +213,10 @@ fn solve_fraction_free<V: Vector>(
             });
         }
     }
-    rhs[n - 1] = div(rhs[n - 1], piv[n - 1]);
+    rhs[n - 1] = rhs[n - 1] / piv[n - 1];
     for i in (0..n - 1).rev() {
         let next = rhs[i + 1];
-        rhs[i] = div(rhs[i] - next * up[i], piv[i]);
+        rhs[i] = (rhs[i] - next * up[i]) / piv[i];
     }
     Ok(())
 }

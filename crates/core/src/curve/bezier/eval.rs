@@ -300,11 +300,57 @@ impl<V: Vector> BezierCurve<V> {
     /// # Errors
     /// [`Error::NumericOverflow`] if the points overflow.
     pub fn from_monomial(curve: &MonomialCurve<V>, interval: Interval) -> Result<Self> {
-        let m = monomial_to_bernstein(curve.degree(), interval)?;
-        let points = m.apply(curve.coeffs())?;
+        let points = if interval == Interval::UNIT {
+            unit_monomial_to_bernstein(curve.coeffs())
+        } else {
+            None
+        };
+        let points = match points {
+            Some(p) => p,
+            None => monomial_to_bernstein(curve.degree(), interval)?.apply(curve.coeffs())?,
+        };
         crate::vector::check_result("control points", &points)?;
         Ok(BezierCurve::from_parts(points, interval))
     }
+}
+
+/// Over `[0, 1]`, `b_i = Σ_k C(i,k)/C(n,k) a_k`. With `L` a common multiple
+/// of the `C(n,k)` the weights `C(i,k)·L/C(n,k)` are integers, so
+/// `b_i = (Σ_k w_ik a_k)/L` needs one rounding per coordinate when the
+/// numerator is exact (lecture Thm. 3.1; chapter Ex. 6.3 comes out exact).
+/// `None` when the integers would exceed 2^53.
+fn unit_monomial_to_bernstein<V: Vector>(a: &[V]) -> Option<Vec<V>> {
+    use crate::poly::binomial_exact;
+    let n = a.len() - 1;
+    let mut l: u128 = 1;
+    for k in 0..=n {
+        let c = binomial_exact(n, k)?;
+        l = l.checked_mul(c / gcd(l, c))?;
+    }
+    if l > 1 << 53 {
+        return None;
+    }
+    let lf = l as f64;
+    let mut out = Vec::with_capacity(n + 1);
+    for i in 0..=n {
+        let mut acc = V::zero();
+        for (k, ak) in a.iter().enumerate().take(i + 1) {
+            let w = binomial_exact(i, k)? * (l / binomial_exact(n, k)?);
+            if w > 1 << 53 {
+                return None;
+            }
+            acc += *ak * w as f64;
+        }
+        out.push(acc / lf);
+    }
+    Some(out)
+}
+
+fn gcd(mut a: u128, mut b: u128) -> u128 {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
 }
 
 #[inline]
