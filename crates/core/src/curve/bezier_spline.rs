@@ -234,7 +234,7 @@ impl<V: Vector> BezierSpline<V> {
         let r = g.interval().len() / f.interval().len();
         Ok(AFrame {
             left_apex: b[n - 1] + (b[n - 1] - b[n - 2]) * r,
-            right_apex: c[1] + (c[1] - c[2]) * (1.0 / r),
+            right_apex: c[1] + (c[1] - c[2]) / r,
         })
     }
 

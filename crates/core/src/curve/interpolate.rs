@@ -113,7 +113,7 @@ pub fn catmull_rom<V: Vector>(
             let d = p(i + 1) - p(i - 1);
             Some(match tangents {
                 CatmullRomTangents::Lecture => d * 0.5,
-                CatmullRomTangents::Secant => d * (1.0 / (t(i + 1) - t(i - 1))),
+                CatmullRomTangents::Secant => d / (t(i + 1) - t(i - 1)),
             })
         } else if ends == CatmullRomEnds::Chord {
             // Chapter §6.12: half the chord to the neighbour per unit parameter.

@@ -224,7 +224,7 @@ impl<V: Vector> LagrangeCurve<V> {
             num += *p * c;
             den += c;
         }
-        let r = num * (1.0 / den);
+        let r = num / den;
         if r.is_finite_vec() {
             r
         } else {

@@ -204,13 +204,13 @@ impl<V: Vector> BezierCurve<V> {
             });
         }
         check_scalars("parameters", params)?;
-        let (s, h) = (self.interval.start(), 1.0 / self.interval.len());
+        let (s, h) = (self.interval.start(), self.interval.len());
         match self.points.len() {
             1 => out.iter_mut().for_each(|o| *o = self.points[0]),
             2 => {
                 let [p0, p1] = [self.points[0], self.points[1]];
                 for (o, &u) in out.iter_mut().zip(params) {
-                    *o = V::lerp(p0, p1, (u - s) * h);
+                    *o = V::lerp(p0, p1, (u - s) / h);
                 }
             }
             4 => {
@@ -222,7 +222,7 @@ impl<V: Vector> BezierCurve<V> {
                     self.points[3],
                 ];
                 for (o, &u) in out.iter_mut().zip(params) {
-                    let x = (u - s) * h;
+                    let x = (u - s) / h;
                     let y = 1.0 - x;
                     let (x2, y2) = (x * x, y * y);
                     *o = p0 * (y2 * y) + p1 * (3.0 * x * y2) + p2 * (3.0 * x2 * y) + p3 * (x2 * x);
@@ -240,7 +240,7 @@ impl<V: Vector> BezierCurve<V> {
                     .map(|(i, p)| *p * crate::poly::binomial(n, i))
                     .collect();
                 for (o, &u) in out.iter_mut().zip(params) {
-                    let x = (u - s) * h;
+                    let x = (u - s) / h;
                     let y = 1.0 - x;
                     *o = if x < 0.5 {
                         let r = x / y;
