@@ -246,7 +246,7 @@ proptest! {
     }
 
     #[test]
-    fn variation_diminishing(c in curve2(8), q in pt2(), angle in 0.0..3.14f64) {
+    fn variation_diminishing(c in curve2(8), q in pt2(), angle in 0.0..std::f64::consts::PI) {
         let line = Hyperplane::through(q, DVec2::new(angle.cos(), angle.sin())).unwrap();
         if let Ok(hits) = c.hyperplane_intersections(&line, 1e-13) {
             // sign changes strictly inside: crossings are bounded by the polygon's
@@ -304,7 +304,7 @@ proptest! {
         let a = monomial_to_bernstein(n, d).unwrap();
         let b = bernstein_to_monomial(n, d).unwrap();
         let id = a.mul(&b).unwrap();
-        let eye = Matrix::identity(n + 1);
+        let eye = Matrix::identity(n + 1).unwrap();
         let scale = b.as_slice().iter().fold(1.0f64, |m, v| m.max(v.abs()));
         for (x, y) in id.as_slice().iter().zip(eye.as_slice()) {
             prop_assert!((x - y).abs() <= 1e-12 * scale);

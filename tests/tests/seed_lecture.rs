@@ -94,7 +94,10 @@ fn l504_basis_change() {
     );
     // and back
     let inv = monomial_to_bernstein(2, Interval::UNIT).unwrap();
-    assert_eq!(inv.mul(&m).unwrap(), casteljau::Matrix::identity(3));
+    assert_eq!(
+        inv.mul(&m).unwrap(),
+        casteljau::Matrix::identity(3).unwrap()
+    );
 }
 
 #[test]

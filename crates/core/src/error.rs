@@ -115,6 +115,14 @@ pub enum Error {
         /// What is degenerate.
         what: &'static str,
     },
+    /// A size asked for (samples, steps, a matrix of the degree) is too large
+    /// to allocate.
+    TooLarge {
+        /// What was to be allocated.
+        what: &'static str,
+        /// The number of items asked for (saturated at `usize::MAX`).
+        requested: usize,
+    },
     /// A linear system has no unique solution.
     Singular {
         /// The system that failed.
@@ -181,6 +189,9 @@ impl fmt::Display for Error {
                 write!(f, "{what} {value} is out of range")
             }
             Error::Degenerate { what } => write!(f, "degenerate input: {what}"),
+            Error::TooLarge { what, requested } => {
+                write!(f, "{what}: {requested} items are too many to allocate")
+            }
             Error::Singular { what } => write!(f, "{what}: the linear system is singular"),
             Error::Overflow { what } => write!(f, "{what} overflows"),
             Error::NumericOverflow { what } => {

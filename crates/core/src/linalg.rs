@@ -27,8 +27,8 @@ pub struct Matrix {
 }
 
 impl Matrix {
-    /// A `rows × cols` matrix of zeros.
-    pub fn zeros(rows: usize, cols: usize) -> Self {
+    /// A `rows × cols` matrix of zeros (for sizes the crate has checked).
+    pub(crate) fn zeros(rows: usize, cols: usize) -> Self {
         Matrix {
             rows,
             cols,
@@ -36,13 +36,29 @@ impl Matrix {
         }
     }
 
+    /// A `rows × cols` matrix of zeros, or [`Error::TooLarge`].
+    pub(crate) fn try_zeros(rows: usize, cols: usize) -> Result<Self> {
+        let n = rows.checked_mul(cols).ok_or(Error::TooLarge {
+            what: "matrix",
+            requested: usize::MAX,
+        })?;
+        Ok(Matrix {
+            rows,
+            cols,
+            data: crate::vector::try_vec("matrix", n, 0.0)?,
+        })
+    }
+
     /// The `n × n` identity.
-    pub fn identity(n: usize) -> Self {
-        let mut m = Matrix::zeros(n, n);
+    ///
+    /// # Errors
+    /// [`Error::TooLarge`] if `n²` entries cannot be allocated.
+    pub fn identity(n: usize) -> Result<Self> {
+        let mut m = Matrix::try_zeros(n, n)?;
         for i in 0..n {
             m.set(i, i, 1.0);
         }
-        m
+        Ok(m)
     }
 
     /// A matrix from its entries in row-major order.
@@ -122,7 +138,7 @@ impl Matrix {
                 got: other.rows,
             });
         }
-        let mut p = Matrix::zeros(self.rows, other.cols);
+        let mut p = Matrix::try_zeros(self.rows, other.cols)?;
         for r in 0..self.rows {
             for k in 0..self.cols {
                 let a = self.get(r, k);
@@ -192,7 +208,7 @@ impl Matrix {
     /// As [`Matrix::solve`].
     pub fn inverse(&self) -> Result<Matrix> {
         let n = self.rows;
-        let mut inv = Matrix::zeros(n, self.cols);
+        let mut inv = Matrix::try_zeros(n, self.cols)?;
         for c in 0..self.cols {
             let mut e = alloc::vec![0.0; n];
             if c < n {

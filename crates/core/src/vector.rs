@@ -178,6 +178,20 @@ pub(crate) fn check_finite<V: Vector>(what: &'static str, points: &[V]) -> Resul
     }
 }
 
+/// A vector of `n` copies of `value`, or [`Error::TooLarge`] when the
+/// allocation fails, so that absurd sizes are errors, not aborts.
+pub(crate) fn try_vec<T: Clone>(
+    what: &'static str,
+    n: usize,
+    value: T,
+) -> Result<alloc::vec::Vec<T>> {
+    let mut v = alloc::vec::Vec::new();
+    v.try_reserve_exact(n)
+        .map_err(|_| Error::TooLarge { what, requested: n })?;
+    v.resize(n, value);
+    Ok(v)
+}
+
 /// Checks that a scalar is finite.
 pub(crate) fn check_scalar(what: &'static str, value: f64) -> Result<()> {
     if value.is_finite() {

@@ -31,7 +31,7 @@ use crate::poly::blossom::elementary_symmetric;
 /// # Errors
 /// None today for a valid interval; the `Result` keeps room for size limits.
 pub fn monomial_to_bernstein(n: usize, interval: Interval) -> Result<Matrix> {
-    let mut m = Matrix::zeros(n + 1, n + 1);
+    let mut m = Matrix::try_zeros(n + 1, n + 1)?;
     let mut args = alloc::vec![0.0; n];
     let mut e = alloc::vec![0.0; n + 1];
     for i in 0..=n {
@@ -67,7 +67,7 @@ pub fn monomial_to_bernstein(n: usize, interval: Interval) -> Result<Matrix> {
 pub fn bernstein_to_monomial(n: usize, interval: Interval) -> Result<Matrix> {
     let (s, t) = (interval.start(), interval.end());
     let h = powi(interval.len(), n);
-    let mut m = Matrix::zeros(n + 1, n + 1);
+    let mut m = Matrix::try_zeros(n + 1, n + 1)?;
     let mut poly = alloc::vec![0.0; n + 1];
     for i in 0..=n {
         // poly = (u - s)^i (t - u)^(n-i), built factor by factor.
@@ -103,7 +103,7 @@ pub fn bernstein_to_monomial(n: usize, interval: Interval) -> Result<Matrix> {
 pub fn monomial_to_lagrange(nodes: &[f64]) -> Result<Matrix> {
     check_nodes(nodes)?;
     let n = nodes.len();
-    let mut m = Matrix::zeros(n, n);
+    let mut m = Matrix::try_zeros(n, n)?;
     for (i, &t) in nodes.iter().enumerate() {
         for k in 0..n {
             m.set(i, k, powi(t, k));
@@ -128,7 +128,7 @@ pub fn monomial_to_lagrange(nodes: &[f64]) -> Result<Matrix> {
 pub fn lagrange_to_monomial(nodes: &[f64]) -> Result<Matrix> {
     check_nodes(nodes)?;
     let n = nodes.len();
-    let mut m = Matrix::zeros(n, n);
+    let mut m = Matrix::try_zeros(n, n)?;
     let mut poly = alloc::vec![0.0; n];
     for j in 0..n {
         poly.iter_mut().for_each(|c| *c = 0.0);
@@ -167,7 +167,7 @@ pub fn lagrange_to_monomial(nodes: &[f64]) -> Result<Matrix> {
 pub fn bernstein_to_lagrange(nodes: &[f64], interval: Interval) -> Result<Matrix> {
     check_nodes(nodes)?;
     let n = nodes.len() - 1;
-    let mut m = Matrix::zeros(n + 1, n + 1);
+    let mut m = Matrix::try_zeros(n + 1, n + 1)?;
     let mut row = alloc::vec![0.0; n + 1];
     for (i, &t) in nodes.iter().enumerate() {
         crate::poly::bernstein::bernstein_all_unchecked(interval.local(t), &mut row);
@@ -204,9 +204,17 @@ pub fn lagrange_to_bernstein(nodes: &[f64], interval: Interval) -> Result<Matrix
 ///
 /// # Errors
 /// [`Error::Overflow`] when an entry exceeds 2^53 and so cannot be held
-/// exactly in an `f64`.
+/// exactly in an `f64` (from `n = 37` on).
 pub fn chapter_basis_matrix(n: usize) -> Result<Matrix> {
-    let mut m = Matrix::zeros(n + 1, n + 1);
+    // Row 0 holds C(n, c): if its middle entry passes 2^53 the matrix cannot be
+    // exact, so refuse before allocating. (Other entries, trinomial coefficients,
+    // pass 2^53 earlier, at n = 37; the loop below reports those.)
+    if binomial_exact(n, n / 2).is_none_or(|v| v > 1u128 << 53) {
+        return Err(Error::Overflow {
+            what: "basis matrix entry",
+        });
+    }
+    let mut m = Matrix::try_zeros(n + 1, n + 1)?;
     for r in 0..=n {
         for c in 0..=n - r {
             let k = n - r - c;

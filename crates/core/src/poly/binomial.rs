@@ -53,6 +53,9 @@ pub fn binomial(n: usize, k: usize) -> f64 {
     let mut r = 1.0;
     for i in 0..k {
         r = r * (n - i) as f64 / (i + 1) as f64;
+        if r.is_infinite() {
+            break;
+        }
     }
     r
 }

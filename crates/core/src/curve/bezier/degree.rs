@@ -7,6 +7,11 @@ use super::BezierCurve;
 use crate::error::{Error, Result};
 use crate::vector::{Vector, check_result};
 
+/// The highest degree [`BezierCurve::elevate_by`] produces; repeated
+/// elevation converges only slowly to the curve (lecture L982), so higher
+/// degrees are no use and would cost O(k²).
+pub const MAX_ELEVATED_DEGREE: usize = 4096;
+
 /// The result of a degree reduction: the curve and the maximum distance
 /// between the control points of its elevation and the original ones, an
 /// upper bound of `max_u ‖F(u) − G(u)‖` by the convex hull property
@@ -59,8 +64,16 @@ impl<V: Vector> BezierCurve<V> {
     /// Degree elevation by `k` (repeated; chapter Ex. 6.13). O(nk + k²).
     ///
     /// # Errors
-    /// As [`BezierCurve::elevate`].
+    /// As [`BezierCurve::elevate`]; [`Error::InvalidDegree`] if the new
+    /// degree would exceed [`MAX_ELEVATED_DEGREE`].
     pub fn elevate_by(&self, k: usize) -> Result<Self> {
+        let target = self.degree().saturating_add(k);
+        if target > MAX_ELEVATED_DEGREE {
+            return Err(Error::InvalidDegree {
+                degree: self.degree(),
+                requested: target,
+            });
+        }
         let mut c = self.clone();
         for _ in 0..k {
             c = c.elevate()?;

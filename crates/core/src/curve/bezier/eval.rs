@@ -125,12 +125,26 @@ impl<V: Vector> BezierCurve<V> {
     /// O(n²) time and memory.
     ///
     /// # Errors
-    /// [`Error::NonFinite`] for a non-finite `u`.
+    /// [`Error::NonFinite`] for a non-finite `u`; [`Error::TooLarge`] if the
+    /// scheme cannot be allocated.
     pub fn de_casteljau(&self, u: f64) -> Result<DeCasteljauScheme<V>> {
         check_scalar("parameter", u)?;
         let x = self.interval.local(u);
         let n = self.degree();
-        let mut points = Vec::with_capacity((n + 1) * (n + 2) / 2);
+        let total = (n + 1)
+            .checked_mul(n + 2)
+            .map(|v| v / 2)
+            .ok_or(Error::TooLarge {
+                what: "de Casteljau scheme",
+                requested: usize::MAX,
+            })?;
+        let mut points = Vec::new();
+        points
+            .try_reserve_exact(total)
+            .map_err(|_| Error::TooLarge {
+                what: "de Casteljau scheme",
+                requested: total,
+            })?;
         points.extend_from_slice(&self.points);
         let mut start = 0;
         for level in 1..=n {

@@ -8,8 +8,12 @@ use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::vector::Vector;
 
-/// The deepest recursion the drawing algorithms accept (2^30 pieces).
-pub(crate) const MAX_DEPTH: usize = 30;
+/// The deepest recursion adaptive flattening accepts: `bound/tol ≤ 4^26`
+/// covers tolerances down to f64 resolution relative to the curve's size.
+pub(crate) const MAX_FLATTEN_DEPTH: usize = 26;
+
+/// The deepest uniform subdivision [`BezierCurve::subdivide_to_depth`] makes (2^20 pieces).
+pub const MAX_SUBDIVISION_DEPTH: usize = 20;
 
 /// Lemma 3.1's bound on the distance between a Bézier curve over its own
 /// interval and its chord: `‖F − L‖ ≤ 1/8 · max‖F''‖ ≤ n(n−1)/8 · max_i ‖Δ²b_i‖`
@@ -57,9 +61,10 @@ impl<V: Vector> BezierCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// As [`BezierCurve::sample_uniform_into`].
+    /// As [`BezierCurve::sample_uniform_into`]; [`Error::TooLarge`] if
+    /// `count` points cannot be allocated.
     pub fn sample_uniform(&self, count: usize) -> Result<Vec<V>> {
-        let mut out = alloc::vec![V::zero(); count];
+        let mut out = crate::vector::try_vec("sample points", count, V::zero())?;
         self.sample_uniform_into(&mut out)?;
         Ok(out)
     }
@@ -68,9 +73,9 @@ impl<V: Vector> BezierCurve<V> {
     /// Algorithm 3.3, Figs. 3.8-3.9), left to right.
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`] for `depth > 30`.
+    /// [`Error::ParameterOutOfRange`] for `depth > MAX_SUBDIVISION_DEPTH` (20).
     pub fn subdivide_to_depth(&self, depth: usize) -> Result<Vec<BezierCurve<V>>> {
-        if depth > MAX_DEPTH {
+        if depth > MAX_SUBDIVISION_DEPTH {
             return Err(Error::ParameterOutOfRange {
                 what: "subdivision depth",
                 value: depth as f64,
@@ -135,7 +140,8 @@ impl<V: Vector> BezierCurve<V> {
     ///
     /// # Errors
     /// [`Error::InvalidTolerance`] for `tol ≤ 0` or non-finite;
-    /// [`Error::ToleranceTooSmall`] if more than 30 halvings would be needed.
+    /// [`Error::ToleranceTooSmall`] if more than 26 halvings would be needed
+    /// (`bound/tol > 4^26`).
     pub fn flatten_with(&self, tol: f64, mut emit: impl FnMut(f64, V)) -> Result<()> {
         if !(tol > 0.0 && tol.is_finite()) {
             return Err(Error::InvalidTolerance { value: tol });
@@ -146,12 +152,16 @@ impl<V: Vector> BezierCurve<V> {
         } else {
             crate::math::ceil(crate::math::log2(bound / tol) / 2.0) as usize
         };
-        if depth > MAX_DEPTH || !bound.is_finite() {
+        if depth > MAX_FLATTEN_DEPTH || !bound.is_finite() {
             return Err(Error::ToleranceTooSmall { value: tol });
         }
         let len = self.points.len();
         // Per level: the piece being split (len) and its right half (len).
-        let mut slab = alloc::vec![V::zero(); 2 * len * (depth + 1)];
+        let slab_len = len.checked_mul(2 * (depth + 1)).ok_or(Error::TooLarge {
+            what: "flattening scratch",
+            requested: usize::MAX,
+        })?;
+        let mut slab = crate::vector::try_vec("flattening scratch", slab_len, V::zero())?;
         slab[..len].copy_from_slice(&self.points);
         emit(self.interval.start(), self.start_point());
         let (s, t) = (self.interval.start(), self.interval.end());

@@ -34,8 +34,9 @@ mod subdivide;
 mod tabulate;
 mod tension;
 
-pub use degree::DegreeReduction;
+pub use degree::{DegreeReduction, MAX_ELEVATED_DEGREE};
 pub use eval::DeCasteljauScheme;
+pub use flatten::MAX_SUBDIVISION_DEPTH;
 pub use function::FunctionBezier;
 pub use hull::{BoundingBox, Hyperplane, convex_hull};
 pub use roots::bernstein_roots;

@@ -33,13 +33,21 @@ impl BernsteinTable {
     /// The table at local parameters `params` (any reals).
     ///
     /// # Errors
-    /// [`Error::Empty`] for no parameters; [`Error::NonFinite`].
+    /// [`Error::Empty`] for no parameters; [`Error::NonFinite`];
+    /// [`Error::TooLarge`] if the table cannot be allocated.
     pub fn new(degree: usize, params: Vec<f64>) -> Result<Self> {
         if params.is_empty() {
             return Err(Error::Empty { what: "parameters" });
         }
         check_scalars("parameters", &params)?;
-        let mut values = alloc::vec![0.0; params.len() * (degree + 1)];
+        let size = params
+            .len()
+            .checked_mul(degree.saturating_add(1))
+            .ok_or(Error::TooLarge {
+                what: "Bernstein table",
+                requested: usize::MAX,
+            })?;
+        let mut values = crate::vector::try_vec("Bernstein table", size, 0.0)?;
         for (row, &x) in values.chunks_exact_mut(degree + 1).zip(&params) {
             crate::poly::bernstein_all_unchecked(x, row);
         }
@@ -54,7 +62,7 @@ impl BernsteinTable {
     /// index `j` instead of a real `t`).
     ///
     /// # Errors
-    /// [`Error::TooShort`] for `steps = 0`.
+    /// [`Error::TooShort`] for `steps = 0`; [`Error::TooLarge`].
     pub fn uniform(degree: usize, steps: usize) -> Result<Self> {
         if steps == 0 {
             return Err(Error::TooShort {
@@ -63,7 +71,14 @@ impl BernsteinTable {
                 got: 0,
             });
         }
-        let params = (0..=steps).map(|j| j as f64 / steps as f64).collect();
+        let count = steps.checked_add(1).ok_or(Error::TooLarge {
+            what: "Bernstein table",
+            requested: usize::MAX,
+        })?;
+        let mut params = crate::vector::try_vec("Bernstein table", count, 0.0)?;
+        for (j, p) in params.iter_mut().enumerate() {
+            *p = j as f64 / steps as f64;
+        }
         Self::new(degree, params)
     }
 
