@@ -20,27 +20,27 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = std::env::args()
         .nth(1)
         .unwrap_or_else(|| "bezier.svg".into());
-    // Chapter Fig. 6.1: a cubic with a loop and one with a cusp, in a 400 x 300 frame.
+    // Chapter Fig. 6.1: a cubic with a cusp and one with a loop, side by side.
     let curves = [
         BezierCurve::new(vec![
-            DVec2::new(40.0, 250.0),
+            DVec2::new(40.0, 260.0),
             DVec2::new(360.0, 40.0),
             DVec2::new(40.0, 40.0),
-            DVec2::new(360.0, 250.0),
+            DVec2::new(360.0, 260.0),
         ])?,
         BezierCurve::new(vec![
-            DVec2::new(60.0, 280.0),
-            DVec2::new(300.0, 120.0),
-            DVec2::new(100.0, 120.0),
-            DVec2::new(340.0, 280.0),
+            DVec2::new(440.0, 260.0),
+            DVec2::new(800.0, 30.0),
+            DVec2::new(400.0, 30.0),
+            DVec2::new(760.0, 260.0),
         ])?,
     ];
     let mut svg = String::new();
     let _ = writeln!(
         svg,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="400" height="300" viewBox="0 0 400 300">"#
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="800" height="300" viewBox="0 0 800 300">"#
     );
-    let _ = writeln!(svg, r#"<rect width="400" height="300" fill="white"/>"#);
+    let _ = writeln!(svg, r#"<rect width="800" height="300" fill="white"/>"#);
     let mut samples = 0;
     for c in &curves {
         polyline(

@@ -277,6 +277,53 @@ impl<V: Vector> BezierCurve<V> {
         crate::vector::check_result("batch evaluation", out)
     }
 
+    /// [`BezierCurve::eval_many`] on rayon's thread pool, in chunks of 4096
+    /// parameters (feature `parallel`).
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// let c = BezierCurve::new(vec![0.0, 1.0, 4.0, 6.0])?;
+    /// let params: Vec<f64> = (0..10_000).map(|i| i as f64 / 9_999.0).collect();
+    /// let mut out = vec![0.0; params.len()];
+    /// c.eval_many_par(&params, &mut out)?;
+    /// assert_eq!(out[9_999], 6.0);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`BezierCurve::eval_many`].
+    #[cfg(feature = "parallel")]
+    pub fn eval_many_par(&self, params: &[f64], out: &mut [V]) -> Result<()> {
+        use rayon::prelude::*;
+        if params.len() != out.len() {
+            return Err(Error::LengthMismatch {
+                what: "output points",
+                expected: params.len(),
+                got: out.len(),
+            });
+        }
+        const CHUNK: usize = 4096;
+        let results: Vec<Result<()>> = params
+            .par_chunks(CHUNK)
+            .zip(out.par_chunks_mut(CHUNK))
+            .map(|(p, o)| self.eval_many(p, o))
+            .collect();
+        // Report the first failing chunk's error, with its index made global.
+        for (chunk, r) in results.into_iter().enumerate() {
+            match r {
+                Err(Error::NonFinite { what, index }) => {
+                    return Err(Error::NonFinite {
+                        what,
+                        index: index + chunk * CHUNK,
+                    });
+                }
+                Err(e) => return Err(e),
+                Ok(()) => {}
+            }
+        }
+        Ok(())
+    }
+
     /// The monomial form in the global parameter `u`, `F(u) = Σ a_k u^k`,
     /// for Horner evaluation (lecture §2.2.4, Algorithm 2.1; chapter eq. 6.9).
     ///
