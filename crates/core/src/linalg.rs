@@ -128,6 +128,13 @@ impl Matrix {
 
     /// The product `self · other`.
     ///
+    /// ```
+    /// use casteljau::Matrix;
+    /// let m = Matrix::from_rows(2, 2, vec![2.0, 1.0, 1.0, 3.0])?;
+    /// assert_eq!(m.mul(&Matrix::identity(2)?)?, m);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::LengthMismatch`] if the inner dimensions differ.
     pub fn mul(&self, other: &Matrix) -> Result<Matrix> {
@@ -177,6 +184,13 @@ impl Matrix {
     /// Solves `self · X = B` for a column `B` of vectors by Gaussian
     /// elimination with partial pivoting. Cost O(n³).
     ///
+    /// ```
+    /// use casteljau::Matrix;
+    /// let m = Matrix::from_rows(2, 2, vec![2.0, 1.0, 1.0, 3.0])?;
+    /// assert_eq!(m.solve(&[3.0, 4.0])?, vec![1.0, 1.0]);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::LengthMismatch`] if the matrix is not square or `b` has the
     /// wrong length; [`Error::Singular`] if a pivot vanishes relative to the
@@ -203,6 +217,14 @@ impl Matrix {
     }
 
     /// The inverse, by [`Matrix::solve`] on the columns of the identity.
+    ///
+    /// ```
+    /// use casteljau::Matrix;
+    /// let m = Matrix::from_rows(2, 2, vec![2.0, 1.0, 1.0, 3.0])?;
+    /// let inv = m.inverse()?;
+    /// assert!((inv.get(0, 0) - 0.6).abs() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// As [`Matrix::solve`].

@@ -85,6 +85,16 @@ impl<V: Vector> BezierSpline<V> {
     /// The C0 spline of degree `n` whose segment `i` has the control points
     /// `points[n i ..= n (i+1)]` over `[breaks[i], breaks[i+1]]`.
     ///
+    /// ```
+    /// use casteljau::BezierSpline;
+    /// use glam::DVec2;
+    /// let p = [DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::new(2.0, 1.0), DVec2::new(2.0, 0.0)];
+    /// let s = BezierSpline::from_joined_points(&p, 2, &[0.0, 1.0, 2.0])?;
+    /// assert_eq!(s.len(), 2);
+    /// assert_eq!(s.eval(1.0), DVec2::ONE);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::InvalidDegree`] for degree 0; [`Error::LengthMismatch`]
     /// unless `points.len() = n (breaks.len() − 1) + 1`;
@@ -184,6 +194,17 @@ impl<V: Vector> BezierSpline<V> {
     /// Def. 3.4) within `tol` relative to their size
     /// (`‖F^(j) − G^(j)‖ ≤ tol · max(1, ‖F^(j)‖, ‖G^(j)‖)`).
     ///
+    /// ```
+    /// use casteljau::{BezierCurve, BezierSpline, Interval};
+    /// use glam::DVec2;
+    /// let a = BezierCurve::with_interval(vec![DVec2::ZERO, DVec2::new(1.0, 1.0), DVec2::new(2.0, 1.0), DVec2::new(3.0, 0.0)], Interval::new(0.0, 1.0)?)?;
+    /// let b = BezierCurve::with_interval(vec![DVec2::new(3.0, 0.0), DVec2::new(5.0, 0.0), DVec2::new(5.0, 2.0), DVec2::new(6.0, 2.0)], Interval::new(1.0, 3.0)?)?;
+    /// let mut s = BezierSpline::new(vec![a, b])?;
+    /// assert!(s.is_ck(0, 0, 1e-12)?); // C0: they meet at (3, 0)
+    /// assert!(!s.is_ck(0, 1, 1e-12)?);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::IndexOutOfRange`] for a bad join; [`Error::InvalidTolerance`].
     pub fn is_ck(&self, join: usize, k: usize, tol: f64) -> Result<bool> {
@@ -217,6 +238,18 @@ impl<V: Vector> BezierSpline<V> {
     /// The A-frame of join `join` (lecture §3.3.3, L1172): needs degree ≥ 2
     /// on both sides.
     ///
+    /// ```
+    /// use casteljau::{BezierCurve, BezierSpline, Interval};
+    /// use glam::DVec2;
+    /// let a = BezierCurve::with_interval(vec![DVec2::ZERO, DVec2::new(1.0, 1.0), DVec2::new(2.0, 1.0), DVec2::new(3.0, 0.0)], Interval::new(0.0, 1.0)?)?;
+    /// let b = BezierCurve::with_interval(vec![DVec2::new(3.0, 0.0), DVec2::new(5.0, 0.0), DVec2::new(5.0, 2.0), DVec2::new(6.0, 2.0)], Interval::new(1.0, 3.0)?)?;
+    /// let mut s = BezierSpline::new(vec![a, b])?;
+    /// s.make_ck(0, 2)?;
+    /// let f = s.a_frame(0)?;
+    /// assert!((f.left_apex - f.right_apex).length() < 1e-12); // C2: the apexes meet
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::IndexOutOfRange`]; [`Error::InvalidDegree`] for a segment of degree below 2.
     pub fn a_frame(&self, join: usize) -> Result<AFrame<V>> {
@@ -246,6 +279,19 @@ impl<V: Vector> BezierSpline<V> {
     /// Thm. 3.7's extrapolated de Casteljau (see
     /// [`BezierCurve::ck_continuation`]); `k = 1` is the collinear
     /// construction with the ratio of the intervals (lecture §3.3.3).
+    ///
+    /// ```
+    /// use casteljau::{BezierCurve, BezierSpline, Interval};
+    /// use glam::DVec2;
+    /// let a = BezierCurve::with_interval(vec![DVec2::ZERO, DVec2::new(1.0, 1.0), DVec2::new(2.0, 1.0), DVec2::new(3.0, 0.0)], Interval::new(0.0, 1.0)?)?;
+    /// let b = BezierCurve::with_interval(vec![DVec2::new(3.0, 0.0), DVec2::new(5.0, 0.0), DVec2::new(5.0, 2.0), DVec2::new(6.0, 2.0)], Interval::new(1.0, 3.0)?)?;
+    /// let mut s = BezierSpline::new(vec![a, b])?;
+    /// s.make_ck(0, 2)?;
+    /// assert!(s.is_ck(0, 2, 1e-12)?);
+    /// // C1 with intervals 1 and 2: c1 = c0 + (Δr/Δl)(b3 − b2)
+    /// assert_eq!(s.segments()[1].points()[1], DVec2::new(5.0, -2.0));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::IndexOutOfRange`]; [`Error::InvalidDegree`] if `k` exceeds the
@@ -284,6 +330,17 @@ impl<V: Vector> BezierSpline<V> {
     /// `b_{n−1} c_1` (chapter eq. 6.15 for unit intervals; lecture §3.3.3),
     /// keeping every other point.
     ///
+    /// ```
+    /// use casteljau::{BezierCurve, BezierSpline, Interval};
+    /// use glam::DVec2;
+    /// let a = BezierCurve::with_interval(vec![DVec2::ZERO, DVec2::new(1.0, 1.0), DVec2::new(2.0, 1.0), DVec2::new(3.0, 0.0)], Interval::new(0.0, 1.0)?)?;
+    /// let b = BezierCurve::with_interval(vec![DVec2::new(3.0, 0.0), DVec2::new(5.0, 0.0), DVec2::new(5.0, 2.0), DVec2::new(6.0, 2.0)], Interval::new(1.0, 3.0)?)?;
+    /// let mut s = BezierSpline::new(vec![a, b])?;
+    /// s.make_c1_at_joint(0)?;
+    /// assert!(s.is_ck(0, 1, 1e-12)?);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::IndexOutOfRange`]; [`Error::InvalidDegree`] for a segment of degree 0.
     pub fn make_c1_at_joint(&mut self, join: usize) -> Result<()> {
@@ -305,6 +362,18 @@ impl<V: Vector> BezierSpline<V> {
     /// Appends a segment over `[u_L, end]` of the last segment's degree `n`
     /// that joins C^k: its first `k + 1` points come from
     /// [`BezierCurve::ck_continuation`], the remaining `n − k` are `free`.
+    ///
+    /// ```
+    /// use casteljau::{BezierCurve, BezierSpline, Interval};
+    /// use glam::DVec2;
+    /// let a = BezierCurve::with_interval(vec![DVec2::ZERO, DVec2::new(1.0, 1.0), DVec2::new(2.0, 1.0), DVec2::new(3.0, 0.0)], Interval::new(0.0, 1.0)?)?;
+    /// let b = BezierCurve::with_interval(vec![DVec2::new(3.0, 0.0), DVec2::new(5.0, 0.0), DVec2::new(5.0, 2.0), DVec2::new(6.0, 2.0)], Interval::new(1.0, 3.0)?)?;
+    /// let mut s = BezierSpline::new(vec![a, b])?;
+    /// s.extend_ck(4.0, 2, &[DVec2::new(9.0, 0.0)])?;
+    /// assert_eq!(s.len(), 3);
+    /// assert!(s.is_ck(1, 2, 1e-9)?);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::InvalidDegree`] if `k > n`; [`Error::LengthMismatch`] unless

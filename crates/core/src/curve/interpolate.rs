@@ -231,6 +231,13 @@ pub fn interpolating_bezier<V: Vector>(points: &[V], params: &[f64]) -> Result<B
 
 /// [`interpolating_bezier`] at the uniform parameters `t_i = i/n` (chapter eq. 6.29).
 ///
+/// ```
+/// use casteljau::curve::interpolate::interpolating_bezier_uniform;
+/// let c = interpolating_bezier_uniform(&[0.0, 1.0, 1.0, 0.0])?;
+/// assert!((c.eval(1.0 / 3.0) - 1.0).abs() < 1e-15);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
 /// # Errors
 /// As [`interpolating_bezier`].
 pub fn interpolating_bezier_uniform<V: Vector>(points: &[V]) -> Result<BezierCurve<V>> {

@@ -98,6 +98,14 @@ pub fn bernstein_to_monomial(n: usize, interval: Interval) -> Result<Matrix> {
 /// `p = M a`: monomial coefficients to the values at `nodes` (the
 /// Vandermonde matrix `M[i][k] = t_i^k`), i.e. Lagrange coefficients.
 ///
+/// ```
+/// use casteljau::poly::monomial_to_lagrange;
+/// // u² at the nodes 0, 1, 2
+/// let m = monomial_to_lagrange(&[0.0, 1.0, 2.0])?;
+/// assert_eq!(m.apply(&[0.0, 0.0, 1.0])?, vec![0.0, 1.0, 4.0]);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
 /// # Errors
 /// [`Error::Empty`]/[`Error::NonFinite`] for bad nodes.
 pub fn monomial_to_lagrange(nodes: &[f64]) -> Result<Matrix> {
@@ -162,6 +170,14 @@ pub fn lagrange_to_monomial(nodes: &[f64]) -> Result<Matrix> {
 /// `p = M b`: Bézier points over `interval` to the values at `nodes`,
 /// `M[i][j] = B_j^{Δ,n}(t_i)` with `n = nodes.len() − 1` (chapter eq. 6.28).
 ///
+/// ```
+/// use casteljau::{poly::bernstein_to_lagrange, Interval};
+/// // chapter §6.13: row i of M(n = 3) is B_j^3(i/3)
+/// let m = bernstein_to_lagrange(&[0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0], Interval::UNIT)?;
+/// assert!((m.get(1, 0) - 8.0 / 27.0).abs() < 1e-15);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
 /// # Errors
 /// [`Error::Empty`], [`Error::NonFinite`], [`Error::DuplicateNodes`].
 pub fn bernstein_to_lagrange(nodes: &[f64], interval: Interval) -> Result<Matrix> {
@@ -180,6 +196,15 @@ pub fn bernstein_to_lagrange(nodes: &[f64], interval: Interval) -> Result<Matrix
 
 /// `b = M p`: values at `nodes` to Bézier points over `interval`, the
 /// inverse of [`bernstein_to_lagrange`] (chapter §6.13).
+///
+/// ```
+/// use casteljau::{poly::lagrange_to_bernstein, Interval};
+/// let m = lagrange_to_bernstein(&[0.0, 0.5, 1.0], Interval::UNIT)?;
+/// // values 0, 1/4, 1 of u² give the Bézier ordinates 0, 0, 1
+/// let b = m.apply(&[0.0, 0.25, 1.0])?;
+/// assert!(b[1].abs() < 1e-15 && (b[2] - 1.0).abs() < 1e-15);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
 ///
 /// # Errors
 /// As [`bernstein_to_lagrange`]; [`Error::Singular`] if the system is

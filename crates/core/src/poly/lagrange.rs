@@ -75,6 +75,14 @@ impl LagrangeBasis {
     }
 
     /// `L_i(u)` by the product of Def. 2.2 (0 for `i > n`). Cost O(n).
+    ///
+    /// ```
+    /// use casteljau::LagrangeBasis;
+    /// let l = LagrangeBasis::new(vec![0.0, 0.5, 1.0])?;
+    /// assert_eq!(l.eval(1, 0.5), 1.0);
+    /// assert_eq!(l.eval(1, 2.0), -8.0); // lecture L377-L385
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     pub fn eval(&self, i: usize, u: f64) -> f64 {
         if i >= self.nodes.len() {
             return 0.0;

@@ -68,6 +68,13 @@ impl<V: Vector> MonomialCurve<V> {
 
     /// The derivative curve `P'(u) = Σ i a_i u^(i−1)` (degree `n − 1`; the
     /// derivative of a constant is the zero constant).
+    ///
+    /// ```
+    /// use casteljau::MonomialCurve;
+    /// let p = MonomialCurve::new(vec![1.0, 2.0, 3.0])?; // 1 + 2u + 3u²
+    /// assert_eq!(p.derivative().coeffs(), &[2.0, 6.0]);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     pub fn derivative(&self) -> MonomialCurve<V> {
         let coeffs = if self.coeffs.len() == 1 {
             alloc::vec![V::zero()]

@@ -63,6 +63,16 @@ impl<V: Vector> BezierCurve<V> {
 
     /// Degree elevation by `k` (repeated; chapter Ex. 6.13). O(nk + k²).
     ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// let e = c.elevate_by(3)?;
+    /// assert_eq!(e.degree(), 6);
+    /// assert!((e.eval(0.3) - c.eval(0.3)).length() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`BezierCurve::elevate`]; [`Error::InvalidDegree`] if the new
     /// degree would exceed [`MAX_ELEVATED_DEGREE`].

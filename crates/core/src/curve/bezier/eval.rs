@@ -98,6 +98,15 @@ impl<V: Vector> BezierCurve<V> {
     /// below degree 16. Outside the interval it extrapolates; a non-finite
     /// `u` gives a non-finite point (use [`BezierCurve::eval_checked`] to
     /// get an error instead).
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// assert_eq!(c.eval(0.5), DVec2::new(1.75, 1.5));
+    /// assert_eq!(c.eval(2.0), DVec2::new(-14.0, -12.0)); // extrapolation (chapter §6.10)
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     #[inline]
     pub fn eval(&self, u: f64) -> V {
         let x = self.interval.local(u);
@@ -105,6 +114,15 @@ impl<V: Vector> BezierCurve<V> {
     }
 
     /// [`BezierCurve::eval`] with checks.
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// assert!(c.eval_checked(f64::NAN).is_err());
+    /// assert_eq!(c.eval_checked(1.0)?, DVec2::new(2.0, 0.0));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a non-finite `u`; [`Error::NumericOverflow`]

@@ -72,6 +72,16 @@ impl<V: Vector> BezierCurve<V> {
     /// The `2^depth` pieces of recursive midpoint subdivision (lecture
     /// Algorithm 3.3, Figs. 3.8-3.9), left to right.
     ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// let pieces = c.subdivide_to_depth(3)?;
+    /// assert_eq!(pieces.len(), 8);
+    /// assert_eq!(pieces[4].interval().start(), 0.5);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::ParameterOutOfRange`] for `depth > MAX_SUBDIVISION_DEPTH` (20).
     pub fn subdivide_to_depth(&self, depth: usize) -> Result<Vec<BezierCurve<V>>> {
@@ -107,6 +117,16 @@ impl<V: Vector> BezierCurve<V> {
     /// pieces of [`BezierCurve::subdivide_to_depth`], joined (shared end
     /// points once). It converges to the curve quadratically in `2^-depth`
     /// (lecture L893).
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// let poly = c.subdivision_polyline(2)?;
+    /// assert_eq!(poly.len(), 4 * 3 + 1);
+    /// assert_eq!(poly[6], c.eval(0.5));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// As [`BezierCurve::subdivide_to_depth`].
@@ -173,6 +193,17 @@ impl<V: Vector> BezierCurve<V> {
     }
 
     /// [`BezierCurve::flatten_with`] collected into a polyline.
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// let coarse = c.flatten(1e-1)?;
+    /// let fine = c.flatten(1e-4)?;
+    /// assert!(fine.len() > coarse.len());
+    /// assert_eq!(fine[fine.len() - 1], c.end_point());
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// As [`BezierCurve::flatten_with`].

@@ -166,6 +166,17 @@ impl<V: Vector> BezierCurve<V> {
 
     /// Replaces control point `i` (the global-control edit of chapter §6.4.7).
     ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// let mut c = c;
+    /// c.set_point(1, DVec2::new(1.0, 3.0))?;
+    /// assert_eq!(c.points()[1], DVec2::new(1.0, 3.0));
+    /// assert!(c.set_point(9, DVec2::ZERO).is_err());
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::IndexOutOfRange`], [`Error::NonFinite`].
     pub fn set_point(&mut self, i: usize, p: V) -> Result<()> {
@@ -184,6 +195,16 @@ impl<V: Vector> BezierCurve<V> {
     /// Inserts a control point before index `i` (`i = n + 1` appends). This
     /// changes the whole curve (chapter §6.1, L13).
     ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// let mut c = c;
+    /// c.insert_point(4, DVec2::new(4.0, 1.0))?;
+    /// assert_eq!(c.degree(), 4);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::IndexOutOfRange`], [`Error::NonFinite`].
     pub fn insert_point(&mut self, i: usize, p: V) -> Result<()> {
@@ -200,6 +221,16 @@ impl<V: Vector> BezierCurve<V> {
     }
 
     /// Removes control point `i` and returns it.
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// let mut c = c;
+    /// assert_eq!(c.remove_point(1)?, DVec2::new(1.0, 2.0));
+    /// assert_eq!(c.degree(), 2);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::IndexOutOfRange`]; [`Error::TooShort`] if it is the last point.
@@ -237,6 +268,15 @@ impl<V: Vector> BezierCurve<V> {
     /// The blossom (polar form) at `args` (length `n`): de Casteljau with a
     /// different argument per level (lecture L816-L839; chapter §6.7).
     /// `blossom(&[s; n-i] ++ [t; i]) = b_i` (lecture Thm. 3.1).
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// assert_eq!(c.blossom(&[0.0, 0.0, 1.0])?, DVec2::new(1.0, 2.0)); // b_1 = f(0, 0, 1)
+    /// assert_eq!(c.blossom(&[0.5, 0.5, 0.5])?, c.eval(0.5)); // the diagonal
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// See [`crate::poly::blossom_bezier`].

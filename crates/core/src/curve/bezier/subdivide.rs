@@ -96,6 +96,16 @@ impl<V: Vector> BezierCurve<V> {
     /// [`BezierCurve::restrict`] followed by reparametrization to `[0, 1]`:
     /// `Q(x) = F(a + x (b − a))` (chapter §6.10, L871-L873).
     ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// let q = c.restrict_to_unit(0.0, 0.5)?;
+    /// assert_eq!(q.points()[3], DVec2::new(1.75, 1.5)); // chapter §6.10 table
+    /// assert_eq!(q.interval(), casteljau::Interval::UNIT);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`BezierCurve::restrict`].
     pub fn restrict_to_unit(&self, a: f64, b: f64) -> Result<Self> {
@@ -140,6 +150,15 @@ impl<V: Vector> BezierCurve<V> {
     /// The reversed curve `G(u) = F(s + t − u)`: the same point set traced
     /// backwards, with the control points in reverse order (chapter §6.2,
     /// requirement 4; lecture Thm. 2.2.5). O(n).
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// let r = c.reverse();
+    /// assert_eq!(r.eval(0.25), c.eval(0.75));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     pub fn reverse(&self) -> Self {
         let mut points = self.points.clone();
         points.reverse();

@@ -262,6 +262,16 @@ impl<V: Vector> BezierCurve<V> {
     /// The `steps + 1` points at `x_j = j/steps` of the interval by forward
     /// differencing; see [`ForwardDifferences`].
     ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// let pts: Vec<DVec2> = c.forward_differences(4)?.collect();
+    /// assert_eq!(pts.len(), 5);
+    /// assert!((pts[2] - c.eval(0.5)).length() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::TooShort`] for `steps = 0`; [`Error::NumericOverflow`] if the
     /// monomial form overflows.
