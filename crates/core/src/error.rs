@@ -123,6 +123,44 @@ pub enum Error {
         /// The number of items asked for (saturated at `usize::MAX`).
         requested: usize,
     },
+    /// Knots decrease: knot `index` is smaller than its predecessor.
+    DecreasingKnots {
+        /// The position of the offending knot.
+        index: usize,
+    },
+    /// A knot value occurs more often than allowed (the degree inside the
+    /// knot vector, the degree + 1 at its ends).
+    MultiplicityTooHigh {
+        /// The position of the first copy of the knot.
+        index: usize,
+        /// How often it occurs.
+        multiplicity: usize,
+        /// The most that is allowed there.
+        max: usize,
+    },
+    /// Consecutive data points coincide where distinct ones are needed
+    /// (chordal or centripetal parametrization).
+    CoincidentPoints {
+        /// The position of the second of two equal points.
+        index: usize,
+    },
+    /// The Schoenberg-Whitney condition fails: basis function `index`
+    /// vanishes at its data parameter (`t_i < x_i < t_{i+n+1}` is violated),
+    /// so the collocation matrix is singular (lecture Thm. 4.5).
+    SchoenbergWhitney {
+        /// The basis function (and data parameter) at fault.
+        index: usize,
+    },
+    /// An approximation could not reach the requested tolerance.
+    ToleranceNotMet {
+        /// The best error reached.
+        achieved: f64,
+    },
+    /// Consecutive pieces do not meet (a C0 join was required).
+    NotContinuous {
+        /// The piece that does not start where its predecessor ends.
+        index: usize,
+    },
     /// A linear system has no unique solution.
     Singular {
         /// The system that failed.
@@ -191,6 +229,34 @@ impl fmt::Display for Error {
             Error::Degenerate { what } => write!(f, "degenerate input: {what}"),
             Error::TooLarge { what, requested } => {
                 write!(f, "{what}: {requested} items are too many to allocate")
+            }
+            Error::DecreasingKnots { index } => {
+                write!(f, "knot {index} is smaller than its predecessor")
+            }
+            Error::MultiplicityTooHigh {
+                index,
+                multiplicity,
+                max,
+            } => write!(
+                f,
+                "knot {index} has multiplicity {multiplicity}, at most {max} allowed there"
+            ),
+            Error::CoincidentPoints { index } => {
+                write!(f, "data point {index} coincides with its predecessor")
+            }
+            Error::SchoenbergWhitney { index } => write!(
+                f,
+                "Schoenberg-Whitney condition fails for basis function {index}"
+            ),
+            Error::ToleranceNotMet { achieved } => {
+                write!(f, "tolerance not met; best error {achieved}")
+            }
+            Error::NotContinuous { index } => {
+                write!(
+                    f,
+                    "piece {index} does not start where piece {} ends",
+                    index.saturating_sub(1)
+                )
             }
             Error::Singular { what } => write!(f, "{what}: the linear system is singular"),
             Error::Overflow { what } => write!(f, "{what} overflows"),

@@ -76,6 +76,7 @@ mod vector;
 
 pub use curve::bezier::BezierCurve;
 pub use curve::bezier_spline::BezierSpline;
+pub use curve::bspline::{BSplineCurve, KnotVector};
 pub use curve::{ParamCurve, ParamCurveDeriv};
 pub use error::{Error, Result};
 pub use glam;

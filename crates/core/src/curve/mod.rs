@@ -1,7 +1,8 @@
-//! Curves: Bézier curves, Bézier splines and interpolating curves.
+//! Curves: Bézier curves, Bézier splines, interpolating curves and B-splines.
 
 pub mod bezier;
 pub mod bezier_spline;
+pub mod bspline;
 pub mod interpolate;
 mod traits;
 

@@ -1,0 +1,262 @@
+//! B-spline basis functions by the Cox-de Boor recursion, with derivatives
+//! (lecture §4.1, Def. 4.1, eqs. 4.1-4.3; §4.4, eqs. 4.9-4.11, 0/0 := 0).
+
+use alloc::vec::Vec;
+
+use super::knots::KnotVector;
+use crate::error::{Error, Result};
+use crate::linalg::Matrix;
+use crate::vector::check_scalar;
+
+/// The `n + 1` non-zero `N_{j−n}^n(u) … N_j^n(u)` on span `j` into `out`,
+/// by the triangular scheme of the recursion (lecture L1293) written so that
+/// no denominator vanishes on a non-empty span. `left`/`right` are scratch
+/// of length `n + 1`. O(n²).
+#[inline]
+pub(crate) fn basis_on_span(
+    t: &[f64],
+    n: usize,
+    j: usize,
+    u: f64,
+    out: &mut [f64],
+    left: &mut [f64],
+    right: &mut [f64],
+) {
+    out[0] = 1.0;
+    for k in 1..=n {
+        left[k] = u - t[j + 1 - k];
+        right[k] = t[j + k] - u;
+        let mut saved = 0.0;
+        for r in 0..k {
+            let tmp = out[r] / (right[r + 1] + left[k - r]);
+            out[r] = saved + right[r + 1] * tmp;
+            saved = left[k - r] * tmp;
+        }
+        out[k] = saved;
+    }
+}
+
+/// Derivatives `0..=d` of the non-zero basis functions on span `j` into
+/// `out` (row-major, `(d + 1) × (n + 1)`): row `k` holds
+/// `(N_{j−n+r}^n)^(k)(u)`, from the derivative formula (lecture eq. 4.3)
+/// applied to the triangular table. Rows above `n` are zero. O(n² + d n²).
+pub(crate) fn basis_derivs_on_span(
+    t: &[f64],
+    n: usize,
+    j: usize,
+    u: f64,
+    d: usize,
+    out: &mut [f64],
+) {
+    let w = n + 1;
+    // ndu[r][k]: basis functions (upper triangle incl. diagonal) and knot differences (lower).
+    let mut ndu = alloc::vec![0.0; w * w];
+    let mut left = alloc::vec![0.0; w];
+    let mut right = alloc::vec![0.0; w];
+    ndu[0] = 1.0;
+    for k in 1..=n {
+        left[k] = u - t[j + 1 - k];
+        right[k] = t[j + k] - u;
+        let mut saved = 0.0;
+        for r in 0..k {
+            // lower triangle: knot differences
+            ndu[k * w + r] = right[r + 1] + left[k - r];
+            let tmp = ndu[r * w + k - 1] / ndu[k * w + r];
+            ndu[r * w + k] = saved + right[r + 1] * tmp;
+            saved = left[k - r] * tmp;
+        }
+        ndu[k * w + k] = saved;
+    }
+    out.iter_mut().for_each(|v| *v = 0.0);
+    for r in 0..=n {
+        out[r] = ndu[r * w + n];
+    }
+    let mut a = alloc::vec![0.0; 2 * w];
+    for r in 0..=n {
+        let (mut s1, mut s2) = (0usize, 1usize);
+        a.iter_mut().for_each(|v| *v = 0.0);
+        a[0] = 1.0;
+        for k in 1..=d.min(n) {
+            let mut dk = 0.0;
+            let rk = r as isize - k as isize;
+            let pk = n - k;
+            if r >= k {
+                let rk = rk as usize;
+                a[s2 * w] = a[s1 * w] / ndu[(pk + 1) * w + rk];
+                dk = a[s2 * w] * ndu[rk * w + pk];
+            }
+            let j1 = if rk >= -1 { 1 } else { (-rk) as usize };
+            let j2 = if (r as isize - 1) <= pk as isize {
+                k - 1
+            } else {
+                n - r
+            };
+            for jj in j1..=j2 {
+                let idx = (rk + jj as isize) as usize;
+                a[s2 * w + jj] = (a[s1 * w + jj] - a[s1 * w + jj - 1]) / ndu[(pk + 1) * w + idx];
+                dk += a[s2 * w + jj] * ndu[idx * w + pk];
+            }
+            if r <= pk {
+                a[s2 * w + k] = -a[s1 * w + k - 1] / ndu[(pk + 1) * w + r];
+                dk += a[s2 * w + k] * ndu[r * w + pk];
+            }
+            out[k * w + r] = dk;
+            core::mem::swap(&mut s1, &mut s2);
+        }
+    }
+    // multiply by n!/(n-k)!
+    let mut f = n as f64;
+    for k in 1..=d.min(n) {
+        for r in 0..=n {
+            out[k * w + r] *= f;
+        }
+        f *= (n - k) as f64;
+    }
+}
+
+impl KnotVector {
+    /// The non-zero basis functions at `u`: fills `out` (length `n + 1`) with
+    /// `N_{j−n}^n(u) … N_j^n(u)` and returns the span `j` (lecture Def. 4.1).
+    /// They are non-negative and sum to 1 (lecture §4.1, properties 3-4).
+    ///
+    /// ```
+    /// use casteljau::KnotVector;
+    /// // lecture L1295-L1315: uniform knots t_i = i, N_3^2 on [3, 6]
+    /// let t = KnotVector::new((0..10).map(f64::from).collect(), 2)?;
+    /// let mut n = [0.0; 3];
+    /// let j = t.basis(4.5, &mut n)?;
+    /// assert_eq!(j, 4);
+    /// assert_eq!(n, [0.125, 0.75, 0.125]); // N_2^2, N_3^2, N_4^2 at 4.5
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] if `out.len() != n + 1`;
+    /// [`Error::ParameterOutOfRange`] outside the domain.
+    pub fn basis(&self, u: f64, out: &mut [f64]) -> Result<usize> {
+        let n = self.degree();
+        if out.len() != n + 1 {
+            return Err(Error::LengthMismatch {
+                what: "basis values",
+                expected: n + 1,
+                got: out.len(),
+            });
+        }
+        let j = self.span(u)?;
+        let mut left = alloc::vec![0.0; n + 1];
+        let mut right = alloc::vec![0.0; n + 1];
+        basis_on_span(self.knots(), n, j, u, out, &mut left, &mut right);
+        Ok(j)
+    }
+
+    /// The derivatives of order `0..=d` of the non-zero basis functions at
+    /// `u` into `out` (`(d + 1) × (n + 1)`, row `k` for order `k`); returns
+    /// the span (lecture eq. 4.3, applied repeatedly).
+    ///
+    /// ```
+    /// use casteljau::KnotVector;
+    /// let t = KnotVector::new((0..10).map(f64::from).collect(), 2)?;
+    /// let mut d = [0.0; 6];
+    /// t.basis_derivs(4.5, 1, &mut d)?;
+    /// assert_eq!(d[4], 0.0); // N_3^2'(4.5) = 0 (lecture §4.1)
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`]; [`Error::ParameterOutOfRange`].
+    pub fn basis_derivs(&self, u: f64, d: usize, out: &mut [f64]) -> Result<usize> {
+        let n = self.degree();
+        let len = d
+            .checked_add(1)
+            .and_then(|r| r.checked_mul(n + 1))
+            .ok_or(Error::TooLarge {
+                what: "basis derivatives",
+                requested: usize::MAX,
+            })?;
+        if out.len() != len {
+            return Err(Error::LengthMismatch {
+                what: "basis derivatives",
+                expected: len,
+                got: out.len(),
+            });
+        }
+        let j = self.span(u)?;
+        basis_derivs_on_span(self.knots(), n, j, u, d, out);
+        Ok(j)
+    }
+
+    /// One basis function `N_i^k(u)` of any degree `k ≤ n` over these knots
+    /// by the Cox-de Boor recursion (lecture eqs. 4.1-4.2) with 0/0 := 0
+    /// (lecture eqs. 4.9-4.11): for plotting a single function. `N_i^0` is
+    /// the indicator of `[t_i, t_{i+1})`, closed at the end of the domain for
+    /// the last non-empty span. 0 for indices out of range. O(k²).
+    ///
+    /// ```
+    /// use casteljau::KnotVector;
+    /// let t = KnotVector::new((0..10).map(f64::from).collect(), 2)?;
+    /// assert_eq!(t.basis_function(3, 1, 4.5), 0.5); // N_3^1 = 5 - u on [4, 5)
+    /// assert_eq!(t.basis_function(3, 2, 4.0), 0.5);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    pub fn basis_function(&self, i: usize, k: usize, u: f64) -> f64 {
+        let t = self.knots();
+        if k > self.degree() || i + k + 1 >= t.len() || !u.is_finite() {
+            return 0.0;
+        }
+        let last = self.span_clamped(self.domain().end());
+        let mut v: Vec<f64> = (i..=i + k)
+            .map(|q| {
+                let inside = t[q] <= u && u < t[q + 1];
+                let at_end = u == self.domain().end() && q == last;
+                if inside || at_end { 1.0 } else { 0.0 }
+            })
+            .collect();
+        for level in 1..=k {
+            for q in 0..=k - level {
+                let a = i + q;
+                let d1 = t[a + level] - t[a];
+                let d2 = t[a + level + 1] - t[a + 1];
+                let l = if d1 > 0.0 {
+                    (u - t[a]) / d1 * v[q]
+                } else {
+                    0.0
+                };
+                let r = if d2 > 0.0 {
+                    (t[a + level + 1] - u) / d2 * v[q + 1]
+                } else {
+                    0.0
+                };
+                v[q] = l + r;
+            }
+        }
+        v[0]
+    }
+
+    /// The collocation (design) matrix `A_{ki} = N_i^n(x_k)` (lecture eq.
+    /// 4.16), dense. O(#x · m).
+    ///
+    /// ```
+    /// use casteljau::KnotVector;
+    /// let t = KnotVector::clamped(4, 3, 0.0, 1.0)?; // a Bézier cubic
+    /// let a = t.design_matrix(&[0.5])?;
+    /// assert_eq!(a.row(0), &[0.125, 0.375, 0.375, 0.125]);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`], [`Error::ParameterOutOfRange`]; [`Error::TooLarge`].
+    pub fn design_matrix(&self, x: &[f64]) -> Result<Matrix> {
+        let n = self.degree();
+        let m = self.control_count();
+        let mut a = Matrix::try_zeros(x.len(), m)?;
+        let mut row = alloc::vec![0.0; n + 1];
+        for (k, &u) in x.iter().enumerate() {
+            check_scalar("parameter", u)?;
+            let j = self.basis(u, &mut row)?;
+            for (r, v) in row.iter().enumerate() {
+                a.set(k, j - n + r, *v);
+            }
+        }
+        Ok(a)
+    }
+}

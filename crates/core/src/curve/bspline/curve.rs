@@ -1,0 +1,537 @@
+//! B-spline curves: de Boor evaluation, batches with span caching,
+//! derivatives (lecture §4.2, Def. 4.2, eq. 4.4, Thm. 4.1; §4.5.1,
+//! Algorithm 4.1, eq. 4.12).
+
+use alloc::vec::Vec;
+
+use super::basis::{basis_derivs_on_span, basis_on_span};
+use super::knots::KnotVector;
+use crate::error::{Error, Result};
+use crate::interval::Interval;
+use crate::vector::{Vector, check_finite, check_scalar, check_scalars};
+
+/// A B-spline curve `F(u) = Σ_{i=0}^{m−1} N_i^n(u) d_i` with de Boor points
+/// `d_i` (lecture Def. 4.2, eq. 4.4), over any [`Vector`] type.
+///
+/// The domain is that of the knot vector, `[t_n, t_m]`. [`BSplineCurve::eval`]
+/// extrapolates the end pieces outside it; [`BSplineCurve::eval_checked`]
+/// refuses such parameters; [`BSplineCurve::eval_clamped`] clamps them.
+///
+/// ```
+/// use casteljau::{BSplineCurve, KnotVector};
+/// use glam::DVec2;
+/// // lecture L1676: n = 3, T = (0,0,0,0,1,2,3,3,3,3), u = 3/2:
+/// // F(3/2) = (d1 + 15 d2 + 15 d3 + d4)/32
+/// let d: Vec<DVec2> = (0..6).map(|i| DVec2::new(i as f64, (i * i) as f64)).collect();
+/// let t = KnotVector::new(vec![0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 3.0, 3.0], 3)?;
+/// let c = BSplineCurve::new(t, d.clone())?;
+/// let want = (d[1] + d[2] * 15.0 + d[3] * 15.0 + d[4]) / 32.0;
+/// assert_eq!(c.eval(1.5), want);
+/// assert_eq!(c.eval(0.0), d[0]); // clamped ends interpolate (lecture Thm. 4.4)
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        try_from = "BSplineData<V>",
+        into = "BSplineData<V>",
+        bound = "V: Vector + serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
+pub struct BSplineCurve<V: Vector> {
+    knots: KnotVector,
+    points: Vec<V>,
+}
+
+/// The serialized form of a [`BSplineCurve`].
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(bound = "V: Vector + serde::Serialize + serde::de::DeserializeOwned")]
+struct BSplineData<V: Vector> {
+    knots: KnotVector,
+    points: Vec<V>,
+}
+
+#[cfg(feature = "serde")]
+impl<V: Vector> TryFrom<BSplineData<V>> for BSplineCurve<V> {
+    type Error = Error;
+    fn try_from(d: BSplineData<V>) -> Result<Self> {
+        BSplineCurve::new(d.knots, d.points)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<V: Vector> From<BSplineCurve<V>> for BSplineData<V> {
+    fn from(c: BSplineCurve<V>) -> Self {
+        BSplineData {
+            knots: c.knots,
+            points: c.points,
+        }
+    }
+}
+
+/// The de Boor scheme at one parameter (lecture Algorithm 4.1, eq. 4.12,
+/// Figs. 4.11-4.15): level `k` holds `d_{j−n+k}^k … d_j^k` and the ratios
+/// `α_i^k = (u − t_i)/(t_{i+n+1−k} − t_i)` that made them,
+/// `d_i^k = (1 − α) d_{i−1}^{k−1} + α d_i^{k−1}`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DeBoorScheme<V: Vector> {
+    span: usize,
+    degree: usize,
+    param: f64,
+    levels: Vec<Vec<V>>,
+    alphas: Vec<Vec<f64>>,
+}
+
+impl<V: Vector> DeBoorScheme<V> {
+    /// The span `j` with `t_j ≤ u < t_{j+1}`.
+    pub fn span(&self) -> usize {
+        self.span
+    }
+
+    /// The parameter.
+    pub fn param(&self) -> f64 {
+        self.param
+    }
+
+    /// Level `k` (`0..=n`): `d_{j−n+k}^k … d_j^k` (level 0 holds the `n + 1`
+    /// active de Boor points); empty beyond `n`.
+    pub fn level(&self, k: usize) -> &[V] {
+        self.levels.get(k).map_or(&[], |v| v.as_slice())
+    }
+
+    /// The ratios `α_i^k`, i = j−n+k..=j, of level `k ≥ 1` (empty for 0).
+    pub fn alphas(&self, k: usize) -> &[f64] {
+        if k == 0 {
+            return &[];
+        }
+        self.alphas.get(k - 1).map_or(&[], |v| v.as_slice())
+    }
+
+    /// The curve point `d_j^n`.
+    pub fn point(&self) -> V {
+        self.levels[self.degree][0]
+    }
+}
+
+impl<V: Vector> BSplineCurve<V> {
+    /// A curve from its knot vector and `m = #knots − n − 1` de Boor points.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] for the wrong number of points;
+    /// [`Error::NonFinite`] for a NaN or infinite coordinate.
+    pub fn new(knots: KnotVector, points: Vec<V>) -> Result<Self> {
+        if points.len() != knots.control_count() {
+            return Err(Error::LengthMismatch {
+                what: "de Boor points",
+                expected: knots.control_count(),
+                got: points.len(),
+            });
+        }
+        check_finite("de Boor points", &points)?;
+        Ok(BSplineCurve { knots, points })
+    }
+
+    /// A curve from parts known to be valid.
+    pub(crate) fn from_parts(knots: KnotVector, points: Vec<V>) -> Self {
+        debug_assert_eq!(points.len(), knots.control_count());
+        BSplineCurve { knots, points }
+    }
+
+    /// The clamped curve of degree `n` over `[0, 1]` with uniform interior
+    /// knots: it starts at the first point and ends at the last.
+    ///
+    /// # Errors
+    /// [`Error::TooShort`] for fewer than `n + 1` points; [`Error::NonFinite`].
+    pub fn clamped_uniform(points: Vec<V>, degree: usize) -> Result<Self> {
+        let knots = KnotVector::clamped(points.len(), degree, 0.0, 1.0)?;
+        Self::new(knots, points)
+    }
+
+    /// The knot vector.
+    pub fn knots(&self) -> &KnotVector {
+        &self.knots
+    }
+
+    /// The de Boor points.
+    pub fn points(&self) -> &[V] {
+        &self.points
+    }
+
+    /// The degree `n`.
+    pub fn degree(&self) -> usize {
+        self.knots.degree()
+    }
+
+    /// The domain `[t_n, t_m]`.
+    pub fn domain(&self) -> Interval {
+        self.knots.domain()
+    }
+
+    /// Replaces de Boor point `i`; only `[t_i, t_{i+n+1}]` changes (local
+    /// control, lecture Thm. 4.1.3).
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`], [`Error::NonFinite`].
+    pub fn set_point(&mut self, i: usize, p: V) -> Result<()> {
+        if i >= self.points.len() {
+            return Err(Error::IndexOutOfRange {
+                what: "de Boor point",
+                index: i,
+                len: self.points.len(),
+            });
+        }
+        check_finite("de Boor point", core::slice::from_ref(&p))?;
+        self.points[i] = p;
+        Ok(())
+    }
+
+    /// `F(u)` by de Boor's algorithm (lecture Algorithm 4.1): O(log m) span
+    /// search and O(n²) affine steps, no allocation below degree 16. Outside
+    /// the domain the first or last polynomial piece is extrapolated; a NaN
+    /// gives NaN.
+    #[inline]
+    pub fn eval(&self, u: f64) -> V {
+        let j = self.knots.span_clamped(u);
+        self.eval_on_span(j, u)
+    }
+
+    /// [`BSplineCurve::eval`] that refuses parameters outside the domain.
+    ///
+    /// ```
+    /// use casteljau::BSplineCurve;
+    /// let c = BSplineCurve::clamped_uniform(vec![0.0, 1.0, 3.0, 2.0], 2)?;
+    /// assert!(c.eval_checked(1.5).is_err());
+    /// assert_eq!(c.eval_clamped(1.5), 2.0);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`] outside `[t_n, t_m]` (NaN included).
+    pub fn eval_checked(&self, u: f64) -> Result<V> {
+        let j = self.knots.span(u)?;
+        Ok(self.eval_on_span(j, u))
+    }
+
+    /// `F(clamp(u, t_n, t_m))`; NaN gives the start point of the domain.
+    pub fn eval_clamped(&self, u: f64) -> V {
+        let d = self.domain();
+        let v = if u.is_nan() {
+            d.start()
+        } else {
+            u.clamp(d.start(), d.end())
+        };
+        self.eval(v)
+    }
+
+    /// de Boor on span `j` (which must be non-empty).
+    #[inline]
+    pub(crate) fn eval_on_span(&self, j: usize, u: f64) -> V {
+        let n = self.degree();
+        let t = self.knots.knots();
+        let local = &self.points[j - n..=j];
+        crate::curve::bezier::with_scratch(local, |w| {
+            de_boor_in_place(t, n, j, u, w);
+            w[n]
+        })
+    }
+
+    /// The whole de Boor scheme at `u` (for drawing the construction),
+    /// with the ratios of each step.
+    ///
+    /// ```
+    /// use casteljau::{BSplineCurve, KnotVector};
+    /// let t = KnotVector::new(vec![0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 3.0, 3.0], 3)?;
+    /// let c = BSplineCurve::new(t, vec![0.0, 0.0, 1.0, 0.0, 0.0, 0.0])?;
+    /// let s = c.de_boor(1.5)?;
+    /// // lecture L1676 (derived): level 1 is d2¹ = ¼d1 + ¾d2, d3¹ = ½d2 + ½d3, d4¹ = ¾d3 + ¼d4
+    /// assert_eq!(s.alphas(1), &[0.75, 0.5, 0.25]);
+    /// assert_eq!(s.point(), c.eval(1.5));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`] outside the domain.
+    pub fn de_boor(&self, u: f64) -> Result<DeBoorScheme<V>> {
+        let j = self.knots.span(u)?;
+        let n = self.degree();
+        let t = self.knots.knots();
+        let mut levels = alloc::vec![self.points[j - n..=j].to_vec()];
+        let mut alphas = Vec::with_capacity(n);
+        for k in 1..=n {
+            let prev = &levels[k - 1];
+            let mut lev = Vec::with_capacity(n + 1 - k);
+            let mut al = Vec::with_capacity(n + 1 - k);
+            for i in j - n + k..=j {
+                let a = (u - t[i]) / (t[i + n + 1 - k] - t[i]);
+                let q = i - (j - n + k); // index in this level; prev index q and q+1
+                lev.push(V::lerp(prev[q], prev[q + 1], a));
+                al.push(a);
+            }
+            levels.push(lev);
+            alphas.push(al);
+        }
+        Ok(DeBoorScheme {
+            span: j,
+            degree: n,
+            param: u,
+            levels,
+            alphas,
+        })
+    }
+
+    /// `F(u) = Σ N_i^n(u) d_i` with the basis values of
+    /// [`KnotVector::basis`] (lecture eq. 4.4); agrees with de Boor to rounding.
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`] outside the domain.
+    pub fn eval_basis(&self, u: f64) -> Result<V> {
+        let n = self.degree();
+        let mut b = alloc::vec![0.0; n + 1];
+        let j = self.knots.basis(u, &mut b)?;
+        Ok(b.iter()
+            .zip(&self.points[j - n..=j])
+            .fold(V::zero(), |acc, (w, p)| acc + *p * *w))
+    }
+
+    /// Evaluates at every parameter into `out` with span caching: the span
+    /// of the previous parameter is tried first, then its successor, before
+    /// a binary search, so sorted parameters cost O(1) per span lookup.
+    /// Cubics evaluate the basis functions in closed form per span; other
+    /// degrees run de Boor in a stack buffer. No allocation for degree < 16.
+    /// Outside the domain the end pieces are extrapolated.
+    ///
+    /// ```
+    /// use casteljau::BSplineCurve;
+    /// let c = BSplineCurve::clamped_uniform(vec![0.0, 1.0, 3.0, 2.0, 5.0], 3)?;
+    /// let u = [0.0, 0.25, 0.5, 1.0];
+    /// let mut out = [0.0; 4];
+    /// c.eval_many(&u, &mut out)?;
+    /// assert_eq!(out[3], 5.0);
+    /// assert_eq!(out[1], c.eval(0.25));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`]; [`Error::NonFinite`] for a non-finite
+    /// parameter; [`Error::NumericOverflow`].
+    pub fn eval_many(&self, params: &[f64], out: &mut [V]) -> Result<()> {
+        if params.len() != out.len() {
+            return Err(Error::LengthMismatch {
+                what: "output points",
+                expected: params.len(),
+                got: out.len(),
+            });
+        }
+        check_scalars("parameters", params)?;
+        let n = self.degree();
+        let t = self.knots.knots();
+        let mut cache = SpanCache::new(&self.knots);
+        if n == 3 {
+            let mut left = [0.0; 4];
+            let mut right = [0.0; 4];
+            let mut b = [0.0; 4];
+            for (o, &u) in out.iter_mut().zip(params) {
+                let j = cache.find(u);
+                basis_on_span(t, 3, j, u, &mut b, &mut left, &mut right);
+                let d = &self.points[j - 3..=j];
+                *o = d[0] * b[0] + d[1] * b[1] + d[2] * b[2] + d[3] * b[3];
+            }
+        } else {
+            for (o, &u) in out.iter_mut().zip(params) {
+                let j = cache.find(u);
+                *o = self.eval_on_span(j, u);
+            }
+        }
+        crate::vector::check_result("batch evaluation", out)
+    }
+
+    /// The derivative curve `F' = Σ N_{i+1}^{n−1} d*_i` with
+    /// `d*_i = n/(t_{i+n+1} − t_{i+1}) (d_{i+1} − d_i)` over the knots
+    /// `t_1 … t_{m+n−1}` (lecture Thm. 4.1.7, eq. 4.5). A zero knot
+    /// difference gives `d*_i = 0` (its basis function vanishes). A degree-0
+    /// curve has the zero curve as derivative.
+    ///
+    /// ```
+    /// use casteljau::BSplineCurve;
+    /// let c = BSplineCurve::clamped_uniform(vec![0.0, 1.0, 3.0, 2.0, 5.0], 3)?;
+    /// let d = c.derivative_curve();
+    /// assert_eq!(d.degree(), 2);
+    /// assert!((d.eval(0.3) - c.deriv(0.3, 1)).abs() < 1e-13);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    pub fn derivative_curve(&self) -> BSplineCurve<V> {
+        let n = self.degree();
+        let t = self.knots.knots();
+        if n == 0 {
+            return BSplineCurve::from_parts(
+                self.knots.clone(),
+                alloc::vec![V::zero(); self.points.len()],
+            );
+        }
+        let points: Vec<V> = (0..self.points.len() - 1)
+            .map(|i| {
+                let h = t[i + n + 1] - t[i + 1];
+                if h > 0.0 {
+                    (self.points[i + 1] - self.points[i]) * (n as f64 / h)
+                } else {
+                    V::zero()
+                }
+            })
+            .collect();
+        let knots = KnotVector::from_parts(t[1..t.len() - 1].to_vec(), n - 1);
+        BSplineCurve::from_parts(knots, points)
+    }
+
+    /// The `k`-th derivative at `u` (`k = 0` is the point), from the basis
+    /// derivatives (lecture eq. 4.3); zero for `k > n`. The span is that of
+    /// [`KnotVector::span_clamped`]: at an interior knot the right-hand
+    /// derivative, at the right end the left-hand one.
+    pub fn deriv(&self, u: f64, k: usize) -> V {
+        let n = self.degree();
+        if k > n {
+            return V::zero();
+        }
+        if k == 0 {
+            return self.eval(u);
+        }
+        let j = self.knots.span_clamped(u);
+        let w = n + 1;
+        let mut ders = alloc::vec![0.0; (k + 1) * w];
+        basis_derivs_on_span(self.knots.knots(), n, j, u, k, &mut ders);
+        ders[k * w..]
+            .iter()
+            .zip(&self.points[j - n..=j])
+            .fold(V::zero(), |acc, (c, p)| acc + *p * *c)
+    }
+
+    /// All derivatives of order `0..=k` at `u` into `out` (length `k + 1`).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`]; [`Error::ParameterOutOfRange`] outside the domain.
+    pub fn derivs(&self, u: f64, out: &mut [V]) -> Result<()> {
+        let k = out.len().checked_sub(1).ok_or(Error::LengthMismatch {
+            what: "derivatives",
+            expected: 1,
+            got: 0,
+        })?;
+        let j = self.knots.span(u)?;
+        let n = self.degree();
+        let w = n + 1;
+        let mut ders = crate::vector::try_vec("basis derivatives", (k + 1).saturating_mul(w), 0.0)?;
+        basis_derivs_on_span(self.knots.knots(), n, j, u, k, &mut ders);
+        for (q, o) in out.iter_mut().enumerate() {
+            *o = ders[q * w..(q + 1) * w]
+                .iter()
+                .zip(&self.points[j - n..=j])
+                .fold(V::zero(), |acc, (c, p)| acc + *p * *c);
+        }
+        Ok(())
+    }
+
+    /// The B-spline blossom `f_j(u_1, …, u_n)` of the polynomial piece on the
+    /// span containing `u_ref`: de Boor with argument `u_k` at level `k`
+    /// (lecture Thm. 4.2, eq. 4.6). With the knot arguments
+    /// `t_{l+1} … t_{l+n}` it returns `d_l` for `j − n ≤ l ≤ j`.
+    ///
+    /// ```
+    /// use casteljau::{BSplineCurve, KnotVector};
+    /// let t = KnotVector::new(vec![0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 3.0, 3.0], 3)?;
+    /// let c = BSplineCurve::new(t, vec![0.0, 1.0, 5.0, 2.0, 4.0, 3.0])?;
+    /// // lecture L1611-L1634: on [1, 2), d2 = f4(0, 1, 2)
+    /// assert_eq!(c.blossom(1.5, &[0.0, 1.0, 2.0])?, 5.0);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `args.len() = n`; [`Error::NonFinite`];
+    /// [`Error::ParameterOutOfRange`] if `u_ref` is outside the domain.
+    pub fn blossom(&self, u_ref: f64, args: &[f64]) -> Result<V> {
+        let n = self.degree();
+        if args.len() != n {
+            return Err(Error::LengthMismatch {
+                what: "blossom arguments",
+                expected: n,
+                got: args.len(),
+            });
+        }
+        check_scalars("blossom arguments", args)?;
+        check_scalar("reference parameter", u_ref)?;
+        let j = self.knots.span(u_ref)?;
+        Ok(self.blossom_on_span(j, args))
+    }
+
+    /// The blossom of the piece on span `j` (non-empty), arguments unchecked.
+    pub(crate) fn blossom_on_span(&self, j: usize, args: &[f64]) -> V {
+        let n = self.degree();
+        let t = self.knots.knots();
+        let mut w: Vec<V> = self.points[j - n..=j].to_vec();
+        for k in 1..=n {
+            let u = args[k - 1];
+            for i in (j - n + k..=j).rev() {
+                let q = i - (j - n);
+                let a = (u - t[i]) / (t[i + n + 1 - k] - t[i]);
+                w[q] = V::lerp(w[q - 1], w[q], a);
+            }
+        }
+        w[n]
+    }
+}
+
+/// de Boor in place on the `n + 1` points of span `j`: after the call
+/// `w[n] = F(u)` (lecture eq. 4.12, with the levels overwriting from the right).
+#[inline]
+pub(crate) fn de_boor_in_place<V: Vector>(t: &[f64], n: usize, j: usize, u: f64, w: &mut [V]) {
+    for k in 1..=n {
+        for i in (j - n + k..=j).rev() {
+            let q = i + n - j;
+            let a = (u - t[i]) / (t[i + n + 1 - k] - t[i]);
+            w[q] = V::lerp(w[q - 1], w[q], a);
+        }
+    }
+}
+
+/// Span lookup that remembers the last span (lecture §4.5; span caching for
+/// batches of parameters).
+pub(crate) struct SpanCache<'a> {
+    knots: &'a KnotVector,
+    span: usize,
+    lo: f64,
+    hi: f64,
+}
+
+impl<'a> SpanCache<'a> {
+    pub(crate) fn new(knots: &'a KnotVector) -> Self {
+        let span = knots.span_clamped(knots.domain().start());
+        let t = knots.knots();
+        SpanCache {
+            knots,
+            span,
+            lo: t[span],
+            hi: t[span + 1],
+        }
+    }
+
+    #[inline]
+    pub(crate) fn find(&mut self, u: f64) -> usize {
+        if self.lo <= u && u < self.hi {
+            return self.span;
+        }
+        let t = self.knots.knots();
+        let next = self.span + 1;
+        let m = self.knots.control_count();
+        let j = if next < m && t[next] <= u && u < t[next + 1] {
+            next
+        } else {
+            self.knots.span_clamped(u)
+        };
+        self.span = j;
+        // Outside the domain (and at the right end) keep the bounds such that
+        // the fast path never claims a parameter outside this span's interval.
+        self.lo = t[j];
+        self.hi = t[j + 1];
+        j
+    }
+}

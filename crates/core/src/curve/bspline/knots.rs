@@ -1,0 +1,375 @@
+//! Knot vectors (lecture §4.1, §4.4, eq. 4.7; Def. 4.3).
+
+use alloc::vec::Vec;
+use core::ops::RangeInclusive;
+
+use crate::error::{Error, Result};
+use crate::interval::Interval;
+use crate::vector::check_scalars;
+
+/// A knot vector `t_0 ≤ t_1 ≤ … ≤ t_{m+n}` for degree `n` and `m` control
+/// points (lecture §4.1, L1270; generalized knot vector eq. 4.7).
+///
+/// Invariants, checked by [`KnotVector::new`]: finite knots that never
+/// decrease; at least `2n + 2` knots (so `m ≥ n + 1`); a knot value equal to
+/// the first or the last knot occurs at most `n + 1` times, any other at most
+/// `n` times (lecture L1516-L1520); the domain `[t_n, t_m]` is not empty.
+///
+/// The domain is `[t_n, t_m]` (lecture L1329: the partition of unity holds
+/// there). Spans are half-open, `[t_j, t_{j+1})` (lecture L1279), except the
+/// last non-empty span, which is closed so that `t_m` itself belongs to the
+/// domain (the lecture leaves the right end open; this is the usual choice).
+///
+/// ```
+/// use casteljau::KnotVector;
+/// // lecture L1611: n = 3, m = 6
+/// let t = KnotVector::new(vec![0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 3.0, 3.0], 3)?;
+/// assert_eq!(t.control_count(), 6);
+/// assert_eq!(t.span(1.5)?, 4);
+/// assert_eq!(t.span(3.0)?, 5); // the right end belongs to the last span
+/// assert_eq!(t.greville(), vec![0.0, 1.0 / 3.0, 1.0, 2.0, 8.0 / 3.0, 3.0]);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "KnotData", into = "KnotData"))]
+pub struct KnotVector {
+    knots: Vec<f64>,
+    degree: usize,
+}
+
+/// The serialized form of a [`KnotVector`].
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct KnotData {
+    degree: usize,
+    knots: Vec<f64>,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<KnotData> for KnotVector {
+    type Error = Error;
+    fn try_from(d: KnotData) -> Result<Self> {
+        KnotVector::new(d.knots, d.degree)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<KnotVector> for KnotData {
+    fn from(k: KnotVector) -> Self {
+        KnotData {
+            degree: k.degree,
+            knots: k.knots,
+        }
+    }
+}
+
+impl KnotVector {
+    /// A knot vector for degree `degree`.
+    ///
+    /// # Errors
+    /// [`Error::TooShort`] for fewer than `2n + 2` knots;
+    /// [`Error::NonFinite`]; [`Error::DecreasingKnots`];
+    /// [`Error::MultiplicityTooHigh`]; [`Error::InvalidInterval`] for an
+    /// empty domain `t_n = t_m`.
+    pub fn new(knots: Vec<f64>, degree: usize) -> Result<Self> {
+        let n = degree;
+        let needed = 2usize.saturating_mul(n).saturating_add(2);
+        if knots.len() < needed {
+            return Err(Error::TooShort {
+                what: "knots",
+                needed,
+                got: knots.len(),
+            });
+        }
+        check_scalars("knots", &knots)?;
+        if let Some(i) = knots.windows(2).position(|w| w[1] < w[0]) {
+            return Err(Error::DecreasingKnots { index: i + 1 });
+        }
+        let (first, last) = (knots[0], knots[knots.len() - 1]);
+        let mut i = 0;
+        while i < knots.len() {
+            let mut j = i;
+            while j + 1 < knots.len() && knots[j + 1] == knots[i] {
+                j += 1;
+            }
+            let mult = j - i + 1;
+            let max = if knots[i] == first || knots[i] == last {
+                n + 1
+            } else {
+                n
+            };
+            if mult > max {
+                return Err(Error::MultiplicityTooHigh {
+                    index: i,
+                    multiplicity: mult,
+                    max,
+                });
+            }
+            i = j + 1;
+        }
+        let m = knots.len() - n - 1;
+        if knots[n] >= knots[m] {
+            return Err(Error::InvalidInterval {
+                start: knots[n],
+                end: knots[m],
+            });
+        }
+        Ok(KnotVector { knots, degree })
+    }
+
+    /// Built from parts known to be valid.
+    pub(crate) fn from_parts(knots: Vec<f64>, degree: usize) -> Self {
+        debug_assert!(KnotVector::new(knots.clone(), degree).is_ok());
+        KnotVector { knots, degree }
+    }
+
+    /// The uniform knot vector `t_i = a + i (b − a)/(m + n)` for `m` control
+    /// points (lecture §4.5.5: `t_i = i·h`); its domain is `[t_n, t_m]`, not
+    /// `[a, b]`.
+    ///
+    /// ```
+    /// let t = casteljau::KnotVector::uniform(4, 2, 0.0, 6.0)?;
+    /// assert_eq!(t.knots(), &[0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+    /// assert_eq!(t.domain().start(), 2.0);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::TooShort`] for `m ≤ n`; [`Error::InvalidInterval`] for a bad `[a, b]`.
+    pub fn uniform(m: usize, degree: usize, a: f64, b: f64) -> Result<Self> {
+        let d = Interval::new(a, b)?;
+        check_count(m, degree)?;
+        let count = m + degree + 1;
+        let knots = (0..count)
+            .map(|i| d.global(i as f64 / (count - 1) as f64))
+            .collect();
+        KnotVector::new(knots, degree)
+    }
+
+    /// The clamped (open) knot vector on `[a, b]`: `a` and `b` with
+    /// multiplicity `n + 1` and `m − n − 1` equally spaced interior knots
+    /// (lecture Thm. 4.4: the curve interpolates its end control points).
+    ///
+    /// ```
+    /// let t = casteljau::KnotVector::clamped(6, 3, 0.0, 3.0)?;
+    /// assert_eq!(t.knots(), &[0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 3.0, 3.0]);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::TooShort`] for `m ≤ n`; [`Error::InvalidInterval`] for a bad `[a, b]`.
+    pub fn clamped(m: usize, degree: usize, a: f64, b: f64) -> Result<Self> {
+        let d = Interval::new(a, b)?;
+        check_count(m, degree)?;
+        let spans = m - degree;
+        let interior: Vec<f64> = (1..spans)
+            .map(|i| d.global(i as f64 / spans as f64))
+            .collect();
+        Self::clamped_with_interior(&interior, degree, a, b)
+    }
+
+    /// The clamped knot vector with the given interior knots (non-decreasing,
+    /// strictly inside `(a, b)`, each of multiplicity at most `n`).
+    ///
+    /// # Errors
+    /// As [`KnotVector::new`]; [`Error::InvalidInterval`] for a bad `[a, b]`;
+    /// [`Error::ParameterOutOfRange`] for an interior knot outside `(a, b)`.
+    pub fn clamped_with_interior(interior: &[f64], degree: usize, a: f64, b: f64) -> Result<Self> {
+        Interval::new(a, b)?;
+        check_scalars("interior knots", interior)?;
+        if let Some(&v) = interior.iter().find(|&&v| v <= a || v >= b) {
+            return Err(Error::ParameterOutOfRange {
+                what: "interior knot",
+                value: v,
+            });
+        }
+        let mut knots = Vec::with_capacity(interior.len() + 2 * degree + 2);
+        knots.extend(core::iter::repeat_n(a, degree + 1));
+        knots.extend_from_slice(interior);
+        knots.extend(core::iter::repeat_n(b, degree + 1));
+        KnotVector::new(knots, degree)
+    }
+
+    /// The knot vector of a C0 piecewise Bézier curve of degree `n` over the
+    /// breaks `u_0 < … < u_L`: interior breaks of multiplicity `n`, ends
+    /// `n + 1` (lecture Cor. 4.1: between two knots of multiplicity `n` the
+    /// curve is a Bézier curve). It has `nL + 1` control points.
+    ///
+    /// # Errors
+    /// [`Error::TooShort`] for fewer than two breaks, [`Error::NotIncreasing`],
+    /// [`Error::NonFinite`], [`Error::InvalidDegree`] for degree 0.
+    pub fn from_bezier_breaks(breaks: &[f64], degree: usize) -> Result<Self> {
+        if degree == 0 {
+            return Err(Error::InvalidDegree {
+                degree: 0,
+                requested: 1,
+            });
+        }
+        if breaks.len() < 2 {
+            return Err(Error::TooShort {
+                what: "break points",
+                needed: 2,
+                got: breaks.len(),
+            });
+        }
+        check_scalars("break points", breaks)?;
+        if let Some(i) = breaks.windows(2).position(|w| w[1] <= w[0]) {
+            return Err(Error::NotIncreasing {
+                what: "break points",
+                index: i + 1,
+            });
+        }
+        let mut knots = Vec::with_capacity(degree * breaks.len() + 2);
+        knots.push(breaks[0]);
+        for &b in breaks {
+            knots.extend(core::iter::repeat_n(b, degree));
+        }
+        knots.push(breaks[breaks.len() - 1]);
+        KnotVector::new(knots, degree)
+    }
+
+    /// The knots `t_0..t_{m+n}`.
+    #[inline]
+    pub fn knots(&self) -> &[f64] {
+        &self.knots
+    }
+
+    /// The degree `n`.
+    #[inline]
+    pub fn degree(&self) -> usize {
+        self.degree
+    }
+
+    /// The number of control points `m = #knots − n − 1`.
+    #[inline]
+    pub fn control_count(&self) -> usize {
+        self.knots.len() - self.degree - 1
+    }
+
+    /// The domain `[t_n, t_m]`.
+    pub fn domain(&self) -> Interval {
+        let m = self.control_count();
+        // Non-empty by construction.
+        Interval::new(self.knots[self.degree], self.knots[m]).unwrap_or(Interval::UNIT)
+    }
+
+    /// Whether the first and last knots have multiplicity `n + 1`.
+    pub fn is_clamped(&self) -> bool {
+        let n = self.degree;
+        let k = &self.knots;
+        k[0] == k[n] && k[k.len() - 1] == k[k.len() - 1 - n]
+    }
+
+    /// The span `j` with `t_j ≤ u < t_{j+1}` and `n ≤ j < m`; `u = t_m` gives
+    /// the last non-empty span. Binary search, O(log m).
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`] outside the domain (NaN included).
+    pub fn span(&self, u: f64) -> Result<usize> {
+        let d = self.domain();
+        if !d.contains(u) {
+            return Err(Error::ParameterOutOfRange {
+                what: "parameter",
+                value: u,
+            });
+        }
+        Ok(self.span_clamped(u))
+    }
+
+    /// The span of `u` clamped to the domain (so that values outside it
+    /// extrapolate the first or last polynomial piece). A NaN gives the first span.
+    #[inline]
+    pub fn span_clamped(&self, u: f64) -> usize {
+        let n = self.degree;
+        let m = self.control_count();
+        let k = &self.knots;
+        // The largest j in n..m with t_j <= u (n if there is none).
+        let mut j = n + k[n + 1..m].partition_point(|&t| t <= u);
+        // At the right end (or beyond) step back over empty spans; before the
+        // start (or for NaN) step forward to the first non-empty span.
+        while j > n && k[j] == k[j + 1] {
+            j -= 1;
+        }
+        while k[j] == k[j + 1] {
+            j += 1;
+        }
+        j
+    }
+
+    /// The multiplicity of the knot value `u` (0 if it is not a knot).
+    pub fn multiplicity(&self, u: f64) -> usize {
+        let lo = self.knots.partition_point(|&t| t < u);
+        let hi = self.knots.partition_point(|&t| t <= u);
+        hi - lo
+    }
+
+    /// The distinct knot values with their multiplicities.
+    pub fn distinct(&self) -> Vec<(f64, usize)> {
+        let mut out: Vec<(f64, usize)> = Vec::new();
+        for &t in &self.knots {
+            match out.last_mut() {
+                Some((v, c)) if *v == t => *c += 1,
+                _ => out.push((t, 1)),
+            }
+        }
+        out
+    }
+
+    /// The Greville abscissae `t*_i = (t_{i+1} + … + t_{i+n})/n`, i = 0..m−1
+    /// (lecture Def. 4.3); for degree 0 the span midpoints. They give linear
+    /// precision, `Σ N_i^n(u) t*_i = u` (lecture L1963).
+    pub fn greville(&self) -> Vec<f64> {
+        let n = self.degree;
+        (0..self.control_count())
+            .map(|i| {
+                if n == 0 {
+                    0.5 * (self.knots[i] + self.knots[i + 1])
+                } else {
+                    self.knots[i + 1..=i + n].iter().sum::<f64>() / n as f64
+                }
+            })
+            .collect()
+    }
+
+    /// The control points that act at `u`: `span − n ..= span` (lecture
+    /// Thm. 4.1.3, local control). Clamped to the domain.
+    pub fn active_controls(&self, u: f64) -> RangeInclusive<usize> {
+        let j = self.span_clamped(u);
+        j - self.degree..=j
+    }
+
+    /// The parameter range a control point moves: the support
+    /// `[t_i, t_{i+n+1}]` of `N_i^n` met with the domain (lecture §4.1, property 2).
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`]; [`Error::Degenerate`] if the support does
+    /// not meet the domain in an interval.
+    pub fn support(&self, i: usize) -> Result<Interval> {
+        let m = self.control_count();
+        if i >= m {
+            return Err(Error::IndexOutOfRange {
+                what: "control point",
+                index: i,
+                len: m,
+            });
+        }
+        let d = self.domain();
+        let a = self.knots[i].max(d.start());
+        let b = self.knots[i + self.degree + 1].min(d.end());
+        Interval::new(a, b).map_err(|_| Error::Degenerate {
+            what: "the basis function vanishes on the domain",
+        })
+    }
+}
+
+fn check_count(m: usize, degree: usize) -> Result<()> {
+    if m <= degree {
+        return Err(Error::TooShort {
+            what: "control points",
+            needed: degree + 1,
+            got: m,
+        });
+    }
+    Ok(())
+}

@@ -1,0 +1,11 @@
+//! B-spline curves (lecture ch. 4): knot vectors, the Cox-de Boor basis,
+//! de Boor evaluation, knot insertion and removal, degree elevation,
+//! conversion to and from Bézier splines, uniform subdivision,
+//! interpolation and least-squares approximation.
+
+mod basis;
+mod curve;
+mod knots;
+
+pub use curve::{BSplineCurve, DeBoorScheme};
+pub use knots::KnotVector;
