@@ -111,7 +111,7 @@ OUTPUT = Path(__file__).resolve().parent / "bspline_reference.json"
 
 
 # ---------------------------------------------------------------------------
-# Small conversion helpers
+# Conversions to plain Python values
 
 
 def num(x):

@@ -136,6 +136,127 @@ pub mod reference {
         pub specialize: Vec<Specialize>,
     }
 
+    /// `BSpline(t, c, k)(x, nu)` cases from scipy.
+    #[derive(Deserialize)]
+    pub struct SplineEvaluate {
+        /// Case name.
+        pub id: String,
+        /// Degree.
+        pub degree: usize,
+        /// Full knot vector.
+        pub knots: Vec<f64>,
+        /// Control points, one row each.
+        pub coeffs: Nodes,
+        /// Parameters.
+        pub x: Vec<f64>,
+        /// Values.
+        pub values: Nodes,
+        /// First derivatives.
+        pub d1: Nodes,
+        /// Second derivatives.
+        pub d2: Nodes,
+        /// Third derivatives.
+        pub d3: Nodes,
+    }
+
+    /// `BSpline.design_matrix` cases.
+    #[derive(Deserialize)]
+    pub struct DesignMatrix {
+        /// Case name.
+        pub id: String,
+        /// Degree.
+        pub degree: usize,
+        /// Full knot vector.
+        pub knots: Vec<f64>,
+        /// Parameters.
+        pub x: Vec<f64>,
+        /// Dense rows.
+        pub matrix: Nodes,
+    }
+
+    /// `scipy.interpolate.insert` cases (padding removed).
+    #[derive(Deserialize)]
+    pub struct Insert {
+        /// Case name.
+        pub id: String,
+        /// Degree.
+        pub degree: usize,
+        /// Knots before.
+        pub knots: Vec<f64>,
+        /// Control points before.
+        pub coeffs: Nodes,
+        /// The inserted knot.
+        pub x_new: f64,
+        /// How often.
+        pub mult: usize,
+        /// Knots after.
+        pub knots_out: Vec<f64>,
+        /// Control points after.
+        pub coeffs_out: Nodes,
+    }
+
+    /// `make_interp_spline` cases.
+    #[derive(Deserialize)]
+    pub struct Interp {
+        /// Case name.
+        pub id: String,
+        /// Degree.
+        pub degree: usize,
+        /// Data parameters.
+        pub x: Vec<f64>,
+        /// Data points, one row each.
+        pub y: Nodes,
+        /// End conditions: null, a name, or `{"start": [[1, d]], "end": [[1, d]]}`.
+        pub bc_type: serde_json::Value,
+        /// Resulting knots.
+        pub knots: Vec<f64>,
+        /// Resulting control points.
+        pub coeffs: Nodes,
+    }
+
+    /// `make_lsq_spline` cases.
+    #[derive(Deserialize)]
+    pub struct Lsq {
+        /// Case name.
+        pub id: String,
+        /// Degree.
+        pub degree: usize,
+        /// Data parameters.
+        pub x: Vec<f64>,
+        /// Data points.
+        pub y: Nodes,
+        /// Weights, if any.
+        pub w: Option<Vec<f64>>,
+        /// Knots.
+        pub knots: Vec<f64>,
+        /// Resulting control points.
+        pub coeffs: Nodes,
+    }
+
+    /// The scipy B-spline reference file.
+    #[derive(Deserialize)]
+    pub struct BSplineReference {
+        /// Versions of the generating libraries.
+        pub generator: serde_json::Value,
+        /// Evaluation cases.
+        pub evaluate: Vec<SplineEvaluate>,
+        /// Design matrices.
+        pub design_matrix: Vec<DesignMatrix>,
+        /// Knot insertion.
+        pub insert: Vec<Insert>,
+        /// Interpolation.
+        pub interp: Vec<Interp>,
+        /// Least squares.
+        pub lsq: Vec<Lsq>,
+    }
+
+    /// Reads `tests/data/bspline_reference.json` (made by `gen_bspline_reference.py`).
+    pub fn bspline() -> BSplineReference {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/bspline_reference.json");
+        let text = std::fs::read_to_string(path).expect("reference data present");
+        serde_json::from_str(&text).expect("reference data parses")
+    }
+
     /// Reads `tests/data/bezier_reference.json`.
     pub fn bezier() -> BezierReference {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/bezier_reference.json");

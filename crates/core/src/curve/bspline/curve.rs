@@ -354,23 +354,31 @@ impl<V: Vector> BSplineCurve<V> {
     /// difference gives `d*_i = 0` (its basis function vanishes). A degree-0
     /// curve has the zero curve as derivative.
     ///
+    /// A knot of multiplicity `n` (a C0 join) makes the derivative jump
+    /// there; such a knot vector is not allowed for degree `n − 1`, so the
+    /// call fails; [`BSplineCurve::deriv`] still gives one-sided values.
+    ///
     /// ```
     /// use casteljau::BSplineCurve;
     /// let c = BSplineCurve::clamped_uniform(vec![0.0, 1.0, 3.0, 2.0, 5.0], 3)?;
-    /// let d = c.derivative_curve();
+    /// let d = c.derivative_curve()?;
     /// assert_eq!(d.degree(), 2);
     /// assert!((d.eval(0.3) - c.deriv(0.3, 1)).abs() < 1e-13);
     /// # Ok::<(), casteljau::Error>(())
     /// ```
-    pub fn derivative_curve(&self) -> BSplineCurve<V> {
+    ///
+    /// # Errors
+    /// [`Error::MultiplicityTooHigh`] for a C0 join, as above.
+    pub fn derivative_curve(&self) -> Result<BSplineCurve<V>> {
         let n = self.degree();
         let t = self.knots.knots();
         if n == 0 {
-            return BSplineCurve::from_parts(
+            return Ok(BSplineCurve::from_parts(
                 self.knots.clone(),
                 alloc::vec![V::zero(); self.points.len()],
-            );
+            ));
         }
+        let knots = KnotVector::new(t[1..t.len() - 1].to_vec(), n - 1)?;
         let points: Vec<V> = (0..self.points.len() - 1)
             .map(|i| {
                 let h = t[i + n + 1] - t[i + 1];
@@ -381,8 +389,7 @@ impl<V: Vector> BSplineCurve<V> {
                 }
             })
             .collect();
-        let knots = KnotVector::from_parts(t[1..t.len() - 1].to_vec(), n - 1);
-        BSplineCurve::from_parts(knots, points)
+        Ok(BSplineCurve::from_parts(knots, points))
     }
 
     /// The `k`-th derivative at `u` (`k = 0` is the point), from the basis

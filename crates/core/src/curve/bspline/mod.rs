@@ -6,6 +6,8 @@
 mod basis;
 mod curve;
 mod knots;
+mod refine;
 
 pub use curve::{BSplineCurve, DeBoorScheme};
 pub use knots::KnotVector;
+pub use refine::{BoehmInsertion, KnotRemoval};
