@@ -118,12 +118,6 @@ impl KnotVector {
         Ok(KnotVector { knots, degree })
     }
 
-    /// Built from parts known to be valid.
-    pub(crate) fn from_parts(knots: Vec<f64>, degree: usize) -> Self {
-        debug_assert!(KnotVector::new(knots.clone(), degree).is_ok());
-        KnotVector { knots, degree }
-    }
-
     /// The uniform knot vector `t_i = a + i (b − a)/(m + n)` for `m` control
     /// points (lecture §4.5.5: `t_i = i·h`); its domain is `[t_n, t_m]`, not
     /// `[a, b]`.
