@@ -4,10 +4,13 @@
 //! interpolation and least-squares approximation.
 
 mod basis;
+mod convert;
 mod curve;
 mod knots;
 mod refine;
+mod subdivide;
 
 pub use curve::{BSplineCurve, DeBoorScheme};
 pub use knots::KnotVector;
 pub use refine::{BoehmInsertion, KnotRemoval};
+pub use subdivide::{chaikin, cubic_subdivision, lane_riesenfeld};
