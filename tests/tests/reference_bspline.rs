@@ -129,3 +129,75 @@ fn knot_insertion_matches_scipy() {
         by_dim!(c.coeffs[0].len(), insert_case, c);
     }
 }
+
+fn interp_case<V: Vector>(c: &reference::Interp) {
+    use casteljau::curve::bspline::{CubicEnds, interpolate, interpolate_cubic};
+    let y: Vec<V> = points(&c.y);
+    let sc = scale(&[&c.y, &c.coeffs]);
+    // scipy's own knots through our banded collocation solve
+    let kv = KnotVector::new(c.knots.clone(), c.degree).unwrap();
+    let bc = &c.bc_type;
+    let ours = if bc.is_null() || bc == "not-a-knot" {
+        interpolate(&y, &c.x, c.degree, Some(kv.clone())).unwrap()
+    } else {
+        let ends = if bc == "natural" {
+            CubicEnds::Natural
+        } else if bc == "clamped" {
+            CubicEnds::Tangents(V::zero(), V::zero())
+        } else if bc == "periodic" {
+            CubicEnds::Periodic
+        } else {
+            let d0 = V::from_coords(
+                &serde_json::from_value::<Vec<f64>>(bc["start"][0][1].clone()).unwrap(),
+            );
+            let d1 = V::from_coords(
+                &serde_json::from_value::<Vec<f64>>(bc["end"][0][1].clone()).unwrap(),
+            );
+            CubicEnds::Tangents(d0, d1)
+        };
+        interpolate_cubic(&y, &c.x, ends).unwrap()
+    };
+    assert_eq!(ours.knots().knots(), &c.knots[..], "{}: knots", c.id);
+    check(&c.id, ours.points(), &c.coeffs, sc);
+    if bc == "not-a-knot" || (bc.is_null() && c.degree == 3) {
+        let nak = interpolate_cubic(&y, &c.x, CubicEnds::NotAKnot).unwrap();
+        assert_eq!(
+            nak.knots().knots(),
+            &c.knots[..],
+            "{}: not-a-knot knots",
+            c.id
+        );
+        check(
+            &format!("{} (not-a-knot)", c.id),
+            nak.points(),
+            &c.coeffs,
+            sc,
+        );
+    }
+}
+
+#[test]
+fn interpolation_matches_scipy() {
+    let r = reference::bspline();
+    assert!(r.interp.len() >= 10);
+    for c in &r.interp {
+        by_dim!(c.y[0].len(), interp_case, c);
+    }
+}
+
+fn lsq_case<V: Vector>(c: &reference::Lsq) {
+    let y: Vec<V> = points(&c.y);
+    let kv = KnotVector::new(c.knots.clone(), c.degree).unwrap();
+    // scipy minimizes Σ (w_k r_k)², ours Σ w_k r_k²: pass the squares.
+    let w: Option<Vec<f64>> = c.w.as_ref().map(|w| w.iter().map(|v| v * v).collect());
+    let ours = casteljau::curve::bspline::fit_least_squares(&y, &c.x, w.as_deref(), kv).unwrap();
+    // least squares amplifies rounding by the condition number of AᵀA
+    check(&c.id, ours.points(), &c.coeffs, scale(&[&c.y, &c.coeffs]));
+}
+
+#[test]
+fn least_squares_matches_scipy() {
+    for c in &reference::bspline().lsq {
+        by_dim!(c.y[0].len(), lsq_case, c);
+    }
+}

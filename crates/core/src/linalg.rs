@@ -299,3 +299,106 @@ pub(crate) fn lu_solve_in_place<V: Vector>(a: &mut [f64], n: usize, x: &mut [V])
         })
     }
 }
+
+/// A square band matrix with `kl` sub- and `ku` super-diagonals, solved by
+/// Gaussian elimination with partial pivoting inside the band (the fill-in
+/// of pivoting widens the upper band to `ku + kl`). O(n (kl + ku) kl).
+pub(crate) struct Banded {
+    n: usize,
+    kl: usize,
+    width: usize,
+    data: Vec<f64>,
+}
+
+impl Banded {
+    /// An `n × n` zero band matrix, or [`Error::TooLarge`].
+    pub(crate) fn new(n: usize, kl: usize, ku: usize) -> Result<Self> {
+        let width = 2 * kl + ku + 1;
+        let len = n.checked_mul(width).ok_or(Error::TooLarge {
+            what: "band matrix",
+            requested: usize::MAX,
+        })?;
+        Ok(Banded {
+            n,
+            kl,
+            width,
+            data: crate::vector::try_vec("band matrix", len, 0.0)?,
+        })
+    }
+
+    #[inline]
+    fn idx(&self, i: usize, j: usize) -> usize {
+        i * self.width + (j + self.kl - i)
+    }
+
+    /// Adds `v` to entry `(i, j)`, which must lie in the band.
+    pub(crate) fn add(&mut self, i: usize, j: usize, v: f64) {
+        debug_assert!(j + self.kl >= i && j + self.kl - i < self.width - self.kl);
+        let k = self.idx(i, j);
+        self.data[k] += v;
+    }
+
+    /// Solves `A x = b` in place of `b`.
+    ///
+    /// # Errors
+    /// [`Error::Singular`] if a pivot vanishes relative to the matrix's size.
+    pub(crate) fn solve<V: Vector>(mut self, b: &mut [V]) -> Result<()> {
+        let n = self.n;
+        let kl = self.kl;
+        let reach = self.width - kl - 1; // ku + kl: columns right of the diagonal kept per row
+        let scale = self.data.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let tiny = scale * f64::EPSILON * (n.max(1) as f64);
+        if scale == 0.0 && n > 0 {
+            return Err(Error::Singular { what: "band solve" });
+        }
+        for k in 0..n {
+            let last_row = (k + kl).min(n - 1);
+            let last_col = (k + reach).min(n - 1);
+            let mut p = k;
+            let mut best = self.data[self.idx(k, k)].abs();
+            for r in k + 1..=last_row {
+                let v = self.data[self.idx(r, k)].abs();
+                if v > best {
+                    best = v;
+                    p = r;
+                }
+            }
+            if best <= tiny {
+                return Err(Error::Singular { what: "band solve" });
+            }
+            if p != k {
+                for c in k..=last_col {
+                    let (a, bb) = (self.idx(k, c), self.idx(p, c));
+                    self.data.swap(a, bb);
+                }
+                b.swap(k, p);
+            }
+            let d = self.data[self.idx(k, k)];
+            for r in k + 1..=last_row {
+                let f = self.data[self.idx(r, k)] / d;
+                if f != 0.0 {
+                    for c in k..=last_col {
+                        let v = self.data[self.idx(k, c)];
+                        let i = self.idx(r, c);
+                        self.data[i] -= f * v;
+                    }
+                    let bk = b[k];
+                    b[r] -= bk * f;
+                }
+            }
+        }
+        for k in (0..n).rev() {
+            let last_col = (k + reach).min(n - 1);
+            let mut s = b[k];
+            for c in k + 1..=last_col {
+                s -= b[c] * self.data[self.idx(k, c)];
+            }
+            b[k] = s / self.data[self.idx(k, k)];
+        }
+        if b.iter().all(Vector::is_finite_vec) {
+            Ok(())
+        } else {
+            Err(Error::NumericOverflow { what: "band solve" })
+        }
+    }
+}

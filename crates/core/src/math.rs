@@ -49,3 +49,15 @@ pub(crate) fn powi(mut x: f64, mut k: usize) -> f64 {
     }
     r
 }
+
+#[cfg(feature = "std")]
+#[inline]
+pub(crate) fn powf(x: f64, p: f64) -> f64 {
+    x.powf(p)
+}
+
+#[cfg(all(not(feature = "std"), feature = "libm"))]
+#[inline]
+pub(crate) fn powf(x: f64, p: f64) -> f64 {
+    libm::pow(x, p)
+}

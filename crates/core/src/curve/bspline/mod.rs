@@ -6,11 +6,17 @@
 mod basis;
 mod convert;
 mod curve;
+mod fit;
 mod knots;
+mod parametrize;
 mod refine;
 mod subdivide;
 
 pub use curve::{BSplineCurve, DeBoorScheme};
+pub use fit::{
+    CubicEnds, Fit, fit_least_squares, fit_to_tolerance, interpolate, interpolate_cubic,
+};
 pub use knots::KnotVector;
+pub use parametrize::{Parametrization, check_schoenberg_whitney, knots_by_averaging, parametrize};
 pub use refine::{BoehmInsertion, KnotRemoval};
 pub use subdivide::{chaikin, cubic_subdivision, lane_riesenfeld};

@@ -1,0 +1,503 @@
+//! Interpolation and least-squares approximation with B-splines
+//! (lecture §4.6, eqs. 4.16-4.17, Thm. 4.5; §4.6.2 cubic interpolation at
+//! the knots; §4.6.3 approximation).
+
+use alloc::vec::Vec;
+
+use super::basis::{basis_derivs_on_span, basis_on_span};
+use super::curve::BSplineCurve;
+use super::knots::KnotVector;
+use super::parametrize::{check_params, check_schoenberg_whitney, knots_by_averaging};
+use crate::error::{Error, Result};
+use crate::linalg::Banded;
+use crate::vector::{Vector, check_finite, check_scalars};
+
+/// End conditions of cubic interpolation at the knots (lecture §4.6.2).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum CubicEnds<V: Vector> {
+    /// Given end tangents `F'(x_0) = ξ_0`, `F'(x_{N−1}) = ξ_1` (lecture condition 1).
+    /// scipy's `bc_type="clamped"` is `Tangents(0, 0)`.
+    Tangents(V, V),
+    /// `F''(x_0) = F''(x_{N−1}) = 0` (lecture condition 2; Example 1).
+    Natural,
+    /// The first and last interior knots are dropped, so the first two and the
+    /// last two pieces are one cubic each (needs at least 4 points).
+    NotAKnot,
+    /// End tangents from the parabola through the first (last) three points
+    /// (Bessel's end condition).
+    Bessel,
+    /// A closed C2 curve: `F'` and `F''` agree at both ends (lecture
+    /// condition 3); the data must close, `c_0 = c_{N−1}`.
+    Periodic,
+}
+
+/// Global interpolation (lecture §4.6.1, eq. 4.16): the B-spline with the
+/// given knots (by default [`knots_by_averaging`]) with `F(x_k) = c_k`, from
+/// the banded collocation system `A d = c`, `A_{ki} = N_i^n(x_k)`. The
+/// Schoenberg-Whitney condition is checked first. O(N n²).
+///
+/// ```
+/// use casteljau::curve::bspline::interpolate;
+/// use glam::DVec2;
+/// let c = [DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 3.0), DVec2::new(4.0, 0.0), DVec2::new(6.0, 1.0)];
+/// let x = [0.0, 0.2, 0.5, 0.7, 1.0];
+/// let s = interpolate(&c, &x, 3, None)?;
+/// for (p, u) in c.iter().zip(x) { assert!((s.eval(u) - *p).length() < 1e-14); }
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::LengthMismatch`]; [`Error::NonFinite`]; [`Error::NotIncreasing`];
+/// [`Error::InvalidDegree`]; [`Error::TooShort`];
+/// [`Error::SchoenbergWhitney`]; [`Error::Singular`].
+pub fn interpolate<V: Vector>(
+    points: &[V],
+    params: &[f64],
+    degree: usize,
+    knots: Option<KnotVector>,
+) -> Result<BSplineCurve<V>> {
+    check_data(points, params)?;
+    check_params(params, degree)?;
+    let knots = match knots {
+        Some(k) => {
+            if k.degree() != degree {
+                return Err(Error::LengthMismatch {
+                    what: "knot vector degree",
+                    expected: degree,
+                    got: k.degree(),
+                });
+            }
+            k
+        }
+        None => knots_by_averaging(params, degree)?,
+    };
+    check_schoenberg_whitney(&knots, params)?;
+    let n = degree;
+    let m = knots.control_count();
+    let mut a = Banded::new(m, n, n)?;
+    let mut row = alloc::vec![0.0; n + 1];
+    for (k, &x) in params.iter().enumerate() {
+        let j = knots.basis(x, &mut row)?;
+        for (r, v) in row.iter().enumerate() {
+            a.add(k, j - n + r, *v);
+        }
+    }
+    let mut d = points.to_vec();
+    a.solve(&mut d)?;
+    BSplineCurve::new(knots, d)
+}
+
+/// Cubic interpolation at the knots (lecture §4.6.2): the C2 cubic with
+/// `F(x_k) = c_k` whose interior knots are the data parameters, closed by
+/// the chosen end conditions. Clamped knots make the system banded
+/// (tridiagonal up to the end rows, lecture L2035); it is solved in O(N).
+///
+/// ```
+/// use casteljau::curve::bspline::{interpolate_cubic, CubicEnds};
+/// let x = [0.0, 1.0, 2.5, 3.0, 4.0];
+/// let c = [0.0, 1.0, -1.0, 0.5, 2.0];
+/// let s = interpolate_cubic(&c, &x, CubicEnds::Natural)?;
+/// assert!(s.deriv(0.0, 2).abs() < 1e-12 && s.deriv(4.0, 2).abs() < 1e-12);
+/// assert!((s.eval(2.5) + 1.0).abs() < 1e-14);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// As [`interpolate`]; [`Error::TooShort`] for fewer than 2 points (4 for
+/// `NotAKnot`, 3 for `Bessel` and `Periodic`); [`Error::Degenerate`] for
+/// `Periodic` data that does not close.
+pub fn interpolate_cubic<V: Vector>(
+    points: &[V],
+    params: &[f64],
+    ends: CubicEnds<V>,
+) -> Result<BSplineCurve<V>> {
+    check_data(points, params)?;
+    let big_n = params.len();
+    let need = match ends {
+        CubicEnds::NotAKnot => 4,
+        CubicEnds::Bessel | CubicEnds::Periodic => 3,
+        _ => 2,
+    };
+    if big_n < need {
+        return Err(Error::TooShort {
+            what: "data points",
+            needed: need,
+            got: big_n,
+        });
+    }
+    check_scalars("data parameters", params)?;
+    if let Some(i) = params.windows(2).position(|w| w[1] <= w[0]) {
+        return Err(Error::NotIncreasing {
+            what: "data parameters",
+            index: i + 1,
+        });
+    }
+    let (x0, x1) = (params[0], params[big_n - 1]);
+    match ends {
+        CubicEnds::NotAKnot => {
+            let interior = &params[2..big_n - 2];
+            let knots = KnotVector::clamped_with_interior(interior, 3, x0, x1)?;
+            interpolate(points, params, 3, Some(knots))
+        }
+        CubicEnds::Periodic => periodic_cubic(points, params),
+        CubicEnds::Tangents(..) | CubicEnds::Natural | CubicEnds::Bessel => {
+            let (order, start, end) = match ends {
+                CubicEnds::Tangents(a, b) => {
+                    check_finite("end tangents", &[a, b])?;
+                    (1, a, b)
+                }
+                CubicEnds::Bessel => (
+                    1,
+                    bessel(points, params, false),
+                    bessel(points, params, true),
+                ),
+                _ => (2, V::zero(), V::zero()),
+            };
+            let knots = KnotVector::clamped_with_interior(&params[1..big_n - 1], 3, x0, x1)?;
+            let m = big_n + 2;
+            let t = knots.knots();
+            let mut a = Banded::new(m, 3, 3)?;
+            let mut rhs = Vec::with_capacity(m);
+            let mut row = [0.0; 4];
+            let (mut left, mut right) = ([0.0; 4], [0.0; 4]);
+            let mut ders = [0.0; 12];
+            // Rows: F(x_0), end condition at x_0, F(x_1..x_{N−2}), end condition at x_{N−1}, F(x_{N−1}).
+            let mut r = 0;
+            for (k, &x) in params.iter().enumerate() {
+                let j = knots.span_clamped(x);
+                if k == big_n - 1 {
+                    basis_derivs_on_span(t, 3, j, x, order, &mut ders);
+                    for q in 0..4 {
+                        a.add(r, j - 3 + q, ders[order * 4 + q]);
+                    }
+                    rhs.push(end);
+                    r += 1;
+                }
+                basis_on_span(t, 3, j, x, &mut row, &mut left, &mut right);
+                for q in 0..4 {
+                    a.add(r, j - 3 + q, row[q]);
+                }
+                rhs.push(points[k]);
+                r += 1;
+                if k == 0 {
+                    basis_derivs_on_span(t, 3, j, x, order, &mut ders);
+                    for q in 0..4 {
+                        a.add(r, j - 3 + q, ders[order * 4 + q]);
+                    }
+                    rhs.push(start);
+                    r += 1;
+                }
+            }
+            a.solve(&mut rhs)?;
+            BSplineCurve::new(knots, rhs)
+        }
+    }
+}
+
+/// The derivative at an end of the parabola through the three end points.
+fn bessel<V: Vector>(c: &[V], x: &[f64], at_end: bool) -> V {
+    let k = c.len();
+    let (p, u) = if at_end {
+        (
+            [c[k - 1], c[k - 2], c[k - 3]],
+            [x[k - 1], x[k - 2], x[k - 3]],
+        )
+    } else {
+        ([c[0], c[1], c[2]], [x[0], x[1], x[2]])
+    };
+    // P(u) = p0 + a(u − u0) + b(u − u0)² through the three points has
+    // P'(u0) = a = (d1 h2 − d2 h1)/(h2 − h1) with divided differences d1, d2.
+    let (h1, h2) = (u[1] - u[0], u[2] - u[0]);
+    let d1 = (p[1] - p[0]) / h1;
+    let d2 = (p[2] - p[0]) / h2;
+    (d1 * h2 - d2 * h1) / (h2 - h1)
+}
+
+/// The closed C2 cubic interpolating closed data: knots at the parameters,
+/// extended periodically by three on each side (the spacings repeat); the last three de Boor
+/// points repeat the first three. A cyclic tridiagonal system, solved in O(N).
+fn periodic_cubic<V: Vector>(points: &[V], params: &[f64]) -> Result<BSplineCurve<V>> {
+    let big_n = params.len();
+    let (c0, cl) = (points[0], points[big_n - 1]);
+    let scale = 1.0f64.max(c0.max_abs()).max(cl.max_abs());
+    if (c0 - cl).max_abs() > 1e-12 * scale {
+        return Err(Error::Degenerate {
+            what: "periodic data must end where it starts",
+        });
+    }
+    // Extend the knots by repeating the spacings of the other end, step by
+    // step, so that the gaps of the closed curve repeat exactly.
+    let gap = |k: usize| params[k + 1] - params[k];
+    let mut t = alloc::vec![0.0; big_n + 6];
+    t[3..big_n + 3].copy_from_slice(params);
+    for i in 0..3 {
+        t[2 - i] = t[3 - i] - gap(big_n - 2 - i);
+        t[big_n + 3 + i] = t[big_n + 2 + i] + gap(i);
+    }
+    // Distinct unknowns e_0..e_{M−1}, M = N − 1: de Boor point i is e_{i mod M}.
+    let mm = big_n - 1;
+    let knots = KnotVector::new(t, 3)?;
+    let tk = knots.knots();
+    // At the simple knot x_k = t_{k+3} the non-zero functions are N_k, N_{k+1},
+    // N_{k+2}; row k reads row[0] e_k + row[1] e_{k+1} + row[2] e_{k+2} = c_k.
+    // Centred on unknown q = k + 1 (mod M) it is a cyclic tridiagonal row.
+    let (mut lo, mut di, mut up) = (
+        alloc::vec![0.0; mm],
+        alloc::vec![0.0; mm],
+        alloc::vec![0.0; mm],
+    );
+    let mut rhs = alloc::vec![V::zero(); mm];
+    let mut row = [0.0; 4];
+    let (mut left, mut right) = ([0.0; 4], [0.0; 4]);
+    for k in 0..mm {
+        basis_on_span(tk, 3, k + 3, params[k], &mut row, &mut left, &mut right);
+        let q = (k + 1) % mm;
+        lo[q] = row[0];
+        di[q] = row[1];
+        up[q] = row[2];
+        rhs[q] = points[k];
+    }
+    cyclic_tridiagonal(&lo, &di, &up, &mut rhs)?;
+    let d: Vec<V> = (0..mm + 3).map(|i| rhs[i % mm]).collect();
+    BSplineCurve::new(knots, d)
+}
+
+/// Solves the cyclic tridiagonal system
+/// `lo_q y_{q−1} + di_q y_q + up_q y_{q+1} = r_q` (indices mod M) in place:
+/// by Sherman-Morrison around the Thomas algorithm (O(M)), or densely for
+/// small M where the corners overlap the band.
+fn cyclic_tridiagonal<V: Vector>(lo: &[f64], di: &[f64], up: &[f64], r: &mut [V]) -> Result<()> {
+    let n = di.len();
+    if n < 8 {
+        let mut a = alloc::vec![0.0; n * n];
+        for q in 0..n {
+            a[q * n + (q + n - 1) % n] += lo[q];
+            a[q * n + q] += di[q];
+            a[q * n + (q + 1) % n] += up[q];
+        }
+        return crate::linalg::lu_solve_in_place(&mut a, n, r);
+    }
+    let singular = Error::Singular {
+        what: "periodic interpolation",
+    };
+    let (alpha, beta) = (up[n - 1], lo[0]); // A[n−1][0] and A[0][n−1]
+    let gamma = -di[0];
+    let mut b = di.to_vec();
+    b[0] -= gamma;
+    b[n - 1] -= alpha * beta / gamma;
+    thomas(lo, &b, up, r)?;
+    let mut z = alloc::vec![0.0; n];
+    z[0] = gamma;
+    z[n - 1] = alpha;
+    thomas(lo, &b, up, &mut z)?;
+    let den = 1.0 + z[0] + beta * z[n - 1] / gamma;
+    if den == 0.0 || !den.is_finite() {
+        return Err(singular);
+    }
+    let f = (r[0] + r[n - 1] * (beta / gamma)) / den;
+    for q in 0..n {
+        r[q] -= f * z[q];
+    }
+    if r.iter().all(Vector::is_finite_vec) {
+        Ok(())
+    } else {
+        Err(singular)
+    }
+}
+
+/// The Thomas algorithm for `lo_k y_{k−1} + di_k y_k + up_k y_{k+1} = r_k`.
+fn thomas<T>(lo: &[f64], di: &[f64], up: &[f64], r: &mut [T]) -> Result<()>
+where
+    T: Copy
+        + core::ops::Sub<Output = T>
+        + core::ops::Mul<f64, Output = T>
+        + core::ops::Div<f64, Output = T>,
+{
+    let n = di.len();
+    let mut c = alloc::vec![0.0; n];
+    let mut d = di[0];
+    if d == 0.0 {
+        return Err(Error::Singular {
+            what: "periodic interpolation",
+        });
+    }
+    c[0] = up[0] / d;
+    r[0] = r[0] / d;
+    for k in 1..n {
+        d = di[k] - lo[k] * c[k - 1];
+        if d == 0.0 {
+            return Err(Error::Singular {
+                what: "periodic interpolation",
+            });
+        }
+        c[k] = up[k] / d;
+        let prev = r[k - 1];
+        r[k] = (r[k] - prev * lo[k]) / d;
+    }
+    for k in (0..n - 1).rev() {
+        let next = r[k + 1];
+        r[k] = r[k] - next * c[k];
+    }
+    Ok(())
+}
+
+/// Least-squares approximation with given knots (lecture §4.6.3, eq. 4.17):
+/// minimizes `Σ w_k ‖F(x_k) − c_k‖²` through the banded normal equations
+/// `AᵀWA d = AᵀW c`. The solution is unique exactly when the columns of
+/// `A` are independent; a rank-deficient system is an error. O(N n² + m n²).
+///
+/// ```
+/// use casteljau::{KnotVector, curve::bspline::fit_least_squares};
+/// let x: Vec<f64> = (0..50).map(|i| i as f64 / 49.0).collect();
+/// let y: Vec<f64> = x.iter().map(|u| u * u * u - u).collect();
+/// let t = KnotVector::clamped(6, 3, 0.0, 1.0)?;
+/// let s = fit_least_squares(&y, &x, None, t)?;
+/// assert!((s.eval(0.3) - (0.027 - 0.3)).abs() < 1e-13); // cubics are reproduced
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::LengthMismatch`]; [`Error::NonFinite`]; [`Error::ParameterOutOfRange`]
+/// for parameters outside the domain or negative weights;
+/// [`Error::Singular`] for a rank-deficient system.
+pub fn fit_least_squares<V: Vector>(
+    points: &[V],
+    params: &[f64],
+    weights: Option<&[f64]>,
+    knots: KnotVector,
+) -> Result<BSplineCurve<V>> {
+    check_data(points, params)?;
+    if let Some(w) = weights {
+        if w.len() != points.len() {
+            return Err(Error::LengthMismatch {
+                what: "weights",
+                expected: points.len(),
+                got: w.len(),
+            });
+        }
+        check_scalars("weights", w)?;
+        if let Some(&bad) = w.iter().find(|v| **v < 0.0) {
+            return Err(Error::ParameterOutOfRange {
+                what: "weight",
+                value: bad,
+            });
+        }
+    }
+    let n = knots.degree();
+    let m = knots.control_count();
+    let mut ata = Banded::new(m, n, n)?;
+    let mut atb = alloc::vec![V::zero(); m];
+    let mut row = alloc::vec![0.0; n + 1];
+    for (k, (&x, c)) in params.iter().zip(points).enumerate() {
+        let j = knots.basis(x, &mut row)?;
+        let w = weights.map_or(1.0, |w| w[k]);
+        for r in 0..=n {
+            atb[j - n + r] += *c * (w * row[r]);
+            for s in 0..=n {
+                ata.add(j - n + r, j - n + s, w * row[r] * row[s]);
+            }
+        }
+    }
+    ata.solve(&mut atb).map_err(|e| match e {
+        Error::Singular { .. } => Error::Singular {
+            what: "least squares: the data do not determine every control point",
+        },
+        e => e,
+    })?;
+    BSplineCurve::new(knots, atb)
+}
+
+/// The result of [`fit_to_tolerance`]: the curve and its largest residual.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fit<V: Vector> {
+    /// The fitted curve.
+    pub curve: BSplineCurve<V>,
+    /// `max_k ‖F(x_k) − c_k‖`.
+    pub max_residual: f64,
+}
+
+/// Least-squares fitting to a tolerance (lecture §4.6.3 with knot
+/// insertion, §4.5.3): starting from a single Bézier piece of degree `n`,
+/// a knot is inserted in the middle of the span holding the worst data
+/// point until every residual is at most `tol`.
+///
+/// ```
+/// use casteljau::curve::bspline::fit_to_tolerance;
+/// let x: Vec<f64> = (0..200).map(|i| i as f64 / 199.0).collect();
+/// let y: Vec<f64> = x.iter().map(|u| (6.0 * u).sin()).collect();
+/// let f = fit_to_tolerance(&y, &x, 3, 1e-6)?;
+/// assert!(f.max_residual <= 1e-6);
+/// assert!(f.curve.points().len() < 40);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// As [`fit_least_squares`]; [`Error::InvalidTolerance`];
+/// [`Error::ToleranceNotMet`] when no further knot can be placed (every
+/// span is down to its data) before the tolerance is met.
+pub fn fit_to_tolerance<V: Vector>(
+    points: &[V],
+    params: &[f64],
+    degree: usize,
+    tol: f64,
+) -> Result<Fit<V>> {
+    if !(tol >= 0.0 && tol.is_finite()) {
+        return Err(Error::InvalidTolerance { value: tol });
+    }
+    check_data(points, params)?;
+    check_params(params, degree)?;
+    let (a, b) = (params[0], params[params.len() - 1]);
+    let mut interior: Vec<f64> = Vec::new();
+    loop {
+        let knots = KnotVector::clamped_with_interior(&interior, degree, a, b)?;
+        let curve = fit_least_squares(points, params, None, knots)?;
+        let (worst, max_residual) = params
+            .iter()
+            .zip(points)
+            .enumerate()
+            .map(|(k, (&x, c))| (k, (curve.eval(x) - *c).norm()))
+            .fold(
+                (0, 0.0f64),
+                |best, cur| if cur.1 > best.1 { cur } else { best },
+            );
+        if max_residual <= tol {
+            return Ok(Fit {
+                curve,
+                max_residual,
+            });
+        }
+        // Split the span of the worst point at its middle, if the data can carry it.
+        let t = curve.knots().knots();
+        let j = curve.knots().span_clamped(params[worst]);
+        let mid = 0.5 * (t[j] + t[j + 1]);
+        let mut candidate = interior.clone();
+        candidate.insert(candidate.partition_point(|&v| v < mid), mid);
+        let ok = KnotVector::clamped_with_interior(&candidate, degree, a, b)
+            .ok()
+            .filter(|k| k.control_count() <= points.len())
+            .is_some_and(|k| fit_least_squares(points, params, None, k).is_ok());
+        if !ok {
+            return Err(Error::ToleranceNotMet {
+                achieved: max_residual,
+            });
+        }
+        interior = candidate;
+    }
+}
+
+fn check_data<V: Vector>(points: &[V], params: &[f64]) -> Result<()> {
+    if points.len() != params.len() {
+        return Err(Error::LengthMismatch {
+            what: "data parameters",
+            expected: points.len(),
+            got: params.len(),
+        });
+    }
+    if points.is_empty() {
+        return Err(Error::Empty {
+            what: "data points",
+        });
+    }
+    check_finite("data points", points)?;
+    check_scalars("data parameters", params)
+}
