@@ -203,12 +203,17 @@ impl KnotVector {
         if k > self.degree() || i + k + 1 >= t.len() || !u.is_finite() {
             return 0.0;
         }
-        let last = self.span_clamped(self.domain().end());
+        // At the right end of the domain only the last non-empty span counts.
+        let at_end = u == self.domain().end();
+        let last = self.span_clamped(u);
         let mut v: Vec<f64> = (i..=i + k)
             .map(|q| {
-                let inside = t[q] <= u && u < t[q + 1];
-                let at_end = u == self.domain().end() && q == last;
-                if inside || at_end { 1.0 } else { 0.0 }
+                let on = if at_end {
+                    q == last
+                } else {
+                    t[q] <= u && u < t[q + 1]
+                };
+                if on { 1.0 } else { 0.0 }
             })
             .collect();
         for level in 1..=k {
