@@ -311,9 +311,10 @@ impl<V: Vector> BSplineCurve<V> {
         Ok(KnotRemoval { curve, error })
     }
 
-    /// Degree elevation: the same curve as a spline of degree `n + 1`, each
-    /// distinct knot one more time (so every join keeps its continuity
-    /// `C^{n−μ}`, lecture Thm. 4.3). The new control points are blossom
+    /// Degree elevation: the same curve as a spline of degree `n + 1` over
+    /// the same domain, each distinct knot of the domain one more time (so
+    /// every join keeps its continuity `C^{n−μ}`, lecture Thm. 4.3; beyond
+    /// the domain one knot is added at each end). The new control points are blossom
     /// values `d̄_l = f̄(t̄_{l+1}, …, t̄_{l+n+1})` of the elevated blossom
     /// `f̄(u_1..u_{n+1}) = 1/(n+1) Σ_k f(u_1..û_k..u_{n+1})` (lecture eq. 3.9,
     /// applied piecewise with Thm. 4.2). O(m n³).
@@ -331,9 +332,26 @@ impl<V: Vector> BSplineCurve<V> {
     /// [`Error::NumericOverflow`] on overflow.
     pub fn elevate(&self) -> Result<Self> {
         let n = self.degree();
-        let mut nt = Vec::new();
+        let dom = self.domain();
+        let tt = self.knots().knots();
+        // Knots inside the domain (all copies of t_n and t_m included) gain one
+        // copy each; outside it one more knot is needed on each side, taken as a
+        // second copy of the outermost knot if there are exterior knots at all.
+        let mut nt = Vec::with_capacity(tt.len() + tt.len() / 2 + 2);
+        let below: Vec<f64> = tt.iter().copied().filter(|&v| v < dom.start()).collect();
+        let above: Vec<f64> = tt.iter().copied().filter(|&v| v > dom.end()).collect();
+        if let Some(&first) = below.first() {
+            nt.push(first);
+        }
+        nt.extend_from_slice(&below);
         for (v, mult) in self.knots().distinct() {
-            nt.extend(core::iter::repeat_n(v, mult + 1));
+            if dom.contains(v) {
+                nt.extend(core::iter::repeat_n(v, mult + 1));
+            }
+        }
+        nt.extend_from_slice(&above);
+        if let Some(&last) = above.last() {
+            nt.push(last);
         }
         let kv = KnotVector::new(nt, n + 1)?;
         let t = kv.knots();

@@ -39,9 +39,12 @@ impl<V: Vector> BSplineCurve<V> {
         let m = self.points().len();
         let halve = |side: &[f64]| -> Vec<f64> {
             // side runs away from the domain: side[0] is the domain end.
+            // (Equal neighbours get no midpoint: that would raise a multiplicity.)
             let mut out = alloc::vec![side[0]];
             for w in side.windows(2) {
-                out.push(0.5 * (w[0] + w[1]));
+                if w[0] != w[1] {
+                    out.push(0.5 * (w[0] + w[1]));
+                }
                 out.push(w[1]);
             }
             out
