@@ -95,7 +95,7 @@ proptest! {
         let mut out = [DVec2::ZERO];
         c.eval_many(&[u], &mut out).unwrap();
         prop_assert!((out[0] - p).length() <= 1e-12 * (1.0 + p.length()));
-        prop_assert_eq!(c.de_boor(u).unwrap().point(), p);
+        prop_assert!((c.de_boor(u).unwrap().point() - p).length() <= 1e-12 * (1.0 + p.length()));
     }
 
     #[test]

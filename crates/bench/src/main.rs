@@ -13,8 +13,9 @@ mod peer;
 use std::hint::black_box;
 use std::time::Instant;
 
+use casteljau::curve::bspline::{CubicEnds, interpolate_cubic};
 use casteljau::glam::{DVec2, DVec3};
-use casteljau::{BezierCurve, Vector};
+use casteljau::{BSplineCurve, BezierCurve, KnotVector, Vector};
 use serde_json::{Value, json};
 
 /// A small deterministic generator (SplitMix64) for benchmark data.
@@ -129,6 +130,97 @@ fn bezier_eval<V: Vector>(
     })
 }
 
+/// B-spline batch evaluation against `scipy.interpolate.BSpline.__call__`.
+fn bspline_eval(
+    name: &'static str,
+    python: &std::path::Path,
+    curve: &BSplineCurve<DVec3>,
+    params: &[f64],
+) -> Result<Measure, String> {
+    let file = peer::write_params(name, params)?;
+    let repeats = 10;
+    let answer = peer::call(
+        python,
+        "scipy_peer.py",
+        &json!({"task": "bspline_eval", "degree": curve.degree(), "knots": curve.knots().knots(),
+                "coeffs": nodes_json(curve.points()), "params_file": file,
+                "count": params.len(), "repeats": repeats}),
+    )?;
+    let mut out = vec![DVec3::ZERO; params.len()];
+    let ours_s = best_of(repeats, || {
+        curve.eval_many(black_box(params), &mut out).ok();
+        black_box(&out);
+    });
+    finish(name, answer, params.len(), ours_s, checksum(&out))
+}
+
+/// Global cubic interpolation (not-a-knot) against `make_interp_spline`.
+fn interp_cubic(
+    name: &'static str,
+    python: &std::path::Path,
+    count: usize,
+) -> Result<Measure, String> {
+    let mut rng = Rng(7);
+    let mut x = Vec::with_capacity(count);
+    let mut acc = 0.0;
+    for _ in 0..count {
+        acc += 0.1 + rng.next_f64();
+        x.push(acc);
+    }
+    let y: Vec<DVec3> = random_points(&mut rng, count);
+    let mut file_data = x.clone();
+    file_data.extend(y.iter().flat_map(|p| [p.x, p.y, p.z]));
+    let file = peer::write_params(name, &file_data)?;
+    let repeats = 5;
+    let answer = peer::call(
+        python,
+        "scipy_peer.py",
+        &json!({"task": "interp_cubic", "dim": 3, "params_file": file, "count": count, "repeats": repeats}),
+    )?;
+    let mut sum = 0.0;
+    let ours_s = best_of(repeats, || {
+        let s = interpolate_cubic(black_box(&y), &x, CubicEnds::NotAKnot).expect("valid data");
+        sum = checksum(s.points());
+    });
+    finish(name, answer, count, ours_s, sum)
+}
+
+/// Our single evaluations at random parameters, in points per second (no peer:
+/// a Python call per point measures the interpreter, not the algorithm).
+fn single_eval_rate(curve: &BSplineCurve<DVec3>, params: &[f64]) -> f64 {
+    let s = best_of(10, || {
+        let mut acc = DVec3::ZERO;
+        for &u in params {
+            acc += curve.eval(black_box(u));
+        }
+        black_box(acc);
+    });
+    params.len() as f64 / s
+}
+
+fn finish(
+    name: &'static str,
+    answer: Value,
+    count: usize,
+    ours_s: f64,
+    ours_sum: f64,
+) -> Result<Measure, String> {
+    let peer_s = answer["best_seconds"].as_f64().ok_or("no best_seconds")?;
+    let peer_sum = answer["checksum"].as_f64().ok_or("no checksum")?;
+    Ok(Measure {
+        name,
+        ours_per_s: count as f64 / ours_s,
+        peer_per_s: count as f64 / peer_s,
+        peer: format!(
+            "{} {} (numpy {})",
+            answer["peer"].as_str().unwrap_or("?"),
+            answer["version"].as_str().unwrap_or("?"),
+            answer["numpy"].as_str().unwrap_or("?")
+        ),
+        agree: (ours_sum - peer_sum).abs() <= 1e-9 * ours_sum.abs().max(1.0),
+    })
+}
+
 fn random_points<V: Vector>(rng: &mut Rng, n: usize) -> Vec<V> {
     (0..n)
         .map(|_| {
@@ -146,6 +238,13 @@ fn main() {
     let cubic2 = BezierCurve::new(random_points::<DVec2>(&mut rng, 4)).expect("finite data");
     let cubic3 = BezierCurve::new(random_points::<DVec3>(&mut rng, 4)).expect("finite data");
     let deg7 = BezierCurve::new(random_points::<DVec3>(&mut rng, 8)).expect("finite data");
+    let spline60 = BSplineCurve::new(
+        KnotVector::clamped(60, 3, 0.0, 1.0).expect("valid knots"),
+        random_points::<DVec3>(&mut rng, 60),
+    )
+    .expect("finite data");
+    let mut sorted = many.clone();
+    sorted.sort_by(f64::total_cmp);
 
     type Job<'a> = Box<dyn Fn(&std::path::Path) -> Result<Measure, String> + 'a>;
     let jobs: Vec<(&str, Job<'_>)> = vec![
@@ -165,9 +264,22 @@ fn main() {
             "bezier_eval_single_cubic_2d",
             Box::new(|py| bezier_eval("bezier_eval_single_cubic_2d", py, &cubic2, &few, true)),
         ),
+        (
+            "bspline_eval_many_cubic_3d_60",
+            Box::new(|py| bspline_eval("bspline_eval_many_cubic_3d_60", py, &spline60, &sorted)),
+        ),
+        (
+            "bspline_interp_cubic_10000",
+            Box::new(|py| interp_cubic("bspline_interp_cubic_10000", py, 10_000)),
+        ),
+        (
+            "bspline_interp_cubic_100000",
+            Box::new(|py| interp_cubic("bspline_interp_cubic_100000", py, 100_000)),
+        ),
     ];
     let selected: Vec<_> = jobs.iter().filter(|(n, _)| n.contains(&filter)).collect();
-    if selected.is_empty() {
+    let single = "bspline_eval_single_cubic_3d_60".contains(&filter);
+    if selected.is_empty() && !single {
         eprintln!("no measure matches {filter:?}");
         std::process::exit(2);
     }
@@ -199,6 +311,13 @@ fn main() {
                 failed = true;
             }
         }
+    }
+    if single {
+        let rate = single_eval_rate(&spline60, &many);
+        println!(
+            "bspline_eval_single_cubic_3d_60 ours={rate:.4e}/s ({:.1} ns per random parameter)",
+            1e9 / rate
+        );
     }
     for p in peers {
         println!("peer: {p}");

@@ -246,49 +246,14 @@ impl<V: Vector> BezierCurve<V> {
                 }
             }
             4 => {
-                // The cubic Bernstein sum with the basis written out (chapter eq. 6.7).
-                let [p0, p1, p2, p3] = [
-                    self.points[0],
-                    self.points[1],
-                    self.points[2],
-                    self.points[3],
-                ];
                 for (o, &u) in out.iter_mut().zip(params) {
-                    let x = (u - s) / h;
-                    let y = 1.0 - x;
-                    let (x2, y2) = (x * x, y * y);
-                    *o = p0 * (y2 * y) + p1 * (3.0 * x * y2) + p2 * (3.0 * x2 * y) + p3 * (x2 * x);
+                    *o = cubic_bernstein(&self.points, (u - s) / h);
                 }
             }
             _ => {
-                // Horner in Bernstein form (the Volk-Schumaker scheme): with
-                // y = 1 − x, F = y^n Σ C(n,i) b_i (x/y)^i for x < 1/2 and
-                // F = x^n Σ C(n,i) b_i (y/x)^(n−i) otherwise, so |ratio| ≤ 1. O(n) per point.
-                let n = self.points.len() - 1;
-                let scaled: Vec<V> = self
-                    .points
-                    .iter()
-                    .enumerate()
-                    .map(|(i, p)| *p * crate::poly::binomial(n, i))
-                    .collect();
+                let scaled = binomial_scaled(&self.points);
                 for (o, &u) in out.iter_mut().zip(params) {
-                    let x = (u - s) / h;
-                    let y = 1.0 - x;
-                    *o = if x < 0.5 {
-                        let r = x / y;
-                        let mut acc = scaled[n];
-                        for p in scaled[..n].iter().rev() {
-                            acc = acc * r + *p;
-                        }
-                        acc * crate::math::powi(y, n)
-                    } else {
-                        let r = y / x;
-                        let mut acc = scaled[0];
-                        for p in &scaled[1..] {
-                            acc = acc * r + *p;
-                        }
-                        acc * crate::math::powi(x, n)
-                    };
+                    *o = bernstein_horner(&scaled, (u - s) / h);
                 }
             }
         }
@@ -430,6 +395,50 @@ fn gcd(mut a: u128, mut b: u128) -> u128 {
         (a, b) = (b, a % b);
     }
     a
+}
+
+/// The cubic Bernstein sum with the basis written out (chapter eq. 6.7):
+/// `p` holds four points, `x` is the local parameter.
+#[inline]
+pub(crate) fn cubic_bernstein<V: Vector>(p: &[V], x: f64) -> V {
+    let y = 1.0 - x;
+    let (x2, y2) = (x * x, y * y);
+    p[0] * (y2 * y) + p[1] * (3.0 * x * y2) + p[2] * (3.0 * x2 * y) + p[3] * (x2 * x)
+}
+
+/// `C(n, i) b_i` for [`bernstein_horner`].
+pub(crate) fn binomial_scaled<V: Vector>(points: &[V]) -> Vec<V> {
+    let n = points.len() - 1;
+    points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| *p * crate::poly::binomial(n, i))
+        .collect()
+}
+
+/// Horner's scheme in Bernstein form (the Volk-Schumaker scheme) on the
+/// binomially scaled points: with `y = 1 − x`, `F = y^n Σ C(n,i) b_i (x/y)^i`
+/// for `x < 1/2` and `F = x^n Σ C(n,i) b_i (y/x)^(n−i)` otherwise, so the
+/// ratio never exceeds 1 in magnitude. O(n).
+#[inline]
+pub(crate) fn bernstein_horner<V: Vector>(scaled: &[V], x: f64) -> V {
+    let n = scaled.len() - 1;
+    let y = 1.0 - x;
+    if x < 0.5 {
+        let r = x / y;
+        let mut acc = scaled[n];
+        for p in scaled[..n].iter().rev() {
+            acc = acc * r + *p;
+        }
+        acc * crate::math::powi(y, n)
+    } else {
+        let r = y / x;
+        let mut acc = scaled[0];
+        for p in &scaled[1..] {
+            acc = acc * r + *p;
+        }
+        acc * crate::math::powi(x, n)
+    }
 }
 
 #[inline]

@@ -25,7 +25,7 @@ use crate::vector::{Vector, check_finite};
 
 mod degree;
 mod deriv;
-mod eval;
+pub(crate) mod eval;
 mod flatten;
 mod function;
 mod hull;

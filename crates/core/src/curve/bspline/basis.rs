@@ -143,9 +143,14 @@ impl KnotVector {
             });
         }
         let j = self.span(u)?;
-        let mut left = alloc::vec![0.0; n + 1];
-        let mut right = alloc::vec![0.0; n + 1];
-        basis_on_span(self.knots(), n, j, u, out, &mut left, &mut right);
+        if n < 16 {
+            let (mut left, mut right) = ([0.0; 16], [0.0; 16]);
+            basis_on_span(self.knots(), n, j, u, out, &mut left, &mut right);
+        } else {
+            let mut left = alloc::vec![0.0; n + 1];
+            let mut right = alloc::vec![0.0; n + 1];
+            basis_on_span(self.knots(), n, j, u, out, &mut left, &mut right);
+        }
         Ok(j)
     }
 

@@ -4,7 +4,7 @@
 
 use alloc::vec::Vec;
 
-use super::basis::{basis_derivs_on_span, basis_on_span};
+use super::basis::basis_derivs_on_span;
 use super::knots::KnotVector;
 use crate::error::{Error, Result};
 use crate::interval::Interval;
@@ -43,6 +43,9 @@ use crate::vector::{Vector, check_finite, check_scalar, check_scalars};
 pub struct BSplineCurve<V: Vector> {
     knots: KnotVector,
     points: Vec<V>,
+    /// Every piece in Bézier form (derived from knots and points; kept in step
+    /// by every edit), so that evaluation needs no division but one.
+    pieces: PieceTable<V>,
 }
 
 /// The serialized form of a [`BSplineCurve`].
@@ -131,13 +134,22 @@ impl<V: Vector> BSplineCurve<V> {
             });
         }
         check_finite("de Boor points", &points)?;
-        Ok(BSplineCurve { knots, points })
+        Ok(Self::from_parts(knots, points))
     }
 
     /// A curve from parts known to be valid.
     pub(crate) fn from_parts(knots: KnotVector, points: Vec<V>) -> Self {
         debug_assert_eq!(points.len(), knots.control_count());
-        BSplineCurve { knots, points }
+        let mut c = BSplineCurve {
+            knots,
+            points,
+            pieces: PieceTable {
+                points: Vec::new(),
+                len: Vec::new(),
+            },
+        };
+        c.build_pieces();
+        c
     }
 
     /// The clamped curve of degree `n` over `[0, 1]` with uniform interior
@@ -185,13 +197,25 @@ impl<V: Vector> BSplineCurve<V> {
         }
         check_finite("de Boor point", core::slice::from_ref(&p))?;
         self.points[i] = p;
+        // Only the pieces of spans i..=i+n depend on d_i.
+        let n = self.degree();
+        let first = i.max(n);
+        let last = (i + n).min(self.points.len() - 1);
+        let mut lattice = Vec::with_capacity((n + 1) * (n + 1));
+        for j in first..=last {
+            self.fill_piece(j, &mut lattice);
+        }
         Ok(())
     }
 
-    /// `F(u)` by de Boor's algorithm (lecture Algorithm 4.1): O(log m) span
-    /// search and O(n²) affine steps, no allocation below degree 16. Outside
-    /// the domain the first or last polynomial piece is extrapolated; a NaN
-    /// gives NaN.
+    /// `F(u)`: the span from the knot vector's lookup table (O(1) on
+    /// average), then the piece in Bézier form, kept by the curve and built
+    /// from the polar form (lecture Thm. 4.2, §4.5.2), by the Bernstein sum
+    /// (cubics) or Horner's scheme in Bernstein form: O(n), one division, no
+    /// allocation. It agrees with de Boor's algorithm
+    /// ([`BSplineCurve::de_boor`], lecture Algorithm 4.1) to rounding.
+    /// Outside the domain the first or last polynomial piece is
+    /// extrapolated; a NaN gives NaN.
     #[inline]
     pub fn eval(&self, u: f64) -> V {
         let j = self.knots.span_clamped(u);
@@ -230,12 +254,18 @@ impl<V: Vector> BSplineCurve<V> {
     #[inline]
     pub(crate) fn eval_on_span(&self, j: usize, u: f64) -> V {
         let n = self.degree();
-        let t = self.knots.knots();
-        let local = &self.points[j - n..=j];
-        crate::curve::bezier::with_scratch(local, |w| {
-            de_boor_in_place(t, n, j, u, w);
-            w[n]
-        })
+        if n == 0 {
+            return self.points[j];
+        }
+        let w = n + 1;
+        let k = j - n;
+        let x = (u - self.knots.knots()[j]) / self.pieces.len[k];
+        let p = &self.pieces.points[k * w..(k + 1) * w];
+        match n {
+            1 => V::lerp(p[0], p[1], x),
+            3 => crate::curve::bezier::eval::cubic_bernstein(p, x),
+            _ => crate::curve::bezier::eval::bernstein_horner(p, x),
+        }
     }
 
     /// The whole de Boor scheme at `u` (for drawing the construction),
@@ -299,9 +329,9 @@ impl<V: Vector> BSplineCurve<V> {
     /// Evaluates at every parameter into `out` with span caching: the span
     /// of the previous parameter is tried first, then its successor, before
     /// a binary search, so sorted parameters cost O(1) per span lookup.
-    /// Cubics evaluate the basis functions in closed form per span; other
-    /// degrees run de Boor in a stack buffer. No allocation for degree < 16.
-    /// Outside the domain the end pieces are extrapolated.
+    /// Each point is evaluated on its piece's Bézier form, as in
+    /// [`BSplineCurve::eval`]: O(n) per point, no allocation. Outside the
+    /// domain the end pieces are extrapolated.
     ///
     /// ```
     /// use casteljau::BSplineCurve;
@@ -326,18 +356,25 @@ impl<V: Vector> BSplineCurve<V> {
             });
         }
         check_scalars("parameters", params)?;
-        let n = self.degree();
-        let t = self.knots.knots();
         let mut cache = SpanCache::new(&self.knots);
+        let n = self.degree();
         if n == 3 {
-            let mut left = [0.0; 4];
-            let mut right = [0.0; 4];
-            let mut b = [0.0; 4];
-            for (o, &u) in out.iter_mut().zip(params) {
+            // Runs of parameters in one span reuse its piece (kept in registers).
+            let t = self.knots.knots();
+            let mut i = 0;
+            while i < params.len() {
+                let u = params[i];
                 let j = cache.find(u);
-                basis_on_span(t, 3, j, u, &mut b, &mut left, &mut right);
-                let d = &self.points[j - 3..=j];
-                *o = d[0] * b[0] + d[1] * b[1] + d[2] * b[2] + d[3] * b[3];
+                out[i] = self.eval_on_span(j, u);
+                i += 1;
+                let (lo, hi) = (t[j], t[j + 1]);
+                let h = self.pieces.len[j - 3];
+                let p = &self.pieces.points[(j - 3) * 4..(j - 2) * 4];
+                let p = [p[0], p[1], p[2], p[3]];
+                while i < params.len() && lo <= params[i] && params[i] < hi {
+                    out[i] = crate::curve::bezier::eval::cubic_bernstein(&p, (params[i] - lo) / h);
+                    i += 1;
+                }
             }
         } else {
             for (o, &u) in out.iter_mut().zip(params) {
@@ -474,29 +511,130 @@ impl<V: Vector> BSplineCurve<V> {
     pub(crate) fn blossom_on_span(&self, j: usize, args: &[f64]) -> V {
         let n = self.degree();
         let t = self.knots.knots();
-        let mut w: Vec<V> = self.points[j - n..=j].to_vec();
-        for k in 1..=n {
-            let u = args[k - 1];
-            for i in (j - n + k..=j).rev() {
-                let q = i - (j - n);
-                let a = (u - t[i]) / (t[i + n + 1 - k] - t[i]);
-                w[q] = V::lerp(w[q - 1], w[q], a);
+        crate::curve::bezier::with_scratch(&self.points[j - n..=j], |w| {
+            for k in 1..=n {
+                let u = args[k - 1];
+                for i in (j - n + k..=j).rev() {
+                    let q = i - (j - n);
+                    let a = (u - t[i]) / (t[i + n + 1 - k] - t[i]);
+                    w[q] = V::lerp(w[q - 1], w[q], a);
+                }
             }
-        }
-        w[n]
+            w[n]
+        })
     }
 }
 
-/// de Boor in place on the `n + 1` points of span `j`: after the call
-/// `w[n] = F(u)` (lecture eq. 4.12, with the levels overwriting from the right).
-#[inline]
-pub(crate) fn de_boor_in_place<V: Vector>(t: &[f64], n: usize, j: usize, u: f64, w: &mut [V]) {
-    for k in 1..=n {
-        for i in (j - n + k..=j).rev() {
-            let q = i + n - j;
-            let a = (u - t[i]) / (t[i + n + 1 - k] - t[i]);
-            w[q] = V::lerp(w[q - 1], w[q], a);
+/// Every span's Bézier points (binomially scaled for degrees other than 1
+/// and 3) and the span length `t_{j+1} − t_j`; empty spans hold zeros and
+/// length 1 (they are never evaluated).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct PieceTable<V: Vector> {
+    pub(crate) points: Vec<V>,
+    pub(crate) len: Vec<f64>,
+}
+
+impl<V: Vector> BSplineCurve<V> {
+    /// Builds the Bézier form of every piece.
+    fn build_pieces(&mut self) {
+        let n = self.degree();
+        let spans = self.points.len() - n;
+        self.pieces.points = if n == 0 {
+            Vec::new()
+        } else {
+            alloc::vec![V::zero(); spans * (n + 1)]
+        };
+        self.pieces.len = alloc::vec![1.0; spans];
+        let mut lattice = Vec::with_capacity((n + 1) * (n + 1));
+        for j in n..self.points.len() {
+            self.fill_piece(j, &mut lattice);
         }
+    }
+
+    /// The Bézier points `b_r = f_j(t_j^(n−r), t_{j+1}^r)` of span `j`
+    /// (lecture §4.5.2, method 2), scaled by `C(n, r)` for Horner's scheme in
+    /// Bernstein form where that is the evaluator. The blossoms share their
+    /// prefixes: level `k` of the lattice holds, for each count `r` of
+    /// arguments `t_{j+1}` among the first `k`, the `n + 1 − k` points of the
+    /// de Boor step, so a cubic piece costs 16 affine steps and 6 divisions.
+    fn fill_piece(&mut self, j: usize, lattice: &mut Vec<V>) {
+        let n = self.degree();
+        if n == 0 {
+            return;
+        }
+        let t = self.knots.knots();
+        let (a, b) = (t[j], t[j + 1]);
+        let k0 = j - n;
+        let w = n + 1;
+        if !(a < b) {
+            for r in 0..=n {
+                self.pieces.points[k0 * w + r] = V::zero();
+            }
+            self.pieces.len[k0] = 1.0;
+            return;
+        }
+        if n == 3 {
+            // The cubic lattice written out (the same blossoms, 6 affine steps):
+            // b1 = f(a,a,b), b2 = f(a,b,b) on d_{j−2} d_{j−1}; P = f(t_{j−1},a,a) on
+            // d_{j−3} d_{j−2}; R = f(b,b,t_{j+2}) on d_{j−1} d_j; then b0, b3.
+            let d = &self.points[k0..=j];
+            let (tm2, tm1, tp2, tp3) = (t[j - 2], t[j - 1], t[j + 2], t[j + 3]);
+            let aff =
+                |p: V, q: V, lo: f64, hi: f64, u: f64| (p * (hi - u) + q * (u - lo)) / (hi - lo);
+            let b1 = aff(d[1], d[2], tm1, tp2, a);
+            let b2 = aff(d[1], d[2], tm1, tp2, b);
+            let pp = aff(d[0], d[1], tm2, b, a);
+            let rr = aff(d[2], d[3], a, tp3, b);
+            let b0 = aff(pp, b1, tm1, b, a);
+            let b3 = aff(b2, rr, a, tp2, b);
+            let out = &mut self.pieces.points[k0 * w..(k0 + 1) * w];
+            out.copy_from_slice(&[b0, b1, b2, b3]);
+            self.pieces.len[k0] = b - a;
+            return;
+        }
+        // lattice[r][q]: state r (r arguments equal to b), point q of the level.
+        lattice.clear();
+        lattice.extend_from_slice(&self.points[k0..=j]);
+        for _ in 1..w {
+            lattice.extend(core::iter::repeat_n(V::zero(), w));
+        }
+        let mut alpha_a = [0.0f64; 16];
+        let mut alpha_b = [0.0f64; 16];
+        for k in 1..=n {
+            // The ratios of this level for the arguments a and b (they do not
+            // depend on the state): one division per point of the level.
+            for i in j - n + k..=j {
+                let q = i - k0;
+                let inv = 1.0 / (t[i + n + 1 - k] - t[i]);
+                if q < 16 {
+                    alpha_a[q] = (a - t[i]) * inv;
+                    alpha_b[q] = (b - t[i]) * inv;
+                }
+            }
+            // States r = k down to 0 (so that state k−1 is still level k−1 when state k reads it).
+            for r in (0..=k).rev() {
+                let src = if r == k { k - 1 } else { r };
+                for q in (k..=n).rev() {
+                    let al = if q < 16 {
+                        if r == k { alpha_b[q] } else { alpha_a[q] }
+                    } else {
+                        let i = k0 + q;
+                        let u = if r == k { b } else { a };
+                        (u - t[i]) / (t[i + n + 1 - k] - t[i])
+                    };
+                    let (p0, p1) = (lattice[src * w + q - 1], lattice[src * w + q]);
+                    lattice[r * w + q] = V::lerp(p0, p1, al);
+                }
+            }
+        }
+        for r in 0..=n {
+            let mut p = lattice[r * w + n];
+            if n != 1 && n != 3 {
+                p = p * crate::poly::binomial(n, r);
+            }
+            self.pieces.points[k0 * w + r] = p;
+        }
+        self.pieces.len[k0] = b - a;
     }
 }
 

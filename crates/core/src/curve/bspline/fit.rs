@@ -7,7 +7,7 @@ use alloc::vec::Vec;
 use super::basis::{basis_derivs_on_span, basis_on_span};
 use super::curve::BSplineCurve;
 use super::knots::KnotVector;
-use super::parametrize::{check_params, check_schoenberg_whitney, knots_by_averaging};
+use super::parametrize::{check_params, knots_by_averaging};
 use crate::error::{Error, Result};
 use crate::linalg::Banded;
 use crate::vector::{Vector, check_finite, check_scalars};
@@ -71,13 +71,25 @@ pub fn interpolate<V: Vector>(
         }
         None => knots_by_averaging(params, degree)?,
     };
-    check_schoenberg_whitney(&knots, params)?;
     let n = degree;
     let m = knots.control_count();
+    if params.len() != m {
+        return Err(Error::LengthMismatch {
+            what: "data parameters",
+            expected: m,
+            got: params.len(),
+        });
+    }
     let mut a = Banded::new(m, n, n)?;
     let mut row = alloc::vec![0.0; n + 1];
     for (k, &x) in params.iter().enumerate() {
-        let j = knots.basis(x, &mut row)?;
+        // The Schoenberg-Whitney condition, checked on the row itself: N_k(x_k) ≠ 0.
+        let j = knots
+            .basis(x, &mut row)
+            .map_err(|_| Error::SchoenbergWhitney { index: k })?;
+        if !(k + n >= j && k <= j && row[k + n - j] > 0.0) {
+            return Err(Error::SchoenbergWhitney { index: k });
+        }
         for (r, v) in row.iter().enumerate() {
             a.add(k, j - n + r, *v);
         }

@@ -36,6 +36,11 @@ use crate::vector::check_scalars;
 pub struct KnotVector {
     knots: Vec<f64>,
     degree: usize,
+    /// Span lookup: `buckets` equal cells over the domain, each holding the
+    /// span that contains the cell's start (derived from the knots).
+    lookup: Vec<u32>,
+    /// `buckets / (t_m − t_n)`.
+    scale: f64,
 }
 
 /// The serialized form of a [`KnotVector`].
@@ -115,7 +120,42 @@ impl KnotVector {
                 end: knots[m],
             });
         }
-        Ok(KnotVector { knots, degree })
+        Ok(Self::with_lookup(knots, degree))
+    }
+
+    /// Builds the span lookup table: four cells per span, each
+    /// cell holding the span containing the cell's start, so that a lookup
+    /// costs one multiplication and, on average, O(1) steps.
+    fn with_lookup(knots: Vec<f64>, degree: usize) -> Self {
+        let n = degree;
+        let m = knots.len() - n - 1;
+        let (a, b) = (knots[n], knots[m]);
+        let cells = (4 * (m - n)).clamp(1, u32::MAX as usize / 2);
+        let scale = cells as f64 / (b - a);
+        let mut lookup = Vec::with_capacity(cells);
+        let mut j = n;
+        for c in 0..cells {
+            let x = a + c as f64 / scale;
+            while j + 1 < m && knots[j + 1] <= x {
+                j += 1;
+            }
+            lookup.push(j as u32);
+        }
+        let mut kv = KnotVector {
+            knots,
+            degree,
+            lookup,
+            scale,
+        };
+        // Start cells on empty spans at the first non-empty one at or before them.
+        for c in 0..kv.lookup.len() {
+            let mut j = kv.lookup[c] as usize;
+            while j > n && kv.knots[j] == kv.knots[j + 1] {
+                j -= 1;
+            }
+            kv.lookup[c] = j as u32;
+        }
+        kv
     }
 
     /// The uniform knot vector `t_i = a + i (b − a)/(m + n)` for `m` control
@@ -256,7 +296,7 @@ impl KnotVector {
     }
 
     /// The span `j` with `t_j ≤ u < t_{j+1}` and `n ≤ j < m`; `u = t_m` gives
-    /// the last non-empty span. Binary search, O(log m).
+    /// the last non-empty span. O(1) on average (see [`KnotVector::span_clamped`]).
     ///
     /// # Errors
     /// [`Error::ParameterOutOfRange`] outside the domain (NaN included).
@@ -272,14 +312,29 @@ impl KnotVector {
     }
 
     /// The span of `u` clamped to the domain (so that values outside it
-    /// extrapolate the first or last polynomial piece). A NaN gives the first span.
+    /// extrapolate the first or last polynomial piece). A NaN gives the first
+    /// span. O(1) on average through a lookup table of four cells per span.
     #[inline]
     pub fn span_clamped(&self, u: f64) -> usize {
         let n = self.degree;
         let m = self.control_count();
         let k = &self.knots;
-        // The largest j in n..m with t_j <= u (n if there is none).
-        let mut j = n + k[n + 1..m].partition_point(|&t| t <= u);
+        // The cell of u (NaN and values before the domain give cell 0), then a
+        // short forward scan: the largest j in n..m with t_j <= u.
+        let cell = ((u - k[n]) * self.scale).max(0.0);
+        let cell = if cell < self.lookup.len() as f64 {
+            cell as usize
+        } else {
+            self.lookup.len() - 1
+        };
+        let mut j = self.lookup[cell] as usize;
+        while j > n && k[j] > u {
+            // Rounding in the cell index can land one cell late.
+            j -= 1;
+        }
+        while j + 1 < m && k[j + 1] <= u {
+            j += 1;
+        }
         // At the right end (or beyond) step back over empty spans; before the
         // start (or for NaN) step forward to the first non-empty span.
         while j > n && k[j] == k[j + 1] {
