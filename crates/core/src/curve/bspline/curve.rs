@@ -566,7 +566,7 @@ impl<V: Vector> BSplineCurve<V> {
         let (a, b) = (t[j], t[j + 1]);
         let k0 = j - n;
         let w = n + 1;
-        if !(a < b) {
+        if a >= b {
             for r in 0..=n {
                 self.pieces.points[k0 * w + r] = V::zero();
             }
