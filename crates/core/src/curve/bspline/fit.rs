@@ -239,12 +239,14 @@ fn periodic_cubic<V: Vector>(points: &[V], params: &[f64]) -> Result<BSplineCurv
     }
     // Extend the knots by repeating the spacings of the other end, step by
     // step, so that the gaps of the closed curve repeat exactly.
+    // (With fewer than four points the spacings are reused cyclically.)
+    let gaps = big_n - 1;
     let gap = |k: usize| params[k + 1] - params[k];
     let mut t = alloc::vec![0.0; big_n + 6];
     t[3..big_n + 3].copy_from_slice(params);
     for i in 0..3 {
-        t[2 - i] = t[3 - i] - gap(big_n - 2 - i);
-        t[big_n + 3 + i] = t[big_n + 2 + i] + gap(i);
+        t[2 - i] = t[3 - i] - gap(gaps - 1 - i % gaps);
+        t[big_n + 3 + i] = t[big_n + 2 + i] + gap(i % gaps);
     }
     // Distinct unknowns e_0..e_{M−1}, M = N − 1: de Boor point i is e_{i mod M}.
     let mm = big_n - 1;
@@ -431,7 +433,8 @@ pub struct Fit<V: Vector> {
 /// Least-squares fitting to a tolerance (lecture §4.6.3 with knot
 /// insertion, §4.5.3): starting from a single Bézier piece of degree `n`,
 /// a knot is inserted in the middle of the span holding the worst data
-/// point until every residual is at most `tol`.
+/// point until every residual is at most `tol`. The parameters must not
+/// decrease (repeated ones are allowed).
 ///
 /// ```
 /// use casteljau::curve::bspline::fit_to_tolerance;
@@ -445,6 +448,8 @@ pub struct Fit<V: Vector> {
 ///
 /// # Errors
 /// As [`fit_least_squares`]; [`Error::InvalidTolerance`];
+/// [`Error::InvalidDegree`] for degree 0; [`Error::DecreasingKnots`] for
+/// decreasing parameters; [`Error::InvalidInterval`] if they are all equal;
 /// [`Error::ToleranceNotMet`] when no further knot can be placed (every
 /// span is down to its data) before the tolerance is met.
 pub fn fit_to_tolerance<V: Vector>(
@@ -457,8 +462,20 @@ pub fn fit_to_tolerance<V: Vector>(
         return Err(Error::InvalidTolerance { value: tol });
     }
     check_data(points, params)?;
-    check_params(params, degree)?;
+    if degree == 0 {
+        return Err(Error::InvalidDegree {
+            degree: 0,
+            requested: 1,
+        });
+    }
+    // Repeated parameters are fine for least squares; decreasing ones are not.
+    if let Some(i) = params.windows(2).position(|w| w[1] < w[0]) {
+        return Err(Error::DecreasingKnots { index: i + 1 });
+    }
     let (a, b) = (params[0], params[params.len() - 1]);
+    if a >= b {
+        return Err(Error::InvalidInterval { start: a, end: b });
+    }
     let mut interior: Vec<f64> = Vec::new();
     loop {
         let knots = KnotVector::clamped_with_interior(&interior, degree, a, b)?;

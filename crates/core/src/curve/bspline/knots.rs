@@ -13,7 +13,8 @@ use crate::vector::check_scalars;
 /// Invariants, checked by [`KnotVector::new`]: finite knots that never
 /// decrease; at least `2n + 2` knots (so `m ≥ n + 1`); a knot value equal to
 /// the first or the last knot occurs at most `n + 1` times, any other at most
-/// `n` times (lecture L1516-L1520); the domain `[t_n, t_m]` is not empty.
+/// `n` times (lecture L1516-L1520; once for degree 0); the domain
+/// `[t_n, t_m]` is not empty.
 ///
 /// The domain is `[t_n, t_m]` (lecture L1329: the partition of unity holds
 /// there). Spans are half-open, `[t_j, t_{j+1})` (lecture L1279), except the
@@ -99,10 +100,11 @@ impl KnotVector {
                 j += 1;
             }
             let mult = j - i + 1;
+            // (Degree 0 is piecewise constant: its interior knots are simple.)
             let max = if knots[i] == first || knots[i] == last {
                 n + 1
             } else {
-                n
+                n.max(1)
             };
             if mult > max {
                 return Err(Error::MultiplicityTooHigh {
