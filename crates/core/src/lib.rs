@@ -1,8 +1,8 @@
 //! # casteljau
 //!
 //! Geometric modelling done exactly: polynomial bases and blossoms, Bézier
-//! curves and splines, and (in later modules) B-splines, NURBS, patches and
-//! meshes. Every algorithm names its source: the lecture course on
+//! curves and splines, B-spline curves, and (in later modules) NURBS,
+//! patches and meshes. Every algorithm names its source: the lecture course on
 //! geometric modelling (`lecture §n`) or the textbook chapter on Bézier
 //! methods (`chapter §6.n`).
 //!
@@ -39,6 +39,29 @@
 //! assert_eq!(left.end_point(), right.start_point());
 //! assert_eq!(higher.degree(), 4);
 //! assert!(polyline.len() > 4);
+//! # Ok::<(), casteljau::Error>(())
+//! ```
+//!
+//! **B-splines** ([`curve::bspline`]): [`KnotVector`] (validated knots, span
+//! lookup, Greville abscissae, local support), the Cox-de Boor basis with
+//! derivatives, [`BSplineCurve`] with de Boor's algorithm (its scheme on
+//! request), batch evaluation, derivatives and blossoms; Boehm insertion,
+//! refinement, removal within a tolerance, degree elevation; conversion to
+//! and from Bézier splines; uniform subdivision (Chaikin, cubic,
+//! Lane-Riesenfeld); closed curves; parametrizations, global interpolation,
+//! cubic interpolation with end conditions, least squares and fitting to a
+//! tolerance.
+//!
+//! ```
+//! use casteljau::curve::bspline::{interpolate_cubic, CubicEnds};
+//! use glam::DVec2;
+//! let x = [0.0, 1.0, 2.5, 3.0];
+//! let c = [DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 1.0), DVec2::new(4.0, 3.0)];
+//! let s = interpolate_cubic(&c, &x, CubicEnds::Natural)?;
+//! let r = s.insert_knot(1.7)?;                          // Boehm, the curve unchanged
+//! let segments = r.to_bezier_spline()?;                  // one cubic per span
+//! assert!((s.eval(2.5) - c[2]).length() < 1e-14);
+//! assert_eq!(segments.len(), 4);
 //! # Ok::<(), casteljau::Error>(())
 //! ```
 //!
