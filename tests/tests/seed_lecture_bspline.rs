@@ -191,8 +191,10 @@ fn l1676_de_boor_example() {
     let want = [0.0, 1.0 / 32.0, 15.0 / 32.0, 15.0 / 32.0, 1.0 / 32.0, 0.0];
     for i in 0..6 {
         let c = unit(&t, i);
-        assert_eq!(c.eval(1.5), want[i]);
         let s = c.de_boor(1.5).unwrap();
+        // the textbook construction is exact here; the fast path agrees to an ulp
+        assert_eq!(s.point(), want[i]);
+        assert_close(c.eval(1.5), want[i], 1e-15);
         assert_eq!(s.span(), 4);
         assert_eq!(s.alphas(1), &[0.75, 0.5, 0.25]);
         assert_eq!(s.alphas(2), &[0.75, 0.25]);
@@ -427,4 +429,37 @@ fn l2060_parametrizations_and_averaged_knots() {
     let x = [0.0, 1.0, 3.0, 4.0, 7.0, 8.0];
     let t = knots_by_averaging(&x, 3).unwrap();
     assert_all_close(&t.knots()[4..6], &[8.0 / 3.0, 14.0 / 3.0], 1e-15);
+}
+
+#[test]
+fn end_conditions_reproduce_what_they_should() {
+    // Bessel tangents are exact for quadratic data, so the C2 cubic through a
+    // parabola with them is the parabola; exact tangents reproduce cubics.
+    let x = [0.0, 0.4, 1.1, 1.5, 2.6, 3.0];
+    let q: Vec<f64> = x.iter().map(|u| 1.0 - 2.0 * u + 0.5 * u * u).collect();
+    let s = interpolate_cubic(&q, &x, CubicEnds::Bessel).unwrap();
+    let cu = |u: f64| u * u * u - u;
+    let c: Vec<f64> = x.iter().map(|&u| cu(u)).collect();
+    let t = interpolate_cubic(&c, &x, CubicEnds::Tangents(-1.0, 3.0 * 9.0 - 1.0)).unwrap();
+    let nak = interpolate_cubic(&c, &x, CubicEnds::NotAKnot).unwrap();
+    for k in 0..=30 {
+        let u = 3.0 * k as f64 / 30.0;
+        assert_close(s.eval(u), 1.0 - 2.0 * u + 0.5 * u * u, 1e-13);
+        assert_close(t.eval(u), cu(u), 1e-13);
+        assert_close(nak.eval(u), cu(u), 1e-13);
+    }
+}
+
+#[test]
+fn closed_curves() {
+    let sq = vec![v2(0.0, 0.0), v2(1.0, 0.0), v2(1.0, 1.0), v2(0.0, 1.0)];
+    for n in 1..=3 {
+        let c = BSplineCurve::periodic(sq.clone(), n).unwrap();
+        assert_eq!(c.domain(), Interval::new(0.0, 4.0).unwrap());
+        for k in 0..n {
+            assert_close(c.deriv(0.0, k), c.deriv(4.0, k), 1e-13);
+        }
+        // the symmetric square gives a curve symmetric about its centre
+        assert_close(c.eval(0.3) + c.eval(2.3), v2(1.0, 1.0), 1e-14);
+    }
 }

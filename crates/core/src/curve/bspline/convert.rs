@@ -195,10 +195,10 @@ impl<V: Vector> BSplineCurve<V> {
         Ok(BSplineCurve::from_parts(knots, points))
     }
 
-    /// The closed curve of degree `n` through the cyclic control polygon
-    /// `points` (`m ≥ n + 1` distinct points): uniform knots `0, 1, …`,
-    /// the first `n` points repeated at the end, domain `[n, n + m]`. It is
-    /// `C^{n−1}` everywhere, including where it closes.
+    /// The closed curve of degree `n` of the cyclic control polygon
+    /// `points` (`m ≥ n + 1` distinct points): the first `n` points repeated
+    /// at the end, uniform knots of [`KnotVector::periodic`] with domain
+    /// `[0, m]`. It is `C^{n−1}` everywhere, including where it closes.
     ///
     /// ```
     /// use casteljau::BSplineCurve;
@@ -228,8 +228,6 @@ impl<V: Vector> BSplineCurve<V> {
             let p = wrapped[i];
             wrapped.push(p);
         }
-        let count = m + degree;
-        let knots = (0..count + degree + 1).map(|i| i as f64).collect();
-        BSplineCurve::new(KnotVector::new(knots, degree)?, wrapped)
+        BSplineCurve::new(KnotVector::periodic(m, degree, 0.0, m as f64)?, wrapped)
     }
 }

@@ -183,6 +183,37 @@ impl KnotVector {
         KnotVector::new(knots, degree)
     }
 
+    /// The knot vector of a closed curve with `m ≥ n + 1` distinct control
+    /// points whose domain is exactly `[a, b]`: uniform spacing `h = (b − a)/m`
+    /// running `n` steps beyond each end, for the `m + n` control points of
+    /// the wrapped polygon (see [`crate::BSplineCurve::periodic`]).
+    ///
+    /// ```
+    /// let t = casteljau::KnotVector::periodic(4, 2, 0.0, 4.0)?;
+    /// assert_eq!(t.knots(), &[-2.0, -1.0, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
+    /// assert_eq!(t.control_count(), 6);
+    /// assert_eq!((t.domain().start(), t.domain().end()), (0.0, 4.0));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::TooShort`] for `m ≤ n`; [`Error::InvalidInterval`] for a bad `[a, b]`.
+    pub fn periodic(m: usize, degree: usize, a: f64, b: f64) -> Result<Self> {
+        let d = Interval::new(a, b)?;
+        check_count(m, degree)?;
+        let n = degree as isize;
+        let knots = (-n..=m as isize + n)
+            .map(|i| {
+                if i == m as isize {
+                    b
+                } else {
+                    a + i as f64 * d.len() / m as f64
+                }
+            })
+            .collect();
+        KnotVector::new(knots, degree)
+    }
+
     /// The clamped (open) knot vector on `[a, b]`: `a` and `b` with
     /// multiplicity `n + 1` and `m − n − 1` equally spaced interior knots
     /// (lecture Thm. 4.4: the curve interpolates its end control points).
