@@ -80,10 +80,7 @@ fn bad_knot_vectors() {
     ));
     let t = KnotVector::clamped(4, 3, 0.0, 1.0).unwrap();
     assert!(matches!(t.support(4), Err(Error::IndexOutOfRange { .. })));
-    assert!(matches!(
-        serde_json::from_str::<KnotVector>(r#"{"degree":1,"knots":[0,2,1,3]}"#),
-        Err(_)
-    ));
+    assert!(serde_json::from_str::<KnotVector>(r#"{"degree":1,"knots":[0,2,1,3]}"#).is_err());
 }
 
 #[test]
