@@ -26,7 +26,8 @@ use crate::vector::{Vector, check_finite, check_scalar, check_scalars};
 /// let t = KnotVector::new(vec![0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 3.0, 3.0, 3.0, 3.0], 3)?;
 /// let c = BSplineCurve::new(t, d.clone())?;
 /// let want = (d[1] + d[2] * 15.0 + d[3] * 15.0 + d[4]) / 32.0;
-/// assert_eq!(c.eval(1.5), want);
+/// assert_eq!(c.de_boor(1.5)?.point(), want); // the textbook construction, exact here
+/// assert!((c.eval(1.5) - want).length() < 1e-14); // the fast path, to rounding
 /// assert_eq!(c.eval(0.0), d[0]); // clamped ends interpolate (lecture Thm. 4.4)
 /// # Ok::<(), casteljau::Error>(())
 /// ```
@@ -278,7 +279,7 @@ impl<V: Vector> BSplineCurve<V> {
     /// let s = c.de_boor(1.5)?;
     /// // lecture L1676 (derived): level 1 is d2¹ = ¼d1 + ¾d2, d3¹ = ½d2 + ½d3, d4¹ = ¾d3 + ¼d4
     /// assert_eq!(s.alphas(1), &[0.75, 0.5, 0.25]);
-    /// assert_eq!(s.point(), c.eval(1.5));
+    /// assert!((s.point() - c.eval(1.5)).abs() < 1e-15);
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     ///

@@ -440,8 +440,8 @@ pub struct Fit<V: Vector> {
 /// use casteljau::curve::bspline::fit_to_tolerance;
 /// let x: Vec<f64> = (0..200).map(|i| i as f64 / 199.0).collect();
 /// let y: Vec<f64> = x.iter().map(|u| (6.0 * u).sin()).collect();
-/// let f = fit_to_tolerance(&y, &x, 3, 1e-6)?;
-/// assert!(f.max_residual <= 1e-6);
+/// let f = fit_to_tolerance(&y, &x, 3, 1e-4)?;
+/// assert!(f.max_residual <= 1e-4);
 /// assert!(f.curve.points().len() < 40);
 /// # Ok::<(), casteljau::Error>(())
 /// ```

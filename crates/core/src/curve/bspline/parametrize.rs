@@ -142,7 +142,8 @@ pub fn knots_by_averaging(params: &[f64], degree: usize) -> Result<KnotVector> {
 /// use casteljau::{KnotVector, curve::bspline::check_schoenberg_whitney};
 /// let t = KnotVector::clamped(4, 2, 0.0, 1.0)?;
 /// assert!(check_schoenberg_whitney(&t, &[0.0, 0.3, 0.7, 1.0]).is_ok());
-/// assert!(check_schoenberg_whitney(&t, &[0.0, 0.1, 0.2, 1.0]).is_err());
+/// // N_0 lives on [0, 0.5]: a first parameter beyond it breaks the condition
+/// assert!(check_schoenberg_whitney(&t, &[0.6, 0.7, 0.8, 1.0]).is_err());
 /// # Ok::<(), casteljau::Error>(())
 /// ```
 ///
