@@ -161,6 +161,12 @@ pub enum Error {
         /// The piece that does not start where its predecessor ends.
         index: usize,
     },
+    /// The denominator of a rational curve vanishes in its domain (or a
+    /// weight sum of the rational de Casteljau scheme does).
+    VanishingDenominator {
+        /// A parameter where it vanishes (or the first one found).
+        at: f64,
+    },
     /// A linear system has no unique solution.
     Singular {
         /// The system that failed.
@@ -257,6 +263,9 @@ impl fmt::Display for Error {
                     "piece {index} does not start where piece {} ends",
                     index.saturating_sub(1)
                 )
+            }
+            Error::VanishingDenominator { at } => {
+                write!(f, "the rational curve's denominator vanishes at {at}")
             }
             Error::Singular { what } => write!(f, "{what}: the linear system is singular"),
             Error::Overflow { what } => write!(f, "{what} overflows"),

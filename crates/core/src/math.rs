@@ -61,3 +61,15 @@ pub(crate) fn powf(x: f64, p: f64) -> f64 {
 pub(crate) fn powf(x: f64, p: f64) -> f64 {
     libm::pow(x, p)
 }
+
+#[cfg(feature = "std")]
+#[inline]
+pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
+    x.sin_cos()
+}
+
+#[cfg(all(not(feature = "std"), feature = "libm"))]
+#[inline]
+pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
+    (libm::sin(x), libm::cos(x))
+}

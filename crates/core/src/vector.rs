@@ -218,3 +218,83 @@ pub(crate) fn check_result<V: Vector>(what: &'static str, points: &[V]) -> Resul
         Err(Error::NumericOverflow { what })
     }
 }
+
+/// A point type with a homogeneous counterpart one dimension up, the weight
+/// last (lecture §5, L2090-L2099): `(x, y) ↦ (w x, w y, w)`. Rational curves
+/// are polynomial curves over [`Projective::Homogeneous`] followed by the
+/// projection.
+///
+/// ```
+/// use casteljau::Projective;
+/// use glam::{DVec2, DVec3};
+/// let h = DVec2::new(1.0, 2.0).lift(4.0);
+/// assert_eq!(h, DVec3::new(4.0, 8.0, 4.0));
+/// assert_eq!(DVec2::project(h), DVec2::new(1.0, 2.0));
+/// ```
+pub trait Projective: Vector {
+    /// The homogeneous type: one more coordinate, the weight.
+    type Homogeneous: Vector;
+
+    /// `(w p, w)`.
+    fn lift(self, w: f64) -> Self::Homogeneous;
+
+    /// The weight (last coordinate) of a homogeneous point.
+    fn weight(h: Self::Homogeneous) -> f64;
+
+    /// The first coordinates of a homogeneous point, not divided by the weight.
+    fn head(h: Self::Homogeneous) -> Self;
+
+    /// The central projection `head / weight` (non-finite for weight 0).
+    #[inline]
+    fn project(h: Self::Homogeneous) -> Self {
+        Self::head(h) / Self::weight(h)
+    }
+}
+
+impl Projective for f64 {
+    type Homogeneous = DVec2;
+    #[inline]
+    fn lift(self, w: f64) -> DVec2 {
+        DVec2::new(self * w, w)
+    }
+    #[inline]
+    fn weight(h: DVec2) -> f64 {
+        h.y
+    }
+    #[inline]
+    fn head(h: DVec2) -> f64 {
+        h.x
+    }
+}
+
+impl Projective for DVec2 {
+    type Homogeneous = DVec3;
+    #[inline]
+    fn lift(self, w: f64) -> DVec3 {
+        (self * w).extend(w)
+    }
+    #[inline]
+    fn weight(h: DVec3) -> f64 {
+        h.z
+    }
+    #[inline]
+    fn head(h: DVec3) -> DVec2 {
+        h.truncate()
+    }
+}
+
+impl Projective for DVec3 {
+    type Homogeneous = DVec4;
+    #[inline]
+    fn lift(self, w: f64) -> DVec4 {
+        (self * w).extend(w)
+    }
+    #[inline]
+    fn weight(h: DVec4) -> f64 {
+        h.w
+    }
+    #[inline]
+    fn head(h: DVec4) -> DVec3 {
+        h.truncate()
+    }
+}

@@ -3,7 +3,10 @@
 pub mod bezier;
 pub mod bezier_spline;
 pub mod bspline;
+pub mod conic;
 pub mod interpolate;
+pub mod rational;
+pub mod rational_spline;
 mod traits;
 
 pub use traits::{ParamCurve, ParamCurveDeriv};
