@@ -100,6 +100,7 @@ mod vector;
 pub use curve::bezier::BezierCurve;
 pub use curve::bezier_spline::BezierSpline;
 pub use curve::bspline::{BSplineCurve, KnotVector};
+pub use curve::nurbs::NurbsCurve;
 pub use curve::rational::RationalBezierCurve;
 pub use curve::{ParamCurve, ParamCurveDeriv};
 pub use error::{Error, Result};

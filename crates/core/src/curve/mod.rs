@@ -5,6 +5,7 @@ pub mod bezier_spline;
 pub mod bspline;
 pub mod conic;
 pub mod interpolate;
+pub mod nurbs;
 pub mod rational;
 pub mod rational_spline;
 mod traits;

@@ -1,0 +1,322 @@
+//! NURBS curves: B-splines over homogeneous points, projected (lecture
+//! §5.2, Defs. 5.4-5.5, eq. 5.8).
+
+use alloc::vec::Vec;
+use glam::DVec2;
+
+use crate::curve::bspline::{BSplineCurve, KnotRemoval, KnotVector};
+use crate::curve::rational::{RationalBezierCurve, rational_derivs};
+use crate::curve::rational_spline::RationalBezierSpline;
+use crate::error::{Error, Result};
+use crate::interval::Interval;
+use crate::vector::{Projective, Vector, check_finite, check_scalar, check_scalars};
+
+/// A NURBS curve `F(u) = Σ N_i^n(u) w_i d_i / Σ N_i^n(u) w_i` (lecture eq. 5.8):
+/// the B-spline of the homogeneous points `(w_i d_i, w_i)`, projected. Every
+/// B-spline algorithm (de Boor, insertion, refinement, removal, elevation,
+/// Bézier extraction) runs on the homogeneous curve; there is no second copy
+/// of them.
+///
+/// ```
+/// use casteljau::curve::nurbs::NurbsCurve;
+/// use glam::DVec2;
+/// let c = NurbsCurve::circle(DVec2::new(1.0, 2.0), 3.0)?;
+/// for k in 0..=20 {
+///     let p = c.eval(k as f64 / 20.0);
+///     assert!(((p - DVec2::new(1.0, 2.0)).length() - 3.0).abs() < 1e-14);
+/// }
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct NurbsCurve<V: Projective> {
+    points: Vec<V>,
+    weights: Vec<f64>,
+    h: BSplineCurve<V::Homogeneous>,
+}
+
+impl<V: Projective> NurbsCurve<V> {
+    /// A NURBS curve from knots, control points and weights.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] for wrong counts; [`Error::NonFinite`];
+    /// [`Error::VanishingDenominator`] if `Σ N_i w_i` has a zero in the domain.
+    pub fn new(knots: KnotVector, points: Vec<V>, weights: Vec<f64>) -> Result<Self> {
+        if weights.len() != points.len() {
+            return Err(Error::LengthMismatch {
+                what: "weights",
+                expected: points.len(),
+                got: weights.len(),
+            });
+        }
+        check_finite("control points", &points)?;
+        check_scalars("weights", &weights)?;
+        let hp: Vec<V::Homogeneous> = points
+            .iter()
+            .zip(&weights)
+            .map(|(p, w)| p.lift(*w))
+            .collect();
+        crate::vector::check_result("homogeneous points", &hp)?;
+        let h = BSplineCurve::new(knots, hp)?;
+        check_denominator(&h, &weights)?;
+        Ok(NurbsCurve { points, weights, h })
+    }
+
+    /// The curve whose homogeneous B-spline is `h`.
+    ///
+    /// # Errors
+    /// [`Error::VanishingDenominator`].
+    pub fn from_homogeneous(h: BSplineCurve<V::Homogeneous>) -> Result<Self> {
+        let (points, weights): (Vec<V>, Vec<f64>) = h
+            .points()
+            .iter()
+            .map(|q| {
+                let w = V::weight(*q);
+                (
+                    if w == 0.0 {
+                        V::head(*q)
+                    } else {
+                        V::project(*q)
+                    },
+                    w,
+                )
+            })
+            .unzip();
+        check_denominator(&h, &weights)?;
+        Ok(NurbsCurve { points, weights, h })
+    }
+
+    /// The control points.
+    pub fn points(&self) -> &[V] {
+        &self.points
+    }
+
+    /// The weights.
+    pub fn weights(&self) -> &[f64] {
+        &self.weights
+    }
+
+    /// The knot vector.
+    pub fn knots(&self) -> &KnotVector {
+        self.h.knots()
+    }
+
+    /// The degree.
+    pub fn degree(&self) -> usize {
+        self.h.degree()
+    }
+
+    /// The domain.
+    pub fn domain(&self) -> Interval {
+        self.h.domain()
+    }
+
+    /// The homogeneous B-spline.
+    pub fn homogeneous(&self) -> &BSplineCurve<V::Homogeneous> {
+        &self.h
+    }
+
+    /// `F(u)`: homogeneous evaluation, then the projection (lecture §5.2).
+    #[inline]
+    pub fn eval(&self, u: f64) -> V {
+        V::project(self.h.eval(u))
+    }
+
+    /// [`NurbsCurve::eval`] refusing parameters outside the domain.
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`].
+    pub fn eval_checked(&self, u: f64) -> Result<V> {
+        Ok(V::project(self.h.eval_checked(u)?))
+    }
+
+    /// Batch evaluation into `out` (homogeneous batch, then projection).
+    ///
+    /// # Errors
+    /// As [`BSplineCurve::eval_many`]; [`Error::VanishingDenominator`] outside the domain.
+    pub fn eval_many(&self, params: &[f64], out: &mut [V]) -> Result<()> {
+        if out.len() != params.len() {
+            return Err(Error::LengthMismatch {
+                what: "output points",
+                expected: params.len(),
+                got: out.len(),
+            });
+        }
+        let mut h =
+            crate::vector::try_vec("homogeneous points", params.len(), V::Homogeneous::zero())?;
+        self.h.eval_many(params, &mut h)?;
+        for ((o, q), &u) in out.iter_mut().zip(&h).zip(params) {
+            if V::weight(*q) == 0.0 {
+                return Err(Error::VanishingDenominator { at: u });
+            }
+            *o = V::project(*q);
+        }
+        crate::vector::check_result("NURBS evaluation", out)
+    }
+
+    /// The derivatives of order `0..=k` at `u` into `out` (length `k + 1`),
+    /// by the Leibniz rule on the homogeneous derivatives.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`]; [`Error::ParameterOutOfRange`]; [`Error::VanishingDenominator`].
+    pub fn derivs(&self, u: f64, out: &mut [V]) -> Result<()> {
+        let mut a = crate::vector::try_vec("derivatives", out.len(), V::Homogeneous::zero())?;
+        self.h.derivs(u, &mut a)?;
+        rational_derivs::<V>(&a, out, u)
+    }
+
+    /// The `k`-th derivative at `u`.
+    ///
+    /// # Errors
+    /// As [`NurbsCurve::derivs`].
+    pub fn deriv(&self, u: f64, k: usize) -> Result<V> {
+        let mut out = crate::vector::try_vec("derivatives", k.saturating_add(1), V::zero())?;
+        self.derivs(u, &mut out)?;
+        Ok(out[k])
+    }
+
+    /// Inserts a knot (Boehm in homogeneous space); the curve is unchanged.
+    ///
+    /// # Errors
+    /// As [`BSplineCurve::insert_knot`].
+    pub fn insert_knot(&self, knot: f64) -> Result<Self> {
+        Self::from_homogeneous(self.h.insert_knot(knot)?)
+    }
+
+    /// Inserts many knots at once (refinement in homogeneous space).
+    ///
+    /// # Errors
+    /// As [`BSplineCurve::refine`].
+    pub fn refine(&self, knots: &[f64]) -> Result<Self> {
+        Self::from_homogeneous(self.h.refine(knots)?)
+    }
+
+    /// Removes one copy of an interior knot within `tol`, measured on the
+    /// homogeneous control points `(w d, w)` (see [`BSplineCurve::remove_knot`]).
+    ///
+    /// # Errors
+    /// As [`BSplineCurve::remove_knot`]; [`Error::VanishingDenominator`].
+    pub fn remove_knot(&self, knot: f64, tol: f64) -> Result<(Self, f64)> {
+        let KnotRemoval { curve, error } = self.h.remove_knot(knot, tol)?;
+        Ok((Self::from_homogeneous(curve)?, error))
+    }
+
+    /// Degree elevation in homogeneous space.
+    ///
+    /// # Errors
+    /// As [`BSplineCurve::elevate`].
+    pub fn elevate(&self) -> Result<Self> {
+        Self::from_homogeneous(self.h.elevate()?)
+    }
+
+    /// The rational Bézier segments of the curve over its domain.
+    ///
+    /// # Errors
+    /// As [`BSplineCurve::to_bezier_spline`].
+    pub fn to_rational_bezier_spline(&self) -> Result<RationalBezierSpline<V>> {
+        let s = self.h.to_bezier_spline()?;
+        let segs = s
+            .segments()
+            .iter()
+            .map(|seg| RationalBezierCurve::from_homogeneous(seg.clone()))
+            .collect::<Result<Vec<_>>>()?;
+        RationalBezierSpline::new(segs)
+    }
+}
+
+impl NurbsCurve<DVec2> {
+    /// The exact circle of centre `center` and radius `r > 0` as a quadratic
+    /// NURBS over `[0, 1]`: the nine points of the circumscribed square's
+    /// corners and edge midpoints, weights `1, 1/√2, 1, …`, knots
+    /// `0,0,0, ¼,¼, ½,½, ¾,¾, 1,1,1` (lecture L2366-L2370 as one NURBS).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`]; [`Error::ParameterOutOfRange`] for `r ≤ 0`.
+    pub fn circle(center: DVec2, r: f64) -> Result<Self> {
+        check_finite("centre", &[center])?;
+        check_scalar("radius", r)?;
+        if r <= 0.0 {
+            return Err(Error::ParameterOutOfRange {
+                what: "radius",
+                value: r,
+            });
+        }
+        let s = core::f64::consts::FRAC_1_SQRT_2;
+        let dirs = [
+            (1.0, 0.0),
+            (1.0, 1.0),
+            (0.0, 1.0),
+            (-1.0, 1.0),
+            (-1.0, 0.0),
+            (-1.0, -1.0),
+            (0.0, -1.0),
+            (1.0, -1.0),
+            (1.0, 0.0),
+        ];
+        let points = dirs
+            .iter()
+            .map(|&(x, y)| center + DVec2::new(x, y) * r)
+            .collect();
+        let weights = (0..9).map(|i| if i % 2 == 0 { 1.0 } else { s }).collect();
+        let knots = KnotVector::new(
+            alloc::vec![
+                0.0, 0.0, 0.0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1.0, 1.0, 1.0
+            ],
+            2,
+        )?;
+        NurbsCurve::new(knots, points, weights)
+    }
+
+    /// An exact circular arc of any sweep `0 < |sweep| ≤ 2π` as a quadratic
+    /// NURBS over `[0, 1]`: the arcs of [`crate::curve::conic::arc_spline`]
+    /// joined with double knots.
+    ///
+    /// # Errors
+    /// As [`crate::curve::conic::arc_spline`].
+    pub fn arc(center: DVec2, r: f64, start: f64, sweep: f64) -> Result<Self> {
+        let s = crate::curve::conic::arc_spline(center, r, start, sweep)?;
+        let k = s.len();
+        let mut points = Vec::with_capacity(2 * k + 1);
+        let mut weights = Vec::with_capacity(2 * k + 1);
+        for (i, seg) in s.segments().iter().enumerate() {
+            let skip = usize::from(i > 0);
+            points.extend_from_slice(&seg.points()[skip..]);
+            weights.extend_from_slice(&seg.weights()[skip..]);
+        }
+        let breaks: Vec<f64> = (0..=k).map(|i| i as f64 / k as f64).collect();
+        let knots = KnotVector::from_bezier_breaks(&breaks, 2)?;
+        NurbsCurve::new(knots, points, weights)
+    }
+}
+
+/// Checks that `Σ N_i w_i` does not vanish on the domain: trivially when
+/// the weights share a sign, otherwise piece by piece in Bézier form.
+fn check_denominator<H: Vector>(h: &BSplineCurve<H>, weights: &[f64]) -> Result<()> {
+    if weights.iter().all(|w| *w > 0.0) || weights.iter().all(|w| *w < 0.0) {
+        return Ok(());
+    }
+    let wcurve = BSplineCurve::new(h.knots().clone(), weights.to_vec())?;
+    if h.degree() == 0 {
+        return match weights.iter().position(|w| *w == 0.0) {
+            Some(_) => Err(Error::VanishingDenominator {
+                at: h.domain().start(),
+            }),
+            None => Ok(()),
+        };
+    }
+    for seg in wcurve.to_bezier_spline()?.segments() {
+        match crate::curve::bezier::bernstein_roots(seg.points(), 1e-12) {
+            Ok(r) if r.is_empty() => {}
+            Ok(r) => {
+                return Err(Error::VanishingDenominator {
+                    at: seg.interval().global(r[0]),
+                });
+            }
+            Err(_) => {
+                return Err(Error::VanishingDenominator {
+                    at: seg.interval().start(),
+                });
+            }
+        }
+    }
+    Ok(())
+}
