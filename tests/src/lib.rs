@@ -257,6 +257,70 @@ pub mod reference {
         serde_json::from_str(&text).expect("reference data parses")
     }
 
+    /// geomdl NURBS evaluation cases.
+    #[derive(Deserialize)]
+    pub struct NurbsEvaluate {
+        /// Case name.
+        pub id: String,
+        /// Degree.
+        pub degree: usize,
+        /// Knots.
+        pub knots: Vec<f64>,
+        /// Cartesian control points.
+        pub points: Nodes,
+        /// Weights.
+        pub weights: Vec<f64>,
+        /// Parameters.
+        pub u: Vec<f64>,
+        /// Points.
+        pub values: Nodes,
+        /// First derivatives of the rational curve.
+        pub d1: Nodes,
+        /// Second derivatives.
+        pub d2: Nodes,
+    }
+
+    /// Exact NURBS circles and arcs evaluated by geomdl.
+    #[derive(Deserialize)]
+    pub struct NurbsCircle {
+        /// Case name.
+        pub id: String,
+        /// Degree.
+        pub degree: usize,
+        /// Knots.
+        pub knots: Vec<f64>,
+        /// Control points.
+        pub points: Nodes,
+        /// Weights.
+        pub weights: Vec<f64>,
+        /// Centre.
+        pub center: Vec<f64>,
+        /// Radius.
+        pub radius: f64,
+        /// Parameters.
+        pub u: Vec<f64>,
+        /// Points.
+        pub values: Nodes,
+    }
+
+    /// The geomdl reference file.
+    #[derive(Deserialize)]
+    pub struct NurbsReference {
+        /// Versions.
+        pub generator: serde_json::Value,
+        /// Evaluation cases.
+        pub evaluate: Vec<NurbsEvaluate>,
+        /// Circles.
+        pub circles: Vec<NurbsCircle>,
+    }
+
+    /// Reads `tests/data/nurbs_reference.json` (made by `gen_nurbs_reference.py`).
+    pub fn nurbs() -> NurbsReference {
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/nurbs_reference.json");
+        let text = std::fs::read_to_string(path).expect("reference data present");
+        serde_json::from_str(&text).expect("reference data parses")
+    }
+
     /// Reads `tests/data/bezier_reference.json`.
     pub fn bezier() -> BezierReference {
         let path = concat!(env!("CARGO_MANIFEST_DIR"), "/data/bezier_reference.json");

@@ -271,6 +271,35 @@ impl<V: Vector> BezierSpline<V> {
         })
     }
 
+    /// Replaces segment `i` by `seg`, which must have the same interval.
+    ///
+    /// ```
+    /// use casteljau::{BezierCurve, BezierSpline};
+    /// use glam::DVec2;
+    /// let mut s = BezierSpline::from_joined_points(&[DVec2::ZERO, DVec2::X, DVec2::ONE], 1, &[0.0, 1.0, 2.0])?;
+    /// let seg = BezierCurve::with_interval(vec![DVec2::X, DVec2::new(2.0, 1.0)], s.segments()[1].interval())?;
+    /// s.replace_segment(1, seg)?;
+    /// assert_eq!(s.eval(2.0), DVec2::new(2.0, 1.0));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`]; [`Error::IntervalsDoNotChain`] for another interval.
+    pub fn replace_segment(&mut self, i: usize, seg: BezierCurve<V>) -> Result<()> {
+        if i >= self.segments.len() {
+            return Err(Error::IndexOutOfRange {
+                what: "segment",
+                index: i,
+                len: self.segments.len(),
+            });
+        }
+        if seg.interval() != self.segments[i].interval() {
+            return Err(Error::IntervalsDoNotChain { index: i });
+        }
+        self.segments[i] = seg;
+        Ok(())
+    }
+
     /// Makes join `join` C^k by moving the first `k + 1` control points of
     /// segment `join + 1`, keeping segment `join`: the derivatives of the
     /// right segment at the join are matched order by order,

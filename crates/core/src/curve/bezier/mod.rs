@@ -37,11 +37,17 @@ mod tension;
 pub use degree::{DegreeReduction, MAX_ELEVATED_DEGREE};
 pub use eval::DeCasteljauScheme;
 pub use flatten::MAX_SUBDIVISION_DEPTH;
+pub(crate) use flatten::flatness_bound as flatness_bound_of;
 pub use function::FunctionBezier;
 pub use hull::{BoundingBox, Hyperplane, convex_hull};
 pub use roots::bernstein_roots;
 pub use tabulate::{BernsteinTable, ForwardDifferences};
 pub use tension::tension_matrix;
+
+/// Splits control points at the local parameter ½.
+pub(crate) fn split_at_half<V: Vector>(points: &[V]) -> (Vec<V>, Vec<V>) {
+    subdivide::split_points(points, 0.5)
+}
 
 /// A Bézier curve `F(u) = Σ_{i=0}^{n} B_i^{Δ,n}(u) b_i` over `Δ = [s, t]`
 /// (lecture Def. 3.1; chapter eq. 6.5 for `Δ = [0, 1]`).

@@ -1,0 +1,771 @@
+//! Elementary differential geometry of curves (lecture ch. 6): arc length
+//! and its inverse, curvature, Frenet frames, osculating circles, torsion,
+//! rotation-minimizing frames, and geometric continuity at joins.
+
+use alloc::vec::Vec;
+use glam::{DVec2, DVec3};
+
+use crate::curve::bezier_spline::BezierSpline;
+use crate::curve::bspline::BSplineCurve;
+use crate::curve::nurbs::NurbsCurve;
+use crate::curve::rational::RationalBezierCurve;
+use crate::curve::rational_spline::RationalBezierSpline;
+use crate::curve::{ParamCurve, ParamCurveDeriv};
+use crate::error::{Error, Result};
+use crate::interval::Interval;
+use crate::vector::{Projective, Vector, check_finite, check_scalar};
+
+impl<V: Vector> ParamCurve for BSplineCurve<V> {
+    type Point = V;
+    fn domain(&self) -> Interval {
+        BSplineCurve::domain(self)
+    }
+    fn eval(&self, t: f64) -> V {
+        BSplineCurve::eval(self, t)
+    }
+}
+
+impl<V: Vector> ParamCurveDeriv for BSplineCurve<V> {
+    fn deriv(&self, t: f64, k: usize) -> V {
+        BSplineCurve::deriv(self, t, k)
+    }
+}
+
+impl<V: Vector> ParamCurve for BezierSpline<V> {
+    type Point = V;
+    fn domain(&self) -> Interval {
+        BezierSpline::domain(self)
+    }
+    fn eval(&self, t: f64) -> V {
+        BezierSpline::eval(self, t)
+    }
+}
+
+impl<V: Vector> ParamCurveDeriv for BezierSpline<V> {
+    fn deriv(&self, t: f64, k: usize) -> V {
+        BezierSpline::deriv(self, t, k)
+    }
+}
+
+/// A non-finite value stands for a vanishing denominator (only possible
+/// outside the domain, which construction keeps free of zeros).
+fn nan<V: Vector>() -> V {
+    V::from_coords(&[f64::NAN; 4])
+}
+
+impl<V: Projective> ParamCurve for RationalBezierCurve<V> {
+    type Point = V;
+    fn domain(&self) -> Interval {
+        self.interval()
+    }
+    fn eval(&self, t: f64) -> V {
+        RationalBezierCurve::eval(self, t)
+    }
+}
+
+impl<V: Projective> ParamCurveDeriv for RationalBezierCurve<V> {
+    fn deriv(&self, t: f64, k: usize) -> V {
+        RationalBezierCurve::deriv(self, t, k).unwrap_or_else(|_| nan())
+    }
+}
+
+impl<V: Projective> ParamCurve for NurbsCurve<V> {
+    type Point = V;
+    fn domain(&self) -> Interval {
+        NurbsCurve::domain(self)
+    }
+    fn eval(&self, t: f64) -> V {
+        NurbsCurve::eval(self, t)
+    }
+}
+
+impl<V: Projective> ParamCurveDeriv for NurbsCurve<V> {
+    fn deriv(&self, t: f64, k: usize) -> V {
+        let d = self.domain();
+        let t = if t.is_nan() {
+            t
+        } else {
+            t.clamp(d.start(), d.end())
+        };
+        NurbsCurve::deriv(self, t, k).unwrap_or_else(|_| nan())
+    }
+}
+
+impl<V: Projective> ParamCurve for RationalBezierSpline<V> {
+    type Point = V;
+    fn domain(&self) -> Interval {
+        RationalBezierSpline::domain(self)
+    }
+    fn eval(&self, t: f64) -> V {
+        RationalBezierSpline::eval(self, t)
+    }
+}
+
+impl<V: Projective> ParamCurveDeriv for RationalBezierSpline<V> {
+    fn deriv(&self, t: f64, k: usize) -> V {
+        RationalBezierSpline::deriv(self, t, k).unwrap_or_else(|_| nan())
+    }
+}
+
+/// 8-point Gauss-Legendre nodes on [−1, 1] (positive half) and weights.
+const GL_X: [f64; 4] = [
+    0.183_434_642_495_649_8,
+    0.525_532_409_916_329,
+    0.796_666_477_413_626_7,
+    0.960_289_856_497_536_3,
+];
+const GL_W: [f64; 4] = [
+    0.362_683_783_378_362,
+    0.313_706_645_877_887_3,
+    0.222_381_034_453_374_5,
+    0.101_228_536_290_376_3,
+];
+
+fn speed<C: ParamCurveDeriv>(c: &C, u: f64) -> f64 {
+    c.deriv(u, 1).norm()
+}
+
+fn gauss<C: ParamCurveDeriv>(c: &C, a: f64, b: f64) -> f64 {
+    let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
+    let mut s = 0.0;
+    for (x, w) in GL_X.iter().zip(GL_W) {
+        s += w * (speed(c, m - h * x) + speed(c, m + h * x));
+    }
+    s * h
+}
+
+fn adaptive<C: ParamCurveDeriv>(
+    c: &C,
+    a: f64,
+    b: f64,
+    whole: f64,
+    tol: f64,
+    depth: usize,
+) -> Result<f64> {
+    let m = 0.5 * (a + b);
+    let (l, r) = (gauss(c, a, m), gauss(c, m, b));
+    if !(l + r).is_finite() {
+        return Err(Error::NumericOverflow { what: "arc length" });
+    }
+    if (l + r - whole).abs() <= tol || m <= a || m >= b {
+        return Ok(l + r);
+    }
+    if depth == 0 {
+        return Err(Error::ToleranceTooSmall { value: tol });
+    }
+    Ok(adaptive(c, a, m, l, 0.5 * tol, depth - 1)? + adaptive(c, m, b, r, 0.5 * tol, depth - 1)?)
+}
+
+/// The arc length `∫_a^b ‖F'(u)‖ du` (lecture eq. 6.1, Thm. 6.1) to the
+/// absolute accuracy `tol`, by adaptive 8-point Gauss-Legendre quadrature
+/// (a panel is accepted when its two halves agree with it to the panel's
+/// share of `tol`). `a > b` gives the negative length.
+///
+/// ```
+/// use casteljau::curve::{conic::circular_arc, frame::arc_length};
+/// use glam::DVec2;
+/// let q = circular_arc(DVec2::ZERO, 2.0, 0.0, 1.0)?; // 1 radian of radius 2
+/// assert!((arc_length(&q, 0.0, 1.0, 1e-13)? - 2.0).abs() < 1e-13);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::NonFinite`] for bad bounds; [`Error::InvalidTolerance`];
+/// [`Error::ToleranceTooSmall`] if 40 levels of halving do not reach `tol`;
+/// [`Error::NumericOverflow`] if the speed is not finite on `[a, b]`.
+pub fn arc_length<C: ParamCurveDeriv>(c: &C, a: f64, b: f64, tol: f64) -> Result<f64> {
+    check_scalar("start", a)?;
+    check_scalar("end", b)?;
+    if !(tol > 0.0 && tol.is_finite()) {
+        return Err(Error::InvalidTolerance { value: tol });
+    }
+    if a == b {
+        return Ok(0.0);
+    }
+    if a > b {
+        return Ok(-arc_length(c, b, a, tol)?);
+    }
+    let whole = gauss(c, a, b);
+    adaptive(c, a, b, whole, tol, 40)
+}
+
+/// The parameter `u` with `arc_length(a, u) = s` for `0 ≤ s ≤ L(a, b)`
+/// (the inverse of lecture eq. 6.2's `Φ`), by Newton's method on
+/// `Φ(u) − s` safeguarded by bisection, to `tol` in length.
+///
+/// ```
+/// use casteljau::BezierCurve;
+/// use casteljau::curve::frame::{arc_length, param_at_length};
+/// use glam::DVec2;
+/// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::X * 4.0])?;
+/// let half = arc_length(&c, 0.0, 1.0, 1e-12)? / 2.0;
+/// let u = param_at_length(&c, 0.0, 1.0, half, 1e-12)?;
+/// assert!((arc_length(&c, 0.0, u, 1e-12)? - half).abs() < 1e-10);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// As [`arc_length`]; [`Error::ParameterOutOfRange`] for `s` outside `[0, L]`.
+pub fn param_at_length<C: ParamCurveDeriv>(c: &C, a: f64, b: f64, s: f64, tol: f64) -> Result<f64> {
+    check_scalar("length", s)?;
+    let total = arc_length(c, a, b, tol)?;
+    if !(s >= -tol && s <= total + tol) {
+        return Err(Error::ParameterOutOfRange {
+            what: "arc length",
+            value: s,
+        });
+    }
+    solve_length(c, a, b, s, total, tol)
+}
+
+fn solve_length<C: ParamCurveDeriv>(
+    c: &C,
+    a: f64,
+    b: f64,
+    s: f64,
+    total: f64,
+    tol: f64,
+) -> Result<f64> {
+    let (mut lo, mut hi) = (a, b);
+    let mut u = a + (b - a) * (s / total).clamp(0.0, 1.0);
+    for _ in 0..100 {
+        let f = arc_length(c, a, u, tol * 0.1)? - s;
+        if f.abs() <= tol {
+            return Ok(u);
+        }
+        if f > 0.0 {
+            hi = u;
+        } else {
+            lo = u;
+        }
+        let v = speed(c, u);
+        let newton = u - f / v;
+        u = if v > 0.0 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if hi - lo <= f64::EPSILON * (a.abs() + b.abs()) {
+            return Ok(u);
+        }
+    }
+    Ok(u)
+}
+
+/// `count ≥ 2` parameters at equal arc-length steps from `a` to `b`
+/// (arc-length-uniform sampling; the ends are exact).
+///
+/// ```
+/// use casteljau::curve::{conic::circular_arc, frame::sample_by_arc_length};
+/// use glam::DVec2;
+/// let q = circular_arc(DVec2::ZERO, 1.0, 0.0, 1.5)?;
+/// let u = sample_by_arc_length(&q, 0.0, 1.0, 4, 1e-12)?;
+/// let angles: Vec<f64> = u.iter().map(|&t| { let p = q.eval(t); p.y.atan2(p.x) }).collect();
+/// assert!((angles[1] - 0.5).abs() < 1e-9 && (angles[2] - 1.0).abs() < 1e-9);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// As [`arc_length`]; [`Error::TooShort`] for `count < 2`.
+pub fn sample_by_arc_length<C: ParamCurveDeriv>(
+    c: &C,
+    a: f64,
+    b: f64,
+    count: usize,
+    tol: f64,
+) -> Result<Vec<f64>> {
+    if count < 2 {
+        return Err(Error::TooShort {
+            what: "samples",
+            needed: 2,
+            got: count,
+        });
+    }
+    let total = arc_length(c, a, b, tol)?;
+    let mut out = crate::vector::try_vec("samples", count, a)?;
+    for (k, o) in out.iter_mut().enumerate().skip(1) {
+        *o = if k == count - 1 {
+            b
+        } else {
+            solve_length(c, a, b, total * k as f64 / (count - 1) as f64, total, tol)?
+        };
+    }
+    Ok(out)
+}
+
+/// The planar Frenet frame and curvature at a point (lecture Def. 6.3,
+/// Thm. 6.2-6.3): `e1 = F'/‖F'‖`, `e2` = `e1` turned by +90°, signed
+/// `κ = (x'y'' − x''y')/‖F'‖³` (positive where the curve bends left).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlanarFrame {
+    /// The curve point.
+    pub point: DVec2,
+    /// The unit tangent `e1`.
+    pub tangent: DVec2,
+    /// The unit normal `e2`.
+    pub normal: DVec2,
+    /// The signed curvature `κ`.
+    pub curvature: f64,
+}
+
+impl PlanarFrame {
+    /// The osculating circle `(centre, radius)`: `M = F + e2/κ`, `ρ = 1/|κ|`
+    /// (lecture L2534-L2536 with the signed `κ`); `None` where `κ = 0`.
+    pub fn osculating_circle(&self) -> Option<(DVec2, f64)> {
+        (self.curvature != 0.0).then(|| {
+            (
+                self.point + self.normal / self.curvature,
+                1.0 / self.curvature.abs(),
+            )
+        })
+    }
+}
+
+/// The planar frame at `u`.
+///
+/// ```
+/// use casteljau::curve::{conic::ellipse, frame::planar_frame};
+/// use glam::DVec2;
+/// // lecture L2543-L2550: the ellipse (3 cos u, 2 sin u) at its vertex (3, 0) has κ = a/b² = 3/4
+/// let e = ellipse(DVec2::ZERO, 3.0, 2.0, 0.0)?;
+/// let f = planar_frame(&e, 0.0)?;
+/// assert!((f.curvature - 0.75).abs() < 1e-13);
+/// let (m, r) = f.osculating_circle().unwrap();
+/// assert!((r - 4.0 / 3.0).abs() < 1e-12 && (m.x - 5.0 / 3.0).abs() < 1e-12);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::NonFinite`]; [`Error::Degenerate`] where `F' = 0` (not regular,
+/// lecture Def. 6.1); [`Error::NumericOverflow`].
+pub fn planar_frame<C: ParamCurveDeriv<Point = DVec2>>(c: &C, u: f64) -> Result<PlanarFrame> {
+    check_scalar("parameter", u)?;
+    let (p, d1, d2) = (c.eval(u), c.deriv(u, 1), c.deriv(u, 2));
+    check_finite("derivatives", &[p, d1, d2]).map_err(|_| Error::NumericOverflow {
+        what: "curve derivatives",
+    })?;
+    let v = d1.length();
+    if v == 0.0 {
+        return Err(Error::Degenerate {
+            what: "the tangent vanishes (a singular point)",
+        });
+    }
+    let e1 = d1 / v;
+    Ok(PlanarFrame {
+        point: p,
+        tangent: e1,
+        normal: e1.perp(),
+        curvature: d1.perp_dot(d2) / (v * v * v),
+    })
+}
+
+/// The curvature comb: for `count ≥ 2` equally spaced parameters, the
+/// curve point and the tip `F − s κ e2` (drawn on the outside of each bend,
+/// `s` the scale).
+///
+/// # Errors
+/// As [`planar_frame`]; [`Error::TooShort`]; [`Error::NonFinite`] for the scale.
+pub fn curvature_comb<C: ParamCurveDeriv<Point = DVec2>>(
+    c: &C,
+    count: usize,
+    scale: f64,
+) -> Result<Vec<(DVec2, DVec2)>> {
+    check_scalar("scale", scale)?;
+    if count < 2 {
+        return Err(Error::TooShort {
+            what: "samples",
+            needed: 2,
+            got: count,
+        });
+    }
+    let d = c.domain();
+    (0..count)
+        .map(|k| {
+            let f = planar_frame(c, d.global(k as f64 / (count - 1) as f64))?;
+            Ok((f.point, f.point - f.normal * (scale * f.curvature)))
+        })
+        .collect()
+}
+
+/// The Frenet frame of a space curve (lecture Def. 6.4, eq. 6.6): tangent
+/// `e1 = F'/‖F'‖`, binormal `e3 = F'×F''/‖F'×F''‖`, main normal
+/// `e2 = e3 × e1`; curvature `κ = ‖F'×F''‖/‖F'‖³` and torsion
+/// `τ = det(F', F'', F''')/‖F'×F''‖²` (lecture Thm. 6.6, with the
+/// normalization of κ for τ as well, correcting eq. 6.9).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SpaceFrame {
+    /// The curve point.
+    pub point: DVec3,
+    /// `e1`.
+    pub tangent: DVec3,
+    /// `e2`.
+    pub normal: DVec3,
+    /// `e3`.
+    pub binormal: DVec3,
+    /// `κ ≥ 0`.
+    pub curvature: f64,
+    /// `τ`.
+    pub torsion: f64,
+}
+
+/// The Frenet frame at `u`.
+///
+/// ```
+/// use casteljau::BSplineCurve;
+/// use casteljau::curve::frame::space_frame;
+/// use glam::DVec3;
+/// // a helix-like cubic: the frame is orthonormal and right-handed
+/// let c = BSplineCurve::clamped_uniform(vec![
+///     DVec3::new(1.0, 0.0, 0.0), DVec3::new(1.0, 1.0, 0.3), DVec3::new(-1.0, 1.0, 0.6), DVec3::new(-1.0, -1.0, 0.9),
+/// ], 3)?;
+/// let f = space_frame(&c, 0.4)?;
+/// assert!((f.tangent.cross(f.normal) - f.binormal).length() < 1e-14);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::NonFinite`]; [`Error::Degenerate`] where `F'` and `F''` are
+/// parallel (κ = 0: the frame and the torsion are undefined — use
+/// [`rotation_minimizing_frames`] there); [`Error::NumericOverflow`].
+pub fn space_frame<C: ParamCurveDeriv<Point = DVec3>>(c: &C, u: f64) -> Result<SpaceFrame> {
+    check_scalar("parameter", u)?;
+    let (p, d1, d2, d3) = (c.eval(u), c.deriv(u, 1), c.deriv(u, 2), c.deriv(u, 3));
+    check_finite("derivatives", &[p, d1, d2, d3]).map_err(|_| Error::NumericOverflow {
+        what: "curve derivatives",
+    })?;
+    let v = d1.length();
+    let b = d1.cross(d2);
+    let bl = b.length();
+    if v == 0.0 || bl <= 1e-14 * v * d2.length() || bl == 0.0 {
+        return Err(Error::Degenerate {
+            what: "F' and F'' are parallel: κ = 0, no Frenet frame",
+        });
+    }
+    let e1 = d1 / v;
+    let e3 = b / bl;
+    Ok(SpaceFrame {
+        point: p,
+        tangent: e1,
+        normal: e3.cross(e1),
+        binormal: e3,
+        curvature: bl / (v * v * v),
+        torsion: b.dot(d3) / (bl * bl),
+    })
+}
+
+/// A frame along a curve: point, unit tangent and a unit normal (the third
+/// axis is `tangent × normal`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Frame {
+    /// The curve point.
+    pub point: DVec3,
+    /// The unit tangent.
+    pub tangent: DVec3,
+    /// A unit normal.
+    pub normal: DVec3,
+}
+
+/// Rotation-minimizing frames at increasing parameters, by the double
+/// reflection method: each normal is the previous one reflected in the
+/// bisector plane of the two points, then in the one that takes the
+/// reflected tangent to the new tangent. Defined wherever the curve is
+/// regular, also on straight pieces where the Frenet frame is not (the
+/// documented fallback of [`space_frame`]). `normal0` must not be parallel
+/// to the first tangent.
+///
+/// # Errors
+/// [`Error::TooShort`] for no parameters; [`Error::NonFinite`];
+/// [`Error::Degenerate`] for a vanishing tangent or a `normal0` parallel to it.
+pub fn rotation_minimizing_frames<C: ParamCurveDeriv<Point = DVec3>>(
+    c: &C,
+    params: &[f64],
+    normal0: DVec3,
+) -> Result<Vec<Frame>> {
+    if params.is_empty() {
+        return Err(Error::TooShort {
+            what: "parameters",
+            needed: 1,
+            got: 0,
+        });
+    }
+    crate::vector::check_scalars("parameters", params)?;
+    check_finite("normal", &[normal0])?;
+    let tangent = |u: f64| -> Result<DVec3> {
+        let d = c.deriv(u, 1);
+        let l = d.length();
+        if !(l > 0.0 && l.is_finite()) {
+            return Err(Error::Degenerate {
+                what: "the tangent vanishes",
+            });
+        }
+        Ok(d / l)
+    };
+    let t0 = tangent(params[0])?;
+    let n0 = normal0 - t0 * normal0.dot(t0);
+    if n0.length() <= 1e-12 * normal0.length() || n0.length() == 0.0 {
+        return Err(Error::Degenerate {
+            what: "the initial normal is parallel to the tangent",
+        });
+    }
+    let mut frames = Vec::with_capacity(params.len());
+    frames.push(Frame {
+        point: c.eval(params[0]),
+        tangent: t0,
+        normal: n0.normalize(),
+    });
+    for &u in &params[1..] {
+        let prev = frames[frames.len() - 1];
+        let (x1, t1) = (c.eval(u), tangent(u)?);
+        let v1 = x1 - prev.point;
+        let c1 = v1.dot(v1);
+        let (rl, tl) = if c1 == 0.0 {
+            (prev.normal, prev.tangent)
+        } else {
+            (
+                prev.normal - v1 * (2.0 / c1 * v1.dot(prev.normal)),
+                prev.tangent - v1 * (2.0 / c1 * v1.dot(prev.tangent)),
+            )
+        };
+        let v2 = t1 - tl;
+        let c2 = v2.dot(v2);
+        let r1 = if c2 == 0.0 {
+            rl
+        } else {
+            rl - v2 * (2.0 / c2 * v2.dot(rl))
+        };
+        frames.push(Frame {
+            point: x1,
+            tangent: t1,
+            normal: (r1 - t1 * r1.dot(t1)).normalize(),
+        });
+    }
+    Ok(frames)
+}
+
+/// The geometric continuity of two curves meeting at a join, from the
+/// derivatives `F, F', F''` of the left one at its end and `G, G', G''` of
+/// the right one at its start (lecture Def. 6.6, Thm. 6.8, beta constraints
+/// 6.11): G1 iff `G' = β1 F'` with `β1 > 0`; G2 iff moreover
+/// `G'' − β1² F'' = β2 F'` for some `β2`. Returns `None` if not even G0,
+/// else the highest order (0, 1 or 2) with the betas found. Comparisons are
+/// relative to `tol`.
+///
+/// ```
+/// use casteljau::curve::frame::geometric_continuity;
+/// use glam::DVec2;
+/// let f = [DVec2::ZERO, DVec2::new(1.0, 0.0), DVec2::new(0.0, 2.0)];
+/// // G' = 2 F', G'' = 4 F'' + 3 F': G2 with β = (2, 3)
+/// let g = [DVec2::ZERO, DVec2::new(2.0, 0.0), DVec2::new(3.0, 8.0)];
+/// let c = geometric_continuity(&f, &g, 1e-12)?.unwrap();
+/// assert_eq!((c.order, c.beta1, c.beta2), (2, 2.0, 3.0));
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::InvalidTolerance`]; [`Error::NonFinite`];
+/// [`Error::Degenerate`] if `F' = 0` (the left curve is not regular at the join).
+pub fn geometric_continuity<V: Vector>(
+    left: &[V; 3],
+    right: &[V; 3],
+    tol: f64,
+) -> Result<Option<Continuity>> {
+    if !(tol > 0.0 && tol.is_finite()) {
+        return Err(Error::InvalidTolerance { value: tol });
+    }
+    check_finite("left derivatives", left)?;
+    check_finite("right derivatives", right)?;
+    let close = |a: V, b: V| (a - b).norm() <= tol * 1.0f64.max(a.norm()).max(b.norm());
+    if !close(left[0], right[0]) {
+        return Ok(None);
+    }
+    let f1 = left[1];
+    let n = f1.norm_squared();
+    if n == 0.0 {
+        return Err(Error::Degenerate {
+            what: "the left curve is not regular at the join",
+        });
+    }
+    let beta1 = right[1].dot(f1) / n;
+    if !(beta1 > 0.0) || !close(right[1], f1 * beta1) {
+        return Ok(Some(Continuity {
+            order: 0,
+            beta1: f64::NAN,
+            beta2: f64::NAN,
+        }));
+    }
+    let rest = right[2] - left[2] * (beta1 * beta1);
+    let beta2 = rest.dot(f1) / n;
+    let order = if close(rest, f1 * beta2) { 2 } else { 1 };
+    Ok(Some(Continuity {
+        order,
+        beta1,
+        beta2: if order == 2 { beta2 } else { f64::NAN },
+    }))
+}
+
+/// The result of [`geometric_continuity`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Continuity {
+    /// The highest `k` with G^k (0, 1 or 2).
+    pub order: usize,
+    /// `β1` (NaN below G1).
+    pub beta1: f64,
+    /// `β2` (NaN below G2).
+    pub beta2: f64,
+}
+
+/// The parameters `(γ1, γ2)` of the generalized A-frame of a G2 join of two
+/// Bézier curves of degree `n` (lecture Thm. 6.10, corrected): with the
+/// convention `G' = β1 F'`, `G'' = β1² F'' + β2 F'` and the normalized
+/// `β̂1 = β1 Δ_G/Δ_F`, `β̂2 = β2 Δ_G²/Δ_F`, take `b = 2β̂2/(n − 1)` and
+/// `γ1 = 2(1 + β̂1)β̂1² / (b + 2β̂1 + 2β̂1²)`, `γ2 = (b + 2β̂1 + 2β̂1²) / (2(1 + β̂1))`.
+/// Then `c1 = c0 + β̂1 (b_n − b_{n−1})` and the apex
+/// `b_{n−1} + γ1 (b_{n−1} − b_{n−2}) = c1 + (c1 − c2)/γ2`. The text's printed
+/// A-frame equations (L2746) do not hold; these were verified exactly.
+///
+/// ```
+/// use casteljau::curve::frame::g2_a_frame;
+/// // the ordinary C2 A-frame
+/// assert_eq!(g2_a_frame(3, 1.0, 0.0, 1.0, 1.0)?, (1.0, 1.0));
+/// let (g1, g2) = g2_a_frame(3, 1.5, 1.0 / 3.0, 1.0, 1.0)?;
+/// assert!((g1 - 135.0 / 94.0).abs() < 1e-15 && (g2 - 47.0 / 30.0).abs() < 1e-15);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::InvalidDegree`] for `n < 2`; [`Error::NonFinite`];
+/// [`Error::ParameterOutOfRange`] for `β1 ≤ 0` or non-positive lengths;
+/// [`Error::Degenerate`] if `b + 2β̂1 + 2β̂1² = 0`.
+pub fn g2_a_frame(
+    n: usize,
+    beta1: f64,
+    beta2: f64,
+    len_left: f64,
+    len_right: f64,
+) -> Result<(f64, f64)> {
+    if n < 2 {
+        return Err(Error::InvalidDegree {
+            degree: n,
+            requested: 2,
+        });
+    }
+    crate::vector::check_scalars("betas", &[beta1, beta2, len_left, len_right])?;
+    if beta1 <= 0.0 || len_left <= 0.0 || len_right <= 0.0 {
+        return Err(Error::ParameterOutOfRange {
+            what: "beta1 and the interval lengths must be positive",
+            value: beta1.min(len_left).min(len_right),
+        });
+    }
+    let b1 = beta1 * len_right / len_left;
+    let b2 = beta2 * len_right * len_right / len_left;
+    let b = 2.0 * b2 / (n - 1) as f64;
+    let s = b + 2.0 * b1 + 2.0 * b1 * b1;
+    if s == 0.0 {
+        return Err(Error::Degenerate {
+            what: "the A-frame degenerates",
+        });
+    }
+    Ok((2.0 * (1.0 + b1) * b1 * b1 / s, s / (2.0 * (1.0 + b1))))
+}
+
+impl<V: Vector> BezierSpline<V> {
+    /// The geometric continuity of join `join` (see [`geometric_continuity`]).
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`] and the errors of [`geometric_continuity`].
+    pub fn geometric_continuity(&self, join: usize, tol: f64) -> Result<Option<Continuity>> {
+        let segs = self.segments();
+        if join + 1 >= segs.len() {
+            return Err(Error::IndexOutOfRange {
+                what: "join",
+                index: join,
+                len: segs.len().saturating_sub(1),
+            });
+        }
+        let (f, g) = (&segs[join], &segs[join + 1]);
+        let (b, s) = (f.interval().end(), g.interval().start());
+        let l = [f.eval(b), f.deriv(b, 1), f.deriv(b, 2)];
+        let r = [g.eval(s), g.deriv(s, 1), g.deriv(s, 2)];
+        geometric_continuity(&l, &r, tol)
+    }
+
+    /// Makes join `join` G2 with the given `β1 > 0`, `β2` by moving the first
+    /// three control points of the right segment: `G = F`, `G' = β1 F'`,
+    /// `G'' = β1² F'' + β2 F'` (lecture Thm. 6.8 beta constraints), solved as
+    /// in [`BezierSpline::make_ck`]. `β1 = 1, β2 = 0` is C2.
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`]; [`Error::InvalidDegree`] if the right
+    /// segment has degree below 2; [`Error::ParameterOutOfRange`] for `β1 ≤ 0`;
+    /// [`Error::NonFinite`].
+    pub fn make_g2(&mut self, join: usize, beta1: f64, beta2: f64) -> Result<()> {
+        crate::vector::check_scalars("betas", &[beta1, beta2])?;
+        if beta1 <= 0.0 {
+            return Err(Error::ParameterOutOfRange {
+                what: "beta1",
+                value: beta1,
+            });
+        }
+        let segs = self.segments();
+        if join + 1 >= segs.len() {
+            return Err(Error::IndexOutOfRange {
+                what: "join",
+                index: join,
+                len: segs.len().saturating_sub(1),
+            });
+        }
+        let (f, g) = (&segs[join], &segs[join + 1]);
+        let m = g.degree();
+        if m < 2 {
+            return Err(Error::InvalidDegree {
+                degree: m,
+                requested: 2,
+            });
+        }
+        let b = f.interval().end();
+        let (f0, f1, f2) = (f.eval(b), f.deriv(b, 1), f.deriv(b, 2));
+        let targets = [f0, f1 * beta1, f2 * (beta1 * beta1) + f1 * beta2];
+        let h = g.interval().len();
+        let mut c = g.points().to_vec();
+        c[0] = targets[0];
+        c[1] = c[0] + targets[1] * (h / m as f64);
+        c[2] = targets[2] * (h * h / (m * (m - 1)) as f64) + c[1] * 2.0 - c[0];
+        let seg = crate::curve::bezier::BezierCurve::with_interval(c, g.interval())?;
+        self.replace_segment(join + 1, seg)
+    }
+}
+
+impl<V: Projective> RationalBezierSpline<V> {
+    /// The geometric continuity of join `join` (see [`geometric_continuity`]):
+    /// the G1/G2 test for rational pieces, and so for the segments of a NURBS
+    /// curve ([`NurbsCurve::to_rational_bezier_spline`]).
+    ///
+    /// ```
+    /// use casteljau::curve::nurbs::NurbsCurve;
+    /// use glam::DVec2;
+    /// let s = NurbsCurve::circle(DVec2::ZERO, 1.0)?.to_rational_bezier_spline()?;
+    /// let c = s.geometric_continuity(0, 1e-12)?.unwrap();
+    /// assert_eq!(c.order, 2);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`], the errors of [`geometric_continuity`] and
+    /// of the rational derivatives.
+    pub fn geometric_continuity(&self, join: usize, tol: f64) -> Result<Option<Continuity>> {
+        let segs = self.segments();
+        if join + 1 >= segs.len() {
+            return Err(Error::IndexOutOfRange {
+                what: "join",
+                index: join,
+                len: segs.len().saturating_sub(1),
+            });
+        }
+        let (f, g) = (&segs[join], &segs[join + 1]);
+        let mut l = [V::zero(); 3];
+        let mut r = [V::zero(); 3];
+        f.derivs(f.interval().end(), &mut l)?;
+        g.derivs(g.interval().start(), &mut r)?;
+        geometric_continuity(&l, &r, tol)
+    }
+}

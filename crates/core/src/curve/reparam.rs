@@ -1,0 +1,314 @@
+//! Reparametrization, equivalence and regularity of Bézier curves (lecture
+//! §6.1, Defs. 6.1-6.2), and the nearest point on a curve.
+
+use alloc::vec::Vec;
+
+use crate::curve::bezier::{BezierCurve, bernstein_roots};
+use crate::curve::bspline::BSplineCurve;
+use crate::error::{Error, Result};
+use crate::poly::binomial;
+use crate::vector::{Vector, check_finite};
+
+/// The product of a Bernstein polynomial with vector coefficients `a`
+/// (degree p) and one with scalar coefficients `c` (degree q), in Bernstein
+/// form of degree p + q: `e_k = Σ_{i+j=k} C(p,i) C(q,j)/C(p+q,k) a_i c_j`.
+fn bernstein_product<V: Vector>(a: &[V], c: &[f64]) -> Vec<V> {
+    let (p, q) = (a.len() - 1, c.len() - 1);
+    let mut out = alloc::vec![V::zero(); p + q + 1];
+    for (i, ai) in a.iter().enumerate() {
+        for (j, cj) in c.iter().enumerate() {
+            out[i + j] += *ai * (binomial(p, i) * binomial(q, j) * cj / binomial(p + q, i + j));
+        }
+    }
+    out
+}
+
+/// The result of a nearest-point query.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Nearest<V: Vector> {
+    /// The parameter of the nearest point.
+    pub param: f64,
+    /// The nearest point.
+    pub point: V,
+    /// Its distance from the query point.
+    pub distance: f64,
+}
+
+impl<V: Vector> BezierCurve<V> {
+    /// The composition `F ∘ φ` with a polynomial parameter map `φ` given as a
+    /// 1-D Bézier curve over its own interval (lecture §6.1: reparametrization
+    /// `F̃ = F ∘ φ`), exactly in Bernstein form: de Casteljau run with the
+    /// polynomial `x(u) = (φ(u) − s)/(t − s)` in place of a number. The result
+    /// has degree `n·m` and `φ`'s interval. O(n² m²).
+    ///
+    /// ```
+    /// use casteljau::{BezierCurve, Interval};
+    /// use glam::DVec2;
+    /// // lecture L2450-L2452: F(v) = (2v, v) on [0,1], φ(u) = 2u on [0, ½]: F̃(u) = (4u, 2u)
+    /// let f = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(2.0, 1.0)])?;
+    /// let phi = BezierCurve::with_interval(vec![0.0, 1.0], Interval::new(0.0, 0.5)?)?;
+    /// let g = f.compose(&phi)?;
+    /// assert_eq!(g.eval(0.25), DVec2::new(1.0, 0.5));
+    /// assert!(g.is_equivalent_to(&f, 1e-15)?);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::NumericOverflow`]; [`Error::TooLarge`] for an absurd degree.
+    pub fn compose(&self, phi: &BezierCurve<f64>) -> Result<BezierCurve<V>> {
+        let d = self.interval();
+        let x: Vec<f64> = phi.points().iter().map(|v| d.local(*v)).collect();
+        let y: Vec<f64> = x.iter().map(|v| 1.0 - v).collect();
+        let n = self.degree();
+        n.checked_mul(phi.degree()).ok_or(Error::TooLarge {
+            what: "composition degree",
+            requested: usize::MAX,
+        })?;
+        // level[i] is a Bernstein polynomial (vector coefficients) of degree k·m.
+        let mut level: Vec<Vec<V>> = self.points().iter().map(|p| alloc::vec![*p]).collect();
+        for k in 1..=n {
+            let mut next = Vec::with_capacity(n + 1 - k);
+            for i in 0..=n - k {
+                let mut a = bernstein_product(&level[i], &y);
+                let b = bernstein_product(&level[i + 1], &x);
+                for (ai, bi) in a.iter_mut().zip(&b) {
+                    *ai += *bi;
+                }
+                next.push(a);
+            }
+            level = next;
+        }
+        let points = level.pop().unwrap_or_default();
+        crate::vector::check_result("composed control points", &points)?;
+        BezierCurve::with_interval(points, phi.interval())
+    }
+
+    /// Whether this curve and `other` are equivalent under an increasing
+    /// affine change of parameter (lecture Def. 6.2 with `φ` affine, the only
+    /// kind that keeps the degree): the same control points, after elevating
+    /// the one of lower degree, within `tol` relative. A curve is equivalent
+    /// to any reparametrization of it over another interval.
+    ///
+    /// # Errors
+    /// [`Error::InvalidTolerance`].
+    pub fn is_equivalent_to(&self, other: &BezierCurve<V>, tol: f64) -> Result<bool> {
+        if !(tol > 0.0 && tol.is_finite()) {
+            return Err(Error::InvalidTolerance { value: tol });
+        }
+        let (a, b) = if self.degree() <= other.degree() {
+            (self, other)
+        } else {
+            (other, self)
+        };
+        let a = a.elevate_by(b.degree() - a.degree())?;
+        Ok(a.points()
+            .iter()
+            .zip(b.points())
+            .all(|(p, q)| (*p - *q).norm() <= tol * 1.0f64.max(p.norm()).max(q.norm())))
+    }
+
+    /// The parameters in the interval where `F' = 0` (the curve is not
+    /// regular there, lecture Def. 6.1; a cusp or a stop), to `tol` in the
+    /// local parameter. A constant curve is singular everywhere.
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// // the cusp of the chapter's Fig. 6.1 family: F'(½) = 0
+    /// let c = BezierCurve::new(vec![DVec2::new(0.0, 0.0), DVec2::new(1.0, 1.0), DVec2::new(0.0, 1.0), DVec2::new(1.0, 0.0)])?;
+    /// let s = c.singular_params(1e-12)?;
+    /// assert_eq!(s.len(), 1);
+    /// assert!((s[0] - 0.5).abs() < 1e-12);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::InvalidTolerance`]; [`Error::Degenerate`] for a constant curve.
+    pub fn singular_params(&self, tol: f64) -> Result<Vec<f64>> {
+        let h = self.hodograph();
+        let mut candidates: Option<Vec<f64>> = None;
+        for axis in 0..V::DIM {
+            let c: Vec<f64> = h.points().iter().map(|p| p.coord(axis)).collect();
+            match bernstein_roots(&c, tol) {
+                Ok(r) => {
+                    let r: Vec<f64> = r.into_iter().map(|x| self.interval().global(x)).collect();
+                    candidates = Some(match candidates {
+                        None => r,
+                        Some(prev) => prev
+                            .into_iter()
+                            .filter(|u| {
+                                r.iter()
+                                    .any(|v| (u - v).abs() <= 10.0 * tol * self.interval().len())
+                            })
+                            .collect(),
+                    });
+                }
+                Err(Error::Degenerate { .. }) => {} // this coordinate is constant
+                Err(e) => return Err(e),
+            }
+        }
+        candidates.ok_or(Error::Degenerate {
+            what: "a constant curve is singular everywhere",
+        })
+    }
+
+    /// Whether `F' ≠ 0` on the whole interval (lecture Def. 6.1).
+    ///
+    /// # Errors
+    /// As [`BezierCurve::singular_params`] (a constant curve is not regular: `Ok(false)`).
+    pub fn is_regular(&self, tol: f64) -> Result<bool> {
+        match self.singular_params(tol) {
+            Ok(s) => Ok(s.is_empty()),
+            Err(Error::Degenerate { .. }) => Ok(false),
+            Err(e) => Err(e),
+        }
+    }
+
+    /// The point of the curve nearest to `p` over the interval: subdivision
+    /// that drops pieces whose control box is farther than the best point so
+    /// far (convex hull property), then Newton's method on
+    /// `(F(u) − p)·F'(u) = 0` on the remaining flat pieces, the ends included.
+    /// Robust at degenerate control polygons (all points equal gives the start).
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::new(-1.0, 1.0), DVec2::new(0.0, -1.0), DVec2::new(1.0, 1.0)])?;
+    /// let n = c.nearest(DVec2::new(0.0, 1.0), 1e-12)?; // the parabola y = x² seen from (0, 1)
+    /// assert!((n.distance - 3f64.sqrt() / 2.0).abs() < 1e-12);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`]; [`Error::InvalidTolerance`].
+    pub fn nearest(&self, p: V, tol: f64) -> Result<Nearest<V>> {
+        check_finite("query point", core::slice::from_ref(&p))?;
+        if !(tol > 0.0 && tol.is_finite()) {
+            return Err(Error::InvalidTolerance { value: tol });
+        }
+        let d = self.interval();
+        let at = |u: f64| {
+            let q = self.eval(u);
+            Nearest {
+                param: u,
+                point: q,
+                distance: (q - p).norm(),
+            }
+        };
+        let mut best = at(d.start());
+        let end = at(d.end());
+        if end.distance < best.distance {
+            best = end;
+        }
+        let mut stack: Vec<(Vec<V>, f64, f64, usize)> =
+            alloc::vec![(self.points().to_vec(), 0.0, 1.0, 0)];
+        while let Some((pts, a, b, depth)) = stack.pop() {
+            if box_distance(&pts, p) > best.distance {
+                continue;
+            }
+            let flat =
+                crate::curve::bezier::flatness_bound_of(&pts) <= tol * 1e-2 * (1.0 + best.distance);
+            if flat || depth >= 48 {
+                // Project onto the chord, then refine on the curve itself.
+                let (s, e) = (pts[0], pts[pts.len() - 1]);
+                let ch = e - s;
+                let x = if ch.norm_squared() > 0.0 {
+                    ((p - s).dot(ch) / ch.norm_squared()).clamp(0.0, 1.0)
+                } else {
+                    0.5
+                };
+                let u = self.newton_nearest(p, d.global(a + x * (b - a)), d.global(a), d.global(b));
+                let cand = at(u);
+                if cand.distance < best.distance {
+                    best = cand;
+                }
+                continue;
+            }
+            let (l, r) = crate::curve::bezier::split_at_half(&pts);
+            let m = 0.5 * (a + b);
+            let (dl, dr) = (box_distance(&l, p), box_distance(&r, p));
+            if dl <= dr {
+                stack.push((r, m, b, depth + 1));
+                stack.push((l, a, m, depth + 1));
+            } else {
+                stack.push((l, a, m, depth + 1));
+                stack.push((r, m, b, depth + 1));
+            }
+        }
+        Ok(best)
+    }
+
+    fn newton_nearest(&self, p: V, mut u: f64, lo: f64, hi: f64) -> f64 {
+        for _ in 0..30 {
+            let (f, d1, d2) = (self.eval(u) - p, self.deriv(u, 1), self.deriv(u, 2));
+            let g = f.dot(d1);
+            let dg = d1.dot(d1) + f.dot(d2);
+            if dg <= 0.0 || !dg.is_finite() {
+                break;
+            }
+            let next = (u - g / dg).clamp(lo, hi);
+            if (next - u).abs() <= 1e-16 * (1.0 + u.abs()) {
+                u = next;
+                break;
+            }
+            u = next;
+        }
+        u
+    }
+}
+
+/// The distance from `p` to the box of `pts` (a lower bound of the distance
+/// to the curve piece they control).
+fn box_distance<V: Vector>(pts: &[V], p: V) -> f64 {
+    let mut s = 0.0;
+    for axis in 0..V::DIM {
+        let (lo, hi) = pts
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), q| {
+                (l.min(q.coord(axis)), h.max(q.coord(axis)))
+            });
+        let x = p.coord(axis);
+        let d = if x < lo {
+            lo - x
+        } else if x > hi {
+            x - hi
+        } else {
+            0.0
+        };
+        s += d * d;
+    }
+    crate::math::sqrt(s)
+}
+
+impl<V: Vector> BSplineCurve<V> {
+    /// The point of the curve nearest to `p` over its domain, from the
+    /// nearest points of its Bézier pieces (see [`BezierCurve::nearest`]).
+    ///
+    /// ```
+    /// use casteljau::BSplineCurve;
+    /// use glam::DVec2;
+    /// let c = BSplineCurve::clamped_uniform(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(2.0, -1.0), DVec2::new(3.0, 1.0), DVec2::new(4.0, 0.0)], 3)?;
+    /// let n = c.nearest(DVec2::new(2.0, 3.0), 1e-12)?;
+    /// assert!((c.eval(n.param) - n.point).length() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`BezierCurve::nearest`]; [`Error::InvalidDegree`] for degree 0.
+    pub fn nearest(&self, p: V, tol: f64) -> Result<Nearest<V>> {
+        let s = self.to_bezier_spline()?;
+        let mut best: Option<Nearest<V>> = None;
+        for seg in s.segments() {
+            if let Some(b) = &best
+                && box_distance(seg.points(), p) > b.distance
+            {
+                continue;
+            }
+            let n = seg.nearest(p, tol)?;
+            if best.is_none_or(|b| n.distance < b.distance) {
+                best = Some(n);
+            }
+        }
+        best.ok_or(Error::Empty { what: "segments" })
+    }
+}
