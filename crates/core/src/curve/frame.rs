@@ -586,7 +586,7 @@ pub fn geometric_continuity<V: Vector>(
         });
     }
     let beta1 = right[1].dot(f1) / n;
-    if !(beta1 > 0.0) || !close(right[1], f1 * beta1) {
+    if beta1 <= 0.0 || !close(right[1], f1 * beta1) {
         return Ok(Some(Continuity {
             order: 0,
             beta1: f64::NAN,
