@@ -116,7 +116,7 @@ proptest! {
     }
 
     #[test]
-    fn arcs_lie_on_their_circle(cx in -5.0..5.0f64, cy in -5.0..5.0f64, r in 0.1..10.0f64, start in -7.0..7.0f64, sweep in -6.28..6.28f64) {
+    fn arcs_lie_on_their_circle(cx in -5.0..5.0f64, cy in -5.0..5.0f64, r in 0.1..10.0f64, start in -7.0..7.0f64, sweep in -std::f64::consts::TAU..std::f64::consts::TAU) {
         prop_assume!(sweep.abs() > 1e-3);
         let c = DVec2::new(cx, cy);
         let s = arc_spline(c, r, start, sweep).unwrap();
@@ -129,7 +129,7 @@ proptest! {
         for j in 0..s.len() - 1 {
             prop_assert!(s.is_c1(j, 1e-10).unwrap());
         }
-        if sweep.abs() < 3.14 {
+        if sweep.abs() < std::f64::consts::PI - 1e-3 {
             let q = circular_arc(c, r, start, sweep).unwrap();
             // curvature of a circle is 1/r: |x'y'' − x''y'| / |F'|³
             let mut d = [DVec2::ZERO; 3];
