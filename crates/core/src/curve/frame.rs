@@ -159,7 +159,8 @@ fn adaptive<C: ParamCurveDeriv>(
 /// The arc length `∫_a^b ‖F'(u)‖ du` (lecture eq. 6.1, Thm. 6.1) to the
 /// absolute accuracy `tol`, by adaptive 8-point Gauss-Legendre quadrature
 /// (a panel is accepted when its two halves agree with it to the panel's
-/// share of `tol`). `a > b` gives the negative length.
+/// share of `tol`). `a > b` gives the negative length. Tolerances below the
+/// rounding of the length (`4ε·L`) are raised to it.
 ///
 /// ```
 /// use casteljau::curve::{conic::circular_arc, frame::arc_length};
@@ -186,6 +187,8 @@ pub fn arc_length<C: ParamCurveDeriv>(c: &C, a: f64, b: f64, tol: f64) -> Result
         return Ok(-arc_length(c, b, a, tol)?);
     }
     let whole = gauss(c, a, b);
+    // Below the rounding of the length itself no panel can do better.
+    let tol = tol.max(4.0 * f64::EPSILON * whole.abs());
     adaptive(c, a, b, whole, tol, 40)
 }
 
