@@ -14,6 +14,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use casteljau::curve::bspline::{CubicEnds, interpolate_cubic};
+use casteljau::curve::nurbs::NurbsCurve;
 use casteljau::glam::{DVec2, DVec3};
 use casteljau::{BSplineCurve, BezierCurve, KnotVector, Vector};
 use serde_json::{Value, json};
@@ -279,7 +280,8 @@ fn main() {
     ];
     let selected: Vec<_> = jobs.iter().filter(|(n, _)| n.contains(&filter)).collect();
     let single = "bspline_eval_single_cubic_3d_60".contains(&filter);
-    if selected.is_empty() && !single {
+    let rational = "nurbs_eval_many_cubic_3d_60".contains(&filter);
+    if selected.is_empty() && !single && !rational {
         eprintln!("no measure matches {filter:?}");
         std::process::exit(2);
     }
@@ -311,6 +313,25 @@ fn main() {
                 failed = true;
             }
         }
+    }
+    if "nurbs_eval_many_cubic_3d_60".contains(&filter) {
+        // The rational path against the polynomial one, same knots and points, same run.
+        let w: Vec<f64> = (0..60).map(|i| 0.5 + (i % 7) as f64 * 0.25).collect();
+        let nurbs = NurbsCurve::new(spline60.knots().clone(), spline60.points().to_vec(), w)
+            .expect("positive weights");
+        let mut out = vec![DVec3::ZERO; sorted.len()];
+        let tb = best_of(10, || {
+            spline60.eval_many(black_box(&sorted), &mut out).ok();
+        });
+        let tn = best_of(10, || {
+            nurbs.eval_many(black_box(&sorted), &mut out).ok();
+        });
+        println!(
+            "nurbs_eval_many_cubic_3d_60 ours={:.4e}/s bspline={:.4e}/s nurbs_time/bspline_time={:.2}",
+            sorted.len() as f64 / tn,
+            sorted.len() as f64 / tb,
+            tn / tb
+        );
     }
     if single {
         let rate = single_eval_rate(&spline60, &many);

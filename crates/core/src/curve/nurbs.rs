@@ -129,7 +129,9 @@ impl<V: Projective> NurbsCurve<V> {
         Ok(V::project(self.h.eval_checked(u)?))
     }
 
-    /// Batch evaluation into `out` (homogeneous batch, then projection).
+    /// Batch evaluation into `out`: the homogeneous batch (with the
+    /// B-spline's span caching) in chunks of 256 on the stack, each chunk
+    /// then projected; no allocation.
     ///
     /// # Errors
     /// As [`BSplineCurve::eval_many`]; [`Error::VanishingDenominator`] outside the domain.
@@ -141,14 +143,21 @@ impl<V: Projective> NurbsCurve<V> {
                 got: out.len(),
             });
         }
-        let mut h =
-            crate::vector::try_vec("homogeneous points", params.len(), V::Homogeneous::zero())?;
-        self.h.eval_many(params, &mut h)?;
-        for ((o, q), &u) in out.iter_mut().zip(&h).zip(params) {
-            if V::weight(*q) == 0.0 {
-                return Err(Error::VanishingDenominator { at: u });
+        check_scalars("parameters", params)?;
+        // Homogeneous points in cache-sized chunks on the stack, then projected.
+        const CHUNK: usize = 256;
+        let mut buf = [V::Homogeneous::zero(); CHUNK];
+        let mut cache = crate::curve::bspline::SpanCache::new(self.h.knots());
+        for (pc, oc) in params.chunks(CHUNK).zip(out.chunks_mut(CHUNK)) {
+            let h = &mut buf[..pc.len()];
+            self.h.eval_many_unchecked(pc, h, &mut cache);
+            for ((o, q), &u) in oc.iter_mut().zip(h.iter()).zip(pc) {
+                let w = V::weight(*q);
+                if w == 0.0 {
+                    return Err(Error::VanishingDenominator { at: u });
+                }
+                *o = V::head(*q) / w;
             }
-            *o = V::project(*q);
         }
         crate::vector::check_result("NURBS evaluation", out)
     }

@@ -358,6 +358,18 @@ impl<V: Vector> BSplineCurve<V> {
         }
         check_scalars("parameters", params)?;
         let mut cache = SpanCache::new(&self.knots);
+        self.eval_many_unchecked(params, out, &mut cache);
+        crate::vector::check_result("batch evaluation", out)
+    }
+
+    /// The batch loop of [`BSplineCurve::eval_many`] without the checks,
+    /// with the caller's span cache (for chunked batches).
+    pub(crate) fn eval_many_unchecked(
+        &self,
+        params: &[f64],
+        out: &mut [V],
+        cache: &mut SpanCache<'_>,
+    ) {
         let n = self.degree();
         if n == 3 {
             // Runs of parameters in one span reuse its piece (kept in registers).
@@ -383,7 +395,6 @@ impl<V: Vector> BSplineCurve<V> {
                 *o = self.eval_on_span(j, u);
             }
         }
-        crate::vector::check_result("batch evaluation", out)
     }
 
     /// The derivative curve `F' = Σ N_{i+1}^{n−1} d*_i` with

@@ -12,6 +12,7 @@ mod parametrize;
 mod refine;
 mod subdivide;
 
+pub(crate) use curve::SpanCache;
 pub use curve::{BSplineCurve, DeBoorScheme};
 pub use fit::{
     CubicEnds, Fit, fit_least_squares, fit_to_tolerance, interpolate, interpolate_cubic,
