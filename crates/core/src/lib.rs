@@ -1,8 +1,9 @@
 //! # casteljau
 //!
 //! Geometric modelling done exactly: polynomial bases and blossoms, Bézier
-//! curves and splines, B-spline curves, and (in later modules) NURBS,
-//! patches and meshes. Every algorithm names its source: the lecture course on
+//! curves and splines, B-spline curves, rational curves, conics and NURBS,
+//! the differential geometry of curves, and (in later modules) patches and
+//! meshes. Every algorithm names its source: the lecture course on
 //! geometric modelling (`lecture §n`) or the textbook chapter on Bézier
 //! methods (`chapter §6.n`).
 //!
@@ -64,6 +65,31 @@
 //! assert_eq!(segments.len(), 4);
 //! # Ok::<(), casteljau::Error>(())
 //! ```
+//!
+//! **Rational curves and NURBS** ([`RationalBezierCurve`], [`NurbsCurve`]):
+//! polynomial curves over homogeneous points ([`Projective`]) followed by
+//! the projection — homogeneous and rational de Casteljau, derivatives by
+//! the Leibniz rule, subdivision, elevation, weight normalization, conic
+//! types; [`curve::conic`] classifies implicit conics and builds exact
+//! arcs, circles, ellipses and hyperbola branches; NURBS reuse every
+//! B-spline algorithm in homogeneous space.
+//!
+//! ```
+//! use casteljau::curve::{conic::circular_arc, frame::{arc_length, planar_frame}};
+//! use glam::DVec2;
+//! let q = circular_arc(DVec2::ZERO, 2.0, 0.0, std::f64::consts::FRAC_PI_2)?;
+//! assert!((q.eval(0.3).length() - 2.0).abs() < 1e-15);            // on the circle
+//! assert!((planar_frame(&q, 0.3)?.curvature - 0.5).abs() < 1e-14);  // κ = 1/r
+//! assert!((arc_length(&q, 0.0, 1.0, 1e-13)? - std::f64::consts::PI).abs() < 1e-13);
+//! # Ok::<(), casteljau::Error>(())
+//! ```
+//!
+//! **Differential geometry** ([`curve::frame`], [`curve::reparam`]): arc
+//! length to a requested accuracy and its inverse, arc-length sampling,
+//! planar and space Frenet frames, curvature, torsion, osculating circles,
+//! curvature combs, rotation-minimizing frames, G1/G2 tests and
+//! constructions at joins, reparametrization and equivalence, regularity,
+//! and the nearest point on a curve.
 //!
 //! **Bézier splines** ([`BezierSpline`]): piecewise curves with an interval
 //! per segment, C^k tests at the joins, C^k continuation by extrapolated de
