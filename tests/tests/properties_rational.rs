@@ -176,4 +176,15 @@ proptest! {
             prop_assert!((unit.eval(u) - b.eval(u)).length() <= 1e-12 * (1.0 + b.eval(u).length()));
         }
     }
+
+    #[test]
+    fn nearest_points_of_rational_curves(c in rational(), q in (-12.0..12.0f64, -12.0..12.0f64)) {
+        let q = DVec2::new(q.0, q.1);
+        let n = c.nearest(q, 1e-12).unwrap();
+        for k in 0..=400 {
+            let d = (c.eval(k as f64 / 400.0) - q).length();
+            prop_assert!(n.distance <= d + 1e-9, "{} > {}", n.distance, d);
+        }
+        prop_assert!((c.eval(n.param) - n.point).length() <= 1e-12 * (1.0 + n.point.length()));
+    }
 }

@@ -692,6 +692,58 @@ impl<V: Vector> BezierSpline<V> {
         geometric_continuity(&l, &r, tol)
     }
 
+    /// Makes join `join` G1 with the given `β1 > 0` by moving the second
+    /// control point of the right segment: `G' = β1 F'`, i.e. `b_{n−1}`,
+    /// `b_n = c_0`, `c_1` collinear with `b_n` in between (lecture Thm. 6.9);
+    /// the join point is set to `b_n`.
+    ///
+    /// ```
+    /// use casteljau::BezierSpline;
+    /// use glam::DVec2;
+    /// let p = [DVec2::ZERO, DVec2::X, DVec2::new(2.0, 1.0), DVec2::new(3.0, 0.0), DVec2::new(4.0, 1.0)];
+    /// let mut s = BezierSpline::from_joined_points(&p, 2, &[0.0, 1.0, 2.0])?;
+    /// s.make_g1(0, 3.0)?;
+    /// let c = s.geometric_continuity(0, 1e-12)?.unwrap();
+    /// assert!(c.order >= 1 && (c.beta1 - 3.0).abs() < 1e-14);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`]; [`Error::InvalidDegree`] if the right
+    /// segment has degree 0; [`Error::ParameterOutOfRange`] for `β1 ≤ 0`;
+    /// [`Error::NonFinite`].
+    pub fn make_g1(&mut self, join: usize, beta1: f64) -> Result<()> {
+        check_scalar("beta1", beta1)?;
+        if beta1 <= 0.0 {
+            return Err(Error::ParameterOutOfRange {
+                what: "beta1",
+                value: beta1,
+            });
+        }
+        let segs = self.segments();
+        if join + 1 >= segs.len() {
+            return Err(Error::IndexOutOfRange {
+                what: "join",
+                index: join,
+                len: segs.len().saturating_sub(1),
+            });
+        }
+        let (f, g) = (&segs[join], &segs[join + 1]);
+        let m = g.degree();
+        if m < 1 {
+            return Err(Error::InvalidDegree {
+                degree: m,
+                requested: 1,
+            });
+        }
+        let b = f.interval().end();
+        let mut c = g.points().to_vec();
+        c[0] = f.eval(b);
+        c[1] = c[0] + f.deriv(b, 1) * (beta1 * g.interval().len() / m as f64);
+        let seg = crate::curve::bezier::BezierCurve::with_interval(c, g.interval())?;
+        self.replace_segment(join + 1, seg)
+    }
+
     /// Makes join `join` G2 with the given `β1 > 0`, `β2` by moving the first
     /// three control points of the right segment: `G = F`, `G' = β1 F'`,
     /// `G'' = β1² F'' + β2 F'` (lecture Thm. 6.8 beta constraints), solved as

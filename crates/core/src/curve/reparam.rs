@@ -206,19 +206,13 @@ impl<V: Vector> BezierCurve<V> {
             if box_distance(&pts, p) > best.distance {
                 continue;
             }
-            let flat =
-                crate::curve::bezier::flatness_bound_of(&pts) <= tol * 1e-2 * (1.0 + best.distance);
+            // Nearly straight (relative to its own size): one local minimum at most,
+            // which Newton reaches from the projection onto the chord.
+            let flat = is_flat(&pts, tol);
             if flat || depth >= 48 {
-                // Project onto the chord, then refine on the curve itself.
-                let (s, e) = (pts[0], pts[pts.len() - 1]);
-                let ch = e - s;
-                let x = if ch.norm_squared() > 0.0 {
-                    ((p - s).dot(ch) / ch.norm_squared()).clamp(0.0, 1.0)
-                } else {
-                    0.5
-                };
-                let u = self.newton_nearest(p, d.global(a + x * (b - a)), d.global(a), d.global(b));
-                let cand = at(u);
+                let cand = leaf_minimum(p, d.global(a), d.global(b), |u| {
+                    [self.eval(u), self.deriv(u, 1), self.deriv(u, 2)]
+                });
                 if cand.distance < best.distance {
                     best = cand;
                 }
@@ -237,24 +231,89 @@ impl<V: Vector> BezierCurve<V> {
         }
         Ok(best)
     }
+}
 
-    fn newton_nearest(&self, p: V, mut u: f64, lo: f64, hi: f64) -> f64 {
-        for _ in 0..30 {
-            let (f, d1, d2) = (self.eval(u) - p, self.deriv(u, 1), self.deriv(u, 2));
-            let g = f.dot(d1);
-            let dg = d1.dot(d1) + f.dot(d2);
-            if dg <= 0.0 || !dg.is_finite() {
-                break;
-            }
-            let next = (u - g / dg).clamp(lo, hi);
-            if (next - u).abs() <= 1e-16 * (1.0 + u.abs()) {
-                u = next;
-                break;
-            }
-            u = next;
+/// The nearest point on a flat leaf `[lo, hi]`: the best of nine samples,
+/// a golden-section search around it (the distance is unimodal on a flat
+/// leaf), and Newton's method on `(F − p)·F' = 0` to polish, kept inside the
+/// leaf and never worse than what the search found. `f(u)` gives `F, F', F''`.
+fn leaf_minimum<V: Vector>(p: V, lo: f64, hi: f64, f: impl Fn(f64) -> [V; 3]) -> Nearest<V> {
+    let dist = |u: f64| {
+        let q = f(u)[0];
+        Nearest {
+            param: u,
+            point: q,
+            distance: (q - p).norm(),
         }
-        u
+    };
+    let step = (hi - lo) / 8.0;
+    let mut best = dist(lo);
+    let mut kb = 0usize;
+    for k in 1..=8 {
+        let c = dist(if k == 8 { hi } else { lo + step * k as f64 });
+        if c.distance < best.distance {
+            best = c;
+            kb = k;
+        }
     }
+    // Golden-section search between the neighbours of the best sample (the
+    // distance is unimodal on a flat leaf), then Newton to polish.
+    let (mut a, mut b) = (
+        lo + step * kb.saturating_sub(1) as f64,
+        (lo + step * (kb + 1) as f64).min(hi),
+    );
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
+    let (mut f1, mut f2) = (dist(x1).distance, dist(x2).distance);
+    for _ in 0..80 {
+        if b - a <= 1e-15 * (1.0 + a.abs().max(b.abs())) {
+            break;
+        }
+        if f1 <= f2 {
+            b = x2;
+            (x2, f2) = (x1, f1);
+            x1 = b - g * (b - a);
+            f1 = dist(x1).distance;
+        } else {
+            a = x1;
+            (x1, f1) = (x2, f2);
+            x2 = a + g * (b - a);
+            f2 = dist(x2).distance;
+        }
+    }
+    let mid = dist(0.5 * (a + b));
+    if mid.distance < best.distance {
+        best = mid;
+    }
+    let mut u = best.param;
+    for _ in 0..30 {
+        let [q, d1, d2] = f(u);
+        let e = q - p;
+        let (gg, dg) = (e.dot(d1), d1.dot(d1) + e.dot(d2));
+        if dg <= 0.0 || !dg.is_finite() {
+            break;
+        }
+        let next = (u - gg / dg).clamp(lo, hi);
+        let done = (next - u).abs() <= 1e-16 * (1.0 + u.abs());
+        u = next;
+        if done {
+            break;
+        }
+    }
+    let polished = dist(u);
+    if polished.distance < best.distance {
+        polished
+    } else {
+        best
+    }
+}
+
+/// Whether a piece is flat enough for Newton's method: its deviation bound
+/// (lecture Lemma 3.1) is below `1e-3` of its chord, or below `tol`.
+fn is_flat<V: Vector>(pts: &[V], tol: f64) -> bool {
+    let chord = (pts[pts.len() - 1] - pts[0]).norm();
+    let bound = crate::curve::bezier::flatness_bound_of(pts);
+    bound <= 1e-3 * chord || bound <= tol
 }
 
 /// The distance from `p` to the box of `pts` (a lower bound of the distance
@@ -304,6 +363,109 @@ impl<V: Vector> BSplineCurve<V> {
             {
                 continue;
             }
+            let n = seg.nearest(p, tol)?;
+            if best.is_none_or(|b| n.distance < b.distance) {
+                best = Some(n);
+            }
+        }
+        best.ok_or(Error::Empty { what: "segments" })
+    }
+}
+
+impl<V: crate::vector::Projective> crate::curve::rational::RationalBezierCurve<V> {
+    /// The point of the curve nearest to `p` over its interval. With
+    /// positive weights the curve lies in the convex hull of its control
+    /// points, so the subdivision of [`BezierCurve::nearest`] prunes pieces
+    /// by their boxes; otherwise the pieces are only refined (no pruning).
+    /// Newton's method on `(R(u) − p)·R'(u) = 0` finishes each candidate.
+    ///
+    /// ```
+    /// use casteljau::curve::conic::circular_arc;
+    /// use glam::DVec2;
+    /// let q = circular_arc(DVec2::ZERO, 2.0, 0.0, 1.5)?;
+    /// let n = q.nearest(DVec2::new(3.0, 3.0), 1e-12)?;
+    /// assert!((n.distance - (18f64.sqrt() - 2.0)).abs() < 1e-12);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`]; [`Error::InvalidTolerance`]; the errors of the
+    /// rational derivatives.
+    pub fn nearest(&self, p: V, tol: f64) -> Result<Nearest<V>> {
+        check_finite("query point", core::slice::from_ref(&p))?;
+        if !(tol > 0.0 && tol.is_finite()) {
+            return Err(Error::InvalidTolerance { value: tol });
+        }
+        let positive = self.weights().iter().all(|w| *w > 0.0);
+        let d = self.interval();
+        let at = |u: f64| {
+            let q = self.eval(u);
+            Nearest {
+                param: u,
+                point: q,
+                distance: (q - p).norm(),
+            }
+        };
+        let mut best = at(d.start());
+        let end = at(d.end());
+        if end.distance < best.distance {
+            best = end;
+        }
+        let mut stack: Vec<(crate::curve::rational::RationalBezierCurve<V>, usize)> =
+            alloc::vec![(self.clone(), 0)];
+        while let Some((piece, depth)) = stack.pop() {
+            if positive && box_distance(piece.points(), p) > best.distance {
+                continue;
+            }
+            let flat = is_flat(piece.points(), tol);
+            let pd = piece.interval();
+            if flat || depth >= 48 || !positive && depth >= 12 {
+                let cand = leaf_minimum(p, pd.start(), pd.end(), |u| {
+                    let mut der = [V::zero(); 3];
+                    match self.derivs(u, &mut der) {
+                        Ok(()) => der,
+                        Err(_) => [self.eval(u); 3],
+                    }
+                });
+                if cand.distance < best.distance {
+                    best = cand;
+                }
+                continue;
+            }
+            let (l, r) = piece.subdivide(pd.start() + 0.5 * pd.len())?;
+            // The nearer half first, so that good candidates prune early.
+            if box_distance(l.points(), p) <= box_distance(r.points(), p) {
+                stack.push((r, depth + 1));
+                stack.push((l, depth + 1));
+            } else {
+                stack.push((l, depth + 1));
+                stack.push((r, depth + 1));
+            }
+        }
+        Ok(best)
+    }
+}
+
+impl<V: crate::vector::Projective> crate::curve::nurbs::NurbsCurve<V> {
+    /// The point of the curve nearest to `p` over its domain, from its
+    /// rational Bézier pieces (see [`crate::RationalBezierCurve::nearest`]).
+    ///
+    /// ```
+    /// use casteljau::curve::nurbs::NurbsCurve;
+    /// use glam::DVec2;
+    /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+    /// let n = c.nearest(DVec2::new(3.0, 4.0), 1e-12)?;
+    /// assert!((n.distance - 4.0).abs() < 1e-12);
+    /// assert!((n.point - DVec2::new(0.6, 0.8)).length() < 1e-12);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`crate::RationalBezierCurve::nearest`]; [`Error::InvalidDegree`] for degree 0.
+    pub fn nearest(&self, p: V, tol: f64) -> Result<Nearest<V>> {
+        let s = self.to_rational_bezier_spline()?;
+        let mut best: Option<Nearest<V>> = None;
+        for seg in s.segments() {
             let n = seg.nearest(p, tol)?;
             if best.is_none_or(|b| n.distance < b.distance) {
                 best = Some(n);
