@@ -300,8 +300,10 @@ fn leaf_minimum<V: Vector>(p: V, lo: f64, hi: f64, f: impl Fn(f64) -> [V; 3]) ->
             break;
         }
     }
+    // Near the minimum the distance is flat to rounding: prefer Newton's point
+    // (accurate in the parameter) unless it is clearly worse.
     let polished = dist(u);
-    if polished.distance < best.distance {
+    if polished.distance <= best.distance * (1.0 + 4.0 * f64::EPSILON) {
         polished
     } else {
         best
