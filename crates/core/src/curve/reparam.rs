@@ -83,6 +83,36 @@ impl<V: Vector> BezierCurve<V> {
         BezierCurve::with_interval(points, phi.interval())
     }
 
+    /// The reparametrization `F̃ = F ∘ φ` by a strictly increasing
+    /// polynomial map (lecture §6.1, Def. 6.2: an equivalent curve): checks
+    /// `φ' > 0` on `φ`'s interval, then [`BezierCurve::compose`].
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let f = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(2.0, 0.0)])?;
+    /// let g = f.reparametrize(&BezierCurve::new(vec![0.0, 0.2, 1.0])?)?;
+    /// assert_eq!(g.degree(), 4);
+    /// assert!(f.reparametrize(&BezierCurve::new(vec![0.0, 1.5, 1.0])?).is_err()); // not monotone
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::Degenerate`] unless `φ` increases strictly; as [`BezierCurve::compose`].
+    pub fn reparametrize(&self, phi: &BezierCurve<f64>) -> Result<BezierCurve<V>> {
+        let d = phi.hodograph();
+        let increasing = d.points().iter().all(|v| *v > 0.0)
+            || (d.points().iter().any(|v| *v > 0.0)
+                && matches!(bernstein_roots(d.points(), 1e-14), Ok(r) if r.is_empty())
+                && d.eval(d.interval().start()) > 0.0);
+        if !increasing {
+            return Err(Error::Degenerate {
+                what: "the parameter map must increase strictly",
+            });
+        }
+        self.compose(phi)
+    }
+
     /// Whether this curve and `other` are equivalent under an increasing
     /// affine change of parameter (lecture Def. 6.2 with `φ` affine, the only
     /// kind that keeps the degree): the same control points, after elevating
