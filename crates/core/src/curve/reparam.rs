@@ -292,7 +292,7 @@ fn leaf_minimum<V: Vector>(p: V, lo: f64, hi: f64, f: impl Fn(f64) -> [V; 3]) ->
         lo + step * kb.saturating_sub(1) as f64,
         (lo + step * (kb + 1) as f64).min(hi),
     );
-    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let g = 0.618_033_988_749_894_9; // (√5 − 1)/2
     let (mut x1, mut x2) = (b - g * (b - a), a + g * (b - a));
     let (mut f1, mut f2) = (dist(x1).distance, dist(x2).distance);
     for _ in 0..80 {
