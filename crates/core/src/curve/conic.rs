@@ -246,6 +246,15 @@ pub fn circular_arc(
 /// A circular arc of any sweep `0 < |sweep| ≤ 2π` as a C1 rational
 /// quadratic spline of `⌈|sweep|/(π/2)⌉` equal arcs over `[0, k]`.
 ///
+/// ```
+/// use casteljau::curve::conic::{arc_spline, circle};
+/// use glam::DVec2;
+/// let s = arc_spline(DVec2::ZERO, 1.0, 0.0, 3.0 * std::f64::consts::FRAC_PI_2)?;
+/// assert_eq!(s.len(), 3);
+/// assert!((s.eval(3.0) - DVec2::new(0.0, -1.0)).length() < 1e-15);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
 /// # Errors
 /// As [`circular_arc`], with `|sweep| ≤ 2π`.
 pub fn arc_spline(
@@ -268,6 +277,15 @@ pub fn arc_spline(
 
 /// The full circle from `segments ≥ 3` equal arcs (lecture L2366-L2370
 /// with 4; 3 is the fewest possible, each arc below π).
+///
+/// ```
+/// use casteljau::curve::conic::{arc_spline, circle};
+/// use glam::DVec2;
+/// let c = circle(DVec2::new(1.0, 0.0), 2.0, 3)?;
+/// assert_eq!(c.len(), 3);
+/// assert!(((c.eval(1.7) - DVec2::new(1.0, 0.0)).length() - 2.0).abs() < 1e-14);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
 ///
 /// # Errors
 /// [`Error::ParameterOutOfRange`] for fewer than 3 segments or a bad radius.

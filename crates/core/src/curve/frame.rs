@@ -366,6 +366,16 @@ pub fn planar_frame<C: ParamCurveDeriv<Point = DVec2>>(c: &C, u: f64) -> Result<
 /// curve point and the tip `F − s κ e2` (drawn on the outside of each bend,
 /// `s` the scale).
 ///
+/// ```
+/// use casteljau::BezierCurve;
+/// use glam::DVec2;
+/// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(4.0, 0.0)])?;
+/// let comb = casteljau::curve::frame::curvature_comb(&c, 11, 0.5)?;
+/// assert_eq!(comb.len(), 11);
+/// assert!(comb[5].1.y > comb[5].0.y); // the curve bends right: the teeth point up and out
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
 /// # Errors
 /// As [`planar_frame`]; [`Error::TooShort`]; [`Error::NonFinite`] for the scale.
 pub fn curvature_comb<C: ParamCurveDeriv<Point = DVec2>>(
@@ -475,6 +485,17 @@ pub struct Frame {
 /// regular, also on straight pieces where the Frenet frame is not (the
 /// documented fallback of [`space_frame`]). `normal0` must not be parallel
 /// to the first tangent.
+///
+/// ```
+/// use casteljau::BezierCurve;
+/// use casteljau::curve::frame::rotation_minimizing_frames;
+/// use glam::DVec3;
+/// let c = BezierCurve::new(vec![DVec3::ZERO, DVec3::new(1.0, 1.0, 0.0), DVec3::new(2.0, 0.0, 1.0)])?;
+/// let u: Vec<f64> = (0..=8).map(|k| k as f64 / 8.0).collect();
+/// let f = rotation_minimizing_frames(&c, &u, DVec3::Z)?;
+/// assert!(f.iter().all(|x| x.normal.dot(x.tangent).abs() < 1e-14));
+/// # Ok::<(), casteljau::Error>(())
+/// ```
 ///
 /// # Errors
 /// [`Error::TooShort`] for no parameters; [`Error::NonFinite`];
@@ -748,6 +769,16 @@ impl<V: Vector> BezierSpline<V> {
     /// three control points of the right segment: `G = F`, `G' = β1 F'`,
     /// `G'' = β1² F'' + β2 F'` (lecture Thm. 6.8 beta constraints), solved as
     /// in [`BezierSpline::make_ck`]. `β1 = 1, β2 = 0` is C2.
+    ///
+    /// ```
+    /// use casteljau::BezierSpline;
+    /// use glam::DVec2;
+    /// let p = [DVec2::ZERO, DVec2::X, DVec2::new(2.0, 1.0), DVec2::new(3.0, 0.0), DVec2::new(4.0, 1.0), DVec2::new(5.0, 1.0), DVec2::new(6.0, 0.0)];
+    /// let mut s = BezierSpline::from_joined_points(&p, 3, &[0.0, 1.0, 2.0])?;
+    /// s.make_g2(0, 2.0, 0.5)?;
+    /// assert_eq!(s.geometric_continuity(0, 1e-12)?.unwrap().order, 2);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::IndexOutOfRange`]; [`Error::InvalidDegree`] if the right

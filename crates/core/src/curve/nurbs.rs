@@ -133,6 +133,16 @@ impl<V: Projective> NurbsCurve<V> {
     /// B-spline's span caching) in chunks of 256 on the stack, each chunk
     /// then projected; no allocation.
     ///
+    /// ```
+    /// use casteljau::curve::nurbs::NurbsCurve;
+    /// use glam::DVec2;
+    /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+    /// let mut out = [DVec2::ZERO; 5];
+    /// c.eval_many(&[0.0, 0.25, 0.5, 0.75, 1.0], &mut out)?;
+    /// assert!(out.iter().all(|p| (p.length() - 1.0).abs() < 1e-15));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`BSplineCurve::eval_many`]; [`Error::VanishingDenominator`] outside the domain.
     pub fn eval_many(&self, params: &[f64], out: &mut [V]) -> Result<()> {
@@ -165,6 +175,16 @@ impl<V: Projective> NurbsCurve<V> {
     /// The derivatives of order `0..=k` at `u` into `out` (length `k + 1`),
     /// by the Leibniz rule on the homogeneous derivatives.
     ///
+    /// ```
+    /// use casteljau::curve::nurbs::NurbsCurve;
+    /// use glam::DVec2;
+    /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+    /// let mut d = [DVec2::ZERO; 3];
+    /// c.derivs(0.1, &mut d)?;
+    /// assert!(d[0].dot(d[1]).abs() < 1e-13); // tangent ⟂ radius
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::LengthMismatch`]; [`Error::ParameterOutOfRange`]; [`Error::VanishingDenominator`].
     pub fn derivs(&self, u: f64, out: &mut [V]) -> Result<()> {
@@ -174,6 +194,14 @@ impl<V: Projective> NurbsCurve<V> {
     }
 
     /// The `k`-th derivative at `u`.
+    ///
+    /// ```
+    /// use casteljau::curve::nurbs::NurbsCurve;
+    /// use glam::DVec2;
+    /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+    /// assert!(c.deriv(0.3, 1)?.dot(c.eval(0.3)).abs() < 1e-13);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// As [`NurbsCurve::derivs`].
@@ -185,6 +213,15 @@ impl<V: Projective> NurbsCurve<V> {
 
     /// Inserts a knot (Boehm in homogeneous space); the curve is unchanged.
     ///
+    /// ```
+    /// use casteljau::curve::nurbs::NurbsCurve;
+    /// use glam::DVec2;
+    /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+    /// let r = c.insert_knot(0.6)?;
+    /// assert!((r.eval(0.62) - c.eval(0.62)).length() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`BSplineCurve::insert_knot`].
     pub fn insert_knot(&self, knot: f64) -> Result<Self> {
@@ -192,6 +229,16 @@ impl<V: Projective> NurbsCurve<V> {
     }
 
     /// Inserts many knots at once (refinement in homogeneous space).
+    ///
+    /// ```
+    /// use casteljau::curve::nurbs::NurbsCurve;
+    /// use glam::DVec2;
+    /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+    /// let r = c.refine(&[0.1, 0.6, 0.9])?;
+    /// assert_eq!(r.points().len(), 12);
+    /// assert!((r.eval(0.95).length() - 1.0).abs() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// As [`BSplineCurve::refine`].
@@ -202,6 +249,16 @@ impl<V: Projective> NurbsCurve<V> {
     /// Removes one copy of an interior knot within `tol`, measured on the
     /// homogeneous control points `(w d, w)` (see [`BSplineCurve::remove_knot`]).
     ///
+    /// ```
+    /// use casteljau::curve::nurbs::NurbsCurve;
+    /// use glam::DVec2;
+    /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+    /// let (back, err) = c.insert_knot(0.6)?.remove_knot(0.6, 1e-12)?;
+    /// assert!(err < 1e-14);
+    /// assert_eq!(back.points().len(), 9);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`BSplineCurve::remove_knot`]; [`Error::VanishingDenominator`].
     pub fn remove_knot(&self, knot: f64, tol: f64) -> Result<(Self, f64)> {
@@ -211,6 +268,16 @@ impl<V: Projective> NurbsCurve<V> {
 
     /// Degree elevation in homogeneous space.
     ///
+    /// ```
+    /// use casteljau::curve::nurbs::NurbsCurve;
+    /// use glam::DVec2;
+    /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+    /// let e = c.elevate()?;
+    /// assert_eq!(e.degree(), 3);
+    /// assert!((e.eval(0.3).length() - 1.0).abs() < 1e-14);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`BSplineCurve::elevate`].
     pub fn elevate(&self) -> Result<Self> {
@@ -218,6 +285,15 @@ impl<V: Projective> NurbsCurve<V> {
     }
 
     /// The rational Bézier segments of the curve over its domain.
+    ///
+    /// ```
+    /// use casteljau::curve::nurbs::NurbsCurve;
+    /// use glam::DVec2;
+    /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+    /// let s = c.to_rational_bezier_spline()?;
+    /// assert_eq!(s.len(), 4);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// As [`BSplineCurve::to_bezier_spline`].
@@ -278,6 +354,14 @@ impl NurbsCurve<DVec2> {
     /// An exact circular arc of any sweep `0 < |sweep| ≤ 2π` as a quadratic
     /// NURBS over `[0, 1]`: the arcs of [`crate::curve::conic::arc_spline`]
     /// joined with double knots.
+    ///
+    /// ```
+    /// use casteljau::curve::nurbs::NurbsCurve;
+    /// use glam::DVec2;
+    /// let a = NurbsCurve::arc(DVec2::ZERO, 2.0, 0.0, 4.0)?; // four radians: three arcs
+    /// assert!((a.eval(1.0) - DVec2::new(2.0 * 4f64.cos(), 2.0 * 4f64.sin())).length() < 1e-14);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// As [`crate::curve::conic::arc_spline`].

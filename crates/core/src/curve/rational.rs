@@ -149,12 +149,31 @@ impl<V: Projective> RationalBezierCurve<V> {
     /// (lecture §5.1.2, method 1). Outside the interval it extrapolates
     /// (and may meet a zero of the denominator there: the result is then
     /// not finite; see [`RationalBezierCurve::eval_checked`]).
+    ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let s = std::f64::consts::FRAC_1_SQRT_2;
+    /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, s, 1.0])?; // a quarter circle
+    /// assert!((q.eval(0.5) - DVec2::new(s, s)).length() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     #[inline]
     pub fn eval(&self, u: f64) -> V {
         V::project(self.h.eval(u))
     }
 
     /// [`RationalBezierCurve::eval`] with checks.
+    ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let s = std::f64::consts::FRAC_1_SQRT_2;
+    /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, s, 1.0])?; // a quarter circle
+    /// assert!(q.eval_checked(f64::NAN).is_err());
+    /// assert!((q.eval_checked(0.2)?.length() - 1.0).abs() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a non-finite `u`; [`Error::VanishingDenominator`]
@@ -213,6 +232,17 @@ impl<V: Projective> RationalBezierCurve<V> {
 
     /// Evaluates at every parameter into `out` (same length).
     ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let s = std::f64::consts::FRAC_1_SQRT_2;
+    /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, s, 1.0])?; // a quarter circle
+    /// let mut out = [DVec2::ZERO; 3];
+    /// q.eval_many(&[0.0, 0.5, 1.0], &mut out)?;
+    /// assert_eq!(out[2], DVec2::Y);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`BezierCurve::eval_many`]; [`Error::VanishingDenominator`] where
     /// the denominator vanishes (outside the interval).
@@ -267,6 +297,16 @@ impl<V: Projective> RationalBezierCurve<V> {
 
     /// The `k`-th derivative at `u` (see [`RationalBezierCurve::derivs`]).
     ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let s = std::f64::consts::FRAC_1_SQRT_2;
+    /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, s, 1.0])?; // a quarter circle
+    /// let t = q.deriv(0.0, 1)?;
+    /// assert!((t - DVec2::new(0.0, 2.0 * s)).length() < 1e-15); // n (w1/w0)(b1 − b0)
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`RationalBezierCurve::derivs`].
     pub fn deriv(&self, u: f64, k: usize) -> Result<V> {
@@ -277,6 +317,17 @@ impl<V: Projective> RationalBezierCurve<V> {
 
     /// The end tangents `R'(s) = n/(t−s)·(w_1/w_0)(b_1 − b_0)` and
     /// `R'(t) = n/(t−s)·(w_{n−1}/w_n)(b_n − b_{n−1})` (lecture §5.1.1, end tangency).
+    ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let s = std::f64::consts::FRAC_1_SQRT_2;
+    /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, s, 1.0])?; // a quarter circle
+    /// let (a, b) = q.end_tangents()?;
+    /// assert!((a - DVec2::new(0.0, 2.0 * s)).length() < 1e-15);
+    /// assert!((b - DVec2::new(-2.0 * s, 0.0)).length() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::VanishingDenominator`] if an end weight is zero.
@@ -304,6 +355,16 @@ impl<V: Projective> RationalBezierCurve<V> {
 
     /// Splits at `u` inside the interval, in homogeneous space.
     ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let s = std::f64::consts::FRAC_1_SQRT_2;
+    /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, s, 1.0])?; // a quarter circle
+    /// let (l, r) = q.subdivide(0.5)?;
+    /// assert!((l.eval(0.25).length() - 1.0).abs() < 1e-15 && (r.eval(0.75).length() - 1.0).abs() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`BezierCurve::subdivide`].
     pub fn subdivide(&self, u: f64) -> Result<(Self, Self)> {
@@ -313,6 +374,16 @@ impl<V: Projective> RationalBezierCurve<V> {
 
     /// The same curve over `[a, b]` (extrapolation allowed), in homogeneous space.
     ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let s = std::f64::consts::FRAC_1_SQRT_2;
+    /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, s, 1.0])?; // a quarter circle
+    /// let part = q.restrict(0.2, 0.6)?;
+    /// assert!((part.eval(0.4) - q.eval(0.4)).length() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`BezierCurve::restrict`]; [`Error::VanishingDenominator`] if the
     /// denominator has a zero on `[a, b]`.
@@ -321,6 +392,17 @@ impl<V: Projective> RationalBezierCurve<V> {
     }
 
     /// Degree elevation in homogeneous space (the same curve).
+    ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let s = std::f64::consts::FRAC_1_SQRT_2;
+    /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, s, 1.0])?; // a quarter circle
+    /// let e = q.elevate()?;
+    /// assert_eq!(e.degree(), 3);
+    /// assert!((e.eval(0.3) - q.eval(0.3)).length() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// As [`BezierCurve::elevate`].
@@ -338,6 +420,16 @@ impl<V: Projective> RationalBezierCurve<V> {
     }
 
     /// All weights times `factor ≠ 0`: the same curve (lecture Thm. 5.1.2).
+    ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let s = std::f64::consts::FRAC_1_SQRT_2;
+    /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, s, 1.0])?; // a quarter circle
+    /// let w = q.scale_weights(5.0)?;
+    /// assert!((w.eval(0.3) - q.eval(0.3)).length() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::NonFinite`]; [`Error::Degenerate`] for a zero factor.
@@ -396,6 +488,15 @@ impl<V: Projective> RationalBezierCurve<V> {
     /// L1129) from the invariant `κ = w_1² / (w_0 w_2)`: ellipse for `κ < 1`,
     /// parabola for `κ = 1`, hyperbola for `κ > 1` (in standard form `κ = w_1²`;
     /// lecture Thm. 5.3 with the corrected determinant `4w_1²(1 − w_1²)`).
+    ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let s = std::f64::consts::FRAC_1_SQRT_2;
+    /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, s, 1.0])?; // a quarter circle
+    /// assert_eq!(q.conic_type()?, casteljau::curve::rational::ConicType::Ellipse);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::InvalidDegree`] unless the degree is 2; [`Error::Degenerate`]

@@ -77,6 +77,14 @@ impl<V: Projective> RationalBezierSpline<V> {
 
     /// The `k`-th derivative at `u` (from the right at a join).
     ///
+    /// ```
+    /// use casteljau::curve::conic::circle;
+    /// use glam::DVec2;
+    /// let c = circle(DVec2::ZERO, 1.0, 4)?;
+    /// assert!(c.deriv(0.5, 1)?.dot(c.eval(0.5)).abs() < 1e-14);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`RationalBezierCurve::deriv`].
     pub fn deriv(&self, u: f64, k: usize) -> Result<V> {

@@ -184,6 +184,14 @@ impl<V: Vector> BezierCurve<V> {
 
     /// Whether `F' ≠ 0` on the whole interval (lecture Def. 6.1).
     ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// use glam::DVec2;
+    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::X, DVec2::ONE])?;
+    /// assert!(c.is_regular(1e-12)?);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`BezierCurve::singular_params`] (a constant curve is not regular: `Ok(false)`).
     pub fn is_regular(&self, tol: f64) -> Result<bool> {

@@ -65,6 +65,17 @@ impl<V: Vector> BSplineCurve<V> {
     /// Thm. 4.2, L1478-L1480). Equal to [`BSplineCurve::to_bezier_spline`]
     /// up to rounding. O(L n³) for L pieces.
     ///
+    /// ```
+    /// use casteljau::{BSplineCurve, KnotVector};
+    /// let c = BSplineCurve::new(KnotVector::clamped(6, 3, 0.0, 3.0)?, vec![0.0, 1.0, 3.0, 2.0, 5.0, 4.0])?;
+    /// let a = c.to_bezier_spline()?;
+    /// let b = c.to_bezier_spline_by_blossoms()?;
+    /// for (s, t) in a.segments().iter().zip(b.segments()) {
+    ///     for (p, q) in s.points().iter().zip(t.points()) { assert!((p - q).abs() < 1e-14); }
+    /// }
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::InvalidDegree`] for degree 0.
     pub fn to_bezier_spline_by_blossoms(&self) -> Result<BezierSpline<V>> {

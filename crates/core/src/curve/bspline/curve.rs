@@ -186,6 +186,15 @@ impl<V: Vector> BSplineCurve<V> {
     /// Replaces de Boor point `i`; only `[t_i, t_{i+n+1}]` changes (local
     /// control, lecture Thm. 4.1.3).
     ///
+    /// ```
+    /// use casteljau::{BSplineCurve, KnotVector};
+    /// let c = BSplineCurve::new(KnotVector::clamped(6, 3, 0.0, 3.0)?, vec![0.0, 1.0, 3.0, 2.0, 5.0, 4.0])?;
+    /// let mut m = c.clone();
+    /// m.set_point(0, 10.0)?;
+    /// assert_eq!(m.eval(2.5), c.eval(2.5)); // d_0 acts on [t_0, t_4] = [0, 1] only
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::IndexOutOfRange`], [`Error::NonFinite`].
     pub fn set_point(&mut self, i: usize, p: V) -> Result<()> {
@@ -217,6 +226,15 @@ impl<V: Vector> BSplineCurve<V> {
     /// ([`BSplineCurve::de_boor`], lecture Algorithm 4.1) to rounding.
     /// Outside the domain the first or last polynomial piece is
     /// extrapolated; a NaN gives NaN.
+    ///
+    /// ```
+    /// use casteljau::{BSplineCurve, KnotVector};
+    /// let c = BSplineCurve::new(KnotVector::clamped(6, 3, 0.0, 3.0)?, vec![0.0, 1.0, 3.0, 2.0, 5.0, 4.0])?;
+    /// assert_eq!(c.eval(0.0), 0.0);
+    /// assert_eq!(c.eval(3.0), 4.0);
+    /// assert!((c.eval(1.5) - c.de_boor(1.5)?.point()).abs() < 1e-14);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     #[inline]
     pub fn eval(&self, u: f64) -> V {
         let j = self.knots.span_clamped(u);
@@ -315,6 +333,13 @@ impl<V: Vector> BSplineCurve<V> {
 
     /// `F(u) = Σ N_i^n(u) d_i` with the basis values of
     /// [`KnotVector::basis`] (lecture eq. 4.4); agrees with de Boor to rounding.
+    ///
+    /// ```
+    /// use casteljau::{BSplineCurve, KnotVector};
+    /// let c = BSplineCurve::new(KnotVector::clamped(6, 3, 0.0, 3.0)?, vec![0.0, 1.0, 3.0, 2.0, 5.0, 4.0])?;
+    /// assert!((c.eval_basis(1.2)? - c.eval(1.2)).abs() < 1e-14);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::ParameterOutOfRange`] outside the domain.
@@ -445,6 +470,16 @@ impl<V: Vector> BSplineCurve<V> {
     /// derivatives (lecture eq. 4.3); zero for `k > n`. The span is that of
     /// [`KnotVector::span_clamped`]: at an interior knot the right-hand
     /// derivative, at the right end the left-hand one.
+    ///
+    /// ```
+    /// use casteljau::{BSplineCurve, KnotVector};
+    /// let c = BSplineCurve::new(KnotVector::clamped(6, 3, 0.0, 3.0)?, vec![0.0, 1.0, 3.0, 2.0, 5.0, 4.0])?;
+    /// let h = 1e-6;
+    /// let fd = (c.eval(1.3 + h) - c.eval(1.3 - h)) / (2.0 * h);
+    /// assert!((c.deriv(1.3, 1) - fd).abs() < 1e-7);
+    /// assert_eq!(c.deriv(1.3, 4), 0.0);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     pub fn deriv(&self, u: f64, k: usize) -> V {
         let n = self.degree();
         if k > n {
@@ -464,6 +499,16 @@ impl<V: Vector> BSplineCurve<V> {
     }
 
     /// All derivatives of order `0..=k` at `u` into `out` (length `k + 1`).
+    ///
+    /// ```
+    /// use casteljau::{BSplineCurve, KnotVector};
+    /// let c = BSplineCurve::new(KnotVector::clamped(6, 3, 0.0, 3.0)?, vec![0.0, 1.0, 3.0, 2.0, 5.0, 4.0])?;
+    /// let mut d = [0.0; 3];
+    /// c.derivs(2.5, &mut d)?;
+    /// assert!((d[0] - c.eval(2.5)).abs() < 1e-14);
+    /// assert!((d[2] - c.deriv(2.5, 2)).abs() < 1e-12);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::LengthMismatch`]; [`Error::ParameterOutOfRange`] outside the domain.

@@ -239,6 +239,14 @@ impl KnotVector {
     /// The clamped knot vector with the given interior knots (non-decreasing,
     /// strictly inside `(a, b)`, each of multiplicity at most `n`).
     ///
+    /// ```
+    /// use casteljau::KnotVector;
+    /// let t = KnotVector::clamped_with_interior(&[0.5, 0.5, 2.0], 2, 0.0, 3.0)?;
+    /// assert_eq!(t.multiplicity(0.5), 2);
+    /// assert_eq!(t.control_count(), 6);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`KnotVector::new`]; [`Error::InvalidInterval`] for a bad `[a, b]`;
     /// [`Error::ParameterOutOfRange`] for an interior knot outside `(a, b)`.
@@ -262,6 +270,13 @@ impl KnotVector {
     /// breaks `u_0 < … < u_L`: interior breaks of multiplicity `n`, ends
     /// `n + 1` (lecture Cor. 4.1: between two knots of multiplicity `n` the
     /// curve is a Bézier curve). It has `nL + 1` control points.
+    ///
+    /// ```
+    /// use casteljau::KnotVector;
+    /// let t = KnotVector::from_bezier_breaks(&[0.0, 1.0, 3.0], 3)?;
+    /// assert_eq!(t.knots(), &[0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 3.0, 3.0, 3.0, 3.0]);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::TooShort`] for fewer than two breaks, [`Error::NotIncreasing`],
@@ -331,6 +346,16 @@ impl KnotVector {
     /// The span `j` with `t_j ≤ u < t_{j+1}` and `n ≤ j < m`; `u = t_m` gives
     /// the last non-empty span. O(1) on average (see [`KnotVector::span_clamped`]).
     ///
+    /// ```
+    /// use casteljau::KnotVector;
+    /// let t = KnotVector::clamped(5, 2, 0.0, 3.0)?; // knots 0,0,0,1,2,3,3,3
+    /// assert_eq!(t.span(0.0)?, 2);
+    /// assert_eq!(t.span(1.0)?, 3);
+    /// assert_eq!(t.span(3.0)?, 4);
+    /// assert!(t.span(3.5).is_err());
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// [`Error::ParameterOutOfRange`] outside the domain (NaN included).
     pub fn span(&self, u: f64) -> Result<usize> {
@@ -347,6 +372,14 @@ impl KnotVector {
     /// The span of `u` clamped to the domain (so that values outside it
     /// extrapolate the first or last polynomial piece). A NaN gives the first
     /// span. O(1) on average through a lookup table of four cells per span.
+    ///
+    /// ```
+    /// use casteljau::KnotVector;
+    /// let t = KnotVector::clamped(5, 2, 0.0, 3.0)?;
+    /// assert_eq!(t.span_clamped(-1.0), 2);
+    /// assert_eq!(t.span_clamped(9.0), 4);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     #[inline]
     pub fn span_clamped(&self, u: f64) -> usize {
         let n = self.degree;
@@ -423,6 +456,15 @@ impl KnotVector {
 
     /// The parameter range a control point moves: the support
     /// `[t_i, t_{i+n+1}]` of `N_i^n` met with the domain (lecture §4.1, property 2).
+    ///
+    /// ```
+    /// use casteljau::KnotVector;
+    /// let t = KnotVector::clamped(5, 2, 0.0, 3.0)?;
+    /// let s = t.support(2)?; // N_2 lives on [t_2, t_5] = [0, 3]
+    /// assert_eq!((s.start(), s.end()), (0.0, 3.0));
+    /// assert_eq!(t.support(0)?.end(), 1.0);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::IndexOutOfRange`]; [`Error::Degenerate`] if the support does

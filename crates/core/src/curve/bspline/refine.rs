@@ -88,6 +88,15 @@ impl<V: Vector> BSplineCurve<V> {
 
     /// Inserts `knot` once (see [`BSplineCurve::boehm`]).
     ///
+    /// ```
+    /// use casteljau::{BSplineCurve, KnotVector};
+    /// let c = BSplineCurve::new(KnotVector::clamped(6, 3, 0.0, 3.0)?, vec![0.0, 1.0, 3.0, 2.0, 5.0, 4.0])?;
+    /// let r = c.insert_knot(2.2)?;
+    /// assert_eq!(r.points().len(), 7);
+    /// assert!((r.eval(2.4) - c.eval(2.4)).abs() < 1e-14);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
     /// # Errors
     /// As [`BSplineCurve::boehm`].
     pub fn insert_knot(&self, knot: f64) -> Result<Self> {
@@ -96,6 +105,15 @@ impl<V: Vector> BSplineCurve<V> {
 
     /// Inserts `knot` `times` times (up to full multiplicity `n` inside, where
     /// the curve passes through a control point: lecture L1786-L1790).
+    ///
+    /// ```
+    /// use casteljau::{BSplineCurve, KnotVector};
+    /// let c = BSplineCurve::new(KnotVector::clamped(6, 3, 0.0, 3.0)?, vec![0.0, 1.0, 3.0, 2.0, 5.0, 4.0])?;
+    /// let r = c.insert_knot_times(1.5, 3)?; // full multiplicity n: the curve passes a control point
+    /// assert!(r.points().iter().any(|p| (p - c.eval(1.5)).abs() < 1e-14));
+    /// assert!(c.insert_knot_times(1.0, 3).is_err()); // 1 is already a knot
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// As [`BSplineCurve::boehm`]; nothing is inserted if any step would fail.
