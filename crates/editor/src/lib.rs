@@ -3,8 +3,12 @@
 //! This crate holds the editor's document model, apart from any UI: a
 //! [`Scene`] of named curves that saves to and loads from JSON, validated on
 //! the way in (a corrupt or foreign file is an error, never a half-read
-//! scene) and written atomically on the desktop.
+//! scene) and written atomically on the desktop; and the [`Command`] enum of
+//! every edit, applied through a [`History`] with undo and redo, which
+//! refuses impossible edits with a message and leaves the scene unchanged.
 
+pub mod command;
 pub mod scene;
 
+pub use command::{Command, History, Refused, apply};
 pub use scene::{Scene, SceneError, SceneObject};

@@ -2,8 +2,8 @@
 
 use std::path::Path;
 
-use casteljau::glam::DVec2;
-use casteljau::{BezierCurve, BezierSpline};
+use casteljau::glam::{DVec2, DVec3};
+use casteljau::{BSplineCurve, BezierCurve, BezierSpline, NurbsCurve};
 use serde::{Deserialize, Serialize};
 
 /// The file format's identifier, written into every scene file.
@@ -29,6 +29,51 @@ pub enum SceneObject {
         /// The spline.
         spline: BezierSpline<DVec2>,
     },
+    /// A planar B-spline curve.
+    BSpline {
+        /// The name shown in the object list.
+        name: String,
+        /// The curve.
+        curve: BSplineCurve<DVec2>,
+    },
+    /// A planar NURBS curve.
+    Nurbs {
+        /// The name shown in the object list.
+        name: String,
+        /// The curve.
+        curve: NurbsCurve<DVec2>,
+    },
+    /// A B-spline space curve (the 3D view).
+    SpaceCurve {
+        /// The name shown in the object list.
+        name: String,
+        /// The curve.
+        curve: BSplineCurve<DVec3>,
+    },
+}
+
+impl SceneObject {
+    /// The name shown in the object list.
+    pub fn name(&self) -> &str {
+        match self {
+            SceneObject::Bezier { name, .. }
+            | SceneObject::BezierSpline { name, .. }
+            | SceneObject::BSpline { name, .. }
+            | SceneObject::Nurbs { name, .. }
+            | SceneObject::SpaceCurve { name, .. } => name,
+        }
+    }
+
+    /// Renames the object.
+    pub fn set_name(&mut self, new: String) {
+        match self {
+            SceneObject::Bezier { name, .. }
+            | SceneObject::BezierSpline { name, .. }
+            | SceneObject::BSpline { name, .. }
+            | SceneObject::Nurbs { name, .. }
+            | SceneObject::SpaceCurve { name, .. } => *name = new,
+        }
+    }
 }
 
 /// A scene: the document the editor edits.

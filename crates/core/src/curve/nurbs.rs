@@ -28,10 +28,48 @@ use crate::vector::{Projective, Vector, check_finite, check_scalar, check_scalar
 /// # Ok::<(), casteljau::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        try_from = "NurbsData<V>",
+        into = "NurbsData<V>",
+        bound = "V: Projective + serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
 pub struct NurbsCurve<V: Projective> {
     points: Vec<V>,
     weights: Vec<f64>,
     h: BSplineCurve<V::Homogeneous>,
+}
+
+/// The serialized form of a [`NurbsCurve`]: validated when read.
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(bound = "V: Projective + serde::Serialize + serde::de::DeserializeOwned")]
+struct NurbsData<V: Projective> {
+    knots: KnotVector,
+    points: Vec<V>,
+    weights: Vec<f64>,
+}
+
+#[cfg(feature = "serde")]
+impl<V: Projective> TryFrom<NurbsData<V>> for NurbsCurve<V> {
+    type Error = Error;
+    fn try_from(d: NurbsData<V>) -> Result<Self> {
+        NurbsCurve::new(d.knots, d.points, d.weights)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<V: Projective> From<NurbsCurve<V>> for NurbsData<V> {
+    fn from(c: NurbsCurve<V>) -> Self {
+        NurbsData {
+            knots: c.h.knots().clone(),
+            points: c.points,
+            weights: c.weights,
+        }
+    }
 }
 
 impl<V: Projective> NurbsCurve<V> {

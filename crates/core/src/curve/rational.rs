@@ -32,10 +32,49 @@ use crate::vector::{Projective, Vector, check_finite, check_scalar, check_scalar
 /// # Ok::<(), casteljau::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    serde(
+        try_from = "RationalData<V>",
+        into = "RationalData<V>",
+        bound = "V: Projective + serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
 pub struct RationalBezierCurve<V: Projective> {
     points: Vec<V>,
     weights: Vec<f64>,
     h: BezierCurve<V::Homogeneous>,
+}
+
+/// The serialized form of a [`RationalBezierCurve`]: validated when read.
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(bound = "V: Projective + serde::Serialize + serde::de::DeserializeOwned")]
+struct RationalData<V: Projective> {
+    points: Vec<V>,
+    weights: Vec<f64>,
+    #[serde(default)]
+    interval: Interval,
+}
+
+#[cfg(feature = "serde")]
+impl<V: Projective> TryFrom<RationalData<V>> for RationalBezierCurve<V> {
+    type Error = Error;
+    fn try_from(d: RationalData<V>) -> Result<Self> {
+        RationalBezierCurve::with_interval(d.points, d.weights, d.interval)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<V: Projective> From<RationalBezierCurve<V>> for RationalData<V> {
+    fn from(c: RationalBezierCurve<V>) -> Self {
+        RationalData {
+            interval: c.h.interval(),
+            points: c.points,
+            weights: c.weights,
+        }
+    }
 }
 
 /// The type of a conic (lecture L2224-L2227, Thm. 5.2).

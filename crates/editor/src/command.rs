@@ -1,0 +1,585 @@
+//! Every edit of a scene is a [`Command`]; [`History`] applies commands,
+//! refuses impossible ones with a message (the document stays as it was),
+//! and undoes and redoes them.
+
+use casteljau::glam::{DVec2, DVec3};
+use casteljau::{BSplineCurve, BezierCurve, Error, KnotVector, NurbsCurve};
+
+use crate::scene::{Scene, SceneObject};
+
+/// One edit of the scene.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    /// Appends an object.
+    AddObject(SceneObject),
+    /// Removes object `object`.
+    RemoveObject {
+        /// The object index.
+        object: usize,
+    },
+    /// Renames an object.
+    Rename {
+        /// The object index.
+        object: usize,
+        /// The new name.
+        name: String,
+    },
+    /// Moves control point `index` of a planar curve (for a Bézier spline,
+    /// the points are numbered along the spline, a join counting once).
+    MovePoint {
+        /// The object index.
+        object: usize,
+        /// The control point.
+        index: usize,
+        /// Its new position.
+        to: DVec2,
+    },
+    /// Moves control point `index` of a space curve.
+    MovePoint3 {
+        /// The object index.
+        object: usize,
+        /// The control point.
+        index: usize,
+        /// Its new position.
+        to: DVec3,
+    },
+    /// Inserts a control point of a Bézier curve before `index`.
+    InsertPoint {
+        /// The object index.
+        object: usize,
+        /// Where.
+        index: usize,
+        /// The new point.
+        at: DVec2,
+    },
+    /// Deletes a control point of a Bézier curve.
+    DeletePoint {
+        /// The object index.
+        object: usize,
+        /// The control point.
+        index: usize,
+    },
+    /// Sets the weight of a NURBS control point (must be positive).
+    SetWeight {
+        /// The object index.
+        object: usize,
+        /// The control point.
+        index: usize,
+        /// The new weight.
+        weight: f64,
+    },
+    /// Inserts a knot into a B-spline or NURBS curve (Boehm).
+    InsertKnot {
+        /// The object index.
+        object: usize,
+        /// The knot value.
+        knot: f64,
+    },
+    /// Removes one copy of a knot if the curve moves by at most `tol`.
+    RemoveKnot {
+        /// The object index.
+        object: usize,
+        /// The knot value.
+        knot: f64,
+        /// The largest allowed change of the control points.
+        tol: f64,
+    },
+    /// Moves knot `index` of a B-spline (between its neighbours).
+    MoveKnot {
+        /// The object index.
+        object: usize,
+        /// The knot index.
+        index: usize,
+        /// The new value.
+        to: f64,
+    },
+    /// Raises the degree of a Bézier, B-spline or NURBS curve by one.
+    ElevateDegree {
+        /// The object index.
+        object: usize,
+    },
+    /// Lowers the degree of a Bézier curve by one (least squares).
+    ReduceDegree {
+        /// The object index.
+        object: usize,
+    },
+    /// Splits a Bézier curve at a parameter into a two-segment spline.
+    Subdivide {
+        /// The object index.
+        object: usize,
+        /// The split parameter.
+        at: f64,
+    },
+}
+
+/// Why a command was refused: a message for the status bar.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refused(pub String);
+
+impl std::fmt::Display for Refused {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Refused {}
+
+impl From<Error> for Refused {
+    fn from(e: Error) -> Self {
+        Refused(e.to_string())
+    }
+}
+
+fn refuse<T>(msg: &str) -> Result<T, Refused> {
+    Err(Refused(msg.to_owned()))
+}
+
+/// Applies `cmd` to a copy of `scene` and returns it, or why not.
+///
+/// # Errors
+/// [`Refused`] with a message for impossible edits: an index out of range,
+/// a knot moved past its neighbours, a multiplicity above the degree, a
+/// weight ≤ 0, fewer points than the curve needs, a command that does not
+/// fit the object.
+pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
+    let mut next = scene.clone();
+    let len = next.objects.len();
+    let object = |i: usize| -> Result<usize, Refused> {
+        if i < len {
+            Ok(i)
+        } else {
+            refuse(&format!("there is no object {i}"))
+        }
+    };
+    match cmd {
+        Command::AddObject(o) => next.objects.push(o.clone()),
+        Command::RemoveObject { object: i } => {
+            next.objects.remove(object(*i)?);
+        }
+        Command::Rename { object: i, name } => next.objects[object(*i)?].set_name(name.clone()),
+        Command::MovePoint {
+            object: i,
+            index,
+            to,
+        } => {
+            let o = &mut next.objects[object(*i)?];
+            match o {
+                SceneObject::Bezier { curve, .. } => curve.set_point(*index, *to)?,
+                SceneObject::BSpline { curve, .. } => curve.set_point(*index, *to)?,
+                SceneObject::Nurbs { curve, .. } => {
+                    let mut p = curve.points().to_vec();
+                    let slot = p
+                        .get_mut(*index)
+                        .ok_or_else(|| Refused(format!("there is no control point {index}")))?;
+                    *slot = *to;
+                    *curve = NurbsCurve::new(curve.knots().clone(), p, curve.weights().to_vec())?;
+                }
+                SceneObject::BezierSpline { spline, .. } => {
+                    let mut segs: Vec<BezierCurve<DVec2>> = spline.segments().to_vec();
+                    let mut k = *index;
+                    let mut moved = false;
+                    for s in 0..segs.len() {
+                        let n = segs[s].degree();
+                        let first = usize::from(s > 0);
+                        if k + first <= n {
+                            let local = k + first;
+                            segs[s].set_point(local, *to)?;
+                            if local == n && s + 1 < segs.len() {
+                                segs[s + 1].set_point(0, *to)?;
+                            }
+                            if local == 0 && s > 0 {
+                                let m = segs[s - 1].degree();
+                                segs[s - 1].set_point(m, *to)?;
+                            }
+                            moved = true;
+                            break;
+                        }
+                        k -= n + 1 - first;
+                    }
+                    if !moved {
+                        return refuse(&format!("there is no control point {index}"));
+                    }
+                    *spline = casteljau::BezierSpline::new(segs)?;
+                }
+                SceneObject::SpaceCurve { .. } => {
+                    return refuse("a space curve moves by 3D points");
+                }
+            }
+        }
+        Command::MovePoint3 {
+            object: i,
+            index,
+            to,
+        } => match &mut next.objects[object(*i)?] {
+            SceneObject::SpaceCurve { curve, .. } => curve.set_point(*index, *to)?,
+            _ => return refuse("only space curves have 3D points"),
+        },
+        Command::InsertPoint {
+            object: i,
+            index,
+            at,
+        } => match &mut next.objects[object(*i)?] {
+            SceneObject::Bezier { curve, .. } => curve.insert_point(*index, *at)?,
+            _ => return refuse("points are inserted into Bézier curves; B-splines take knots"),
+        },
+        Command::DeletePoint { object: i, index } => match &mut next.objects[object(*i)?] {
+            SceneObject::Bezier { curve, .. } => {
+                if curve.degree() < 2 {
+                    return refuse("a curve needs at least two control points");
+                }
+                curve.remove_point(*index)?;
+            }
+            _ => return refuse("points are deleted from Bézier curves; B-splines lose knots"),
+        },
+        Command::SetWeight {
+            object: i,
+            index,
+            weight,
+        } => match &mut next.objects[object(*i)?] {
+            SceneObject::Nurbs { curve, .. } => {
+                if !(*weight > 0.0 && weight.is_finite()) {
+                    return refuse("weights must be positive");
+                }
+                let mut w = curve.weights().to_vec();
+                let slot = w
+                    .get_mut(*index)
+                    .ok_or_else(|| Refused(format!("there is no control point {index}")))?;
+                *slot = *weight;
+                *curve = NurbsCurve::new(curve.knots().clone(), curve.points().to_vec(), w)?;
+            }
+            _ => return refuse("only NURBS curves have weights"),
+        },
+        Command::InsertKnot { object: i, knot } => match &mut next.objects[object(*i)?] {
+            SceneObject::BSpline { curve, .. } => *curve = curve.insert_knot(*knot)?,
+            SceneObject::Nurbs { curve, .. } => *curve = curve.insert_knot(*knot)?,
+            SceneObject::SpaceCurve { curve, .. } => *curve = curve.insert_knot(*knot)?,
+            _ => return refuse("only B-splines and NURBS have knots"),
+        },
+        Command::RemoveKnot {
+            object: i,
+            knot,
+            tol,
+        } => match &mut next.objects[object(*i)?] {
+            SceneObject::BSpline { curve, .. } => *curve = curve.remove_knot(*knot, *tol)?.curve,
+            SceneObject::Nurbs { curve, .. } => *curve = curve.remove_knot(*knot, *tol)?.0,
+            SceneObject::SpaceCurve { curve, .. } => *curve = curve.remove_knot(*knot, *tol)?.curve,
+            _ => return refuse("only B-splines and NURBS have knots"),
+        },
+        Command::MoveKnot {
+            object: i,
+            index,
+            to,
+        } => {
+            let moved = |k: &KnotVector| -> Result<KnotVector, Refused> {
+                let mut t = k.knots().to_vec();
+                let slot = t
+                    .get_mut(*index)
+                    .ok_or_else(|| Refused(format!("there is no knot {index}")))?;
+                *slot = *to;
+                KnotVector::new(t, k.degree()).map_err(|e| match e {
+                    Error::DecreasingKnots { .. } => {
+                        Refused("a knot cannot pass its neighbours".into())
+                    }
+                    Error::MultiplicityTooHigh { max, .. } => {
+                        Refused(format!("a knot may appear at most {max} times there"))
+                    }
+                    e => e.into(),
+                })
+            };
+            match &mut next.objects[object(*i)?] {
+                SceneObject::BSpline { curve, .. } => {
+                    *curve = BSplineCurve::new(moved(curve.knots())?, curve.points().to_vec())?
+                }
+                SceneObject::SpaceCurve { curve, .. } => {
+                    *curve = BSplineCurve::new(moved(curve.knots())?, curve.points().to_vec())?
+                }
+                SceneObject::Nurbs { curve, .. } => {
+                    *curve = NurbsCurve::new(
+                        moved(curve.knots())?,
+                        curve.points().to_vec(),
+                        curve.weights().to_vec(),
+                    )?
+                }
+                _ => return refuse("only B-splines and NURBS have knots"),
+            }
+        }
+        Command::ElevateDegree { object: i } => match &mut next.objects[object(*i)?] {
+            SceneObject::Bezier { curve, .. } => *curve = curve.elevate()?,
+            SceneObject::BSpline { curve, .. } => *curve = curve.elevate()?,
+            SceneObject::Nurbs { curve, .. } => *curve = curve.elevate()?,
+            SceneObject::SpaceCurve { curve, .. } => *curve = curve.elevate()?,
+            SceneObject::BezierSpline { .. } => return refuse("elevate the segments one by one"),
+        },
+        Command::ReduceDegree { object: i } => match &mut next.objects[object(*i)?] {
+            SceneObject::Bezier { curve, .. } => *curve = curve.reduce()?.curve,
+            _ => return refuse("degree reduction applies to Bézier curves"),
+        },
+        Command::Subdivide { object: i, at } => {
+            let idx = object(*i)?;
+            let replacement = match &next.objects[idx] {
+                SceneObject::Bezier { name, curve } => {
+                    let (l, r) = curve.subdivide(*at)?;
+                    SceneObject::BezierSpline {
+                        name: name.clone(),
+                        spline: casteljau::BezierSpline::new(vec![l, r])?,
+                    }
+                }
+                _ => return refuse("subdivision at a parameter applies to Bézier curves"),
+            };
+            next.objects[idx] = replacement;
+        }
+    }
+    Ok(next)
+}
+
+/// Applied commands with undo and redo (whole-scene snapshots: simple and
+/// exact; scenes are small).
+#[derive(Clone, Debug, Default)]
+pub struct History {
+    undo: Vec<Scene>,
+    redo: Vec<Scene>,
+}
+
+impl History {
+    /// Applies `cmd` to `scene`; on success the old scene can be restored by
+    /// [`History::undo`] and the redo stack is cleared.
+    ///
+    /// # Errors
+    /// [`Refused`]: `scene` is left as it was.
+    pub fn execute(&mut self, scene: &mut Scene, cmd: &Command) -> Result<(), Refused> {
+        let next = apply(scene, cmd)?;
+        self.undo.push(std::mem::replace(scene, next));
+        self.redo.clear();
+        Ok(())
+    }
+
+    /// Restores the scene before the last command; false if there is none.
+    pub fn undo(&mut self, scene: &mut Scene) -> bool {
+        match self.undo.pop() {
+            Some(prev) => {
+                self.redo.push(std::mem::replace(scene, prev));
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Re-applies the last undone command; false if there is none.
+    pub fn redo(&mut self, scene: &mut Scene) -> bool {
+        match self.redo.pop() {
+            Some(next) => {
+                self.undo.push(std::mem::replace(scene, next));
+                true
+            }
+            None => false,
+        }
+    }
+
+    /// Whether [`History::undo`] would do something.
+    pub fn can_undo(&self) -> bool {
+        !self.undo.is_empty()
+    }
+
+    /// Whether [`History::redo`] would do something.
+    pub fn can_redo(&self) -> bool {
+        !self.redo.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use casteljau::KnotVector;
+
+    fn scene() -> Scene {
+        Scene {
+            objects: vec![
+                SceneObject::Bezier {
+                    name: "cubic".into(),
+                    curve: BezierCurve::new(vec![
+                        DVec2::ZERO,
+                        DVec2::new(1.0, 2.0),
+                        DVec2::new(3.0, 2.0),
+                        DVec2::new(4.0, 0.0),
+                    ])
+                    .unwrap(),
+                },
+                SceneObject::BSpline {
+                    name: "spline".into(),
+                    curve: BSplineCurve::new(
+                        KnotVector::clamped(6, 3, 0.0, 3.0).unwrap(),
+                        (0..6)
+                            .map(|i| DVec2::new(i as f64, (i % 2) as f64))
+                            .collect(),
+                    )
+                    .unwrap(),
+                },
+                SceneObject::Nurbs {
+                    name: "circle".into(),
+                    curve: NurbsCurve::circle(DVec2::ZERO, 1.0).unwrap(),
+                },
+            ],
+        }
+    }
+
+    #[test]
+    fn drag_a_point_then_undo_and_redo() {
+        let mut s = scene();
+        let before = s.clone();
+        let mut h = History::default();
+        h.execute(
+            &mut s,
+            &Command::MovePoint {
+                object: 0,
+                index: 1,
+                to: DVec2::new(1.0, 5.0),
+            },
+        )
+        .unwrap();
+        match &s.objects[0] {
+            SceneObject::Bezier { curve, .. } => {
+                assert_eq!(curve.points()[1], DVec2::new(1.0, 5.0))
+            }
+            _ => unreachable!(),
+        }
+        let after = s.clone();
+        assert!(h.undo(&mut s));
+        assert_eq!(s, before);
+        assert!(h.redo(&mut s));
+        assert_eq!(s, after);
+        assert!(!h.redo(&mut s));
+    }
+
+    #[test]
+    fn knots_weights_and_degrees() {
+        let mut s = scene();
+        let mut h = History::default();
+        h.execute(
+            &mut s,
+            &Command::InsertKnot {
+                object: 1,
+                knot: 1.5,
+            },
+        )
+        .unwrap();
+        h.execute(
+            &mut s,
+            &Command::SetWeight {
+                object: 2,
+                index: 1,
+                weight: 2.0,
+            },
+        )
+        .unwrap();
+        h.execute(&mut s, &Command::ElevateDegree { object: 0 })
+            .unwrap();
+        h.execute(&mut s, &Command::ReduceDegree { object: 0 })
+            .unwrap();
+        h.execute(
+            &mut s,
+            &Command::MoveKnot {
+                object: 1,
+                index: 5,
+                to: 1.6,
+            },
+        )
+        .unwrap();
+        h.execute(&mut s, &Command::Subdivide { object: 0, at: 0.5 })
+            .unwrap();
+        assert!(matches!(s.objects[0], SceneObject::BezierSpline { .. }));
+        // the join of the split curve moves with both segments
+        h.execute(
+            &mut s,
+            &Command::MovePoint {
+                object: 0,
+                index: 3,
+                to: DVec2::new(2.0, 9.0),
+            },
+        )
+        .unwrap();
+        if let SceneObject::BezierSpline { spline, .. } = &s.objects[0] {
+            assert_eq!(spline.segments()[0].end_point(), DVec2::new(2.0, 9.0));
+            assert_eq!(spline.segments()[1].start_point(), DVec2::new(2.0, 9.0));
+        }
+        for _ in 0..7 {
+            assert!(h.undo(&mut s));
+        }
+        assert_eq!(s, scene());
+    }
+
+    #[test]
+    fn impossible_edits_are_refused_and_change_nothing() {
+        let mut s = scene();
+        let before = s.clone();
+        let mut h = History::default();
+        let refused = [
+            Command::MoveKnot {
+                object: 1,
+                index: 4,
+                to: 2.5,
+            }, // past its neighbour (knot 2)
+            Command::InsertKnot {
+                object: 1,
+                knot: 0.0,
+            }, // multiplicity above the degree
+            Command::SetWeight {
+                object: 2,
+                index: 0,
+                weight: 0.0,
+            },
+            Command::SetWeight {
+                object: 2,
+                index: 0,
+                weight: -1.0,
+            },
+            Command::MovePoint {
+                object: 7,
+                index: 0,
+                to: DVec2::ZERO,
+            },
+            Command::MovePoint {
+                object: 0,
+                index: 9,
+                to: DVec2::ZERO,
+            },
+            Command::MovePoint {
+                object: 0,
+                index: 0,
+                to: DVec2::new(f64::NAN, 0.0),
+            },
+            Command::SetWeight {
+                object: 0,
+                index: 0,
+                weight: 1.0,
+            },
+            Command::RemoveKnot {
+                object: 1,
+                knot: 1.0,
+                tol: 1e-12,
+            },
+        ];
+        for c in &refused {
+            let e = h.execute(&mut s, c).unwrap_err();
+            assert!(!e.0.is_empty());
+            assert_eq!(s, before, "{c:?} changed the scene");
+        }
+        // deleting below the minimum number of points
+        let mut line = Scene {
+            objects: vec![SceneObject::Bezier {
+                name: "l".into(),
+                curve: BezierCurve::new(vec![DVec2::ZERO, DVec2::X]).unwrap(),
+            }],
+        };
+        assert!(
+            h.execute(
+                &mut line,
+                &Command::DeletePoint {
+                    object: 0,
+                    index: 0
+                }
+            )
+            .is_err()
+        );
+        assert!(!h.can_undo());
+    }
+}
