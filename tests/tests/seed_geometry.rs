@@ -192,14 +192,14 @@ fn l2723_g1_and_l2737_g2_joins_of_bezier_curves() {
     let mut s = BezierSpline::new(vec![f, g]).unwrap();
     let c = s.geometric_continuity(0, 1e-12).unwrap().unwrap();
     assert_eq!(c.order, 1);
-    assert_close(c.beta1, 2.0, 1e-15);
+    assert_close(c.beta1.unwrap(), 2.0, 1e-15);
     assert_eq!(s.continuity(0, 1e-12).unwrap(), Some(0));
     // beta constraints β1 = 3/2, β2 = 1/3 (n = 3, unit intervals): G2 with γ = (135/94, 47/30)
     s.make_g2(0, 1.5, 1.0 / 3.0).unwrap();
     let c = s.geometric_continuity(0, 1e-12).unwrap().unwrap();
     assert_eq!(c.order, 2);
-    assert_close(c.beta1, 1.5, 1e-14);
-    assert_close(c.beta2, 1.0 / 3.0, 1e-13);
+    assert_close(c.beta1.unwrap(), 1.5, 1e-14);
+    assert_close(c.beta2.unwrap(), 1.0 / 3.0, 1e-13);
     let (g1, g2) = g2_a_frame(3, 1.5, 1.0 / 3.0, 1.0, 1.0).unwrap();
     assert_close(g1, 135.0 / 94.0, 1e-15);
     assert_close(g2, 47.0 / 30.0, 1e-15);

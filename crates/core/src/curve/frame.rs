@@ -581,7 +581,7 @@ pub fn rotation_minimizing_frames<C: ParamCurveDeriv<Point = DVec3>>(
 /// // G' = 2 F', G'' = 4 F'' + 3 F': G2 with β = (2, 3)
 /// let g = [DVec2::ZERO, DVec2::new(2.0, 0.0), DVec2::new(3.0, 8.0)];
 /// let c = geometric_continuity(&f, &g, 1e-12)?.unwrap();
-/// assert_eq!((c.order, c.beta1, c.beta2), (2, 2.0, 3.0));
+/// assert_eq!((c.order, c.beta1, c.beta2), (2, Some(2.0), Some(3.0)));
 /// # Ok::<(), casteljau::Error>(())
 /// ```
 ///
@@ -613,8 +613,8 @@ pub fn geometric_continuity<V: Vector>(
     if beta1 <= 0.0 || !close(right[1], f1 * beta1) {
         return Ok(Some(Continuity {
             order: 0,
-            beta1: f64::NAN,
-            beta2: f64::NAN,
+            beta1: None,
+            beta2: None,
         }));
     }
     let rest = right[2] - left[2] * (beta1 * beta1);
@@ -622,8 +622,8 @@ pub fn geometric_continuity<V: Vector>(
     let order = if close(rest, f1 * beta2) { 2 } else { 1 };
     Ok(Some(Continuity {
         order,
-        beta1,
-        beta2: if order == 2 { beta2 } else { f64::NAN },
+        beta1: Some(beta1),
+        beta2: (order == 2).then_some(beta2),
     }))
 }
 
@@ -632,10 +632,10 @@ pub fn geometric_continuity<V: Vector>(
 pub struct Continuity {
     /// The highest `k` with G^k (0, 1 or 2).
     pub order: usize,
-    /// `β1` (NaN below G1).
-    pub beta1: f64,
-    /// `β2` (NaN below G2).
-    pub beta2: f64,
+    /// `β1` (from G1 on).
+    pub beta1: Option<f64>,
+    /// `β2` (from G2 on).
+    pub beta2: Option<f64>,
 }
 
 /// The parameters `(γ1, γ2)` of the generalized A-frame of a G2 join of two
@@ -725,7 +725,7 @@ impl<V: Vector> BezierSpline<V> {
     /// let mut s = BezierSpline::from_joined_points(&p, 2, &[0.0, 1.0, 2.0])?;
     /// s.make_g1(0, 3.0)?;
     /// let c = s.geometric_continuity(0, 1e-12)?.unwrap();
-    /// assert!(c.order >= 1 && (c.beta1 - 3.0).abs() < 1e-14);
+    /// assert!(c.order >= 1 && (c.beta1.unwrap() - 3.0).abs() < 1e-14);
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     ///
