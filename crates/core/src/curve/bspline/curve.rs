@@ -387,6 +387,42 @@ impl<V: Vector> BSplineCurve<V> {
         crate::vector::check_result("batch evaluation", out)
     }
 
+    /// [`BSplineCurve::eval_many`] on rayon's thread pool, in chunks of 4096
+    /// parameters, each with its own span cache (feature `parallel`).
+    ///
+    /// ```
+    /// use casteljau::BSplineCurve;
+    /// let c = BSplineCurve::clamped_uniform(vec![0.0, 1.0, 3.0, 2.0, 5.0], 3)?;
+    /// let u: Vec<f64> = (0..10_000).map(|i| i as f64 / 9_999.0).collect();
+    /// let mut out = vec![0.0; u.len()];
+    /// c.eval_many_par(&u, &mut out)?;
+    /// assert_eq!(out[9_999], 5.0);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`BSplineCurve::eval_many`].
+    #[cfg(feature = "parallel")]
+    pub fn eval_many_par(&self, params: &[f64], out: &mut [V]) -> Result<()> {
+        use rayon::prelude::*;
+        if params.len() != out.len() {
+            return Err(Error::LengthMismatch {
+                what: "output points",
+                expected: params.len(),
+                got: out.len(),
+            });
+        }
+        check_scalars("parameters", params)?;
+        params
+            .par_chunks(4096)
+            .zip(out.par_chunks_mut(4096))
+            .for_each(|(p, o)| {
+                let mut cache = SpanCache::new(&self.knots);
+                self.eval_many_unchecked(p, o, &mut cache);
+            });
+        crate::vector::check_result("batch evaluation", out)
+    }
+
     /// The batch loop of [`BSplineCurve::eval_many`] without the checks,
     /// with the caller's span cache (for chunked batches).
     pub(crate) fn eval_many_unchecked(
