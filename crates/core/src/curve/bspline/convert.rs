@@ -195,8 +195,12 @@ impl<V: Vector> BSplineCurve<V> {
         let mm = knots.control_count();
         let points: Vec<V> = (0..mm)
             .map(|l| {
+                // The non-empty span of the support nearest its middle keeps the
+                // blossom's arguments closest to the span (least extrapolation).
+                let mid = l + n.div_ceil(2);
                 let jn = (l.max(n)..=(l + n).min(mm - 1))
-                    .find(|&jj| t[jj] < t[jj + 1])
+                    .filter(|&jj| t[jj] < t[jj + 1])
+                    .min_by_key(|&jj| jj.abs_diff(mid))
                     .unwrap_or_else(|| knots.span_clamped(t[l + 1]));
                 let jo = self.knots().span_clamped(0.5 * (t[jn] + t[jn + 1]));
                 self.blossom_on_span(jo, &t[l + 1..=l + n])

@@ -356,9 +356,11 @@ where
 }
 
 /// Least-squares approximation with given knots (lecture §4.6.3, eq. 4.17):
-/// minimizes `Σ w_k ‖F(x_k) − c_k‖²` through the banded normal equations
-/// `AᵀWA d = AᵀW c`. The solution is unique exactly when the columns of
-/// `A` are independent; a rank-deficient system is an error. O(N n² + m n²).
+/// minimizes `Σ w_k ‖F(x_k) − c_k‖²`, the solution of `AᵀWA d = AᵀW c`,
+/// computed by a banded QR factorization of `W^{1/2} A` with Givens
+/// rotations, row by row (better conditioned than forming the normal
+/// equations). The solution is unique exactly when the columns of `A` are
+/// independent; a rank-deficient system is an error. O(N n²).
 ///
 /// ```
 /// use casteljau::{KnotVector, curve::bspline::fit_least_squares};
@@ -399,26 +401,56 @@ pub fn fit_least_squares<V: Vector>(
     }
     let n = knots.degree();
     let m = knots.control_count();
-    let mut ata = Banded::new(m, n, n)?;
-    let mut atb = alloc::vec![V::zero(); m];
-    let mut row = alloc::vec![0.0; n + 1];
+    let w = n + 1;
+    // Banded QR by Givens rotations (no normal equations, whose condition
+    // number is the square of A's): row r of R holds columns r..=r+n.
+    let mut rr = crate::vector::try_vec("least-squares factor", m.saturating_mul(w), 0.0)?;
+    let mut z = crate::vector::try_vec("least-squares right-hand side", m, V::zero())?;
+    let mut h = alloc::vec![0.0; w];
     for (k, (&x, c)) in params.iter().zip(points).enumerate() {
-        let j = knots.basis(x, &mut row)?;
-        let w = weights.map_or(1.0, |w| w[k]);
-        for r in 0..=n {
-            atb[j - n + r] += *c * (w * row[r]);
-            for s in 0..=n {
-                ata.add(j - n + r, j - n + s, w * row[r] * row[s]);
+        let j = knots.basis(x, &mut h)?;
+        let sw = weights.map_or(1.0, |w| crate::math::sqrt(w[k]));
+        let mut y = *c * sw;
+        h.iter_mut().for_each(|v| *v *= sw);
+        let j0 = j - n;
+        for i in 0..w {
+            let piv = h[i];
+            if piv == 0.0 {
+                continue;
+            }
+            let col = j0 + i;
+            let a = rr[col * w];
+            let r = crate::math::sqrt(a * a + piv * piv);
+            let (cs, sn) = (a / r, piv / r);
+            rr[col * w] = r;
+            let zc = z[col];
+            z[col] = zc * cs + y * sn;
+            y = y * cs - zc * sn;
+            for q in i + 1..w {
+                let (ra, hb) = (rr[col * w + q - i], h[q]);
+                rr[col * w + q - i] = cs * ra + sn * hb;
+                h[q] = cs * hb - sn * ra;
             }
         }
     }
-    ata.solve(&mut atb).map_err(|e| match e {
-        Error::Singular { .. } => Error::Singular {
-            what: "least squares: the data do not determine every control point",
-        },
-        e => e,
-    })?;
-    BSplineCurve::new(knots, atb)
+    // Back substitution, with a rank check on the diagonal of R.
+    let scale = (0..m).fold(0.0f64, |s, r| s.max(rr[r * w].abs()));
+    let mut d = alloc::vec![V::zero(); m];
+    for r in (0..m).rev() {
+        let diag = rr[r * w];
+        if diag.abs() <= scale * 1e-13 || diag == 0.0 {
+            return Err(Error::Singular {
+                what: "least squares: the data do not determine every control point",
+            });
+        }
+        let mut acc = z[r];
+        for q in 1..w.min(m - r) {
+            acc -= d[r + q] * rr[r * w + q];
+        }
+        d[r] = acc / diag;
+    }
+    crate::vector::check_result("least-squares control points", &d)?;
+    BSplineCurve::new(knots, d)
 }
 
 /// The result of [`fit_to_tolerance`]: the curve and its largest residual.

@@ -380,9 +380,12 @@ impl<V: Vector> BSplineCurve<V> {
         for l in 0..mm {
             // A non-empty span of the new vector inside the support and the domain.
             let range = l.max(dom_lo)..=(l + n + 1).min(dom_hi);
+            // The span nearest the middle of the support: least extrapolation.
+            let mid = l + (n + 1).div_ceil(2);
             let jn = range
                 .clone()
-                .find(|&jj| t[jj] < t[jj + 1])
+                .filter(|&jj| t[jj] < t[jj + 1])
+                .min_by_key(|&jj| jj.abs_diff(mid))
                 .unwrap_or_else(|| kv.span_clamped(t[(l + 1).min(t.len() - 1)]));
             let mid = 0.5 * (t[jn] + t[jn + 1]);
             let jo = self.knots().span_clamped(mid);

@@ -61,7 +61,18 @@ impl<V: Vector> BSplineCurve<V> {
         new.push(t[m]);
         new.extend_from_slice(&halve(&t[m..])[1..=n]);
         let kv = KnotVector::new(new, n)?;
-        self.reexpress(kv)
+        // The interior midpoints by refinement (convex combinations only); the
+        // respaced exterior knots, if any, then change the first and last n points.
+        let mids: Vec<f64> = t[n..=m]
+            .windows(2)
+            .filter(|w| w[0] < w[1])
+            .map(|w| 0.5 * (w[0] + w[1]))
+            .collect();
+        let refined = self.refine(&mids)?;
+        if refined.knots() == &kv {
+            return Ok(refined);
+        }
+        refined.reexpress(kv)
     }
 }
 
