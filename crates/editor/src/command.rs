@@ -353,6 +353,13 @@ impl History {
         Ok(())
     }
 
+    /// Records an edit made outside [`History::execute`] (a drag applied
+    /// frame by frame): `before` is the scene as it was when it began.
+    pub fn record(&mut self, before: Scene) {
+        self.undo.push(before);
+        self.redo.clear();
+    }
+
     /// Restores the scene before the last command; false if there is none.
     pub fn undo(&mut self, scene: &mut Scene) -> bool {
         match self.undo.pop() {

@@ -5,10 +5,16 @@
 //! the way in (a corrupt or foreign file is an error, never a half-read
 //! scene) and written atomically on the desktop; and the [`Command`] enum of
 //! every edit, applied through a [`History`] with undo and redo, which
-//! refuses impossible edits with a message and leaves the scene unchanged.
+//! refuses impossible edits with a message and leaves the scene unchanged;
+//! and [`EditorApp`], the egui application over them (`cargo run --release
+//! -p casteljau-editor`).
 
+pub mod app;
 pub mod command;
+pub mod gallery;
 pub mod scene;
+pub mod view;
 
+pub use app::EditorApp;
 pub use command::{Command, History, Refused, apply};
 pub use scene::{Scene, SceneError, SceneObject};

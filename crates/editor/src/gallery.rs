@@ -1,0 +1,62 @@
+//! The scene the editor opens on: a cubic Bézier curve with its de
+//! Casteljau construction, a cubic B-spline, a NURBS circle and a space curve.
+
+use casteljau::glam::{DVec2, DVec3};
+use casteljau::{BSplineCurve, BezierCurve, KnotVector, NurbsCurve};
+
+use crate::scene::{Scene, SceneObject};
+
+/// The gallery scene (every curve valid by construction).
+pub fn gallery() -> Scene {
+    let cubic = BezierCurve::new(vec![
+        DVec2::new(-6.0, 0.0),
+        DVec2::new(-5.0, 3.0),
+        DVec2::new(-2.0, 3.5),
+        DVec2::new(-1.0, 0.5),
+    ])
+    .expect("finite points");
+    let spline = BSplineCurve::new(
+        KnotVector::clamped(7, 3, 0.0, 4.0).expect("valid knots"),
+        vec![
+            DVec2::new(0.5, 0.0),
+            DVec2::new(1.0, 3.0),
+            DVec2::new(2.5, 3.5),
+            DVec2::new(3.5, 0.5),
+            DVec2::new(5.0, 1.0),
+            DVec2::new(5.5, 3.5),
+            DVec2::new(7.0, 2.5),
+        ],
+    )
+    .expect("matching counts");
+    let circle = NurbsCurve::circle(DVec2::new(-3.5, -4.0), 2.0).expect("positive radius");
+    let helix = BSplineCurve::clamped_uniform(
+        (0..12)
+            .map(|i| {
+                let a = i as f64 * 0.8;
+                DVec3::new(2.0 * a.cos() + 3.5, 2.0 * a.sin() - 4.0, 0.3 * i as f64)
+            })
+            .collect(),
+        3,
+    )
+    .expect("enough points");
+    Scene {
+        objects: vec![
+            SceneObject::Bezier {
+                name: "cubic Bézier".into(),
+                curve: cubic,
+            },
+            SceneObject::BSpline {
+                name: "cubic B-spline".into(),
+                curve: spline,
+            },
+            SceneObject::Nurbs {
+                name: "NURBS circle".into(),
+                curve: circle,
+            },
+            SceneObject::SpaceCurve {
+                name: "space curve".into(),
+                curve: helix,
+            },
+        ],
+    }
+}

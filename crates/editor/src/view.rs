@@ -1,0 +1,77 @@
+//! The mapping between scene coordinates and screen points of the 2D
+//! canvas: a uniform scale with the y axis up, panned and zoomed.
+
+use casteljau::glam::DVec2;
+use egui::{Pos2, Rect, Vec2};
+
+/// Pan and zoom of the canvas.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct View {
+    /// The scene point at the centre of the canvas.
+    pub center: DVec2,
+    /// Screen points per scene unit.
+    pub scale: f64,
+}
+
+impl Default for View {
+    fn default() -> Self {
+        View {
+            center: DVec2::new(0.0, -0.5),
+            scale: 45.0,
+        }
+    }
+}
+
+impl View {
+    /// The screen point of scene point `p` on a canvas `rect`.
+    pub fn to_screen(&self, rect: Rect, p: DVec2) -> Pos2 {
+        let c = rect.center();
+        Pos2::new(
+            c.x + ((p.x - self.center.x) * self.scale) as f32,
+            c.y - ((p.y - self.center.y) * self.scale) as f32,
+        )
+    }
+
+    /// The scene point under screen point `s`.
+    pub fn to_scene(&self, rect: Rect, s: Pos2) -> DVec2 {
+        let c = rect.center();
+        DVec2::new(
+            self.center.x + (s.x - c.x) as f64 / self.scale,
+            self.center.y - (s.y - c.y) as f64 / self.scale,
+        )
+    }
+
+    /// Pans by a screen displacement.
+    pub fn pan(&mut self, delta: Vec2) {
+        self.center.x -= delta.x as f64 / self.scale;
+        self.center.y += delta.y as f64 / self.scale;
+    }
+
+    /// Zooms by `factor` keeping the scene point under `at` fixed.
+    pub fn zoom(&mut self, rect: Rect, at: Pos2, factor: f64) {
+        let before = self.to_scene(rect, at);
+        self.scale = (self.scale * factor).clamp(1e-3, 1e6);
+        let after = self.to_scene(rect, at);
+        self.center += before - after;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip_and_zoom_about_a_point() {
+        let rect = Rect::from_min_size(Pos2::new(10.0, 20.0), Vec2::new(400.0, 300.0));
+        let mut v = View::default();
+        let p = DVec2::new(1.25, -3.5);
+        let s = v.to_screen(rect, p);
+        assert!((v.to_scene(rect, s) - p).length() < 1e-5);
+        let at = Pos2::new(100.0, 50.0);
+        let fixed = v.to_scene(rect, at);
+        v.zoom(rect, at, 2.0);
+        assert!((v.to_scene(rect, at) - fixed).length() < 1e-9);
+        v.pan(Vec2::new(45.0, 0.0));
+        assert!((v.to_scene(rect, at) - fixed - DVec2::new(-0.5, 0.0)).length() < 1e-6);
+    }
+}
