@@ -178,7 +178,8 @@ impl<V: Vector> BezierSpline<V> {
         self.segments[self.segment_index(u)].deriv(u, k)
     }
 
-    fn join(&self, join: usize) -> Result<(&BezierCurve<V>, &BezierCurve<V>)> {
+    /// The two segments of join `join`.
+    pub(crate) fn join(&self, join: usize) -> Result<(&BezierCurve<V>, &BezierCurve<V>)> {
         if join + 1 >= self.segments.len() {
             return Err(Error::IndexOutOfRange {
                 what: "join",
@@ -327,22 +328,39 @@ impl<V: Vector> BezierSpline<V> {
     /// right segment's degree; [`Error::NumericOverflow`].
     pub fn make_ck(&mut self, join: usize, k: usize) -> Result<()> {
         let (f, g) = self.join(join)?;
-        let m = g.degree();
-        if k > m {
+        if k > g.degree() {
             return Err(Error::InvalidDegree {
-                degree: m,
+                degree: g.degree(),
                 requested: k,
             });
         }
         let u = g.interval().start();
+        let targets: Vec<V> = (0..=k).map(|j| f.deriv(u, j)).collect();
+        self.set_start_derivatives(join, &targets)
+    }
+
+    /// Moves the first `targets.len()` control points of segment `join + 1`
+    /// so that its derivatives of order `0..targets.len()` at its start are
+    /// `targets`: `c_j = Δ_r^j (m−j)!/m! · G^(j) − Σ_{i<j} C(j,i)(−1)^(j−i) c_i`
+    /// (lecture Thm. 3.2 and L1135), the shared step of the C^k and G^k
+    /// constructions.
+    pub(crate) fn set_start_derivatives(&mut self, join: usize, targets: &[V]) -> Result<()> {
+        let (_, g) = self.join(join)?;
+        let m = g.degree();
+        if targets.len() > m + 1 {
+            return Err(Error::InvalidDegree {
+                degree: m,
+                requested: targets.len() - 1,
+            });
+        }
         let h = g.interval().len();
         let mut c: Vec<V> = g.points().to_vec();
         let mut scale = 1.0; // Δ_r^j (m−j)!/m!
-        for j in 0..=k {
+        for (j, t) in targets.iter().enumerate() {
             if j > 0 {
                 scale *= h / (m - j + 1) as f64;
             }
-            let mut cj = f.deriv(u, j) * scale;
+            let mut cj = *t * scale;
             for (i, ci) in c.iter().enumerate().take(j) {
                 let sign = if (j - i).is_multiple_of(2) { 1.0 } else { -1.0 };
                 cj -= *ci * (sign * binomial(j, i));
@@ -350,7 +368,8 @@ impl<V: Vector> BezierSpline<V> {
             c[j] = cj;
         }
         crate::vector::check_result("adjusted control points", &c)?;
-        self.segments[join + 1] = BezierCurve::from_parts(c, g.interval());
+        let interval = g.interval();
+        self.segments[join + 1] = BezierCurve::from_parts(c, interval);
         Ok(())
     }
 

@@ -698,15 +698,7 @@ impl<V: Vector> BezierSpline<V> {
     /// # Errors
     /// [`Error::IndexOutOfRange`] and the errors of [`geometric_continuity`].
     pub fn geometric_continuity(&self, join: usize, tol: f64) -> Result<Option<Continuity>> {
-        let segs = self.segments();
-        if join + 1 >= segs.len() {
-            return Err(Error::IndexOutOfRange {
-                what: "join",
-                index: join,
-                len: segs.len().saturating_sub(1),
-            });
-        }
-        let (f, g) = (&segs[join], &segs[join + 1]);
+        let (f, g) = self.join(join)?;
         let (b, s) = (f.interval().end(), g.interval().start());
         let l = [f.eval(b), f.deriv(b, 1), f.deriv(b, 2)];
         let r = [g.eval(s), g.deriv(s, 1), g.deriv(s, 2)];
@@ -741,28 +733,10 @@ impl<V: Vector> BezierSpline<V> {
                 value: beta1,
             });
         }
-        let segs = self.segments();
-        if join + 1 >= segs.len() {
-            return Err(Error::IndexOutOfRange {
-                what: "join",
-                index: join,
-                len: segs.len().saturating_sub(1),
-            });
-        }
-        let (f, g) = (&segs[join], &segs[join + 1]);
-        let m = g.degree();
-        if m < 1 {
-            return Err(Error::InvalidDegree {
-                degree: m,
-                requested: 1,
-            });
-        }
+        let (f, _) = self.join(join)?;
         let b = f.interval().end();
-        let mut c = g.points().to_vec();
-        c[0] = f.eval(b);
-        c[1] = c[0] + f.deriv(b, 1) * (beta1 * g.interval().len() / m as f64);
-        let seg = crate::curve::bezier::BezierCurve::with_interval(c, g.interval())?;
-        self.replace_segment(join + 1, seg)
+        let targets = [f.eval(b), f.deriv(b, 1) * beta1];
+        self.set_start_derivatives(join, &targets)
     }
 
     /// Makes join `join` G2 with the given `β1 > 0`, `β2` by moving the first
@@ -792,32 +766,11 @@ impl<V: Vector> BezierSpline<V> {
                 value: beta1,
             });
         }
-        let segs = self.segments();
-        if join + 1 >= segs.len() {
-            return Err(Error::IndexOutOfRange {
-                what: "join",
-                index: join,
-                len: segs.len().saturating_sub(1),
-            });
-        }
-        let (f, g) = (&segs[join], &segs[join + 1]);
-        let m = g.degree();
-        if m < 2 {
-            return Err(Error::InvalidDegree {
-                degree: m,
-                requested: 2,
-            });
-        }
+        let (f, _) = self.join(join)?;
         let b = f.interval().end();
-        let (f0, f1, f2) = (f.eval(b), f.deriv(b, 1), f.deriv(b, 2));
-        let targets = [f0, f1 * beta1, f2 * (beta1 * beta1) + f1 * beta2];
-        let h = g.interval().len();
-        let mut c = g.points().to_vec();
-        c[0] = targets[0];
-        c[1] = c[0] + targets[1] * (h / m as f64);
-        c[2] = targets[2] * (h * h / (m * (m - 1)) as f64) + c[1] * 2.0 - c[0];
-        let seg = crate::curve::bezier::BezierCurve::with_interval(c, g.interval())?;
-        self.replace_segment(join + 1, seg)
+        let (f1, f2) = (f.deriv(b, 1), f.deriv(b, 2));
+        let targets = [f.eval(b), f1 * beta1, f2 * (beta1 * beta1) + f1 * beta2];
+        self.set_start_derivatives(join, &targets)
     }
 }
 
