@@ -292,26 +292,12 @@ impl EditorApp {
             SceneObject::SpaceCurve { curve, .. } => {
                 ui.label(format!("space B-spline of degree {}", curve.degree()));
                 for (k, p) in curve.points().iter().enumerate() {
-                    let mut q = *p;
-                    let changed = ui
-                        .horizontal(|ui| {
-                            let l = ui.label(format!("d{k}"));
-                            ui.add(egui::DragValue::new(&mut q.x).speed(0.05))
-                                .labelled_by(l.id)
-                                .changed()
-                                | ui.add(egui::DragValue::new(&mut q.y).speed(0.05))
-                                    .labelled_by(l.id)
-                                    .changed()
-                                | ui.add(egui::DragValue::new(&mut q.z).speed(0.05))
-                                    .labelled_by(l.id)
-                                    .changed()
-                        })
-                        .inner;
-                    if changed {
+                    let mut q = p.to_array();
+                    if coordinate_row(ui, &format!("d{k}"), &mut q) {
                         cmds.push(Command::MovePoint3 {
                             object: i,
                             index: k,
-                            to: q,
+                            to: q.into(),
                         });
                     }
                 }
@@ -537,25 +523,30 @@ fn sample(f: impl Fn(f64) -> DVec2, d: casteljau::Interval, n: usize) -> Vec<DVe
         .collect()
 }
 
+/// One labelled row of coordinate drag values; true when any changed.
+fn coordinate_row(ui: &mut egui::Ui, label: &str, coords: &mut [f64]) -> bool {
+    ui.horizontal(|ui| {
+        let l = ui.label(label);
+        let mut changed = false;
+        for c in coords {
+            changed |= ui
+                .add(egui::DragValue::new(c).speed(0.05))
+                .labelled_by(l.id)
+                .changed();
+        }
+        changed
+    })
+    .inner
+}
+
 fn point_editors(ui: &mut egui::Ui, object: usize, points: &[DVec2], cmds: &mut Vec<Command>) {
     for (k, p) in points.iter().enumerate() {
-        let mut q = *p;
-        let changed = ui
-            .horizontal(|ui| {
-                let l = ui.label(format!("P{k}"));
-                ui.add(egui::DragValue::new(&mut q.x).speed(0.05))
-                    .labelled_by(l.id)
-                    .changed()
-                    | ui.add(egui::DragValue::new(&mut q.y).speed(0.05))
-                        .labelled_by(l.id)
-                        .changed()
-            })
-            .inner;
-        if changed {
+        let mut q = p.to_array();
+        if coordinate_row(ui, &format!("P{k}"), &mut q) {
             cmds.push(Command::MovePoint {
                 object,
                 index: k,
-                to: q,
+                to: q.into(),
             });
         }
     }
