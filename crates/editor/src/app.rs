@@ -1,55 +1,143 @@
-//! The editor application: menus, the object list and inspector, the 2D
-//! canvas with its constructions, and the status bar. Every edit goes
-//! through [`Command`]s and the [`History`].
+//! The editor application: its state, the layout of its panels, menus,
+//! shortcuts, the command palette and the status bar. Every edit goes
+//! through [`Command`]s and the [`History`]; the panels live in their own
+//! modules ([`crate::canvas`], [`crate::inspector`], [`crate::knots_ui`],
+//! [`crate::viewport3d`], [`crate::plots`]).
 
-use casteljau::glam::DVec2;
-use egui::{Align2, Color32, FontId, Key, Pos2, Rect, Sense, Shape, Stroke, Vec2};
+use egui::{Pos2, Rect, Vec2};
 
+use crate::actions::{Action, Group};
 use crate::command::{Command, History};
 use crate::gallery::gallery;
-use crate::scene::{Scene, SceneObject};
+use crate::scene::Scene;
+use crate::tools::Tool;
 use crate::view::View;
+use crate::viewport3d::Viewport3d;
 
-/// Colours of the canvas.
-const CURVE: Color32 = Color32::from_rgb(66, 135, 245);
-const POLYGON: Color32 = Color32::from_gray(140);
-const HANDLE: Color32 = Color32::from_rgb(240, 240, 240);
-const SELECTED: Color32 = Color32::from_rgb(255, 170, 40);
-const SCAFFOLD: [Color32; 4] = [
-    Color32::from_rgb(230, 90, 60),
-    Color32::from_rgb(90, 190, 90),
-    Color32::from_rgb(180, 110, 220),
-    Color32::from_rgb(60, 180, 200),
-];
+/// A file operation only the browser can do, left for the web shell.
+#[derive(Clone, Debug, PartialEq)]
+pub enum WebRequest {
+    /// Offer `text` as a download named `name`.
+    Download {
+        /// The file name.
+        name: String,
+        /// The contents.
+        text: String,
+    },
+    /// Ask the user for a scene file to open.
+    Upload,
+}
 
-/// A control point being dragged: which one, and the scene before the drag
-/// (so that the whole drag is one undo step).
+/// What a drag on the 2D canvas moves.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum Grab {
+    /// Control point `index` of object `object`.
+    Point { object: usize, index: usize },
+    /// Its weight (a NURBS point dragged with Alt held).
+    Weight { object: usize, index: usize },
+    /// Knot `index` of object `object` on the knot ruler.
+    Knot { object: usize, index: usize },
+}
+
+/// An interactive edit in progress: what is grabbed and the scene before
+/// the gesture (so that it is one undo step).
 #[derive(Clone, Debug)]
-struct Drag {
-    object: usize,
-    index: usize,
-    before: Scene,
+pub(crate) struct Gesture {
+    pub(crate) grab: Grab,
+    pub(crate) before: Scene,
+}
+
+/// What the canvas shows besides the curves.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Overlays {
+    /// The de Casteljau / de Boor construction at `t`.
+    pub construction: bool,
+    /// Blossom mode: the de Casteljau levels at distinct arguments.
+    pub blossom: bool,
+    /// The convex hull of the control polygon.
+    pub hull: bool,
+    /// The local convex hull of the active B-spline span.
+    pub local_hull: bool,
+    /// The Bézier points of every B-spline segment.
+    pub bezier_points: bool,
+    /// The curvature comb.
+    pub comb: bool,
+    /// The osculating circle and Frenet frame at `t`.
+    pub osculating: bool,
+    /// Snap dragged points to the grid.
+    pub snap: bool,
+    /// Degree changes keep the old polygon in view.
+    pub ghost: bool,
+}
+
+impl Default for Overlays {
+    fn default() -> Self {
+        Overlays {
+            construction: true,
+            blossom: false,
+            hull: false,
+            local_hull: false,
+            bezier_points: false,
+            comb: false,
+            osculating: false,
+            snap: false,
+            ghost: true,
+        }
+    }
 }
 
 /// The editor's state.
 pub struct EditorApp {
     /// The document.
     pub scene: Scene,
-    history: History,
+    pub(crate) history: History,
     /// The selected object.
     pub selected: Option<usize>,
-    view: View,
-    canvas: Rect,
-    drag: Option<Drag>,
+    /// The selected control point of the selected object.
+    pub selected_point: Option<usize>,
+    /// The selected knot (index into the knot vector) of the selected object.
+    pub selected_knot: Option<usize>,
+    pub(crate) view: View,
+    pub(crate) canvas: Rect,
+    pub(crate) ruler: Rect,
+    pub(crate) gesture: Option<Gesture>,
     /// The construction parameter (de Casteljau, de Boor), local in `[0, 1]`.
     pub t: f64,
-    /// Show the de Casteljau / de Boor construction at `t`.
-    pub show_construction: bool,
-    /// Show the convex hull of the control polygon.
-    pub show_hull: bool,
+    /// The blossom arguments, local in `[0, 1]`, one per level (blossom mode).
+    pub blossom_args: Vec<f64>,
+    /// What the canvas shows.
+    pub overlays: Overlays,
+    /// The active canvas tool.
+    pub tool: Tool,
+    /// The 3D view.
+    pub viewport: Viewport3d,
+    /// The polygon before the last degree change (shown with the new one).
+    pub(crate) ghost: Option<(usize, Vec<casteljau::glam::DVec2>)>,
+    /// The hovered basis function (knot-ruler plot) or control point.
+    pub(crate) hover_basis: Option<usize>,
+    /// The tolerance of knot removal.
+    pub knot_tolerance: f64,
+    /// Show Boehm's insertion of a knot at `t` on the canvas.
+    pub boehm_preview: bool,
+    /// The data of the last interpolation or fit (ticks and residuals).
+    pub data_fit: Option<crate::tools::DataFit>,
+    /// A browser file operation for the web shell to carry out.
+    pub web_request: Option<WebRequest>,
     /// The last message for the status bar.
     pub status: String,
-    path: String,
+    pub(crate) path: String,
+    pub(crate) palette: Option<String>,
+    /// The join of a Bézier spline the join inspector works on.
+    pub selected_join: usize,
+    /// The shape parameters β1, β2 of G1 / G2 joins.
+    pub beta: (f64, f64),
+    /// The points placed by the active pen tool.
+    pub pen: Vec<casteljau::glam::DVec2>,
+    /// Options of the pen tools.
+    pub pen_options: crate::tools::PenOptions,
+    pub(crate) show_help: bool,
+    /// Timing of the last frames (for the status bar).
+    pub(crate) frame_ms: f32,
 }
 
 impl Default for EditorApp {
@@ -65,28 +153,129 @@ impl EditorApp {
             scene: gallery(),
             history: History::default(),
             selected: Some(0),
+            selected_point: None,
+            selected_knot: None,
             view: View::default(),
             canvas: Rect::NOTHING,
-            drag: None,
+            ruler: Rect::NOTHING,
+            gesture: None,
             t: 0.4,
-            show_construction: true,
-            show_hull: false,
-            status: "Drag a control point; Ctrl+Z undoes, Ctrl+Y redoes.".into(),
+            blossom_args: vec![0.2, 0.5, 0.8],
+            overlays: Overlays::default(),
+            tool: Tool::Select,
+            viewport: Viewport3d::default(),
+            ghost: None,
+            hover_basis: None,
+            knot_tolerance: 1e-6,
+            boehm_preview: false,
+            data_fit: None,
+            web_request: None,
+            status: "Drag a control point; Ctrl+P opens the command palette, F1 the help.".into(),
             path: "scene.json".into(),
+            palette: None,
+            selected_join: 0,
+            beta: (1.0, 0.0),
+            pen: Vec::new(),
+            pen_options: crate::tools::PenOptions::default(),
+            show_help: false,
+            frame_ms: 0.0,
         }
+    }
+
+    /// Installs the 3D view's wgpu pipeline into egui's renderer.
+    pub fn init_gpu(&mut self, render_state: &eframe::egui_wgpu::RenderState) {
+        crate::viewport3d::gpu::Gpu::install(render_state);
+        self.viewport.gpu = true;
     }
 
     /// Executes a command, reporting a refusal in the status bar.
     pub fn execute(&mut self, cmd: Command) {
+        let ghost = match &cmd {
+            Command::ElevateDegree { object }
+            | Command::ReduceDegree { object }
+            | Command::RefineMidpoints { object }
+            | Command::InsertKnot { object, .. } => Some(*object),
+            _ => None,
+        };
+        let before = ghost.and_then(|o| {
+            self.scene
+                .objects
+                .get(o)
+                .map(|x| (o, crate::canvas::handles(x)))
+        });
         match self.history.execute(&mut self.scene, &cmd) {
-            Ok(()) => self.status = describe(&cmd),
+            Ok(()) => {
+                self.status = describe(&cmd);
+                if before.is_some() {
+                    self.ghost = before;
+                }
+            }
             Err(e) => self.status = format!("refused: {e}"),
         }
+        self.clamp_selection();
+    }
+
+    pub(crate) fn clamp_selection(&mut self) {
         if let Some(s) = self.selected
             && s >= self.scene.objects.len()
         {
             self.selected = self.scene.objects.len().checked_sub(1);
         }
+        let n = self
+            .selected
+            .map(|s| crate::canvas::handles(&self.scene.objects[s]).len())
+            .unwrap_or(0);
+        if self.selected_point.is_some_and(|p| p >= n) {
+            self.selected_point = None;
+        }
+        self.selected_knot = None;
+    }
+
+    /// Sets the scene file of Save and Open.
+    pub fn set_path(&mut self, path: &str) {
+        path.clone_into(&mut self.path);
+    }
+
+    /// Switches the canvas tool (dropping unfinished pen points).
+    pub fn set_tool(&mut self, tool: Tool) {
+        self.tool = tool;
+        self.pen.clear();
+        self.status = format!("{}: {}", tool.name(), tool.hint());
+    }
+
+    /// Starts a gesture on `grab`.
+    pub(crate) fn begin(&mut self, grab: Grab) {
+        self.gesture = Some(Gesture {
+            grab,
+            before: self.scene.clone(),
+        });
+    }
+
+    /// Shows the effect of `cmd` during a gesture (no undo step yet).
+    pub(crate) fn preview(&mut self, cmd: &Command) {
+        match crate::command::apply(&self.scene, cmd) {
+            Ok(s) => self.scene = s,
+            Err(e) => self.status = format!("refused: {e}"),
+        }
+    }
+
+    /// Ends the gesture: one undo step if the scene changed.
+    pub(crate) fn finish(&mut self, what: &str) {
+        if let Some(g) = self.gesture.take()
+            && g.before != self.scene
+        {
+            self.history.record(g.before);
+            self.status = what.to_owned();
+        }
+    }
+
+    /// Replaces the whole scene (one undo step).
+    pub fn replace_scene(&mut self, scene: Scene, what: &str) {
+        let before = std::mem::replace(&mut self.scene, scene);
+        self.history.record(before);
+        self.selected = (!self.scene.objects.is_empty()).then_some(0);
+        self.clamp_selection();
+        self.status = what.to_owned();
     }
 
     /// Undoes the last edit.
@@ -96,6 +285,8 @@ impl EditorApp {
         } else {
             "nothing to undo".into()
         };
+        self.ghost = None;
+        self.clamp_selection();
     }
 
     /// Redoes the last undone edit.
@@ -105,18 +296,33 @@ impl EditorApp {
         } else {
             "nothing to redo".into()
         };
+        self.ghost = None;
+        self.clamp_selection();
     }
 
     /// The screen position of control point `index` of object `object` in
-    /// the last frame (for tests and tools).
+    /// the last frame: on the 2D canvas for planar curves, in the 3D view
+    /// for space curves.
     pub fn handle_screen_pos(&self, object: usize, index: usize) -> Option<Pos2> {
-        handles(self.scene.objects.get(object)?)
+        let o = self.scene.objects.get(object)?;
+        if matches!(o, crate::scene::SceneObject::SpaceCurve { .. }) {
+            return self.viewport.handle_screen_pos(&self.scene, object, index);
+        }
+        crate::canvas::handles(o)
             .get(index)
             .map(|p| self.view.to_screen(self.canvas, *p))
     }
 
+    /// The screen position of knot value `u` on the knot ruler of the
+    /// selected object in the last frame.
+    pub fn ruler_screen_pos(&self, u: f64) -> Option<Pos2> {
+        let k = crate::knots_ui::knot_vector(self.scene.objects.get(self.selected?)?)?;
+        Some(crate::knots_ui::ruler_pos(self.ruler, &k, u))
+    }
+
     /// Draws the whole editor into `ui`.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
+        let start = web_time_now();
         self.shortcuts(ui);
         ui.vertical(|ui| {
             self.menu_bar(ui);
@@ -127,452 +333,230 @@ impl EditorApp {
             // A fixed-height row, so that the status bar stays in view.
             ui.allocate_ui_with_layout(body, egui::Layout::left_to_right(egui::Align::Min), |ui| {
                 ui.set_height(body.y);
-                let side = Vec2::new(260.0, body.y);
+                let side = Vec2::new(270.0, body.y);
                 ui.allocate_ui_with_layout(side, egui::Layout::top_down(egui::Align::Min), |ui| {
                     ui.set_width(side.x);
                     egui::ScrollArea::vertical().show(ui, |ui| self.side_panel(ui));
                 });
                 ui.separator();
+                let rest = ui.available_width();
+                let width_3d = (rest * 0.36).max(200.0);
+                let centre = Vec2::new(rest - width_3d - 8.0, body.y);
+                ui.allocate_ui_with_layout(
+                    centre,
+                    egui::Layout::top_down(egui::Align::Min),
+                    |ui| {
+                        let strip = if self.has_strip() { 190.0 } else { 0.0 };
+                        let canvas = Vec2::new(centre.x, body.y - strip);
+                        self.canvas_ui(ui, canvas);
+                        if strip > 0.0 {
+                            self.strip_ui(ui, Vec2::new(centre.x, strip - 8.0));
+                        }
+                    },
+                );
+                ui.separator();
                 let size = Vec2::new(ui.available_width(), body.y);
-                self.canvas_ui(ui, size);
+                let out = self.viewport.ui(
+                    ui,
+                    size,
+                    &mut self.scene,
+                    &mut self.history,
+                    self.selected,
+                    self.t,
+                );
+                if let Some(s) = out.select {
+                    self.selected = Some(s);
+                }
+                if let Some(s) = out.status {
+                    self.status = s;
+                }
             });
             ui.separator();
-            ui.label(&self.status);
+            ui.horizontal(|ui| {
+                ui.label(&self.status);
+                ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                    ui.weak(format!(
+                        "{}  ·  frame {:.1} ms",
+                        self.tool.name(),
+                        self.frame_ms
+                    ));
+                });
+            });
         });
+        self.palette_ui(ui);
+        self.help_ui(ui);
+        let ms = (web_time_now() - start) * 1e3;
+        self.frame_ms = 0.9 * self.frame_ms + 0.1 * ms as f32;
     }
 
     fn shortcuts(&mut self, ui: &egui::Ui) {
-        let (undo, redo) = ui.input(|i| {
-            let c = i.modifiers.command;
-            (
-                c && !i.modifiers.shift && i.key_pressed(Key::Z),
-                c && (i.key_pressed(Key::Y) || (i.modifiers.shift && i.key_pressed(Key::Z))),
-            )
-        });
-        if undo {
-            self.undo();
+        if ui.ctx().egui_wants_keyboard_input() {
+            return;
         }
-        if redo {
-            self.redo();
+        let pressed: Vec<Action> = ui.input(|i| {
+            Action::ALL
+                .iter()
+                .copied()
+                .filter(|a| {
+                    a.shortcut()
+                        .is_some_and(|s| i.modifiers.matches_exact(s.modifiers) && i.key_pressed(s.logical_key))
+                })
+                .collect()
+        });
+        for a in pressed {
+            self.run(a);
         }
     }
 
     fn menu_bar(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
-            ui.menu_button("File", |ui| {
-                ui.label("Scene file:");
-                ui.text_edit_singleline(&mut self.path);
-                if ui.button("Save").clicked() {
-                    self.status = match self.scene.save(std::path::Path::new(&self.path)) {
-                        Ok(()) => format!("saved {}", self.path),
-                        Err(e) => format!("not saved: {e}"),
-                    };
-                }
-                if ui.button("Open").clicked() {
-                    match Scene::load(std::path::Path::new(&self.path)) {
-                        Ok(s) => {
-                            let before = std::mem::replace(&mut self.scene, s);
-                            self.history.record(before);
-                            self.selected = (!self.scene.objects.is_empty()).then_some(0);
-                            self.status = format!("opened {}", self.path);
-                        }
-                        Err(e) => self.status = format!("kept the current scene: {e}"),
+            for group in Group::ALL {
+                ui.menu_button(group.name(), |ui| {
+                    if group == Group::File {
+                        ui.label("Scene file:");
+                        ui.text_edit_singleline(&mut self.path);
                     }
-                }
-                if ui.button("New (gallery)").clicked() {
-                    let before = std::mem::replace(&mut self.scene, gallery());
-                    self.history.record(before);
-                    self.status = "gallery scene".into();
-                }
-            });
-            ui.menu_button("Edit", |ui| {
-                if ui.button("Undo  (Ctrl+Z)").clicked() {
-                    self.undo();
-                }
-                if ui.button("Redo  (Ctrl+Y)").clicked() {
-                    self.redo();
-                }
-            });
-            ui.menu_button("View", |ui| {
-                ui.checkbox(&mut self.show_construction, "Construction at t");
-                ui.checkbox(&mut self.show_hull, "Convex hull");
-                if ui.button("Reset view").clicked() {
-                    self.view = View::default();
-                }
-            });
-            ui.menu_button("Help", |ui| {
-                ui.label("Drag a control point to move it (one undo step per drag).");
-                ui.label("Scroll to zoom; drag the background to pan.");
-                ui.label("Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo.");
-                ui.label("The inspector edits coordinates, weights and knots numerically.");
-            });
+                    for a in Action::ALL.iter().filter(|a| a.group() == group) {
+                        let mut label = a.label().to_owned();
+                        if let Some(s) = a.shortcut() {
+                            label = format!("{label}    {}", ui.ctx().format_shortcut(&s));
+                        }
+                        let clicked = match a.state(self) {
+                            Some(mut on) => ui.checkbox(&mut on, label),
+                            None => ui.button(label),
+                        }
+                        .on_hover_text(a.help())
+                        .clicked();
+                        if clicked {
+                            self.run(*a);
+                            ui.close();
+                        }
+                    }
+                });
+            }
             ui.separator();
             ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t"));
+            if let Some(crate::scene::SceneObject::Bezier { curve, .. }) =
+                self.selected.and_then(|i| self.scene.objects.get(i))
+            {
+                let t = self.t;
+                self.blossom_args.resize(curve.degree(), t);
+            }
+            if self.overlays.blossom {
+                let l = ui.label("blossom arguments");
+                for a in self.blossom_args.iter_mut() {
+                    ui.add(egui::DragValue::new(a).range(0.0..=1.0).speed(0.005))
+                        .labelled_by(l.id);
+                }
+            }
+            if ui.button("Commands… (Ctrl+P)").clicked() {
+                self.palette = Some(String::new());
+            }
         });
     }
 
-    fn side_panel(&mut self, ui: &mut egui::Ui) {
-        ui.heading("Objects");
-        for (i, o) in self.scene.objects.iter().enumerate() {
-            if ui
-                .selectable_label(self.selected == Some(i), o.name())
-                .clicked()
-            {
-                self.selected = Some(i);
-            }
-        }
-        ui.separator();
-        let Some(i) = self.selected.filter(|i| *i < self.scene.objects.len()) else {
-            ui.label("Nothing selected.");
-            return;
-        };
-        ui.heading("Inspector");
-        let mut cmds = Vec::new();
-        match &self.scene.objects[i] {
-            SceneObject::Bezier { curve, .. } => {
-                ui.label(format!("Bézier curve of degree {}", curve.degree()));
-                point_editors(ui, i, curve.points(), &mut cmds);
-                ui.horizontal(|ui| {
-                    if ui.button("Elevate").clicked() {
-                        cmds.push(Command::ElevateDegree { object: i });
-                    }
-                    if ui.button("Reduce").clicked() {
-                        cmds.push(Command::ReduceDegree { object: i });
-                    }
-                    if ui.button("Split at t").clicked() {
-                        cmds.push(Command::Subdivide {
-                            object: i,
-                            at: self.t,
-                        });
-                    }
-                });
-            }
-            SceneObject::BezierSpline { spline, .. } => {
-                ui.label(format!("Bézier spline of {} segments", spline.len()));
-            }
-            SceneObject::BSpline { curve, .. } => {
-                ui.label(format!("B-spline of degree {}", curve.degree()));
-                point_editors(ui, i, curve.points(), &mut cmds);
-                knot_editors(ui, i, curve.knots().knots(), &mut cmds);
-                ui.horizontal(|ui| {
-                    if ui.button("Insert knot at t").clicked() {
-                        cmds.push(Command::InsertKnot {
-                            object: i,
-                            knot: curve.domain().global(self.t),
-                        });
-                    }
-                    if ui.button("Elevate").clicked() {
-                        cmds.push(Command::ElevateDegree { object: i });
-                    }
-                });
-            }
-            SceneObject::Nurbs { curve, .. } => {
-                ui.label(format!("NURBS of degree {}", curve.degree()));
-                point_editors(ui, i, curve.points(), &mut cmds);
-                ui.label("Weights");
-                for (k, w) in curve.weights().iter().enumerate() {
-                    let mut v = *w;
-                    let changed = ui
-                        .horizontal(|ui| {
-                            let l = ui.label(format!("w{k}"));
-                            ui.add(egui::DragValue::new(&mut v).speed(0.01))
-                                .labelled_by(l.id)
-                                .changed()
-                        })
-                        .inner;
-                    if changed {
-                        cmds.push(Command::SetWeight {
-                            object: i,
-                            index: k,
-                            weight: v,
-                        });
-                    }
-                }
-            }
-            SceneObject::SpaceCurve { curve, .. } => {
-                ui.label(format!("space B-spline of degree {}", curve.degree()));
-                for (k, p) in curve.points().iter().enumerate() {
-                    let mut q = p.to_array();
-                    if coordinate_row(ui, &format!("d{k}"), &mut q) {
-                        cmds.push(Command::MovePoint3 {
-                            object: i,
-                            index: k,
-                            to: q.into(),
-                        });
-                    }
-                }
-            }
-        }
-        for c in cmds {
-            self.execute(c);
-        }
+    /// Runs a named action (menus, shortcuts and the palette all come here).
+    pub fn run(&mut self, a: Action) {
+        crate::actions::run(self, a);
     }
 
-    fn canvas_ui(&mut self, ui: &mut egui::Ui, size: Vec2) {
-        let (response, painter) = ui.allocate_painter(size, Sense::click_and_drag());
-        let rect = response.rect;
-        self.canvas = rect;
-        painter.rect_filled(rect, 0.0, Color32::from_gray(24));
-        self.draw_grid(&painter, rect);
-
-        // Zoom with the wheel, pan by dragging the background.
-        if let Some(pos) = response.hover_pos() {
-            let scroll = ui.input(|i| i.smooth_scroll_delta.y + i.zoom_delta().ln() * 200.0);
-            if scroll != 0.0 {
-                self.view.zoom(rect, pos, (scroll as f64 / 300.0).exp());
-            }
-        }
-        // Pick where the button went down, not where the drag was recognized.
-        let origin = ui.input(|i| i.pointer.press_origin());
-        if response.drag_started()
-            && let Some(pos) = origin.or(response.interact_pointer_pos())
-        {
-            self.drag = self.pick(pos).map(|(object, index)| Drag {
-                object,
-                index,
-                before: self.scene.clone(),
-            });
-            if let Some(d) = &self.drag {
-                self.selected = Some(d.object);
-            }
-        }
-        if response.dragged() {
-            match &self.drag {
-                Some(d) => {
-                    if let Some(pos) = response.interact_pointer_pos() {
-                        let to = self.view.to_scene(rect, pos);
-                        let cmd = Command::MovePoint {
-                            object: d.object,
-                            index: d.index,
-                            to,
+    fn palette_ui(&mut self, ui: &egui::Ui) {
+        let Some(mut filter) = self.palette.take() else {
+            return;
+        };
+        let mut open = true;
+        let mut chosen = None;
+        egui::Window::new("Command palette")
+            .open(&mut open)
+            .collapsible(false)
+            .anchor(egui::Align2::CENTER_TOP, Vec2::new(0.0, 60.0))
+            .show(ui.ctx(), |ui| {
+                let r = ui.add(egui::TextEdit::singleline(&mut filter).hint_text("type to filter…"));
+                r.request_focus();
+                let matches = crate::actions::filter(&filter);
+                if ui.input(|i| i.key_pressed(egui::Key::Enter)) {
+                    chosen = matches.first().copied();
+                }
+                egui::ScrollArea::vertical().max_height(360.0).show(ui, |ui| {
+                    for a in matches {
+                        let state = match a.state(self) {
+                            Some(true) => "  (on)",
+                            Some(false) => "  (off)",
+                            None => "",
                         };
-                        match crate::command::apply(&self.scene, &cmd) {
-                            Ok(s) => self.scene = s,
-                            Err(e) => self.status = format!("refused: {e}"),
+                        let key = a
+                            .shortcut()
+                            .map(|s| format!("    {}", ui.ctx().format_shortcut(&s)))
+                            .unwrap_or_default();
+                        let text = format!("{} › {}{state}{key}", a.group().name(), a.label());
+                        if ui.selectable_label(false, text).on_hover_text(a.help()).clicked() {
+                            chosen = Some(a);
                         }
                     }
-                }
-                None => self.view.pan(response.drag_delta()),
-            }
+                });
+            });
+        if ui.input(|i| i.key_pressed(egui::Key::Escape)) {
+            open = false;
         }
-        if response.drag_stopped()
-            && let Some(d) = self.drag.take()
-            && d.before != self.scene
-        {
-            self.history.record(d.before);
-            self.status = format!(
-                "moved control point {} of {}",
-                d.index,
-                self.scene.objects[d.object].name()
-            );
-        }
-
-        for (i, o) in self.scene.objects.iter().enumerate() {
-            self.draw_object(&painter, rect, o, self.selected == Some(i));
+        match chosen {
+            Some(a) => self.run(a),
+            None if open => self.palette = Some(filter),
+            None => {}
         }
     }
 
-    fn pick(&self, pos: Pos2) -> Option<(usize, usize)> {
-        let mut best = None;
-        let mut best_d = 10.0f32;
-        for (i, o) in self.scene.objects.iter().enumerate() {
-            for (k, p) in handles(o).iter().enumerate() {
-                let d = self.view.to_screen(self.canvas, *p).distance(pos);
-                if d < best_d {
-                    best_d = d;
-                    best = Some((i, k));
-                }
-            }
-        }
-        best
+    fn help_ui(&mut self, ui: &egui::Ui) {
+        let mut open = self.show_help;
+        egui::Window::new("Help")
+            .open(&mut open)
+            .default_width(520.0)
+            .show(ui.ctx(), |ui| {
+                egui::ScrollArea::vertical().max_height(560.0).show(ui, |ui| {
+                    ui.label(crate::actions::MOUSE_HELP);
+                    ui.separator();
+                    for group in Group::ALL {
+                        ui.strong(group.name());
+                        for a in Action::ALL.iter().filter(|a| a.group() == group) {
+                            let key = a
+                                .shortcut()
+                                .map(|s| ui.ctx().format_shortcut(&s))
+                                .unwrap_or_default();
+                            ui.label(format!("{}  {}  — {}", a.label(), key, a.help()));
+                        }
+                    }
+                });
+            });
+        self.show_help = open;
     }
+}
 
-    fn draw_grid(&self, painter: &egui::Painter, rect: Rect) {
-        let lo = self.view.to_scene(rect, rect.left_bottom());
-        let hi = self.view.to_scene(rect, rect.right_top());
-        let step = 1.0;
-        let grid = Stroke::new(1.0, Color32::from_gray(40));
-        let mut x = lo.x.floor();
-        while x <= hi.x {
-            let a = self.view.to_screen(rect, DVec2::new(x, lo.y));
-            let b = self.view.to_screen(rect, DVec2::new(x, hi.y));
-            painter.line_segment([a, b], grid);
-            x += step;
-        }
-        let mut y = lo.y.floor();
-        while y <= hi.y {
-            let a = self.view.to_screen(rect, DVec2::new(lo.x, y));
-            let b = self.view.to_screen(rect, DVec2::new(hi.x, y));
-            painter.line_segment([a, b], grid);
-            y += step;
-        }
+/// Seconds on a monotonic clock (the browser's `performance.now` on the web).
+fn web_time_now() -> f64 {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        use std::sync::OnceLock;
+        static START: OnceLock<std::time::Instant> = OnceLock::new();
+        START.get_or_init(std::time::Instant::now).elapsed().as_secs_f64()
     }
-
-    fn draw_object(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject, selected: bool) {
-        let to = |p: DVec2| self.view.to_screen(rect, p);
-        let width = if selected { 2.5 } else { 1.8 };
-        let polyline = |pts: &[DVec2], stroke: Stroke| {
-            painter.add(Shape::line(pts.iter().map(|p| to(*p)).collect(), stroke));
-        };
-        let samples: Vec<DVec2> = match o {
-            SceneObject::Bezier { curve, .. } => {
-                curve.flatten(0.5 / self.view.scale).unwrap_or_default()
-            }
-            SceneObject::BezierSpline { spline, .. } => spline
-                .segments()
-                .iter()
-                .flat_map(|s| s.flatten(0.5 / self.view.scale).unwrap_or_default())
-                .collect(),
-            SceneObject::BSpline { curve, .. } => sample(|u| curve.eval(u), curve.domain(), 400),
-            SceneObject::Nurbs { curve, .. } => sample(|u| curve.eval(u), curve.domain(), 400),
-            SceneObject::SpaceCurve { .. } => Vec::new(),
-        };
-        let hs = handles(o);
-        if hs.is_empty() {
-            return;
-        }
-        if self.show_hull {
-            let hull = casteljau::curve::bezier::convex_hull(&hs);
-            if hull.len() >= 3 {
-                let pts: Vec<Pos2> = hull.iter().map(|p| to(*p)).collect();
-                painter.add(Shape::convex_polygon(
-                    pts,
-                    Color32::from_rgba_unmultiplied(66, 135, 245, 24),
-                    Stroke::NONE,
-                ));
-            }
-        }
-        polyline(&hs, Stroke::new(1.0, POLYGON));
-        polyline(&samples, Stroke::new(width, CURVE));
-        if selected && self.show_construction {
-            self.draw_construction(painter, rect, o);
-        }
-        for p in &hs {
-            painter.circle_filled(to(*p), 4.0, if selected { SELECTED } else { HANDLE });
-        }
-        painter.text(
-            to(hs[0]) + Vec2::new(6.0, -6.0),
-            Align2::LEFT_BOTTOM,
-            o.name(),
-            FontId::proportional(12.0),
-            Color32::from_gray(200),
-        );
-    }
-
-    fn draw_construction(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let to = |p: DVec2| self.view.to_screen(rect, p);
-        let levels: Vec<Vec<DVec2>> = match o {
-            SceneObject::Bezier { curve, .. } => {
-                match curve.de_casteljau(curve.interval().global(self.t)) {
-                    Ok(s) => (1..=curve.degree()).map(|j| s.level(j).to_vec()).collect(),
-                    Err(_) => return,
-                }
-            }
-            SceneObject::BSpline { curve, .. } => {
-                match curve.de_boor(curve.domain().global(self.t)) {
-                    Ok(s) => (1..=curve.degree()).map(|j| s.level(j).to_vec()).collect(),
-                    Err(_) => return,
-                }
-            }
-            _ => return,
-        };
-        for (j, level) in levels.iter().enumerate() {
-            let c = SCAFFOLD[j % SCAFFOLD.len()];
-            painter.add(Shape::line(
-                level.iter().map(|p| to(*p)).collect(),
-                Stroke::new(1.2, c),
-            ));
-            for p in level {
-                painter.circle_filled(to(*p), 3.0, c);
-            }
-        }
-        if let Some(last) = levels.last().and_then(|l| l.first()) {
-            painter.circle_stroke(to(*last), 6.0, Stroke::new(2.0, Color32::WHITE));
-        }
+    #[cfg(target_arch = "wasm32")]
+    {
+        0.0
     }
 }
 
 impl eframe::App for EditorApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        if !self.viewport.gpu
+            && let Some(rs) = frame.wgpu_render_state()
+        {
+            self.init_gpu(rs);
+        }
         EditorApp::ui(self, ui);
     }
 }
 
-/// The planar control points of an object, as the canvas shows them (for a
-/// Bézier spline the joins once), in the numbering of [`Command::MovePoint`].
-pub fn handles(o: &SceneObject) -> Vec<DVec2> {
-    match o {
-        SceneObject::Bezier { curve, .. } => curve.points().to_vec(),
-        SceneObject::BSpline { curve, .. } => curve.points().to_vec(),
-        SceneObject::Nurbs { curve, .. } => curve.points().to_vec(),
-        SceneObject::BezierSpline { spline, .. } => {
-            let mut v = Vec::new();
-            for (s, seg) in spline.segments().iter().enumerate() {
-                v.extend_from_slice(&seg.points()[usize::from(s > 0)..]);
-            }
-            v
-        }
-        SceneObject::SpaceCurve { .. } => Vec::new(),
-    }
-}
-
-fn sample(f: impl Fn(f64) -> DVec2, d: casteljau::Interval, n: usize) -> Vec<DVec2> {
-    (0..=n)
-        .map(|k| f(d.global(k as f64 / n as f64)))
-        .filter(|p| p.is_finite())
-        .collect()
-}
-
-/// One labelled row of coordinate drag values; true when any changed.
-fn coordinate_row(ui: &mut egui::Ui, label: &str, coords: &mut [f64]) -> bool {
-    ui.horizontal(|ui| {
-        let l = ui.label(label);
-        let mut changed = false;
-        for c in coords {
-            changed |= ui
-                .add(egui::DragValue::new(c).speed(0.05))
-                .labelled_by(l.id)
-                .changed();
-        }
-        changed
-    })
-    .inner
-}
-
-fn point_editors(ui: &mut egui::Ui, object: usize, points: &[DVec2], cmds: &mut Vec<Command>) {
-    for (k, p) in points.iter().enumerate() {
-        let mut q = p.to_array();
-        if coordinate_row(ui, &format!("P{k}"), &mut q) {
-            cmds.push(Command::MovePoint {
-                object,
-                index: k,
-                to: q.into(),
-            });
-        }
-    }
-}
-
-fn knot_editors(ui: &mut egui::Ui, object: usize, knots: &[f64], cmds: &mut Vec<Command>) {
-    let l = ui.label("Knots");
-    ui.horizontal_wrapped(|ui| {
-        for (k, t) in knots.iter().enumerate() {
-            let mut v = *t;
-            if ui
-                .add(egui::DragValue::new(&mut v).speed(0.01))
-                .labelled_by(l.id)
-                .changed()
-            {
-                cmds.push(Command::MoveKnot {
-                    object,
-                    index: k,
-                    to: v,
-                });
-            }
-        }
-    });
-}
-
-fn describe(cmd: &Command) -> String {
+/// A status-bar message for an applied command.
+pub(crate) fn describe(cmd: &Command) -> String {
     match cmd {
         Command::AddObject(o) => format!("added {}", o.name()),
         Command::RemoveObject { object } => format!("removed object {object}"),
@@ -586,8 +570,11 @@ fn describe(cmd: &Command) -> String {
         Command::InsertKnot { knot, .. } => format!("inserted knot {knot:.4}"),
         Command::RemoveKnot { knot, .. } => format!("removed knot {knot:.4}"),
         Command::MoveKnot { index, to, .. } => format!("knot {index} = {to:.4}"),
-        Command::ElevateDegree { .. } => "degree elevated".into(),
-        Command::ReduceDegree { .. } => "degree reduced".into(),
+        Command::ElevateDegree { .. } => "degree elevated (old polygon dashed)".into(),
+        Command::ReduceDegree { .. } => "degree reduced (old polygon dashed)".into(),
         Command::Subdivide { at, .. } => format!("split at {at:.4}"),
+        Command::SetDegree { degree, .. } => format!("degree set to {degree}"),
+        Command::MakeJoin { join, kind, .. } => format!("join {join} made {kind:?}"),
+        Command::RefineMidpoints { .. } => "every knot span halved".into(),
     }
 }

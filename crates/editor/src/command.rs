@@ -110,6 +110,51 @@ pub enum Command {
         /// The split parameter.
         at: f64,
     },
+    /// Rebuilds a B-spline or NURBS curve on the same control points with
+    /// another degree and clamped uniform knots.
+    SetDegree {
+        /// The object index.
+        object: usize,
+        /// The new degree (1 up to one less than the number of points).
+        degree: usize,
+    },
+    /// Makes join `join` (0-based: between segments `join` and `join + 1`) of a Bézier spline C1, C2, G1 or G2 by moving the
+    /// points after it (lecture Thm. 3.2, §6.3).
+    MakeJoin {
+        /// The object index.
+        object: usize,
+        /// The join (0 ..= segments − 2).
+        join: usize,
+        /// The continuity to reach.
+        kind: JoinKind,
+    },
+    /// Inserts the midpoint of every non-empty knot span of a B-spline or
+    /// NURBS curve (one corner-cutting subdivision step, lecture §4.7).
+    RefineMidpoints {
+        /// The object index.
+        object: usize,
+    },
+}
+
+/// The continuity a join is made to have.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum JoinKind {
+    /// Equal first derivatives.
+    C1,
+    /// Equal first and second derivatives.
+    C2,
+    /// Tangent continuity with the speed ratio `beta1 > 0`.
+    G1 {
+        /// The ratio of the derivatives.
+        beta1: f64,
+    },
+    /// Curvature continuity with the shape parameters `beta1 > 0`, `beta2`.
+    G2 {
+        /// The first shape parameter.
+        beta1: f64,
+        /// The second shape parameter.
+        beta2: f64,
+    },
 }
 
 /// Why a command was refused: a message for the status bar.
@@ -327,6 +372,73 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
                 _ => return refuse("subdivision at a parameter applies to Bézier curves"),
             };
             next.objects[idx] = replacement;
+        }
+        Command::SetDegree { object: i, degree } => {
+            let d = *degree;
+            let knots = |m: usize| -> Result<KnotVector, Refused> {
+                if d == 0 || d >= m {
+                    return Err(Refused(format!(
+                        "the degree must be between 1 and {} for {m} control points",
+                        m - 1
+                    )));
+                }
+                Ok(KnotVector::clamped(m, d, 0.0, (m - d) as f64)?)
+            };
+            match &mut next.objects[object(*i)?] {
+                SceneObject::BSpline { curve, .. } => {
+                    let p = curve.points().to_vec();
+                    *curve = BSplineCurve::new(knots(p.len())?, p)?
+                }
+                SceneObject::SpaceCurve { curve, .. } => {
+                    let p = curve.points().to_vec();
+                    *curve = BSplineCurve::new(knots(p.len())?, p)?
+                }
+                SceneObject::Nurbs { curve, .. } => {
+                    let (p, w) = (curve.points().to_vec(), curve.weights().to_vec());
+                    *curve = NurbsCurve::new(knots(p.len())?, p, w)?
+                }
+                _ => return refuse("the degree of a Bézier curve changes by elevation or reduction"),
+            }
+        }
+        Command::MakeJoin {
+            object: i,
+            join,
+            kind,
+        } => match &mut next.objects[object(*i)?] {
+            SceneObject::BezierSpline { spline, .. } => {
+                if *join + 1 >= spline.len() {
+                    return Err(Refused(format!(
+                        "a spline of {} segments has joins 0 to {}",
+                        spline.len(),
+                        spline.len().saturating_sub(2)
+                    )));
+                }
+                match *kind {
+                    JoinKind::C1 => spline.make_ck(*join, 1)?,
+                    JoinKind::C2 => spline.make_ck(*join, 2)?,
+                    JoinKind::G1 { beta1 } => spline.make_g1(*join, beta1)?,
+                    JoinKind::G2 { beta1, beta2 } => spline.make_g2(*join, beta1, beta2)?,
+                }
+            }
+            _ => return refuse("joins belong to Bézier splines (subdivide a Bézier curve first)"),
+        },
+        Command::RefineMidpoints { object: i } => {
+            let mids = |k: &KnotVector| -> Vec<f64> {
+                let d = k.domain();
+                k.distinct()
+                    .windows(2)
+                    .map(|w| 0.5 * (w[0].0 + w[1].0))
+                    .filter(|m| *m > d.start() && *m < d.end())
+                    .collect()
+            };
+            match &mut next.objects[object(*i)?] {
+                SceneObject::BSpline { curve, .. } => *curve = curve.refine(&mids(curve.knots()))?,
+                SceneObject::SpaceCurve { curve, .. } => {
+                    *curve = curve.refine(&mids(curve.knots()))?
+                }
+                SceneObject::Nurbs { curve, .. } => *curve = curve.refine(&mids(curve.knots()))?,
+                _ => return refuse("corner cutting applies to B-splines and NURBS"),
+            }
         }
     }
     Ok(next)

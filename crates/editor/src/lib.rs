@@ -9,11 +9,20 @@
 //! and [`EditorApp`], the egui application over them (`cargo run --release
 //! -p casteljau-editor`).
 
+pub mod actions;
 pub mod app;
+pub mod camera;
+pub mod canvas;
 pub mod command;
 pub mod gallery;
+pub mod inspector;
+pub mod io;
+pub mod knots_ui;
+pub mod plots;
 pub mod scene;
+pub mod tools;
 pub mod view;
+pub mod viewport3d;
 
 pub use app::EditorApp;
 pub use command::{Command, History, Refused, apply};

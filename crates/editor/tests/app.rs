@@ -1,21 +1,57 @@
-//! The real application driven through egui_kittest: drag a control point,
-//! undo and redo with the keyboard, refused edits keep the scene.
+//! The real application driven through egui_kittest: drag a control point
+//! in 2D and in 3D, undo and redo with the keyboard, insert a knot by
+//! clicking the ruler, change a weight, save and load, the palette and a
+//! pen; refused edits and bad files keep the scene.
 
-use casteljau_editor::{Command, EditorApp, SceneObject};
+use casteljau_editor::{Command, EditorApp, Scene, SceneObject};
 use egui::{Key, Modifiers, Pos2, Vec2};
 use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
 
 fn harness() -> Harness<'static, EditorApp> {
     Harness::builder()
-        .with_size(Vec2::new(1200.0, 800.0))
+        .with_size(Vec2::new(1280.0, 800.0))
         .build_ui_state(|ui, app: &mut EditorApp| app.ui(ui), EditorApp::new())
 }
 
-fn first_point(app: &EditorApp) -> casteljau::glam::DVec2 {
-    match &app.scene.objects[0] {
-        SceneObject::Bezier { curve, .. } => curve.points()[1],
-        _ => unreachable!("the gallery starts with a Bézier curve"),
+/// Drags from `p0` to `p1` in a few steps, with `modifiers` held.
+fn drag(h: &mut Harness<'static, EditorApp>, p0: Pos2, p1: Pos2, modifiers: Modifiers) {
+    h.event(egui::Event::ModifiersChanged(modifiers));
+    h.hover_at(p0);
+    h.run();
+    h.drag_at(p0);
+    h.run();
+    for k in 1..=4 {
+        h.hover_at(p0 + (p1 - p0) * (k as f32 / 4.0));
+        h.run();
     }
+    h.drop_at(p1);
+    h.run();
+    h.event(egui::Event::ModifiersChanged(Modifiers::NONE));
+    h.run();
+}
+
+/// A primary click at `p`.
+fn click(h: &mut Harness<'static, EditorApp>, p: Pos2) {
+    h.hover_at(p);
+    h.run();
+    h.event(egui::Event::PointerButton {
+        pos: p,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: Modifiers::NONE,
+    });
+    h.event(egui::Event::PointerButton {
+        pos: p,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: Modifiers::NONE,
+    });
+    h.run();
+}
+
+fn point(app: &EditorApp, object: usize, index: usize) -> casteljau::glam::DVec2 {
+    casteljau_editor::canvas::handles(&app.scene.objects[object])[index]
 }
 
 #[test]
@@ -28,19 +64,9 @@ fn dragging_a_control_point_changes_the_document_and_undo_restores_it() {
         .handle_screen_pos(0, 1)
         .expect("the handle is on the canvas");
     let p1 = p0 + Vec2::new(40.0, 25.0);
-    h.hover_at(p0);
-    h.run();
-    h.drag_at(p0);
-    h.run();
-    for k in 1..=4 {
-        h.hover_at(p0 + (p1 - p0) * (k as f32 / 4.0));
-        h.run();
-    }
-    h.drop_at(p1);
-    h.run();
-    let moved = first_point(h.state());
+    drag(&mut h, p0, p1, Modifiers::NONE);
+    let moved = point(h.state(), 0, 1);
     assert_ne!(h.state().scene, before, "the drag moved the point");
-    // the point follows the pointer: its new screen position is where the drag ended
     let now: Pos2 = h.state().handle_screen_pos(0, 1).unwrap();
     assert!(now.distance(p1) < 1.5, "{now:?} vs {p1:?}");
     h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
@@ -48,7 +74,122 @@ fn dragging_a_control_point_changes_the_document_and_undo_restores_it() {
     assert_eq!(h.state().scene, before, "one undo step for the whole drag");
     h.key_press_modifiers(Modifiers::COMMAND, Key::Y);
     h.run();
-    assert_eq!(first_point(h.state()), moved);
+    assert_eq!(point(h.state(), 0, 1), moved);
+}
+
+#[test]
+fn dragging_a_space_curve_point_in_the_3d_view_moves_it_in_the_view_plane() {
+    let mut h = harness();
+    h.run();
+    let before = h.state().scene.clone();
+    let p0 = h.state().handle_screen_pos(3, 5).expect("in the 3D view");
+    let p1 = p0 + Vec2::new(-30.0, 20.0);
+    drag(&mut h, p0, p1, Modifiers::NONE);
+    assert_eq!(h.state().selected, Some(3));
+    let now = h.state().handle_screen_pos(3, 5).unwrap();
+    assert!(now.distance(p1) < 1.5, "{now:?} vs {p1:?}");
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    assert_eq!(h.state().scene, before);
+}
+
+#[test]
+fn clicking_the_knot_ruler_inserts_a_knot_and_right_click_removes_it() {
+    let mut h = harness();
+    h.run();
+    h.state_mut().selected = Some(1);
+    h.run();
+    let knots = |app: &EditorApp| match &app.scene.objects[1] {
+        SceneObject::BSpline { curve, .. } => curve.knots().knots().to_vec(),
+        _ => Vec::new(),
+    };
+    let before = h.state().scene.clone();
+    let n0 = knots(h.state()).len();
+    let at = h.state().ruler_screen_pos(2.5).expect("the ruler is shown");
+    click(&mut h, at);
+    let k = knots(h.state());
+    assert_eq!(k.len(), n0 + 1);
+    let added = k.iter().find(|u| (**u - 2.5).abs() < 0.02).copied();
+    let added = added.expect("a knot near 2.5");
+    // the curve did not move: Boehm insertion
+    let SceneObject::BSpline { curve: old, .. } = &before.objects[1] else {
+        unreachable!()
+    };
+    let SceneObject::BSpline { curve: new, .. } = &h.state().scene.objects[1] else {
+        unreachable!()
+    };
+    for s in 0..=40 {
+        let u = 4.0 * f64::from(s) / 40.0;
+        assert!((old.eval(u) - new.eval(u)).length() < 1e-12);
+    }
+    // right-click the new knot: removed (it is removable exactly)
+    let at = h.state().ruler_screen_pos(added).unwrap();
+    h.hover_at(at);
+    h.run();
+    h.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Secondary,
+        pressed: true,
+        modifiers: Modifiers::NONE,
+    });
+    h.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Secondary,
+        pressed: false,
+        modifiers: Modifiers::NONE,
+    });
+    h.run();
+    assert_eq!(knots(h.state()).len(), n0, "{}", h.state().status);
+}
+
+#[test]
+fn alt_drag_on_a_nurbs_point_changes_its_weight() {
+    let mut h = harness();
+    h.run();
+    let weight = |app: &EditorApp| match &app.scene.objects[2] {
+        SceneObject::Nurbs { curve, .. } => curve.weights()[1],
+        _ => f64::NAN,
+    };
+    let (w0, p0) = (weight(h.state()), point(h.state(), 2, 1));
+    let at = h.state().handle_screen_pos(2, 1).unwrap();
+    drag(&mut h, at, at + Vec2::new(0.0, -40.0), Modifiers::ALT);
+    let w1 = weight(h.state());
+    assert!(w1 > w0 * 1.2, "dragging up raises the weight: {w0} -> {w1}");
+    assert_eq!(point(h.state(), 2, 1), p0, "the point stays");
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    assert_eq!(weight(h.state()), w0);
+}
+
+#[test]
+fn save_then_open_gives_an_equal_document_and_a_bad_file_keeps_it() {
+    let dir = std::env::temp_dir().join(format!("casteljau-editor-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("scene.json");
+    let mut h = harness();
+    h.state_mut().set_path(file.to_str().unwrap());
+    h.run();
+    h.key_press_modifiers(Modifiers::COMMAND, Key::S);
+    h.run();
+    let saved = h.state().scene.clone();
+    assert!(h.state().status.starts_with("saved"), "{}", h.state().status);
+    h.state_mut().execute(Command::ElevateDegree { object: 0 });
+    assert_ne!(h.state().scene, saved);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::O);
+    h.run();
+    assert_eq!(h.state().scene, saved);
+    assert_eq!(Scene::load(&file).unwrap(), saved);
+    // corrupt and foreign files: a message, and the scene stays
+    for text in ["{ not json", r#"{"format":"other","version":1,"scene":{"objects":[]}}"#] {
+        std::fs::write(&file, text).unwrap();
+        h.state_mut().execute(Command::ElevateDegree { object: 0 });
+        let current = h.state().scene.clone();
+        h.key_press_modifiers(Modifiers::COMMAND, Key::O);
+        h.run();
+        assert_eq!(h.state().scene, current);
+        assert!(h.state().status.starts_with("kept the current scene"), "{}", h.state().status);
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -56,29 +197,65 @@ fn refused_edits_keep_the_scene_and_say_why() {
     let mut h = harness();
     h.run();
     let before = h.state().scene.clone();
-    h.state_mut().execute(Command::SetWeight {
-        object: 2,
-        index: 0,
-        weight: -1.0,
-    });
-    h.run();
-    assert_eq!(h.state().scene, before);
-    assert!(
-        h.state().status.starts_with("refused"),
-        "{}",
-        h.state().status
-    );
-    h.state_mut().execute(Command::MoveKnot {
+    let cases = [
+        (
+            Command::SetWeight {
+                object: 2,
+                index: 0,
+                weight: -1.0,
+            },
+            "positive",
+        ),
+        (
+            Command::MoveKnot {
+                object: 1,
+                index: 4,
+                to: 9.0,
+            },
+            "neighbours",
+        ),
+        (
+            Command::SetDegree {
+                object: 1,
+                degree: 9,
+            },
+            "degree",
+        ),
+    ];
+    for (cmd, why) in cases {
+        h.state_mut().execute(cmd);
+        h.run();
+        assert_eq!(h.state().scene, before);
+        let s = &h.state().status;
+        assert!(s.starts_with("refused") && s.contains(why), "{s}");
+    }
+    // a knot inserted beyond the degree's multiplicity
+    for _ in 0..3 {
+        h.state_mut().execute(Command::InsertKnot {
+            object: 1,
+            knot: 2.0,
+        });
+    }
+    let full = h.state().scene.clone();
+    h.state_mut().execute(Command::InsertKnot {
         object: 1,
-        index: 4,
-        to: 9.0,
+        knot: 2.0,
     });
-    assert_eq!(h.state().scene, before);
-    assert!(
-        h.state().status.contains("neighbours"),
-        "{}",
-        h.state().status
-    );
+    assert_eq!(h.state().scene, full);
+    assert!(h.state().status.starts_with("refused"), "{}", h.state().status);
+    // deleting below the minimum number of points
+    let mut h = harness();
+    h.run();
+    h.state_mut().selected_point = Some(0);
+    for _ in 0..2 {
+        h.key_press(Key::Delete);
+        h.run();
+    }
+    let line = h.state().scene.clone();
+    h.key_press(Key::Delete);
+    h.run();
+    assert_eq!(h.state().scene, line);
+    assert!(h.state().status.starts_with("refused"), "{}", h.state().status);
 }
 
 #[test]
@@ -92,8 +269,49 @@ fn inserting_a_knot_from_the_inspector() {
         _ => 0,
     };
     let n0 = knots(h.state());
-    use egui_kittest::kittest::Queryable as _;
     h.get_by_label("Insert knot at t").click();
     h.run();
     assert_eq!(knots(h.state()), n0 + 1);
+}
+
+#[test]
+fn the_palette_runs_a_command_by_name() {
+    let mut h = harness();
+    h.run();
+    assert!(!h.state().overlays.comb);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::P);
+    h.run();
+    h.event(egui::Event::Text("curvature comb".into()));
+    h.run();
+    h.key_press(Key::Enter);
+    h.run();
+    assert!(h.state().overlays.comb, "{}", h.state().status);
+}
+
+#[test]
+fn the_catmull_rom_pen_makes_a_spline_through_the_clicked_points() {
+    let mut h = harness();
+    h.run();
+    h.key_press(Key::C);
+    h.run();
+    let n0 = h.state().scene.objects.len();
+    let base = h.state().handle_screen_pos(0, 0).unwrap() + Vec2::new(0.0, 120.0);
+    let clicks: Vec<Pos2> = (0..4)
+        .map(|k| base + Vec2::new(60.0 * k as f32, if k % 2 == 0 { 0.0 } else { -50.0 }))
+        .collect();
+    for p in &clicks {
+        click(&mut h, *p);
+    }
+    h.key_press(Key::Enter);
+    h.run();
+    assert_eq!(h.state().scene.objects.len(), n0 + 1, "{}", h.state().status);
+    let SceneObject::BezierSpline { spline, .. } = h.state().scene.objects.last().unwrap() else {
+        panic!("a Catmull-Rom spline is a Bézier spline");
+    };
+    assert_eq!(spline.len(), 3);
+    // it passes through the clicks
+    let ends: Vec<_> = casteljau_editor::canvas::handles(h.state().scene.objects.last().unwrap());
+    let first = h.state().handle_screen_pos(n0, 0).unwrap();
+    assert!(first.distance(clicks[0]) < 1.0);
+    assert!(ends.len() == 10);
 }

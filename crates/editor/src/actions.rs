@@ -1,0 +1,516 @@
+//! Every named action of the editor, in one table: the menus, the keyboard
+//! shortcuts, the command palette and the help panel are all built from
+//! [`Action::ALL`], so a feature is listed everywhere or nowhere.
+
+use egui::{Key, KeyboardShortcut, Modifiers};
+
+use crate::app::EditorApp;
+use crate::command::{Command, JoinKind};
+use crate::gallery::gallery;
+use crate::scene::{Scene, SceneObject};
+use crate::tools::{PenKind, Tool};
+use crate::view::View;
+
+/// The menu an action is listed in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Group {
+    /// Files and export.
+    File,
+    /// Undo, redo, deletion.
+    Edit,
+    /// Edits of the selected curve.
+    Curve,
+    /// Canvas tools that create curves.
+    Tools,
+    /// What is shown.
+    View,
+    /// Help.
+    Help,
+}
+
+impl Group {
+    /// Every menu, in menu-bar order.
+    pub const ALL: [Group; 6] = [
+        Group::File,
+        Group::Edit,
+        Group::Curve,
+        Group::Tools,
+        Group::View,
+        Group::Help,
+    ];
+
+    /// The menu title.
+    pub fn name(self) -> &'static str {
+        match self {
+            Group::File => "File",
+            Group::Edit => "Edit",
+            Group::Curve => "Curve",
+            Group::Tools => "Tools",
+            Group::View => "View",
+            Group::Help => "Help",
+        }
+    }
+}
+
+/// A named action.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[allow(missing_docs)]
+pub enum Action {
+    NewGallery,
+    NewEmpty,
+    Save,
+    Open,
+    ExportSvg,
+    ExportPolyline,
+    Undo,
+    Redo,
+    DeleteObject,
+    DeletePoint,
+    ElevateDegree,
+    ReduceDegree,
+    DegreeUp,
+    DegreeDown,
+    SplitAtT,
+    InsertKnotAtT,
+    RemoveKnot,
+    RefineMidpoints,
+    MakeC1,
+    MakeC2,
+    MakeG1,
+    MakeG2,
+    ToolSelect,
+    ToolBezier,
+    ToolCatmullRom,
+    ToolChapter,
+    ToolInterpolate,
+    ToolFit,
+    ToolConic,
+    ToolCircle,
+    ToolArc,
+    ToggleConstruction,
+    ToggleBlossom,
+    ToggleHull,
+    ToggleLocalHull,
+    ToggleBezierPoints,
+    ToggleComb,
+    ToggleOsculating,
+    ToggleSnap,
+    ToggleFrenet3d,
+    ToggleTube,
+    ResetView,
+    Palette,
+    Help,
+}
+
+const fn key(k: Key) -> Option<KeyboardShortcut> {
+    Some(KeyboardShortcut::new(Modifiers::NONE, k))
+}
+
+const fn ctrl(k: Key) -> Option<KeyboardShortcut> {
+    Some(KeyboardShortcut::new(Modifiers::COMMAND, k))
+}
+
+/// How the mouse works, for the help panel.
+pub const MOUSE_HELP: &str = "2D canvas: drag a control point to move it (Alt+drag on a NURBS point \
+changes its weight); drag the background to pan; scroll to zoom; click a point to select it. \
+Pen tools: click to place points, Enter finishes, Esc cancels.\n\
+Knot ruler: drag a knot, click an empty place to insert one, right-click a knot to remove it.\n\
+Basis plot: hover to highlight a basis function and its control point.\n\
+3D view: drag to orbit, Shift+drag to pan, scroll to zoom, drag a point to move it in the view plane, \
+double-click to frame the curves.";
+
+impl Action {
+    /// Every action, in menu order.
+    pub const ALL: [Action; 44] = [
+        Action::NewGallery,
+        Action::NewEmpty,
+        Action::Save,
+        Action::Open,
+        Action::ExportSvg,
+        Action::ExportPolyline,
+        Action::Undo,
+        Action::Redo,
+        Action::DeleteObject,
+        Action::DeletePoint,
+        Action::ElevateDegree,
+        Action::ReduceDegree,
+        Action::DegreeUp,
+        Action::DegreeDown,
+        Action::SplitAtT,
+        Action::InsertKnotAtT,
+        Action::RemoveKnot,
+        Action::RefineMidpoints,
+        Action::MakeC1,
+        Action::MakeC2,
+        Action::MakeG1,
+        Action::MakeG2,
+        Action::ToolSelect,
+        Action::ToolBezier,
+        Action::ToolCatmullRom,
+        Action::ToolChapter,
+        Action::ToolInterpolate,
+        Action::ToolFit,
+        Action::ToolConic,
+        Action::ToolCircle,
+        Action::ToolArc,
+        Action::ToggleConstruction,
+        Action::ToggleBlossom,
+        Action::ToggleHull,
+        Action::ToggleLocalHull,
+        Action::ToggleBezierPoints,
+        Action::ToggleComb,
+        Action::ToggleOsculating,
+        Action::ToggleSnap,
+        Action::ToggleFrenet3d,
+        Action::ToggleTube,
+        Action::ResetView,
+        Action::Palette,
+        Action::Help,
+    ];
+
+    /// The menu it is listed in.
+    pub fn group(self) -> Group {
+        use Action::*;
+        match self {
+            NewGallery | NewEmpty | Save | Open | ExportSvg | ExportPolyline => Group::File,
+            Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
+            ElevateDegree | ReduceDegree | DegreeUp | DegreeDown | SplitAtT | InsertKnotAtT
+            | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2 | MakeG1 | MakeG2 => Group::Curve,
+            ToolSelect | ToolBezier | ToolCatmullRom | ToolChapter | ToolInterpolate | ToolFit
+            | ToolConic | ToolCircle | ToolArc => Group::Tools,
+            ToggleConstruction | ToggleBlossom | ToggleHull | ToggleLocalHull
+            | ToggleBezierPoints | ToggleComb | ToggleOsculating | ToggleSnap | ToggleFrenet3d
+            | ToggleTube | ResetView => Group::View,
+            Palette | Help => Group::Help,
+        }
+    }
+
+    /// The keyboard shortcut, if any.
+    pub fn shortcut(self) -> Option<KeyboardShortcut> {
+        use Action::*;
+        match self {
+            Save => ctrl(Key::S),
+            Open => ctrl(Key::O),
+            Undo => ctrl(Key::Z),
+            Redo => ctrl(Key::Y),
+            DeletePoint => key(Key::Delete),
+            ElevateDegree => key(Key::E),
+            ReduceDegree => key(Key::R),
+            SplitAtT => key(Key::D),
+            InsertKnotAtT => key(Key::K),
+            ToolSelect => key(Key::Escape),
+            ToolBezier => key(Key::B),
+            ToolCatmullRom => key(Key::C),
+            ToolInterpolate => key(Key::I),
+            ToolFit => key(Key::F),
+            ToggleConstruction => key(Key::T),
+            ToggleHull => key(Key::H),
+            ToggleComb => key(Key::M),
+            ToggleOsculating => key(Key::O),
+            ToggleSnap => key(Key::G),
+            Palette => ctrl(Key::P),
+            Help => key(Key::F1),
+            _ => None,
+        }
+    }
+
+    /// Whether a toggle or tool is on (`None` for plain commands).
+    pub fn state(self, app: &EditorApp) -> Option<bool> {
+        use Action::*;
+        let o = &app.overlays;
+        let tool = |k: PenKind| Some(app.tool == Tool::Pen(k));
+        match self {
+            ToolSelect => Some(app.tool == Tool::Select),
+            ToolBezier => tool(PenKind::Bezier),
+            ToolCatmullRom => tool(PenKind::CatmullRom),
+            ToolChapter => tool(PenKind::Chapter),
+            ToolInterpolate => tool(PenKind::Interpolate),
+            ToolFit => tool(PenKind::Fit),
+            ToolConic => tool(PenKind::Conic),
+            ToolCircle => tool(PenKind::Circle),
+            ToolArc => tool(PenKind::Arc),
+            ToggleConstruction => Some(o.construction),
+            ToggleBlossom => Some(o.blossom),
+            ToggleHull => Some(o.hull),
+            ToggleLocalHull => Some(o.local_hull),
+            ToggleBezierPoints => Some(o.bezier_points),
+            ToggleComb => Some(o.comb),
+            ToggleOsculating => Some(o.osculating),
+            ToggleSnap => Some(o.snap),
+            ToggleFrenet3d => Some(app.viewport.frenet),
+            ToggleTube => Some(app.viewport.tube),
+            _ => None,
+        }
+    }
+
+    /// The text of its menu entry.
+    pub fn label(self) -> &'static str {
+        use Action::*;
+        match self {
+            NewGallery => "New (gallery)",
+            NewEmpty => "New (empty)",
+            Save => "Save",
+            Open => "Open",
+            ExportSvg => "Export SVG",
+            ExportPolyline => "Export polylines",
+            Undo => "Undo",
+            Redo => "Redo",
+            DeleteObject => "Delete object",
+            DeletePoint => "Delete control point",
+            ElevateDegree => "Elevate degree",
+            ReduceDegree => "Reduce degree",
+            DegreeUp => "B-spline degree +1 (new knots)",
+            DegreeDown => "B-spline degree −1 (new knots)",
+            SplitAtT => "Subdivide at t",
+            InsertKnotAtT => "Insert knot at t",
+            RemoveKnot => "Remove selected knot",
+            RefineMidpoints => "Corner cutting: insert all midpoints",
+            MakeC1 => "Make join C1",
+            MakeC2 => "Make join C2",
+            MakeG1 => "Make join G1",
+            MakeG2 => "Make join G2",
+            ToolSelect => "Select and drag",
+            ToolBezier => "Bézier pen (control points)",
+            ToolCatmullRom => "Catmull-Rom pen",
+            ToolChapter => "Interpolating Bézier pen",
+            ToolInterpolate => "B-spline interpolation",
+            ToolFit => "Least-squares fit",
+            ToolConic => "Conic (3 points + weight)",
+            ToolCircle => "Circle (centre, rim)",
+            ToolArc => "Arc (3 points)",
+            ToggleConstruction => "Construction at t",
+            ToggleBlossom => "Blossom mode",
+            ToggleHull => "Convex hull",
+            ToggleLocalHull => "Local convex hull of the span",
+            ToggleBezierPoints => "Bézier points of the segments",
+            ToggleComb => "Curvature comb",
+            ToggleOsculating => "Osculating circle and Frenet frame",
+            ToggleSnap => "Snap to grid",
+            ToggleFrenet3d => "3D: Frenet frame",
+            ToggleTube => "3D: tube",
+            ResetView => "Reset 2D view",
+            Palette => "Command palette",
+            Help => "Help",
+        }
+    }
+
+    /// A sentence on what it does.
+    pub fn help(self) -> &'static str {
+        use Action::*;
+        match self {
+            NewGallery => "replace the scene by the gallery (undoable)",
+            NewEmpty => "start an empty scene (undoable)",
+            Save => "save the scene as JSON to the file named in the File menu",
+            Open => "open a scene file; a bad file leaves the current scene",
+            ExportSvg => "write every planar curve as an SVG path next to the scene file",
+            ExportPolyline => "write sampled polylines (x y per line) next to the scene file",
+            Undo => "undo the last edit",
+            Redo => "redo the last undone edit",
+            DeleteObject => "delete the selected object",
+            DeletePoint => "delete the selected control point of a Bézier curve",
+            ElevateDegree => "raise the degree, same curve (old polygon shown dashed)",
+            ReduceDegree => "lower a Bézier curve's degree by least squares",
+            DegreeUp => "rebuild a B-spline on the same points one degree higher",
+            DegreeDown => "rebuild a B-spline on the same points one degree lower",
+            SplitAtT => "subdivide a Bézier curve at the slider's t (de Casteljau)",
+            InsertKnotAtT => "insert a knot at t (Boehm); the old polygon is shown dashed",
+            RemoveKnot => "remove the selected knot if the curve moves less than the tolerance",
+            RefineMidpoints => "insert the midpoint of every knot span (one subdivision step)",
+            MakeC1 => "move points at the selected join so that it is C1",
+            MakeC2 => "move points at the selected join so that it is C2",
+            MakeG1 => "make the selected join G1 (β1 from the inspector)",
+            MakeG2 => "make the selected join G2 (β1, β2 from the inspector)",
+            ToolSelect => "select and drag points",
+            ToolBezier => "click control points, Enter makes a Bézier curve",
+            ToolCatmullRom => "click data points, Enter makes a Catmull-Rom spline",
+            ToolChapter => "click data points, Enter makes the chapter's C1 interpolant",
+            ToolInterpolate => {
+                "click data points, Enter makes an interpolating cubic B-spline (parametrization in the inspector)"
+            }
+            ToolFit => "click data points, Enter fits a least-squares B-spline and shows the residual",
+            ToolConic => "click P0, the tangent point P1, P2: a rational quadratic with its type",
+            ToolCircle => "click the centre, then a rim point: an exact NURBS circle",
+            ToolArc => "click start, a point on the arc and the end: an exact NURBS arc",
+            ToggleConstruction => "the de Casteljau or de Boor construction at t",
+            ToggleBlossom => "de Casteljau with a different argument per level: b[t1, t2, …]",
+            ToggleHull => "the convex hull of the control points",
+            ToggleLocalHull => "the hull of the control points acting on t's span",
+            ToggleBezierPoints => "the Bézier points of every segment of a B-spline",
+            ToggleComb => "curvature comb along the selected curve",
+            ToggleOsculating => "osculating circle and Frenet frame at t",
+            ToggleSnap => "dragged points snap to the grid (0.25)",
+            ToggleFrenet3d => "Frenet frame, κ, τ and osculating circle in the 3D view",
+            ToggleTube => "draw space curves as shaded tubes",
+            ResetView => "reset pan and zoom of the 2D canvas",
+            Palette => "find and run any command by name",
+            Help => "this list of every tool and shortcut",
+        }
+    }
+}
+
+/// The actions whose menu, label or help contains every word of `query`.
+pub fn filter(query: &str) -> Vec<Action> {
+    let words: Vec<String> = query.split_whitespace().map(str::to_lowercase).collect();
+    Action::ALL
+        .iter()
+        .copied()
+        .filter(|a| {
+            let hay = format!("{} {} {}", a.group().name(), a.label(), a.help()).to_lowercase();
+            words.iter().all(|w| hay.contains(w.as_str()))
+        })
+        .collect()
+}
+
+fn toggle(b: &mut bool, app_status: &mut String, what: &str) {
+    *b = !*b;
+    *app_status = format!("{what} {}", if *b { "on" } else { "off" });
+}
+
+/// Runs `a` on the application.
+pub fn run(app: &mut EditorApp, a: Action) {
+    use Action::*;
+    let sel = app.selected;
+    let cmd_on = |f: &dyn Fn(usize) -> Command| sel.map(f);
+    let mut cmd: Option<Command> = None;
+    match a {
+        NewGallery => app.replace_scene(gallery(), "gallery scene"),
+        NewEmpty => app.replace_scene(Scene::default(), "empty scene"),
+        Save => crate::io::save(app),
+        Open => crate::io::open(app),
+        ExportSvg => crate::io::export_svg(app),
+        ExportPolyline => crate::io::export_polylines(app),
+        Undo => app.undo(),
+        Redo => app.redo(),
+        DeleteObject => cmd = cmd_on(&|object| Command::RemoveObject { object }),
+        DeletePoint => {
+            cmd = match (sel, app.selected_point) {
+                (Some(object), Some(index)) => Some(Command::DeletePoint { object, index }),
+                _ => {
+                    app.status = "select a control point first (click it)".into();
+                    None
+                }
+            }
+        }
+        ElevateDegree => cmd = cmd_on(&|object| Command::ElevateDegree { object }),
+        ReduceDegree => cmd = cmd_on(&|object| Command::ReduceDegree { object }),
+        DegreeUp | DegreeDown => {
+            if let Some(object) = sel
+                && let Some(d) = app.scene.objects.get(object).and_then(degree_of)
+            {
+                let degree = if a == DegreeUp { d + 1 } else { d.saturating_sub(1) };
+                cmd = Some(Command::SetDegree { object, degree });
+            }
+        }
+        SplitAtT => {
+            let at = sel
+                .and_then(|i| app.scene.objects.get(i))
+                .map(|o| crate::canvas::global_t(o, app.t))
+                .unwrap_or(app.t);
+            cmd = cmd_on(&|object| Command::Subdivide { object, at });
+        }
+        InsertKnotAtT => {
+            if let Some(o) = sel.and_then(|i| app.scene.objects.get(i)) {
+                let knot = crate::canvas::global_t(o, app.t);
+                app.ghost = sel.map(|i| (i, crate::canvas::handles(o)));
+                cmd = cmd_on(&|object| Command::InsertKnot { object, knot });
+            }
+        }
+        RemoveKnot => {
+            let knot = sel
+                .zip(app.selected_knot)
+                .and_then(|(i, k)| {
+                    crate::knots_ui::knot_vector(app.scene.objects.get(i)?)
+                        .and_then(|kv| kv.knots().get(k).copied())
+                });
+            match (sel, knot) {
+                (Some(object), Some(knot)) => {
+                    cmd = Some(Command::RemoveKnot {
+                        object,
+                        knot,
+                        tol: app.knot_tolerance,
+                    })
+                }
+                _ => app.status = "select a knot on the ruler first".into(),
+            }
+        }
+        RefineMidpoints => cmd = cmd_on(&|object| Command::RefineMidpoints { object }),
+        MakeC1 | MakeC2 | MakeG1 | MakeG2 => {
+            let kind = match a {
+                MakeC1 => JoinKind::C1,
+                MakeC2 => JoinKind::C2,
+                MakeG1 => JoinKind::G1 { beta1: app.beta.0 },
+                _ => JoinKind::G2 {
+                    beta1: app.beta.0,
+                    beta2: app.beta.1,
+                },
+            };
+            let join = app.selected_join;
+            cmd = cmd_on(&|object| Command::MakeJoin { object, join, kind });
+        }
+        ToolSelect => app.set_tool(Tool::Select),
+        ToolBezier => app.set_tool(Tool::Pen(PenKind::Bezier)),
+        ToolCatmullRom => app.set_tool(Tool::Pen(PenKind::CatmullRom)),
+        ToolChapter => app.set_tool(Tool::Pen(PenKind::Chapter)),
+        ToolInterpolate => app.set_tool(Tool::Pen(PenKind::Interpolate)),
+        ToolFit => app.set_tool(Tool::Pen(PenKind::Fit)),
+        ToolConic => app.set_tool(Tool::Pen(PenKind::Conic)),
+        ToolCircle => app.set_tool(Tool::Pen(PenKind::Circle)),
+        ToolArc => app.set_tool(Tool::Pen(PenKind::Arc)),
+        ToggleConstruction => toggle(&mut app.overlays.construction, &mut app.status, "construction"),
+        ToggleBlossom => toggle(&mut app.overlays.blossom, &mut app.status, "blossom mode"),
+        ToggleHull => toggle(&mut app.overlays.hull, &mut app.status, "convex hull"),
+        ToggleLocalHull => toggle(&mut app.overlays.local_hull, &mut app.status, "local hull"),
+        ToggleBezierPoints => toggle(&mut app.overlays.bezier_points, &mut app.status, "Bézier points"),
+        ToggleComb => toggle(&mut app.overlays.comb, &mut app.status, "curvature comb"),
+        ToggleOsculating => toggle(&mut app.overlays.osculating, &mut app.status, "osculating circle"),
+        ToggleSnap => toggle(&mut app.overlays.snap, &mut app.status, "snapping"),
+        ToggleFrenet3d => toggle(&mut app.viewport.frenet, &mut app.status, "3D Frenet frame"),
+        ToggleTube => toggle(&mut app.viewport.tube, &mut app.status, "3D tube"),
+        ResetView => app.view = View::default(),
+        Palette => app.palette = Some(String::new()),
+        Help => app.show_help = !app.show_help,
+    }
+    if let Some(c) = cmd {
+        app.execute(c);
+    }
+}
+
+/// The degree of a B-spline or NURBS object.
+fn degree_of(o: &SceneObject) -> Option<usize> {
+    match o {
+        SceneObject::BSpline { curve, .. } => Some(curve.degree()),
+        SceneObject::SpaceCurve { curve, .. } => Some(curve.degree()),
+        SceneObject::Nurbs { curve, .. } => Some(curve.degree()),
+        _ => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_action_is_in_the_table_once_with_help_and_a_unique_shortcut() {
+        for (i, a) in Action::ALL.iter().enumerate() {
+            assert!(!a.help().is_empty());
+            assert!(!Action::ALL[..i].contains(a), "{a:?} twice");
+            if let Some(s) = a.shortcut() {
+                assert!(
+                    Action::ALL[..i].iter().all(|b| b.shortcut() != Some(s)),
+                    "{a:?} shares a shortcut"
+                );
+            }
+        }
+        assert!(Group::ALL.iter().all(|g| Action::ALL.iter().any(|a| a.group() == *g)));
+    }
+
+    #[test]
+    fn the_palette_filter_matches_every_word() {
+        let f = filter("knot insert");
+        assert!(f.contains(&Action::InsertKnotAtT) && f.contains(&Action::RefineMidpoints));
+        assert!(!f.contains(&Action::RemoveKnot));
+        assert_eq!(filter("").len(), Action::ALL.len());
+        assert!(filter("zzzz").is_empty());
+        assert_eq!(filter("CURVATURE comb"), vec![Action::ToggleComb]);
+    }
+}

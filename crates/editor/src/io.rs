@@ -1,0 +1,210 @@
+//! Saving, opening and exporting. The SVG and polyline writers are pure
+//! functions of the scene; on the desktop the files go next to the scene
+//! file, in the browser they are downloaded (see the `casteljau-wasm` crate).
+
+use casteljau::BezierCurve;
+use casteljau::glam::DVec2;
+
+use crate::app::EditorApp;
+use crate::scene::{Scene, SceneObject};
+
+/// The pieces of a planar object as SVG path commands: Bézier curves of
+/// degree ≤ 3 (and cubic B-splines through their Bézier pieces) exactly,
+/// everything else as a fine polyline (SVG has no rational curves).
+fn svg_path(o: &SceneObject, tol: f64) -> Option<String> {
+    let f = |p: DVec2| format!("{:.6} {:.6}", p.x, -p.y);
+    let pieces: Vec<BezierCurve<DVec2>> = match o {
+        SceneObject::Bezier { curve, .. } => vec![curve.clone()],
+        SceneObject::BezierSpline { spline, .. } => spline.segments().to_vec(),
+        SceneObject::BSpline { curve, .. } => curve.to_bezier_spline().ok()?.segments().to_vec(),
+        SceneObject::Nurbs { curve, .. } => {
+            let d = curve.domain();
+            let n = 720;
+            let pts: Vec<String> = (0..=n)
+                .map(|k| f(curve.eval(d.global(k as f64 / n as f64))))
+                .collect();
+            return Some(format!("M {} L {}", pts[0], pts[1..].join(" ")));
+        }
+        SceneObject::SpaceCurve { .. } => return None,
+    };
+    let mut d = format!("M {}", f(pieces.first()?.points()[0]));
+    for c in &pieces {
+        let p = c.points();
+        match p.len() {
+            2 => d += &format!(" L {}", f(p[1])),
+            3 => d += &format!(" Q {} {}", f(p[1]), f(p[2])),
+            4 => d += &format!(" C {} {} {}", f(p[1]), f(p[2]), f(p[3])),
+            _ => {
+                for q in c.flatten(tol).ok()?.iter().skip(1) {
+                    d += &format!(" L {}", f(*q));
+                }
+            }
+        }
+    }
+    Some(d)
+}
+
+/// The planar curves of `scene` as an SVG document (y up, as in the editor).
+pub fn svg(scene: &Scene) -> String {
+    let paths: Vec<(String, String)> = scene
+        .objects
+        .iter()
+        .filter_map(|o| Some((o.name().to_owned(), svg_path(o, 1e-3)?)))
+        .collect();
+    let mut body = String::new();
+    for (name, d) in &paths {
+        let title = name
+            .replace('&', "&amp;")
+            .replace('<', "&lt;")
+            .replace('>', "&gt;");
+        body += &format!(
+            "  <path d=\"{d}\" fill=\"none\" stroke=\"#2a6fd6\" stroke-width=\"0.05\"><title>{title}</title></path>\n"
+        );
+    }
+    format!(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"-12 -10 24 20\">\n{body}</svg>\n"
+    )
+}
+
+/// Every curve sampled as a polyline: a `# name` line, then one point per
+/// line (`x y`, or `x y z` for space curves), a blank line between curves.
+pub fn polylines(scene: &Scene, samples: usize) -> String {
+    let n = samples.max(1);
+    let mut out = String::new();
+    for o in &scene.objects {
+        out += &format!("# {}\n", o.name());
+        let d = crate::canvas::domain(o);
+        for k in 0..=n {
+            let u = d.global(k as f64 / n as f64);
+            match o {
+                SceneObject::SpaceCurve { curve, .. } => {
+                    let p = curve.eval(u);
+                    out += &format!("{} {} {}\n", p.x, p.y, p.z);
+                }
+                _ => {
+                    let p = crate::canvas::eval2(o, u);
+                    out += &format!("{} {}\n", p.x, p.y);
+                }
+            }
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// A file next to the scene file with another extension.
+#[cfg(not(target_arch = "wasm32"))]
+fn sibling(app: &EditorApp, ext: &str) -> std::path::PathBuf {
+    std::path::Path::new(&app.path).with_extension(ext)
+}
+
+/// Writes text atomically (a temporary file renamed over the target).
+#[cfg(not(target_arch = "wasm32"))]
+fn write_atomic(path: &std::path::Path, text: &str) -> std::io::Result<()> {
+    let tmp = path.with_extension("tmp~");
+    std::fs::write(&tmp, text)?;
+    std::fs::rename(&tmp, path)
+}
+
+/// Saves the scene to the file named in the File menu (atomically).
+pub fn save(app: &mut EditorApp) {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        app.status = match app.scene.save(std::path::Path::new(&app.path)) {
+            Ok(()) => format!("saved {}", app.path),
+            Err(e) => format!("not saved: {e}"),
+        };
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        app.web_request = Some(crate::app::WebRequest::Download {
+            name: app.path.clone(),
+            text: app.scene.to_json(),
+        });
+        app.status = format!("downloading {}", app.path);
+    }
+}
+
+/// Opens the file named in the File menu; a bad file keeps the scene.
+pub fn open(app: &mut EditorApp) {
+    #[cfg(not(target_arch = "wasm32"))]
+    match Scene::load(std::path::Path::new(&app.path)) {
+        Ok(s) => {
+            let what = format!("opened {}", app.path);
+            app.replace_scene(s, &what);
+        }
+        Err(e) => app.status = format!("kept the current scene: {e}"),
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        app.web_request = Some(crate::app::WebRequest::Upload);
+        app.status = "choose a scene file".into();
+    }
+}
+
+/// Opens a scene from JSON text (an upload, local storage); a bad text
+/// keeps the scene and says why.
+pub fn open_text(app: &mut EditorApp, name: &str, text: &str) {
+    match Scene::from_json(text) {
+        Ok(s) => app.replace_scene(s, &format!("opened {name}")),
+        Err(e) => app.status = format!("kept the current scene: {e}"),
+    }
+}
+
+fn export(app: &mut EditorApp, ext: &str, text: String) {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let path = sibling(app, ext);
+        app.status = match write_atomic(&path, &text) {
+            Ok(()) => format!("exported {}", path.display()),
+            Err(e) => format!("not exported: {e}"),
+        };
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        let name = format!("casteljau.{ext}");
+        app.status = format!("downloading {name}");
+        app.web_request = Some(crate::app::WebRequest::Download { name, text });
+    }
+}
+
+/// Exports the planar curves as SVG.
+pub fn export_svg(app: &mut EditorApp) {
+    let text = svg(&app.scene);
+    export(app, "svg", text);
+}
+
+/// Exports every curve as sampled polylines.
+pub fn export_polylines(app: &mut EditorApp) {
+    let text = polylines(&app.scene, 256);
+    export(app, "txt", text);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gallery::gallery;
+
+    #[test]
+    fn svg_has_one_path_per_planar_curve_with_exact_cubics() {
+        let s = svg(&gallery());
+        assert_eq!(s.matches("<path").count(), 3);
+        // the gallery cubic, y flipped
+        assert!(s.contains("M -6.000000 -0.000000 C -5.000000 -3.000000"), "{s}");
+        // the cubic B-spline goes out as Bézier pieces
+        assert!(s.matches(" C ").count() >= 1 + 4);
+    }
+
+    #[test]
+    fn polylines_sample_every_curve_at_its_ends() {
+        let scene = gallery();
+        let t = polylines(&scene, 8);
+        let blocks: Vec<&str> = t.split("\n\n").filter(|b| !b.trim().is_empty()).collect();
+        assert_eq!(blocks.len(), scene.objects.len());
+        for b in &blocks {
+            assert_eq!(b.lines().count(), 1 + 9);
+        }
+        assert!(blocks[0].lines().nth(1).unwrap().starts_with("-6 0"));
+        assert_eq!(blocks[3].lines().nth(1).unwrap().split(' ').count(), 3);
+    }
+}

@@ -1,0 +1,169 @@
+//! The strip under the canvas: for a B-spline or NURBS curve the knot
+//! ruler and the plot of its basis functions `N_i^n` (lecture Def. 4.1,
+//! eq. 4.1; the rational basis `w_i N_i / Σ w_j N_j` for NURBS, lecture
+//! §5.3) with the function under the cursor highlighted; for the other
+//! curves the curvature plot `κ(u)` (lecture Def. 6.3).
+
+use egui::{Align2, Color32, FontId, Pos2, Sense, Shape, Stroke, Vec2};
+
+use crate::app::EditorApp;
+use crate::canvas::{SCAFFOLD, domain, frame_of};
+use crate::scene::SceneObject;
+
+const SAMPLES: usize = 240;
+
+impl EditorApp {
+    /// Whether the selected object has a strip.
+    pub(crate) fn has_strip(&self) -> bool {
+        self.selected.is_some_and(|i| i < self.scene.objects.len())
+    }
+
+    pub(crate) fn strip_ui(&mut self, ui: &mut egui::Ui, size: Vec2) {
+        let Some(i) = self.selected.filter(|i| *i < self.scene.objects.len()) else {
+            return;
+        };
+        if crate::knots_ui::knot_vector(&self.scene.objects[i]).is_some() {
+            self.multiplicity_ui(ui, i);
+            self.knot_ruler_ui(ui, Vec2::new(size.x, 34.0), i);
+            let rest = (size.y - 34.0 - 26.0).max(40.0);
+            self.basis_plot_ui(ui, Vec2::new(size.x, rest), i);
+        } else {
+            self.hover_basis = None;
+            self.curvature_plot_ui(ui, size, i);
+        }
+    }
+
+    /// The basis functions over the whole knot range.
+    fn basis_plot_ui(&mut self, ui: &mut egui::Ui, size: Vec2, object: usize) {
+        let o = &self.scene.objects[object];
+        let Some(kv) = crate::knots_ui::knot_vector(o) else {
+            return;
+        };
+        let weights = match o {
+            SceneObject::Nurbs { curve, .. } => Some(curve.weights().to_vec()),
+            _ => None,
+        };
+        let (response, painter) = ui.allocate_painter(size, Sense::hover());
+        let rect = response.rect;
+        painter.rect_filled(rect, 2.0, Color32::from_gray(28));
+        let plot = rect.shrink2(Vec2::new(0.0, 10.0));
+        let m = kv.control_count();
+        let n = kv.degree();
+        let d = kv.domain();
+        let mut vals = vec![0.0; n + 1];
+        // curves[i] = the samples of N_i over the domain
+        let mut curves: Vec<Vec<Pos2>> = vec![Vec::with_capacity(SAMPLES + 1); m];
+        let y_of = |v: f64| plot.bottom() - (v as f32) * plot.height();
+        for s in 0..=SAMPLES {
+            let u = d.global(s as f64 / SAMPLES as f64);
+            let x = crate::knots_ui::ruler_pos(rect, &kv, u).x;
+            let active = kv.active_controls(u);
+            if kv.basis(u, &mut vals).is_err() {
+                continue;
+            }
+            if let Some(w) = &weights {
+                let sum: f64 = active.clone().zip(&vals).map(|(i, v)| w[i] * v).sum();
+                for (k, i) in active.clone().enumerate() {
+                    vals[k] *= w[i] / sum;
+                }
+            }
+            for (i, c) in curves.iter_mut().enumerate() {
+                let v = if active.contains(&i) {
+                    vals[i - active.start()]
+                } else {
+                    0.0
+                };
+                c.push(Pos2::new(x, y_of(v)));
+            }
+        }
+        // the function under the cursor: the one closest to it vertically
+        self.hover_basis = response.hover_pos().and_then(|h| {
+            curves
+                .iter()
+                .enumerate()
+                .filter_map(|(i, c)| {
+                    let p = c.iter().min_by(|a, b| (a.x - h.x).abs().total_cmp(&(b.x - h.x).abs()))?;
+                    Some((i, (p.y - h.y).abs()))
+                })
+                .filter(|(_, dy)| *dy < 12.0)
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(i, _)| i)
+        });
+        for (i, c) in curves.iter().enumerate() {
+            let hot = self.hover_basis == Some(i);
+            let col = SCAFFOLD[i % SCAFFOLD.len()];
+            let stroke = if hot {
+                Stroke::new(3.0, Color32::WHITE)
+            } else {
+                Stroke::new(1.3, col.gamma_multiply(0.8))
+            };
+            painter.add(Shape::line(c.clone(), stroke));
+        }
+        let tu = d.global(self.t);
+        let tx = crate::knots_ui::ruler_pos(rect, &kv, tu).x;
+        painter.line_segment(
+            [Pos2::new(tx, plot.top()), Pos2::new(tx, plot.bottom())],
+            Stroke::new(1.0, Color32::from_gray(200)),
+        );
+        let label = match self.hover_basis {
+            Some(i) => format!("N_{i}^{n}  (control point {i} highlighted)"),
+            None => format!("{}basis functions of degree {n}: hover one", if weights.is_some() { "rational " } else { "" }),
+        };
+        painter.text(
+            rect.left_top() + Vec2::new(6.0, 2.0),
+            Align2::LEFT_TOP,
+            label,
+            FontId::proportional(11.0),
+            Color32::from_gray(190),
+        );
+    }
+
+    fn curvature_plot_ui(&mut self, ui: &mut egui::Ui, size: Vec2, object: usize) {
+        let o = &self.scene.objects[object];
+        let (response, painter) = ui.allocate_painter(size, Sense::hover());
+        let rect = response.rect;
+        painter.rect_filled(rect, 2.0, Color32::from_gray(28));
+        let plot = rect.shrink2(Vec2::new(16.0, 14.0));
+        let d = domain(o);
+        let ks: Vec<(f64, f64)> = (0..=SAMPLES)
+            .filter_map(|s| {
+                let u = d.global(s as f64 / SAMPLES as f64);
+                match frame_of(o, u)? {
+                    Ok(f) if f.curvature.is_finite() => Some((u, f.curvature)),
+                    _ => None,
+                }
+            })
+            .collect();
+        let kmax = ks.iter().fold(1e-9f64, |a, (_, k)| a.max(k.abs()));
+        let to = |u: f64, k: f64| {
+            Pos2::new(
+                plot.left() + (d.local(u) as f32) * plot.width(),
+                plot.center().y - (k / kmax) as f32 * plot.height() * 0.5,
+            )
+        };
+        painter.line_segment(
+            [Pos2::new(plot.left(), plot.center().y), Pos2::new(plot.right(), plot.center().y)],
+            Stroke::new(1.0, Color32::from_gray(70)),
+        );
+        painter.add(Shape::line(
+            ks.iter().map(|(u, k)| to(*u, *k)).collect(),
+            Stroke::new(1.5, Color32::from_rgb(200, 90, 200)),
+        ));
+        let tx = plot.left() + self.t as f32 * plot.width();
+        painter.line_segment(
+            [Pos2::new(tx, plot.top()), Pos2::new(tx, plot.bottom())],
+            Stroke::new(1.0, Color32::from_gray(200)),
+        );
+        let at = frame_of(o, d.global(self.t))
+            .and_then(|r| r.ok())
+            .map(|f| format!("κ(t) = {:.4}", f.curvature))
+            .unwrap_or_default();
+        painter.text(
+            rect.left_top() + Vec2::new(6.0, 2.0),
+            Align2::LEFT_TOP,
+            format!("curvature plot, |κ| ≤ {kmax:.3}   {at}"),
+            FontId::proportional(11.0),
+            Color32::from_gray(190),
+        );
+    }
+}

@@ -1,0 +1,394 @@
+//! The canvas tools that create curves from clicked points: a Bézier pen,
+//! the interpolating pens (Catmull-Rom, lecture Thm. 3.8; the chapter's
+//! C1 interpolant, chapter §6.12; cubic B-spline interpolation, lecture
+//! §4.6.2), least-squares fitting (lecture §4.6.3), and the conic, circle
+//! and arc tools (lecture §5.1). Building a curve is a pure function of the
+//! points and options, so it is tested without a UI.
+
+use casteljau::curve::bspline::{
+    CubicEnds, Parametrization, fit_least_squares, interpolate_cubic, parametrize,
+};
+use casteljau::curve::interpolate::{
+    CatmullRomEnds, CatmullRomTangents, catmull_rom, chapter_interpolant,
+};
+use casteljau::glam::DVec2;
+use casteljau::{BezierCurve, Interval, KnotVector, NurbsCurve, RationalBezierCurve};
+
+use crate::scene::SceneObject;
+
+/// What a pen creates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PenKind {
+    /// A Bézier curve on the clicked control points.
+    Bezier,
+    /// A Catmull-Rom spline through the points.
+    CatmullRom,
+    /// The chapter's C1 cubic interpolant.
+    Chapter,
+    /// An interpolating cubic B-spline.
+    Interpolate,
+    /// A least-squares cubic B-spline.
+    Fit,
+    /// A conic arc: rational quadratic on three points.
+    Conic,
+    /// A circle: centre and a rim point.
+    Circle,
+    /// A circular arc through three points.
+    Arc,
+}
+
+/// The active canvas tool.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tool {
+    /// Select and drag.
+    Select,
+    /// Place points for a new curve.
+    Pen(PenKind),
+}
+
+impl Tool {
+    /// The tool's name for the status bar.
+    pub fn name(self) -> &'static str {
+        match self {
+            Tool::Select => "select",
+            Tool::Pen(PenKind::Bezier) => "Bézier pen",
+            Tool::Pen(PenKind::CatmullRom) => "Catmull-Rom pen",
+            Tool::Pen(PenKind::Chapter) => "interpolating Bézier pen",
+            Tool::Pen(PenKind::Interpolate) => "B-spline interpolation",
+            Tool::Pen(PenKind::Fit) => "least-squares fit",
+            Tool::Pen(PenKind::Conic) => "conic",
+            Tool::Pen(PenKind::Circle) => "circle",
+            Tool::Pen(PenKind::Arc) => "arc",
+        }
+    }
+
+    /// How to use it.
+    pub fn hint(self) -> &'static str {
+        match self {
+            Tool::Select => "drag points, click to select",
+            Tool::Pen(PenKind::Conic) => "click P0, the tangent point P1 and P2",
+            Tool::Pen(PenKind::Circle) => "click the centre, then a point on the circle",
+            Tool::Pen(PenKind::Arc) => "click the start, a point on the arc, the end",
+            Tool::Pen(_) => "click to place points, Enter finishes, Esc cancels",
+        }
+    }
+
+    /// The number of points after which the tool finishes by itself.
+    pub fn points_needed(self) -> Option<usize> {
+        match self {
+            Tool::Pen(PenKind::Conic | PenKind::Arc) => Some(3),
+            Tool::Pen(PenKind::Circle) => Some(2),
+            _ => None,
+        }
+    }
+}
+
+/// Options of the pens.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PenOptions {
+    /// Parameters of the data points (interpolation, fitting, Catmull-Rom).
+    pub parametrization: Parametrization,
+    /// The number of control points of a least-squares fit.
+    pub fit_controls: usize,
+    /// The middle weight of a conic (`< 1` ellipse, `1` parabola, `> 1` hyperbola).
+    pub conic_weight: f64,
+}
+
+impl Default for PenOptions {
+    fn default() -> Self {
+        PenOptions {
+            parametrization: Parametrization::Centripetal,
+            fit_controls: 6,
+            conic_weight: 0.7,
+        }
+    }
+}
+
+/// Data points with their parameters, kept to show an interpolation or a
+/// fit: the ticks at the parameters and the residual vectors.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DataFit {
+    /// The object made from the data.
+    pub object: usize,
+    /// The data points.
+    pub points: Vec<DVec2>,
+    /// Their parameters.
+    pub params: Vec<f64>,
+}
+
+/// A new curve, and a line for the status bar.
+pub struct Built {
+    /// The object.
+    pub object: SceneObject,
+    /// What was made (a residual, a conic type, ...).
+    pub note: String,
+    /// The parameters of the data points, for interpolation and fitting.
+    pub params: Option<Vec<f64>>,
+}
+
+fn err(e: casteljau::Error) -> String {
+    e.to_string()
+}
+
+/// The circle through three points: centre and radius, or `None` for
+/// (nearly) collinear points.
+pub fn circumcircle(a: DVec2, b: DVec2, c: DVec2) -> Option<(DVec2, f64)> {
+    let (ab, ac) = (b - a, c - a);
+    let d = 2.0 * ab.perp_dot(ac);
+    let scale = ab.length_squared().max(ac.length_squared());
+    if d.abs() <= 1e-12 * scale || !d.is_finite() {
+        return None;
+    }
+    let m = a + (ab.perp() * ac.length_squared() - ac.perp() * ab.length_squared()) / d;
+    Some((m, (a - m).length()))
+}
+
+/// Builds the curve of a pen from its points.
+///
+/// # Errors
+/// A message: too few points, coincident points, collinear arc points, a
+/// weight ≤ 0, or what the construction refuses.
+pub fn build(kind: PenKind, pts: &[DVec2], opts: &PenOptions) -> Result<Built, String> {
+    let need = |n: usize| -> Result<(), String> {
+        if pts.len() < n {
+            Err(format!("this tool needs at least {n} points, got {}", pts.len()))
+        } else {
+            Ok(())
+        }
+    };
+    let params = || parametrize(pts, opts.parametrization, Interval::UNIT).map_err(err);
+    let built = |object, note: String, params| Built {
+        object,
+        note,
+        params,
+    };
+    match kind {
+        PenKind::Bezier => {
+            need(2)?;
+            let c = BezierCurve::new(pts.to_vec()).map_err(err)?;
+            let n = c.degree();
+            Ok(built(
+                SceneObject::Bezier {
+                    name: format!("Bézier of degree {n}"),
+                    curve: c,
+                },
+                format!("Bézier curve of degree {n}"),
+                None,
+            ))
+        }
+        PenKind::CatmullRom => {
+            need(2)?;
+            let u = params()?;
+            let s = catmull_rom(pts, &u, CatmullRomEnds::Natural, CatmullRomTangents::Secant)
+                .map_err(err)?;
+            Ok(built(
+                SceneObject::BezierSpline {
+                    name: "Catmull-Rom".into(),
+                    spline: s,
+                },
+                format!("Catmull-Rom spline through {} points", pts.len()),
+                Some(u),
+            ))
+        }
+        PenKind::Chapter => {
+            need(2)?;
+            let s = chapter_interpolant(pts).map_err(err)?;
+            let u = (0..pts.len()).map(|i| i as f64).collect();
+            Ok(built(
+                SceneObject::BezierSpline {
+                    name: "interpolant".into(),
+                    spline: s,
+                },
+                format!("C1 cubic interpolant through {} points", pts.len()),
+                Some(u),
+            ))
+        }
+        PenKind::Interpolate => {
+            need(2)?;
+            let u = params()?;
+            let c = interpolate_cubic(pts, &u, CubicEnds::Natural).map_err(err)?;
+            Ok(built(
+                SceneObject::BSpline {
+                    name: "interpolating B-spline".into(),
+                    curve: c,
+                },
+                format!(
+                    "natural cubic through {} points ({:?} parameters)",
+                    pts.len(),
+                    opts.parametrization
+                ),
+                Some(u),
+            ))
+        }
+        PenKind::Fit => {
+            let m = opts.fit_controls.max(4);
+            need(m)?;
+            let u = params()?;
+            let knots = KnotVector::clamped(m, 3, 0.0, 1.0).map_err(err)?;
+            let c = fit_least_squares(pts, &u, None, knots).map_err(err)?;
+            let (max, rms) = residual(pts, &u, |x| c.eval(x));
+            Ok(built(
+                SceneObject::BSpline {
+                    name: format!("fit, {m} points"),
+                    curve: c,
+                },
+                format!("least-squares cubic, {m} control points: residual max {max:.4}, rms {rms:.4}"),
+                Some(u),
+            ))
+        }
+        PenKind::Conic => {
+            need(3)?;
+            let w = opts.conic_weight;
+            if !(w > 0.0 && w.is_finite()) {
+                return Err("the conic weight must be positive".into());
+            }
+            let pts3 = pts[..3].to_vec();
+            let r = RationalBezierCurve::new(pts3.clone(), vec![1.0, w, 1.0]).map_err(err)?;
+            let kind = r.conic_type().map_err(err)?;
+            let knots = KnotVector::clamped(3, 2, 0.0, 1.0).map_err(err)?;
+            let c = NurbsCurve::new(knots, pts3, vec![1.0, w, 1.0]).map_err(err)?;
+            Ok(built(
+                SceneObject::Nurbs {
+                    name: format!("conic ({kind:?})"),
+                    curve: c,
+                },
+                format!("rational quadratic, w1 = {w}: {kind:?}"),
+                None,
+            ))
+        }
+        PenKind::Circle => {
+            need(2)?;
+            let r = (pts[1] - pts[0]).length();
+            let c = NurbsCurve::circle(pts[0], r).map_err(err)?;
+            Ok(built(
+                SceneObject::Nurbs {
+                    name: "circle".into(),
+                    curve: c,
+                },
+                format!("exact circle of radius {r:.4}"),
+                None,
+            ))
+        }
+        PenKind::Arc => {
+            need(3)?;
+            let (m, r) = circumcircle(pts[0], pts[1], pts[2])
+                .ok_or_else(|| "the three points are collinear: no arc".to_owned())?;
+            let ang = |p: DVec2| (p - m).y.atan2((p - m).x);
+            let tau = std::f64::consts::TAU;
+            let (a0, a1, a2) = (ang(pts[0]), ang(pts[1]), ang(pts[2]));
+            // counter-clockwise sweep from the start to the end; go the other
+            // way when the middle point is not on it
+            let ccw = |a: f64| (a - a0).rem_euclid(tau);
+            let mut sweep = ccw(a2);
+            if ccw(a1) > sweep {
+                sweep -= tau;
+            }
+            let c = NurbsCurve::arc(m, r, a0, sweep).map_err(err)?;
+            Ok(built(
+                SceneObject::Nurbs {
+                    name: "arc".into(),
+                    curve: c,
+                },
+                format!("exact arc of radius {r:.4}, {:.1}°", sweep.to_degrees()),
+                None,
+            ))
+        }
+    }
+}
+
+/// The largest and root-mean-square distance between data points and the
+/// curve at their parameters.
+pub fn residual(pts: &[DVec2], params: &[f64], f: impl Fn(f64) -> DVec2) -> (f64, f64) {
+    let d: Vec<f64> = pts
+        .iter()
+        .zip(params)
+        .map(|(p, u)| (f(*u) - *p).length())
+        .collect();
+    let max = d.iter().fold(0.0f64, |a, b| a.max(*b));
+    let rms = (d.iter().map(|x| x * x).sum::<f64>() / d.len().max(1) as f64).sqrt();
+    (max, rms)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pts() -> Vec<DVec2> {
+        vec![
+            DVec2::new(0.0, 0.0),
+            DVec2::new(1.0, 2.0),
+            DVec2::new(3.0, 2.5),
+            DVec2::new(4.0, 0.5),
+            DVec2::new(6.0, 1.0),
+            DVec2::new(7.0, 3.0),
+            DVec2::new(8.0, 2.0),
+        ]
+    }
+
+    #[test]
+    fn interpolating_pens_pass_through_their_points() {
+        let o = PenOptions::default();
+        for kind in [PenKind::CatmullRom, PenKind::Chapter, PenKind::Interpolate] {
+            let b = build(kind, &pts(), &o).unwrap();
+            let u = b.params.unwrap();
+            let eval = |x: f64| match &b.object {
+                SceneObject::BezierSpline { spline, .. } => spline.eval(x),
+                SceneObject::BSpline { curve, .. } => curve.eval(x),
+                _ => unreachable!(),
+            };
+            let (max, _) = residual(&pts(), &u, eval);
+            assert!(max < 1e-12, "{kind:?}: {max}");
+        }
+    }
+
+    #[test]
+    fn the_fit_reports_its_residual_and_needs_enough_points() {
+        let o = PenOptions::default();
+        let b = build(PenKind::Fit, &pts(), &o).unwrap();
+        assert!(b.note.contains("residual"));
+        assert!(build(PenKind::Fit, &pts()[..3], &o).is_err());
+    }
+
+    #[test]
+    fn conic_type_follows_the_weight() {
+        let p = &pts()[..3];
+        for (w, name) in [(0.5, "Ellipse"), (1.0, "Parabola"), (2.0, "Hyperbola")] {
+            let o = PenOptions {
+                conic_weight: w,
+                ..PenOptions::default()
+            };
+            assert!(build(PenKind::Conic, p, &o).unwrap().note.contains(name));
+        }
+        let bad = PenOptions {
+            conic_weight: 0.0,
+            ..PenOptions::default()
+        };
+        assert!(build(PenKind::Conic, p, &bad).is_err());
+    }
+
+    #[test]
+    fn arcs_pass_through_their_three_points_and_refuse_collinear_ones() {
+        let (a, b, c) = (
+            DVec2::new(2.0, 0.0),
+            DVec2::new(0.0, 2.0),
+            DVec2::new(-2.0, 0.0),
+        );
+        let (m, r) = circumcircle(a, b, c).unwrap();
+        assert!(m.length() < 1e-14 && (r - 2.0).abs() < 1e-14);
+        for order in [[a, b, c], [c, b, a], [b, a, c]] {
+            let built = build(PenKind::Arc, &order, &PenOptions::default()).unwrap();
+            let SceneObject::Nurbs { curve, .. } = built.object else {
+                unreachable!()
+            };
+            let d = curve.domain();
+            assert!((curve.eval(d.start()) - order[0]).length() < 1e-12);
+            assert!((curve.eval(d.end()) - order[2]).length() < 1e-12);
+            // the middle point is on the arc
+            let on = (0..=400).any(|k| (curve.eval(d.global(k as f64 / 400.0)) - order[1]).length() < 0.02);
+            assert!(on, "{order:?}");
+        }
+        let line = [DVec2::ZERO, DVec2::X, DVec2::new(2.0, 0.0)];
+        assert!(build(PenKind::Arc, &line, &PenOptions::default()).is_err());
+        assert!(build(PenKind::Circle, &[DVec2::ZERO, DVec2::ZERO], &PenOptions::default()).is_err());
+    }
+}

@@ -1,0 +1,344 @@
+//! What the 3D view draws, as plain data: thick line segments, round points
+//! and lit triangles in world coordinates. Built on the CPU from the scene;
+//! drawn by the GPU pipeline, or projected by the fallback painter.
+
+use bytemuck::{Pod, Zeroable};
+use casteljau::BSplineCurve;
+use casteljau::curve::frame::{rotation_minimizing_frames, space_frame};
+use casteljau::glam::{DVec2, DVec3};
+
+use crate::scene::{Scene, SceneObject};
+
+/// A line segment from `a` to `b`, `width` pixels wide.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Segment {
+    /// Start point.
+    pub a: [f32; 3],
+    /// Width in pixels.
+    pub width: f32,
+    /// End point.
+    pub b: [f32; 3],
+    /// Unused (alignment).
+    pub pad: f32,
+    /// Linear RGBA in `[0, 1]`.
+    pub color: [f32; 4],
+}
+
+/// A round point, `size` pixels across.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct Dot {
+    /// Centre.
+    pub center: [f32; 3],
+    /// Diameter in pixels.
+    pub size: f32,
+    /// RGBA in `[0, 1]`.
+    pub color: [f32; 4],
+}
+
+/// A vertex of a lit triangle.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Pod, Zeroable)]
+pub struct MeshVertex {
+    /// Position (w unused).
+    pub pos: [f32; 4],
+    /// Normal (w unused).
+    pub normal: [f32; 4],
+    /// RGBA in `[0, 1]`.
+    pub color: [f32; 4],
+}
+
+/// Everything the 3D view draws in one frame.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Geometry {
+    /// Thick lines.
+    pub segments: Vec<Segment>,
+    /// Round points.
+    pub dots: Vec<Dot>,
+    /// Triangles, three vertices each.
+    pub triangles: Vec<MeshVertex>,
+}
+
+/// An RGBA colour from 8-bit channels.
+pub const fn rgba(r: u8, g: u8, b: u8, a: u8) -> [f32; 4] {
+    [
+        r as f32 / 255.0,
+        g as f32 / 255.0,
+        b as f32 / 255.0,
+        a as f32 / 255.0,
+    ]
+}
+
+const CURVE: [f32; 4] = rgba(66, 135, 245, 255);
+const FLAT: [f32; 4] = rgba(90, 110, 150, 255);
+const POLYGON: [f32; 4] = rgba(150, 150, 150, 255);
+const HANDLE: [f32; 4] = rgba(235, 235, 235, 255);
+const SELECTED: [f32; 4] = rgba(255, 170, 40, 255);
+const GRID: [f32; 4] = rgba(55, 58, 64, 255);
+const TUBE: [f32; 4] = rgba(70, 120, 210, 255);
+/// The colours of the Frenet frame: tangent, main normal, binormal.
+pub const FRAME: [[f32; 4]; 3] = [
+    rgba(235, 80, 70, 255),
+    rgba(90, 200, 90, 255),
+    rgba(80, 150, 255, 255),
+];
+const OSCULATING: [f32; 4] = rgba(220, 200, 90, 255);
+
+fn f3(p: DVec3) -> [f32; 3] {
+    p.as_vec3().to_array()
+}
+
+impl Geometry {
+    /// Adds a segment.
+    pub fn line(&mut self, a: DVec3, b: DVec3, width: f32, color: [f32; 4]) {
+        if a.is_finite() && b.is_finite() {
+            self.segments.push(Segment {
+                a: f3(a),
+                width,
+                b: f3(b),
+                pad: 0.0,
+                color,
+            });
+        }
+    }
+
+    /// Adds a polyline.
+    pub fn polyline(&mut self, pts: &[DVec3], width: f32, color: [f32; 4]) {
+        for w in pts.windows(2) {
+            self.line(w[0], w[1], width, color);
+        }
+    }
+
+    /// Adds a point.
+    pub fn dot(&mut self, p: DVec3, size: f32, color: [f32; 4]) {
+        if p.is_finite() {
+            self.dots.push(Dot {
+                center: f3(p),
+                size,
+                color,
+            });
+        }
+    }
+
+    /// Adds a triangle with one normal.
+    pub fn triangle(&mut self, p: [DVec3; 3], n: [DVec3; 3], color: [f32; 4]) {
+        if p.iter().chain(&n).all(|v| v.is_finite()) {
+            for k in 0..3 {
+                let (q, m) = (p[k].as_vec3(), n[k].as_vec3());
+                self.triangles.push(MeshVertex {
+                    pos: [q.x, q.y, q.z, 1.0],
+                    normal: [m.x, m.y, m.z, 0.0],
+                    color,
+                });
+            }
+        }
+    }
+}
+
+/// What the 3D view shows besides the curves.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Options {
+    /// The selected object (its points are highlighted).
+    pub selected: Option<usize>,
+    /// The local parameter in `[0, 1]` of the Frenet frame.
+    pub t: f64,
+    /// Show the Frenet frame and osculating circle at `t`.
+    pub frenet: bool,
+    /// Show the space curves as shaded tubes.
+    pub tube: bool,
+    /// Show the planar curves in the plane z = 0.
+    pub planar: bool,
+}
+
+/// Samples per curve.
+const SAMPLES: usize = 240;
+
+fn sample3(c: &BSplineCurve<DVec3>) -> Vec<DVec3> {
+    let d = c.domain();
+    (0..=SAMPLES)
+        .map(|k| c.eval(d.global(k as f64 / SAMPLES as f64)))
+        .collect()
+}
+
+fn sample2(o: &SceneObject) -> Vec<DVec2> {
+    let f = |e: &dyn Fn(f64) -> DVec2, d: casteljau::Interval| -> Vec<DVec2> {
+        (0..=SAMPLES)
+            .map(|k| e(d.global(k as f64 / SAMPLES as f64)))
+            .collect()
+    };
+    match o {
+        SceneObject::Bezier { curve, .. } => f(&|u| curve.eval(u), curve.interval()),
+        SceneObject::BezierSpline { spline, .. } => f(&|u| spline.eval(u), spline.domain()),
+        SceneObject::BSpline { curve, .. } => f(&|u| curve.eval(u), curve.domain()),
+        SceneObject::Nurbs { curve, .. } => f(&|u| curve.eval(u), curve.domain()),
+        SceneObject::SpaceCurve { .. } => Vec::new(),
+    }
+}
+
+/// The bounding box of every space curve's control points, if any.
+pub fn space_bounds(scene: &Scene) -> Option<(DVec3, DVec3)> {
+    let mut it = scene.objects.iter().flat_map(|o| match o {
+        SceneObject::SpaceCurve { curve, .. } => curve.points().to_vec(),
+        _ => Vec::new(),
+    });
+    let first = it.next()?;
+    Some(it.fold((first, first), |(lo, hi), p| (lo.min(p), hi.max(p))))
+}
+
+/// The geometry of `scene` for the 3D view.
+pub fn build(scene: &Scene, opts: &Options) -> Geometry {
+    let mut g = Geometry::default();
+    let (lo, hi) = space_bounds(scene).unwrap_or((DVec3::splat(-5.0), DVec3::splat(5.0)));
+    // a grid in the plane z = 0 under the curves, and the axes
+    let (x0, x1) = ((lo.x - 2.0).floor(), (hi.x + 2.0).ceil());
+    let (y0, y1) = ((lo.y - 2.0).floor(), (hi.y + 2.0).ceil());
+    let mut x = x0;
+    while x <= x1 {
+        g.line(DVec3::new(x, y0, 0.0), DVec3::new(x, y1, 0.0), 1.0, GRID);
+        x += 1.0;
+    }
+    let mut y = y0;
+    while y <= y1 {
+        g.line(DVec3::new(x0, y, 0.0), DVec3::new(x1, y, 0.0), 1.0, GRID);
+        y += 1.0;
+    }
+    for (k, axis) in [DVec3::X, DVec3::Y, DVec3::Z].into_iter().enumerate() {
+        g.line(DVec3::ZERO, axis, 2.0, FRAME[k]);
+    }
+    for (i, o) in scene.objects.iter().enumerate() {
+        let selected = opts.selected == Some(i);
+        match o {
+            SceneObject::SpaceCurve { curve, .. } => {
+                let pts = sample3(curve);
+                if opts.tube {
+                    tube(&mut g, curve, 0.12);
+                } else {
+                    g.polyline(&pts, if selected { 3.0 } else { 2.2 }, CURVE);
+                }
+                g.polyline(curve.points(), 1.0, POLYGON);
+                for p in curve.points() {
+                    g.dot(*p, 9.0, if selected { SELECTED } else { HANDLE });
+                }
+                if selected && opts.frenet {
+                    frenet(&mut g, curve, curve.domain().global(opts.t));
+                }
+            }
+            _ if opts.planar => {
+                let pts: Vec<DVec3> = sample2(o).iter().map(|p| p.extend(0.0)).collect();
+                g.polyline(&pts, 1.2, FLAT);
+            }
+            _ => {}
+        }
+    }
+    g
+}
+
+/// The Frenet frame `e1, e2, e3` at `u` and the osculating circle
+/// (lecture Def. 6.4): radius `1/κ` about `F + e2/κ` in the plane of
+/// `e1, e2`.
+fn frenet(g: &mut Geometry, c: &BSplineCurve<DVec3>, u: f64) {
+    let Ok(f) = space_frame(c, u) else { return };
+    let len = 1.2;
+    for (k, v) in [f.tangent, f.normal, f.binormal].into_iter().enumerate() {
+        g.line(f.point, f.point + v * len, 3.0, FRAME[k]);
+    }
+    g.dot(f.point, 11.0, rgba(255, 255, 255, 255));
+    let r = 1.0 / f.curvature;
+    if r.is_finite() && r < 1e3 {
+        let m = f.point + f.normal * r;
+        let circle: Vec<DVec3> = (0..=96)
+            .map(|k| {
+                let a = k as f64 / 96.0 * std::f64::consts::TAU;
+                m - f.normal * (r * a.cos()) + f.tangent * (r * a.sin())
+            })
+            .collect();
+        g.polyline(&circle, 1.5, OSCULATING);
+    }
+}
+
+/// A shaded tube of radius `r` around the curve, oriented by
+/// rotation-minimizing frames (they exist where the Frenet frame does not).
+fn tube(g: &mut Geometry, c: &BSplineCurve<DVec3>, r: f64) {
+    const AROUND: usize = 12;
+    let d = c.domain();
+    let params: Vec<f64> = (0..=SAMPLES / 2)
+        .map(|k| d.global(k as f64 / (SAMPLES / 2) as f64))
+        .collect();
+    let t0 = c.deriv(params[0], 1);
+    let seed = if t0.cross(DVec3::Z).length() > 1e-6 * t0.length() {
+        DVec3::Z.cross(t0)
+    } else {
+        DVec3::X.cross(t0)
+    };
+    let Ok(frames) = rotation_minimizing_frames(c, &params, seed) else {
+        return;
+    };
+    let ring = |f: &casteljau::curve::frame::Frame| -> Vec<(DVec3, DVec3)> {
+        let b = f.tangent.cross(f.normal);
+        (0..=AROUND)
+            .map(|k| {
+                let a = k as f64 / AROUND as f64 * std::f64::consts::TAU;
+                let n = f.normal * a.cos() + b * a.sin();
+                (f.point + n * r, n)
+            })
+            .collect()
+    };
+    let rings: Vec<_> = frames.iter().map(ring).collect();
+    for w in rings.windows(2) {
+        for k in 0..AROUND {
+            let (a, b, c2, d2) = (w[0][k], w[0][k + 1], w[1][k], w[1][k + 1]);
+            g.triangle([a.0, b.0, c2.0], [a.1, b.1, c2.1], TUBE);
+            g.triangle([b.0, d2.0, c2.0], [b.1, d2.1, c2.1], TUBE);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gallery::gallery;
+
+    fn opts() -> Options {
+        Options {
+            selected: Some(3),
+            t: 0.3,
+            frenet: true,
+            tube: true,
+            planar: true,
+        }
+    }
+
+    #[test]
+    fn the_gallery_gives_lines_points_and_a_tube() {
+        let g = build(&gallery(), &opts());
+        // 12 control points of the space curve, one frame origin
+        assert_eq!(g.dots.len(), 13);
+        assert_eq!(g.triangles.len() % 3, 0);
+        assert_eq!(g.triangles.len(), (SAMPLES / 2) * 12 * 2 * 3);
+        assert!(g.segments.iter().all(|s| s.a.iter().all(|x| x.is_finite())));
+        let plain = build(
+            &gallery(),
+            &Options {
+                tube: false,
+                ..opts()
+            },
+        );
+        assert!(plain.triangles.is_empty());
+        assert!(plain.segments.len() > SAMPLES);
+    }
+
+    #[test]
+    fn the_frenet_frame_is_drawn_from_the_curve_point() {
+        let scene = gallery();
+        let SceneObject::SpaceCurve { curve, .. } = &scene.objects[3] else {
+            panic!("the gallery's fourth object is the space curve");
+        };
+        let mut g = Geometry::default();
+        let u = curve.domain().global(0.3);
+        frenet(&mut g, curve, u);
+        let p = f3(curve.eval(u));
+        assert_eq!(g.segments[0].a, p);
+        assert_eq!(g.dots[0].center, p);
+    }
+}
