@@ -327,7 +327,9 @@ impl Action {
             ToolInterpolate => {
                 "click data points, Enter makes an interpolating cubic B-spline (parametrization in the inspector)"
             }
-            ToolFit => "click data points, Enter fits a least-squares B-spline and shows the residual",
+            ToolFit => {
+                "click data points, Enter fits a least-squares B-spline and shows the residual"
+            }
             ToolConic => "click P0, the tangent point P1, P2: a rational quadratic with its type",
             ToolCircle => "click the centre, then a rim point: an exact NURBS circle",
             ToolArc => "click start, a point on the arc and the end: an exact NURBS arc",
@@ -397,7 +399,11 @@ pub fn run(app: &mut EditorApp, a: Action) {
             if let Some(object) = sel
                 && let Some(d) = app.scene.objects.get(object).and_then(degree_of)
             {
-                let degree = if a == DegreeUp { d + 1 } else { d.saturating_sub(1) };
+                let degree = if a == DegreeUp {
+                    d + 1
+                } else {
+                    d.saturating_sub(1)
+                };
                 cmd = Some(Command::SetDegree { object, degree });
             }
         }
@@ -416,12 +422,10 @@ pub fn run(app: &mut EditorApp, a: Action) {
             }
         }
         RemoveKnot => {
-            let knot = sel
-                .zip(app.selected_knot)
-                .and_then(|(i, k)| {
-                    crate::knots_ui::knot_vector(app.scene.objects.get(i)?)
-                        .and_then(|kv| kv.knots().get(k).copied())
-                });
+            let knot = sel.zip(app.selected_knot).and_then(|(i, k)| {
+                crate::knots_ui::knot_vector(app.scene.objects.get(i)?)
+                    .and_then(|kv| kv.knots().get(k).copied())
+            });
             match (sel, knot) {
                 (Some(object), Some(knot)) => {
                     cmd = Some(Command::RemoveKnot {
@@ -456,13 +460,25 @@ pub fn run(app: &mut EditorApp, a: Action) {
         ToolConic => app.set_tool(Tool::Pen(PenKind::Conic)),
         ToolCircle => app.set_tool(Tool::Pen(PenKind::Circle)),
         ToolArc => app.set_tool(Tool::Pen(PenKind::Arc)),
-        ToggleConstruction => toggle(&mut app.overlays.construction, &mut app.status, "construction"),
+        ToggleConstruction => toggle(
+            &mut app.overlays.construction,
+            &mut app.status,
+            "construction",
+        ),
         ToggleBlossom => toggle(&mut app.overlays.blossom, &mut app.status, "blossom mode"),
         ToggleHull => toggle(&mut app.overlays.hull, &mut app.status, "convex hull"),
         ToggleLocalHull => toggle(&mut app.overlays.local_hull, &mut app.status, "local hull"),
-        ToggleBezierPoints => toggle(&mut app.overlays.bezier_points, &mut app.status, "Bézier points"),
+        ToggleBezierPoints => toggle(
+            &mut app.overlays.bezier_points,
+            &mut app.status,
+            "Bézier points",
+        ),
         ToggleComb => toggle(&mut app.overlays.comb, &mut app.status, "curvature comb"),
-        ToggleOsculating => toggle(&mut app.overlays.osculating, &mut app.status, "osculating circle"),
+        ToggleOsculating => toggle(
+            &mut app.overlays.osculating,
+            &mut app.status,
+            "osculating circle",
+        ),
         ToggleSnap => toggle(&mut app.overlays.snap, &mut app.status, "snapping"),
         ToggleFrenet3d => toggle(&mut app.viewport.frenet, &mut app.status, "3D Frenet frame"),
         ToggleTube => toggle(&mut app.viewport.tube, &mut app.status, "3D tube"),
@@ -501,7 +517,11 @@ mod tests {
                 );
             }
         }
-        assert!(Group::ALL.iter().all(|g| Action::ALL.iter().any(|a| a.group() == *g)));
+        assert!(
+            Group::ALL
+                .iter()
+                .all(|g| Action::ALL.iter().any(|a| a.group() == *g))
+        );
     }
 
     #[test]

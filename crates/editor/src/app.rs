@@ -115,6 +115,8 @@ pub struct EditorApp {
     pub(crate) ghost: Option<(usize, Vec<casteljau::glam::DVec2>)>,
     /// The hovered basis function (knot-ruler plot) or control point.
     pub(crate) hover_basis: Option<usize>,
+    /// The arc length of the last inspected object shape.
+    pub(crate) length_cache: Option<(crate::scene::SceneObject, Option<f64>)>,
     /// The tolerance of knot removal.
     pub knot_tolerance: f64,
     /// Show Boehm's insertion of a knot at `t` on the canvas.
@@ -123,6 +125,8 @@ pub struct EditorApp {
     pub data_fit: Option<crate::tools::DataFit>,
     /// A browser file operation for the web shell to carry out.
     pub web_request: Option<WebRequest>,
+    /// Show the frame time in the status bar.
+    pub show_frame_time: bool,
     /// The last message for the status bar.
     pub status: String,
     pub(crate) path: String,
@@ -138,6 +142,7 @@ pub struct EditorApp {
     pub(crate) show_help: bool,
     /// Timing of the last frames (for the status bar).
     pub(crate) frame_ms: f32,
+    themed: bool,
 }
 
 impl Default for EditorApp {
@@ -167,7 +172,9 @@ impl EditorApp {
             ghost: None,
             hover_basis: None,
             knot_tolerance: 1e-6,
+            length_cache: None,
             boehm_preview: false,
+            show_frame_time: true,
             data_fit: None,
             web_request: None,
             status: "Drag a control point; Ctrl+P opens the command palette, F1 the help.".into(),
@@ -179,6 +186,7 @@ impl EditorApp {
             pen_options: crate::tools::PenOptions::default(),
             show_help: false,
             frame_ms: 0.0,
+            themed: false,
         }
     }
 
@@ -229,6 +237,16 @@ impl EditorApp {
             self.selected_point = None;
         }
         self.selected_knot = None;
+    }
+
+    /// Whether a drag is in progress (the scene is a preview until it ends).
+    pub fn is_gesture_active(&self) -> bool {
+        self.gesture.is_some()
+    }
+
+    /// The CPU time of drawing the editor, ms, smoothed over the last frames.
+    pub fn frame_time_ms(&self) -> f32 {
+        self.frame_ms
     }
 
     /// Sets the scene file of Save and Open.
@@ -313,6 +331,23 @@ impl EditorApp {
             .map(|p| self.view.to_screen(self.canvas, *p))
     }
 
+    /// The screen positions of every control point of object `object` in
+    /// the last frame (on the canvas, or in the 3D view for space curves).
+    pub fn handle_screen_positions(&self, object: usize) -> Vec<Pos2> {
+        let Some(o) = self.scene.objects.get(object) else {
+            return Vec::new();
+        };
+        if let crate::scene::SceneObject::SpaceCurve { curve, .. } = o {
+            return (0..curve.points().len())
+                .filter_map(|k| self.viewport.handle_screen_pos(&self.scene, object, k))
+                .collect();
+        }
+        crate::canvas::handles(o)
+            .iter()
+            .map(|p| self.view.to_screen(self.canvas, *p))
+            .collect()
+    }
+
     /// The screen position of knot value `u` on the knot ruler of the
     /// selected object in the last frame.
     pub fn ruler_screen_pos(&self, u: f64) -> Option<Pos2> {
@@ -323,6 +358,11 @@ impl EditorApp {
     /// Draws the whole editor into `ui`.
     pub fn ui(&mut self, ui: &mut egui::Ui) {
         let start = web_time_now();
+        if !self.themed {
+            // the canvases are dark: so is the rest, whatever the system prefers
+            ui.ctx().set_theme(egui::ThemePreference::Dark);
+            self.themed = true;
+        }
         self.shortcuts(ui);
         ui.vertical(|ui| {
             self.menu_bar(ui);
@@ -375,11 +415,10 @@ impl EditorApp {
             ui.horizontal(|ui| {
                 ui.label(&self.status);
                 ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                    ui.weak(format!(
-                        "{}  ·  frame {:.1} ms",
-                        self.tool.name(),
-                        self.frame_ms
-                    ));
+                    if self.show_frame_time {
+                        ui.weak(format!("frame {:.1} ms", self.frame_ms));
+                    }
+                    ui.weak(self.tool.name());
                 });
             });
         });
@@ -398,8 +437,9 @@ impl EditorApp {
                 .iter()
                 .copied()
                 .filter(|a| {
-                    a.shortcut()
-                        .is_some_and(|s| i.modifiers.matches_exact(s.modifiers) && i.key_pressed(s.logical_key))
+                    a.shortcut().is_some_and(|s| {
+                        i.modifiers.matches_exact(s.modifiers) && i.key_pressed(s.logical_key)
+                    })
                 })
                 .collect()
         });
@@ -471,29 +511,36 @@ impl EditorApp {
             .collapsible(false)
             .anchor(egui::Align2::CENTER_TOP, Vec2::new(0.0, 60.0))
             .show(ui.ctx(), |ui| {
-                let r = ui.add(egui::TextEdit::singleline(&mut filter).hint_text("type to filter…"));
+                let r =
+                    ui.add(egui::TextEdit::singleline(&mut filter).hint_text("type to filter…"));
                 r.request_focus();
                 let matches = crate::actions::filter(&filter);
                 if ui.input(|i| i.key_pressed(egui::Key::Enter)) {
                     chosen = matches.first().copied();
                 }
-                egui::ScrollArea::vertical().max_height(360.0).show(ui, |ui| {
-                    for a in matches {
-                        let state = match a.state(self) {
-                            Some(true) => "  (on)",
-                            Some(false) => "  (off)",
-                            None => "",
-                        };
-                        let key = a
-                            .shortcut()
-                            .map(|s| format!("    {}", ui.ctx().format_shortcut(&s)))
-                            .unwrap_or_default();
-                        let text = format!("{} › {}{state}{key}", a.group().name(), a.label());
-                        if ui.selectable_label(false, text).on_hover_text(a.help()).clicked() {
-                            chosen = Some(a);
+                egui::ScrollArea::vertical()
+                    .max_height(360.0)
+                    .show(ui, |ui| {
+                        for a in matches {
+                            let state = match a.state(self) {
+                                Some(true) => "  (on)",
+                                Some(false) => "  (off)",
+                                None => "",
+                            };
+                            let key = a
+                                .shortcut()
+                                .map(|s| format!("    {}", ui.ctx().format_shortcut(&s)))
+                                .unwrap_or_default();
+                            let text = format!("{} › {}{state}{key}", a.group().name(), a.label());
+                            if ui
+                                .selectable_label(false, text)
+                                .on_hover_text(a.help())
+                                .clicked()
+                            {
+                                chosen = Some(a);
+                            }
                         }
-                    }
-                });
+                    });
             });
         if ui.input(|i| i.key_pressed(egui::Key::Escape)) {
             open = false;
@@ -511,20 +558,22 @@ impl EditorApp {
             .open(&mut open)
             .default_width(520.0)
             .show(ui.ctx(), |ui| {
-                egui::ScrollArea::vertical().max_height(560.0).show(ui, |ui| {
-                    ui.label(crate::actions::MOUSE_HELP);
-                    ui.separator();
-                    for group in Group::ALL {
-                        ui.strong(group.name());
-                        for a in Action::ALL.iter().filter(|a| a.group() == group) {
-                            let key = a
-                                .shortcut()
-                                .map(|s| ui.ctx().format_shortcut(&s))
-                                .unwrap_or_default();
-                            ui.label(format!("{}  {}  — {}", a.label(), key, a.help()));
+                egui::ScrollArea::vertical()
+                    .max_height(560.0)
+                    .show(ui, |ui| {
+                        ui.label(crate::actions::MOUSE_HELP);
+                        ui.separator();
+                        for group in Group::ALL {
+                            ui.strong(group.name());
+                            for a in Action::ALL.iter().filter(|a| a.group() == group) {
+                                let key = a
+                                    .shortcut()
+                                    .map(|s| ui.ctx().format_shortcut(&s))
+                                    .unwrap_or_default();
+                                ui.label(format!("{}  {}  — {}", a.label(), key, a.help()));
+                            }
                         }
-                    }
-                });
+                    });
             });
         self.show_help = open;
     }
@@ -532,16 +581,12 @@ impl EditorApp {
 
 /// Seconds on a monotonic clock (the browser's `performance.now` on the web).
 fn web_time_now() -> f64 {
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        use std::sync::OnceLock;
-        static START: OnceLock<std::time::Instant> = OnceLock::new();
-        START.get_or_init(std::time::Instant::now).elapsed().as_secs_f64()
-    }
-    #[cfg(target_arch = "wasm32")]
-    {
-        0.0
-    }
+    use std::sync::OnceLock;
+    static START: OnceLock<web_time::Instant> = OnceLock::new();
+    START
+        .get_or_init(web_time::Instant::now)
+        .elapsed()
+        .as_secs_f64()
 }
 
 impl eframe::App for EditorApp {

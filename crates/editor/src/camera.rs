@@ -25,10 +25,10 @@ pub struct OrbitCamera {
 impl Default for OrbitCamera {
     fn default() -> Self {
         OrbitCamera {
-            target: DVec3::new(3.5, -4.0, 1.6),
-            yaw: -0.9,
-            pitch: 0.45,
-            distance: 11.0,
+            target: DVec3::new(3.0, -3.0, 1.2),
+            yaw: -1.1,
+            pitch: 0.5,
+            distance: 17.0,
             fov_y: 0.8,
         }
     }

@@ -53,6 +53,14 @@ pub fn handles(o: &SceneObject) -> Vec<DVec2> {
     }
 }
 
+fn handles_len(o: &SceneObject) -> usize {
+    match o {
+        SceneObject::BSpline { curve, .. } => curve.points().len(),
+        SceneObject::Nurbs { curve, .. } => curve.points().len(),
+        _ => 0,
+    }
+}
+
 /// The parameter domain of an object.
 pub fn domain(o: &SceneObject) -> Interval {
     match o {
@@ -124,6 +132,15 @@ pub(crate) fn frame_of(
 
 /// The arc length of an object.
 pub(crate) fn length_of(o: &SceneObject) -> Option<casteljau::Result<f64>> {
+    if let SceneObject::SpaceCurve { curve, .. } = o {
+        let d = curve.domain();
+        return Some(casteljau::curve::frame::arc_length(
+            curve,
+            d.start(),
+            d.end(),
+            1e-10,
+        ));
+    }
     with_curve(o, |c| c.length())
 }
 
@@ -139,7 +156,8 @@ fn samples(o: &SceneObject, scale: f64) -> Vec<DVec2> {
             .collect(),
         SceneObject::BSpline { .. } | SceneObject::Nurbs { .. } => {
             let d = domain(o);
-            let n = 400;
+            // about eight samples per control point
+            let n = (8 * handles_len(o)).max(400);
             (0..=n)
                 .map(|k| eval2(o, d.global(k as f64 / n as f64)))
                 .filter(|p| p.is_finite())
@@ -290,7 +308,10 @@ impl EditorApp {
         if response.dragged() {
             self.view.pan(response.drag_delta());
         }
-        let done = self.tool.points_needed().is_some_and(|n| self.pen.len() >= n)
+        let done = self
+            .tool
+            .points_needed()
+            .is_some_and(|n| self.pen.len() >= n)
             || (!ui.ctx().egui_wants_keyboard_input() && ui.input(|i| i.key_pressed(Key::Enter)));
         if done {
             self.finish_pen(kind);
@@ -351,12 +372,20 @@ impl EditorApp {
         };
         let mut x = (lo.x / step).floor() * step;
         while x <= hi.x {
-            line(DVec2::new(x, lo.y), DVec2::new(x, hi.y), x.abs() < step * 1e-9);
+            line(
+                DVec2::new(x, lo.y),
+                DVec2::new(x, hi.y),
+                x.abs() < step * 1e-9,
+            );
             x += step;
         }
         let mut y = (lo.y / step).floor() * step;
         while y <= hi.y {
-            line(DVec2::new(lo.x, y), DVec2::new(hi.x, y), y.abs() < step * 1e-9);
+            line(
+                DVec2::new(lo.x, y),
+                DVec2::new(hi.x, y),
+                y.abs() < step * 1e-9,
+            );
             y += step;
         }
     }
@@ -630,8 +659,15 @@ impl EditorApp {
         let to = |p: DVec2| self.view.to_screen(rect, p);
         let (pa, pb) = (a.points(), b.points());
         let (l, m, r) = (pa[pa.len() - 2], pa[pa.len() - 1], pb[1]);
-        painter.line_segment([to(l), to(r)], Stroke::new(1.0, Color32::from_rgb(230, 200, 90)));
-        painter.circle_stroke(to(m), 7.0, Stroke::new(1.5, Color32::from_rgb(230, 200, 90)));
+        painter.line_segment(
+            [to(l), to(r)],
+            Stroke::new(1.0, Color32::from_rgb(230, 200, 90)),
+        );
+        painter.circle_stroke(
+            to(m),
+            7.0,
+            Stroke::new(1.5, Color32::from_rgb(230, 200, 90)),
+        );
     }
 
     /// Boehm's insertion of `t` (lecture Alg. 4.2, eq. 4.13): each new
@@ -666,7 +702,11 @@ impl EditorApp {
         if self.pen.is_empty() {
             return;
         }
-        let mut pts: Vec<Pos2> = self.pen.iter().map(|p| self.view.to_screen(rect, *p)).collect();
+        let mut pts: Vec<Pos2> = self
+            .pen
+            .iter()
+            .map(|p| self.view.to_screen(rect, *p))
+            .collect();
         for p in &pts {
             painter.circle_filled(*p, 4.0, PEN);
         }
@@ -679,7 +719,10 @@ impl EditorApp {
         {
             let preview = samples(&b.object, self.view.scale);
             painter.add(Shape::line(
-                preview.iter().map(|p| self.view.to_screen(rect, *p)).collect(),
+                preview
+                    .iter()
+                    .map(|p| self.view.to_screen(rect, *p))
+                    .collect(),
                 Stroke::new(1.5, PEN),
             ));
         }
@@ -695,7 +738,10 @@ impl EditorApp {
         let to = |p: DVec2| self.view.to_screen(rect, p);
         for (p, u) in fit.points.iter().zip(&fit.params) {
             let q = eval2(o, *u);
-            painter.line_segment([to(*p), to(q)], Stroke::new(1.5, Color32::from_rgb(255, 80, 80)));
+            painter.line_segment(
+                [to(*p), to(q)],
+                Stroke::new(1.5, Color32::from_rgb(255, 80, 80)),
+            );
             painter.rect_stroke(
                 Rect::from_center_size(to(*p), Vec2::splat(7.0)),
                 0.0,

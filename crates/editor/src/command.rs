@@ -397,7 +397,11 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
                     let (p, w) = (curve.points().to_vec(), curve.weights().to_vec());
                     *curve = NurbsCurve::new(knots(p.len())?, p, w)?
                 }
-                _ => return refuse("the degree of a Bézier curve changes by elevation or reduction"),
+                _ => {
+                    return refuse(
+                        "the degree of a Bézier curve changes by elevation or reduction",
+                    );
+                }
             }
         }
         Command::MakeJoin {
@@ -432,7 +436,9 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
                     .collect()
             };
             match &mut next.objects[object(*i)?] {
-                SceneObject::BSpline { curve, .. } => *curve = curve.refine(&mids(curve.knots()))?,
+                SceneObject::BSpline { curve, .. } => {
+                    *curve = curve.refine(&mids(curve.knots()))?
+                }
                 SceneObject::SpaceCurve { curve, .. } => {
                     *curve = curve.refine(&mids(curve.knots()))?
                 }

@@ -60,3 +60,22 @@ pub fn gallery() -> Scene {
         ],
     }
 }
+
+/// A scene of one cubic B-spline with `n ≥ 4` control points along a wave
+/// across the default view (for measuring the editor's frame time).
+pub fn benchmark(n: usize) -> Scene {
+    let n = n.max(4);
+    let points = (0..n)
+        .map(|i| {
+            let x = -6.0 + 12.0 * i as f64 / (n - 1) as f64;
+            DVec2::new(x, 2.0 * (x * 1.7).sin() + 0.6 * (x * 13.0).cos())
+        })
+        .collect();
+    let curve = BSplineCurve::clamped_uniform(points, 3).expect("n >= 4 finite points");
+    Scene {
+        objects: vec![SceneObject::BSpline {
+            name: format!("B-spline of {n} points"),
+            curve,
+        }],
+    }
+}

@@ -53,19 +53,39 @@ impl EditorApp {
                 ui.label(format!("Bézier curve of degree {}", curve.degree()));
                 point_editors(ui, i, curve.points(), &mut cmds);
                 ui.horizontal_wrapped(|ui| {
-                    if ui.button("Elevate").on_hover_text(Action::ElevateDegree.help()).clicked() {
+                    if ui
+                        .button("Elevate")
+                        .on_hover_text(Action::ElevateDegree.help())
+                        .clicked()
+                    {
                         actions.push(Action::ElevateDegree);
                     }
-                    if ui.button("Reduce").on_hover_text(Action::ReduceDegree.help()).clicked() {
+                    if ui
+                        .button("Reduce")
+                        .on_hover_text(Action::ReduceDegree.help())
+                        .clicked()
+                    {
                         actions.push(Action::ReduceDegree);
                     }
-                    if ui.button("Split at t").on_hover_text(Action::SplitAtT.help()).clicked() {
+                    if ui
+                        .button("Split at t")
+                        .on_hover_text(Action::SplitAtT.help())
+                        .clicked()
+                    {
                         actions.push(Action::SplitAtT);
                     }
-                    if ui.button("Delete point").on_hover_text(Action::DeletePoint.help()).clicked() {
+                    if ui
+                        .button("Delete point")
+                        .on_hover_text(Action::DeletePoint.help())
+                        .clicked()
+                    {
                         actions.push(Action::DeletePoint);
                     }
-                    if ui.button("Add point").on_hover_text("append a control point after the last").clicked() {
+                    if ui
+                        .button("Add point")
+                        .on_hover_text("append a control point after the last")
+                        .clicked()
+                    {
                         let p = curve.points();
                         let at = p[p.len() - 1] + (p[p.len() - 1] - p[p.len() - 2]) * 0.5;
                         cmds.push(Command::InsertPoint {
@@ -75,7 +95,10 @@ impl EditorApp {
                         });
                     }
                 });
-                ui.checkbox(&mut self.overlays.blossom, "Blossom mode (arguments in the toolbar)");
+                ui.checkbox(
+                    &mut self.overlays.blossom,
+                    "Blossom mode (arguments in the toolbar)",
+                );
             }
             SceneObject::BezierSpline { spline, .. } => {
                 ui.label(format!("Bézier spline of {} segments", spline.len()));
@@ -107,7 +130,12 @@ impl EditorApp {
                             .labelled_by(l.id);
                     });
                     ui.horizontal_wrapped(|ui| {
-                        for a in [Action::MakeC1, Action::MakeC2, Action::MakeG1, Action::MakeG2] {
+                        for a in [
+                            Action::MakeC1,
+                            Action::MakeC2,
+                            Action::MakeG1,
+                            Action::MakeG2,
+                        ] {
                             button(ui, a, &mut actions);
                         }
                     });
@@ -139,40 +167,44 @@ impl EditorApp {
                 self.degree_row(ui, &mut actions);
                 point_editors(ui, i, curve.points(), &mut cmds);
                 ui.label("Weights (or Alt+drag a point)");
-                for (k, w) in curve.weights().iter().enumerate() {
-                    let mut v = *w;
-                    let changed = ui
-                        .horizontal(|ui| {
-                            let l = ui.label(format!("w{k}"));
-                            ui.add(egui::Slider::new(&mut v, 0.05..=10.0).logarithmic(true))
-                                .labelled_by(l.id)
-                                .changed()
-                        })
-                        .inner;
-                    if changed {
-                        cmds.push(Command::SetWeight {
-                            object: i,
-                            index: k,
-                            weight: v,
-                        });
+                long_list(ui, "Weights", curve.weights().len(), |ui| {
+                    for (k, w) in curve.weights().iter().enumerate() {
+                        let mut v = *w;
+                        let changed = ui
+                            .horizontal(|ui| {
+                                let l = ui.label(format!("w{k}"));
+                                ui.add(egui::Slider::new(&mut v, 0.05..=10.0).logarithmic(true))
+                                    .labelled_by(l.id)
+                                    .changed()
+                            })
+                            .inner;
+                        if changed {
+                            cmds.push(Command::SetWeight {
+                                object: i,
+                                index: k,
+                                weight: v,
+                            });
+                        }
                     }
-                }
+                });
                 knot_editors(ui, i, curve.knots().knots(), &mut cmds);
                 self.knot_buttons(ui, &mut actions);
             }
             SceneObject::SpaceCurve { curve, .. } => {
                 ui.label(format!("space B-spline of degree {}", curve.degree()));
                 self.degree_row(ui, &mut actions);
-                for (k, p) in curve.points().iter().enumerate() {
-                    let mut q = p.to_array();
-                    if coordinate_row(ui, &format!("d{k}"), &mut q) {
-                        cmds.push(Command::MovePoint3 {
-                            object: i,
-                            index: k,
-                            to: q.into(),
-                        });
+                long_list(ui, "Control points", curve.points().len(), |ui| {
+                    for (k, p) in curve.points().iter().enumerate() {
+                        let mut q = p.to_array();
+                        if coordinate_row(ui, &format!("d{k}"), &mut q) {
+                            cmds.push(Command::MovePoint3 {
+                                object: i,
+                                index: k,
+                                to: q.into(),
+                            });
+                        }
                     }
-                }
+                });
                 knot_editors(ui, i, curve.knots().knots(), &mut cmds);
                 self.knot_buttons(ui, &mut actions);
                 ui.checkbox(&mut self.viewport.frenet, "Frenet frame in 3D");
@@ -195,13 +227,25 @@ impl EditorApp {
     fn degree_row(&self, ui: &mut egui::Ui, actions: &mut Vec<Action>) {
         ui.horizontal(|ui| {
             ui.label("degree");
-            if ui.button("−").on_hover_text(Action::DegreeDown.help()).clicked() {
+            if ui
+                .button("−")
+                .on_hover_text(Action::DegreeDown.help())
+                .clicked()
+            {
                 actions.push(Action::DegreeDown);
             }
-            if ui.button("+").on_hover_text(Action::DegreeUp.help()).clicked() {
+            if ui
+                .button("+")
+                .on_hover_text(Action::DegreeUp.help())
+                .clicked()
+            {
                 actions.push(Action::DegreeUp);
             }
-            if ui.button("Elevate").on_hover_text(Action::ElevateDegree.help()).clicked() {
+            if ui
+                .button("Elevate")
+                .on_hover_text(Action::ElevateDegree.help())
+                .clicked()
+            {
                 actions.push(Action::ElevateDegree);
             }
         });
@@ -209,13 +253,25 @@ impl EditorApp {
 
     fn knot_buttons(&mut self, ui: &mut egui::Ui, actions: &mut Vec<Action>) {
         ui.horizontal_wrapped(|ui| {
-            if ui.button("Insert knot at t").on_hover_text(Action::InsertKnotAtT.help()).clicked() {
+            if ui
+                .button("Insert knot at t")
+                .on_hover_text(Action::InsertKnotAtT.help())
+                .clicked()
+            {
                 actions.push(Action::InsertKnotAtT);
             }
-            if ui.button("Remove knot").on_hover_text(Action::RemoveKnot.help()).clicked() {
+            if ui
+                .button("Remove knot")
+                .on_hover_text(Action::RemoveKnot.help())
+                .clicked()
+            {
                 actions.push(Action::RemoveKnot);
             }
-            if ui.button("Corner cut").on_hover_text(Action::RefineMidpoints.help()).clicked() {
+            if ui
+                .button("Corner cut")
+                .on_hover_text(Action::RefineMidpoints.help())
+                .clicked()
+            {
                 actions.push(Action::RefineMidpoints);
             }
         });
@@ -224,13 +280,23 @@ impl EditorApp {
             ui.add(
                 egui::DragValue::new(&mut self.knot_tolerance)
                     .range(0.0..=100.0)
-                    .speed(0.01),
+                    .speed(1e-3)
+                    .max_decimals(8),
             )
             .labelled_by(l.id);
         });
-        ui.checkbox(&mut self.overlays.local_hull, "local convex hull of t's span");
-        ui.checkbox(&mut self.overlays.bezier_points, "Bézier points of the segments");
-        ui.checkbox(&mut self.boehm_preview, "Boehm insertion at t, step by step");
+        ui.checkbox(
+            &mut self.overlays.local_hull,
+            "local convex hull of t's span",
+        );
+        ui.checkbox(
+            &mut self.overlays.bezier_points,
+            "Bézier points of the segments",
+        );
+        ui.checkbox(
+            &mut self.boehm_preview,
+            "Boehm insertion at t, step by step",
+        );
     }
 
     /// The de Boor coefficients at `t` and the Boehm ratios of inserting t.
@@ -254,10 +320,24 @@ impl EditorApp {
         }
     }
 
-    fn analysis_rows(&self, ui: &mut egui::Ui, o: &SceneObject) {
+    fn analysis_rows(&mut self, ui: &mut egui::Ui, o: &SceneObject) {
         let u = crate::canvas::global_t(o, self.t);
-        if let Some(Ok(len)) = crate::canvas::length_of(o) {
-            ui.label(format!("arc length {len:.6}"));
+        // the arc length is integrated once per shape, not once per frame,
+        // and not during a drag
+        if self.gesture.is_none() && self.length_cache.as_ref().is_none_or(|(c, _)| c != o) {
+            let len = crate::canvas::length_of(o).and_then(Result::ok);
+            self.length_cache = Some((o.clone(), len));
+        }
+        match &self.length_cache {
+            Some((c, Some(len))) if c == o => {
+                ui.label(format!("arc length {len:.6}"));
+            }
+            Some((c, None)) if c == o => {
+                ui.label("arc length: not defined");
+            }
+            _ => {
+                ui.label("arc length: after the drag");
+            }
         }
         match crate::canvas::frame_of(o, u) {
             Some(Ok(f)) => {
@@ -275,7 +355,10 @@ impl EditorApp {
         ui.label(self.tool.hint());
         ui.label(format!("{} point(s) placed", self.pen.len()));
         let o = &mut self.pen_options;
-        if matches!(kind, PenKind::CatmullRom | PenKind::Interpolate | PenKind::Fit) {
+        if matches!(
+            kind,
+            PenKind::CatmullRom | PenKind::Interpolate | PenKind::Fit
+        ) {
             egui::ComboBox::from_label("parameters")
                 .selected_text(format!("{:?}", o.parametrization))
                 .show_ui(ui, |ui| {
@@ -333,7 +416,25 @@ fn coordinate_row(ui: &mut egui::Ui, label: &str, coords: &mut [f64]) -> bool {
     .inner
 }
 
+/// Shows `add` directly for short lists, folded under `title` for long
+/// ones (a thousand rows are not laid out unless asked for).
+fn long_list(ui: &mut egui::Ui, title: &str, n: usize, add: impl FnOnce(&mut egui::Ui)) {
+    if n <= 24 {
+        add(ui);
+    } else {
+        egui::CollapsingHeader::new(format!("{title} ({n})"))
+            .default_open(false)
+            .show(ui, add);
+    }
+}
+
 fn point_editors(ui: &mut egui::Ui, object: usize, points: &[DVec2], cmds: &mut Vec<Command>) {
+    long_list(ui, "Control points", points.len(), |ui| {
+        point_rows(ui, object, points, cmds)
+    });
+}
+
+fn point_rows(ui: &mut egui::Ui, object: usize, points: &[DVec2], cmds: &mut Vec<Command>) {
     for (k, p) in points.iter().enumerate() {
         let mut q = p.to_array();
         if coordinate_row(ui, &format!("P{k}"), &mut q) {
@@ -347,6 +448,12 @@ fn point_editors(ui: &mut egui::Ui, object: usize, points: &[DVec2], cmds: &mut 
 }
 
 fn knot_editors(ui: &mut egui::Ui, object: usize, knots: &[f64], cmds: &mut Vec<Command>) {
+    long_list(ui, "Knots", knots.len(), |ui| {
+        knot_rows(ui, object, knots, cmds)
+    });
+}
+
+fn knot_rows(ui: &mut egui::Ui, object: usize, knots: &[f64], cmds: &mut Vec<Command>) {
     let l = ui.label("Knots");
     ui.horizontal_wrapped(|ui| {
         for (k, t) in knots.iter().enumerate() {

@@ -61,9 +61,7 @@ pub fn svg(scene: &Scene) -> String {
             "  <path d=\"{d}\" fill=\"none\" stroke=\"#2a6fd6\" stroke-width=\"0.05\"><title>{title}</title></path>\n"
         );
     }
-    format!(
-        "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"-12 -10 24 20\">\n{body}</svg>\n"
-    )
+    format!("<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"-12 -10 24 20\">\n{body}</svg>\n")
 }
 
 /// Every curve sampled as a polyline: a `# name` line, then one point per
@@ -190,9 +188,12 @@ mod tests {
         let s = svg(&gallery());
         assert_eq!(s.matches("<path").count(), 3);
         // the gallery cubic, y flipped
-        assert!(s.contains("M -6.000000 -0.000000 C -5.000000 -3.000000"), "{s}");
+        assert!(
+            s.contains("M -6.000000 -0.000000 C -5.000000 -3.000000"),
+            "{s}"
+        );
         // the cubic B-spline goes out as Bézier pieces
-        assert!(s.matches(" C ").count() >= 1 + 4);
+        assert_eq!(s.matches(" C ").count(), 1 + 4);
     }
 
     #[test]

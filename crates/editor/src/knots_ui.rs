@@ -73,21 +73,32 @@ impl EditorApp {
         self.ruler = rect;
         painter.rect_filled(rect, 2.0, Color32::from_gray(32));
         let d = kv.domain();
-        let (a, b) = (ruler_pos(rect, &kv, d.start()), ruler_pos(rect, &kv, d.end()));
+        let (a, b) = (
+            ruler_pos(rect, &kv, d.start()),
+            ruler_pos(rect, &kv, d.end()),
+        );
         painter.line_segment([a, b], Stroke::new(2.0, Color32::from_gray(150)));
-        let full = (ruler_pos(rect, &kv, range(&kv).0), ruler_pos(rect, &kv, range(&kv).1));
+        let full = (
+            ruler_pos(rect, &kv, range(&kv).0),
+            ruler_pos(rect, &kv, range(&kv).1),
+        );
         painter.line_segment([full.0, full.1], Stroke::new(1.0, Color32::from_gray(90)));
         // the slider's parameter
         let tp = ruler_pos(rect, &kv, d.global(self.t));
         painter.line_segment(
-            [Pos2::new(tp.x, rect.top() + 2.0), Pos2::new(tp.x, rect.bottom() - 2.0)],
+            [
+                Pos2::new(tp.x, rect.top() + 2.0),
+                Pos2::new(tp.x, rect.bottom() - 2.0),
+            ],
             Stroke::new(1.0, Color32::WHITE),
         );
         let hover = response.hover_pos().and_then(|p| pick_knot(rect, &kv, p.x));
         for (u, m) in kv.distinct() {
             let p = ruler_pos(rect, &kv, u);
             let first = kv.knots().iter().position(|x| *x == u).unwrap_or(0);
-            let sel = self.selected_knot.is_some_and(|s| kv.knots().get(s) == Some(&u));
+            let sel = self
+                .selected_knot
+                .is_some_and(|s| kv.knots().get(s) == Some(&u));
             let hot = hover.is_some_and(|h| kv.knots()[h] == u);
             let c = if sel {
                 crate::canvas::SELECTED
@@ -128,7 +139,8 @@ impl EditorApp {
             self.begin(Grab::Knot { object, index });
         }
         if response.dragged()
-            && let Some(Grab::Knot { object, index }) = self.gesture.as_ref().map(|g| g.grab.clone())
+            && let Some(Grab::Knot { object, index }) =
+                self.gesture.as_ref().map(|g| g.grab.clone())
             && let Some(pos) = response.interact_pointer_pos()
         {
             let to = ruler_value(rect, &kv, pos.x);
@@ -167,7 +179,8 @@ impl EditorApp {
                 }
                 None => {
                     let knot = ruler_value(rect, &kv, pos.x);
-                    self.ghost = Some((object, crate::canvas::handles(&self.scene.objects[object])));
+                    self.ghost =
+                        Some((object, crate::canvas::handles(&self.scene.objects[object])));
                     self.execute(Command::InsertKnot { object, knot });
                 }
             }
@@ -194,12 +207,20 @@ impl EditorApp {
             if let Some(u) = self.selected_knot.and_then(|i| kv.knots().get(i).copied()) {
                 ui.separator();
                 ui.label(format!("u = {u:.4}, multiplicity {}", kv.multiplicity(u)));
-                if ui.small_button("+").on_hover_text("insert the knot once more").clicked() {
+                if ui
+                    .small_button("+")
+                    .on_hover_text("insert the knot once more")
+                    .clicked()
+                {
                     self.execute(Command::InsertKnot { object, knot: u });
                     self.selected_knot = knot_vector(&self.scene.objects[object])
                         .and_then(|k| k.knots().iter().position(|x| *x == u));
                 }
-                if ui.small_button("−").on_hover_text("remove one copy (within the tolerance)").clicked() {
+                if ui
+                    .small_button("−")
+                    .on_hover_text("remove one copy (within the tolerance)")
+                    .clicked()
+                {
                     self.execute(Command::RemoveKnot {
                         object,
                         knot: u,

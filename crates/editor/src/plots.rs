@@ -51,11 +51,13 @@ impl EditorApp {
         let n = kv.degree();
         let d = kv.domain();
         let mut vals = vec![0.0; n + 1];
-        // curves[i] = the samples of N_i over the domain
-        let mut curves: Vec<Vec<Pos2>> = vec![Vec::with_capacity(SAMPLES + 1); m];
+        // curves[i] = the samples of N_i on its support: each sample only
+        // touches the n + 1 functions active there, O(samples · n)
+        let samples = (8 * m).max(SAMPLES);
+        let mut curves: Vec<Vec<Pos2>> = vec![Vec::new(); m];
         let y_of = |v: f64| plot.bottom() - (v as f32) * plot.height();
-        for s in 0..=SAMPLES {
-            let u = d.global(s as f64 / SAMPLES as f64);
+        for s in 0..=samples {
+            let u = d.global(s as f64 / samples as f64);
             let x = crate::knots_ui::ruler_pos(rect, &kv, u).x;
             let active = kv.active_controls(u);
             if kv.basis(u, &mut vals).is_err() {
@@ -67,13 +69,8 @@ impl EditorApp {
                     vals[k] *= w[i] / sum;
                 }
             }
-            for (i, c) in curves.iter_mut().enumerate() {
-                let v = if active.contains(&i) {
-                    vals[i - active.start()]
-                } else {
-                    0.0
-                };
-                c.push(Pos2::new(x, y_of(v)));
+            for (k, i) in active.enumerate() {
+                curves[i].push(Pos2::new(x, y_of(vals[k])));
             }
         }
         // the function under the cursor: the one closest to it vertically
@@ -82,7 +79,9 @@ impl EditorApp {
                 .iter()
                 .enumerate()
                 .filter_map(|(i, c)| {
-                    let p = c.iter().min_by(|a, b| (a.x - h.x).abs().total_cmp(&(b.x - h.x).abs()))?;
+                    let p = c
+                        .iter()
+                        .min_by(|a, b| (a.x - h.x).abs().total_cmp(&(b.x - h.x).abs()))?;
                     Some((i, (p.y - h.y).abs()))
                 })
                 .filter(|(_, dy)| *dy < 12.0)
@@ -107,7 +106,10 @@ impl EditorApp {
         );
         let label = match self.hover_basis {
             Some(i) => format!("N_{i}^{n}  (control point {i} highlighted)"),
-            None => format!("{}basis functions of degree {n}: hover one", if weights.is_some() { "rational " } else { "" }),
+            None => format!(
+                "{}basis functions of degree {n}: hover one",
+                if weights.is_some() { "rational " } else { "" }
+            ),
         };
         painter.text(
             rect.left_top() + Vec2::new(6.0, 2.0),
@@ -142,7 +144,10 @@ impl EditorApp {
             )
         };
         painter.line_segment(
-            [Pos2::new(plot.left(), plot.center().y), Pos2::new(plot.right(), plot.center().y)],
+            [
+                Pos2::new(plot.left(), plot.center().y),
+                Pos2::new(plot.right(), plot.center().y),
+            ],
             Stroke::new(1.0, Color32::from_gray(70)),
         );
         painter.add(Shape::line(

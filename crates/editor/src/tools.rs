@@ -151,7 +151,10 @@ pub fn circumcircle(a: DVec2, b: DVec2, c: DVec2) -> Option<(DVec2, f64)> {
 pub fn build(kind: PenKind, pts: &[DVec2], opts: &PenOptions) -> Result<Built, String> {
     let need = |n: usize| -> Result<(), String> {
         if pts.len() < n {
-            Err(format!("this tool needs at least {n} points, got {}", pts.len()))
+            Err(format!(
+                "this tool needs at least {n} points, got {}",
+                pts.len()
+            ))
         } else {
             Ok(())
         }
@@ -232,7 +235,9 @@ pub fn build(kind: PenKind, pts: &[DVec2], opts: &PenOptions) -> Result<Built, S
                     name: format!("fit, {m} points"),
                     curve: c,
                 },
-                format!("least-squares cubic, {m} control points: residual max {max:.4}, rms {rms:.4}"),
+                format!(
+                    "least-squares cubic, {m} control points: residual max {max:.4}, rms {rms:.4}"
+                ),
                 Some(u),
             ))
         }
@@ -384,11 +389,19 @@ mod tests {
             assert!((curve.eval(d.start()) - order[0]).length() < 1e-12);
             assert!((curve.eval(d.end()) - order[2]).length() < 1e-12);
             // the middle point is on the arc
-            let on = (0..=400).any(|k| (curve.eval(d.global(k as f64 / 400.0)) - order[1]).length() < 0.02);
+            let on = (0..=400)
+                .any(|k| (curve.eval(d.global(k as f64 / 400.0)) - order[1]).length() < 0.02);
             assert!(on, "{order:?}");
         }
         let line = [DVec2::ZERO, DVec2::X, DVec2::new(2.0, 0.0)];
         assert!(build(PenKind::Arc, &line, &PenOptions::default()).is_err());
-        assert!(build(PenKind::Circle, &[DVec2::ZERO, DVec2::ZERO], &PenOptions::default()).is_err());
+        assert!(
+            build(
+                PenKind::Circle,
+                &[DVec2::ZERO, DVec2::ZERO],
+                &PenOptions::default()
+            )
+            .is_err()
+        );
     }
 }

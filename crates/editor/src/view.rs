@@ -16,8 +16,8 @@ pub struct View {
 impl Default for View {
     fn default() -> Self {
         View {
-            center: DVec2::new(0.0, -0.5),
-            scale: 45.0,
+            center: DVec2::new(0.5, -0.6),
+            scale: 34.0,
         }
     }
 }
@@ -71,7 +71,7 @@ mod tests {
         let fixed = v.to_scene(rect, at);
         v.zoom(rect, at, 2.0);
         assert!((v.to_scene(rect, at) - fixed).length() < 1e-9);
-        v.pan(Vec2::new(45.0, 0.0));
+        v.pan(Vec2::new(v.scale as f32 * 0.5, 0.0));
         assert!((v.to_scene(rect, at) - fixed - DVec2::new(-0.5, 0.0)).length() < 1e-6);
     }
 }

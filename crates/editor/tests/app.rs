@@ -172,7 +172,11 @@ fn save_then_open_gives_an_equal_document_and_a_bad_file_keeps_it() {
     h.key_press_modifiers(Modifiers::COMMAND, Key::S);
     h.run();
     let saved = h.state().scene.clone();
-    assert!(h.state().status.starts_with("saved"), "{}", h.state().status);
+    assert!(
+        h.state().status.starts_with("saved"),
+        "{}",
+        h.state().status
+    );
     h.state_mut().execute(Command::ElevateDegree { object: 0 });
     assert_ne!(h.state().scene, saved);
     h.key_press_modifiers(Modifiers::COMMAND, Key::O);
@@ -180,14 +184,21 @@ fn save_then_open_gives_an_equal_document_and_a_bad_file_keeps_it() {
     assert_eq!(h.state().scene, saved);
     assert_eq!(Scene::load(&file).unwrap(), saved);
     // corrupt and foreign files: a message, and the scene stays
-    for text in ["{ not json", r#"{"format":"other","version":1,"scene":{"objects":[]}}"#] {
+    for text in [
+        "{ not json",
+        r#"{"format":"other","version":1,"scene":{"objects":[]}}"#,
+    ] {
         std::fs::write(&file, text).unwrap();
         h.state_mut().execute(Command::ElevateDegree { object: 0 });
         let current = h.state().scene.clone();
         h.key_press_modifiers(Modifiers::COMMAND, Key::O);
         h.run();
         assert_eq!(h.state().scene, current);
-        assert!(h.state().status.starts_with("kept the current scene"), "{}", h.state().status);
+        assert!(
+            h.state().status.starts_with("kept the current scene"),
+            "{}",
+            h.state().status
+        );
     }
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -242,7 +253,11 @@ fn refused_edits_keep_the_scene_and_say_why() {
         knot: 2.0,
     });
     assert_eq!(h.state().scene, full);
-    assert!(h.state().status.starts_with("refused"), "{}", h.state().status);
+    assert!(
+        h.state().status.starts_with("refused"),
+        "{}",
+        h.state().status
+    );
     // deleting below the minimum number of points
     let mut h = harness();
     h.run();
@@ -255,7 +270,11 @@ fn refused_edits_keep_the_scene_and_say_why() {
     h.key_press(Key::Delete);
     h.run();
     assert_eq!(h.state().scene, line);
-    assert!(h.state().status.starts_with("refused"), "{}", h.state().status);
+    assert!(
+        h.state().status.starts_with("refused"),
+        "{}",
+        h.state().status
+    );
 }
 
 #[test]
@@ -304,7 +323,12 @@ fn the_catmull_rom_pen_makes_a_spline_through_the_clicked_points() {
     }
     h.key_press(Key::Enter);
     h.run();
-    assert_eq!(h.state().scene.objects.len(), n0 + 1, "{}", h.state().status);
+    assert_eq!(
+        h.state().scene.objects.len(),
+        n0 + 1,
+        "{}",
+        h.state().status
+    );
     let SceneObject::BezierSpline { spline, .. } = h.state().scene.objects.last().unwrap() else {
         panic!("a Catmull-Rom spline is a Bézier spline");
     };

@@ -1,5 +1,9 @@
-//! casteljau in the browser: a small flat-array API over the core, the
+//! casteljau in the browser: the editor (module `web`, built for wasm32)
+//! and a small flat-array API over the core, the
 //! shape that JavaScript bindings call (coordinates as `[x0, y0, x1, y1, …]`).
+
+#[cfg(target_arch = "wasm32")]
+pub mod web;
 
 use casteljau::glam::DVec2;
 use casteljau::{BezierCurve, Error};

@@ -283,11 +283,7 @@ impl Gpu {
     /// Registers the pipeline with egui's renderer (once per render state).
     pub fn install(render_state: &RenderState) {
         let gpu = Gpu::new(&render_state.device, render_state.target_format);
-        render_state
-            .renderer
-            .write()
-            .callback_resources
-            .insert(gpu);
+        render_state.renderer.write().callback_resources.insert(gpu);
     }
 
     fn targets(&mut self, device: &wgpu::Device, size: [u32; 2]) -> &Targets {
@@ -378,9 +374,13 @@ impl CallbackTrait for ViewCallback {
         let g = &self.geometry;
         gpu.segment_buf
             .upload(device, queue, bytemuck::cast_slice(&g.segments));
-        gpu.dot_buf.upload(device, queue, bytemuck::cast_slice(&g.dots));
-        gpu.mesh_buf
-            .upload(device, queue, bytemuck::cast_slice::<MeshVertex, u8>(&g.triangles));
+        gpu.dot_buf
+            .upload(device, queue, bytemuck::cast_slice(&g.dots));
+        gpu.mesh_buf.upload(
+            device,
+            queue,
+            bytemuck::cast_slice::<MeshVertex, u8>(&g.triangles),
+        );
         gpu.counts = [
             g.segments.len() as u32,
             g.dots.len() as u32,

@@ -195,7 +195,11 @@ impl Viewport3d {
                 rect,
                 gpu::ViewCallback {
                     geometry: Arc::new(geo),
-                    view_proj: self.camera.view_projection(rect).as_mat4().to_cols_array_2d(),
+                    view_proj: self
+                        .camera
+                        .view_projection(rect)
+                        .as_mat4()
+                        .to_cols_array_2d(),
                     size: size_px,
                     clear: bg.map(f64::from),
                     light: (self.camera.eye() - self.camera.target)
@@ -251,8 +255,8 @@ impl Viewport3d {
         painter.text(
             rect.left_top() + Vec2::new(8.0, 6.0),
             Align2::LEFT_TOP,
-            "3D view: drag to orbit, Shift+drag to pan, scroll to zoom,\n\
-             drag a point to move it in the view plane, double-click to frame",
+            "3D view · drag: orbit · Shift+drag: pan · scroll: zoom\n\
+             drag a point: move it in the view plane · double-click: frame",
             font.clone(),
             Color32::from_gray(150),
         );
@@ -265,7 +269,7 @@ impl Viewport3d {
         if let Some(c) = curve {
             let line = match space_frame(c, c.domain().global(t)) {
                 Ok(f) => format!(
-                    "Frenet frame at t = {t:.3}: κ = {:.4}, τ = {:.4}  (e1 red, e2 green, e3 blue)",
+                    "Frenet frame at t = {t:.3}: κ = {:.4}, τ = {:.4}\ne1 red, e2 green, e3 blue; osculating circle yellow",
                     f.curvature, f.torsion
                 ),
                 Err(e) => format!("no Frenet frame at t = {t:.3}: {e}"),

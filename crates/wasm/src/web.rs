@@ -1,0 +1,247 @@
+//! The editor in the browser: [`WebHandle`] starts the same application as
+//! the desktop (`casteljau_editor::EditorApp`) on a canvas, through eframe's
+//! web runner and wgpu (WebGPU, or WebGL2 where there is none). The browser
+//! shell adds what only a browser does: downloads for Save and Export, a
+//! file picker for Open, and the scene kept in local storage between visits.
+//! A few functions let page scripts and tests look inside.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use casteljau_editor::app::WebRequest;
+use casteljau_editor::{EditorApp, Scene};
+use wasm_bindgen::JsCast as _;
+use wasm_bindgen::prelude::*;
+
+/// The local-storage key of the scene.
+const STORAGE_KEY: &str = "casteljau-scene";
+
+/// What page scripts can read and send between frames.
+#[derive(Default)]
+struct Bridge {
+    /// Screen positions (CSS pixels) of every control point, per object.
+    handles: Vec<Vec<[f32; 2]>>,
+    /// The scene as JSON after the last frame.
+    scene: String,
+    /// CPU time of the last frames, ms (smoothed).
+    frame_ms: f32,
+    /// A scene to open at the next frame (an upload or a script).
+    incoming: Option<(String, String)>,
+    /// The editor's context, to ask for a frame when a script sends a scene.
+    ctx: Option<egui::Context>,
+}
+
+thread_local! {
+    static BRIDGE: Rc<RefCell<Bridge>> = Rc::new(RefCell::new(Bridge::default()));
+}
+
+fn bridge() -> Rc<RefCell<Bridge>> {
+    BRIDGE.with(Rc::clone)
+}
+
+fn storage() -> Option<web_sys::Storage> {
+    web_sys::window()?.local_storage().ok().flatten()
+}
+
+/// Offers `text` as a download named `name`.
+fn download(name: &str, text: &str) -> Result<(), JsValue> {
+    let parts = js_sys::Array::of1(&JsValue::from_str(text));
+    let blob = web_sys::Blob::new_with_str_sequence(&parts)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob)?;
+    let doc = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let a: web_sys::HtmlAnchorElement = doc.create_element("a")?.dyn_into()?;
+    a.set_href(&url);
+    a.set_download(name);
+    a.click();
+    web_sys::Url::revoke_object_url(&url)
+}
+
+/// Opens a file picker; the chosen file's text arrives at a later frame.
+fn upload(ctx: egui::Context) -> Result<(), JsValue> {
+    let doc = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let input: web_sys::HtmlInputElement = doc.create_element("input")?.dyn_into()?;
+    input.set_type("file");
+    input.set_accept(".json,application/json");
+    let picker = input.clone();
+    let on_change = Closure::once_into_js(move || {
+        let Some(file) = picker.files().and_then(|f| f.get(0)) else {
+            return;
+        };
+        let name = file.name();
+        wasm_bindgen_futures::spawn_local(async move {
+            let text = wasm_bindgen_futures::JsFuture::from(file.text()).await;
+            let text = text.ok().and_then(|t| t.as_string()).unwrap_or_default();
+            bridge().borrow_mut().incoming = Some((name, text));
+            ctx.request_repaint();
+        });
+    });
+    input.set_onchange(Some(on_change.unchecked_ref()));
+    input.click();
+    Ok(())
+}
+
+/// The editor with the browser shell around it.
+struct WebApp {
+    app: EditorApp,
+    stored: String,
+}
+
+impl WebApp {
+    fn new() -> Self {
+        let mut app = EditorApp::new();
+        app.set_path("scene.json");
+        // the scene of the last visit, if it is still a valid scene
+        if let Some(text) = storage().and_then(|s| s.get_item(STORAGE_KEY).ok().flatten())
+            && let Ok(scene) = Scene::from_json(&text)
+        {
+            app.replace_scene(
+                scene,
+                "restored the scene of the last visit (File › New resets)",
+            );
+        }
+        WebApp {
+            app,
+            stored: String::new(),
+        }
+    }
+}
+
+impl eframe::App for WebApp {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        let incoming = bridge().borrow_mut().incoming.take();
+        if let Some((name, text)) = incoming {
+            casteljau_editor::io::open_text(&mut self.app, &name, &text);
+        }
+        eframe::App::ui(&mut self.app, ui, frame);
+        match self.app.web_request.take() {
+            Some(WebRequest::Download { name, text }) => {
+                if let Err(e) = download(&name, &text) {
+                    self.app.status = format!("download failed: {e:?}");
+                }
+            }
+            Some(WebRequest::Upload) => {
+                if let Err(e) = upload(ui.ctx().clone()) {
+                    self.app.status = format!("no file picker: {e:?}");
+                }
+            }
+            None => {}
+        }
+        let scene = self.app.scene.to_json();
+        if scene != self.stored && !self.app.is_gesture_active() {
+            if let Some(s) = storage() {
+                let _ = s.set_item(STORAGE_KEY, &scene);
+            }
+            self.stored.clone_from(&scene);
+        }
+        let b = bridge();
+        let mut b = b.borrow_mut();
+        b.handles = (0..self.app.scene.objects.len())
+            .map(|o| {
+                self.app
+                    .handle_screen_positions(o)
+                    .iter()
+                    .map(|p| [p.x, p.y])
+                    .collect()
+            })
+            .collect();
+        b.scene = scene;
+        b.frame_ms = self.app.frame_time_ms();
+        if b.ctx.is_none() {
+            b.ctx = Some(ui.ctx().clone());
+        }
+    }
+}
+
+/// The running editor of a page.
+#[wasm_bindgen]
+pub struct WebHandle {
+    runner: eframe::WebRunner,
+}
+
+#[wasm_bindgen]
+impl WebHandle {
+    /// A handle; call [`WebHandle::start`] with a canvas.
+    #[wasm_bindgen(constructor)]
+    #[expect(clippy::new_without_default, reason = "a JavaScript constructor")]
+    pub fn new() -> Self {
+        eframe::WebLogger::init(log::LevelFilter::Warn).ok();
+        WebHandle {
+            runner: eframe::WebRunner::new(),
+        }
+    }
+
+    /// Starts the editor on `canvas`.
+    ///
+    /// # Errors
+    /// When the graphics cannot be initialized.
+    pub async fn start(&self, canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
+        self.runner
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(|_cc| Ok(Box::new(WebApp::new()))),
+            )
+            .await
+    }
+
+    /// Whether the editor has panicked (then the page shows the message).
+    pub fn has_panicked(&self) -> bool {
+        self.runner.has_panicked()
+    }
+
+    /// The panic message, if any.
+    pub fn panic_message(&self) -> Option<String> {
+        self.runner.panic_summary().map(|s| s.message())
+    }
+}
+
+/// The screen position (CSS pixels) of control point `index` of object
+/// `object` after the last frame, as `[x, y]`, or nothing.
+#[wasm_bindgen]
+pub fn handle_screen_pos(object: usize, index: usize) -> Option<Vec<f32>> {
+    bridge()
+        .borrow()
+        .handles
+        .get(object)?
+        .get(index)
+        .map(|p| p.to_vec())
+}
+
+/// The scene as JSON after the last frame.
+#[wasm_bindgen]
+pub fn scene_json() -> String {
+    bridge().borrow().scene.clone()
+}
+
+/// Opens a scene given as JSON text at the next frame (a bad text keeps
+/// the scene and says why in the status bar).
+#[wasm_bindgen]
+pub fn open_scene_json(text: String) {
+    send(("script".into(), text));
+}
+
+fn send(incoming: (String, String)) {
+    let b = bridge();
+    let mut b = b.borrow_mut();
+    b.incoming = Some(incoming);
+    if let Some(ctx) = &b.ctx {
+        ctx.request_repaint();
+    }
+}
+
+/// Opens the benchmark scene: one cubic B-spline of `n` control points.
+#[wasm_bindgen]
+pub fn open_benchmark_scene(n: usize) {
+    let scene = casteljau_editor::gallery::benchmark(n);
+    send(("benchmark".into(), scene.to_json()));
+}
+
+/// The CPU time of a frame, ms (smoothed over the last frames).
+#[wasm_bindgen]
+pub fn frame_ms() -> f32 {
+    bridge().borrow().frame_ms
+}

@@ -1,0 +1,105 @@
+// Headless Chromium test of the web editor (playwright-core, Debian's chromium).
+// Usage: node smoke.mjs URL [OUT_DIR]
+// Checks: the page loads without console errors, the canvas is not blank,
+// a drag on a control point changes the document and the picture. Then it
+// logs the CPU time of a frame while dragging a point of a 1,000-point
+// B-spline. Screenshots go to OUT_DIR.
+import { chromium } from 'playwright-core';
+import { writeFileSync } from 'node:fs';
+
+const url = process.argv[2] ?? 'http://127.0.0.1:8765/';
+const out = process.argv[3] ?? '.';
+const browser = await chromium.launch({
+  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+  args: ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--disable-quic',
+         '--no-first-run', '--disable-background-networking', '--disable-component-update',
+         '--disable-sync'],
+});
+const fail = async (msg) => { console.error('FAIL: ' + msg); await browser.close(); process.exit(1); };
+const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+const errors = [];
+page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+page.on('pageerror', (e) => errors.push(String(e)));
+
+await page.goto(url);
+try {
+  await page.waitForFunction(() => window.casteljauReady === true, null, { timeout: 90000 });
+  // a frame has been drawn once the handles are known
+  await page.waitForFunction(() => window.casteljau.handle_screen_pos(0, 1) !== undefined, null, { timeout: 30000 });
+} catch (e) {
+  await fail('the editor did not start: ' + e + '\n' + errors.join('\n'));
+}
+await page.waitForTimeout(500);
+
+// Pixel statistics of a screenshot, decoded by the page itself.
+const stats = (png, other) => page.evaluate(async ([a, b]) => {
+  const load = async (b64) => {
+    const img = new Image();
+    img.src = 'data:image/png;base64,' + b64;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width; c.height = img.height;
+    const g = c.getContext('2d');
+    g.drawImage(img, 0, 0);
+    return g.getImageData(0, 0, c.width, c.height).data;
+  };
+  const p = await load(a);
+  const colors = new Set();
+  for (let i = 0; i < p.length; i += 4 * 7) colors.add((p[i] << 16) | (p[i + 1] << 8) | p[i + 2]);
+  let changed = 0;
+  if (b) {
+    const q = await load(b);
+    for (let i = 0; i < p.length; i += 4) {
+      if (Math.abs(p[i] - q[i]) + Math.abs(p[i + 1] - q[i + 1]) + Math.abs(p[i + 2] - q[i + 2]) > 30) changed++;
+    }
+  }
+  return { colors: colors.size, changed };
+}, [png.toString('base64'), other ? other.toString('base64') : null]);
+
+const before = await page.screenshot();
+writeFileSync(`${out}/web-gallery.png`, before);
+const s0 = await stats(before);
+console.log(`distinct colours in the first picture: ${s0.colors}`);
+if (s0.colors < 50) await fail(`the canvas looks blank (${s0.colors} colours)`);
+
+// Drag control point 1 of the gallery's cubic.
+const scene0 = await page.evaluate(() => window.casteljau.scene_json());
+const [x, y] = await page.evaluate(() => Array.from(window.casteljau.handle_screen_pos(0, 1)));
+await page.mouse.move(x, y);
+await page.mouse.down();
+for (let k = 1; k <= 10; k++) {
+  await page.mouse.move(x + 6 * k, y + 4 * k);
+  await page.waitForTimeout(30);
+}
+await page.mouse.up();
+await page.waitForTimeout(300);
+const scene1 = await page.evaluate(() => window.casteljau.scene_json());
+if (scene1 === scene0) await fail('the drag did not change the document');
+const [x1, y1] = await page.evaluate(() => Array.from(window.casteljau.handle_screen_pos(0, 1)));
+console.log(`control point moved on screen from (${x.toFixed(1)}, ${y.toFixed(1)}) to (${x1.toFixed(1)}, ${y1.toFixed(1)})`);
+if (Math.hypot(x1 - (x + 60), y1 - (y + 40)) > 3) await fail('the point did not follow the pointer');
+const after = await page.screenshot();
+writeFileSync(`${out}/web-after-drag.png`, after);
+const s1 = await stats(after, before);
+console.log(`pixels changed by the drag: ${s1.changed}`);
+if (s1.changed < 200) await fail('the drag did not change the picture');
+
+// Frame time while dragging a point of a 1,000-control-point B-spline.
+await page.evaluate(() => window.casteljau.open_benchmark_scene(1000));
+await page.waitForTimeout(500);
+const [bx, by] = await page.evaluate(() => Array.from(window.casteljau.handle_screen_pos(0, 500)));
+await page.mouse.move(bx, by);
+await page.mouse.down();
+const samples = [];
+for (let k = 1; k <= 60; k++) {
+  await page.mouse.move(bx + (k % 20), by + (k % 15));
+  await page.waitForTimeout(16);
+  samples.push(await page.evaluate(() => window.casteljau.frame_ms()));
+}
+await page.mouse.up();
+samples.sort((a, b) => a - b);
+console.log(`browser frame CPU time while dragging a point of a 1,000-point B-spline: median ${samples[30].toFixed(2)} ms (smoothed), max ${samples[59].toFixed(2)} ms`);
+
+if (errors.length) await fail('console errors:\n' + errors.join('\n'));
+console.log('web test passed');
+await browser.close();
