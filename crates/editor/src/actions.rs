@@ -82,6 +82,7 @@ pub enum Action {
     ToolBezier,
     ToolCatmullRom,
     ToolChapter,
+    ToolBezierThrough,
     ToolInterpolate,
     ToolFit,
     ToolConic,
@@ -98,6 +99,7 @@ pub enum Action {
     ToggleFrenet3d,
     ToggleTube,
     ResetView,
+    Animate,
     Palette,
     Help,
 }
@@ -121,7 +123,7 @@ double-click to frame the curves.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 44] = [
+    pub const ALL: [Action; 46] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
@@ -148,6 +150,7 @@ impl Action {
         Action::ToolBezier,
         Action::ToolCatmullRom,
         Action::ToolChapter,
+        Action::ToolBezierThrough,
         Action::ToolInterpolate,
         Action::ToolFit,
         Action::ToolConic,
@@ -164,6 +167,7 @@ impl Action {
         Action::ToggleFrenet3d,
         Action::ToggleTube,
         Action::ResetView,
+        Action::Animate,
         Action::Palette,
         Action::Help,
     ];
@@ -176,11 +180,12 @@ impl Action {
             Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
             ElevateDegree | ReduceDegree | DegreeUp | DegreeDown | SplitAtT | InsertKnotAtT
             | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2 | MakeG1 | MakeG2 => Group::Curve,
-            ToolSelect | ToolBezier | ToolCatmullRom | ToolChapter | ToolInterpolate | ToolFit
+            ToolSelect | ToolBezier | ToolCatmullRom | ToolChapter | ToolBezierThrough
+            | ToolInterpolate | ToolFit
             | ToolConic | ToolCircle | ToolArc => Group::Tools,
             ToggleConstruction | ToggleBlossom | ToggleHull | ToggleLocalHull
             | ToggleBezierPoints | ToggleComb | ToggleOsculating | ToggleSnap | ToggleFrenet3d
-            | ToggleTube | ResetView => Group::View,
+            | ToggleTube | ResetView | Animate => Group::View,
             Palette | Help => Group::Help,
         }
     }
@@ -208,6 +213,7 @@ impl Action {
             ToggleComb => key(Key::M),
             ToggleOsculating => key(Key::O),
             ToggleSnap => key(Key::G),
+            Animate => key(Key::Space),
             Palette => ctrl(Key::P),
             Help => key(Key::F1),
             _ => None,
@@ -224,6 +230,7 @@ impl Action {
             ToolBezier => tool(PenKind::Bezier),
             ToolCatmullRom => tool(PenKind::CatmullRom),
             ToolChapter => tool(PenKind::Chapter),
+            ToolBezierThrough => tool(PenKind::BezierThrough),
             ToolInterpolate => tool(PenKind::Interpolate),
             ToolFit => tool(PenKind::Fit),
             ToolConic => tool(PenKind::Conic),
@@ -239,6 +246,7 @@ impl Action {
             ToggleSnap => Some(o.snap),
             ToggleFrenet3d => Some(app.viewport.frenet),
             ToggleTube => Some(app.viewport.tube),
+            Animate => Some(app.animate),
             _ => None,
         }
     }
@@ -273,6 +281,7 @@ impl Action {
             ToolBezier => "Bézier pen (control points)",
             ToolCatmullRom => "Catmull-Rom pen",
             ToolChapter => "Interpolating Bézier pen",
+            ToolBezierThrough => "Bézier through points",
             ToolInterpolate => "B-spline interpolation",
             ToolFit => "Least-squares fit",
             ToolConic => "Conic (3 points + weight)",
@@ -289,6 +298,7 @@ impl Action {
             ToggleFrenet3d => "3D: Frenet frame",
             ToggleTube => "3D: tube",
             ResetView => "Reset 2D view",
+            Animate => "Animate t",
             Palette => "Command palette",
             Help => "Help",
         }
@@ -324,6 +334,7 @@ impl Action {
             ToolBezier => "click control points, Enter makes a Bézier curve",
             ToolCatmullRom => "click data points, Enter makes a Catmull-Rom spline",
             ToolChapter => "click data points, Enter makes the chapter's C1 interpolant",
+            ToolBezierThrough => "click data points, Enter makes one Bézier curve through all of them",
             ToolInterpolate => {
                 "click data points, Enter makes an interpolating cubic B-spline (parametrization in the inspector)"
             }
@@ -344,6 +355,7 @@ impl Action {
             ToggleFrenet3d => "Frenet frame, κ, τ and osculating circle in the 3D view",
             ToggleTube => "draw space curves as shaded tubes",
             ResetView => "reset pan and zoom of the 2D canvas",
+            Animate => "sweep t back and forth: the constructions move along the curve",
             Palette => "find and run any command by name",
             Help => "this list of every tool and shortcut",
         }
@@ -455,6 +467,7 @@ pub fn run(app: &mut EditorApp, a: Action) {
         ToolBezier => app.set_tool(Tool::Pen(PenKind::Bezier)),
         ToolCatmullRom => app.set_tool(Tool::Pen(PenKind::CatmullRom)),
         ToolChapter => app.set_tool(Tool::Pen(PenKind::Chapter)),
+        ToolBezierThrough => app.set_tool(Tool::Pen(PenKind::BezierThrough)),
         ToolInterpolate => app.set_tool(Tool::Pen(PenKind::Interpolate)),
         ToolFit => app.set_tool(Tool::Pen(PenKind::Fit)),
         ToolConic => app.set_tool(Tool::Pen(PenKind::Conic)),
@@ -483,6 +496,7 @@ pub fn run(app: &mut EditorApp, a: Action) {
         ToggleFrenet3d => toggle(&mut app.viewport.frenet, &mut app.status, "3D Frenet frame"),
         ToggleTube => toggle(&mut app.viewport.tube, &mut app.status, "3D tube"),
         ResetView => app.view = View::default(),
+        Animate => toggle(&mut app.animate, &mut app.status, "animation"),
         Palette => app.palette = Some(String::new()),
         Help => app.show_help = !app.show_help,
     }

@@ -125,6 +125,11 @@ pub struct EditorApp {
     pub data_fit: Option<crate::tools::DataFit>,
     /// A browser file operation for the web shell to carry out.
     pub web_request: Option<WebRequest>,
+    /// Sweep `t` back and forth.
+    pub animate: bool,
+    animate_dir: f64,
+    /// The tension of a cubic (chapter §6.11): previewed, applied on demand.
+    pub tension: f64,
     /// Show the frame time in the status bar.
     pub show_frame_time: bool,
     /// The last message for the status bar.
@@ -175,6 +180,9 @@ impl EditorApp {
             length_cache: None,
             boehm_preview: false,
             show_frame_time: true,
+            animate: false,
+            animate_dir: 1.0,
+            tension: 3.0,
             data_fit: None,
             web_request: None,
             status: "Drag a control point; Ctrl+P opens the command palette, F1 the help.".into(),
@@ -364,6 +372,15 @@ impl EditorApp {
             self.themed = true;
         }
         self.shortcuts(ui);
+        if self.animate {
+            let dt = ui.input(|i| f64::from(i.stable_dt).min(0.1));
+            self.t += self.animate_dir * dt * 0.25;
+            if !(0.0..=1.0).contains(&self.t) {
+                self.t = self.t.clamp(0.0, 1.0);
+                self.animate_dir = -self.animate_dir;
+            }
+            ui.ctx().request_repaint();
+        }
         ui.vertical(|ui| {
             self.menu_bar(ui);
             ui.separator();
@@ -475,7 +492,12 @@ impl EditorApp {
                 });
             }
             ui.separator();
-            ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t"));
+            ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t"))
+                .on_hover_text("the parameter of the constructions; Shift+click a curve to pick it");
+            let play = if self.animate { "Pause" } else { "Play" };
+            if ui.button(play).on_hover_text("animate t (Space)").clicked() {
+                self.run(Action::Animate);
+            }
             if let Some(crate::scene::SceneObject::Bezier { curve, .. }) =
                 self.selected.and_then(|i| self.scene.objects.get(i))
             {
@@ -621,5 +643,6 @@ pub(crate) fn describe(cmd: &Command) -> String {
         Command::SetDegree { degree, .. } => format!("degree set to {degree}"),
         Command::MakeJoin { join, kind, .. } => format!("join {join} made {kind:?}"),
         Command::RefineMidpoints { .. } => "every knot span halved".into(),
+        Command::Replace { object, .. } => format!("object {object} replaced"),
     }
 }

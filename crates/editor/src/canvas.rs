@@ -144,6 +144,23 @@ pub(crate) fn length_of(o: &SceneObject) -> Option<casteljau::Result<f64>> {
     with_curve(o, |c| c.length())
 }
 
+/// The parameter of the point of `o` nearest to `p`.
+pub(crate) fn nearest_param(o: &SceneObject, p: DVec2) -> Option<f64> {
+    let tol = 1e-10;
+    match o {
+        SceneObject::Bezier { curve, .. } => curve.nearest(p, tol).ok().map(|n| n.param),
+        SceneObject::BSpline { curve, .. } => curve.nearest(p, tol).ok().map(|n| n.param),
+        SceneObject::Nurbs { curve, .. } => curve.nearest(p, tol).ok().map(|n| n.param),
+        SceneObject::BezierSpline { spline, .. } => spline
+            .segments()
+            .iter()
+            .filter_map(|s| s.nearest(p, tol).ok())
+            .min_by(|a, b| a.distance.total_cmp(&b.distance))
+            .map(|n| n.param),
+        SceneObject::SpaceCurve { .. } => None,
+    }
+}
+
 /// A polyline of the curve fine enough for the zoom.
 fn samples(o: &SceneObject, scale: f64) -> Vec<DVec2> {
     let tol = 0.5 / scale;
@@ -222,7 +239,16 @@ impl EditorApp {
 
     fn select_input(&mut self, ui: &egui::Ui, response: &egui::Response, rect: Rect) {
         let origin = ui.input(|i| i.pointer.press_origin());
+        let shift = ui.input(|i| i.modifiers.shift);
         if response.clicked()
+            && shift
+            && let Some(pos) = response.interact_pointer_pos()
+            && let Some(o) = self.selected.and_then(|i| self.scene.objects.get(i))
+            && let Some(u) = nearest_param(o, self.view.to_scene(rect, pos))
+        {
+            self.t = domain(o).local(u).clamp(0.0, 1.0);
+            self.status = format!("t picked on the curve: u = {u:.4}");
+        } else if response.clicked()
             && let Some(pos) = response.interact_pointer_pos()
         {
             match self.pick(pos) {
@@ -445,6 +471,7 @@ impl EditorApp {
             if self.boehm_preview {
                 self.draw_boehm(painter, rect, o);
             }
+            self.draw_tension(painter, rect, o);
         }
         let weights = match o {
             SceneObject::Nurbs { curve, .. } => Some(curve.weights()),
@@ -696,6 +723,27 @@ impl EditorApp {
                 PEN,
             );
         }
+    }
+
+    /// The cubic with the inspector's tension `s` (chapter §6.11), dashed,
+    /// while it differs from the curve (`s = 3` is the curve itself).
+    fn draw_tension(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
+        let SceneObject::Bezier { curve, .. } = o else {
+            return;
+        };
+        if curve.degree() != 3 || self.tension == 3.0 {
+            return;
+        }
+        let p = curve.points();
+        let Ok(c) =
+            casteljau::BezierCurve::cubic_with_tension(p[0], p[1], p[2], p[3], self.tension)
+        else {
+            return;
+        };
+        let pts: Vec<Pos2> = (0..=64)
+            .map(|k| self.view.to_screen(rect, c.eval(f64::from(k) / 64.0)))
+            .collect();
+        dashed(painter, &pts, Stroke::new(1.5, Color32::from_rgb(240, 200, 120)));
     }
 
     fn draw_pen(&self, painter: &egui::Painter, rect: Rect, hover: Option<Pos2>) {

@@ -128,6 +128,14 @@ pub enum Command {
         /// The continuity to reach.
         kind: JoinKind,
     },
+    /// Replaces object `object` by another curve (a construction result:
+    /// tension applied, a fit, ...), keeping its name.
+    Replace {
+        /// The object index.
+        object: usize,
+        /// The new curve.
+        with: Box<SceneObject>,
+    },
     /// Inserts the midpoint of every non-empty knot span of a B-spline or
     /// NURBS curve (one corner-cutting subdivision step, lecture §4.7).
     RefineMidpoints {
@@ -426,6 +434,13 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
             }
             _ => return refuse("joins belong to Bézier splines (subdivide a Bézier curve first)"),
         },
+        Command::Replace { object: i, with } => {
+            let idx = object(*i)?;
+            let name = next.objects[idx].name().to_owned();
+            let mut o = (**with).clone();
+            o.set_name(name);
+            next.objects[idx] = o;
+        }
         Command::RefineMidpoints { object: i } => {
             let mids = |k: &KnotVector| -> Vec<f64> {
                 let d = k.domain();

@@ -31,23 +31,31 @@ fn drag(h: &mut Harness<'static, EditorApp>, p0: Pos2, p1: Pos2, modifiers: Modi
     h.run();
 }
 
-/// A primary click at `p`.
-fn click(h: &mut Harness<'static, EditorApp>, p: Pos2) {
+/// A click of `button` at `p` with `modifiers` held.
+fn click_with(
+    h: &mut Harness<'static, EditorApp>,
+    p: Pos2,
+    button: egui::PointerButton,
+    modifiers: Modifiers,
+) {
+    h.event(egui::Event::ModifiersChanged(modifiers));
     h.hover_at(p);
     h.run();
-    h.event(egui::Event::PointerButton {
-        pos: p,
-        button: egui::PointerButton::Primary,
-        pressed: true,
-        modifiers: Modifiers::NONE,
-    });
-    h.event(egui::Event::PointerButton {
-        pos: p,
-        button: egui::PointerButton::Primary,
-        pressed: false,
-        modifiers: Modifiers::NONE,
-    });
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: p,
+            button,
+            pressed,
+            modifiers,
+        });
+    }
     h.run();
+    h.event(egui::Event::ModifiersChanged(Modifiers::NONE));
+}
+
+/// A primary click at `p`.
+fn click(h: &mut Harness<'static, EditorApp>, p: Pos2) {
+    click_with(h, p, egui::PointerButton::Primary, Modifiers::NONE);
 }
 
 fn point(app: &EditorApp, object: usize, index: usize) -> casteljau::glam::DVec2 {
@@ -124,21 +132,7 @@ fn clicking_the_knot_ruler_inserts_a_knot_and_right_click_removes_it() {
     }
     // right-click the new knot: removed (it is removable exactly)
     let at = h.state().ruler_screen_pos(added).unwrap();
-    h.hover_at(at);
-    h.run();
-    h.event(egui::Event::PointerButton {
-        pos: at,
-        button: egui::PointerButton::Secondary,
-        pressed: true,
-        modifiers: Modifiers::NONE,
-    });
-    h.event(egui::Event::PointerButton {
-        pos: at,
-        button: egui::PointerButton::Secondary,
-        pressed: false,
-        modifiers: Modifiers::NONE,
-    });
-    h.run();
+    click_with(&mut h, at, egui::PointerButton::Secondary, Modifiers::NONE);
     assert_eq!(knots(h.state()).len(), n0, "{}", h.state().status);
 }
 
@@ -338,4 +332,61 @@ fn the_catmull_rom_pen_makes_a_spline_through_the_clicked_points() {
     let first = h.state().handle_screen_pos(n0, 0).unwrap();
     assert!(first.distance(clicks[0]) < 1.0);
     assert!(ends.len() == 10);
+}
+
+#[test]
+fn shift_click_on_the_curve_picks_the_parameter() {
+    let mut h = harness();
+    h.run();
+    // the curve point at local t = 0.8, on screen
+    let target = {
+        let app = h.state();
+        let SceneObject::Bezier { curve, .. } = &app.scene.objects[0] else {
+            unreachable!()
+        };
+        let p = curve.eval(0.8);
+        let a = app.handle_screen_pos(0, 0).unwrap();
+        let b = app.handle_screen_pos(0, 3).unwrap();
+        // the canvas maps scene to screen affinely: interpolate from P0 and P3
+        let (p0, p3) = (curve.points()[0], curve.points()[3]);
+        let sx = (b.x - a.x) / (p3.x - p0.x) as f32;
+        let sy = (b.y - a.y) / (p3.y - p0.y) as f32;
+        Pos2::new(a.x + (p.x - p0.x) as f32 * sx, a.y + (p.y - p0.y) as f32 * sy)
+    };
+    click_with(&mut h, target, egui::PointerButton::Primary, Modifiers::SHIFT);
+    assert!((h.state().t - 0.8).abs() < 0.01, "t = {}", h.state().t);
+}
+
+#[test]
+fn the_conic_tool_makes_a_rational_quadratic_after_three_clicks() {
+    let mut h = harness();
+    h.run();
+    h.state_mut().run(casteljau_editor::actions::Action::ToolConic);
+    h.run();
+    let n0 = h.state().scene.objects.len();
+    let c = h.state().handle_screen_pos(2, 0).unwrap() + Vec2::new(200.0, 0.0);
+    for d in [Vec2::ZERO, Vec2::new(50.0, -80.0), Vec2::new(100.0, 0.0)] {
+        click(&mut h, c + d);
+    }
+    assert_eq!(h.state().scene.objects.len(), n0 + 1);
+    let SceneObject::Nurbs { curve, name } = h.state().scene.objects.last().unwrap() else {
+        panic!("a conic is a NURBS curve");
+    };
+    assert_eq!(curve.degree(), 2);
+    assert!(name.contains("Ellipse"), "{name}");
+    assert!(h.state().status.contains("Ellipse"), "{}", h.state().status);
+}
+
+#[test]
+fn f1_opens_the_help_that_names_the_tools_and_shortcuts() {
+    let mut h = harness();
+    h.run();
+    h.key_press(Key::F1);
+    h.run();
+    for text in ["Undo", "Insert knot at t", "Catmull-Rom pen", "Curvature comb"] {
+        assert!(
+            h.query_by_label_contains(text).is_some(),
+            "the help names {text}"
+        );
+    }
 }
