@@ -181,8 +181,7 @@ impl Action {
             ElevateDegree | ReduceDegree | DegreeUp | DegreeDown | SplitAtT | InsertKnotAtT
             | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2 | MakeG1 | MakeG2 => Group::Curve,
             ToolSelect | ToolBezier | ToolCatmullRom | ToolChapter | ToolBezierThrough
-            | ToolInterpolate | ToolFit
-            | ToolConic | ToolCircle | ToolArc => Group::Tools,
+            | ToolInterpolate | ToolFit | ToolConic | ToolCircle | ToolArc => Group::Tools,
             ToggleConstruction | ToggleBlossom | ToggleHull | ToggleLocalHull
             | ToggleBezierPoints | ToggleComb | ToggleOsculating | ToggleSnap | ToggleFrenet3d
             | ToggleTube | ResetView | Animate => Group::View,
@@ -334,7 +333,9 @@ impl Action {
             ToolBezier => "click control points, Enter makes a Bézier curve",
             ToolCatmullRom => "click data points, Enter makes a Catmull-Rom spline",
             ToolChapter => "click data points, Enter makes the chapter's C1 interpolant",
-            ToolBezierThrough => "click data points, Enter makes one Bézier curve through all of them",
+            ToolBezierThrough => {
+                "click data points, Enter makes one Bézier curve through all of them"
+            }
             ToolInterpolate => {
                 "click data points, Enter makes an interpolating cubic B-spline (parametrization in the inspector)"
             }

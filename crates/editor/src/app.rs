@@ -493,7 +493,9 @@ impl EditorApp {
             }
             ui.separator();
             ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t"))
-                .on_hover_text("the parameter of the constructions; Shift+click a curve to pick it");
+                .on_hover_text(
+                    "the parameter of the constructions; Shift+click a curve to pick it",
+                );
             let play = if self.animate { "Pause" } else { "Play" };
             if ui.button(play).on_hover_text("animate t (Space)").clicked() {
                 self.run(Action::Animate);

@@ -10,6 +10,7 @@
 //! -p casteljau-editor`).
 
 pub mod actions;
+pub mod analysis;
 pub mod app;
 pub mod camera;
 pub mod canvas;

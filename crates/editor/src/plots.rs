@@ -6,8 +6,9 @@
 
 use egui::{Align2, Color32, FontId, Pos2, Sense, Shape, Stroke, Vec2};
 
+use crate::analysis::frame_of;
 use crate::app::EditorApp;
-use crate::canvas::{SCAFFOLD, domain, frame_of};
+use crate::canvas::{SCAFFOLD, domain};
 use crate::scene::SceneObject;
 
 const SAMPLES: usize = 240;

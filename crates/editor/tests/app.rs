@@ -351,9 +351,17 @@ fn shift_click_on_the_curve_picks_the_parameter() {
         let (p0, p3) = (curve.points()[0], curve.points()[3]);
         let sx = (b.x - a.x) / (p3.x - p0.x) as f32;
         let sy = (b.y - a.y) / (p3.y - p0.y) as f32;
-        Pos2::new(a.x + (p.x - p0.x) as f32 * sx, a.y + (p.y - p0.y) as f32 * sy)
+        Pos2::new(
+            a.x + (p.x - p0.x) as f32 * sx,
+            a.y + (p.y - p0.y) as f32 * sy,
+        )
     };
-    click_with(&mut h, target, egui::PointerButton::Primary, Modifiers::SHIFT);
+    click_with(
+        &mut h,
+        target,
+        egui::PointerButton::Primary,
+        Modifiers::SHIFT,
+    );
     assert!((h.state().t - 0.8).abs() < 0.01, "t = {}", h.state().t);
 }
 
@@ -361,7 +369,8 @@ fn shift_click_on_the_curve_picks_the_parameter() {
 fn the_conic_tool_makes_a_rational_quadratic_after_three_clicks() {
     let mut h = harness();
     h.run();
-    h.state_mut().run(casteljau_editor::actions::Action::ToolConic);
+    h.state_mut()
+        .run(casteljau_editor::actions::Action::ToolConic);
     h.run();
     let n0 = h.state().scene.objects.len();
     let c = h.state().handle_screen_pos(2, 0).unwrap() + Vec2::new(200.0, 0.0);
@@ -383,7 +392,12 @@ fn f1_opens_the_help_that_names_the_tools_and_shortcuts() {
     h.run();
     h.key_press(Key::F1);
     h.run();
-    for text in ["Undo", "Insert knot at t", "Catmull-Rom pen", "Curvature comb"] {
+    for text in [
+        "Undo",
+        "Insert knot at t",
+        "Catmull-Rom pen",
+        "Curvature comb",
+    ] {
         assert!(
             h.query_by_label_contains(text).is_some(),
             "the help names {text}"

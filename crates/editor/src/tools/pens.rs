@@ -1,9 +1,12 @@
-//! The canvas tools that create curves from clicked points: a Bézier pen,
-//! the interpolating pens (Catmull-Rom, lecture Thm. 3.8; the chapter's
-//! C1 interpolant, chapter §6.12; cubic B-spline interpolation, lecture
-//! §4.6.2), least-squares fitting (lecture §4.6.3), and the conic, circle
-//! and arc tools (lecture §5.1). Building a curve is a pure function of the
-//! points and options, so it is tested without a UI.
+//! The pens: canvas tools that create curves from clicked points — a
+//! Bézier pen, the interpolating pens (Catmull-Rom, lecture Thm. 3.8; the
+//! chapter's C1 interpolant and single interpolating Bézier curve, chapter
+//! §6.12; cubic B-spline interpolation, lecture §4.6.2), least-squares
+//! fitting (lecture §4.6.3), and the conic, circle and arc tools (lecture
+//! §5.1) — with their panel and overlays (the placed points, a live
+//! preview, and the parameter ticks and residuals of the last fit).
+//! Building a curve is a pure function of the points and options, so it is
+//! tested without a UI.
 
 use casteljau::curve::bspline::{
     CubicEnds, Parametrization, fit_least_squares, interpolate_cubic, parametrize,
@@ -14,6 +17,12 @@ use casteljau::curve::interpolate::{
 use casteljau::glam::DVec2;
 use casteljau::{BezierCurve, Interval, KnotVector, NurbsCurve, RationalBezierCurve};
 
+use egui::{Align2, Color32, FontId, Key, Pos2, Rect, Shape, Stroke, Vec2};
+
+use super::Tool;
+use crate::app::EditorApp;
+use crate::canvas::{PEN, SNAP, dashed, eval2, samples};
+use crate::command::Command;
 use crate::scene::SceneObject;
 
 /// What a pen creates.
@@ -37,53 +46,6 @@ pub enum PenKind {
     Circle,
     /// A circular arc through three points.
     Arc,
-}
-
-/// The active canvas tool.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Tool {
-    /// Select and drag.
-    Select,
-    /// Place points for a new curve.
-    Pen(PenKind),
-}
-
-impl Tool {
-    /// The tool's name for the status bar.
-    pub fn name(self) -> &'static str {
-        match self {
-            Tool::Select => "select",
-            Tool::Pen(PenKind::Bezier) => "Bézier pen",
-            Tool::Pen(PenKind::CatmullRom) => "Catmull-Rom pen",
-            Tool::Pen(PenKind::Chapter) => "interpolating Bézier pen",
-            Tool::Pen(PenKind::BezierThrough) => "Bézier through points",
-            Tool::Pen(PenKind::Interpolate) => "B-spline interpolation",
-            Tool::Pen(PenKind::Fit) => "least-squares fit",
-            Tool::Pen(PenKind::Conic) => "conic",
-            Tool::Pen(PenKind::Circle) => "circle",
-            Tool::Pen(PenKind::Arc) => "arc",
-        }
-    }
-
-    /// How to use it.
-    pub fn hint(self) -> &'static str {
-        match self {
-            Tool::Select => "drag points, click to select",
-            Tool::Pen(PenKind::Conic) => "click P0, the tangent point P1 and P2",
-            Tool::Pen(PenKind::Circle) => "click the centre, then a point on the circle",
-            Tool::Pen(PenKind::Arc) => "click the start, a point on the arc, the end",
-            Tool::Pen(_) => "click to place points, Enter finishes, Esc cancels",
-        }
-    }
-
-    /// The number of points after which the tool finishes by itself.
-    pub fn points_needed(self) -> Option<usize> {
-        match self {
-            Tool::Pen(PenKind::Conic | PenKind::Arc) => Some(3),
-            Tool::Pen(PenKind::Circle) => Some(2),
-            _ => None,
-        }
-    }
 }
 
 /// Options of the pens.
@@ -333,6 +295,167 @@ pub fn residual(pts: &[DVec2], params: &[f64], f: impl Fn(f64) -> DVec2) -> (f64
     let max = d.iter().fold(0.0f64, |a, b| a.max(*b));
     let rms = (d.iter().map(|x| x * x).sum::<f64>() / d.len().max(1) as f64).sqrt();
     (max, rms)
+}
+
+impl EditorApp {
+    pub(crate) fn pen_input(
+        &mut self,
+        ui: &egui::Ui,
+        response: &egui::Response,
+        rect: Rect,
+        kind: PenKind,
+    ) {
+        if response.clicked()
+            && let Some(pos) = response.interact_pointer_pos()
+        {
+            let mut p = self.view.to_scene(rect, pos);
+            if self.overlays.snap {
+                p = (p / SNAP).round() * SNAP;
+            }
+            self.pen.push(p);
+            self.status = format!("{} point(s): {}", self.pen.len(), self.tool.hint());
+        }
+        if response.dragged() {
+            self.view.pan(response.drag_delta());
+        }
+        let done = self
+            .tool
+            .points_needed()
+            .is_some_and(|n| self.pen.len() >= n)
+            || (!ui.ctx().egui_wants_keyboard_input() && ui.input(|i| i.key_pressed(Key::Enter)));
+        if done {
+            self.finish_pen(kind);
+        }
+    }
+
+    /// Builds the pen's curve from the placed points and adds it.
+    pub fn finish_pen(&mut self, kind: PenKind) {
+        let pts = std::mem::take(&mut self.pen);
+        match build(kind, &pts, &self.pen_options) {
+            Ok(b) => {
+                self.execute(Command::AddObject(b.object));
+                let object = self.scene.objects.len() - 1;
+                self.selected = Some(object);
+                self.data_fit = b.params.map(|params| DataFit {
+                    object,
+                    points: pts,
+                    params,
+                });
+                self.status = b.note;
+            }
+            Err(e) => self.status = format!("refused: {e}"),
+        }
+    }
+
+    pub(crate) fn pen_panel(&mut self, ui: &mut egui::Ui, kind: PenKind) {
+        ui.heading(self.tool.name());
+        ui.label(self.tool.hint());
+        ui.label(format!("{} point(s) placed", self.pen.len()));
+        let o = &mut self.pen_options;
+        if matches!(
+            kind,
+            PenKind::CatmullRom | PenKind::Interpolate | PenKind::Fit
+        ) {
+            egui::ComboBox::from_label("parameters")
+                .selected_text(format!("{:?}", o.parametrization))
+                .show_ui(ui, |ui| {
+                    for p in [
+                        Parametrization::Uniform,
+                        Parametrization::Chordal,
+                        Parametrization::Centripetal,
+                    ] {
+                        ui.selectable_value(&mut o.parametrization, p, format!("{p:?}"));
+                    }
+                });
+        }
+        if kind == PenKind::Fit {
+            ui.add(egui::Slider::new(&mut o.fit_controls, 4..=30).text("control points"));
+        }
+        if kind == PenKind::Conic {
+            ui.add(
+                egui::Slider::new(&mut o.conic_weight, 0.05..=5.0)
+                    .logarithmic(true)
+                    .text("w1"),
+            );
+            let t = if o.conic_weight < 1.0 {
+                "ellipse"
+            } else if o.conic_weight > 1.0 {
+                "hyperbola"
+            } else {
+                "parabola"
+            };
+            ui.label(format!("type: {t}"));
+        }
+        ui.horizontal(|ui| {
+            if ui.button("Finish (Enter)").clicked() {
+                self.finish_pen(kind);
+            }
+            if ui.button("Cancel (Esc)").clicked() {
+                self.set_tool(Tool::Select);
+            }
+        });
+    }
+
+    pub(crate) fn draw_pen(&self, painter: &egui::Painter, rect: Rect, hover: Option<Pos2>) {
+        if self.pen.is_empty() {
+            return;
+        }
+        let mut pts: Vec<Pos2> = self
+            .pen
+            .iter()
+            .map(|p| self.view.to_screen(rect, *p))
+            .collect();
+        for p in &pts {
+            painter.circle_filled(*p, 4.0, PEN);
+        }
+        if let Some(h) = hover {
+            pts.push(h);
+        }
+        dashed(painter, &pts, Stroke::new(1.0, PEN));
+        if let Tool::Pen(kind) = self.tool
+            && let Ok(b) = build(kind, &self.pen, &self.pen_options)
+        {
+            let preview = samples(&b.object, self.view.scale);
+            painter.add(Shape::line(
+                preview
+                    .iter()
+                    .map(|p| self.view.to_screen(rect, *p))
+                    .collect(),
+                Stroke::new(1.5, PEN),
+            ));
+        }
+    }
+
+    /// The data of the last interpolation or fit: the points, the curve
+    /// point at each parameter (the tick), and the residual between them.
+    pub(crate) fn draw_data_fit(&self, painter: &egui::Painter, rect: Rect) {
+        let Some(fit) = &self.data_fit else { return };
+        let Some(o) = self.scene.objects.get(fit.object) else {
+            return;
+        };
+        let to = |p: DVec2| self.view.to_screen(rect, p);
+        for (p, u) in fit.points.iter().zip(&fit.params) {
+            let q = eval2(o, *u);
+            painter.line_segment(
+                [to(*p), to(q)],
+                Stroke::new(1.5, Color32::from_rgb(255, 80, 80)),
+            );
+            painter.rect_stroke(
+                Rect::from_center_size(to(*p), Vec2::splat(7.0)),
+                0.0,
+                Stroke::new(1.2, PEN),
+                egui::StrokeKind::Middle,
+            );
+            painter.circle_filled(to(q), 2.5, Color32::WHITE);
+            painter.text(
+                to(q) + Vec2::new(4.0, -4.0),
+                Align2::LEFT_BOTTOM,
+                format!("{u:.2}"),
+                FontId::proportional(9.0),
+                Color32::from_gray(160),
+            );
+        }
+    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,171 @@
+//! Differential geometry on screen (lecture §6.1): arc length and
+//! curvature in the inspector, the curvature comb, and the osculating
+//! circle with the Frenet frame at `t` or at the curve point under the
+//! cursor; also picking the parameter of the point nearest to the pointer.
+
+use casteljau::ParamCurveDeriv;
+use casteljau::curve::frame::{curvature_comb, planar_frame};
+use casteljau::glam::DVec2;
+use egui::{Align2, Color32, FontId, Rect, Shape, Stroke, Vec2};
+
+use crate::app::EditorApp;
+use crate::canvas::{SCAFFOLD, global_t};
+use crate::scene::SceneObject;
+
+const COMB: Color32 = Color32::from_rgb(200, 90, 200);
+
+/// Runs `f` on the object as a planar curve with derivatives.
+fn with_curve<R>(o: &SceneObject, f: impl Fn(&dyn Planar) -> R) -> Option<R> {
+    match o {
+        SceneObject::Bezier { curve, .. } => Some(f(curve)),
+        SceneObject::BezierSpline { spline, .. } => Some(f(spline)),
+        SceneObject::BSpline { curve, .. } => Some(f(curve)),
+        SceneObject::Nurbs { curve, .. } => Some(f(curve)),
+        SceneObject::SpaceCurve { .. } => None,
+    }
+}
+
+/// A planar curve with derivatives, as a trait object.
+pub(crate) trait Planar {
+    /// The planar Frenet frame at `u`.
+    fn frame(&self, u: f64) -> casteljau::Result<casteljau::curve::frame::PlanarFrame>;
+    /// The curvature comb.
+    fn comb(&self, n: usize, scale: f64) -> casteljau::Result<Vec<(DVec2, DVec2)>>;
+    /// The arc length over the domain.
+    fn length(&self) -> casteljau::Result<f64>;
+}
+
+impl<C: ParamCurveDeriv<Point = DVec2>> Planar for C {
+    fn frame(&self, u: f64) -> casteljau::Result<casteljau::curve::frame::PlanarFrame> {
+        planar_frame(self, u)
+    }
+    fn comb(&self, n: usize, scale: f64) -> casteljau::Result<Vec<(DVec2, DVec2)>> {
+        curvature_comb(self, n, scale)
+    }
+    fn length(&self) -> casteljau::Result<f64> {
+        let d = self.domain();
+        casteljau::curve::frame::arc_length(self, d.start(), d.end(), 1e-10)
+    }
+}
+
+/// The planar frame of an object at `u`.
+pub(crate) fn frame_of(
+    o: &SceneObject,
+    u: f64,
+) -> Option<casteljau::Result<casteljau::curve::frame::PlanarFrame>> {
+    with_curve(o, |c| c.frame(u))
+}
+
+/// The arc length of an object.
+pub(crate) fn length_of(o: &SceneObject) -> Option<casteljau::Result<f64>> {
+    if let SceneObject::SpaceCurve { curve, .. } = o {
+        let d = curve.domain();
+        return Some(casteljau::curve::frame::arc_length(
+            curve,
+            d.start(),
+            d.end(),
+            1e-10,
+        ));
+    }
+    with_curve(o, |c| c.length())
+}
+
+/// The parameter of the point of `o` nearest to `p`.
+pub(crate) fn nearest_param(o: &SceneObject, p: DVec2) -> Option<f64> {
+    let tol = 1e-10;
+    match o {
+        SceneObject::Bezier { curve, .. } => curve.nearest(p, tol).ok().map(|n| n.param),
+        SceneObject::BSpline { curve, .. } => curve.nearest(p, tol).ok().map(|n| n.param),
+        SceneObject::Nurbs { curve, .. } => curve.nearest(p, tol).ok().map(|n| n.param),
+        SceneObject::BezierSpline { spline, .. } => spline
+            .segments()
+            .iter()
+            .filter_map(|s| s.nearest(p, tol).ok())
+            .min_by(|a, b| a.distance.total_cmp(&b.distance))
+            .map(|n| n.param),
+        SceneObject::SpaceCurve { .. } => None,
+    }
+}
+
+impl EditorApp {
+    pub(crate) fn analysis_rows(&mut self, ui: &mut egui::Ui, o: &SceneObject) {
+        let u = crate::canvas::global_t(o, self.t);
+        // the arc length is integrated once per shape, not once per frame,
+        // and not during a drag
+        if self.gesture.is_none() && self.length_cache.as_ref().is_none_or(|(c, _)| c != o) {
+            let len = length_of(o).and_then(Result::ok);
+            self.length_cache = Some((o.clone(), len));
+        }
+        match &self.length_cache {
+            Some((c, Some(len))) if c == o => {
+                ui.label(format!("arc length {len:.6}"));
+            }
+            Some((c, None)) if c == o => {
+                ui.label("arc length: not defined");
+            }
+            _ => {
+                ui.label("arc length: after the drag");
+            }
+        }
+        match frame_of(o, u) {
+            Some(Ok(f)) => {
+                ui.label(format!("at t: κ = {:.5}", f.curvature));
+            }
+            Some(Err(e)) => {
+                ui.label(format!("at t: {e}"));
+            }
+            None => {}
+        }
+    }
+
+    pub(crate) fn draw_comb(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
+        let scale = 1.5;
+        let Some(Ok(teeth)) = with_curve(o, |c| c.comb(121, scale)) else {
+            return;
+        };
+        let to = |p: DVec2| self.view.to_screen(rect, p);
+        for (p, tip) in &teeth {
+            painter.line_segment([to(*p), to(*tip)], Stroke::new(1.0, COMB));
+        }
+        painter.add(Shape::line(
+            teeth.iter().map(|(_, t)| to(*t)).collect(),
+            Stroke::new(1.2, COMB),
+        ));
+    }
+
+    pub(crate) fn draw_osculating(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
+        let u = global_t(o, self.t);
+        let Some(Ok(f)) = frame_of(o, u) else { return };
+        let to = |p: DVec2| self.view.to_screen(rect, p);
+        let unit = 1.5;
+        painter.arrow(
+            to(f.point),
+            to(f.point + f.tangent * unit) - to(f.point),
+            Stroke::new(2.0, SCAFFOLD[0]),
+        );
+        painter.arrow(
+            to(f.point),
+            to(f.point + f.normal * unit) - to(f.point),
+            Stroke::new(2.0, SCAFFOLD[1]),
+        );
+        let label = match f.osculating_circle() {
+            Some((m, r)) => {
+                painter.circle_stroke(
+                    to(m),
+                    (r * self.view.scale) as f32,
+                    Stroke::new(1.2, Color32::from_rgb(220, 200, 90)),
+                );
+                painter.circle_filled(to(m), 2.5, Color32::from_rgb(220, 200, 90));
+                format!("κ = {:.4}, ρ = {:.4}", f.curvature, r)
+            }
+            None => "κ = 0 (inflection)".into(),
+        };
+        painter.text(
+            to(f.point) + Vec2::new(10.0, 10.0),
+            Align2::LEFT_TOP,
+            label,
+            FontId::proportional(12.0),
+            Color32::WHITE,
+        );
+    }
+}

@@ -1,0 +1,235 @@
+//! Bézier curves and splines: the inspector panel (points, elevation and
+//! reduction, subdivision, tension, blossom mode; the join inspector of
+//! splines) and the overlays: the de Casteljau construction at `t`
+//! (lecture §3.1, Alg. 3.1), blossom mode (lecture §2.4, Thm. 2.6: level
+//! `j` evaluated at `t_j`), the tension preview (chapter §6.11) and the
+//! construction lines of the selected join (lecture §3.3.3).
+
+use casteljau::glam::DVec2;
+use casteljau::poly::blossom_bezier;
+use casteljau::{BezierCurve, BezierSpline};
+use egui::{Align2, Color32, FontId, Pos2, Rect, Stroke, Vec2};
+
+use crate::actions::Action;
+use crate::app::EditorApp;
+use crate::canvas::dashed;
+use crate::command::Command;
+use crate::inspector::{Edits, action_button, point_editors};
+use crate::scene::SceneObject;
+
+impl EditorApp {
+    /// The inspector of a Bézier curve.
+    pub(crate) fn bezier_panel(
+        &mut self,
+        ui: &mut egui::Ui,
+        i: usize,
+        curve: &BezierCurve<DVec2>,
+        e: &mut Edits,
+    ) {
+        ui.label(format!("Bézier curve of degree {}", curve.degree()));
+        point_editors(ui, i, curve.points(), &mut e.cmds);
+        ui.horizontal_wrapped(|ui| {
+            for a in [
+                Action::ElevateDegree,
+                Action::ReduceDegree,
+                Action::SplitAtT,
+                Action::DeletePoint,
+            ] {
+                action_button(ui, a, e);
+            }
+            if ui
+                .button("Add point")
+                .on_hover_text("append a control point after the last")
+                .clicked()
+            {
+                let p = curve.points();
+                let at = p[p.len() - 1] + (p[p.len() - 1] - p[p.len() - 2]) * 0.5;
+                e.cmds.push(Command::InsertPoint {
+                    object: i,
+                    index: p.len(),
+                    at,
+                });
+            }
+        });
+        ui.checkbox(
+            &mut self.overlays.blossom,
+            "Blossom mode (arguments in the toolbar)",
+        );
+        if curve.degree() == 3 {
+            ui.horizontal(|ui| {
+                let l = ui.label("tension s");
+                ui.add(egui::Slider::new(&mut self.tension, 0.0..=6.0))
+                    .labelled_by(l.id)
+                    .on_hover_text(
+                        "chapter §6.11: end tangents s(P1 − P0), s(P3 − P2); 3 is the curve itself",
+                    );
+            });
+            if self.tension != 3.0 && ui.button("Apply tension").clicked() {
+                let p = curve.points();
+                match BezierCurve::cubic_with_tension(p[0], p[1], p[2], p[3], self.tension) {
+                    Ok(c) => e.cmds.push(Command::Replace {
+                        object: i,
+                        with: Box::new(SceneObject::Bezier {
+                            name: String::new(),
+                            curve: c,
+                        }),
+                    }),
+                    Err(err) => self.status = format!("refused: {err}"),
+                }
+                self.tension = 3.0;
+            }
+        }
+    }
+
+    /// The inspector of a Bézier spline, with the join inspector.
+    pub(crate) fn spline_panel(
+        &mut self,
+        ui: &mut egui::Ui,
+        i: usize,
+        spline: &BezierSpline<DVec2>,
+        object: &SceneObject,
+        e: &mut Edits,
+    ) {
+        ui.label(format!("Bézier spline of {} segments", spline.len()));
+        let pts = crate::canvas::handles(object);
+        point_editors(ui, i, &pts, &mut e.cmds);
+        if spline.len() < 2 {
+            return;
+        }
+        ui.separator();
+        ui.strong("Join inspector");
+        let max = spline.len() - 2;
+        ui.add(egui::Slider::new(&mut self.selected_join, 0..=max).text("join"));
+        self.selected_join = self.selected_join.min(max);
+        let text = match spline.continuity(self.selected_join, 1e-9) {
+            Ok(Some(k)) => format!("C{k}"),
+            Ok(None) => "not even C0".into(),
+            Err(err) => err.to_string(),
+        };
+        let g = match spline.geometric_continuity(self.selected_join, 1e-9) {
+            Ok(Some(c)) => format!("{c:?}"),
+            Ok(None) => "no geometric continuity".into(),
+            Err(err) => err.to_string(),
+        };
+        ui.label(format!("parametric: {text}"));
+        ui.label(format!("geometric: {g}"));
+        ui.horizontal(|ui| {
+            let l = ui.label("β1, β2");
+            ui.add(egui::DragValue::new(&mut self.beta.0).speed(0.01))
+                .labelled_by(l.id);
+            ui.add(egui::DragValue::new(&mut self.beta.1).speed(0.01))
+                .labelled_by(l.id);
+        });
+        ui.horizontal_wrapped(|ui| {
+            for a in [
+                Action::MakeC1,
+                Action::MakeC2,
+                Action::MakeG1,
+                Action::MakeG2,
+            ] {
+                action_button(ui, a, e);
+            }
+        });
+    }
+
+    /// The de Casteljau scheme at `t` (lecture Alg. 3.1), level by level.
+    pub(crate) fn draw_construction(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
+        let SceneObject::Bezier { curve, .. } = o else {
+            return;
+        };
+        if let Ok(s) = curve.de_casteljau(curve.interval().global(self.t)) {
+            let levels: Vec<Vec<DVec2>> =
+                (1..=curve.degree()).map(|j| s.level(j).to_vec()).collect();
+            self.draw_levels(painter, rect, &levels);
+        }
+    }
+
+    /// Blossom mode: level `j` of the scheme is `b[t_1, …, t_j, a^{n−j−i}, b^i]`,
+    /// the de Casteljau step at the `j`-th argument (lecture §2.4, Thm. 2.6).
+    pub(crate) fn draw_blossom(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
+        let SceneObject::Bezier { curve, .. } = o else {
+            return;
+        };
+        let n = curve.degree();
+        let d = curve.interval();
+        let args: Vec<f64> = (0..n)
+            .map(|j| d.global(*self.blossom_args.get(j).unwrap_or(&self.t)))
+            .collect();
+        let mut levels = Vec::new();
+        for j in 1..=n {
+            let level: Option<Vec<DVec2>> = (0..=n - j)
+                .map(|i| {
+                    let mut a = args[..j].to_vec();
+                    a.extend(std::iter::repeat_n(d.start(), n - j - i));
+                    a.extend(std::iter::repeat_n(d.end(), i));
+                    blossom_bezier(curve.points(), d, &a).ok()
+                })
+                .collect();
+            match level {
+                Some(l) => levels.push(l),
+                None => return,
+            }
+        }
+        self.draw_levels(painter, rect, &levels);
+        if let Some(p) = levels.last().and_then(|l| l.first()) {
+            let label: Vec<String> = args.iter().map(|a| format!("{a:.2}")).collect();
+            painter.text(
+                self.view.to_screen(rect, *p) + Vec2::new(8.0, 8.0),
+                Align2::LEFT_TOP,
+                format!("b[{}]", label.join(", ")),
+                FontId::proportional(12.0),
+                Color32::WHITE,
+            );
+        }
+    }
+
+    /// The cubic with the inspector's tension `s` (chapter §6.11), dashed,
+    /// while it differs from the curve (`s = 3` is the curve itself).
+    pub(crate) fn draw_tension(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
+        let SceneObject::Bezier { curve, .. } = o else {
+            return;
+        };
+        if curve.degree() != 3 || self.tension == 3.0 {
+            return;
+        }
+        let p = curve.points();
+        let Ok(c) = BezierCurve::cubic_with_tension(p[0], p[1], p[2], p[3], self.tension) else {
+            return;
+        };
+        let pts: Vec<Pos2> = (0..=64)
+            .map(|k| self.view.to_screen(rect, c.eval(f64::from(k) / 64.0)))
+            .collect();
+        dashed(
+            painter,
+            &pts,
+            Stroke::new(1.5, Color32::from_rgb(240, 200, 120)),
+        );
+    }
+
+    /// The construction lines of the selected join of a Bézier spline: the
+    /// last leg before and the first after it (collinear for G1, in the
+    /// ratio of the intervals for C1).
+    pub(crate) fn draw_join(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
+        let SceneObject::BezierSpline { spline, .. } = o else {
+            return;
+        };
+        let Some(a) = spline.segments().get(self.selected_join) else {
+            return;
+        };
+        let Some(b) = spline.segments().get(self.selected_join + 1) else {
+            return;
+        };
+        let to = |p: DVec2| self.view.to_screen(rect, p);
+        let (pa, pb) = (a.points(), b.points());
+        let (l, m, r) = (pa[pa.len() - 2], pa[pa.len() - 1], pb[1]);
+        painter.line_segment(
+            [to(l), to(r)],
+            Stroke::new(1.0, Color32::from_rgb(230, 200, 90)),
+        );
+        painter.circle_stroke(
+            to(m),
+            7.0,
+            Stroke::new(1.5, Color32::from_rgb(230, 200, 90)),
+        );
+    }
+}
