@@ -133,8 +133,15 @@ impl EditorApp {
         ));
     }
 
+    /// The Frenet frame and osculating circle at the curve point under the
+    /// cursor (within 24 points of the curve), else at `t`.
     pub(crate) fn draw_osculating(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let u = global_t(o, self.t);
+        let at_cursor = self.hover_scene.and_then(|p| {
+            let u = nearest_param(o, p)?;
+            let q = crate::canvas::eval2(o, u);
+            ((q - p).length() * self.view.scale < 24.0).then_some(u)
+        });
+        let u = at_cursor.unwrap_or_else(|| global_t(o, self.t));
         let Some(Ok(f)) = frame_of(o, u) else { return };
         let to = |p: DVec2| self.view.to_screen(rect, p);
         let unit = 1.5;

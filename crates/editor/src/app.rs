@@ -45,6 +45,8 @@ pub(crate) enum Grab {
 pub(crate) struct Gesture {
     pub(crate) grab: Grab,
     pub(crate) before: Scene,
+    /// The last refusal during the gesture (the edit stopped there).
+    pub(crate) refused: Option<String>,
 }
 
 /// What the canvas shows besides the curves.
@@ -117,6 +119,8 @@ pub struct EditorApp {
     pub(crate) hover_basis: Option<usize>,
     /// The arc length of the last inspected object shape.
     pub(crate) length_cache: Option<(crate::scene::SceneObject, Option<f64>)>,
+    /// The scene point under the pointer on the canvas.
+    pub(crate) hover_scene: Option<casteljau::glam::DVec2>,
     /// The tolerance of knot removal.
     pub knot_tolerance: f64,
     /// Show Boehm's insertion of a knot at `t` on the canvas.
@@ -177,6 +181,7 @@ impl EditorApp {
             ghost: None,
             hover_basis: None,
             knot_tolerance: 1e-6,
+            hover_scene: None,
             length_cache: None,
             boehm_preview: false,
             show_frame_time: true,
@@ -274,6 +279,7 @@ impl EditorApp {
         self.gesture = Some(Gesture {
             grab,
             before: self.scene.clone(),
+            refused: None,
         });
     }
 
@@ -281,17 +287,28 @@ impl EditorApp {
     pub(crate) fn preview(&mut self, cmd: &Command) {
         match crate::command::apply(&self.scene, cmd) {
             Ok(s) => self.scene = s,
-            Err(e) => self.status = format!("refused: {e}"),
+            Err(e) => {
+                self.status = format!("refused: {e}");
+                if let Some(g) = self.gesture.as_mut() {
+                    g.refused = Some(e.to_string());
+                }
+            }
         }
     }
 
     /// Ends the gesture: one undo step if the scene changed.
     pub(crate) fn finish(&mut self, what: &str) {
-        if let Some(g) = self.gesture.take()
-            && g.before != self.scene
-        {
-            self.history.record(g.before);
-            self.status = what.to_owned();
+        if let Some(g) = self.gesture.take() {
+            let changed = g.before != self.scene;
+            if changed {
+                self.history.record(g.before);
+            }
+            self.status = match (changed, g.refused) {
+                (true, None) => what.to_owned(),
+                (true, Some(r)) => format!("{what}, as far as allowed (refused beyond: {r})"),
+                (false, Some(r)) => format!("refused: {r}"),
+                (false, None) => return,
+            };
         }
     }
 

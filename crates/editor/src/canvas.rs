@@ -134,6 +134,7 @@ impl EditorApp {
         }
 
         let hover = response.hover_pos().and_then(|p| self.pick(p));
+        self.hover_scene = response.hover_pos().map(|p| self.view.to_scene(rect, p));
         if let Some((o, k)) = self.ghost.clone()
             && self.selected == Some(o)
         {

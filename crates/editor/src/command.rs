@@ -722,4 +722,99 @@ mod tests {
         );
         assert!(!h.can_undo());
     }
+
+    #[test]
+    fn degree_joins_refinement_and_replacement() {
+        let mut h = History::default();
+        let mut s = scene();
+        // a B-spline rebuilt on its points with another degree
+        h.execute(
+            &mut s,
+            &Command::SetDegree {
+                object: 1,
+                degree: 2,
+            },
+        )
+        .unwrap();
+        let SceneObject::BSpline { curve, .. } = &s.objects[1] else {
+            unreachable!()
+        };
+        assert_eq!((curve.degree(), curve.points().len()), (2, 6));
+        // midpoint refinement keeps the curve and doubles the spans
+        let before = curve.clone();
+        h.execute(&mut s, &Command::RefineMidpoints { object: 1 })
+            .unwrap();
+        let SceneObject::BSpline { curve, .. } = &s.objects[1] else {
+            unreachable!()
+        };
+        assert_eq!(
+            curve.knots().distinct().len() - 1,
+            2 * (before.knots().distinct().len() - 1)
+        );
+        for k in 0..=30 {
+            let u = before.domain().global(f64::from(k) / 30.0);
+            assert!((curve.eval(u) - before.eval(u)).length() < 1e-12);
+        }
+        // split the cubic, then make its join C2 and G1
+        h.execute(&mut s, &Command::Subdivide { object: 0, at: 0.3 })
+            .unwrap();
+        h.execute(
+            &mut s,
+            &Command::MovePoint {
+                object: 0,
+                index: 4,
+                to: DVec2::new(2.5, 3.0),
+            },
+        )
+        .unwrap();
+        for kind in [JoinKind::C2, JoinKind::G1 { beta1: 2.0 }] {
+            h.execute(
+                &mut s,
+                &Command::MakeJoin {
+                    object: 0,
+                    join: 0,
+                    kind,
+                },
+            )
+            .unwrap();
+        }
+        let SceneObject::BezierSpline { spline, .. } = &s.objects[0] else {
+            unreachable!()
+        };
+        assert!(spline.geometric_continuity(0, 1e-9).unwrap().is_some());
+        // joins out of range, and on objects without joins
+        for bad in [
+            Command::MakeJoin {
+                object: 0,
+                join: 1,
+                kind: JoinKind::C1,
+            },
+            Command::MakeJoin {
+                object: 2,
+                join: 0,
+                kind: JoinKind::C1,
+            },
+            Command::SetDegree {
+                object: 1,
+                degree: 0,
+            },
+            Command::RefineMidpoints { object: 0 },
+        ] {
+            let kept = s.clone();
+            assert!(h.execute(&mut s, &bad).is_err(), "{bad:?}");
+            assert_eq!(s, kept);
+        }
+        // a replacement keeps the name
+        let with = Box::new(SceneObject::Nurbs {
+            name: "other".into(),
+            curve: NurbsCurve::circle(DVec2::ZERO, 2.0).unwrap(),
+        });
+        h.execute(&mut s, &Command::Replace { object: 2, with })
+            .unwrap();
+        assert_eq!(s.objects[2].name(), "circle");
+        assert!(h.undo(&mut s));
+        assert!(
+            matches!(&s.objects[2], SceneObject::Nurbs { curve, .. } if (curve.eval(curve.domain().start()).length() - 1.0).abs() < 1e-12)
+        );
+    }
 }

@@ -404,3 +404,33 @@ fn f1_opens_the_help_that_names_the_tools_and_shortcuts() {
         );
     }
 }
+
+#[test]
+fn a_knot_dragged_past_its_neighbour_stops_there_and_says_why() {
+    let mut h = harness();
+    h.run();
+    h.state_mut().selected = Some(1);
+    h.run();
+    let knots = |app: &EditorApp| match &app.scene.objects[1] {
+        SceneObject::BSpline { curve, .. } => curve.knots().knots().to_vec(),
+        _ => Vec::new(),
+    };
+    let before = knots(h.state());
+    assert_eq!(before[4..7], [1.0, 2.0, 3.0]);
+    let from = h.state().ruler_screen_pos(1.0).unwrap();
+    let past = h.state().ruler_screen_pos(3.5).unwrap();
+    drag(&mut h, from, past, Modifiers::NONE);
+    let after = knots(h.state());
+    assert!(after.windows(2).all(|w| w[0] <= w[1]), "{after:?}");
+    assert!(after[4] > 1.0 && after[4] <= 2.0, "{after:?}");
+    assert_eq!(after[5..], before[5..]);
+    assert!(
+        h.state().status.contains("neighbours"),
+        "{}",
+        h.state().status
+    );
+    // one undo step restores the knot
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    assert_eq!(knots(h.state()), before);
+}

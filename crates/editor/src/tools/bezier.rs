@@ -38,15 +38,23 @@ impl EditorApp {
                 action_button(ui, a, e);
             }
             if ui
-                .button("Add point")
-                .on_hover_text("append a control point after the last")
+                .button("Insert point")
+                .on_hover_text(
+                    "insert a control point before the selected one (halfway), or append one",
+                )
                 .clicked()
             {
                 let p = curve.points();
-                let at = p[p.len() - 1] + (p[p.len() - 1] - p[p.len() - 2]) * 0.5;
+                let (index, at) = match self.selected_point {
+                    Some(k) if k > 0 && k < p.len() => (k, (p[k - 1] + p[k]) * 0.5),
+                    _ => (
+                        p.len(),
+                        p[p.len() - 1] + (p[p.len() - 1] - p[p.len() - 2]) * 0.5,
+                    ),
+                };
                 e.cmds.push(Command::InsertPoint {
                     object: i,
-                    index: p.len(),
+                    index,
                     at,
                 });
             }
