@@ -84,6 +84,62 @@ const s1 = await stats(after, before);
 console.log(`pixels changed by the drag: ${s1.changed}`);
 if (s1.changed < 200) await fail('the drag did not change the picture');
 
+// Save downloads the scene as JSON (Ctrl+S, focus on the canvas).
+// (the click gives the canvas the keyboard; a slow machine may miss the
+// first key press after it, so it is tried three times)
+let download;
+for (let attempt = 1; attempt <= 3 && !download; attempt++) {
+  await page.mouse.click(x1 + 200, y1 + 150);
+  await page.waitForTimeout(300);
+  const downloadEvent = page.waitForEvent('download', { timeout: 5000 });
+  await page.keyboard.press('Control+s');
+  download = await downloadEvent.catch(() => undefined);
+}
+if (!download) await fail('no download after Ctrl+S; status bar: ' + await page.evaluate(() => window.casteljau.status()));
+const saved = JSON.parse(await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString()));
+if (saved.format !== 'casteljau-scene' || saved.scene.objects.length !== 4) await fail('the download is not the scene');
+console.log(`Save downloaded ${download.suggestedFilename()} with ${saved.scene.objects.length} objects`);
+
+// The scene survives a reload (local storage).
+const kept = await page.evaluate(() => window.casteljau.scene_json());
+await page.reload();
+await page.waitForFunction(() => window.casteljauReady === true, null, { timeout: 90000 });
+await page.waitForFunction(() => window.casteljau.handle_screen_pos(0, 1) !== undefined, null, { timeout: 30000 });
+if (await page.evaluate(() => window.casteljau.scene_json()) !== kept) await fail('the scene was not restored after a reload');
+console.log('the scene was restored from local storage after a reload');
+
+// File > Open asks for a file (a click: browsers open pickers on a user's
+// gesture, and Ctrl+O is the browser's own): a foreign file is refused, a
+// scene file replaces the scene.
+const clickLabel = async (label) => {
+  await page.waitForFunction((l) => window.casteljau.menu_item_pos(l) !== undefined, label, { timeout: 5000 })
+    .catch(() => fail(`no menu entry "${label}"`));
+  const [mx, my] = await page.evaluate((l) => Array.from(window.casteljau.menu_item_pos(l)), label);
+  await page.mouse.click(mx, my);
+  await page.waitForTimeout(150);
+};
+const upload = async (name, text) => {
+  const chooserEvent = page.waitForEvent('filechooser', { timeout: 10000 });
+  await clickLabel('File');
+  await clickLabel('Open');
+  let chooser;
+  try {
+    chooser = await chooserEvent;
+  } catch (e) {
+    await fail('no file chooser after Ctrl+O; status bar: ' + await page.evaluate(() => window.casteljau.status()));
+  }
+  await chooser.setFiles({ name, mimeType: 'application/json', buffer: Buffer.from(text) });
+  await page.waitForTimeout(500);
+  await page.mouse.move(10, 10);
+  await page.waitForTimeout(200);
+  return page.evaluate(() => window.casteljau.scene_json());
+};
+if (await upload('foreign.json', '{"format": "something else"}') !== kept) await fail('a foreign file replaced the scene');
+saved.scene.objects = saved.scene.objects.slice(0, 2);
+const opened = JSON.parse(await upload('two.json', JSON.stringify(saved)));
+if (opened.scene.objects.length !== 2) await fail('the uploaded scene was not opened');
+console.log('Open refused a foreign file and opened a scene file');
+
 // Frame time while dragging a point of a 1,000-control-point B-spline.
 await page.evaluate(() => window.casteljau.open_benchmark_scene(1000));
 await page.waitForTimeout(500);

@@ -194,6 +194,8 @@ impl Action {
         use Action::*;
         match self {
             Save => ctrl(Key::S),
+            // browsers keep Ctrl+O, and open file pickers only on a click
+            Open if cfg!(target_arch = "wasm32") => None,
             Open => ctrl(Key::O),
             Undo => ctrl(Key::Z),
             Redo => ctrl(Key::Y),

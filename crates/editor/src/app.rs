@@ -28,6 +28,15 @@ pub enum WebRequest {
     Upload,
 }
 
+/// A menu of the menu bar, or an entry of an open menu.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MenuItem {
+    /// The menu's button.
+    Menu(Group),
+    /// An action's entry.
+    Action(Action),
+}
+
 /// What a drag on the 2D canvas moves.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) enum Grab {
@@ -140,6 +149,7 @@ pub struct EditorApp {
     pub status: String,
     pub(crate) path: String,
     pub(crate) palette: Option<String>,
+    pub(crate) menu_rects: Vec<(MenuItem, Rect)>,
     /// The join of a Bézier spline the join inspector works on.
     pub selected_join: usize,
     /// The shape parameters β1, β2 of G1 / G2 joins.
@@ -193,6 +203,7 @@ impl EditorApp {
             status: "Drag a control point; Ctrl+P opens the command palette, F1 the help.".into(),
             path: "scene.json".into(),
             palette: None,
+            menu_rects: Vec::new(),
             selected_join: 0,
             beta: (1.0, 0.0),
             pen: Vec::new(),
@@ -260,6 +271,15 @@ impl EditorApp {
     /// The CPU time of drawing the editor, ms, smoothed over the last frames.
     pub fn frame_time_ms(&self) -> f32 {
         self.frame_ms
+    }
+
+    /// Where a menu or an open menu's entry was drawn in the last frame
+    /// (for scripts and tests that click through the menus).
+    pub fn menu_item_rect(&self, item: MenuItem) -> Option<Rect> {
+        self.menu_rects
+            .iter()
+            .find(|(i, _)| *i == item)
+            .map(|(_, r)| *r)
     }
 
     /// Sets the scene file of Save and Open.
@@ -483,9 +503,10 @@ impl EditorApp {
     }
 
     fn menu_bar(&mut self, ui: &mut egui::Ui) {
+        self.menu_rects.clear();
         ui.horizontal(|ui| {
             for group in Group::ALL {
-                ui.menu_button(group.name(), |ui| {
+                let menu = ui.menu_button(group.name(), |ui| {
                     if group == Group::File {
                         ui.label("Scene file:");
                         ui.text_edit_singleline(&mut self.path);
@@ -495,18 +516,20 @@ impl EditorApp {
                         if let Some(s) = a.shortcut() {
                             label = format!("{label}    {}", ui.ctx().format_shortcut(&s));
                         }
-                        let clicked = match a.state(self) {
+                        let response = match a.state(self) {
                             Some(mut on) => ui.checkbox(&mut on, label),
                             None => ui.button(label),
                         }
-                        .on_hover_text(a.help())
-                        .clicked();
-                        if clicked {
+                        .on_hover_text(a.help());
+                        self.menu_rects.push((MenuItem::Action(*a), response.rect));
+                        if response.clicked() {
                             self.run(*a);
                             ui.close();
                         }
                     }
                 });
+                self.menu_rects
+                    .push((MenuItem::Menu(group), menu.response.rect));
             }
             ui.separator();
             ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t"))

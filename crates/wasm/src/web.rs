@@ -8,10 +8,25 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use casteljau_editor::app::WebRequest;
+use casteljau_editor::actions::{Action, Group};
+use casteljau_editor::app::{MenuItem, WebRequest};
 use casteljau_editor::{EditorApp, Scene};
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::*;
+
+/// The menus and the entries of an open menu, by label, where they were drawn.
+fn menu_items(app: &EditorApp) -> Vec<(String, [f32; 4])> {
+    let rect = |r: egui::Rect| [r.min.x, r.min.y, r.max.x, r.max.y];
+    let menus = Group::ALL.into_iter().filter_map(|g| {
+        app.menu_item_rect(MenuItem::Menu(g))
+            .map(|r| (g.name().to_owned(), rect(r)))
+    });
+    let entries = Action::ALL.into_iter().filter_map(|a| {
+        app.menu_item_rect(MenuItem::Action(a))
+            .map(|r| (a.label().to_owned(), rect(r)))
+    });
+    menus.chain(entries).collect()
+}
 
 /// The local-storage key of the scene.
 const STORAGE_KEY: &str = "casteljau-scene";
@@ -25,6 +40,10 @@ struct Bridge {
     scene: String,
     /// CPU time of the last frames, ms (smoothed).
     frame_ms: f32,
+    /// The status bar's message.
+    status: String,
+    /// The menus and the entries of an open menu: label and rectangle.
+    menu: Vec<(String, [f32; 4])>,
     /// A scene to open at the next frame (an upload or a script).
     incoming: Option<(String, String)>,
     /// The editor's context, to ask for a frame when a script sends a scene.
@@ -80,6 +99,15 @@ fn upload(ctx: egui::Context) -> Result<(), JsValue> {
         });
     });
     input.set_onchange(Some(on_change.unchecked_ref()));
+    // a file input in the document (hidden): every browser opens its picker
+    input.style().set_property("display", "none")?;
+    if let Some(body) = doc.body() {
+        if let Some(old) = doc.get_element_by_id("casteljau-upload") {
+            old.remove();
+        }
+        input.set_id("casteljau-upload");
+        body.append_child(&input)?;
+    }
     input.click();
     Ok(())
 }
@@ -150,6 +178,8 @@ impl eframe::App for WebApp {
             .collect();
         b.scene = scene;
         b.frame_ms = self.app.frame_time_ms();
+        b.status.clone_from(&self.app.status);
+        b.menu = menu_items(&self.app);
         if b.ctx.is_none() {
             b.ctx = Some(ui.ctx().clone());
         }
@@ -238,6 +268,24 @@ fn send(incoming: (String, String)) {
 pub fn open_benchmark_scene(n: usize) {
     let scene = casteljau_editor::gallery::benchmark(n);
     send(("benchmark".into(), scene.to_json()));
+}
+
+/// The centre (CSS pixels) of the menu or open menu entry labelled
+/// `label` after the last frame, as `[x, y]`, or nothing.
+#[wasm_bindgen]
+pub fn menu_item_pos(label: &str) -> Option<Vec<f32>> {
+    bridge()
+        .borrow()
+        .menu
+        .iter()
+        .find(|(l, _)| l == label)
+        .map(|(_, r)| vec![(r[0] + r[2]) * 0.5, (r[1] + r[3]) * 0.5])
+}
+
+/// The status bar's message after the last frame.
+#[wasm_bindgen]
+pub fn status() -> String {
+    bridge().borrow().status.clone()
 }
 
 /// The CPU time of a frame, ms (smoothed over the last frames).
