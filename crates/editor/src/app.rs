@@ -134,6 +134,8 @@ pub struct EditorApp {
     pub knot_tolerance: f64,
     /// Show Boehm's insertion of a knot at `t` on the canvas.
     pub boehm_preview: bool,
+    /// The step of Boehm's insertion shown (0: all of them).
+    pub boehm_step: usize,
     /// The data of the last interpolation or fit (ticks and residuals).
     pub data_fit: Option<crate::tools::DataFit>,
     /// A browser file operation for the web shell to carry out.
@@ -194,6 +196,7 @@ impl EditorApp {
             hover_scene: None,
             length_cache: None,
             boehm_preview: false,
+            boehm_step: 0,
             show_frame_time: true,
             animate: false,
             animate_dir: 1.0,

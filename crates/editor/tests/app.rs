@@ -434,3 +434,36 @@ fn a_knot_dragged_past_its_neighbour_stops_there_and_says_why() {
     h.run();
     assert_eq!(knots(h.state()), before);
 }
+
+#[test]
+fn every_overlay_draws_on_every_gallery_curve() {
+    let mut h = harness();
+    h.run();
+    {
+        let app = h.state_mut();
+        let o = &mut app.overlays;
+        (o.hull, o.local_hull, o.bezier_points, o.comb, o.osculating) =
+            (true, true, true, true, true);
+        app.boehm_preview = true;
+        app.viewport.tube = true;
+    }
+    for object in 0..4 {
+        for step in [0, 1, 2] {
+            h.state_mut().selected = Some(object);
+            h.state_mut().boehm_step = step;
+            h.run();
+        }
+        h.state_mut().overlays.blossom = true;
+        h.run();
+        h.state_mut().overlays.blossom = false;
+    }
+    // the help and the palette open over all of it
+    h.key_press(Key::F1);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::P);
+    h.run();
+    assert!(
+        h.state().status.starts_with("Drag a control point"),
+        "{}",
+        h.state().status
+    );
+}

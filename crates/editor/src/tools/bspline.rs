@@ -120,7 +120,7 @@ impl EditorApp {
     }
 
     /// The de Boor coefficients at `t` and the Boehm ratios of inserting t.
-    fn de_boor_rows(&self, ui: &mut egui::Ui, curve: &BSplineCurve<DVec2>) {
+    fn de_boor_rows(&mut self, ui: &mut egui::Ui, curve: &BSplineCurve<DVec2>) {
         let u = curve.domain().global(self.t);
         if let Ok(s) = curve.de_boor(u) {
             ui.label(format!("de Boor at u = {u:.3} (span {})", s.span()));
@@ -132,6 +132,21 @@ impl EditorApp {
         if self.boehm_preview
             && let Ok(b) = curve.boehm(u)
         {
+            let n = b.alphas.len();
+            ui.horizontal(|ui| {
+                let l = ui.label("Boehm step");
+                ui.add(
+                    egui::Slider::new(&mut self.boehm_step, 0..=n).custom_formatter(move |v, _| {
+                        if v == 0.0 || v as usize >= n {
+                            "all".into()
+                        } else {
+                            format!("{v} of {n}")
+                        }
+                    }),
+                )
+                .labelled_by(l.id)
+                .on_hover_text("one new point per step: new d_i = (1 − α_i) d_{i−1} + α_i d_i");
+            });
             let a: Vec<String> = b.alphas.iter().map(|x| format!("{x:.3}")).collect();
             ui.monospace(format!("Boehm ratios from d{}: {}", b.first, a.join(" ")));
         }
@@ -197,13 +212,21 @@ impl EditorApp {
             return;
         };
         let to = |p: DVec2| self.view.to_screen(rect, p);
-        let new = b.curve.points();
-        let moved: Vec<Pos2> = new.iter().map(|p| to(*p)).collect();
-        dashed(painter, &moved, Stroke::new(1.2, PEN));
-        for (k, a) in b.alphas.iter().enumerate() {
+        let (old, new) = (curve.points(), b.curve.points());
+        let steps = b.alphas.len();
+        let shown = if self.boehm_step == 0 {
+            steps
+        } else {
+            self.boehm_step.min(steps)
+        };
+        for (k, a) in b.alphas.iter().enumerate().take(shown) {
             let i = b.first + k;
+            // step k: the new point d̄_i cuts the leg d_{i−1} d_i at α_i
+            let current = k + 1 == shown && shown < steps;
+            let leg = Stroke::new(if current { 3.0 } else { 1.5 }, PEN.gamma_multiply(0.6));
+            painter.line_segment([to(old[i - 1]), to(old[i])], leg);
             let p = to(new[i]);
-            painter.circle_filled(p, 4.0, PEN);
+            painter.circle_filled(p, if current { 5.5 } else { 4.0 }, PEN);
             painter.text(
                 p + Vec2::new(6.0, 4.0),
                 Align2::LEFT_TOP,
@@ -211,6 +234,10 @@ impl EditorApp {
                 FontId::proportional(11.0),
                 PEN,
             );
+        }
+        if shown == steps {
+            let moved: Vec<Pos2> = new.iter().map(|p| to(*p)).collect();
+            dashed(painter, &moved, Stroke::new(1.2, PEN));
         }
     }
 }
