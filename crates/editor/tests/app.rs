@@ -467,3 +467,37 @@ fn every_overlay_draws_on_every_gallery_curve() {
         h.state().status
     );
 }
+
+#[test]
+fn export_writes_svg_and_polylines_next_to_the_scene_file() {
+    let dir = std::env::temp_dir().join(format!("casteljau-export-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut h = harness();
+    h.state_mut()
+        .set_path(dir.join("drawing.json").to_str().unwrap());
+    h.run();
+    h.state_mut()
+        .run(casteljau_editor::actions::Action::ExportSvg);
+    h.state_mut()
+        .run(casteljau_editor::actions::Action::ExportPolyline);
+    let svg = std::fs::read_to_string(dir.join("drawing.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.matches("<path").count() == 3);
+    let txt = std::fs::read_to_string(dir.join("drawing.txt")).unwrap();
+    assert_eq!(txt.matches("# ").count(), 4);
+    assert!(
+        h.state().status.starts_with("exported"),
+        "{}",
+        h.state().status
+    );
+    // an export into a folder that does not exist says so
+    h.state_mut()
+        .set_path(dir.join("missing/drawing.json").to_str().unwrap());
+    h.state_mut()
+        .run(casteljau_editor::actions::Action::ExportSvg);
+    assert!(
+        h.state().status.starts_with("not exported"),
+        "{}",
+        h.state().status
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}
