@@ -7,7 +7,29 @@
 //! every edit, applied through a [`History`] with undo and redo, which
 //! refuses impossible edits with a message and leaves the scene unchanged;
 //! and [`EditorApp`], the egui application over them (`cargo run --release
-//! -p casteljau-editor`).
+//! -p casteljau-editor`), with its views: the 2D [`canvas`], the knot
+//! ruler ([`knots_ui`]) and [`plots`], the [`viewport3d`] with its own wgpu
+//! pipeline, one [`tools`] module per kind of curve, and the [`actions`]
+//! table behind the menus, shortcuts, command palette and help.
+//!
+//! The document model works without any UI:
+//!
+//! ```
+//! use casteljau_editor::{Command, History, Scene, gallery::gallery};
+//!
+//! let mut scene = gallery();
+//! let mut history = History::default();
+//! history.execute(&mut scene, &Command::InsertKnot { object: 1, knot: 2.5 })?;
+//! // an impossible edit is refused with a message, and changes nothing
+//! let before = scene.clone();
+//! let refused = history.execute(&mut scene, &Command::SetWeight { object: 2, index: 0, weight: 0.0 });
+//! assert!(refused.is_err() && scene == before);
+//! // undo, and the JSON round trip
+//! assert!(history.undo(&mut scene));
+//! assert_eq!(scene, gallery());
+//! assert_eq!(Scene::from_json(&scene.to_json())?, scene);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
 
 pub mod actions;
 pub mod analysis;
