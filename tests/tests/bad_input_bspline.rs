@@ -84,6 +84,44 @@ fn bad_knot_vectors() {
 }
 
 #[test]
+fn knots_that_f64_cannot_tell_apart_and_points_that_overflow() {
+    // distinct, but closer than the range times the machine epsilon
+    assert_eq!(
+        KnotVector::new(vec![0.0, 0.0, 1e-320, 1.0, 1.0], 1).unwrap_err(),
+        Error::KnotsTooClose { index: 2 }
+    );
+    let near = 1.0 + 2.0 * f64::EPSILON; // a gap of 2ε in a range of 4
+    assert!(matches!(
+        KnotVector::new(vec![0.0, 0.0, 1.0, near, 4.0, 4.0], 1),
+        Err(Error::KnotsTooClose { index: 3 })
+    ));
+    // just apart enough is fine, and so are multiple knots
+    assert!(KnotVector::new(vec![0.0, 0.0, 1.0, 1.0 + 8.0 * f64::EPSILON, 2.0, 2.0], 1).is_ok());
+    assert!(KnotVector::new(vec![0.0, 0.0, 0.0, 0.5, 0.5, 1.0, 1.0, 1.0], 2).is_ok());
+    // a knot range that overflows
+    assert!(matches!(
+        KnotVector::new(vec![-1e308, -1e308, 1e308, 1e308], 1),
+        Err(Error::NumericOverflow { .. })
+    ));
+    // de Boor points so large that the kept Bézier pieces overflow
+    let t = KnotVector::clamped(4, 3, 0.0, 1.0).unwrap();
+    assert!(matches!(
+        BSplineCurve::new(t.clone(), vec![0.0, 1.5e308, -1.5e308, 0.0]),
+        Err(Error::NumericOverflow { .. })
+    ));
+    let c = BSplineCurve::new(t, vec![0.0, 1e300, -1e300, 0.0]).unwrap();
+    assert!((0..=20).all(|k| c.eval(f64::from(k) / 20.0).is_finite()));
+    // and a NURBS weight that makes them overflow
+    let circle = casteljau::NurbsCurve::circle(DVec2::new(-3.5, -4.0), 2.0).unwrap();
+    let mut w = circle.weights().to_vec();
+    w[3] = 1.9e307;
+    assert!(matches!(
+        casteljau::NurbsCurve::new(circle.knots().clone(), circle.points().to_vec(), w),
+        Err(Error::NumericOverflow { .. })
+    ));
+}
+
+#[test]
 fn bad_curves_and_parameters() {
     let t = KnotVector::clamped(4, 3, 0.0, 1.0).unwrap();
     assert!(matches!(

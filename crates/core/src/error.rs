@@ -138,6 +138,14 @@ pub enum Error {
         /// The most that is allowed there.
         max: usize,
     },
+    /// Two knots differ, but by less than the knot range times the machine
+    /// epsilon: in `f64` they cannot be told apart from a multiple knot, and
+    /// the ratios `(u − t_i)/(t_{i+k} − t_i)` of the evaluation overflow.
+    /// Make them equal (a multiple knot) or move them apart.
+    KnotsTooClose {
+        /// The position of the second of the two knots.
+        index: usize,
+    },
     /// Consecutive data points coincide where distinct ones are needed
     /// (chordal or centripetal parametrization).
     CoincidentPoints {
@@ -236,6 +244,11 @@ impl fmt::Display for Error {
             Error::TooLarge { what, requested } => {
                 write!(f, "{what}: {requested} items are too many to allocate")
             }
+            Error::KnotsTooClose { index } => write!(
+                f,
+                "knots {} and {index} are closer than the knot range times the machine epsilon: make them equal or move them apart",
+                index - 1
+            ),
             Error::DecreasingKnots { index } => {
                 write!(f, "knot {index} is smaller than its predecessor")
             }

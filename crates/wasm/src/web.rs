@@ -160,8 +160,12 @@ impl eframe::App for WebApp {
         }
         let scene = self.app.scene.to_json();
         if scene != self.stored && !self.app.is_gesture_active() {
-            if let Some(s) = storage() {
-                let _ = s.set_item(STORAGE_KEY, &scene);
+            let kept = storage().map(|s| s.set_item(STORAGE_KEY, &scene));
+            if let Some(Err(e)) = kept {
+                // said once per change of the scene, not every frame
+                self.app.status = format!(
+                    "the scene is not kept in local storage ({e:?}); File › Save downloads it"
+                );
             }
             self.stored.clone_from(&scene);
         }

@@ -125,7 +125,18 @@ impl<V: Vector> BSplineCurve<V> {
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] for the wrong number of points;
-    /// [`Error::NonFinite`] for a NaN or infinite coordinate.
+    /// [`Error::NonFinite`] for a NaN or infinite coordinate;
+    /// [`Error::NumericOverflow`] for points so large that the Bézier pieces
+    /// kept for evaluation overflow (coordinates near `f64::MAX / 2^n`).
+    ///
+    /// ```
+    /// use casteljau::{BSplineCurve, Error, KnotVector};
+    /// let t = KnotVector::clamped(3, 2, 0.0, 1.0)?;
+    /// assert!(BSplineCurve::new(t.clone(), vec![0.0, 1e300, 1.0]).is_ok());
+    /// let big = BSplineCurve::new(t, vec![0.0, 1.7e308, 1.0]);
+    /// assert!(matches!(big, Err(Error::NumericOverflow { .. })));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     pub fn new(knots: KnotVector, points: Vec<V>) -> Result<Self> {
         if points.len() != knots.control_count() {
             return Err(Error::LengthMismatch {
@@ -135,7 +146,20 @@ impl<V: Vector> BSplineCurve<V> {
             });
         }
         check_finite("de Boor points", &points)?;
-        Ok(Self::from_parts(knots, points))
+        let c = Self::from_parts(knots, points);
+        // Horner's scheme in Bernstein form sums up to 2^n times the
+        // largest piece coordinate: that must stay finite.
+        let headroom = crate::math::powi(2.0, c.degree().min(1023));
+        if c.pieces
+            .points
+            .iter()
+            .any(|p| !(*p * headroom).is_finite_vec())
+        {
+            return Err(Error::NumericOverflow {
+                what: "de Boor points too large: their Bézier pieces overflow",
+            });
+        }
+        Ok(c)
     }
 
     /// A curve from parts known to be valid.

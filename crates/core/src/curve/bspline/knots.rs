@@ -77,7 +77,18 @@ impl KnotVector {
     /// [`Error::TooShort`] for fewer than `2n + 2` knots;
     /// [`Error::NonFinite`]; [`Error::DecreasingKnots`];
     /// [`Error::MultiplicityTooHigh`]; [`Error::InvalidInterval`] for an
-    /// empty domain `t_n = t_m`.
+    /// empty domain `t_n = t_m`; [`Error::NumericOverflow`] when the knot
+    /// range `t_last − t_0` overflows; [`Error::KnotsTooClose`] for two
+    /// knots that differ by less than the knot range times `f64::EPSILON`
+    /// (evaluation would divide by a difference that is noise).
+    ///
+    /// ```
+    /// use casteljau::{Error, KnotVector};
+    /// assert!(KnotVector::new(vec![0.0, 0.0, 1.0, 2.0, 2.0], 1).is_ok());
+    /// let close = KnotVector::new(vec![0.0, 0.0, 1e-320, 2.0, 2.0], 1);
+    /// assert_eq!(close.unwrap_err(), Error::KnotsTooClose { index: 2 });
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     pub fn new(knots: Vec<f64>, degree: usize) -> Result<Self> {
         let n = degree;
         let needed = 2usize.saturating_mul(n).saturating_add(2);
@@ -93,6 +104,18 @@ impl KnotVector {
             return Err(Error::DecreasingKnots { index: i + 1 });
         }
         let (first, last) = (knots[0], knots[knots.len() - 1]);
+        let range = last - first;
+        if !range.is_finite() {
+            return Err(Error::NumericOverflow {
+                what: "the knot range",
+            });
+        }
+        if let Some(i) = knots
+            .windows(2)
+            .position(|w| w[1] > w[0] && w[1] - w[0] < range * f64::EPSILON)
+        {
+            return Err(Error::KnotsTooClose { index: i + 1 });
+        }
         let mut i = 0;
         while i < knots.len() {
             let mut j = i;
