@@ -674,3 +674,32 @@ proptest! {
         let _ = casteljau::poly::bernstein(k * 1000, k, a);
     }
 }
+
+#[test]
+fn huge_coordinates_evaluate_in_batches_as_one_by_one() {
+    // near f64::MAX the binomially scaled points of the batch path overflow;
+    // the batch then falls back to de Casteljau instead of failing
+    for n in [2usize, 3, 5, 8] {
+        let pts: Vec<f64> = (0..=n)
+            .map(|i| if i % 2 == 0 { 1.7e308 } else { -1.7e308 })
+            .collect();
+        let c = BezierCurve::new(pts).unwrap();
+        let u: Vec<f64> = (0..=10).map(|k| f64::from(k) / 10.0).collect();
+        let mut out = vec![0.0; u.len()];
+        c.eval_many(&u, &mut out).unwrap();
+        for (x, p) in u.iter().zip(&out) {
+            assert!(p.is_finite());
+            assert!(
+                (p - c.eval(*x)).abs() <= 1e-12 * 1.7e308,
+                "n = {n}, u = {x}"
+            );
+        }
+    }
+    // extrapolation far outside still reports the overflow
+    let c = BezierCurve::new(vec![0.0, 1e300, -1e300, 1e300, 0.0]).unwrap();
+    let mut out = [0.0];
+    assert!(matches!(
+        c.eval_many(&[1e10], &mut out),
+        Err(Error::NumericOverflow { .. })
+    ));
+}

@@ -252,8 +252,19 @@ impl<V: Vector> BezierCurve<V> {
             }
             _ => {
                 let scaled = binomial_scaled(&self.points);
+                if scaled.iter().all(|p| p.is_finite_vec()) {
+                    for (o, &u) in out.iter_mut().zip(params) {
+                        *o = bernstein_horner(&scaled, (u - s) / h);
+                    }
+                    if crate::vector::check_result("batch evaluation", out).is_ok() {
+                        return Ok(());
+                    }
+                }
+                // coordinates near f64::MAX / C(n, i): the scaled points or
+                // Horner's sums overflow; de Casteljau's convex combinations
+                // do not
                 for (o, &u) in out.iter_mut().zip(params) {
-                    *o = bernstein_horner(&scaled, (u - s) / h);
+                    *o = self.eval(u);
                 }
             }
         }
