@@ -432,7 +432,6 @@ pub fn run(app: &mut EditorApp, a: Action) {
         InsertKnotAtT => {
             if let Some(o) = sel.and_then(|i| app.scene.objects.get(i)) {
                 let knot = crate::canvas::global_t(o, app.t);
-                app.ghost = sel.map(|i| (i, crate::canvas::handles(o)));
                 cmd = cmd_on(&|object| Command::InsertKnot { object, knot });
             }
         }

@@ -77,8 +77,6 @@ pub struct Overlays {
     pub osculating: bool,
     /// Snap dragged points to the grid.
     pub snap: bool,
-    /// Degree changes keep the old polygon in view.
-    pub ghost: bool,
 }
 
 impl Default for Overlays {
@@ -92,7 +90,6 @@ impl Default for Overlays {
             comb: false,
             osculating: false,
             snap: false,
-            ghost: true,
         }
     }
 }
@@ -370,29 +367,25 @@ impl EditorApp {
     /// the last frame: on the 2D canvas for planar curves, in the 3D view
     /// for space curves.
     pub fn handle_screen_pos(&self, object: usize, index: usize) -> Option<Pos2> {
-        let o = self.scene.objects.get(object)?;
-        if matches!(o, crate::scene::SceneObject::SpaceCurve { .. }) {
-            return self.viewport.handle_screen_pos(&self.scene, object, index);
-        }
-        crate::canvas::handles(o)
+        self.handle_screen_positions(object)
             .get(index)
-            .map(|p| self.view.to_screen(self.canvas, *p))
+            .copied()
+            .flatten()
     }
 
     /// The screen positions of every control point of object `object` in
-    /// the last frame (on the canvas, or in the 3D view for space curves).
-    pub fn handle_screen_positions(&self, object: usize) -> Vec<Pos2> {
+    /// the last frame: on the canvas, or in the 3D view for space curves
+    /// (`None` for a point behind the 3D camera).
+    pub fn handle_screen_positions(&self, object: usize) -> Vec<Option<Pos2>> {
         let Some(o) = self.scene.objects.get(object) else {
             return Vec::new();
         };
-        if let crate::scene::SceneObject::SpaceCurve { curve, .. } = o {
-            return (0..curve.points().len())
-                .filter_map(|k| self.viewport.handle_screen_pos(&self.scene, object, k))
-                .collect();
+        if matches!(o, crate::scene::SceneObject::SpaceCurve { .. }) {
+            return self.viewport.handle_screen_positions(&self.scene, object);
         }
         crate::canvas::handles(o)
             .iter()
-            .map(|p| self.view.to_screen(self.canvas, *p))
+            .map(|p| Some(self.view.to_screen(self.canvas, *p)))
             .collect()
     }
 
@@ -400,7 +393,7 @@ impl EditorApp {
     /// selected object in the last frame.
     pub fn ruler_screen_pos(&self, u: f64) -> Option<Pos2> {
         let k = crate::knots_ui::knot_vector(self.scene.objects.get(self.selected?)?)?;
-        Some(crate::knots_ui::ruler_pos(self.ruler, &k, u))
+        Some(crate::knots_ui::ruler_pos(self.ruler, k, u))
     }
 
     /// Draws the whole editor into `ui`.

@@ -85,15 +85,24 @@ impl OrbitCamera {
 
     /// The screen point of `p` in `rect`, or `None` behind the camera.
     pub fn to_screen(&self, rect: Rect, p: DVec3) -> Option<Pos2> {
-        let c = self.view_projection(rect) * DVec4::new(p.x, p.y, p.z, 1.0);
-        if c.w <= 1e-9 {
-            return None;
+        self.projector(rect)(p)
+    }
+
+    /// [`OrbitCamera::to_screen`] for many points: the camera matrix is
+    /// computed once.
+    pub fn projector(&self, rect: Rect) -> impl Fn(DVec3) -> Option<Pos2> + use<> {
+        let vp = self.view_projection(rect);
+        move |p| {
+            let c = vp * DVec4::new(p.x, p.y, p.z, 1.0);
+            if c.w <= 1e-9 {
+                return None;
+            }
+            let (x, y) = (c.x / c.w, c.y / c.w);
+            Some(Pos2::new(
+                rect.center().x + (x * f64::from(rect.width()) * 0.5) as f32,
+                rect.center().y - (y * f64::from(rect.height()) * 0.5) as f32,
+            ))
         }
-        let (x, y) = (c.x / c.w, c.y / c.w);
-        Some(Pos2::new(
-            rect.center().x + (x * f64::from(rect.width()) * 0.5) as f32,
-            rect.center().y - (y * f64::from(rect.height()) * 0.5) as f32,
-        ))
     }
 
     /// The pointer ray through screen point `s`: origin and unit direction.

@@ -135,8 +135,8 @@ impl EditorApp {
 
         let hover = response.hover_pos().and_then(|p| self.pick(p));
         self.hover_scene = response.hover_pos().map(|p| self.view.to_scene(rect, p));
-        if let Some((o, k)) = self.ghost.clone()
-            && self.selected == Some(o)
+        if let Some((o, k)) = &self.ghost
+            && self.selected == Some(*o)
         {
             let pts: Vec<Pos2> = k.iter().map(|p| self.view.to_screen(rect, *p)).collect();
             dashed(&painter, &pts, Stroke::new(1.2, GHOST));

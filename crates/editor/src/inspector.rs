@@ -39,8 +39,8 @@ impl EditorApp {
         };
         ui.heading("Inspector");
         let mut e = Edits::default();
-        let scene = self.scene.clone();
-        let object = &scene.objects[i];
+        // the panels edit the app while they read the object: a copy of it
+        let object = &self.scene.objects[i].clone();
         self.analysis_rows(ui, object);
         match object {
             SceneObject::Bezier { curve, .. } => self.bezier_panel(ui, i, curve, &mut e),

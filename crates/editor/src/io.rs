@@ -96,14 +96,6 @@ fn sibling(app: &EditorApp, ext: &str) -> std::path::PathBuf {
     std::path::Path::new(&app.path).with_extension(ext)
 }
 
-/// Writes text atomically (a temporary file renamed over the target).
-#[cfg(not(target_arch = "wasm32"))]
-fn write_atomic(path: &std::path::Path, text: &str) -> std::io::Result<()> {
-    let tmp = path.with_extension("tmp~");
-    std::fs::write(&tmp, text)?;
-    std::fs::rename(&tmp, path)
-}
-
 /// Saves the scene to the file named in the File menu (atomically).
 pub fn save(app: &mut EditorApp) {
     #[cfg(not(target_arch = "wasm32"))]
@@ -153,7 +145,7 @@ fn export(app: &mut EditorApp, ext: &str, text: String) {
     #[cfg(not(target_arch = "wasm32"))]
     {
         let path = sibling(app, ext);
-        app.status = match write_atomic(&path, &text) {
+        app.status = match crate::scene::write_atomic(&path, &text) {
             Ok(()) => format!("exported {}", path.display()),
             Err(e) => format!("not exported: {e}"),
         };

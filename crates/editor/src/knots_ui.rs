@@ -12,11 +12,11 @@ use crate::command::Command;
 use crate::scene::SceneObject;
 
 /// The knot vector of an object, if it has one.
-pub fn knot_vector(o: &SceneObject) -> Option<KnotVector> {
+pub fn knot_vector(o: &SceneObject) -> Option<&KnotVector> {
     match o {
-        SceneObject::BSpline { curve, .. } => Some(curve.knots().clone()),
-        SceneObject::Nurbs { curve, .. } => Some(curve.knots().clone()),
-        SceneObject::SpaceCurve { curve, .. } => Some(curve.knots().clone()),
+        SceneObject::BSpline { curve, .. } => Some(curve.knots()),
+        SceneObject::Nurbs { curve, .. } => Some(curve.knots()),
+        SceneObject::SpaceCurve { curve, .. } => Some(curve.knots()),
         _ => None,
     }
 }
@@ -65,7 +65,8 @@ fn pick_knot(rect: Rect, k: &KnotVector, x: f32) -> Option<usize> {
 impl EditorApp {
     /// The knot ruler of the selected object (a `size` strip).
     pub(crate) fn knot_ruler_ui(&mut self, ui: &mut egui::Ui, size: Vec2, object: usize) {
-        let Some(kv) = knot_vector(&self.scene.objects[object]) else {
+        // the ruler edits the scene while it reads these knots: a copy
+        let Some(kv) = knot_vector(&self.scene.objects[object]).cloned() else {
             return;
         };
         let (response, painter) = ui.allocate_painter(size, Sense::click_and_drag());
@@ -179,8 +180,6 @@ impl EditorApp {
                 }
                 None => {
                     let knot = ruler_value(rect, &kv, pos.x);
-                    self.ghost =
-                        Some((object, crate::canvas::handles(&self.scene.objects[object])));
                     self.execute(Command::InsertKnot { object, knot });
                 }
             }
@@ -199,7 +198,7 @@ impl EditorApp {
 
     /// `+` and `−` for the multiplicity of the selected knot.
     pub(crate) fn multiplicity_ui(&mut self, ui: &mut egui::Ui, object: usize) {
-        let Some(kv) = knot_vector(&self.scene.objects[object]) else {
+        let Some(kv) = knot_vector(&self.scene.objects[object]).cloned() else {
             return;
         };
         ui.horizontal(|ui| {

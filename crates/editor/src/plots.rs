@@ -41,7 +41,7 @@ impl EditorApp {
             return;
         };
         let weights = match o {
-            SceneObject::Nurbs { curve, .. } => Some(curve.weights().to_vec()),
+            SceneObject::Nurbs { curve, .. } => Some(curve.weights()),
             _ => None,
         };
         let (response, painter) = ui.allocate_painter(size, Sense::hover());
@@ -59,7 +59,7 @@ impl EditorApp {
         let y_of = |v: f64| plot.bottom() - (v as f32) * plot.height();
         for s in 0..=samples {
             let u = d.global(s as f64 / samples as f64);
-            let x = crate::knots_ui::ruler_pos(rect, &kv, u).x;
+            let x = crate::knots_ui::ruler_pos(rect, kv, u).x;
             let active = kv.active_controls(u);
             if kv.basis(u, &mut vals).is_err() {
                 continue;
@@ -100,7 +100,7 @@ impl EditorApp {
             painter.add(Shape::line(c.clone(), stroke));
         }
         let tu = d.global(self.t);
-        let tx = crate::knots_ui::ruler_pos(rect, &kv, tu).x;
+        let tx = crate::knots_ui::ruler_pos(rect, kv, tu).x;
         painter.line_segment(
             [Pos2::new(tx, plot.top()), Pos2::new(tx, plot.bottom())],
             Stroke::new(1.0, Color32::from_gray(200)),

@@ -76,6 +76,20 @@ impl SceneObject {
     }
 }
 
+/// Writes `text` to `path` atomically: a temporary file beside it (the
+/// name with `.tmp` appended), then a rename, so a failed write never
+/// leaves a half-written file under the name.
+///
+/// # Errors
+/// What the file system says.
+pub fn write_atomic(path: &Path, text: &str) -> std::io::Result<()> {
+    let mut tmp = path.as_os_str().to_owned();
+    tmp.push(".tmp");
+    let tmp = std::path::PathBuf::from(tmp);
+    std::fs::write(&tmp, text)?;
+    std::fs::rename(&tmp, path)
+}
+
 /// A scene: the document the editor edits.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Scene {
@@ -150,11 +164,7 @@ impl Scene {
     /// # Errors
     /// [`SceneError::Io`].
     pub fn save(&self, path: &Path) -> Result<(), SceneError> {
-        let mut tmp = path.as_os_str().to_owned();
-        tmp.push(".tmp");
-        let tmp = std::path::PathBuf::from(tmp);
-        std::fs::write(&tmp, self.to_json()).map_err(SceneError::Io)?;
-        std::fs::rename(&tmp, path).map_err(SceneError::Io)
+        write_atomic(path, &self.to_json()).map_err(SceneError::Io)
     }
 
     /// Reads a scene file.

@@ -58,6 +58,23 @@ fn click(h: &mut Harness<'static, EditorApp>, p: Pos2) {
     click_with(h, p, egui::PointerButton::Primary, Modifiers::NONE);
 }
 
+/// The knots of the gallery's cubic B-spline (object 1).
+fn spline_knots(app: &EditorApp) -> Vec<f64> {
+    match &app.scene.objects[1] {
+        SceneObject::BSpline { curve, .. } => curve.knots().knots().to_vec(),
+        _ => panic!("the gallery's second object is a B-spline"),
+    }
+}
+
+/// The harness with the gallery's B-spline selected (its ruler shown).
+fn spline_harness() -> Harness<'static, EditorApp> {
+    let mut h = harness();
+    h.run();
+    h.state_mut().selected = Some(1);
+    h.run();
+    h
+}
+
 fn point(app: &EditorApp, object: usize, index: usize) -> casteljau::glam::DVec2 {
     casteljau_editor::canvas::handles(&app.scene.objects[object])[index]
 }
@@ -103,19 +120,12 @@ fn dragging_a_space_curve_point_in_the_3d_view_moves_it_in_the_view_plane() {
 
 #[test]
 fn clicking_the_knot_ruler_inserts_a_knot_and_right_click_removes_it() {
-    let mut h = harness();
-    h.run();
-    h.state_mut().selected = Some(1);
-    h.run();
-    let knots = |app: &EditorApp| match &app.scene.objects[1] {
-        SceneObject::BSpline { curve, .. } => curve.knots().knots().to_vec(),
-        _ => Vec::new(),
-    };
+    let mut h = spline_harness();
     let before = h.state().scene.clone();
-    let n0 = knots(h.state()).len();
+    let n0 = spline_knots(h.state()).len();
     let at = h.state().ruler_screen_pos(2.5).expect("the ruler is shown");
     click(&mut h, at);
-    let k = knots(h.state());
+    let k = spline_knots(h.state());
     assert_eq!(k.len(), n0 + 1);
     let added = k.iter().find(|u| (**u - 2.5).abs() < 0.02).copied();
     let added = added.expect("a knot near 2.5");
@@ -133,7 +143,7 @@ fn clicking_the_knot_ruler_inserts_a_knot_and_right_click_removes_it() {
     // right-click the new knot: removed (it is removable exactly)
     let at = h.state().ruler_screen_pos(added).unwrap();
     click_with(&mut h, at, egui::PointerButton::Secondary, Modifiers::NONE);
-    assert_eq!(knots(h.state()).len(), n0, "{}", h.state().status);
+    assert_eq!(spline_knots(h.state()).len(), n0, "{}", h.state().status);
 }
 
 #[test]
@@ -273,18 +283,11 @@ fn refused_edits_keep_the_scene_and_say_why() {
 
 #[test]
 fn inserting_a_knot_from_the_inspector() {
-    let mut h = harness();
-    h.run();
-    h.state_mut().selected = Some(1);
-    h.run();
-    let knots = |app: &EditorApp| match &app.scene.objects[1] {
-        SceneObject::BSpline { curve, .. } => curve.knots().knots().len(),
-        _ => 0,
-    };
-    let n0 = knots(h.state());
+    let mut h = spline_harness();
+    let n0 = spline_knots(h.state()).len();
     h.get_by_label("Insert knot at t").click();
     h.run();
-    assert_eq!(knots(h.state()), n0 + 1);
+    assert_eq!(spline_knots(h.state()).len(), n0 + 1);
 }
 
 #[test]
@@ -407,20 +410,13 @@ fn f1_opens_the_help_that_names_the_tools_and_shortcuts() {
 
 #[test]
 fn a_knot_dragged_past_its_neighbour_stops_there_and_says_why() {
-    let mut h = harness();
-    h.run();
-    h.state_mut().selected = Some(1);
-    h.run();
-    let knots = |app: &EditorApp| match &app.scene.objects[1] {
-        SceneObject::BSpline { curve, .. } => curve.knots().knots().to_vec(),
-        _ => Vec::new(),
-    };
-    let before = knots(h.state());
+    let mut h = spline_harness();
+    let before = spline_knots(h.state());
     assert_eq!(before[4..7], [1.0, 2.0, 3.0]);
     let from = h.state().ruler_screen_pos(1.0).unwrap();
     let past = h.state().ruler_screen_pos(3.5).unwrap();
     drag(&mut h, from, past, Modifiers::NONE);
-    let after = knots(h.state());
+    let after = spline_knots(h.state());
     assert!(after.windows(2).all(|w| w[0] <= w[1]), "{after:?}");
     assert!(after[4] > 1.0 && after[4] <= 2.0, "{after:?}");
     assert_eq!(after[5..], before[5..]);
@@ -432,7 +428,7 @@ fn a_knot_dragged_past_its_neighbour_stops_there_and_says_why() {
     // one undo step restores the knot
     h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
     h.run();
-    assert_eq!(knots(h.state()), before);
+    assert_eq!(spline_knots(h.state()), before);
 }
 
 #[test]
@@ -461,6 +457,8 @@ fn every_overlay_draws_on_every_gallery_curve() {
     h.key_press(Key::F1);
     h.key_press_modifiers(Modifiers::COMMAND, Key::P);
     h.run();
+    // drawing explains; it never edits
+    assert_eq!(h.state().scene, casteljau_editor::gallery::gallery());
     assert!(
         h.state().status.starts_with("Drag a control point"),
         "{}",

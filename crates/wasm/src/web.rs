@@ -35,9 +35,9 @@ const STORAGE_KEY: &str = "casteljau-scene";
 #[derive(Default)]
 struct Bridge {
     /// Screen positions (CSS pixels) of every control point, per object.
-    handles: Vec<Vec<[f32; 2]>>,
-    /// The scene as JSON after the last frame.
-    scene: String,
+    handles: Vec<Vec<Option<[f32; 2]>>>,
+    /// The scene after the last frame.
+    scene: Scene,
     /// CPU time of the last frames, ms (smoothed).
     frame_ms: f32,
     /// The status bar's message.
@@ -115,7 +115,8 @@ fn upload(ctx: egui::Context) -> Result<(), JsValue> {
 /// The editor with the browser shell around it.
 struct WebApp {
     app: EditorApp,
-    stored: String,
+    /// The scene last written to local storage.
+    stored: Option<Scene>,
 }
 
 impl WebApp {
@@ -131,10 +132,7 @@ impl WebApp {
                 "restored the scene of the last visit (File › New resets)",
             );
         }
-        WebApp {
-            app,
-            stored: String::new(),
-        }
+        WebApp { app, stored: None }
     }
 }
 
@@ -158,16 +156,16 @@ impl eframe::App for WebApp {
             }
             None => {}
         }
-        let scene = self.app.scene.to_json();
-        if scene != self.stored && !self.app.is_gesture_active() {
-            let kept = storage().map(|s| s.set_item(STORAGE_KEY, &scene));
+        // written when the scene has changed (not during a drag)
+        if self.stored.as_ref() != Some(&self.app.scene) && !self.app.is_gesture_active() {
+            let kept = storage().map(|s| s.set_item(STORAGE_KEY, &self.app.scene.to_json()));
             if let Some(Err(e)) = kept {
                 // said once per change of the scene, not every frame
                 self.app.status = format!(
                     "the scene is not kept in local storage ({e:?}); File › Save downloads it"
                 );
             }
-            self.stored.clone_from(&scene);
+            self.stored = Some(self.app.scene.clone());
         }
         let b = bridge();
         let mut b = b.borrow_mut();
@@ -176,11 +174,13 @@ impl eframe::App for WebApp {
                 self.app
                     .handle_screen_positions(o)
                     .iter()
-                    .map(|p| [p.x, p.y])
+                    .map(|p| p.map(|p| [p.x, p.y]))
                     .collect()
             })
             .collect();
-        b.scene = scene;
+        if b.scene != self.app.scene {
+            b.scene.clone_from(&self.app.scene);
+        }
         b.frame_ms = self.app.frame_time_ms();
         b.status.clone_from(&self.app.status);
         b.menu = menu_items(&self.app);
@@ -242,13 +242,15 @@ pub fn handle_screen_pos(object: usize, index: usize) -> Option<Vec<f32>> {
         .handles
         .get(object)?
         .get(index)
+        .copied()
+        .flatten()
         .map(|p| p.to_vec())
 }
 
 /// The scene as JSON after the last frame.
 #[wasm_bindgen]
 pub fn scene_json() -> String {
-    bridge().borrow().scene.clone()
+    bridge().borrow().scene.to_json()
 }
 
 /// Opens a scene given as JSON text at the next frame (a bad text keeps

@@ -5,7 +5,7 @@
 use bytemuck::{Pod, Zeroable};
 use casteljau::BSplineCurve;
 use casteljau::curve::frame::{rotation_minimizing_frames, space_frame};
-use casteljau::glam::{DVec2, DVec3};
+use casteljau::glam::DVec3;
 
 use crate::scene::{Scene, SceneObject};
 
@@ -161,27 +161,25 @@ fn sample3(c: &BSplineCurve<DVec3>) -> Vec<DVec3> {
         .collect()
 }
 
-fn sample2(o: &SceneObject) -> Vec<DVec2> {
-    let f = |e: &dyn Fn(f64) -> DVec2, d: casteljau::Interval| -> Vec<DVec2> {
-        (0..=SAMPLES)
-            .map(|k| e(d.global(k as f64 / SAMPLES as f64)))
-            .collect()
-    };
-    match o {
-        SceneObject::Bezier { curve, .. } => f(&|u| curve.eval(u), curve.interval()),
-        SceneObject::BezierSpline { spline, .. } => f(&|u| spline.eval(u), spline.domain()),
-        SceneObject::BSpline { curve, .. } => f(&|u| curve.eval(u), curve.domain()),
-        SceneObject::Nurbs { curve, .. } => f(&|u| curve.eval(u), curve.domain()),
-        SceneObject::SpaceCurve { .. } => Vec::new(),
-    }
+/// A planar curve sampled in the plane z = 0.
+fn sample_flat(o: &SceneObject) -> Vec<DVec3> {
+    let d = crate::canvas::domain(o);
+    (0..=SAMPLES)
+        .map(|k| crate::canvas::eval2(o, d.global(k as f64 / SAMPLES as f64)).extend(0.0))
+        .collect()
 }
 
 /// The bounding box of every space curve's control points, if any.
 pub fn space_bounds(scene: &Scene) -> Option<(DVec3, DVec3)> {
-    let mut it = scene.objects.iter().flat_map(|o| match o {
-        SceneObject::SpaceCurve { curve, .. } => curve.points().to_vec(),
-        _ => Vec::new(),
-    });
+    let mut it = scene
+        .objects
+        .iter()
+        .filter_map(|o| match o {
+            SceneObject::SpaceCurve { curve, .. } => Some(curve.points()),
+            _ => None,
+        })
+        .flatten()
+        .copied();
     let first = it.next()?;
     Some(it.fold((first, first), |(lo, hi), p| (lo.min(p), hi.max(p))))
 }
@@ -225,8 +223,7 @@ pub fn build(scene: &Scene, opts: &Options) -> Geometry {
                 }
             }
             _ if opts.planar => {
-                let pts: Vec<DVec3> = sample2(o).iter().map(|p| p.extend(0.0)).collect();
-                g.polyline(&pts, 1.2, FLAT);
+                g.polyline(&sample_flat(o), 1.2, FLAT);
             }
             _ => {}
         }

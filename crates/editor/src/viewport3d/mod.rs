@@ -74,19 +74,26 @@ pub struct Outcome {
 }
 
 impl Viewport3d {
-    /// The screen position of control point `index` of space curve
-    /// `object` in the last frame.
-    pub fn handle_screen_pos(&self, scene: &Scene, object: usize, index: usize) -> Option<Pos2> {
-        let p = points3(scene.objects.get(object)?).get(index)?;
-        self.camera.to_screen(self.rect, *p)
+    /// The screen positions of every control point of space curve
+    /// `object` in the last frame (`None` behind the camera).
+    pub fn handle_screen_positions(&self, scene: &Scene, object: usize) -> Vec<Option<Pos2>> {
+        let to = self.camera.projector(self.rect);
+        scene
+            .objects
+            .get(object)
+            .map_or(&[][..], points3)
+            .iter()
+            .map(|p| to(*p))
+            .collect()
     }
 
     fn pick(&self, scene: &Scene, pos: Pos2) -> Option<(usize, usize)> {
+        let to = self.camera.projector(self.rect);
         let mut best = None;
         let mut best_d = 10.0f32;
         for (i, o) in scene.objects.iter().enumerate() {
             for (k, p) in points3(o).iter().enumerate() {
-                if let Some(s) = self.camera.to_screen(self.rect, *p) {
+                if let Some(s) = to(*p) {
                     let d = s.distance(pos);
                     if d < best_d {
                         best_d = d;
@@ -226,17 +233,17 @@ impl Viewport3d {
                 (c[3] * 255.0) as u8,
             )
         };
-        let cam = &self.camera;
+        let to = self.camera.projector(rect);
         let painter = painter.with_clip_rect(rect);
         for s in &g.segments {
-            let a = cam.to_screen(rect, DVec3::from(s.a.map(f64::from)));
-            let b = cam.to_screen(rect, DVec3::from(s.b.map(f64::from)));
+            let a = to(DVec3::from(s.a.map(f64::from)));
+            let b = to(DVec3::from(s.b.map(f64::from)));
             if let (Some(a), Some(b)) = (a, b) {
                 painter.line_segment([a, b], Stroke::new(s.width, color(s.color)));
             }
         }
         for d in &g.dots {
-            if let Some(c) = cam.to_screen(rect, DVec3::from(d.center.map(f64::from))) {
+            if let Some(c) = to(DVec3::from(d.center.map(f64::from))) {
                 painter.circle_filled(c, d.size * 0.5, color(d.color));
             }
         }
