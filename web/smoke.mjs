@@ -84,18 +84,21 @@ const s1 = await stats(after, before);
 console.log(`pixels changed by the drag: ${s1.changed}`);
 if (s1.changed < 200) await fail('the drag did not change the picture');
 
-// Save downloads the scene as JSON (Ctrl+S, focus on the canvas).
-// (the click gives the canvas the keyboard; a slow machine may miss the
-// first key press after it, so it is tried three times)
-let download;
-for (let attempt = 1; attempt <= 3 && !download; attempt++) {
-  await page.mouse.click(x1 + 200, y1 + 150);
-  await page.waitForTimeout(300);
-  const downloadEvent = page.waitForEvent('download', { timeout: 5000 });
-  await page.keyboard.press('Control+s');
-  download = await downloadEvent.catch(() => undefined);
-}
-if (!download) await fail('no download after Ctrl+S; status bar: ' + await page.evaluate(() => window.casteljau.status()));
+// Menus are clicked through by their labels (the app reports where it drew them).
+const clickLabel = async (label) => {
+  await page.waitForFunction((l) => window.casteljau.menu_item_pos(l) !== undefined, label, { timeout: 5000 })
+    .catch(() => fail(`no menu entry "${label}"`));
+  const [mx, my] = await page.evaluate((l) => Array.from(window.casteljau.menu_item_pos(l)), label);
+  await page.mouse.click(mx, my);
+  await page.waitForTimeout(150);
+};
+
+// File > Save downloads the scene as JSON.
+const downloadEvent = page.waitForEvent('download', { timeout: 10000 });
+await clickLabel('File');
+await clickLabel('Save');
+const download = await downloadEvent.catch(() => undefined);
+if (!download) await fail('no download after File > Save; status bar: ' + await page.evaluate(() => window.casteljau.status()));
 const saved = JSON.parse(await (await download.createReadStream()).toArray().then((c) => Buffer.concat(c).toString()));
 if (saved.format !== 'casteljau-scene' || saved.scene.objects.length !== 4) await fail('the download is not the scene');
 console.log(`Save downloaded ${download.suggestedFilename()} with ${saved.scene.objects.length} objects`);
@@ -108,16 +111,9 @@ await page.waitForFunction(() => window.casteljau.handle_screen_pos(0, 1) !== un
 if (await page.evaluate(() => window.casteljau.scene_json()) !== kept) await fail('the scene was not restored after a reload');
 console.log('the scene was restored from local storage after a reload');
 
-// File > Open asks for a file (a click: browsers open pickers on a user's
-// gesture, and Ctrl+O is the browser's own): a foreign file is refused, a
-// scene file replaces the scene.
-const clickLabel = async (label) => {
-  await page.waitForFunction((l) => window.casteljau.menu_item_pos(l) !== undefined, label, { timeout: 5000 })
-    .catch(() => fail(`no menu entry "${label}"`));
-  const [mx, my] = await page.evaluate((l) => Array.from(window.casteljau.menu_item_pos(l)), label);
-  await page.mouse.click(mx, my);
-  await page.waitForTimeout(150);
-};
+// File > Open asks for a file (a click: browsers open pickers only on a
+// user's gesture, and Ctrl+O is the browser's own): a foreign file is
+// refused, a scene file replaces the scene.
 const upload = async (name, text) => {
   const chooserEvent = page.waitForEvent('filechooser', { timeout: 10000 });
   await clickLabel('File');
