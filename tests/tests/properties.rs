@@ -248,17 +248,31 @@ proptest! {
     #[test]
     fn variation_diminishing(c in curve2(8), q in pt2(), angle in 0.0..std::f64::consts::PI) {
         let line = Hyperplane::through(q, DVec2::new(angle.cos(), angle.sin())).unwrap();
-        if let Ok(hits) = c.hyperplane_intersections(&line, 1e-13) {
-            // sign changes strictly inside: crossings are bounded by the polygon's
-            let interior = hits.iter().filter(|&&u| {
-                let d = c.interval();
-                u > d.start() + 1e-9 && u < d.end() - 1e-9
-            }).count();
-            prop_assert!(interior <= c.polygon_crossings(&line) + 1);
-            for u in &hits {
-                let v = line.signed_value(c.eval(*u));
-                prop_assert!(v.abs() <= 1e-8 * (1.0 + c.control_box().max.length() + c.control_box().min.length()), "{}", v);
+        let hits = c.hyperplane_intersections(&line, 1e-13);
+        // A random curve never lies in a random line.
+        prop_assert!(hits.is_ok(), "{:?}", hits);
+        let hits = hits.unwrap();
+        // Sign changes of the curve's signed distance along fine samples are
+        // crossings of the line: never more than the polygon's (lecture Thm. 3.3.5).
+        let d = c.interval();
+        let us = params(d, 2000);
+        let values: Vec<f64> = us.iter().map(|&u| line.signed_value(c.eval(u))).collect();
+        let mut changes = 0;
+        for i in 1..values.len() {
+            if values[i - 1] * values[i] < 0.0 {
+                changes += 1;
+                // and every crossing is reported
+                prop_assert!(
+                    hits.iter().any(|&u| u >= us[i - 1] - 1e-9 && u <= us[i] + 1e-9),
+                    "no hit between {} and {}", us[i - 1], us[i]
+                );
             }
+        }
+        prop_assert!(changes <= c.polygon_crossings(&line), "{} > {}", changes, c.polygon_crossings(&line));
+        let scale = 1.0 + c.control_box().max.length() + c.control_box().min.length();
+        for u in &hits {
+            let v = line.signed_value(c.eval(*u));
+            prop_assert!(v.abs() <= 1e-8 * scale, "{}", v);
         }
     }
 

@@ -4,7 +4,7 @@ use casteljau::curve::bspline::{
     CubicEnds, chaikin, fit_least_squares, interpolate, interpolate_cubic, lane_riesenfeld,
 };
 use casteljau::glam::DVec2;
-use casteljau::{BSplineCurve, KnotVector};
+use casteljau::{BSplineCurve, Error, KnotVector};
 use proptest::prelude::*;
 
 /// A random valid knot vector: degree 1..=5, clamped or not, some repeated
@@ -103,29 +103,32 @@ proptest! {
         let d = c.domain();
         let mut new: Vec<f64> = xs.iter().map(|&x| d.global(x)).collect();
         new.sort_by(f64::total_cmp);
-        if let Ok(r) = c.refine(&new) {
-            same(&c, &r, 1e-12)?;
-            let mut seq = c.clone();
-            for &u in &new {
-                seq = seq.insert_knot(u).unwrap();
-            }
-            prop_assert_eq!(seq.knots(), r.knots());
-            for (p, q) in seq.points().iter().zip(r.points()) {
-                prop_assert!((*p - *q).length() <= 1e-12 * (1.0 + p.length()));
-            }
+        // Refinement is refused only where a knot would exceed the degree's multiplicity.
+        let r = c.refine(&new);
+        prop_assume!(!matches!(r, Err(Error::MultiplicityTooHigh { .. })));
+        let r = r.unwrap();
+        same(&c, &r, 1e-12)?;
+        let mut seq = c.clone();
+        for &u in &new {
+            seq = seq.insert_knot(u).unwrap();
+        }
+        prop_assert_eq!(seq.knots(), r.knots());
+        for (p, q) in seq.points().iter().zip(r.points()) {
+            prop_assert!((*p - *q).length() <= 1e-12 * (1.0 + p.length()));
         }
     }
 
     #[test]
     fn insert_then_remove_restores(c in curve(), x in 0.01..0.99f64) {
         let u = c.domain().global(x);
-        if let Ok(ins) = c.insert_knot(u) {
-            let r = ins.remove_knot(u, 1e-9).unwrap();
-            prop_assert_eq!(r.curve.knots(), c.knots());
-            prop_assert!(r.error <= 1e-10);
-            for (p, q) in r.curve.points().iter().zip(c.points()) {
-                prop_assert!((*p - *q).length() <= 1e-9 * (1.0 + q.length()));
-            }
+        let ins = c.insert_knot(u);
+        prop_assume!(!matches!(ins, Err(Error::MultiplicityTooHigh { .. })));
+        let ins = ins.unwrap();
+        let r = ins.remove_knot(u, 1e-9).unwrap();
+        prop_assert_eq!(r.curve.knots(), c.knots());
+        prop_assert!(r.error <= 1e-10);
+        for (p, q) in r.curve.points().iter().zip(c.points()) {
+            prop_assert!((*p - *q).length() <= 1e-9 * (1.0 + q.length()));
         }
     }
 
@@ -188,8 +191,27 @@ proptest! {
         let fd = (c.eval(u + h) - c.eval(u - h)) / (2.0 * h);
         let dv = c.deriv(u, 1);
         prop_assert!((fd - dv).length() <= 1e-5 * (1.0 + dv.length()) * (1.0 + c.deriv(u, 2).length()));
-        if let Ok(dc) = c.derivative_curve() {
-            prop_assert!((dc.eval(u) - dv).length() <= 1e-10 * (1.0 + dv.length()));
+        // The derivative curve exists unless a C0 join (an inner knot of
+        // multiplicity n) makes the derivative jump.
+        match c.derivative_curve() {
+            Ok(dc) => prop_assert!((dc.eval(u) - dv).length() <= 1e-10 * (1.0 + dv.length())),
+            Err(Error::MultiplicityTooHigh { .. }) => {
+                // only if the derivative's knots t_1 … t_{m+n−1} hold a knot of
+                // multiplicity above n − 1 inside (n at the ends)
+                let t = c.knots().knots();
+                let inner = &t[1..t.len() - 1];
+                let n = c.degree();
+                let mut too_high = false;
+                let mut i = 0;
+                while i < inner.len() {
+                    let run = inner[i..].iter().take_while(|&&x| x == inner[i]).count();
+                    let at_end = i == 0 || i + run == inner.len();
+                    too_high |= run > if at_end { n } else { n - 1 };
+                    i += run;
+                }
+                prop_assert!(too_high);
+            }
+            Err(e) => prop_assert!(false, "{}", e),
         }
     }
 
@@ -198,11 +220,16 @@ proptest! {
         let i = i % c.points().len();
         let mut moved = c.clone();
         moved.set_point(i, c.points()[i] + DVec2::new(delta.0, delta.1)).unwrap();
-        if let Ok(supp) = c.knots().support(i) {
-            for u in samples(&c, 41) {
-                if !supp.contains(u) {
-                    prop_assert_eq!(moved.eval(u), c.eval(u));
-                }
+        // Outside its support the curve does not move; a basis function that
+        // vanishes on the whole domain moves nothing.
+        let supp = match c.knots().support(i) {
+            Ok(s) => Some(s),
+            Err(Error::Degenerate { .. }) => None,
+            Err(e) => return Err(TestCaseError::fail(e.to_string())),
+        };
+        for u in samples(&c, 41) {
+            if supp.is_none_or(|s| !s.contains(u)) {
+                prop_assert_eq!(moved.eval(u), c.eval(u));
             }
         }
     }
@@ -286,8 +313,11 @@ proptest! {
         let d = c.domain();
         let x: Vec<f64> = (0..count).map(|i| d.global(i as f64 / (count - 1) as f64)).collect();
         let y: Vec<DVec2> = x.iter().map(|&u| c.eval(u)).collect();
-        if let Ok(f) = fit_least_squares(&y, &x, None, c.knots().clone()) {
-            same(&c, &f, 1e-8)?;
-        }
+        // Three samples per control point on a uniform grid satisfy Schoenberg-Whitney
+        // unless a knot is repeated beyond what the samples can separate.
+        let f = fit_least_squares(&y, &x, None, c.knots().clone());
+        prop_assume!(!matches!(f, Err(Error::SchoenbergWhitney { .. }) | Err(Error::Singular { .. })));
+        let f = f.unwrap();
+        same(&c, &f, 1e-8)?;
     }
 }

@@ -3,7 +3,7 @@
 use casteljau::curve::conic::{arc_spline, circular_arc};
 use casteljau::curve::nurbs::NurbsCurve;
 use casteljau::glam::{DMat3, DVec2, DVec3};
-use casteljau::{BSplineCurve, BezierCurve, KnotVector, Projective, RationalBezierCurve};
+use casteljau::{BSplineCurve, BezierCurve, Error, KnotVector, Projective, RationalBezierCurve};
 use proptest::prelude::*;
 
 fn pt() -> impl Strategy<Value = DVec2> {
@@ -104,13 +104,15 @@ proptest! {
         let mut a = DMat3::from_cols_array(&m);
         a.z_axis.z += 4.0; // keep the map away from sending points to infinity
         let ph: Vec<DVec3> = c.homogeneous().points().iter().map(|h| a * *h).collect();
-        if let Ok(img) = RationalBezierCurve::<DVec2>::from_homogeneous(BezierCurve::new(ph).unwrap()) {
-            for u in us() {
-                let q = a * c.eval(u).extend(1.0);
-                if q.z.abs() > 1e-3 {
-                    let want = DVec2::project(q);
-                    prop_assert!((img.eval(u) - want).length() <= 1e-9 * (1.0 + want.length()));
-                }
+        // The image is a valid rational curve unless its weights vanish or change sign.
+        let img = RationalBezierCurve::<DVec2>::from_homogeneous(BezierCurve::new(ph).unwrap());
+        prop_assume!(!matches!(img, Err(Error::VanishingDenominator { .. }) | Err(Error::ParameterOutOfRange { .. })));
+        let img = img.unwrap();
+        for u in us() {
+            let q = a * c.eval(u).extend(1.0);
+            if q.z.abs() > 1e-3 {
+                let want = DVec2::project(q);
+                prop_assert!((img.eval(u) - want).length() <= 1e-9 * (1.0 + want.length()));
             }
         }
     }

@@ -246,8 +246,7 @@ impl fmt::Display for Error {
             }
             Error::KnotsTooClose { index } => write!(
                 f,
-                "knots {} and {index} are closer than the knot range times the machine epsilon: make them equal or move them apart",
-                index - 1
+                "knot {index} is closer to its predecessor than the knot range times the machine epsilon: make them equal or move them apart"
             ),
             Error::DecreasingKnots { index } => {
                 write!(f, "knot {index} is smaller than its predecessor")
@@ -293,3 +292,124 @@ impl core::error::Error for Error {}
 
 /// The crate's result type.
 pub type Result<T, E = Error> = core::result::Result<T, E>;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use alloc::string::ToString;
+
+    /// Every variant with the extreme values a caller can build.
+    fn every_variant(index: usize, x: f64) -> [Error; 26] {
+        let what = "items";
+        [
+            Error::Empty { what },
+            Error::TooShort {
+                what,
+                needed: index,
+                got: index,
+            },
+            Error::LengthMismatch {
+                what,
+                expected: index,
+                got: index,
+            },
+            Error::NonFinite { what, index },
+            Error::InvalidInterval { start: x, end: x },
+            Error::InvalidTolerance { value: x },
+            Error::ToleranceTooSmall { value: x },
+            Error::InvalidDegree {
+                degree: index,
+                requested: index,
+            },
+            Error::DuplicateNodes { index },
+            Error::NotIncreasing { what, index },
+            Error::IntervalsDoNotChain { index },
+            Error::IndexOutOfRange {
+                what,
+                index,
+                len: index,
+            },
+            Error::ParameterOutOfRange { what, value: x },
+            Error::Degenerate { what },
+            Error::TooLarge {
+                what,
+                requested: index,
+            },
+            Error::DecreasingKnots { index },
+            Error::MultiplicityTooHigh {
+                index,
+                multiplicity: index,
+                max: index,
+            },
+            Error::KnotsTooClose { index },
+            Error::CoincidentPoints { index },
+            Error::SchoenbergWhitney { index },
+            Error::ToleranceNotMet { achieved: x },
+            Error::NotContinuous { index },
+            Error::VanishingDenominator { at: x },
+            Error::Singular { what },
+            Error::Overflow { what },
+            Error::NumericOverflow { what },
+        ]
+    }
+
+    /// An exhaustive match: a new variant does not compile until it is
+    /// added here and to [`every_variant`].
+    fn ordinal(e: &Error) -> usize {
+        match e {
+            Error::Empty { .. } => 0,
+            Error::TooShort { .. } => 1,
+            Error::LengthMismatch { .. } => 2,
+            Error::NonFinite { .. } => 3,
+            Error::InvalidInterval { .. } => 4,
+            Error::InvalidTolerance { .. } => 5,
+            Error::ToleranceTooSmall { .. } => 6,
+            Error::InvalidDegree { .. } => 7,
+            Error::DuplicateNodes { .. } => 8,
+            Error::NotIncreasing { .. } => 9,
+            Error::IntervalsDoNotChain { .. } => 10,
+            Error::IndexOutOfRange { .. } => 11,
+            Error::ParameterOutOfRange { .. } => 12,
+            Error::Degenerate { .. } => 13,
+            Error::TooLarge { .. } => 14,
+            Error::DecreasingKnots { .. } => 15,
+            Error::MultiplicityTooHigh { .. } => 16,
+            Error::KnotsTooClose { .. } => 17,
+            Error::CoincidentPoints { .. } => 18,
+            Error::SchoenbergWhitney { .. } => 19,
+            Error::ToleranceNotMet { .. } => 20,
+            Error::NotContinuous { .. } => 21,
+            Error::VanishingDenominator { .. } => 22,
+            Error::Singular { .. } => 23,
+            Error::Overflow { .. } => 24,
+            Error::NumericOverflow { .. } => 25,
+        }
+    }
+
+    #[test]
+    fn display_never_panics_and_names_the_values() {
+        let all = every_variant(0, 0.0);
+        for (i, e) in all.iter().enumerate() {
+            assert_eq!(ordinal(e), i, "{e:?}");
+        }
+        for index in [0, 1, usize::MAX] {
+            for x in [
+                0.0,
+                -0.0,
+                f64::NAN,
+                f64::INFINITY,
+                f64::MIN_POSITIVE / 4.0,
+                f64::MAX,
+            ] {
+                for e in every_variant(index, x) {
+                    let s = e.to_string();
+                    assert!(!s.is_empty(), "{e:?}");
+                }
+            }
+        }
+        assert_eq!(
+            Error::KnotsTooClose { index: 0 }.to_string(),
+            "knot 0 is closer to its predecessor than the knot range times the machine epsilon: make them equal or move them apart"
+        );
+    }
+}
