@@ -13,6 +13,7 @@ use casteljau::poly::{
     bernstein_all, bernstein_deriv_all, bernstein_to_lagrange, binomial_u64, blossom_bezier,
     blossom_monomial, chapter_basis_matrix, lagrange_to_monomial, pascal_row,
 };
+use casteljau::prelude::*;
 use casteljau::{
     BezierCurve, BezierSpline, Error, Interval, LagrangeBasis, LagrangeCurve, Matrix, MonomialCurve,
 };
@@ -647,7 +648,7 @@ proptest! {
             if let Ok(f) = c.flatten(a.abs()) { prop_assert!(finite(&f)); }
             if let Ok(s) = c.de_casteljau(a) { prop_assert!(s.level(0).len() == c.points().len()); }
             let _ = c.blossom(&vec![a; c.degree()]);
-            let _ = c.bounding_box();
+            let _ = c.bounding_box().unwrap();
             let _ = c.convex_hull();
             let _ = c.subdivide_to_depth(k);
             if let Ok(fd) = c.forward_differences(k + 1) { let _ = fd.count(); }

@@ -176,7 +176,7 @@ fn bad_curves_and_parameters() {
         Err(Error::LengthMismatch { .. })
     ));
     assert!(matches!(
-        c.derivs(0.5, &mut []),
+        c.derivs_checked(0.5, &mut []),
         Err(Error::LengthMismatch { .. })
     ));
     assert!(matches!(

@@ -1,10 +1,12 @@
 //! Bad input to the differential-geometry functions: typed errors.
 
+use casteljau::curve::arclen::{arc_length, param_at_length, sample_by_arc_length};
 use casteljau::curve::frame::{
-    arc_length, curvature_comb, g2_a_frame, geometric_continuity, param_at_length, planar_frame,
-    rotation_minimizing_frames, sample_by_arc_length, space_frame,
+    curvature_comb, g2_a_frame, geometric_continuity, planar_frame, rotation_minimizing_frames,
+    space_frame,
 };
 use casteljau::glam::{DVec2, DVec3};
+use casteljau::prelude::*;
 use casteljau::{BSplineCurve, BezierCurve, BezierSpline, Error};
 use casteljau_tests::{v2, v3};
 use proptest::prelude::*;

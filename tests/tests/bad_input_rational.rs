@@ -72,13 +72,13 @@ fn weights_that_make_the_denominator_vanish() {
         c.scale_weights(0.0),
         Err(Error::Degenerate { .. })
     ));
+    // End weights of opposite signs: the denominator has a zero in between,
+    // so the curve is refused before a standard form could be asked for.
     let opposite = RationalBezierCurve::new(pts(), vec![1.0, 5.0, -0.5]);
-    if let Ok(o) = opposite {
-        assert!(matches!(o.standard_form(), Err(Error::Degenerate { .. })));
-    }
+    assert!(matches!(opposite, Err(Error::VanishingDenominator { .. })));
     let mut out = [DVec2::ZERO; 1];
     assert!(matches!(
-        c.derivs(0.5, &mut []),
+        c.derivs_checked(0.5, &mut []),
         Err(Error::LengthMismatch { .. })
     ));
     assert!(matches!(

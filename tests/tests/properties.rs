@@ -8,6 +8,7 @@ use casteljau::poly::{
     bernstein, bernstein_all, bernstein_to_lagrange, bernstein_to_monomial, lagrange_to_bernstein,
     monomial_to_bernstein,
 };
+use casteljau::prelude::*;
 use casteljau::{BezierCurve, BezierSpline, Interval, LagrangeCurve, Matrix, MonomialCurve};
 use casteljau_tests::close;
 use proptest::prelude::*;
@@ -230,7 +231,7 @@ proptest! {
     fn convex_hull_and_boxes_hold_the_curve(c in curve2(8)) {
         let hull = convex_hull(c.points());
         let cbox = c.control_box();
-        let tbox = c.bounding_box();
+        let tbox = c.bounding_box().unwrap();
         prop_assert!(cbox.contains(tbox.min, 1e-12) && cbox.contains(tbox.max, 1e-12));
         for u in params(c.interval(), 50) {
             let p = c.eval(u);
@@ -290,7 +291,7 @@ proptest! {
     fn flattening_meets_its_tolerance(c in curve2(6), e in -5.0..-1.0f64) {
         let tol = 10f64.powf(e);
         let mut v = Vec::new();
-        c.flatten_with(tol, |u, p| v.push((u, p))).unwrap();
+        c.flatten_with(tol, &mut |u, p| v.push((u, p))).unwrap();
         prop_assert_eq!(v[0].1, c.start_point());
         prop_assert_eq!(v[v.len() - 1].1, c.end_point());
         for w in v.windows(2) {

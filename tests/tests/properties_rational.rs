@@ -3,6 +3,7 @@
 use casteljau::curve::conic::{arc_spline, circular_arc};
 use casteljau::curve::nurbs::NurbsCurve;
 use casteljau::glam::{DMat3, DVec2, DVec3};
+use casteljau::prelude::*;
 use casteljau::{BSplineCurve, BezierCurve, Error, KnotVector, Projective, RationalBezierCurve};
 use proptest::prelude::*;
 
@@ -88,13 +89,13 @@ proptest! {
         let h = 1e-6;
         let fd = (c.eval(u + h) - c.eval(u - h)) / (2.0 * h);
         let mut d = [DVec2::ZERO; 3];
-        c.derivs(u, &mut d).unwrap();
+        c.derivs_checked(u, &mut d).unwrap();
         prop_assert!((fd - d[1]).length() <= 1e-5 * (1.0 + d[1].length() + d[2].length()));
-        let fd2 = (c.deriv(u + h, 1).unwrap() - c.deriv(u - h, 1).unwrap()) / (2.0 * h);
+        let fd2 = (c.deriv_checked(u + h, 1).unwrap() - c.deriv_checked(u - h, 1).unwrap()) / (2.0 * h);
         prop_assert!((fd2 - d[2]).length() <= 1e-4 * (1.0 + d[2].length()));
         let (t0, t1) = c.end_tangents().unwrap();
-        prop_assert!((t0 - c.deriv(0.0, 1).unwrap()).length() <= 1e-10 * (1.0 + t0.length()));
-        prop_assert!((t1 - c.deriv(1.0, 1).unwrap()).length() <= 1e-10 * (1.0 + t1.length()));
+        prop_assert!((t0 - c.deriv_checked(0.0, 1).unwrap()).length() <= 1e-10 * (1.0 + t0.length()));
+        prop_assert!((t1 - c.deriv_checked(1.0, 1).unwrap()).length() <= 1e-10 * (1.0 + t1.length()));
     }
 
     #[test]
@@ -135,7 +136,7 @@ proptest! {
             let q = circular_arc(c, r, start, sweep).unwrap();
             // curvature of a circle is 1/r: |x'y'' − x''y'| / |F'|³
             let mut d = [DVec2::ZERO; 3];
-            q.derivs(0.37, &mut d).unwrap();
+            q.derivs_checked(0.37, &mut d).unwrap();
             let k = d[1].perp_dot(d[2]).abs() / d[1].length().powi(3);
             prop_assert!((k - 1.0 / r).abs() <= 1e-9 / r);
         }

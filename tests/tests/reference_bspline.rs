@@ -65,7 +65,7 @@ fn eval_case<V: Vector>(c: &reference::SplineEvaluate) {
         let via: Vec<V> =
             c.x.iter()
                 .map(|&u| {
-                    curve.derivs(u, &mut all).unwrap();
+                    curve.derivs_checked(u, &mut all).unwrap();
                     all[k as usize]
                 })
                 .collect();

@@ -44,7 +44,7 @@ fn eval_case<V: Projective>(c: &reference::NurbsEvaluate) {
     let (mut d1, mut d2) = (Vec::new(), Vec::new());
     for &u in &c.u {
         let mut d = [V::zero(); 3];
-        n.derivs(u, &mut d).unwrap();
+        n.derivs_checked(u, &mut d).unwrap();
         d1.push(d[1]);
         d2.push(d[2]);
     }

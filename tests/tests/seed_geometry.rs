@@ -1,14 +1,16 @@
 //! The numeric examples of lecture ch. 6 (differential geometry of curves)
 //! as tests, with the corrected values where the text errs.
 
+use casteljau::curve::arclen::{arc_length, param_at_length, sample_by_arc_length};
 use casteljau::curve::conic::ellipse;
 use casteljau::curve::frame::{
-    arc_length, curvature_comb, g2_a_frame, geometric_continuity, param_at_length, planar_frame,
-    rotation_minimizing_frames, sample_by_arc_length, space_frame,
+    curvature_comb, g2_a_frame, geometric_continuity, planar_frame, rotation_minimizing_frames,
+    space_frame,
 };
 use casteljau::curve::nurbs::NurbsCurve;
 use casteljau::glam::{DVec2, DVec3};
-use casteljau::{BezierCurve, BezierSpline, Error, Interval, ParamCurve, ParamCurveDeriv};
+use casteljau::prelude::*;
+use casteljau::{BezierCurve, BezierSpline, Error, Interval};
 use casteljau_tests::{assert_close, v2, v3};
 
 /// The helix (r cos u, r sin u, Z u) with exact derivatives (lecture L2622-L2643).

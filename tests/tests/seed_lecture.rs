@@ -8,6 +8,7 @@ use casteljau::poly::{
     bernstein_all, bernstein_to_monomial, blossom_monomial, lagrange_to_monomial,
     monomial_to_bernstein,
 };
+use casteljau::prelude::*;
 use casteljau::{BezierCurve, BezierSpline, Interval, LagrangeBasis, MonomialCurve};
 use casteljau_tests::{assert_all_close, assert_close, v2, v3};
 
@@ -299,7 +300,7 @@ fn l882_lemma_3_1_bound_holds_for_flattening() {
     .unwrap();
     for tol in [1e-1, 1e-3, 1e-6] {
         let mut params = Vec::new();
-        c.flatten_with(tol, |u, _| params.push(u)).unwrap();
+        c.flatten_with(tol, &mut |u, _| params.push(u)).unwrap();
         for w in params.windows(2) {
             let (a, b) = (c.eval(w[0]), c.eval(w[1]));
             for k in 1..32 {

@@ -4,6 +4,7 @@ use std::hint::black_box;
 
 use casteljau::BezierCurve;
 use casteljau::glam::{DVec2, DVec3};
+use casteljau::prelude::*;
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 
 fn params(n: usize) -> Vec<f64> {

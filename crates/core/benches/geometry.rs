@@ -1,11 +1,14 @@
 //! Criterion benchmarks of NURBS evaluation (against the non-rational path),
-//! arc length and nearest points.
+//! derivatives, Frenet frames, arc length, nearest points, flattening and
+//! tight boxes through the capability traits.
 
 use std::hint::black_box;
 
-use casteljau::curve::frame::arc_length;
+use casteljau::curve::arclen::arc_length;
+use casteljau::curve::frame::{planar_frame, space_frame};
 use casteljau::curve::nurbs::NurbsCurve;
 use casteljau::glam::{DVec2, DVec3};
+use casteljau::prelude::*;
 use casteljau::{BSplineCurve, BezierCurve, KnotVector};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
@@ -80,8 +83,57 @@ fn geometry(c: &mut Criterion) {
                 .unwrap()
         })
     });
+    g.bench_function("arclen_trait_bspline_30_1e-10", |b| {
+        b.iter(|| spline.arclen(black_box(1e-10)).unwrap())
+    });
+    g.bench_function("flatten_nurbs_circle_1e-4", |b| {
+        b.iter(|| circle.flatten(black_box(1e-4)).unwrap().len())
+    });
+    g.bench_function("flatten_bspline_30_1e-4", |b| {
+        b.iter(|| spline.flatten(black_box(1e-4)).unwrap().len())
+    });
+    g.bench_function("bounding_box_nurbs_circle", |b| {
+        b.iter(|| black_box(&circle).bounding_box().unwrap())
+    });
+    g.bench_function("nearest_point_nurbs_circle", |b| {
+        b.iter(|| {
+            circle
+                .nearest(black_box(DVec2::new(3.0, 4.0)), 1e-12)
+                .unwrap()
+        })
+    });
     g.finish();
 }
 
-criterion_group!(benches, nurbs, geometry);
+/// Derivatives and frames: the allocation-free `derivs` paths.
+fn derivatives(c: &mut Criterion) {
+    let (b, n) = curves();
+    let mut g = c.benchmark_group("derivatives_cubic_3d_60");
+    let mut d = [DVec3::ZERO; 4];
+    g.bench_function("bspline_derivs_0_to_3", |bch| {
+        bch.iter(|| b.derivs(black_box(0.4321), &mut d))
+    });
+    g.bench_function("bspline_deriv_2", |bch| {
+        bch.iter(|| b.deriv(black_box(0.4321), 2))
+    });
+    g.bench_function("nurbs_derivs_0_to_3", |bch| {
+        bch.iter(|| n.derivs(black_box(0.4321), &mut d))
+    });
+    g.bench_function("nurbs_deriv_2", |bch| {
+        bch.iter(|| n.deriv(black_box(0.4321), 2))
+    });
+    g.bench_function("bspline_space_frame", |bch| {
+        bch.iter(|| space_frame(&b, black_box(0.4321)).unwrap())
+    });
+    g.bench_function("nurbs_space_frame", |bch| {
+        bch.iter(|| space_frame(&n, black_box(0.4321)).unwrap())
+    });
+    let circle = NurbsCurve::circle(DVec2::ZERO, 1.0).unwrap();
+    g.bench_function("nurbs_circle_planar_frame", |bch| {
+        bch.iter(|| planar_frame(&circle, black_box(0.4321)).unwrap())
+    });
+    g.finish();
+}
+
+criterion_group!(benches, nurbs, geometry, derivatives);
 criterion_main!(benches);

@@ -3,8 +3,8 @@
 //!
 //! `cargo run -p casteljau --example curvature_profile`
 
-use casteljau::curve::frame::{arc_length, planar_frame};
 use casteljau::curve::nurbs::NurbsCurve;
+use casteljau::curve::{arclen::arc_length, frame::planar_frame};
 use casteljau::glam::DVec2;
 use casteljau::{Error, KnotVector};
 

@@ -7,6 +7,7 @@ use std::fmt::Write as _;
 
 use casteljau::BezierCurve;
 use casteljau::glam::DVec2;
+use casteljau::prelude::*;
 
 fn polyline(points: &[DVec2], style: &str, out: &mut String) {
     let pts: Vec<String> = points

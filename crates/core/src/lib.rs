@@ -28,6 +28,7 @@
 //!
 //! ```
 //! use casteljau::BezierCurve;
+//! use casteljau::prelude::*; // the capability traits (flatten, nearest, arclen, …)
 //! use glam::DVec2;
 //! let c = BezierCurve::new(vec![
 //!     DVec2::new(0.0, 0.0), DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0),
@@ -75,7 +76,7 @@
 //! B-spline algorithm in homogeneous space.
 //!
 //! ```
-//! use casteljau::curve::{conic::circular_arc, frame::{arc_length, planar_frame}};
+//! use casteljau::curve::{conic::circular_arc, arclen::arc_length, frame::planar_frame};
 //! use glam::DVec2;
 //! let q = circular_arc(DVec2::ZERO, 2.0, 0.0, std::f64::consts::FRAC_PI_2)?;
 //! assert!((q.eval(0.3).length() - 2.0).abs() < 1e-15);            // on the circle
@@ -84,15 +85,43 @@
 //! # Ok::<(), casteljau::Error>(())
 //! ```
 //!
-//! **Differential geometry** ([`curve::frame`], [`curve::reparam`]): arc
-//! length to a requested accuracy and its inverse, arc-length sampling,
+//! **Capabilities** ([`curve::traits`]): every curve type implements the
+//! same small traits — [`ParamCurve`] (domain, point), [`ParamCurveDeriv`]
+//! (derivatives), [`ParamCurveBezier`] (its polynomial or rational Bézier
+//! pieces), [`ParamCurveArclen`], [`ParamCurveNearest`],
+//! [`ParamCurveFlatten`] and [`ParamCurveBounds`] — with each algorithm
+//! written once over the pieces; [`Curve`] gathers them for trait objects,
+//! and [`prelude`] imports them all. The table in [`curve::traits`] lists
+//! type × capability.
+//!
+//! ```
+//! use casteljau::prelude::*;
+//! use casteljau::{BSplineCurve, NurbsCurve};
+//! use glam::DVec2;
+//! let s = BSplineCurve::clamped_uniform(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::X * 4.0], 2)?;
+//! let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+//! for curve in [&s as &dyn Curve<Point = DVec2>, &c] {
+//!     let line = curve.flatten(1e-4)?;                  // adaptive, within 1e-4
+//!     let n = curve.nearest(DVec2::new(2.0, 3.0), 1e-12)?; // subdivision, then Newton
+//!     let len = curve.arclen(1e-12)?;
+//!     let tight = curve.bounding_box()?;
+//!     assert!(line.len() > 2 && n.distance >= 0.0 && len > 0.0);
+//!     assert!(curve.control_box().contains(tight.max, 1e-12));
+//! }
+//! # Ok::<(), casteljau::Error>(())
+//! ```
+//!
+//! **Differential geometry** ([`curve::arclen`], [`curve::frame`],
+//! [`curve::reparam`]): arc length to a requested accuracy and its
+//! inverse, arc-length sampling,
 //! planar and space Frenet frames, curvature, torsion, osculating circles,
 //! curvature combs, rotation-minimizing frames, G1/G2 tests and
 //! constructions at joins, reparametrization and equivalence, regularity,
 //! and the nearest point on a curve.
 //!
-//! **Bézier splines** ([`BezierSpline`]): piecewise curves with an interval
-//! per segment, C^k tests at the joins, C^k continuation by extrapolated de
+//! **Piecewise curves** ([`Piecewise`]): segments of any type whose
+//! intervals chain; [`BezierSpline`] and [`RationalBezierSpline`] are the
+//! Bézier and rational cases. **Bézier splines**: an interval per segment, C^k tests at the joins, C^k continuation by extrapolated de
 //! Casteljau, the C1 and C2 (A-frame) constructions and the C2 cubic spline
 //! from de Boor points. **Interpolation** ([`curve::interpolate`]):
 //! Catmull-Rom with any parameters, open or closed, and the chapter's two
@@ -128,10 +157,22 @@ pub use curve::bezier_spline::BezierSpline;
 pub use curve::bspline::{BSplineCurve, KnotVector};
 pub use curve::nurbs::NurbsCurve;
 pub use curve::rational::RationalBezierCurve;
-pub use curve::{ParamCurve, ParamCurveDeriv};
+pub use curve::rational_spline::RationalBezierSpline;
+pub use curve::{
+    BezierPiece, Curve, ParamCurve, ParamCurveArclen, ParamCurveBezier, ParamCurveBounds,
+    ParamCurveDeriv, ParamCurveFlatten, ParamCurveNearest, Piecewise,
+};
 pub use error::{Error, Result};
 pub use glam;
 pub use interval::Interval;
 pub use linalg::Matrix;
 pub use poly::{LagrangeBasis, LagrangeCurve, MonomialCurve};
 pub use vector::{Projective, Vector};
+
+/// The capability traits of curves, for `use casteljau::prelude::*;`.
+pub mod prelude {
+    pub use crate::curve::{
+        Curve, ParamCurve, ParamCurveArclen, ParamCurveBezier, ParamCurveBounds, ParamCurveDeriv,
+        ParamCurveFlatten, ParamCurveNearest,
+    };
+}

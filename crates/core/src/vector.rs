@@ -171,6 +171,12 @@ impl_glam_vector!(DVec4, 4);
 ///
 /// # Errors
 /// [`Error::NonFinite`] naming `what` and the first offending index.
+/// A point with every coordinate NaN: the value of infallible evaluators
+/// where the result does not exist.
+pub(crate) fn nan<V: Vector>() -> V {
+    V::from_coords(&[f64::NAN; 4])
+}
+
 pub(crate) fn check_finite<V: Vector>(what: &'static str, points: &[V]) -> Result<()> {
     match points.iter().position(|p| !p.is_finite_vec()) {
         Some(index) => Err(Error::NonFinite { what, index }),

@@ -3,7 +3,6 @@
 //! circle with the Frenet frame at `t` or at the curve point under the
 //! cursor; also picking the parameter of the point nearest to the pointer.
 
-use casteljau::ParamCurveDeriv;
 use casteljau::curve::frame::{curvature_comb, planar_frame};
 use casteljau::glam::DVec2;
 use egui::{Align2, Color32, FontId, Rect, Shape, Stroke, Vec2};
@@ -14,77 +13,27 @@ use crate::scene::SceneObject;
 
 const COMB: Color32 = Color32::from_rgb(200, 90, 200);
 
-/// Runs `f` on the object as a planar curve with derivatives.
-fn with_curve<R>(o: &SceneObject, f: impl Fn(&dyn Planar) -> R) -> Option<R> {
-    match o {
-        SceneObject::Bezier { curve, .. } => Some(f(curve)),
-        SceneObject::BezierSpline { spline, .. } => Some(f(spline)),
-        SceneObject::BSpline { curve, .. } => Some(f(curve)),
-        SceneObject::Nurbs { curve, .. } => Some(f(curve)),
-        SceneObject::SpaceCurve { .. } => None,
-    }
-}
-
-/// A planar curve with derivatives, as a trait object.
-pub(crate) trait Planar {
-    /// The planar Frenet frame at `u`.
-    fn frame(&self, u: f64) -> casteljau::Result<casteljau::curve::frame::PlanarFrame>;
-    /// The curvature comb.
-    fn comb(&self, n: usize, scale: f64) -> casteljau::Result<Vec<(DVec2, DVec2)>>;
-    /// The arc length over the domain.
-    fn length(&self) -> casteljau::Result<f64>;
-}
-
-impl<C: ParamCurveDeriv<Point = DVec2>> Planar for C {
-    fn frame(&self, u: f64) -> casteljau::Result<casteljau::curve::frame::PlanarFrame> {
-        planar_frame(self, u)
-    }
-    fn comb(&self, n: usize, scale: f64) -> casteljau::Result<Vec<(DVec2, DVec2)>> {
-        curvature_comb(self, n, scale)
-    }
-    fn length(&self) -> casteljau::Result<f64> {
-        let d = self.domain();
-        casteljau::curve::frame::arc_length(self, d.start(), d.end(), 1e-10)
-    }
-}
-
 /// The planar frame of an object at `u`.
 pub(crate) fn frame_of(
     o: &SceneObject,
     u: f64,
 ) -> Option<casteljau::Result<casteljau::curve::frame::PlanarFrame>> {
-    with_curve(o, |c| c.frame(u))
+    o.curve2().map(|c| planar_frame(c, u))
 }
 
-/// The arc length of an object.
+/// The arc length of an object over its domain.
 pub(crate) fn length_of(o: &SceneObject) -> Option<casteljau::Result<f64>> {
-    if let SceneObject::SpaceCurve { curve, .. } = o {
-        let d = curve.domain();
-        return Some(casteljau::curve::frame::arc_length(
-            curve,
-            d.start(),
-            d.end(),
-            1e-10,
-        ));
+    const ACCURACY: f64 = 1e-10;
+    match (o.curve2(), o.curve3()) {
+        (Some(c), _) => Some(c.arclen(ACCURACY)),
+        (None, Some(c)) => Some(c.arclen(ACCURACY)),
+        (None, None) => None,
     }
-    with_curve(o, |c| c.length())
 }
 
 /// The parameter of the point of `o` nearest to `p`.
 pub(crate) fn nearest_param(o: &SceneObject, p: DVec2) -> Option<f64> {
-    let tol = 1e-10;
-    match o {
-        SceneObject::Bezier { curve, .. } => curve.nearest(p, tol).ok().map(|n| n.param),
-        SceneObject::BSpline { curve, .. } => curve.nearest(p, tol).ok().map(|n| n.param),
-        SceneObject::Nurbs { curve, .. } => curve.nearest(p, tol).ok().map(|n| n.param),
-        SceneObject::BezierSpline { spline, .. } => spline
-            .segments()
-            .iter()
-            .filter_map(|s| s.nearest(p, tol).ok())
-            .min_by(|a, b| a.distance.total_cmp(&b.distance))
-            .map(|n| n.param),
-        SceneObject::SpaceCurve { .. } => None,
-    }
+    o.curve2()?.nearest(p, 1e-10).ok().map(|n| n.param)
 }
 
 impl EditorApp {
@@ -120,7 +69,7 @@ impl EditorApp {
 
     pub(crate) fn draw_comb(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
         let scale = 1.5;
-        let Some(Ok(teeth)) = with_curve(o, |c| c.comb(121, scale)) else {
+        let Some(Ok(teeth)) = o.curve2().map(|c| curvature_comb(c, 121, scale)) else {
             return;
         };
         let to = |p: DVec2| self.view.to_screen(rect, p);

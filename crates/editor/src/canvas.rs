@@ -38,34 +38,14 @@ pub fn handles(o: &SceneObject) -> Vec<DVec2> {
         SceneObject::Bezier { curve, .. } => curve.points().to_vec(),
         SceneObject::BSpline { curve, .. } => curve.points().to_vec(),
         SceneObject::Nurbs { curve, .. } => curve.points().to_vec(),
-        SceneObject::BezierSpline { spline, .. } => {
-            let mut v = Vec::new();
-            for (s, seg) in spline.segments().iter().enumerate() {
-                v.extend_from_slice(&seg.points()[usize::from(s > 0)..]);
-            }
-            v
-        }
+        SceneObject::BezierSpline { spline, .. } => spline.joined_points(),
         SceneObject::SpaceCurve { .. } => Vec::new(),
-    }
-}
-
-fn handles_len(o: &SceneObject) -> usize {
-    match o {
-        SceneObject::BSpline { curve, .. } => curve.points().len(),
-        SceneObject::Nurbs { curve, .. } => curve.points().len(),
-        _ => 0,
     }
 }
 
 /// The parameter domain of an object.
 pub fn domain(o: &SceneObject) -> Interval {
-    match o {
-        SceneObject::Bezier { curve, .. } => curve.interval(),
-        SceneObject::BezierSpline { spline, .. } => spline.domain(),
-        SceneObject::BSpline { curve, .. } => curve.domain(),
-        SceneObject::Nurbs { curve, .. } => curve.domain(),
-        SceneObject::SpaceCurve { curve, .. } => curve.domain(),
-    }
+    o.domain()
 }
 
 /// The global parameter of local `t ∈ [0, 1]`.
@@ -75,35 +55,29 @@ pub fn global_t(o: &SceneObject, t: f64) -> f64 {
 
 /// The point at `u` of a planar object (the xy of a space curve).
 pub fn eval2(o: &SceneObject, u: f64) -> DVec2 {
-    match o {
-        SceneObject::Bezier { curve, .. } => curve.eval(u),
-        SceneObject::BezierSpline { spline, .. } => spline.eval(u),
-        SceneObject::BSpline { curve, .. } => curve.eval(u),
-        SceneObject::Nurbs { curve, .. } => curve.eval(u),
-        SceneObject::SpaceCurve { curve, .. } => curve.eval(u).truncate(),
+    match (o.curve2(), o.curve3()) {
+        (Some(c), _) => c.eval(u),
+        (None, Some(c)) => c.eval(u).truncate(),
+        (None, None) => DVec2::NAN,
     }
 }
 
-/// A polyline of the curve fine enough for the zoom.
+/// A polyline of a planar curve within half a pixel at the zoom `scale`
+/// (pixels per unit), by the core's adaptive flattening; where the
+/// tolerance cannot be met (an extreme zoom) 400 equal parameter steps.
 pub(crate) fn samples(o: &SceneObject, scale: f64) -> Vec<DVec2> {
-    let tol = 0.5 / scale;
-    match o {
-        SceneObject::Bezier { curve, .. } => curve.flatten(tol).unwrap_or_default(),
-        SceneObject::BezierSpline { spline, .. } => spline
-            .segments()
-            .iter()
-            .flat_map(|s| s.flatten(tol).unwrap_or_default())
-            .collect(),
-        SceneObject::BSpline { .. } | SceneObject::Nurbs { .. } => {
-            let d = domain(o);
-            // about eight samples per control point
-            let n = (8 * handles_len(o)).max(400);
-            (0..=n)
-                .map(|k| eval2(o, d.global(k as f64 / n as f64)))
+    let Some(c) = o.curve2() else {
+        return Vec::new();
+    };
+    match c.flatten(0.5 / scale) {
+        Ok(line) => line,
+        Err(_) => {
+            let d = c.domain();
+            (0..=400)
+                .map(|k| c.eval(d.global(k as f64 / 400.0)))
                 .filter(|p| p.is_finite())
                 .collect()
         }
-        SceneObject::SpaceCurve { .. } => Vec::new(),
     }
 }
 

@@ -3,7 +3,7 @@
 //! and undoes and redoes them.
 
 use casteljau::glam::{DVec2, DVec3};
-use casteljau::{BSplineCurve, BezierCurve, Error, KnotVector, NurbsCurve};
+use casteljau::{BSplineCurve, Error, KnotVector, NurbsCurve};
 
 use crate::scene::{Scene, SceneObject};
 
@@ -220,39 +220,16 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
                 SceneObject::Bezier { curve, .. } => curve.set_point(*index, *to)?,
                 SceneObject::BSpline { curve, .. } => curve.set_point(*index, *to)?,
                 SceneObject::Nurbs { curve, .. } => {
-                    let mut p = curve.points().to_vec();
-                    let slot = p
-                        .get_mut(*index)
-                        .ok_or_else(|| Refused(format!("there is no control point {index}")))?;
-                    *slot = *to;
-                    *curve = NurbsCurve::new(curve.knots().clone(), p, curve.weights().to_vec())?;
-                }
-                SceneObject::BezierSpline { spline, .. } => {
-                    let mut segs: Vec<BezierCurve<DVec2>> = spline.segments().to_vec();
-                    let mut k = *index;
-                    let mut moved = false;
-                    for s in 0..segs.len() {
-                        let n = segs[s].degree();
-                        let first = usize::from(s > 0);
-                        if k + first <= n {
-                            let local = k + first;
-                            segs[s].set_point(local, *to)?;
-                            if local == n && s + 1 < segs.len() {
-                                segs[s + 1].set_point(0, *to)?;
-                            }
-                            if local == 0 && s > 0 {
-                                let m = segs[s - 1].degree();
-                                segs[s - 1].set_point(m, *to)?;
-                            }
-                            moved = true;
-                            break;
-                        }
-                        k -= n + 1 - first;
-                    }
-                    if !moved {
+                    if *index >= curve.points().len() {
                         return refuse(&format!("there is no control point {index}"));
                     }
-                    *spline = casteljau::BezierSpline::new(segs)?;
+                    curve.set_point(*index, *to)?;
+                }
+                SceneObject::BezierSpline { spline, .. } => {
+                    if *index >= spline.joined_points().len() {
+                        return refuse(&format!("there is no control point {index}"));
+                    }
+                    spline.set_joined_point(*index, *to)?;
                 }
                 SceneObject::SpaceCurve { .. } => {
                     return refuse("a space curve moves by 3D points");
@@ -293,12 +270,10 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
                 if !(*weight > 0.0 && weight.is_finite()) {
                     return refuse("weights must be positive");
                 }
-                let mut w = curve.weights().to_vec();
-                let slot = w
-                    .get_mut(*index)
-                    .ok_or_else(|| Refused(format!("there is no control point {index}")))?;
-                *slot = *weight;
-                *curve = NurbsCurve::new(curve.knots().clone(), curve.points().to_vec(), w)?;
+                if *index >= curve.weights().len() {
+                    return refuse(&format!("there is no control point {index}"));
+                }
+                curve.set_weight(*index, *weight)?;
             }
             _ => return refuse("only NURBS curves have weights"),
         },
@@ -529,7 +504,7 @@ impl History {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use casteljau::KnotVector;
+    use casteljau::{BezierCurve, KnotVector};
 
     fn scene() -> Scene {
         Scene {

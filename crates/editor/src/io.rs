@@ -4,6 +4,7 @@
 
 use casteljau::BezierCurve;
 use casteljau::glam::DVec2;
+use casteljau::prelude::*;
 
 use crate::app::EditorApp;
 use crate::scene::{Scene, SceneObject};
@@ -18,11 +19,8 @@ fn svg_path(o: &SceneObject, tol: f64) -> Option<String> {
         SceneObject::BezierSpline { spline, .. } => spline.segments().to_vec(),
         SceneObject::BSpline { curve, .. } => curve.to_bezier_spline().ok()?.segments().to_vec(),
         SceneObject::Nurbs { curve, .. } => {
-            let d = curve.domain();
-            let n = 720;
-            let pts: Vec<String> = (0..=n)
-                .map(|k| f(curve.eval(d.global(k as f64 / n as f64))))
-                .collect();
+            // SVG has no rational curves: chords within `tol` of the curve.
+            let pts: Vec<String> = curve.flatten(tol).ok()?.into_iter().map(f).collect();
             return Some(format!("M {} L {}", pts[0], pts[1..].join(" ")));
         }
         SceneObject::SpaceCurve { .. } => return None,

@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use casteljau::glam::{DVec2, DVec3};
-use casteljau::{BSplineCurve, BezierCurve, BezierSpline, NurbsCurve};
+use casteljau::{BSplineCurve, BezierCurve, BezierSpline, Curve, NurbsCurve};
 use serde::{Deserialize, Serialize};
 
 /// The file format's identifier, written into every scene file.
@@ -61,6 +61,36 @@ impl SceneObject {
             | SceneObject::BSpline { name, .. }
             | SceneObject::Nurbs { name, .. }
             | SceneObject::SpaceCurve { name, .. } => name,
+        }
+    }
+
+    /// The object as a planar curve with every capability of the core
+    /// (flattening, nearest points, arc length, bounds, derivatives);
+    /// `None` for a space curve.
+    pub fn curve2(&self) -> Option<&dyn Curve<Point = DVec2>> {
+        match self {
+            SceneObject::Bezier { curve, .. } => Some(curve),
+            SceneObject::BezierSpline { spline, .. } => Some(spline),
+            SceneObject::BSpline { curve, .. } => Some(curve),
+            SceneObject::Nurbs { curve, .. } => Some(curve),
+            SceneObject::SpaceCurve { .. } => None,
+        }
+    }
+
+    /// The object as a space curve (`None` for a planar one).
+    pub fn curve3(&self) -> Option<&dyn Curve<Point = DVec3>> {
+        match self {
+            SceneObject::SpaceCurve { curve, .. } => Some(curve),
+            _ => None,
+        }
+    }
+
+    /// The parameter domain.
+    pub fn domain(&self) -> casteljau::Interval {
+        match (self.curve2(), self.curve3()) {
+            (Some(c), _) => c.domain(),
+            (None, Some(c)) => c.domain(),
+            (None, None) => casteljau::Interval::UNIT,
         }
     }
 

@@ -6,6 +6,7 @@
 pub mod web;
 
 use casteljau::glam::DVec2;
+use casteljau::prelude::*;
 use casteljau::{BezierCurve, Error};
 
 fn points_of(coords: &[f64]) -> Result<Vec<DVec2>, Error> {

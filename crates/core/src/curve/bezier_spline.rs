@@ -4,15 +4,16 @@
 
 use alloc::vec::Vec;
 
+use crate::curve::Piecewise;
 use crate::curve::bezier::BezierCurve;
 use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::poly::binomial;
 use crate::vector::{Vector, check_finite, check_scalar, check_scalars};
 
-/// A piecewise Bézier curve (lecture Def. 3.3): segments whose parameter
-/// intervals chain, `[u_0, u_1], [u_1, u_2], …`. Segments may have different
-/// degrees; positions need not agree at the joins (C0 is a property that
+/// A piecewise Bézier curve (lecture Def. 3.3): [`Piecewise`] over
+/// [`BezierCurve`] segments. Segments may have different degrees; positions
+/// need not agree at the joins (C0 is a property that
 /// [`BezierSpline::continuity`] reports, not a requirement).
 ///
 /// ```
@@ -25,19 +26,7 @@ use crate::vector::{Vector, check_finite, check_scalar, check_scalars};
 /// assert_eq!(s.continuity(0, 1e-12)?, Some(1)); // C1: (1,1)-(1,0) equals (1,2)-(1,1)
 /// # Ok::<(), casteljau::Error>(())
 /// ```
-#[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(
-    feature = "serde",
-    serde(
-        try_from = "Vec<BezierCurve<V>>",
-        into = "Vec<BezierCurve<V>>",
-        bound = "V: Vector + serde::Serialize + serde::de::DeserializeOwned"
-    )
-)]
-pub struct BezierSpline<V: Vector> {
-    segments: Vec<BezierCurve<V>>,
-}
+pub type BezierSpline<V> = Piecewise<BezierCurve<V>>;
 
 /// The two extension points of lecture §3.3.3's A-frame at a join: the line
 /// `b_{n−2} b_{n−1}` extended by `Δ_r/Δ_l` and the line `c_2 c_1` extended
@@ -51,37 +40,7 @@ pub struct AFrame<V: Vector> {
     pub right_apex: V,
 }
 
-impl<V: Vector> TryFrom<Vec<BezierCurve<V>>> for BezierSpline<V> {
-    type Error = Error;
-    fn try_from(v: Vec<BezierCurve<V>>) -> Result<Self> {
-        BezierSpline::new(v)
-    }
-}
-
-impl<V: Vector> From<BezierSpline<V>> for Vec<BezierCurve<V>> {
-    fn from(s: BezierSpline<V>) -> Self {
-        s.segments
-    }
-}
-
 impl<V: Vector> BezierSpline<V> {
-    /// A spline from segments whose intervals chain exactly.
-    ///
-    /// # Errors
-    /// [`Error::Empty`] for no segments; [`Error::IntervalsDoNotChain`] if a
-    /// segment does not start where its predecessor ends.
-    pub fn new(segments: Vec<BezierCurve<V>>) -> Result<Self> {
-        if segments.is_empty() {
-            return Err(Error::Empty { what: "segments" });
-        }
-        for (i, w) in segments.windows(2).enumerate() {
-            if w[0].interval().end() != w[1].interval().start() {
-                return Err(Error::IntervalsDoNotChain { index: i + 1 });
-            }
-        }
-        Ok(BezierSpline { segments })
-    }
-
     /// The C0 spline of degree `n` whose segment `i` has the control points
     /// `points[n i ..= n (i+1)]` over `[breaks[i], breaks[i+1]]`.
     ///
@@ -124,70 +83,69 @@ impl<V: Vector> BezierSpline<V> {
                 ))
             })
             .collect::<Result<Vec<_>>>()?;
-        Ok(BezierSpline { segments })
+        Ok(Piecewise::from_chained(segments))
     }
 
-    /// The segments.
-    pub fn segments(&self) -> &[BezierCurve<V>] {
-        &self.segments
-    }
-
-    /// The number of segments.
-    pub fn len(&self) -> usize {
-        self.segments.len()
-    }
-
-    /// Always false: a spline has at least one segment.
-    pub fn is_empty(&self) -> bool {
-        self.segments.is_empty()
-    }
-
-    /// The break points `u_0 < u_1 < … < u_L`.
-    pub fn breaks(&self) -> Vec<f64> {
-        let mut b: Vec<f64> = self.segments.iter().map(|s| s.interval().start()).collect();
-        b.push(self.domain().end());
-        b
-    }
-
-    /// The whole parameter domain `[u_0, u_L]`.
-    pub fn domain(&self) -> Interval {
-        let (a, b) = (
-            self.segments[0].interval().start(),
-            self.segments[self.segments.len() - 1].interval().end(),
-        );
-        // Chained intervals are increasing, so this cannot fail.
-        Interval::new(a, b).unwrap_or(Interval::UNIT)
-    }
-
-    /// The index of the segment that evaluates `u`: the one whose half-open
-    /// interval `[u_i, u_{i+1})` holds it, the last one at the right end and
-    /// beyond, the first one before the start. O(log L).
-    pub fn segment_index(&self, u: f64) -> usize {
-        let i = self.segments.partition_point(|s| s.interval().start() <= u);
-        i.saturating_sub(1)
-    }
-
-    /// `F(u)`: the segment of [`BezierSpline::segment_index`] evaluated at `u`.
-    pub fn eval(&self, u: f64) -> V {
-        self.segments[self.segment_index(u)].eval(u)
-    }
-
-    /// The `k`-th derivative at `u` from the segment of
-    /// [`BezierSpline::segment_index`] (the right-hand one at a join).
-    pub fn deriv(&self, u: f64, k: usize) -> V {
-        self.segments[self.segment_index(u)].deriv(u, k)
-    }
-
-    /// The two segments of join `join`.
-    pub(crate) fn join(&self, join: usize) -> Result<(&BezierCurve<V>, &BezierCurve<V>)> {
-        if join + 1 >= self.segments.len() {
-            return Err(Error::IndexOutOfRange {
-                what: "join",
-                index: join,
-                len: self.segments.len().saturating_sub(1),
-            });
+    /// The control points with every join once, the numbering of
+    /// [`BezierSpline::set_joined_point`]: all of segment 0, then each next
+    /// segment without its first point (which the previous one ends with in
+    /// a C0 spline).
+    ///
+    /// ```
+    /// use casteljau::BezierSpline;
+    /// use glam::DVec2;
+    /// let p = [DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::new(2.0, 1.0), DVec2::new(2.0, 0.0)];
+    /// let s = BezierSpline::from_joined_points(&p, 2, &[0.0, 1.0, 2.0])?;
+    /// assert_eq!(s.joined_points(), p);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    pub fn joined_points(&self) -> Vec<V> {
+        let mut v = Vec::new();
+        for (s, seg) in self.segments.iter().enumerate() {
+            v.extend_from_slice(&seg.points()[usize::from(s > 0)..]);
         }
-        Ok((&self.segments[join], &self.segments[join + 1]))
+        v
+    }
+
+    /// Moves joined point `i` (see [`BezierSpline::joined_points`]); a join
+    /// point moves the end of the left segment and the start of the right
+    /// one together.
+    ///
+    /// ```
+    /// use casteljau::BezierSpline;
+    /// use glam::DVec2;
+    /// let p = [DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::new(2.0, 1.0), DVec2::new(2.0, 0.0)];
+    /// let mut s = BezierSpline::from_joined_points(&p, 2, &[0.0, 1.0, 2.0])?;
+    /// s.set_joined_point(2, DVec2::new(1.0, 3.0))?; // the join
+    /// assert_eq!(s.segments()[0].end_point(), DVec2::new(1.0, 3.0));
+    /// assert_eq!(s.segments()[1].start_point(), DVec2::new(1.0, 3.0));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`]; [`Error::NonFinite`].
+    pub fn set_joined_point(&mut self, i: usize, p: V) -> Result<()> {
+        check_finite("control point", core::slice::from_ref(&p))?;
+        let mut k = i;
+        for s in 0..self.segments.len() {
+            let n = self.segments[s].degree();
+            let first = usize::from(s > 0);
+            let count = n + 1 - first;
+            if k < count {
+                let local = k + first;
+                self.segments[s].set_point(local, p)?;
+                if local == n && s + 1 < self.segments.len() {
+                    self.segments[s + 1].set_point(0, p)?;
+                }
+                return Ok(());
+            }
+            k -= count;
+        }
+        Err(Error::IndexOutOfRange {
+            what: "joined control point",
+            index: i,
+            len: self.joined_points().len(),
+        })
     }
 
     /// Whether the spline is C^k at join `join` (between segments `join`

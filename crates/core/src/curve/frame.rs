@@ -1,300 +1,14 @@
-//! Elementary differential geometry of curves (lecture ch. 6): arc length
-//! and its inverse, curvature, Frenet frames, osculating circles, torsion,
-//! rotation-minimizing frames, and geometric continuity at joins.
+//! Elementary differential geometry of curves (lecture ch. 6): curvature, Frenet frames, osculating circles, torsion,
+//! rotation-minimizing frames, and geometric continuity at joins. Arc
+//! length and its inverse are in [`crate::curve::arclen`].
 
 use alloc::vec::Vec;
 use glam::{DVec2, DVec3};
 
+use crate::curve::ParamCurveDeriv;
 use crate::curve::bezier_spline::BezierSpline;
-use crate::curve::bspline::BSplineCurve;
-use crate::curve::nurbs::NurbsCurve;
-use crate::curve::rational::RationalBezierCurve;
-use crate::curve::rational_spline::RationalBezierSpline;
-use crate::curve::{ParamCurve, ParamCurveDeriv};
 use crate::error::{Error, Result};
-use crate::interval::Interval;
-use crate::vector::{Projective, Vector, check_finite, check_scalar};
-
-impl<V: Vector> ParamCurve for BSplineCurve<V> {
-    type Point = V;
-    fn domain(&self) -> Interval {
-        BSplineCurve::domain(self)
-    }
-    fn eval(&self, t: f64) -> V {
-        BSplineCurve::eval(self, t)
-    }
-}
-
-impl<V: Vector> ParamCurveDeriv for BSplineCurve<V> {
-    fn deriv(&self, t: f64, k: usize) -> V {
-        BSplineCurve::deriv(self, t, k)
-    }
-}
-
-impl<V: Vector> ParamCurve for BezierSpline<V> {
-    type Point = V;
-    fn domain(&self) -> Interval {
-        BezierSpline::domain(self)
-    }
-    fn eval(&self, t: f64) -> V {
-        BezierSpline::eval(self, t)
-    }
-}
-
-impl<V: Vector> ParamCurveDeriv for BezierSpline<V> {
-    fn deriv(&self, t: f64, k: usize) -> V {
-        BezierSpline::deriv(self, t, k)
-    }
-}
-
-/// A non-finite value stands for a vanishing denominator (only possible
-/// outside the domain, which construction keeps free of zeros).
-fn nan<V: Vector>() -> V {
-    V::from_coords(&[f64::NAN; 4])
-}
-
-impl<V: Projective> ParamCurve for RationalBezierCurve<V> {
-    type Point = V;
-    fn domain(&self) -> Interval {
-        self.interval()
-    }
-    fn eval(&self, t: f64) -> V {
-        RationalBezierCurve::eval(self, t)
-    }
-}
-
-impl<V: Projective> ParamCurveDeriv for RationalBezierCurve<V> {
-    fn deriv(&self, t: f64, k: usize) -> V {
-        RationalBezierCurve::deriv(self, t, k).unwrap_or_else(|_| nan())
-    }
-}
-
-impl<V: Projective> ParamCurve for NurbsCurve<V> {
-    type Point = V;
-    fn domain(&self) -> Interval {
-        NurbsCurve::domain(self)
-    }
-    fn eval(&self, t: f64) -> V {
-        NurbsCurve::eval(self, t)
-    }
-}
-
-impl<V: Projective> ParamCurveDeriv for NurbsCurve<V> {
-    fn deriv(&self, t: f64, k: usize) -> V {
-        let d = self.domain();
-        let t = if t.is_nan() {
-            t
-        } else {
-            t.clamp(d.start(), d.end())
-        };
-        NurbsCurve::deriv(self, t, k).unwrap_or_else(|_| nan())
-    }
-}
-
-impl<V: Projective> ParamCurve for RationalBezierSpline<V> {
-    type Point = V;
-    fn domain(&self) -> Interval {
-        RationalBezierSpline::domain(self)
-    }
-    fn eval(&self, t: f64) -> V {
-        RationalBezierSpline::eval(self, t)
-    }
-}
-
-impl<V: Projective> ParamCurveDeriv for RationalBezierSpline<V> {
-    fn deriv(&self, t: f64, k: usize) -> V {
-        RationalBezierSpline::deriv(self, t, k).unwrap_or_else(|_| nan())
-    }
-}
-
-/// 8-point Gauss-Legendre nodes on [−1, 1] (positive half) and weights.
-const GL_X: [f64; 4] = [
-    0.183_434_642_495_649_8,
-    0.525_532_409_916_329,
-    0.796_666_477_413_626_7,
-    0.960_289_856_497_536_3,
-];
-const GL_W: [f64; 4] = [
-    0.362_683_783_378_362,
-    0.313_706_645_877_887_3,
-    0.222_381_034_453_374_5,
-    0.101_228_536_290_376_3,
-];
-
-fn speed<C: ParamCurveDeriv>(c: &C, u: f64) -> f64 {
-    c.deriv(u, 1).norm()
-}
-
-fn gauss<C: ParamCurveDeriv>(c: &C, a: f64, b: f64) -> f64 {
-    let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
-    let mut s = 0.0;
-    for (x, w) in GL_X.iter().zip(GL_W) {
-        s += w * (speed(c, m - h * x) + speed(c, m + h * x));
-    }
-    s * h
-}
-
-fn adaptive<C: ParamCurveDeriv>(
-    c: &C,
-    a: f64,
-    b: f64,
-    whole: f64,
-    tol: f64,
-    depth: usize,
-) -> Result<f64> {
-    let m = 0.5 * (a + b);
-    let (l, r) = (gauss(c, a, m), gauss(c, m, b));
-    if !(l + r).is_finite() {
-        return Err(Error::NumericOverflow { what: "arc length" });
-    }
-    if (l + r - whole).abs() <= tol || m <= a || m >= b {
-        return Ok(l + r);
-    }
-    if depth == 0 {
-        return Err(Error::ToleranceTooSmall { value: tol });
-    }
-    Ok(adaptive(c, a, m, l, 0.5 * tol, depth - 1)? + adaptive(c, m, b, r, 0.5 * tol, depth - 1)?)
-}
-
-/// The arc length `∫_a^b ‖F'(u)‖ du` (lecture eq. 6.1, Thm. 6.1) to the
-/// absolute accuracy `tol`, by adaptive 8-point Gauss-Legendre quadrature
-/// (a panel is accepted when its two halves agree with it to the panel's
-/// share of `tol`). `a > b` gives the negative length. Tolerances below the
-/// rounding of the length (`4ε·L`) are raised to it.
-///
-/// ```
-/// use casteljau::curve::{conic::circular_arc, frame::arc_length};
-/// use glam::DVec2;
-/// let q = circular_arc(DVec2::ZERO, 2.0, 0.0, 1.0)?; // 1 radian of radius 2
-/// assert!((arc_length(&q, 0.0, 1.0, 1e-13)? - 2.0).abs() < 1e-13);
-/// # Ok::<(), casteljau::Error>(())
-/// ```
-///
-/// # Errors
-/// [`Error::NonFinite`] for bad bounds; [`Error::InvalidTolerance`];
-/// [`Error::ToleranceTooSmall`] if 40 levels of halving do not reach `tol`;
-/// [`Error::NumericOverflow`] if the speed is not finite on `[a, b]`.
-pub fn arc_length<C: ParamCurveDeriv>(c: &C, a: f64, b: f64, tol: f64) -> Result<f64> {
-    check_scalar("start", a)?;
-    check_scalar("end", b)?;
-    if !(tol > 0.0 && tol.is_finite()) {
-        return Err(Error::InvalidTolerance { value: tol });
-    }
-    if a == b {
-        return Ok(0.0);
-    }
-    if a > b {
-        return Ok(-arc_length(c, b, a, tol)?);
-    }
-    let whole = gauss(c, a, b);
-    // Below the rounding of the length itself no panel can do better.
-    let tol = tol.max(4.0 * f64::EPSILON * whole.abs());
-    adaptive(c, a, b, whole, tol, 40)
-}
-
-/// The parameter `u` with `arc_length(a, u) = s` for `0 ≤ s ≤ L(a, b)`
-/// (the inverse of lecture eq. 6.2's `Φ`), by Newton's method on
-/// `Φ(u) − s` safeguarded by bisection, to `tol` in length.
-///
-/// ```
-/// use casteljau::BezierCurve;
-/// use casteljau::curve::frame::{arc_length, param_at_length};
-/// use glam::DVec2;
-/// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::X * 4.0])?;
-/// let half = arc_length(&c, 0.0, 1.0, 1e-12)? / 2.0;
-/// let u = param_at_length(&c, 0.0, 1.0, half, 1e-12)?;
-/// assert!((arc_length(&c, 0.0, u, 1e-12)? - half).abs() < 1e-10);
-/// # Ok::<(), casteljau::Error>(())
-/// ```
-///
-/// # Errors
-/// As [`arc_length`]; [`Error::ParameterOutOfRange`] for `s` outside `[0, L]`.
-pub fn param_at_length<C: ParamCurveDeriv>(c: &C, a: f64, b: f64, s: f64, tol: f64) -> Result<f64> {
-    check_scalar("length", s)?;
-    let total = arc_length(c, a, b, tol)?;
-    if !(s >= -tol && s <= total + tol) {
-        return Err(Error::ParameterOutOfRange {
-            what: "arc length",
-            value: s,
-        });
-    }
-    solve_length(c, a, b, s, total, tol)
-}
-
-fn solve_length<C: ParamCurveDeriv>(
-    c: &C,
-    a: f64,
-    b: f64,
-    s: f64,
-    total: f64,
-    tol: f64,
-) -> Result<f64> {
-    let (mut lo, mut hi) = (a, b);
-    let mut u = a + (b - a) * (s / total).clamp(0.0, 1.0);
-    for _ in 0..100 {
-        let f = arc_length(c, a, u, tol * 0.1)? - s;
-        if f.abs() <= tol {
-            return Ok(u);
-        }
-        if f > 0.0 {
-            hi = u;
-        } else {
-            lo = u;
-        }
-        let v = speed(c, u);
-        let newton = u - f / v;
-        u = if v > 0.0 && newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        if hi - lo <= f64::EPSILON * (a.abs() + b.abs()) {
-            return Ok(u);
-        }
-    }
-    Ok(u)
-}
-
-/// `count ≥ 2` parameters at equal arc-length steps from `a` to `b`
-/// (arc-length-uniform sampling; the ends are exact).
-///
-/// ```
-/// use casteljau::curve::{conic::circular_arc, frame::sample_by_arc_length};
-/// use glam::DVec2;
-/// let q = circular_arc(DVec2::ZERO, 1.0, 0.0, 1.5)?;
-/// let u = sample_by_arc_length(&q, 0.0, 1.0, 4, 1e-12)?;
-/// let angles: Vec<f64> = u.iter().map(|&t| { let p = q.eval(t); p.y.atan2(p.x) }).collect();
-/// assert!((angles[1] - 0.5).abs() < 1e-9 && (angles[2] - 1.0).abs() < 1e-9);
-/// # Ok::<(), casteljau::Error>(())
-/// ```
-///
-/// # Errors
-/// As [`arc_length`]; [`Error::TooShort`] for `count < 2`.
-pub fn sample_by_arc_length<C: ParamCurveDeriv>(
-    c: &C,
-    a: f64,
-    b: f64,
-    count: usize,
-    tol: f64,
-) -> Result<Vec<f64>> {
-    if count < 2 {
-        return Err(Error::TooShort {
-            what: "samples",
-            needed: 2,
-            got: count,
-        });
-    }
-    let total = arc_length(c, a, b, tol)?;
-    let mut out = crate::vector::try_vec("samples", count, a)?;
-    for (k, o) in out.iter_mut().enumerate().skip(1) {
-        *o = if k == count - 1 {
-            b
-        } else {
-            solve_length(c, a, b, total * k as f64 / (count - 1) as f64, total, tol)?
-        };
-    }
-    Ok(out)
-}
+use crate::vector::{Vector, check_finite, check_scalar};
 
 /// The planar Frenet frame and curvature at a point (lecture Def. 6.3,
 /// Thm. 6.2-6.3): `e1 = F'/‖F'‖`, `e2` = `e1` turned by +90°, signed
@@ -341,9 +55,14 @@ impl PlanarFrame {
 /// # Errors
 /// [`Error::NonFinite`]; [`Error::Degenerate`] where `F' = 0` (not regular,
 /// lecture Def. 6.1); [`Error::NumericOverflow`].
-pub fn planar_frame<C: ParamCurveDeriv<Point = DVec2>>(c: &C, u: f64) -> Result<PlanarFrame> {
+pub fn planar_frame<C: ParamCurveDeriv<Point = DVec2> + ?Sized>(
+    c: &C,
+    u: f64,
+) -> Result<PlanarFrame> {
     check_scalar("parameter", u)?;
-    let (p, d1, d2) = (c.eval(u), c.deriv(u, 1), c.deriv(u, 2));
+    let mut d = [DVec2::ZERO; 3];
+    c.derivs(u, &mut d);
+    let [p, d1, d2] = d;
     check_finite("derivatives", &[p, d1, d2]).map_err(|_| Error::NumericOverflow {
         what: "curve derivatives",
     })?;
@@ -378,7 +97,7 @@ pub fn planar_frame<C: ParamCurveDeriv<Point = DVec2>>(c: &C, u: f64) -> Result<
 ///
 /// # Errors
 /// As [`planar_frame`]; [`Error::TooShort`]; [`Error::NonFinite`] for the scale.
-pub fn curvature_comb<C: ParamCurveDeriv<Point = DVec2>>(
+pub fn curvature_comb<C: ParamCurveDeriv<Point = DVec2> + ?Sized>(
     c: &C,
     count: usize,
     scale: f64,
@@ -440,9 +159,14 @@ pub struct SpaceFrame {
 /// [`Error::NonFinite`]; [`Error::Degenerate`] where `F'` and `F''` are
 /// parallel (κ = 0: the frame and the torsion are undefined — use
 /// [`rotation_minimizing_frames`] there); [`Error::NumericOverflow`].
-pub fn space_frame<C: ParamCurveDeriv<Point = DVec3>>(c: &C, u: f64) -> Result<SpaceFrame> {
+pub fn space_frame<C: ParamCurveDeriv<Point = DVec3> + ?Sized>(
+    c: &C,
+    u: f64,
+) -> Result<SpaceFrame> {
     check_scalar("parameter", u)?;
-    let (p, d1, d2, d3) = (c.eval(u), c.deriv(u, 1), c.deriv(u, 2), c.deriv(u, 3));
+    let mut d = [DVec3::ZERO; 4];
+    c.derivs(u, &mut d);
+    let [p, d1, d2, d3] = d;
     check_finite("derivatives", &[p, d1, d2, d3]).map_err(|_| Error::NumericOverflow {
         what: "curve derivatives",
     })?;
@@ -500,7 +224,7 @@ pub struct Frame {
 /// # Errors
 /// [`Error::TooShort`] for no parameters; [`Error::NonFinite`];
 /// [`Error::Degenerate`] for a vanishing tangent or a `normal0` parallel to it.
-pub fn rotation_minimizing_frames<C: ParamCurveDeriv<Point = DVec3>>(
+pub fn rotation_minimizing_frames<C: ParamCurveDeriv<Point = DVec3> + ?Sized>(
     c: &C,
     params: &[f64],
     normal0: DVec3,
@@ -693,18 +417,6 @@ pub fn g2_a_frame(
 }
 
 impl<V: Vector> BezierSpline<V> {
-    /// The geometric continuity of join `join` (see [`geometric_continuity`]).
-    ///
-    /// # Errors
-    /// [`Error::IndexOutOfRange`] and the errors of [`geometric_continuity`].
-    pub fn geometric_continuity(&self, join: usize, tol: f64) -> Result<Option<Continuity>> {
-        let (f, g) = self.join(join)?;
-        let (b, s) = (f.interval().end(), g.interval().start());
-        let l = [f.eval(b), f.deriv(b, 1), f.deriv(b, 2)];
-        let r = [g.eval(s), g.deriv(s, 1), g.deriv(s, 2)];
-        geometric_continuity(&l, &r, tol)
-    }
-
     /// Makes join `join` G1 with the given `β1 > 0` by moving the second
     /// control point of the right segment: `G' = β1 F'`, i.e. `b_{n−1}`,
     /// `b_n = c_0`, `c_1` collinear with `b_n` in between (lecture Thm. 6.9);
@@ -771,40 +483,5 @@ impl<V: Vector> BezierSpline<V> {
         let (f1, f2) = (f.deriv(b, 1), f.deriv(b, 2));
         let targets = [f.eval(b), f1 * beta1, f2 * (beta1 * beta1) + f1 * beta2];
         self.set_start_derivatives(join, &targets)
-    }
-}
-
-impl<V: Projective> RationalBezierSpline<V> {
-    /// The geometric continuity of join `join` (see [`geometric_continuity`]):
-    /// the G1/G2 test for rational pieces, and so for the segments of a NURBS
-    /// curve ([`NurbsCurve::to_rational_bezier_spline`]).
-    ///
-    /// ```
-    /// use casteljau::curve::nurbs::NurbsCurve;
-    /// use glam::DVec2;
-    /// let s = NurbsCurve::circle(DVec2::ZERO, 1.0)?.to_rational_bezier_spline()?;
-    /// let c = s.geometric_continuity(0, 1e-12)?.unwrap();
-    /// assert_eq!(c.order, 2);
-    /// # Ok::<(), casteljau::Error>(())
-    /// ```
-    ///
-    /// # Errors
-    /// [`Error::IndexOutOfRange`], the errors of [`geometric_continuity`] and
-    /// of the rational derivatives.
-    pub fn geometric_continuity(&self, join: usize, tol: f64) -> Result<Option<Continuity>> {
-        let segs = self.segments();
-        if join + 1 >= segs.len() {
-            return Err(Error::IndexOutOfRange {
-                what: "join",
-                index: join,
-                len: segs.len().saturating_sub(1),
-            });
-        }
-        let (f, g) = (&segs[join], &segs[join + 1]);
-        let mut l = [V::zero(); 3];
-        let mut r = [V::zero(); 3];
-        f.derivs(f.interval().end(), &mut l)?;
-        g.derivs(g.interval().start(), &mut r)?;
-        geometric_continuity(&l, &r, tol)
     }
 }

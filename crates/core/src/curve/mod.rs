@@ -1,15 +1,29 @@
-//! Curves: Bézier curves, Bézier splines, interpolating curves and B-splines.
+//! Curves: Bézier curves, Bézier splines, interpolating curves, B-splines,
+//! rational curves and NURBS, their differential geometry, and the
+//! capability traits that every curve type implements (see [`traits`]).
 
+pub mod arclen;
 pub mod bezier;
 pub mod bezier_spline;
+pub mod bounds;
 pub mod bspline;
 pub mod conic;
+pub mod flatten;
 pub mod frame;
 pub mod interpolate;
+pub mod nearest;
 pub mod nurbs;
+mod piece;
+mod piecewise;
 pub mod rational;
 pub mod rational_spline;
 pub mod reparam;
-mod traits;
+pub mod traits;
 
-pub use traits::{ParamCurve, ParamCurveDeriv};
+pub use nearest::Nearest;
+pub use piece::BezierPiece;
+pub use piecewise::Piecewise;
+pub use traits::{
+    Curve, ParamCurve, ParamCurveArclen, ParamCurveBezier, ParamCurveBounds, ParamCurveDeriv,
+    ParamCurveFlatten, ParamCurveNearest,
+};

@@ -123,6 +123,80 @@ impl<V: Projective> NurbsCurve<V> {
         Ok(NurbsCurve { points, weights, h })
     }
 
+    /// Replaces control point `i`, keeping its weight; only
+    /// `[t_i, t_{i+n+1}]` changes (local control, lecture §5.2), and only the
+    /// pieces there are rebuilt (no new curve per edit).
+    ///
+    /// ```
+    /// use casteljau::NurbsCurve;
+    /// use glam::DVec2;
+    /// let mut c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+    /// c.set_point(0, DVec2::new(2.0, 0.0))?;
+    /// assert_eq!(c.points()[0], DVec2::new(2.0, 0.0));
+    /// assert_eq!(c.eval(0.0), DVec2::new(2.0, 0.0));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`]; [`Error::NonFinite`] (also for a point
+    /// whose homogeneous form overflows); the curve is unchanged on error.
+    pub fn set_point(&mut self, i: usize, p: V) -> Result<()> {
+        let w = *self.weights.get(i).ok_or(Error::IndexOutOfRange {
+            what: "control point",
+            index: i,
+            len: self.points.len(),
+        })?;
+        check_finite("control point", core::slice::from_ref(&p))?;
+        let h = p.lift(w);
+        crate::vector::check_result("homogeneous point", core::slice::from_ref(&h))?;
+        self.h.set_point(i, h)?;
+        self.points[i] = p;
+        Ok(())
+    }
+
+    /// Replaces weight `i`, keeping the point (lecture §5.2: a larger weight
+    /// pulls the curve towards its point).
+    ///
+    /// ```
+    /// use casteljau::{KnotVector, NurbsCurve};
+    /// use glam::DVec2;
+    /// let k = KnotVector::clamped(3, 2, 0.0, 1.0)?;
+    /// let mut c = NurbsCurve::new(k, vec![DVec2::ZERO, DVec2::Y, DVec2::X], vec![1.0; 3])?;
+    /// let before = c.eval(0.5);
+    /// c.set_weight(1, 4.0)?;
+    /// assert!(c.eval(0.5).distance(DVec2::Y) < before.distance(DVec2::Y));
+    /// assert!(c.set_weight(1, -5.0).is_err()); // the denominator would vanish
+    /// assert_eq!(c.weights()[1], 4.0);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`]; [`Error::NonFinite`];
+    /// [`Error::VanishingDenominator`] if the denominator would vanish in the
+    /// domain; the curve is unchanged on error.
+    pub fn set_weight(&mut self, i: usize, w: f64) -> Result<()> {
+        let p = *self.points.get(i).ok_or(Error::IndexOutOfRange {
+            what: "weight",
+            index: i,
+            len: self.points.len(),
+        })?;
+        check_scalar("weight", w)?;
+        let old = self.weights[i];
+        self.weights[i] = w;
+        let h = p.lift(w);
+        let checked = crate::vector::check_result("homogeneous point", core::slice::from_ref(&h))
+            .and_then(|()| check_denominator(&self.h, &self.weights));
+        if let Err(e) = checked {
+            self.weights[i] = old;
+            return Err(e);
+        }
+        if let Err(e) = self.h.set_point(i, h) {
+            self.weights[i] = old;
+            return Err(e);
+        }
+        Ok(())
+    }
+
     /// The control points.
     pub fn points(&self) -> &[V] {
         &self.points
@@ -211,42 +285,71 @@ impl<V: Projective> NurbsCurve<V> {
     }
 
     /// The derivatives of order `0..=k` at `u` into `out` (length `k + 1`),
-    /// by the Leibniz rule on the homogeneous derivatives.
+    /// by the Leibniz rule on the homogeneous derivatives, refusing
+    /// parameters outside the domain (the trait method
+    /// [`crate::curve::ParamCurveDeriv::derivs`] extrapolates instead).
     ///
     /// ```
     /// use casteljau::curve::nurbs::NurbsCurve;
     /// use glam::DVec2;
     /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
     /// let mut d = [DVec2::ZERO; 3];
-    /// c.derivs(0.1, &mut d)?;
+    /// c.derivs_checked(0.1, &mut d)?;
     /// assert!(d[0].dot(d[1]).abs() < 1e-13); // tangent ⟂ radius
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     ///
     /// # Errors
     /// [`Error::LengthMismatch`]; [`Error::ParameterOutOfRange`]; [`Error::VanishingDenominator`].
-    pub fn derivs(&self, u: f64, out: &mut [V]) -> Result<()> {
+    pub fn derivs_checked(&self, u: f64, out: &mut [V]) -> Result<()> {
         let mut a = crate::vector::try_vec("derivatives", out.len(), V::Homogeneous::zero())?;
-        self.h.derivs(u, &mut a)?;
+        self.h.derivs_checked(u, &mut a)?;
         rational_derivs::<V>(&a, out, u)
     }
 
-    /// The `k`-th derivative at `u`.
+    /// The `k`-th derivative at `u`, refusing parameters outside the domain.
     ///
     /// ```
     /// use casteljau::curve::nurbs::NurbsCurve;
     /// use glam::DVec2;
     /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
-    /// assert!(c.deriv(0.3, 1)?.dot(c.eval(0.3)).abs() < 1e-13);
+    /// assert!(c.deriv_checked(0.3, 1)?.dot(c.eval(0.3)).abs() < 1e-13);
+    /// assert!(c.deriv_checked(1.5, 1).is_err());
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     ///
     /// # Errors
-    /// As [`NurbsCurve::derivs`].
-    pub fn deriv(&self, u: f64, k: usize) -> Result<V> {
+    /// As [`NurbsCurve::derivs_checked`].
+    pub fn deriv_checked(&self, u: f64, k: usize) -> Result<V> {
         let mut out = crate::vector::try_vec("derivatives", k.saturating_add(1), V::zero())?;
-        self.derivs(u, &mut out)?;
+        self.derivs_checked(u, &mut out)?;
         Ok(out[k])
+    }
+
+    /// The `k`-th derivative at `u`; outside the domain the first or last
+    /// piece extrapolates, as [`NurbsCurve::eval`] does. Not finite where
+    /// the denominator vanishes or `u` is not finite.
+    ///
+    /// ```
+    /// use casteljau::curve::nurbs::NurbsCurve;
+    /// use glam::DVec2;
+    /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+    /// assert!(c.deriv(0.3, 1).dot(c.eval(0.3)).abs() < 1e-13);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    pub fn deriv(&self, u: f64, k: usize) -> V {
+        if k < 8 {
+            let mut out = [V::zero(); 8];
+            crate::curve::ParamCurveDeriv::derivs(self, u, &mut out[..=k]);
+            return out[k];
+        }
+        let mut a = alloc::vec![V::Homogeneous::zero(); k + 1];
+        crate::curve::ParamCurveDeriv::derivs(&self.h, u, &mut a);
+        let mut out = alloc::vec![V::zero(); k + 1];
+        match rational_derivs::<V>(&a, &mut out, u) {
+            Ok(()) => out[k],
+            Err(_) => crate::vector::nan(),
+        }
     }
 
     /// Inserts a knot (Boehm in homogeneous space); the curve is unchanged.
@@ -451,3 +554,60 @@ fn check_denominator<H: Vector>(h: &BSplineCurve<H>, weights: &[f64]) -> Result<
     }
     Ok(())
 }
+
+impl<V: Projective> crate::curve::ParamCurve for NurbsCurve<V> {
+    type Point = V;
+    fn domain(&self) -> Interval {
+        NurbsCurve::domain(self)
+    }
+    fn eval(&self, t: f64) -> V {
+        NurbsCurve::eval(self, t)
+    }
+}
+
+impl<V: Projective> crate::curve::ParamCurveDeriv for NurbsCurve<V> {
+    fn deriv(&self, t: f64, k: usize) -> V {
+        NurbsCurve::deriv(self, t, k)
+    }
+    /// The Leibniz rule on the homogeneous derivatives, on the stack up to
+    /// order 7; not finite where the denominator vanishes.
+    fn derivs(&self, t: f64, out: &mut [V]) {
+        if out.is_empty() {
+            return;
+        }
+        let ok = if out.len() <= 8 {
+            let mut a = [V::Homogeneous::zero(); 8];
+            crate::curve::ParamCurveDeriv::derivs(&self.h, t, &mut a[..out.len()]);
+            rational_derivs::<V>(&a[..out.len()], out, t).is_ok()
+        } else {
+            let mut a = alloc::vec![V::Homogeneous::zero(); out.len()];
+            crate::curve::ParamCurveDeriv::derivs(&self.h, t, &mut a);
+            rational_derivs::<V>(&a, out, t).is_ok()
+        };
+        if !ok {
+            out.iter_mut().for_each(|o| *o = crate::vector::nan());
+        }
+    }
+}
+
+impl<V: Projective> crate::curve::ParamCurveBezier for NurbsCurve<V> {
+    /// The rational Bézier pieces of the non-empty spans, from the
+    /// homogeneous B-spline's pieces.
+    fn for_each_piece(&self, visit: &mut dyn FnMut(crate::curve::BezierPiece<'_, V>)) {
+        let mut weighted: Vec<V> = Vec::new();
+        let mut weights: Vec<f64> = Vec::new();
+        crate::curve::ParamCurveBezier::for_each_piece(&self.h, &mut |p| {
+            weighted.clear();
+            weights.clear();
+            weighted.extend(p.weighted_points().iter().map(|h| V::head(*h)));
+            weights.extend(p.weighted_points().iter().map(|h| V::weight(*h)));
+            visit(crate::curve::BezierPiece::rational(
+                alloc::borrow::Cow::Borrowed(&weighted),
+                alloc::borrow::Cow::Borrowed(&weights),
+                p.interval(),
+            ));
+        });
+    }
+}
+
+crate::curve::traits::impl_piecewise_capabilities!(NurbsCurve<V: Projective>);

@@ -315,7 +315,7 @@ impl<V: Projective> RationalBezierCurve<V> {
     /// let s = std::f64::consts::FRAC_1_SQRT_2;
     /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, s, 1.0])?;
     /// let mut d = [DVec2::ZERO; 3];
-    /// q.derivs(0.5, &mut d)?;
+    /// q.derivs_checked(0.5, &mut d)?;
     /// assert!(d[0].dot(d[1]).abs() < 1e-14); // the tangent of a circle is normal to the radius
     /// # Ok::<(), casteljau::Error>(())
     /// ```
@@ -323,7 +323,7 @@ impl<V: Projective> RationalBezierCurve<V> {
     /// # Errors
     /// [`Error::LengthMismatch`] for an empty `out`; [`Error::NonFinite`];
     /// [`Error::VanishingDenominator`] where the denominator is zero.
-    pub fn derivs(&self, u: f64, out: &mut [V]) -> Result<()> {
+    pub fn derivs_checked(&self, u: f64, out: &mut [V]) -> Result<()> {
         let k = out.len().checked_sub(1).ok_or(Error::LengthMismatch {
             what: "derivatives",
             expected: 1,
@@ -334,24 +334,47 @@ impl<V: Projective> RationalBezierCurve<V> {
         rational_derivs::<V>(&a, out, u)
     }
 
-    /// The `k`-th derivative at `u` (see [`RationalBezierCurve::derivs`]).
+    /// The `k`-th derivative at `u` (see [`RationalBezierCurve::derivs_checked`]).
     ///
     /// ```
     /// use casteljau::RationalBezierCurve;
     /// use glam::DVec2;
     /// let s = std::f64::consts::FRAC_1_SQRT_2;
     /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, s, 1.0])?; // a quarter circle
-    /// let t = q.deriv(0.0, 1)?;
+    /// let t = q.deriv_checked(0.0, 1)?;
     /// assert!((t - DVec2::new(0.0, 2.0 * s)).length() < 1e-15); // n (w1/w0)(b1 − b0)
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     ///
     /// # Errors
-    /// As [`RationalBezierCurve::derivs`].
-    pub fn deriv(&self, u: f64, k: usize) -> Result<V> {
+    /// As [`RationalBezierCurve::derivs_checked`].
+    pub fn deriv_checked(&self, u: f64, k: usize) -> Result<V> {
         let mut out = crate::vector::try_vec("derivatives", k.saturating_add(1), V::zero())?;
-        self.derivs(u, &mut out)?;
+        self.derivs_checked(u, &mut out)?;
         Ok(out[k])
+    }
+
+    /// The `k`-th derivative at `u`, not finite where it does not exist (a
+    /// zero denominator outside the interval, a non-finite `u`); see
+    /// [`RationalBezierCurve::deriv_checked`] for the reasons.
+    ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let s = std::f64::consts::FRAC_1_SQRT_2;
+    /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, s, 1.0])?;
+    /// assert!((q.deriv(0.0, 1) - DVec2::new(0.0, 2.0 * s)).length() < 1e-15);
+    /// assert!(!q.deriv(f64::NAN, 1).is_finite());
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    pub fn deriv(&self, u: f64, k: usize) -> V {
+        if k < 8 {
+            let mut out = [V::zero(); 8];
+            crate::curve::ParamCurveDeriv::derivs(self, u, &mut out[..=k]);
+            return out[k];
+        }
+        self.deriv_checked(u, k)
+            .unwrap_or_else(|_| crate::vector::nan())
     }
 
     /// The end tangents `R'(s) = n/(t−s)·(w_1/w_0)(b_1 − b_0)` and
@@ -597,3 +620,52 @@ pub(crate) fn rational_derivs<V: Projective>(
     }
     crate::vector::check_result("rational derivatives", out)
 }
+
+impl<V: Projective> crate::curve::ParamCurve for RationalBezierCurve<V> {
+    type Point = V;
+    fn domain(&self) -> Interval {
+        self.interval()
+    }
+    fn eval(&self, t: f64) -> V {
+        RationalBezierCurve::eval(self, t)
+    }
+}
+
+impl<V: Projective> crate::curve::ParamCurveDeriv for RationalBezierCurve<V> {
+    fn deriv(&self, t: f64, k: usize) -> V {
+        RationalBezierCurve::deriv(self, t, k)
+    }
+    /// The Leibniz rule on the homogeneous derivatives, on the stack up to
+    /// order 7; not finite where the denominator vanishes.
+    fn derivs(&self, t: f64, out: &mut [V]) {
+        if out.is_empty() {
+            return;
+        }
+        let mut ok = false;
+        if out.len() <= 8 {
+            let mut a = [V::Homogeneous::zero(); 8];
+            for (j, aj) in a[..out.len()].iter_mut().enumerate() {
+                *aj = self.h.deriv(t, j);
+            }
+            ok = rational_derivs::<V>(&a[..out.len()], out, t).is_ok();
+        } else if let Ok(()) = self.derivs_checked(t, out) {
+            ok = true;
+        }
+        if !ok {
+            out.iter_mut().for_each(|o| *o = crate::vector::nan());
+        }
+    }
+}
+
+impl<V: Projective> crate::curve::ParamCurveBezier for RationalBezierCurve<V> {
+    fn for_each_piece(&self, visit: &mut dyn FnMut(crate::curve::BezierPiece<'_, V>)) {
+        let weighted: Vec<V> = self.h.points().iter().map(|h| V::head(*h)).collect();
+        visit(crate::curve::BezierPiece::rational(
+            alloc::borrow::Cow::Owned(weighted),
+            alloc::borrow::Cow::Borrowed(&self.weights),
+            self.interval(),
+        ));
+    }
+}
+
+crate::curve::traits::impl_piecewise_capabilities!(RationalBezierCurve<V: Projective>);

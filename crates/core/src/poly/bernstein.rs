@@ -1,9 +1,12 @@
 //! Bernstein polynomials (lecture §2.2.2, Defs. 2.3-2.4, Thm. 2.2; chapter §6.2, eq. 6.4).
 
+use alloc::vec::Vec;
+
 use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::math::powi;
 use crate::poly::binomial::binomial;
+use crate::vector::Vector;
 
 /// `B_i^n(x) = C(n, i) x^i (1 − x)^(n−i)` on `[0, 1]`, with `0^0 = 1`
 /// (chapter §6.4, L436-L448) and `B_i^n = 0` for `i > n` (lecture L403).
@@ -133,4 +136,18 @@ pub fn bernstein_deriv_all(
     }
     out.iter_mut().for_each(|v| *v *= scale);
     Ok(())
+}
+
+/// The product of a Bernstein polynomial with vector coefficients `a`
+/// (degree p) and one with scalar coefficients `c` (degree q), in Bernstein
+/// form of degree p + q: `e_k = Σ_{i+j=k} C(p,i) C(q,j)/C(p+q,k) a_i c_j`.
+pub(crate) fn bernstein_product<V: Vector>(a: &[V], c: &[f64]) -> Vec<V> {
+    let (p, q) = (a.len() - 1, c.len() - 1);
+    let mut out = alloc::vec![V::zero(); p + q + 1];
+    for (i, ai) in a.iter().enumerate() {
+        for (j, cj) in c.iter().enumerate() {
+            out[i + j] += *ai * (binomial(p, i) * binomial(q, j) * cj / binomial(p + q, i + j));
+        }
+    }
+    out
 }

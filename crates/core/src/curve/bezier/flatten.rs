@@ -1,5 +1,6 @@
-//! Drawing: uniform sampling, recursive subdivision to a depth and adaptive
-//! flattening to a tolerance (lecture §3.2.3, Algorithms 3.2-3.3, Lemma 3.1).
+//! Drawing: uniform sampling and recursive subdivision to a depth (lecture
+//! §3.2.3, Algorithms 3.2-3.3) and Lemma 3.1's flatness bound; adaptive
+//! flattening of every curve type is in [`crate::curve::flatten`].
 
 use alloc::vec::Vec;
 
@@ -7,10 +8,6 @@ use super::{BezierCurve, subdivide::split_points};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::vector::Vector;
-
-/// The deepest recursion adaptive flattening accepts: `bound/tol ≤ 4^26`
-/// covers tolerances down to f64 resolution relative to the curve's size.
-pub(crate) const MAX_FLATTEN_DEPTH: usize = 26;
 
 /// The deepest uniform subdivision [`BezierCurve::subdivide_to_depth`] makes (2^20 pieces).
 pub const MAX_SUBDIVISION_DEPTH: usize = 20;
@@ -139,117 +136,4 @@ impl<V: Vector> BezierCurve<V> {
         }
         Ok(out)
     }
-
-    /// Adaptive flattening: calls `emit(u, F(u))` for the vertices of a
-    /// polyline whose every chord stays within `tol` of the curve, by
-    /// midpoint subdivision until Lemma 3.1's bound
-    /// `n(n−1)/8 · max‖Δ²b_i‖ ≤ tol` holds on each piece (lecture Lemma 3.1,
-    /// L882-L893). The first vertex is `(s, b_0)`, the last `(t, b_n)`.
-    /// Each halving divides the bound by at least 4, so the depth is at most
-    /// `⌈log_4(bound/tol)⌉`; one scratch buffer serves the whole recursion.
-    ///
-    /// ```
-    /// use casteljau::BezierCurve;
-    /// use glam::DVec2;
-    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(0.0, 1.0), DVec2::new(1.0, 1.0), DVec2::X])?;
-    /// let mut n = 0;
-    /// c.flatten_with(1e-3, |_, _| n += 1)?;
-    /// assert!(n > 2);
-    /// # Ok::<(), casteljau::Error>(())
-    /// ```
-    ///
-    /// # Errors
-    /// [`Error::InvalidTolerance`] for `tol ≤ 0` or non-finite;
-    /// [`Error::ToleranceTooSmall`] if more than 26 halvings would be needed
-    /// (`bound/tol > 4^26`).
-    pub fn flatten_with(&self, tol: f64, mut emit: impl FnMut(f64, V)) -> Result<()> {
-        if !(tol > 0.0 && tol.is_finite()) {
-            return Err(Error::InvalidTolerance { value: tol });
-        }
-        let bound = flatness_bound(&self.points);
-        let depth = if bound <= tol {
-            0
-        } else {
-            crate::math::ceil(crate::math::log2(bound / tol) / 2.0) as usize
-        };
-        if depth > MAX_FLATTEN_DEPTH || !bound.is_finite() {
-            return Err(Error::ToleranceTooSmall { value: tol });
-        }
-        let len = self.points.len();
-        // Per level: the piece being split (len) and its right half (len).
-        let slab_len = len.checked_mul(2 * (depth + 1)).ok_or(Error::TooLarge {
-            what: "flattening scratch",
-            requested: usize::MAX,
-        })?;
-        let mut slab = crate::vector::try_vec("flattening scratch", slab_len, V::zero())?;
-        slab[..len].copy_from_slice(&self.points);
-        emit(self.interval.start(), self.start_point());
-        let (s, t) = (self.interval.start(), self.interval.end());
-        flatten_rec(&mut slab, len, 0, depth, 0.0, 1.0, tol, &mut |x, p| {
-            let u = if x == 1.0 { t } else { s + x * (t - s) };
-            emit(u, p)
-        });
-        Ok(())
-    }
-
-    /// [`BezierCurve::flatten_with`] collected into a polyline.
-    ///
-    /// ```
-    /// use casteljau::BezierCurve;
-    /// use glam::DVec2;
-    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
-    /// let coarse = c.flatten(1e-1)?;
-    /// let fine = c.flatten(1e-4)?;
-    /// assert!(fine.len() > coarse.len());
-    /// assert_eq!(fine[fine.len() - 1], c.end_point());
-    /// # Ok::<(), casteljau::Error>(())
-    /// ```
-    ///
-    /// # Errors
-    /// As [`BezierCurve::flatten_with`].
-    pub fn flatten(&self, tol: f64) -> Result<Vec<V>> {
-        let mut out = Vec::new();
-        self.flatten_with(tol, |_, p| out.push(p))?;
-        Ok(out)
-    }
-}
-
-/// Level `d` of the slab holds the current piece at `[2·len·d, 2·len·d + len)`
-/// and a spare right half after it. Emits the end point of every flat piece.
-#[allow(clippy::too_many_arguments)]
-fn flatten_rec<V: Vector>(
-    slab: &mut [V],
-    len: usize,
-    d: usize,
-    max_depth: usize,
-    a: f64,
-    b: f64,
-    tol: f64,
-    emit: &mut impl FnMut(f64, V),
-) {
-    let base = 2 * len * d;
-    let flat = flatness_bound(&slab[base..base + len]) <= tol;
-    if flat || d == max_depth {
-        emit(b, slab[base + len - 1]);
-        return;
-    }
-    // Split in place: the left half goes to level d+1's piece, the right half
-    // to this level's spare slot.
-    let (this, next) = slab.split_at_mut(base + 2 * len);
-    let (piece, spare) = this[base..].split_at_mut(len);
-    spare.copy_from_slice(piece);
-    let child = &mut next[..len];
-    child[0] = spare[0];
-    for level in 1..len {
-        for i in 0..len - level {
-            spare[i] = V::lerp(spare[i], spare[i + 1], 0.5);
-        }
-        child[level] = spare[0];
-    }
-    let m = 0.5 * (a + b);
-    flatten_rec(slab, len, d + 1, max_depth, a, m, tol, emit);
-    // The right half, saved in this level's spare slot, becomes level d+1's piece.
-    let (this, next) = slab.split_at_mut(base + 2 * len);
-    next[..len].copy_from_slice(&this[base + len..base + 2 * len]);
-    flatten_rec(slab, len, d + 1, max_depth, m, b, tol, emit);
 }

@@ -136,49 +136,6 @@ pub fn convex_hull(points: &[DVec2]) -> Vec<DVec2> {
 }
 
 impl<V: Vector> BezierCurve<V> {
-    /// The box of the control points: it holds the curve over its interval
-    /// (convex hull property, lecture Thm. 3.3.1). O(n).
-    pub fn control_box(&self) -> BoundingBox<V> {
-        BoundingBox::of_points(&self.points).unwrap_or(BoundingBox {
-            min: V::zero(),
-            max: V::zero(),
-        })
-    }
-
-    /// The tight box of the curve over its interval: the end points and the
-    /// points where a coordinate of the hodograph vanishes (found with
-    /// [`bernstein_roots`] to 1e-15 in the local parameter).
-    ///
-    /// ```
-    /// use casteljau::BezierCurve;
-    /// use glam::DVec2;
-    /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(2.0, 0.0)])?;
-    /// let b = c.bounding_box();
-    /// assert!((b.max.y - 1.0).abs() < 1e-15); // the apex of the parabola
-    /// # Ok::<(), casteljau::Error>(())
-    /// ```
-    pub fn bounding_box(&self) -> BoundingBox<V> {
-        let mut b = BoundingBox {
-            min: self.start_point(),
-            max: self.start_point(),
-        }
-        .including(self.end_point());
-        let hod = self.hodograph();
-        let mut coeffs = alloc::vec![0.0; hod.points.len()];
-        for axis in 0..V::DIM {
-            for (c, p) in coeffs.iter_mut().zip(&hod.points) {
-                *c = p.coord(axis);
-            }
-            // A coordinate with identically zero derivative is constant: no interior extremum.
-            if let Ok(roots) = bernstein_roots(&coeffs, 1e-15) {
-                for x in roots {
-                    b = b.including(self.eval(self.interval.global(x)));
-                }
-            }
-        }
-        b
-    }
-
     /// The number of sign changes of `h(b_i)` along the control polygon
     /// (zeros skipped): an upper bound of the number of times the curve
     /// crosses the hyperplane (variation diminution, lecture Thm. 3.3.5).

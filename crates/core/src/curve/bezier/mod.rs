@@ -41,13 +41,9 @@ pub(crate) use flatten::flatness_bound as flatness_bound_of;
 pub use function::FunctionBezier;
 pub use hull::{BoundingBox, Hyperplane, convex_hull};
 pub use roots::bernstein_roots;
+pub(crate) use subdivide::split_points;
 pub use tabulate::{BernsteinTable, ForwardDifferences};
 pub use tension::tension_matrix;
-
-/// Splits control points at the local parameter ½.
-pub(crate) fn split_at_half<V: Vector>(points: &[V]) -> (Vec<V>, Vec<V>) {
-    subdivide::split_points(points, 0.5)
-}
 
 /// A Bézier curve `F(u) = Σ_{i=0}^{n} B_i^{Δ,n}(u) b_i` over `Δ = [s, t]`
 /// (lecture Def. 3.1; chapter eq. 6.5 for `Δ = [0, 1]`).
@@ -306,6 +302,17 @@ impl<V: Vector> crate::curve::ParamCurveDeriv for BezierCurve<V> {
         BezierCurve::deriv(self, t, k)
     }
 }
+
+impl<V: Vector> crate::curve::ParamCurveBezier for BezierCurve<V> {
+    fn for_each_piece(&self, visit: &mut dyn FnMut(crate::curve::BezierPiece<'_, V>)) {
+        visit(crate::curve::BezierPiece::polynomial(
+            alloc::borrow::Cow::Borrowed(&self.points),
+            self.interval,
+        ));
+    }
+}
+
+crate::curve::traits::impl_piecewise_capabilities!(BezierCurve<V: Vector>);
 
 /// Runs `f` on a mutable copy of `points`, kept on the stack for degrees
 /// below 16 so that evaluation does not allocate.

@@ -49,10 +49,34 @@ pub(crate) fn basis_derivs_on_span(
     out: &mut [f64],
 ) {
     let w = n + 1;
+    // One scratch buffer, on the stack up to degree 9: the ndu table, left,
+    // right and the two rows of a.
+    const STACK: usize = 128;
+    let len = w * w + 4 * w;
+    if len <= STACK {
+        let mut buf = [0.0; STACK];
+        basis_derivs_with(t, n, j, u, d, out, &mut buf[..len]);
+    } else {
+        let mut buf = alloc::vec![0.0; len];
+        basis_derivs_with(t, n, j, u, d, out, &mut buf);
+    }
+}
+
+/// [`basis_derivs_on_span`] with a zeroed scratch buffer of `(n+1)² + 4(n+1)` values.
+fn basis_derivs_with(
+    t: &[f64],
+    n: usize,
+    j: usize,
+    u: f64,
+    d: usize,
+    out: &mut [f64],
+    scratch: &mut [f64],
+) {
+    let w = n + 1;
     // ndu[r][k]: basis functions (upper triangle incl. diagonal) and knot differences (lower).
-    let mut ndu = alloc::vec![0.0; w * w];
-    let mut left = alloc::vec![0.0; w];
-    let mut right = alloc::vec![0.0; w];
+    let (ndu, rest) = scratch.split_at_mut(w * w);
+    let (left, rest) = rest.split_at_mut(w);
+    let (right, a) = rest.split_at_mut(w);
     ndu[0] = 1.0;
     for k in 1..=n {
         left[k] = u - t[j + 1 - k];
@@ -71,7 +95,6 @@ pub(crate) fn basis_derivs_on_span(
     for r in 0..=n {
         out[r] = ndu[r * w + n];
     }
-    let mut a = alloc::vec![0.0; 2 * w];
     for r in 0..=n {
         let (mut s1, mut s2) = (0usize, 1usize);
         a.iter_mut().for_each(|v| *v = 0.0);

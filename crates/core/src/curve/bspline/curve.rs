@@ -2,10 +2,12 @@
 //! derivatives (lecture §4.2, Def. 4.2, eq. 4.4, Thm. 4.1; §4.5.1,
 //! Algorithm 4.1, eq. 4.12).
 
+use alloc::borrow::Cow;
 use alloc::vec::Vec;
 
 use super::basis::basis_derivs_on_span;
 use super::knots::KnotVector;
+use crate::curve::{BezierPiece, ParamCurve, ParamCurveBezier, ParamCurveDeriv};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::vector::{Vector, check_finite, check_scalar, check_scalars};
@@ -220,7 +222,9 @@ impl<V: Vector> BSplineCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// [`Error::IndexOutOfRange`], [`Error::NonFinite`].
+    /// [`Error::IndexOutOfRange`], [`Error::NonFinite`];
+    /// [`Error::NumericOverflow`] if the Bézier pieces would overflow (the
+    /// curve is then unchanged).
     pub fn set_point(&mut self, i: usize, p: V) -> Result<()> {
         if i >= self.points.len() {
             return Err(Error::IndexOutOfRange {
@@ -230,14 +234,29 @@ impl<V: Vector> BSplineCurve<V> {
             });
         }
         check_finite("de Boor point", core::slice::from_ref(&p))?;
-        self.points[i] = p;
+        let old = core::mem::replace(&mut self.points[i], p);
         // Only the pieces of spans i..=i+n depend on d_i.
         let n = self.degree();
         let first = i.max(n);
         let last = (i + n).min(self.points.len() - 1);
         let mut lattice = Vec::with_capacity((n + 1) * (n + 1));
-        for j in first..=last {
-            self.fill_piece(j, &mut lattice);
+        let refill = |c: &mut Self, lattice: &mut Vec<V>| {
+            for j in first..=last {
+                c.fill_piece(j, lattice);
+            }
+        };
+        refill(self, &mut lattice);
+        if n > 0 {
+            let w = n + 1;
+            let span = &self.pieces.points[(first - n) * w..(last - n + 1) * w];
+            if !span.iter().all(|q| q.is_finite_vec()) {
+                // The Bézier pieces overflow: keep the curve as it was.
+                self.points[i] = old;
+                refill(self, &mut lattice);
+                return Err(Error::NumericOverflow {
+                    what: "Bézier pieces of the B-spline",
+                });
+            }
         }
         Ok(())
     }
@@ -541,55 +560,84 @@ impl<V: Vector> BSplineCurve<V> {
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     pub fn deriv(&self, u: f64, k: usize) -> V {
-        let n = self.degree();
-        if k > n {
+        if k > self.degree() {
             return V::zero();
         }
         if k == 0 {
             return self.eval(u);
         }
-        let j = self.knots.span_clamped(u);
-        let w = n + 1;
-        let mut ders = alloc::vec![0.0; (k + 1) * w];
-        basis_derivs_on_span(self.knots.knots(), n, j, u, k, &mut ders);
-        ders[k * w..]
-            .iter()
-            .zip(&self.points[j - n..=j])
-            .fold(V::zero(), |acc, (c, p)| acc + *p * *c)
+        let mut out = [V::zero(); 8];
+        if k < out.len() {
+            self.derivs_on_span(self.knots.span_clamped(u), u, &mut out[..=k]);
+            return out[k];
+        }
+        let mut out = alloc::vec![V::zero(); k + 1];
+        self.derivs_on_span(self.knots.span_clamped(u), u, &mut out);
+        out[k]
     }
 
-    /// All derivatives of order `0..=k` at `u` into `out` (length `k + 1`).
+    /// All derivatives of order `0..=k` at `u` into `out` (length `k + 1`),
+    /// refusing parameters outside the domain (the trait method
+    /// [`ParamCurveDeriv::derivs`] extrapolates instead).
     ///
     /// ```
     /// use casteljau::{BSplineCurve, KnotVector};
     /// let c = BSplineCurve::new(KnotVector::clamped(6, 3, 0.0, 3.0)?, vec![0.0, 1.0, 3.0, 2.0, 5.0, 4.0])?;
     /// let mut d = [0.0; 3];
-    /// c.derivs(2.5, &mut d)?;
+    /// c.derivs_checked(2.5, &mut d)?;
     /// assert!((d[0] - c.eval(2.5)).abs() < 1e-14);
     /// assert!((d[2] - c.deriv(2.5, 2)).abs() < 1e-12);
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     ///
     /// # Errors
-    /// [`Error::LengthMismatch`]; [`Error::ParameterOutOfRange`] outside the domain.
-    pub fn derivs(&self, u: f64, out: &mut [V]) -> Result<()> {
-        let k = out.len().checked_sub(1).ok_or(Error::LengthMismatch {
-            what: "derivatives",
-            expected: 1,
-            got: 0,
-        })?;
+    /// [`Error::LengthMismatch`] for an empty `out`; [`Error::ParameterOutOfRange`]
+    /// outside the domain.
+    pub fn derivs_checked(&self, u: f64, out: &mut [V]) -> Result<()> {
+        if out.is_empty() {
+            return Err(Error::LengthMismatch {
+                what: "derivatives",
+                expected: 1,
+                got: 0,
+            });
+        }
         let j = self.knots.span(u)?;
+        self.derivs_on_span(j, u, out);
+        Ok(())
+    }
+
+    /// The derivatives of orders `0..out.len()` on span `j` from the basis
+    /// derivatives (lecture eq. 4.3); orders above `n` are zero. The basis
+    /// table lives on the stack up to 8 orders of degree 7 (a heap buffer
+    /// beyond).
+    fn derivs_on_span(&self, j: usize, u: f64, out: &mut [V]) {
         let n = self.degree();
         let w = n + 1;
-        let mut ders = crate::vector::try_vec("basis derivatives", (k + 1).saturating_mul(w), 0.0)?;
-        basis_derivs_on_span(self.knots.knots(), n, j, u, k, &mut ders);
-        for (q, o) in out.iter_mut().enumerate() {
-            *o = ders[q * w..(q + 1) * w]
-                .iter()
-                .zip(&self.points[j - n..=j])
-                .fold(V::zero(), |acc, (c, p)| acc + *p * *c);
+        let k = (out.len() - 1).min(n);
+        let pts = &self.points[j - n..=j];
+        let mut combine = |ders: &[f64]| {
+            for (q, o) in out.iter_mut().enumerate() {
+                *o = if q > k {
+                    V::zero()
+                } else {
+                    ders[q * w..(q + 1) * w]
+                        .iter()
+                        .zip(pts)
+                        .fold(V::zero(), |acc, (c, p)| acc + *p * *c)
+                };
+            }
+        };
+        const STACK: usize = 64;
+        let len = (k + 1) * w;
+        if len <= STACK {
+            let mut ders = [0.0; STACK];
+            basis_derivs_on_span(self.knots.knots(), n, j, u, k, &mut ders[..len]);
+            combine(&ders[..len]);
+        } else {
+            let mut ders = alloc::vec![0.0; len];
+            basis_derivs_on_span(self.knots.knots(), n, j, u, k, &mut ders);
+            combine(&ders);
         }
-        Ok(())
     }
 
     /// The B-spline blossom `f_j(u_1, …, u_n)` of the polynomial piece on the
@@ -797,3 +845,58 @@ impl<'a> SpanCache<'a> {
         j
     }
 }
+
+impl<V: Vector> ParamCurve for BSplineCurve<V> {
+    type Point = V;
+    fn domain(&self) -> Interval {
+        BSplineCurve::domain(self)
+    }
+    fn eval(&self, t: f64) -> V {
+        BSplineCurve::eval(self, t)
+    }
+}
+
+impl<V: Vector> ParamCurveDeriv for BSplineCurve<V> {
+    fn deriv(&self, t: f64, k: usize) -> V {
+        BSplineCurve::deriv(self, t, k)
+    }
+    fn derivs(&self, t: f64, out: &mut [V]) {
+        if !out.is_empty() {
+            self.derivs_on_span(self.knots.span_clamped(t), t, out);
+        }
+    }
+}
+
+impl<V: Vector> ParamCurveBezier for BSplineCurve<V> {
+    /// The Bézier pieces of the non-empty spans, from the piece table the
+    /// curve keeps (lecture §4.5.2), with one buffer for all of them.
+    fn for_each_piece(&self, visit: &mut dyn FnMut(BezierPiece<'_, V>)) {
+        let n = self.degree();
+        let t = self.knots.knots();
+        let w = n + 1;
+        let mut buf: Vec<V> = Vec::with_capacity(w);
+        for j in n..self.points.len() {
+            let Ok(iv) = Interval::new(t[j], t[j + 1]) else {
+                continue; // an empty span
+            };
+            buf.clear();
+            if n == 0 {
+                buf.push(self.points[j]);
+            } else {
+                let stored = &self.pieces.points[(j - n) * w..(j - n + 1) * w];
+                match n {
+                    1 | 3 => buf.extend_from_slice(stored),
+                    _ => buf.extend(
+                        stored
+                            .iter()
+                            .enumerate()
+                            .map(|(r, p)| *p / crate::poly::binomial(n, r)),
+                    ),
+                }
+            }
+            visit(BezierPiece::polynomial(Cow::Borrowed(&buf), iv));
+        }
+    }
+}
+
+crate::curve::traits::impl_piecewise_capabilities!(BSplineCurve<V: Vector>);

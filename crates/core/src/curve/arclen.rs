@@ -1,0 +1,298 @@
+//! Arc length and its inverse (lecture §6.1, eq. 6.1-6.2, Thm. 6.1): adaptive
+//! Gauss-Legendre quadrature of the speed `‖F'‖`, Newton's method with
+//! bisection for the inverse, and their piecewise forms, which integrate
+//! each Bézier piece on its own so that kinks at the joins cost nothing.
+
+use alloc::vec::Vec;
+
+use crate::curve::{ParamCurveBezier, ParamCurveDeriv};
+use crate::error::{Error, Result};
+use crate::vector::{Vector, check_scalar};
+
+/// 8-point Gauss-Legendre nodes on [−1, 1] (positive half) and weights.
+const GL_X: [f64; 4] = [
+    0.183_434_642_495_649_8,
+    0.525_532_409_916_329,
+    0.796_666_477_413_626_7,
+    0.960_289_856_497_536_3,
+];
+const GL_W: [f64; 4] = [
+    0.362_683_783_378_362,
+    0.313_706_645_877_887_3,
+    0.222_381_034_453_374_5,
+    0.101_228_536_290_376_3,
+];
+
+fn speed<C: ParamCurveDeriv + ?Sized>(c: &C, u: f64) -> f64 {
+    c.deriv(u, 1).norm()
+}
+
+fn gauss<C: ParamCurveDeriv + ?Sized>(c: &C, a: f64, b: f64) -> f64 {
+    let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
+    let mut s = 0.0;
+    for (x, w) in GL_X.iter().zip(GL_W) {
+        s += w * (speed(c, m - h * x) + speed(c, m + h * x));
+    }
+    s * h
+}
+
+fn adaptive<C: ParamCurveDeriv + ?Sized>(
+    c: &C,
+    a: f64,
+    b: f64,
+    whole: f64,
+    tol: f64,
+    depth: usize,
+) -> Result<f64> {
+    let m = 0.5 * (a + b);
+    let (l, r) = (gauss(c, a, m), gauss(c, m, b));
+    if !(l + r).is_finite() {
+        return Err(Error::NumericOverflow { what: "arc length" });
+    }
+    if (l + r - whole).abs() <= tol || m <= a || m >= b {
+        return Ok(l + r);
+    }
+    if depth == 0 {
+        return Err(Error::ToleranceTooSmall { value: tol });
+    }
+    Ok(adaptive(c, a, m, l, 0.5 * tol, depth - 1)? + adaptive(c, m, b, r, 0.5 * tol, depth - 1)?)
+}
+
+/// The arc length `∫_a^b ‖F'(u)‖ du` (lecture eq. 6.1, Thm. 6.1) to the
+/// absolute accuracy `tol`, by adaptive 8-point Gauss-Legendre quadrature
+/// (a panel is accepted when its two halves agree with it to the panel's
+/// share of `tol`). `a > b` gives the negative length. Tolerances below the
+/// rounding of the length (`4ε·L`) are raised to it.
+///
+/// ```
+/// use casteljau::curve::{conic::circular_arc, arclen::arc_length};
+/// use glam::DVec2;
+/// let q = circular_arc(DVec2::ZERO, 2.0, 0.0, 1.0)?; // 1 radian of radius 2
+/// assert!((arc_length(&q, 0.0, 1.0, 1e-13)? - 2.0).abs() < 1e-13);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::NonFinite`] for bad bounds; [`Error::InvalidTolerance`];
+/// [`Error::ToleranceTooSmall`] if 40 levels of halving do not reach `tol`;
+/// [`Error::NumericOverflow`] if the speed is not finite on `[a, b]`.
+pub fn arc_length<C: ParamCurveDeriv + ?Sized>(c: &C, a: f64, b: f64, tol: f64) -> Result<f64> {
+    check_scalar("start", a)?;
+    check_scalar("end", b)?;
+    if !(tol > 0.0 && tol.is_finite()) {
+        return Err(Error::InvalidTolerance { value: tol });
+    }
+    if a == b {
+        return Ok(0.0);
+    }
+    if a > b {
+        return Ok(-arc_length(c, b, a, tol)?);
+    }
+    let whole = gauss(c, a, b);
+    // Below the rounding of the length itself no panel can do better.
+    let tol = tol.max(4.0 * f64::EPSILON * whole.abs());
+    adaptive(c, a, b, whole, tol, 40)
+}
+
+/// The parameter `u` with `arc_length(a, u) = s` for `0 ≤ s ≤ L(a, b)`
+/// (the inverse of lecture eq. 6.2's `Φ`), by Newton's method on
+/// `Φ(u) − s` safeguarded by bisection, to `tol` in length.
+///
+/// ```
+/// use casteljau::BezierCurve;
+/// use casteljau::curve::arclen::{arc_length, param_at_length};
+/// use glam::DVec2;
+/// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::X * 4.0])?;
+/// let half = arc_length(&c, 0.0, 1.0, 1e-12)? / 2.0;
+/// let u = param_at_length(&c, 0.0, 1.0, half, 1e-12)?;
+/// assert!((arc_length(&c, 0.0, u, 1e-12)? - half).abs() < 1e-10);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// As [`arc_length`]; [`Error::ParameterOutOfRange`] for `s` outside `[0, L]`.
+pub fn param_at_length<C: ParamCurveDeriv + ?Sized>(
+    c: &C,
+    a: f64,
+    b: f64,
+    s: f64,
+    tol: f64,
+) -> Result<f64> {
+    check_scalar("length", s)?;
+    let total = arc_length(c, a, b, tol)?;
+    if !(s >= -tol && s <= total + tol) {
+        return Err(Error::ParameterOutOfRange {
+            what: "arc length",
+            value: s,
+        });
+    }
+    solve_length(c, a, b, s, total, tol)
+}
+
+fn solve_length<C: ParamCurveDeriv + ?Sized>(
+    c: &C,
+    a: f64,
+    b: f64,
+    s: f64,
+    total: f64,
+    tol: f64,
+) -> Result<f64> {
+    let (mut lo, mut hi) = (a, b);
+    let mut u = a + (b - a) * (s / total).clamp(0.0, 1.0);
+    for _ in 0..100 {
+        let f = arc_length(c, a, u, tol * 0.1)? - s;
+        if f.abs() <= tol {
+            return Ok(u);
+        }
+        if f > 0.0 {
+            hi = u;
+        } else {
+            lo = u;
+        }
+        let v = speed(c, u);
+        let newton = u - f / v;
+        u = if v > 0.0 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if hi - lo <= f64::EPSILON * (a.abs() + b.abs()) {
+            return Ok(u);
+        }
+    }
+    Ok(u)
+}
+
+/// `count ≥ 2` parameters at equal arc-length steps from `a` to `b`
+/// (arc-length-uniform sampling; the ends are exact).
+///
+/// ```
+/// use casteljau::curve::{conic::circular_arc, arclen::sample_by_arc_length};
+/// use glam::DVec2;
+/// let q = circular_arc(DVec2::ZERO, 1.0, 0.0, 1.5)?;
+/// let u = sample_by_arc_length(&q, 0.0, 1.0, 4, 1e-12)?;
+/// let angles: Vec<f64> = u.iter().map(|&t| { let p = q.eval(t); p.y.atan2(p.x) }).collect();
+/// assert!((angles[1] - 0.5).abs() < 1e-9 && (angles[2] - 1.0).abs() < 1e-9);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// As [`arc_length`]; [`Error::TooShort`] for `count < 2`.
+pub fn sample_by_arc_length<C: ParamCurveDeriv + ?Sized>(
+    c: &C,
+    a: f64,
+    b: f64,
+    count: usize,
+    tol: f64,
+) -> Result<Vec<f64>> {
+    if count < 2 {
+        return Err(Error::TooShort {
+            what: "samples",
+            needed: 2,
+            got: count,
+        });
+    }
+    let total = arc_length(c, a, b, tol)?;
+    let mut out = crate::vector::try_vec("samples", count, a)?;
+    for (k, o) in out.iter_mut().enumerate().skip(1) {
+        *o = if k == count - 1 {
+            b
+        } else {
+            solve_length(c, a, b, total * k as f64 / (count - 1) as f64, total, tol)?
+        };
+    }
+    Ok(out)
+}
+
+/// The parameters of the piece ends strictly between `a < b`, in order.
+fn breaks_between<C: ParamCurveBezier + ?Sized>(c: &C, a: f64, b: f64) -> Vec<f64> {
+    let mut cuts = Vec::new();
+    c.for_each_piece(&mut |p| {
+        let e = p.interval().end();
+        if e > a && e < b {
+            cuts.push(e);
+        }
+    });
+    cuts
+}
+
+/// [`arc_length`] summed over the Bézier pieces of `c` between `a` and `b`,
+/// each piece given its share of `tol` by its parameter length.
+///
+/// # Errors
+/// As [`arc_length`].
+pub(crate) fn piecewise_length<C: ParamCurveBezier + ?Sized>(
+    c: &C,
+    a: f64,
+    b: f64,
+    tol: f64,
+) -> Result<f64> {
+    check_scalar("start", a)?;
+    check_scalar("end", b)?;
+    if !(tol > 0.0 && tol.is_finite()) {
+        return Err(Error::InvalidTolerance { value: tol });
+    }
+    if a > b {
+        return Ok(-piecewise_length(c, b, a, tol)?);
+    }
+    if a == b {
+        return Ok(0.0);
+    }
+    let mut lo = a;
+    let mut total = 0.0;
+    for hi in breaks_between(c, a, b)
+        .into_iter()
+        .chain(core::iter::once(b))
+    {
+        let share = (tol * ((hi - lo) / (b - a))).max(f64::MIN_POSITIVE);
+        total += arc_length(c, lo, hi, share)?;
+        lo = hi;
+    }
+    Ok(total)
+}
+
+/// The parameter where the length from the start of the domain reaches `s`:
+/// the piece holding it is found from the lengths of the pieces, then
+/// [`param_at_length`] solves on that piece alone.
+///
+/// # Errors
+/// As [`param_at_length`].
+pub(crate) fn piecewise_param_at_length<C: ParamCurveBezier + ?Sized>(
+    c: &C,
+    s: f64,
+    tol: f64,
+) -> Result<f64> {
+    check_scalar("length", s)?;
+    if !(tol > 0.0 && tol.is_finite()) {
+        return Err(Error::InvalidTolerance { value: tol });
+    }
+    let d = c.domain();
+    let cuts = breaks_between(c, d.start(), d.end());
+    let count = cuts.len() + 1;
+    let mut lo = d.start();
+    let mut before = 0.0;
+    for (i, hi) in cuts
+        .into_iter()
+        .chain(core::iter::once(d.end()))
+        .enumerate()
+    {
+        let share = (tol * ((hi - lo) / d.len())).max(f64::MIN_POSITIVE);
+        let len = arc_length(c, lo, hi, share)?;
+        if s <= before + len || i + 1 == count {
+            let local = (s - before).clamp(0.0, len.max(0.0));
+            if !(s >= -tol && s <= before + len + tol) {
+                return Err(Error::ParameterOutOfRange {
+                    what: "arc length",
+                    value: s,
+                });
+            }
+            return param_at_length(c, lo, hi, local, tol);
+        }
+        before += len;
+        lo = hi;
+    }
+    Err(Error::ParameterOutOfRange {
+        what: "arc length",
+        value: s,
+    })
+}

@@ -1,0 +1,154 @@
+//! Bounds of every curve type, written once over its Bézier pieces
+//! ([`crate::curve::ParamCurveBounds`]): the box of the control points, the
+//! tight box from the zeros of the derivative, and the convex hull.
+
+use alloc::vec::Vec;
+use glam::DVec2;
+
+use crate::curve::ParamCurveBezier;
+use crate::curve::bezier::{BoundingBox, bernstein_roots, convex_hull};
+use crate::curve::piece::BezierPiece;
+use crate::error::{Error, Result};
+use crate::poly::bernstein_product;
+use crate::vector::Vector;
+
+/// The box of the projected Bézier control points of every piece (it holds
+/// the curve when every weight is positive: lecture Thm. 3.3.1, §5.1.1).
+/// O(number of control points).
+///
+/// ```
+/// use casteljau::prelude::*;
+/// use casteljau::BezierCurve;
+/// use glam::DVec2;
+/// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(2.0, 0.0)])?;
+/// assert_eq!(c.control_box().max, DVec2::new(2.0, 2.0));
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+pub fn control_box<C: ParamCurveBezier + ?Sized>(c: &C) -> BoundingBox<C::Point> {
+    let mut out: Option<BoundingBox<C::Point>> = None;
+    c.for_each_piece(&mut |p| {
+        let b = p.control_box();
+        out = Some(match out {
+            None => b,
+            Some(o) => o.including(b.min).including(b.max),
+        });
+    });
+    // Every curve type has at least one piece; a start point stands in otherwise.
+    out.unwrap_or_else(|| {
+        let p = c.eval(c.domain().start());
+        BoundingBox { min: p, max: p }
+    })
+}
+
+/// The smallest axis-aligned box holding the curve over its domain: the
+/// piece ends and, per coordinate, the interior zeros of the derivative,
+/// found by Bernstein subdivision ([`bernstein_roots`]). For a polynomial
+/// piece the derivative's Bernstein coefficients are the differences
+/// `Δx_i`; for a rational piece `x = X/W` the zeros are those of
+/// `X'W − XW'`, a polynomial of degree `2n − 1` in Bernstein form
+/// (products of Bernstein polynomials). O(pieces · d · n² log(1/ε)).
+///
+/// ```
+/// use casteljau::prelude::*;
+/// use casteljau::BezierCurve;
+/// use glam::DVec2;
+/// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(2.0, 0.0)])?;
+/// let b = c.bounding_box()?;
+/// assert_eq!(b.max, DVec2::new(2.0, 1.0)); // the apex of the parabola
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::NumericOverflow`] if a coordinate or a derivative overflows.
+pub fn bounding_box<C: ParamCurveBezier + ?Sized>(c: &C) -> Result<BoundingBox<C::Point>> {
+    let mut out: Option<BoundingBox<C::Point>> = None;
+    let mut result = Ok(());
+    c.for_each_piece(&mut |p| {
+        if result.is_err() {
+            return;
+        }
+        match piece_box(&p) {
+            Ok(b) => {
+                out = Some(match out {
+                    None => b,
+                    Some(o) => o.including(b.min).including(b.max),
+                })
+            }
+            Err(e) => result = Err(e),
+        }
+    });
+    result?;
+    let b = out.unwrap_or_else(|| {
+        let p = c.eval(c.domain().start());
+        BoundingBox { min: p, max: p }
+    });
+    if !(b.min.is_finite_vec() && b.max.is_finite_vec()) {
+        return Err(Error::NumericOverflow {
+            what: "bounding box",
+        });
+    }
+    Ok(b)
+}
+
+/// The tight box of one piece.
+fn piece_box<V: Vector>(p: &BezierPiece<'_, V>) -> Result<BoundingBox<V>> {
+    let n = p.degree();
+    let mut b = BoundingBox {
+        min: p.point(0),
+        max: p.point(0),
+    }
+    .including(p.point(n));
+    if n < 2 && p.weights().is_none() {
+        return Ok(b);
+    }
+    let pts = p.weighted_points();
+    for axis in 0..V::DIM {
+        let x: Vec<f64> = pts.iter().map(|q| q.coord(axis)).collect();
+        let coeffs = match p.weights() {
+            None => x.windows(2).map(|w| w[1] - w[0]).collect::<Vec<f64>>(),
+            Some(w) => {
+                let dx: Vec<f64> = x.windows(2).map(|v| v[1] - v[0]).collect();
+                let dw: Vec<f64> = w.windows(2).map(|v| v[1] - v[0]).collect();
+                if dx.is_empty() {
+                    continue;
+                }
+                let a = bernstein_product(&dx, w);
+                let c = bernstein_product(&x, &dw);
+                a.iter().zip(&c).map(|(a, c)| a - c).collect()
+            }
+        };
+        if coeffs.iter().any(|c| !c.is_finite()) {
+            return Err(Error::NumericOverflow {
+                what: "derivative of a coordinate",
+            });
+        }
+        let roots = match bernstein_roots(&coeffs, 1e-15) {
+            Ok(r) => r,
+            Err(Error::Degenerate { .. }) | Err(Error::Empty { .. }) => continue, // constant
+            Err(e) => return Err(e),
+        };
+        for r in roots {
+            b = b.including(p.eval_local(r));
+        }
+    }
+    Ok(b)
+}
+
+/// The convex hull of the projected Bézier control points of a planar
+/// curve, counter-clockwise (it holds the curve when every weight is
+/// positive: lecture Thm. 3.3.1; chapter eq. 6.14). For a B-spline it is the
+/// hull of its Bézier points, which lies inside that of its de Boor points.
+///
+/// ```
+/// use casteljau::curve::bounds::hull;
+/// use casteljau::BSplineCurve;
+/// use glam::DVec2;
+/// let c = BSplineCurve::clamped_uniform(vec![DVec2::ZERO, DVec2::new(2.0, 2.0), DVec2::new(4.0, 0.0)], 2)?;
+/// assert_eq!(hull(&c).len(), 3);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+pub fn hull<C: ParamCurveBezier<Point = DVec2> + ?Sized>(c: &C) -> Vec<DVec2> {
+    let mut pts = Vec::new();
+    c.for_each_piece(&mut |p| pts.extend((0..=p.degree()).map(|i| p.point(i))));
+    convex_hull(&pts)
+}
