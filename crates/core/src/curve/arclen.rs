@@ -42,6 +42,7 @@ fn adaptive<C: ParamCurveDeriv + ?Sized>(
     b: f64,
     whole: f64,
     tol: f64,
+    floor: f64,
     depth: usize,
 ) -> Result<f64> {
     let m = 0.5 * (a + b);
@@ -49,13 +50,15 @@ fn adaptive<C: ParamCurveDeriv + ?Sized>(
     if !(l + r).is_finite() {
         return Err(Error::NumericOverflow { what: "arc length" });
     }
-    if (l + r - whole).abs() <= tol || m <= a || m >= b {
+    if (l + r - whole).abs() <= tol.max(floor) || m <= a || m >= b {
         return Ok(l + r);
     }
     if depth == 0 {
         return Err(Error::ToleranceTooSmall { value: tol });
     }
-    Ok(adaptive(c, a, m, l, 0.5 * tol, depth - 1)? + adaptive(c, m, b, r, 0.5 * tol, depth - 1)?)
+    let half = 0.5 * tol;
+    Ok(adaptive(c, a, m, l, half, floor, depth - 1)?
+        + adaptive(c, m, b, r, half, floor, depth - 1)?)
 }
 
 /// The arc length `∫_a^b ‖F'(u)‖ du` (lecture eq. 6.1, Thm. 6.1) to the
@@ -88,10 +91,22 @@ pub fn arc_length<C: ParamCurveDeriv + ?Sized>(c: &C, a: f64, b: f64, tol: f64) 
     if a > b {
         return Ok(-arc_length(c, b, a, tol)?);
     }
+    integrate(c, a, b, tol, 0.0)
+}
+
+/// [`arc_length`] for `a < b` (checked) with a floor under the accuracy of
+/// every panel: no panel can do better than the rounding of the length it
+/// belongs to.
+fn integrate<C: ParamCurveDeriv + ?Sized>(
+    c: &C,
+    a: f64,
+    b: f64,
+    tol: f64,
+    floor: f64,
+) -> Result<f64> {
     let whole = gauss(c, a, b);
-    // Below the rounding of the length itself no panel can do better.
-    let tol = tol.max(4.0 * f64::EPSILON * whole.abs());
-    adaptive(c, a, b, whole, tol, 40)
+    let floor = floor.max(4.0 * f64::EPSILON * whole.abs());
+    adaptive(c, a, b, whole, tol, floor, 40)
 }
 
 /// The parameter `u` with `arc_length(a, u) = s` for `0 ≤ s ≤ L(a, b)`
@@ -137,6 +152,10 @@ fn solve_length<C: ParamCurveDeriv + ?Sized>(
     total: f64,
     tol: f64,
 ) -> Result<f64> {
+    // A curve of zero length (all points equal) reaches every length at its start.
+    if s <= 0.0 || total.is_nan() || total <= 0.0 {
+        return Ok(a);
+    }
     let (mut lo, mut hi) = (a, b);
     let mut u = a + (b - a) * (s / total).clamp(0.0, 1.0);
     for _ in 0..100 {
@@ -216,6 +235,18 @@ fn breaks_between<C: ParamCurveBezier + ?Sized>(c: &C, a: f64, b: f64) -> Vec<f6
     cuts
 }
 
+/// The rounding of the whole length from `a` through the `cuts` (a
+/// Gauss estimate per piece times `4ε`): the accuracy no piece can beat.
+fn rounding_floor<C: ParamCurveDeriv + ?Sized>(c: &C, a: f64, cuts: &[f64]) -> f64 {
+    let mut lo = a;
+    let mut est = 0.0;
+    for &hi in cuts {
+        est += gauss(c, lo, hi).abs();
+        lo = hi;
+    }
+    4.0 * f64::EPSILON * est
+}
+
 /// [`arc_length`] summed over the Bézier pieces of `c` between `a` and `b`,
 /// each piece given its share of `tol` by its parameter length.
 ///
@@ -238,14 +269,16 @@ pub(crate) fn piecewise_length<C: ParamCurveBezier + ?Sized>(
     if a == b {
         return Ok(0.0);
     }
-    let mut lo = a;
-    let mut total = 0.0;
-    for hi in breaks_between(c, a, b)
+    let cuts: Vec<f64> = breaks_between(c, a, b)
         .into_iter()
         .chain(core::iter::once(b))
-    {
-        let share = (tol * ((hi - lo) / (b - a))).max(f64::MIN_POSITIVE);
-        total += arc_length(c, lo, hi, share)?;
+        .collect();
+    let floor = rounding_floor(c, a, &cuts);
+    let mut lo = a;
+    let mut total = 0.0;
+    for &hi in &cuts {
+        let share = tol * ((hi - lo) / (b - a));
+        total += integrate(c, lo, hi, share.max(floor), floor)?;
         lo = hi;
     }
     Ok(total)
@@ -267,17 +300,17 @@ pub(crate) fn piecewise_param_at_length<C: ParamCurveBezier + ?Sized>(
         return Err(Error::InvalidTolerance { value: tol });
     }
     let d = c.domain();
-    let cuts = breaks_between(c, d.start(), d.end());
-    let count = cuts.len() + 1;
-    let mut lo = d.start();
-    let mut before = 0.0;
-    for (i, hi) in cuts
+    let cuts: Vec<f64> = breaks_between(c, d.start(), d.end())
         .into_iter()
         .chain(core::iter::once(d.end()))
-        .enumerate()
-    {
-        let share = (tol * ((hi - lo) / d.len())).max(f64::MIN_POSITIVE);
-        let len = arc_length(c, lo, hi, share)?;
+        .collect();
+    let floor = rounding_floor(c, d.start(), &cuts);
+    let count = cuts.len();
+    let mut lo = d.start();
+    let mut before = 0.0;
+    for (i, &hi) in cuts.iter().enumerate() {
+        let share = tol * ((hi - lo) / d.len());
+        let len = integrate(c, lo, hi, share.max(floor), floor)?;
         if s <= before + len || i + 1 == count {
             let local = (s - before).clamp(0.0, len.max(0.0));
             if !(s >= -tol && s <= before + len + tol) {

@@ -62,8 +62,13 @@ pub fn flatten<C: ParamCurveBezier + ?Sized>(
         if result.is_err() {
             return;
         }
+        // The start of a piece is the end of the one before it unless the
+        // curve jumps there (pieces built separately agree to rounding).
         let start = piece.point(0);
-        if last != Some(start) {
+        let jumps = last.is_none_or(|l| {
+            (start - l).norm() > 8.0 * f64::EPSILON * (1.0 + start.max_abs().max(l.max_abs()))
+        });
+        if jumps {
             emit(piece.interval().start(), start);
         }
         let end = piece.point(piece.degree());

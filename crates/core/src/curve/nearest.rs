@@ -37,7 +37,7 @@ fn leaf_minimum<V: Vector>(p: V, lo: f64, hi: f64, f: impl Fn(f64) -> [V; 3]) ->
         Nearest {
             param: u,
             point: q,
-            distance: (q - p).norm(),
+            distance: distance(q, p),
         }
     };
     let step = (hi - lo) / 8.0;
@@ -137,7 +137,7 @@ pub fn nearest<C: ParamCurveBezier + ?Sized>(
         Nearest {
             param: u,
             point: q,
-            distance: (q - p).norm(),
+            distance: distance(q, p),
         }
     };
     let mut best = at(d.start());
@@ -186,6 +186,18 @@ pub fn nearest<C: ParamCurveBezier + ?Sized>(
         });
     }
     Ok(best)
+}
+
+/// `‖a − b‖` without overflow or underflow for coordinates near the ends of
+/// the f64 range (scaled by the largest coordinate there).
+pub(crate) fn distance<V: Vector>(a: V, b: V) -> f64 {
+    let d = a - b;
+    let m = d.max_abs();
+    if m > 1e150 || (m < 1e-150 && m > 0.0) {
+        m * (d / m).norm()
+    } else {
+        d.norm()
+    }
 }
 
 /// Whether a piece is straight enough for Newton's method: its deviation

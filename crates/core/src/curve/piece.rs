@@ -172,20 +172,19 @@ impl<'a, V: Vector> BezierPiece<'a, V> {
     /// of the distance from `p` to the piece when it has a hull).
     pub fn box_distance(&self, p: V) -> f64 {
         let b = self.control_box();
-        let mut s = 0.0;
-        for axis in 0..V::DIM {
+        let mut gap = [0.0; 4];
+        for (axis, g) in gap.iter_mut().enumerate().take(V::DIM) {
             let x = p.coord(axis);
             let (lo, hi) = (b.min.coord(axis), b.max.coord(axis));
-            let d = if x < lo {
+            *g = if x < lo {
                 lo - x
             } else if x > hi {
                 x - hi
             } else {
                 0.0
             };
-            s += d * d;
         }
-        crate::math::sqrt(s)
+        crate::curve::nearest::distance(V::from_coords(&gap[..V::DIM]), V::zero())
     }
 
     /// An upper bound of the distance from the piece to its chord (the

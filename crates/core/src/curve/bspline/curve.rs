@@ -615,9 +615,13 @@ impl<V: Vector> BSplineCurve<V> {
         let w = n + 1;
         let k = (out.len() - 1).min(n);
         let pts = &self.points[j - n..=j];
+        let point = self.eval_on_span(j, u);
         let mut combine = |ders: &[f64]| {
             for (q, o) in out.iter_mut().enumerate() {
-                *o = if q > k {
+                // Order 0 is the point of `eval`, to the bit.
+                *o = if q == 0 {
+                    point
+                } else if q > k {
                     V::zero()
                 } else {
                     ders[q * w..(q + 1) * w]
