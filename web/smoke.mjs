@@ -56,6 +56,17 @@ const stats = (png, other) => page.evaluate(async ([a, b]) => {
   return { colors: colors.size, changed };
 }, [png.toString('base64'), other ? other.toString('base64') : null]);
 
+// The flat-array API over the core, as page scripts call it.
+const api = await page.evaluate(() => {
+  const line = Array.from(window.casteljau.flattenBezier2d(new Float64Array([0, 0, 1, 2, 2, 0]), 1e-3));
+  let refused = '';
+  try { window.casteljau.flattenBezier2d(new Float64Array([0, 0, 1]), 1e-3); } catch (e) { refused = String(e.message); }
+  return { line, refused };
+});
+console.log(`flattenBezier2d: ${api.line.length / 2} points; odd input refused: ${api.refused}`);
+if (api.line.length < 8 || api.line[0] !== 0 || api.line[api.line.length - 2] !== 2) await fail('flattenBezier2d gave ' + api.line);
+if (!api.refused.includes('flat 2-D coordinates')) await fail('flattenBezier2d accepted an odd coordinate count');
+
 const before = await page.screenshot();
 writeFileSync(`${out}/web-gallery.png`, before);
 const s0 = await stats(before);

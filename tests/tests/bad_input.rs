@@ -464,6 +464,28 @@ fn wrong_lengths_and_indices() {
         Matrix::identity(usize::MAX),
         Err(Error::TooLarge { .. })
     ));
+    // a product of dimensions that wraps around is refused, not accepted
+    assert!(matches!(
+        Matrix::from_rows(usize::MAX, 2, vec![]),
+        Err(Error::TooLarge { .. })
+    ));
+}
+
+#[test]
+fn matrices_read_from_json_are_validated() {
+    for bad in [
+        r#"{"rows":1,"cols":3,"data":[]}"#,
+        r#"{"rows":2,"cols":2,"data":[1.0,2.0,3.0]}"#,
+        r#"{"rows":9223372036854775808,"cols":2,"data":[]}"#,
+    ] {
+        assert!(serde_json::from_str::<Matrix>(bad).is_err(), "{bad}");
+    }
+    let m: Matrix = serde_json::from_str(r#"{"rows":1,"cols":2,"data":[1.0,2.0]}"#).unwrap();
+    assert_eq!(m.get(0, 1), 2.0);
+    assert_eq!(
+        serde_json::to_string(&m).unwrap(),
+        r#"{"rows":1,"cols":2,"data":[1.0,2.0]}"#
+    );
 }
 
 #[test]
@@ -587,7 +609,7 @@ fn overflow_is_reported() {
 fn corrupt_serialized_curves_are_rejected() {
     let ok: BezierCurve<DVec2> =
         serde_json::from_str(r#"{"points":[[0,0],[1,1]],"interval":[0,2]}"#).unwrap();
-    assert_eq!(ok.interval().end(), 2.0);
+    assert_eq!(ok.domain().end(), 2.0);
     assert!(
         serde_json::from_str::<BezierCurve<DVec2>>(r#"{"points":[],"interval":[0,1]}"#).is_err()
     );

@@ -23,7 +23,69 @@ enum AnyCurve {
     RationalSpline(RationalBezierSpline<DVec2>),
 }
 
+/// `ParamCurveSplit` (not object safe: it returns `Self`) applied to any type,
+/// the results as trait objects.
+type Parts = (Box<dyn Curve<Point = DVec2>>, Box<dyn Curve<Point = DVec2>>);
+
+fn boxed<C: Curve<Point = DVec2> + 'static>(c: C) -> Box<dyn Curve<Point = DVec2>> {
+    Box::new(c)
+}
+
+fn split_any<C: ParamCurveSplit + Curve<Point = DVec2> + 'static>(
+    c: &C,
+    t: f64,
+) -> Result<Parts, Error> {
+    let (a, b) = ParamCurveSplit::split(c, t)?;
+    Ok((boxed(a), boxed(b)))
+}
+
+fn reverse_any<C: ParamCurveSplit + Curve<Point = DVec2> + 'static>(
+    c: &C,
+) -> Result<Box<dyn Curve<Point = DVec2>>, Error> {
+    Ok(boxed(ParamCurveSplit::reverse(c)?))
+}
+
+fn moved_any<C: ParamCurveSplit + Curve<Point = DVec2> + 'static>(
+    c: &C,
+    to: Interval,
+) -> Result<Box<dyn Curve<Point = DVec2>>, Error> {
+    Ok(boxed(ParamCurveSplit::with_domain(c, to)?))
+}
+
 impl AnyCurve {
+    fn split(&self, t: f64) -> Result<Parts, Error> {
+        match self {
+            AnyCurve::Bezier(c) => split_any(c, t),
+            AnyCurve::BSpline(c) => split_any(c, t),
+            AnyCurve::Rational(c) => split_any(c, t),
+            AnyCurve::Nurbs(c) => split_any(c, t),
+            AnyCurve::Spline(c) => split_any(c, t),
+            AnyCurve::RationalSpline(c) => split_any(c, t),
+        }
+    }
+
+    fn reverse(&self) -> Result<Box<dyn Curve<Point = DVec2>>, Error> {
+        match self {
+            AnyCurve::Bezier(c) => reverse_any(c),
+            AnyCurve::BSpline(c) => reverse_any(c),
+            AnyCurve::Rational(c) => reverse_any(c),
+            AnyCurve::Nurbs(c) => reverse_any(c),
+            AnyCurve::Spline(c) => reverse_any(c),
+            AnyCurve::RationalSpline(c) => reverse_any(c),
+        }
+    }
+
+    fn with_domain(&self, to: Interval) -> Result<Box<dyn Curve<Point = DVec2>>, Error> {
+        match self {
+            AnyCurve::Bezier(c) => moved_any(c, to),
+            AnyCurve::BSpline(c) => moved_any(c, to),
+            AnyCurve::Rational(c) => moved_any(c, to),
+            AnyCurve::Nurbs(c) => moved_any(c, to),
+            AnyCurve::Spline(c) => moved_any(c, to),
+            AnyCurve::RationalSpline(c) => moved_any(c, to),
+        }
+    }
+
     fn get(&self) -> &dyn Curve<Point = DVec2> {
         match self {
             AnyCurve::Bezier(c) => c,
@@ -135,16 +197,16 @@ proptest! {
         let pieces = c.pieces();
         prop_assert!(!pieces.is_empty());
         let d = c.domain();
-        prop_assert_eq!(pieces[0].interval().start(), d.start());
-        prop_assert_eq!(pieces[pieces.len() - 1].interval().end(), d.end());
+        prop_assert_eq!(pieces[0].domain().start(), d.start());
+        prop_assert_eq!(pieces[pieces.len() - 1].domain().end(), d.end());
         for w in pieces.windows(2) {
-            prop_assert_eq!(w[0].interval().end(), w[1].interval().start());
+            prop_assert_eq!(w[0].domain().end(), w[1].domain().start());
         }
         let s = scale(c);
         for p in &pieces {
             for k in 0..=8 {
                 let x = k as f64 / 8.0;
-                let u = p.interval().global(x);
+                let u = p.domain().global(x);
                 let (got, want) = (p.eval_local(x), c.eval(u));
                 prop_assert!((got - want).length() <= 1e-11 * s, "{:?} vs {:?} at {}", got, want, u);
             }
@@ -212,7 +274,7 @@ proptest! {
         let l = c.arclen(1e-10).unwrap();
         // an inscribed polygon through every break (where corners are)
         let mut us = params(c.domain(), 4096);
-        us.extend(c.pieces().iter().map(|p| p.interval().end()));
+        us.extend(c.pieces().iter().map(|p| p.domain().end()));
         us.sort_by(f64::total_cmp);
         let pts: Vec<DVec2> = us.into_iter().map(|u| c.eval(u)).collect();
         let chords: f64 = pts.windows(2).map(|w| (w[1] - w[0]).length()).sum();
@@ -238,7 +300,7 @@ proptest! {
         prop_assert!(cb.contains(b.min, 1e-12 * s) && cb.contains(b.max, 1e-12 * s));
         // dense samples and every break (where corners are)
         let mut us = params(c.domain(), 20_000);
-        us.extend(c.pieces().iter().map(|p| p.interval().end()));
+        us.extend(c.pieces().iter().map(|p| p.domain().end()));
         let pts: Vec<DVec2> = us.into_iter().map(|u| c.eval(u)).collect();
         let (mut lo, mut hi) = (DVec2::INFINITY, DVec2::NEG_INFINITY);
         for p in &pts {
@@ -260,6 +322,140 @@ proptest! {
             }
         }
     }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn split_reverse_and_reparametrization_keep_the_point_set(a in any_curve(), x in 0.01..0.99f64, lo in -3.0..3.0f64, len in 0.1..5.0f64) {
+        let c = a.get();
+        let d = c.domain();
+        let s = scale(c);
+        let t = d.global(x);
+        let (l, r) = a.split(t).unwrap();
+        prop_assert_eq!(l.domain().start(), d.start());
+        prop_assert_eq!(l.domain().end(), t);
+        prop_assert_eq!(r.domain().start(), t);
+        prop_assert_eq!(r.domain().end(), d.end());
+        for k in 0..=20 {
+            let u = d.global(k as f64 / 20.0);
+            let part = if u <= t { &l } else { &r };
+            prop_assert!((part.eval(u) - c.eval(u)).length() <= 1e-10 * s, "at {}: {:?} vs {:?}", u, part.eval(u), c.eval(u));
+        }
+        prop_assert!((l.eval(t) - r.eval(t)).length() <= 1e-10 * s);
+        let rev = a.reverse().unwrap();
+        prop_assert_eq!(rev.domain(), d);
+        for k in 0..=20 {
+            let u = d.global(k as f64 / 20.0);
+            let back = rev.eval(d.start() + d.end() - u);
+            prop_assert!((back - c.eval(u)).length() <= 1e-10 * s, "at {}: {:?} vs {:?}", u, back, c.eval(u));
+        }
+        let to = Interval::new(lo, lo + len).unwrap();
+        let m = a.with_domain(to).unwrap();
+        prop_assert_eq!(m.domain(), to);
+        for k in 0..=20 {
+            let x = k as f64 / 20.0;
+            prop_assert!((m.eval(to.global(x)) - c.eval(d.global(x))).length() <= 1e-10 * s);
+        }
+        // at or outside the ends there is nothing to split
+        for bad in [d.start(), d.end(), d.start() - 1.0, f64::NAN] {
+            prop_assert!(a.split(bad).is_err());
+        }
+    }
+}
+
+#[test]
+fn batch_evaluation_of_piecewise_curves_matches_single_evaluation() {
+    let s = circle(DVec2::new(1.0, -1.0), 2.0, 5).unwrap();
+    let d = s.domain();
+    let mut u: Vec<f64> = (0..=997).map(|k| d.global(k as f64 / 997.0)).collect();
+    u.extend([d.end() + 0.5, d.start() - 0.5, d.global(0.5), d.global(0.1)]); // unsorted and outside
+    let mut out = vec![DVec2::ZERO; u.len()];
+    s.eval_many(&u, &mut out).unwrap();
+    for (p, &x) in out.iter().zip(&u) {
+        assert_eq!(*p, s.eval(x));
+    }
+    assert!(matches!(
+        s.eval_many(&u, &mut out[1..]),
+        Err(Error::LengthMismatch { .. })
+    ));
+    assert!(matches!(
+        s.eval_many(&[f64::NAN], &mut out[..1]),
+        Err(Error::NonFinite { .. })
+    ));
+}
+
+#[test]
+fn weights_and_points_are_edited_in_place() {
+    let mut q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, 1.0, 1.0])
+        .unwrap();
+    let before = q.clone();
+    assert!(matches!(
+        q.set_weight(1, -3.0),
+        Err(Error::VanishingDenominator { .. })
+    ));
+    assert!(matches!(
+        q.set_weight(3, 1.0),
+        Err(Error::IndexOutOfRange { .. })
+    ));
+    assert!(matches!(
+        q.set_weight(0, f64::NAN),
+        Err(Error::NonFinite { .. })
+    ));
+    assert!(matches!(
+        q.set_point(0, DVec2::NAN),
+        Err(Error::NonFinite { .. })
+    ));
+    assert_eq!(q, before);
+    // w·b overflowing is refused and changes nothing
+    q.set_point(1, DVec2::splat(f64::MAX)).unwrap();
+    let big = q.clone();
+    assert!(matches!(
+        q.set_weight(1, 4.0),
+        Err(Error::NumericOverflow { .. })
+    ));
+    assert_eq!(q, big);
+    let mut q = before.clone();
+    q.set_weight(1, 0.5f64.sqrt()).unwrap();
+    let rebuilt = RationalBezierCurve::new(
+        vec![DVec2::X, DVec2::ONE, DVec2::Y],
+        vec![1.0, 0.5f64.sqrt(), 1.0],
+    )
+    .unwrap();
+    assert_eq!(q, rebuilt);
+    // NURBS: the same edits, and a refused one leaves the curve as it was
+    let mut c = NurbsCurve::circle(DVec2::ZERO, 1.0).unwrap();
+    let c0 = c.clone();
+    assert!(matches!(
+        c.set_weight(1, -10.0),
+        Err(Error::VanishingDenominator { .. })
+    ));
+    assert_eq!(c, c0);
+    assert!(matches!(
+        c.set_point(99, DVec2::ONE),
+        Err(Error::IndexOutOfRange { .. })
+    ));
+    c.set_point(2, DVec2::new(0.0, 3.0)).unwrap();
+    let rebuilt = NurbsCurve::new(
+        c0.knots().clone(),
+        c.points().to_vec(),
+        c0.weights().to_vec(),
+    )
+    .unwrap();
+    assert_eq!(c, rebuilt);
+    // B-spline points whose Bézier pieces would overflow are refused, the curve kept
+    let mut b = BSplineCurve::clamped_uniform(
+        vec![DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y, DVec2::ZERO],
+        2,
+    )
+    .unwrap();
+    let b0 = b.clone();
+    assert!(matches!(
+        b.set_point(2, DVec2::splat(f64::MAX)),
+        Err(Error::NumericOverflow { .. })
+    ));
+    assert_eq!(b, b0);
 }
 
 #[test]

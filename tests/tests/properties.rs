@@ -78,7 +78,7 @@ proptest! {
 
     #[test]
     fn end_points_are_interpolated(c in curve3(12)) {
-        let d = c.interval();
+        let d = c.domain();
         prop_assert_eq!(c.eval(d.start()), c.start_point());
         prop_assert_eq!(c.eval(d.end()), c.end_point());
         let mut out = [DVec3::ZERO; 2];
@@ -88,7 +88,7 @@ proptest! {
 
     #[test]
     fn evaluators_agree(c in curve3(12), x in -0.5..1.5f64) {
-        let u = c.interval().global(x);
+        let u = c.domain().global(x);
         let p = c.eval(u);
         let scale = c.points().iter().fold(1.0f64, |m, q| m.max(q.abs().max_element())) * 10f64.powi(c.degree() as i32 / 2);
         prop_assert!((c.eval_bernstein(u) - p).length() <= 1e-12 * scale);
@@ -104,21 +104,21 @@ proptest! {
 
     #[test]
     fn reversal_traces_the_curve_backwards(c in curve2(10), x in 0.0..1.0f64) {
-        let d = c.interval();
+        let d = c.domain();
         let u = d.global(x);
         prop_assert!(close(c.reverse().eval(d.start() + d.end() - u), c.eval(u), REL));
     }
 
     #[test]
     fn subdivision_leaves_the_curve_unchanged(c in curve2(10), x in 0.05..0.95f64) {
-        let d = c.interval();
+        let d = c.domain();
         let m = d.global(x);
         let (l, r) = c.subdivide(m).unwrap();
         prop_assert_eq!(l.end_point(), r.start_point());
-        for u in params(l.interval(), 16) {
+        for u in params(l.domain(), 16) {
             prop_assert!(close(l.eval(u), c.eval(u), REL));
         }
-        for u in params(r.interval(), 16) {
+        for u in params(r.domain(), 16) {
             prop_assert!(close(r.eval(u), c.eval(u), REL));
         }
     }
@@ -127,19 +127,19 @@ proptest! {
     fn elevation_leaves_the_curve_unchanged(c in curve3(10), k in 1usize..4) {
         let e = c.elevate_by(k).unwrap();
         prop_assert_eq!(e.degree(), c.degree() + k);
-        for u in params(c.interval(), 20) {
+        for u in params(c.domain(), 20) {
             prop_assert!(close(e.eval(u), c.eval(u), REL));
         }
     }
 
     #[test]
     fn restriction_leaves_the_curve_unchanged(c in curve2(8), a in -1.0..1.5f64, h in 0.05..1.0f64) {
-        let d = c.interval();
+        let d = c.domain();
         let (a, b) = (d.global(a), d.global(a + h));
         let r = c.restrict(a, b).unwrap();
         // extrapolation magnifies rounding; compare relative to the values reached
-        let scale = params(r.interval(), 16).iter().fold(1.0f64, |m, &u| m.max(c.eval(u).abs().max_element()));
-        for u in params(r.interval(), 16) {
+        let scale = params(r.domain(), 16).iter().fold(1.0f64, |m, &u| m.max(c.eval(u).abs().max_element()));
+        for u in params(r.domain(), 16) {
             prop_assert!((r.eval(u) - c.eval(u)).abs().max_element() <= 1e-10 * scale);
         }
     }
@@ -152,7 +152,7 @@ proptest! {
         other in -2.0..2.0f64,
     ) {
         let n = c.degree();
-        let a: Vec<f64> = args.iter().take(n).map(|x| c.interval().global(*x)).collect();
+        let a: Vec<f64> = args.iter().take(n).map(|x| c.domain().global(*x)).collect();
         let f = c.blossom(&a).unwrap();
         let mut rev = a.clone();
         rev.reverse();
@@ -162,7 +162,7 @@ proptest! {
         prop_assert!((mono.blossom(&a).unwrap() - f).length() <= 1e-12 * monomial_scale(&mono, &a));
         if n >= 1 {
             // affine in the first argument
-            let (x, y) = (a[0], c.interval().global(other));
+            let (x, y) = (a[0], c.domain().global(other));
             let mut ax = a.clone();
             ax[0] = alpha * x + (1.0 - alpha) * y;
             let mut ay = a.clone();
@@ -177,8 +177,8 @@ proptest! {
         prop_assert!(close(diag, c.eval(u), 1e-10));
         // control points are f(s^(n-i), t^i)
         for i in 0..=n {
-            let mut st = vec![c.interval().start(); n - i];
-            st.extend(vec![c.interval().end(); i]);
+            let mut st = vec![c.domain().start(); n - i];
+            st.extend(vec![c.domain().end(); i]);
             prop_assert!(close(c.blossom(&st).unwrap(), c.points()[i], 1e-12));
         }
     }
@@ -205,7 +205,7 @@ proptest! {
             .prop_map(|(p, d)| BezierCurve::with_interval(p, d).unwrap()),
     ) {
         for r in [c.reduce().unwrap(), c.reduce_keep_ends().unwrap()] {
-            for u in params(c.interval(), 40) {
+            for u in params(c.domain(), 40) {
                 prop_assert!((r.curve.eval(u) - c.eval(u)).length() <= r.error * (1.0 + 1e-12) + 1e-12);
             }
         }
@@ -216,8 +216,8 @@ proptest! {
 
     #[test]
     fn derivative_matches_finite_differences(c in curve2(8), x in 0.1..0.9f64) {
-        let u = c.interval().global(x);
-        let h = 1e-6 * c.interval().len();
+        let u = c.domain().global(x);
+        let h = 1e-6 * c.domain().len();
         let fd = (c.eval(u + h) - c.eval(u - h)) / (2.0 * h);
         let d = c.deriv(u, 1);
         prop_assert!((fd - d).length() <= 1e-5 * (1.0 + d.length()));
@@ -233,7 +233,7 @@ proptest! {
         let cbox = c.control_box();
         let tbox = c.bounding_box().unwrap();
         prop_assert!(cbox.contains(tbox.min, 1e-12) && cbox.contains(tbox.max, 1e-12));
-        for u in params(c.interval(), 50) {
+        for u in params(c.domain(), 50) {
             let p = c.eval(u);
             prop_assert!(tbox.contains(p, 1e-9));
             if hull.len() >= 3 {
@@ -255,7 +255,7 @@ proptest! {
         let hits = hits.unwrap();
         // Sign changes of the curve's signed distance along fine samples are
         // crossings of the line: never more than the polygon's (lecture Thm. 3.3.5).
-        let d = c.interval();
+        let d = c.domain();
         let us = params(d, 2000);
         let values: Vec<f64> = us.iter().map(|&u| line.signed_value(c.eval(u))).collect();
         let mut changes = 0;
@@ -282,7 +282,7 @@ proptest! {
         let m = casteljau::glam::DMat3::from_axis_angle(DVec3::new(1.0, 2.0, 3.0).normalize(), angle) * s;
         let phi = |p: DVec3| m * p + shift;
         let mc = c.map(phi).unwrap();
-        for u in params(c.interval(), 10) {
+        for u in params(c.domain(), 10) {
             prop_assert!((mc.eval(u) - phi(c.eval(u))).length() <= 1e-12 * (1.0 + mc.eval(u).length()));
         }
     }
@@ -309,7 +309,7 @@ proptest! {
     fn forward_differences_match_evaluation(c in curve2(7), steps in 1usize..300) {
         let scale = 1.0 + c.control_box().max.abs().max_element().max(c.control_box().min.abs().max_element());
         for (j, p) in c.forward_differences(steps).unwrap().enumerate() {
-            let u = c.interval().global(j as f64 / steps as f64);
+            let u = c.domain().global(j as f64 / steps as f64);
             prop_assert!((p - c.eval(u)).length() <= 1e-9 * scale * (1u64 << c.degree().min(10)) as f64);
         }
     }
@@ -395,7 +395,7 @@ proptest! {
 
     #[test]
     fn make_ck_gives_ck(a in curve2(5), b in prop::collection::vec(pt2(), 2..7), h in 0.2..3.0f64, k in 0usize..6) {
-        let d = a.interval();
+        let d = a.domain();
         let next = BezierCurve::with_interval(b, Interval::new(d.end(), d.end() + h).unwrap()).unwrap();
         let mut s = BezierSpline::new(vec![a.clone(), next.clone()]).unwrap();
         if k <= next.degree() {

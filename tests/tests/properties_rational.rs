@@ -75,7 +75,7 @@ proptest! {
             let tol = 1e-10 * (1.0 + p.length());
             prop_assert!((e.eval(u) - p).length() <= tol);
             prop_assert!((f.eval(u) - p).length() <= tol);
-            if s.interval().contains(u) || s.interval().len() > 1.0 {
+            if s.domain().contains(u) || s.domain().len() > 1.0 {
                 prop_assert!((s.eval(u) - p).length() <= tol);
             }
             let piece = if u <= x { &l } else { &r };
@@ -125,7 +125,7 @@ proptest! {
         let s = arc_spline(c, r, start, sweep).unwrap();
         for seg in s.segments() {
             for k in 0..=32 {
-                let u = seg.interval().global(k as f64 / 32.0);
+                let u = seg.domain().global(k as f64 / 32.0);
                 prop_assert!(((seg.eval(u) - c).length() - r).abs() <= 1e-14 * (r + c.length()) * 4.0);
             }
         }
@@ -153,7 +153,8 @@ proptest! {
         let refd = c.refine(&[0.3 * x, x, x]).unwrap_or_else(|_| c.clone());
         let el = c.elevate().unwrap();
         let bez = c.to_rational_bezier_spline().unwrap();
-        let (rm, err) = ins.remove_knot(x, 1e-9).unwrap();
+        let removal = ins.remove_knot(x, 1e-9).unwrap();
+        let (rm, err) = (removal.curve, removal.error);
         prop_assert!(err <= 1e-9);
         for u in us() {
             let p = c.eval(u);

@@ -20,8 +20,8 @@ fn print_spline(title: &str, s: &BezierSpline<DVec2>) {
             .collect();
         println!(
             "  [{:.4}, {:.4}]  {}",
-            seg.interval().start(),
-            seg.interval().end(),
+            seg.domain().start(),
+            seg.domain().end(),
             pts.join("  ")
         );
     }

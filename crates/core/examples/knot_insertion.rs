@@ -40,8 +40,8 @@ fn main() -> Result<(), Error> {
         let pts: Vec<String> = seg.points().iter().map(|p| fmt(*p)).collect();
         println!(
             "  [{}, {}]  {}",
-            seg.interval().start(),
-            seg.interval().end(),
+            seg.domain().start(),
+            seg.domain().end(),
             pts.join("  ")
         );
     }

@@ -79,6 +79,28 @@ impl Interval {
         }
     }
 
+    /// The reflection `s + t − u` of `u` in the interval (the parameter of a
+    /// reversed curve), exact at the ends: `s ↦ t`, `t ↦ s`.
+    ///
+    /// ```
+    /// use casteljau::Interval;
+    /// let d = Interval::new(0.2, 1.2)?;
+    /// assert_eq!(d.reflect(1.2), 0.2); // 0.2 + 1.2 − 1.2 would round to 0.19999999999999996
+    /// assert_eq!(d.reflect(0.2), 1.2);
+    /// assert!((d.reflect(0.5) - 0.9).abs() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    #[inline]
+    pub fn reflect(&self, u: f64) -> f64 {
+        if u == self.start {
+            self.end
+        } else if u == self.end {
+            self.start
+        } else {
+            self.start + self.end - u
+        }
+    }
+
     /// Whether `u` lies in the closed interval.
     #[inline]
     pub fn contains(&self, u: f64) -> bool {

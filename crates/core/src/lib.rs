@@ -2,8 +2,8 @@
 //!
 //! Geometric modelling done exactly: polynomial bases and blossoms, Bézier
 //! curves and splines, B-spline curves, rational curves, conics and NURBS,
-//! the differential geometry of curves, and (in later modules) patches and
-//! meshes. Every algorithm names its source: the lecture course on
+//! the differential geometry of curves. Patches and meshes are not part of
+//! this release. Every algorithm names its source: the lecture course on
 //! geometric modelling (`lecture §n`) or the textbook chapter on Bézier
 //! methods (`chapter §6.n`).
 //!
@@ -134,7 +134,9 @@
 //! parameter gives; their `_checked` siblings return errors.
 //!
 //! ## Features
-//! `std` (default), `libm` (no_std maths), `serde` (every public data type,
+//! `std` (default), `libm` (no_std maths), `serde` (the curve types, knot
+//! vectors, intervals, matrices, boxes, and the results of nearest-point,
+//! frame and continuity queries; curves, knot vectors and matrices are
 //! validated when read), `parallel` (rayon for batch work).
 #![cfg_attr(not(feature = "std"), no_std)]
 #![forbid(unsafe_code)]
@@ -160,7 +162,7 @@ pub use curve::rational::RationalBezierCurve;
 pub use curve::rational_spline::RationalBezierSpline;
 pub use curve::{
     BezierPiece, Curve, ParamCurve, ParamCurveArclen, ParamCurveBezier, ParamCurveBounds,
-    ParamCurveDeriv, ParamCurveFlatten, ParamCurveNearest, Piecewise,
+    ParamCurveDeriv, ParamCurveFlatten, ParamCurveNearest, ParamCurveSplit, Piecewise,
 };
 pub use error::{Error, Result};
 pub use glam;
@@ -169,10 +171,15 @@ pub use linalg::Matrix;
 pub use poly::{LagrangeBasis, LagrangeCurve, MonomialCurve};
 pub use vector::{Projective, Vector};
 
+// The README's example runs as a doctest.
+#[cfg(doctest)]
+#[doc = include_str!("../../../README.md")]
+struct ReadmeDoctests;
+
 /// The capability traits of curves, for `use casteljau::prelude::*;`.
 pub mod prelude {
     pub use crate::curve::{
         Curve, ParamCurve, ParamCurveArclen, ParamCurveBezier, ParamCurveBounds, ParamCurveDeriv,
-        ParamCurveFlatten, ParamCurveNearest,
+        ParamCurveFlatten, ParamCurveNearest, ParamCurveSplit,
     };
 }

@@ -20,10 +20,39 @@ use crate::vector::Vector;
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "MatrixData", into = "MatrixData"))]
 pub struct Matrix {
     rows: usize,
     cols: usize,
     data: Vec<f64>,
+}
+
+/// The serialized form of a [`Matrix`], validated by [`Matrix::from_rows`] when read.
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct MatrixData {
+    rows: usize,
+    cols: usize,
+    data: Vec<f64>,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<MatrixData> for Matrix {
+    type Error = Error;
+    fn try_from(m: MatrixData) -> Result<Self> {
+        Matrix::from_rows(m.rows, m.cols, m.data)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<Matrix> for MatrixData {
+    fn from(m: Matrix) -> Self {
+        MatrixData {
+            rows: m.rows,
+            cols: m.cols,
+            data: m.data,
+        }
+    }
 }
 
 impl Matrix {
@@ -65,12 +94,17 @@ impl Matrix {
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] if `data.len() != rows·cols`;
+    /// [`Error::TooLarge`] if `rows·cols` overflows;
     /// [`Error::NonFinite`] for a NaN or infinite entry.
     pub fn from_rows(rows: usize, cols: usize, data: Vec<f64>) -> Result<Self> {
-        if data.len() != rows * cols {
+        let expected = rows.checked_mul(cols).ok_or(Error::TooLarge {
+            what: "matrix",
+            requested: usize::MAX,
+        })?;
+        if data.len() != expected {
             return Err(Error::LengthMismatch {
                 what: "matrix entries",
-                expected: rows * cols,
+                expected,
                 got: data.len(),
             });
         }

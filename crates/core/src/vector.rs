@@ -177,6 +177,28 @@ pub(crate) fn nan<V: Vector>() -> V {
     V::from_coords(&[f64::NAN; 4])
 }
 
+/// Runs a batch `f(params, out)` on rayon's thread pool in chunks of 4096
+/// (feature `parallel`): the first error of any chunk is returned.
+#[cfg(feature = "parallel")]
+pub(crate) fn par_chunked<V: Vector>(
+    params: &[f64],
+    out: &mut [V],
+    f: impl Fn(&[f64], &mut [V]) -> Result<()> + Sync,
+) -> Result<()> {
+    use rayon::prelude::*;
+    if params.len() != out.len() {
+        return Err(Error::LengthMismatch {
+            what: "output points",
+            expected: params.len(),
+            got: out.len(),
+        });
+    }
+    params
+        .par_chunks(4096)
+        .zip(out.par_chunks_mut(4096))
+        .try_for_each(|(p, o)| f(p, o))
+}
+
 pub(crate) fn check_finite<V: Vector>(what: &'static str, points: &[V]) -> Result<()> {
     match points.iter().position(|p| !p.is_finite_vec()) {
         Some(index) => Err(Error::NonFinite { what, index }),

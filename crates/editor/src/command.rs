@@ -289,7 +289,7 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
             tol,
         } => match &mut next.objects[object(*i)?] {
             SceneObject::BSpline { curve, .. } => *curve = curve.remove_knot(*knot, *tol)?.curve,
-            SceneObject::Nurbs { curve, .. } => *curve = curve.remove_knot(*knot, *tol)?.0,
+            SceneObject::Nurbs { curve, .. } => *curve = curve.remove_knot(*knot, *tol)?.curve,
             SceneObject::SpaceCurve { curve, .. } => *curve = curve.remove_knot(*knot, *tol)?.curve,
             _ => return refuse("only B-splines and NURBS have knots"),
         },

@@ -1,6 +1,7 @@
 //! casteljau in the browser: the editor (module `web`, built for wasm32)
-//! and a small flat-array API over the core, the
-//! shape that JavaScript bindings call (coordinates as `[x0, y0, x1, y1, …]`).
+//! and a small flat-array API over the core (coordinates as
+//! `[x0, y0, x1, y1, …]`), which the `web` module exports to JavaScript
+//! (`flattenBezier2d`).
 
 #[cfg(target_arch = "wasm32")]
 pub mod web;
@@ -35,7 +36,7 @@ fn points_of(coords: &[f64]) -> Result<Vec<DVec2>, Error> {
 ///
 /// # Errors
 /// [`Error::LengthMismatch`] for an odd number of coordinates, and the
-/// errors of [`BezierCurve::new`] and [`BezierCurve::flatten`].
+/// errors of [`BezierCurve::new`] and [`ParamCurveFlatten::flatten`].
 pub fn flatten_bezier_2d(coords: &[f64], tol: f64) -> Result<Vec<f64>, Error> {
     let curve = BezierCurve::new(points_of(coords)?)?;
     Ok(curve

@@ -299,3 +299,11 @@ pub fn status() -> String {
 pub fn frame_ms() -> f32 {
     bridge().borrow().frame_ms
 }
+
+/// The flat-array API for page scripts: [`crate::flatten_bezier_2d`] as
+/// `flattenBezier2d(Float64Array coords, tol) -> Float64Array`; a bad input
+/// throws an `Error` with the core's message.
+#[wasm_bindgen(js_name = flattenBezier2d)]
+pub fn flatten_bezier_2d_js(coords: &[f64], tol: f64) -> Result<Vec<f64>, JsError> {
+    crate::flatten_bezier_2d(coords, tol).map_err(|e| JsError::new(&e.to_string()))
+}

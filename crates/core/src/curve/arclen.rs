@@ -227,7 +227,7 @@ pub fn sample_by_arc_length<C: ParamCurveDeriv + ?Sized>(
 fn breaks_between<C: ParamCurveBezier + ?Sized>(c: &C, a: f64, b: f64) -> Vec<f64> {
     let mut cuts = Vec::new();
     c.for_each_piece(&mut |p| {
-        let e = p.interval().end();
+        let e = p.domain().end();
         if e > a && e < b {
             cuts.push(e);
         }

@@ -33,6 +33,7 @@ pub type BezierSpline<V> = Piecewise<BezierCurve<V>>;
 /// by `Δ_l/Δ_r`. A C1 join is C2 exactly when they coincide (the de Boor
 /// point of the join).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct AFrame<V: Vector> {
     /// `b_{n−1} + (Δ_r/Δ_l)(b_{n−1} − b_{n−2})`.
     pub left_apex: V,
@@ -169,7 +170,7 @@ impl<V: Vector> BezierSpline<V> {
     pub fn is_ck(&self, join: usize, k: usize, tol: f64) -> Result<bool> {
         check_tol(tol)?;
         let (f, g) = self.join(join)?;
-        let u = g.interval().start();
+        let u = g.domain().start();
         Ok((0..=k).all(|j| close(f.deriv(u, j), g.deriv(u, j), tol)))
     }
 
@@ -182,7 +183,7 @@ impl<V: Vector> BezierSpline<V> {
     pub fn continuity(&self, join: usize, tol: f64) -> Result<Option<usize>> {
         check_tol(tol)?;
         let (f, g) = self.join(join)?;
-        let u = g.interval().start();
+        let u = g.domain().start();
         let top = f.degree().max(g.degree());
         let mut best = None;
         for j in 0..=top {
@@ -223,7 +224,7 @@ impl<V: Vector> BezierSpline<V> {
         }
         let (b, c) = (f.points(), g.points());
         let n = b.len() - 1;
-        let r = g.interval().len() / f.interval().len();
+        let r = g.domain().len() / f.domain().len();
         Ok(AFrame {
             left_apex: b[n - 1] + (b[n - 1] - b[n - 2]) * r,
             right_apex: c[1] + (c[1] - c[2]) / r,
@@ -236,7 +237,7 @@ impl<V: Vector> BezierSpline<V> {
     /// use casteljau::{BezierCurve, BezierSpline};
     /// use glam::DVec2;
     /// let mut s = BezierSpline::from_joined_points(&[DVec2::ZERO, DVec2::X, DVec2::ONE], 1, &[0.0, 1.0, 2.0])?;
-    /// let seg = BezierCurve::with_interval(vec![DVec2::X, DVec2::new(2.0, 1.0)], s.segments()[1].interval())?;
+    /// let seg = BezierCurve::with_interval(vec![DVec2::X, DVec2::new(2.0, 1.0)], s.segments()[1].domain())?;
     /// s.replace_segment(1, seg)?;
     /// assert_eq!(s.eval(2.0), DVec2::new(2.0, 1.0));
     /// # Ok::<(), casteljau::Error>(())
@@ -252,7 +253,7 @@ impl<V: Vector> BezierSpline<V> {
                 len: self.segments.len(),
             });
         }
-        if seg.interval() != self.segments[i].interval() {
+        if seg.domain() != self.segments[i].domain() {
             return Err(Error::IntervalsDoNotChain { index: i });
         }
         self.segments[i] = seg;
@@ -292,7 +293,7 @@ impl<V: Vector> BezierSpline<V> {
                 requested: k,
             });
         }
-        let u = g.interval().start();
+        let u = g.domain().start();
         let targets: Vec<V> = (0..=k).map(|j| f.deriv(u, j)).collect();
         self.set_start_derivatives(join, &targets)
     }
@@ -311,7 +312,7 @@ impl<V: Vector> BezierSpline<V> {
                 requested: targets.len() - 1,
             });
         }
-        let h = g.interval().len();
+        let h = g.domain().len();
         let mut c: Vec<V> = g.points().to_vec();
         let mut scale = 1.0; // Δ_r^j (m−j)!/m!
         for (j, t) in targets.iter().enumerate() {
@@ -326,7 +327,7 @@ impl<V: Vector> BezierSpline<V> {
             c[j] = cj;
         }
         crate::vector::check_result("adjusted control points", &c)?;
-        let interval = g.interval();
+        let interval = g.domain();
         self.segments[join + 1] = BezierCurve::from_parts(c, interval);
         Ok(())
     }
@@ -356,8 +357,8 @@ impl<V: Vector> BezierSpline<V> {
             g.points()[1.min(g.degree())],
             f.degree(),
             g.degree(),
-            f.interval().len(),
-            g.interval().len(),
+            f.domain().len(),
+            g.domain().len(),
         )?;
         let n = f.degree();
         self.segments[join].points_mut_unchecked()[n] = p;
@@ -403,7 +404,7 @@ impl<V: Vector> BezierSpline<V> {
         check_finite("free control points", free)?;
         let mut points = last.ck_continuation(end, k)?;
         points.extend_from_slice(free);
-        let seg = BezierCurve::from_parts(points, Interval::new(last.interval().end(), end)?);
+        let seg = BezierCurve::from_parts(points, Interval::new(last.domain().end(), end)?);
         self.segments.push(seg);
         Ok(())
     }
@@ -499,7 +500,7 @@ impl<V: Vector> BezierCurve<V> {
                 requested: k,
             });
         }
-        if end <= self.interval().end() {
+        if end <= self.domain().end() {
             return Err(Error::ParameterOutOfRange {
                 what: "continuation end",
                 value: end,

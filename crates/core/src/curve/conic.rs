@@ -370,7 +370,7 @@ pub fn ellipse(
             RationalBezierCurve::with_interval(
                 q.points().iter().map(|p| map(*p)).collect(),
                 q.weights().to_vec(),
-                q.interval(),
+                q.domain(),
             )
         })
         .collect::<Result<Vec<_>>>()?;

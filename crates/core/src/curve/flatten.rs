@@ -69,7 +69,7 @@ pub fn flatten<C: ParamCurveBezier + ?Sized>(
             (start - l).norm() > 8.0 * f64::EPSILON * (1.0 + start.max_abs().max(l.max_abs()))
         });
         if jumps {
-            emit(piece.interval().start(), start);
+            emit(piece.domain().start(), start);
         }
         let end = piece.point(piece.degree());
         result = match piece.weights() {
@@ -111,7 +111,7 @@ fn flatten_polynomial<V: Vector>(
     })?;
     slab.resize(slab_len, V::zero());
     slab[..len].copy_from_slice(points);
-    let iv = piece.interval();
+    let iv = piece.domain();
     let (s, t) = (iv.start(), iv.end());
     flatten_rec(slab, len, 0, depth, 0.0, 1.0, tol, &mut |x, p| {
         let u = if x == 1.0 { t } else { s + x * (t - s) };
@@ -131,7 +131,7 @@ fn flatten_rational<V: Vector>(
     while let Some((p, depth)) = stack.pop() {
         let dev = p.chord_deviation();
         if dev <= tol {
-            emit(p.interval().end(), p.point(p.degree()));
+            emit(p.domain().end(), p.point(p.degree()));
             continue;
         }
         // The deviation falls by about 4 per halving: refuse before the

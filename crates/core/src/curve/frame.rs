@@ -14,6 +14,7 @@ use crate::vector::{Vector, check_finite, check_scalar};
 /// Thm. 6.2-6.3): `e1 = F'/‖F'‖`, `e2` = `e1` turned by +90°, signed
 /// `κ = (x'y'' − x''y')/‖F'‖³` (positive where the curve bends left).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct PlanarFrame {
     /// The curve point.
     pub point: DVec2,
@@ -125,6 +126,7 @@ pub fn curvature_comb<C: ParamCurveDeriv<Point = DVec2> + ?Sized>(
 /// `τ = det(F', F'', F''')/‖F'×F''‖²` (lecture Thm. 6.6, with the
 /// normalization of κ for τ as well, correcting eq. 6.9).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct SpaceFrame {
     /// The curve point.
     pub point: DVec3,
@@ -193,6 +195,7 @@ pub fn space_frame<C: ParamCurveDeriv<Point = DVec3> + ?Sized>(
 /// A frame along a curve: point, unit tangent and a unit normal (the third
 /// axis is `tangent × normal`).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Frame {
     /// The curve point.
     pub point: DVec3,
@@ -353,6 +356,7 @@ pub fn geometric_continuity<V: Vector>(
 
 /// The result of [`geometric_continuity`].
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Continuity {
     /// The highest `k` with G^k (0, 1 or 2).
     pub order: usize,
@@ -446,7 +450,7 @@ impl<V: Vector> BezierSpline<V> {
             });
         }
         let (f, _) = self.join(join)?;
-        let b = f.interval().end();
+        let b = f.domain().end();
         let targets = [f.eval(b), f.deriv(b, 1) * beta1];
         self.set_start_derivatives(join, &targets)
     }
@@ -479,7 +483,7 @@ impl<V: Vector> BezierSpline<V> {
             });
         }
         let (f, _) = self.join(join)?;
-        let b = f.interval().end();
+        let b = f.domain().end();
         let (f1, f2) = (f.deriv(b, 1), f.deriv(b, 2));
         let targets = [f.eval(b), f1 * beta1, f2 * (beta1 * beta1) + f1 * beta2];
         self.set_start_derivatives(join, &targets)

@@ -25,5 +25,5 @@ pub use piece::BezierPiece;
 pub use piecewise::Piecewise;
 pub use traits::{
     Curve, ParamCurve, ParamCurveArclen, ParamCurveBezier, ParamCurveBounds, ParamCurveDeriv,
-    ParamCurveFlatten, ParamCurveNearest,
+    ParamCurveFlatten, ParamCurveNearest, ParamCurveSplit,
 };

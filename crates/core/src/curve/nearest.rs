@@ -18,6 +18,7 @@ use crate::vector::{Vector, check_finite};
 
 /// The result of a nearest-point query.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Nearest<V: Vector> {
     /// The parameter of the nearest point.
     pub param: f64,
@@ -158,7 +159,7 @@ pub fn nearest<C: ParamCurveBezier + ?Sized>(
                 continue;
             }
             if depth >= MAX_DEPTH || hull && is_flat(&piece, tol) {
-                let iv = piece.interval();
+                let iv = piece.domain();
                 let cand = leaf_minimum(p, iv.start(), iv.end(), |u| {
                     let mut der = [C::Point::zero(); 3];
                     c.derivs(u, &mut der);

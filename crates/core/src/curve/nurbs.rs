@@ -138,8 +138,9 @@ impl<V: Projective> NurbsCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// [`Error::IndexOutOfRange`]; [`Error::NonFinite`] (also for a point
-    /// whose homogeneous form overflows); the curve is unchanged on error.
+    /// [`Error::IndexOutOfRange`]; [`Error::NonFinite`];
+    /// [`Error::NumericOverflow`] for a point whose homogeneous form or
+    /// Bézier pieces overflow; the curve is unchanged on error.
     pub fn set_point(&mut self, i: usize, p: V) -> Result<()> {
         let w = *self.weights.get(i).ok_or(Error::IndexOutOfRange {
             what: "control point",
@@ -172,6 +173,7 @@ impl<V: Projective> NurbsCurve<V> {
     ///
     /// # Errors
     /// [`Error::IndexOutOfRange`]; [`Error::NonFinite`];
+    /// [`Error::NumericOverflow`] for a homogeneous point that overflows;
     /// [`Error::VanishingDenominator`] if the denominator would vanish in the
     /// domain; the curve is unchanged on error.
     pub fn set_weight(&mut self, i: usize, w: f64) -> Result<()> {
@@ -284,6 +286,27 @@ impl<V: Projective> NurbsCurve<V> {
         crate::vector::check_result("NURBS evaluation", out)
     }
 
+    /// [`NurbsCurve::eval_many`] on rayon's thread pool, in chunks of 4096
+    /// parameters, each with its own span cache (feature `parallel`).
+    ///
+    /// ```
+    /// use casteljau::NurbsCurve;
+    /// use glam::DVec2;
+    /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+    /// let u: Vec<f64> = (0..10_000).map(|i| i as f64 / 9_999.0).collect();
+    /// let mut out = vec![DVec2::ZERO; u.len()];
+    /// c.eval_many_par(&u, &mut out)?;
+    /// assert!(out.iter().all(|p| (p.length() - 1.0).abs() < 1e-15));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`NurbsCurve::eval_many`].
+    #[cfg(feature = "parallel")]
+    pub fn eval_many_par(&self, params: &[f64], out: &mut [V]) -> Result<()> {
+        crate::vector::par_chunked(params, out, |p, o| self.eval_many(p, o))
+    }
+
     /// The derivatives of order `0..=k` at `u` into `out` (length `k + 1`),
     /// by the Leibniz rule on the homogeneous derivatives, refusing
     /// parameters outside the domain (the trait method
@@ -394,17 +417,20 @@ impl<V: Projective> NurbsCurve<V> {
     /// use casteljau::curve::nurbs::NurbsCurve;
     /// use glam::DVec2;
     /// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
-    /// let (back, err) = c.insert_knot(0.6)?.remove_knot(0.6, 1e-12)?;
-    /// assert!(err < 1e-14);
-    /// assert_eq!(back.points().len(), 9);
+    /// let r = c.insert_knot(0.6)?.remove_knot(0.6, 1e-12)?;
+    /// assert!(r.error < 1e-14);
+    /// assert_eq!(r.curve.points().len(), 9);
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     ///
     /// # Errors
     /// As [`BSplineCurve::remove_knot`]; [`Error::VanishingDenominator`].
-    pub fn remove_knot(&self, knot: f64, tol: f64) -> Result<(Self, f64)> {
+    pub fn remove_knot(&self, knot: f64, tol: f64) -> Result<KnotRemoval<Self>> {
         let KnotRemoval { curve, error } = self.h.remove_knot(knot, tol)?;
-        Ok((Self::from_homogeneous(curve)?, error))
+        Ok(KnotRemoval {
+            curve: Self::from_homogeneous(curve)?,
+            error,
+        })
     }
 
     /// Degree elevation in homogeneous space.
@@ -542,12 +568,12 @@ fn check_denominator<H: Vector>(h: &BSplineCurve<H>, weights: &[f64]) -> Result<
             Ok(r) if r.is_empty() => {}
             Ok(r) => {
                 return Err(Error::VanishingDenominator {
-                    at: seg.interval().global(r[0]),
+                    at: seg.domain().global(r[0]),
                 });
             }
             Err(_) => {
                 return Err(Error::VanishingDenominator {
-                    at: seg.interval().start(),
+                    at: seg.domain().start(),
                 });
             }
         }
@@ -604,10 +630,36 @@ impl<V: Projective> crate::curve::ParamCurveBezier for NurbsCurve<V> {
             visit(crate::curve::BezierPiece::rational(
                 alloc::borrow::Cow::Borrowed(&weighted),
                 alloc::borrow::Cow::Borrowed(&weights),
-                p.interval(),
+                p.domain(),
             ));
         });
     }
 }
 
 crate::curve::traits::impl_piecewise_capabilities!(NurbsCurve<V: Projective>);
+
+impl<V: Projective> crate::curve::ParamCurveSplit for NurbsCurve<V> {
+    /// The homogeneous B-spline split at `t` (full-multiplicity insertion).
+    fn split(&self, t: f64) -> Result<(Self, Self)> {
+        let (l, r) = self.h.split(t)?;
+        Ok((Self::from_homogeneous(l)?, Self::from_homogeneous(r)?))
+    }
+    /// Knots reflected in the domain, points and weights in reverse order.
+    fn reverse(&self) -> Result<Self> {
+        let d = self.domain();
+        let knots: Vec<f64> = self
+            .knots()
+            .knots()
+            .iter()
+            .rev()
+            .map(|&t| d.reflect(t))
+            .collect();
+        let points: Vec<V> = self.points.iter().rev().copied().collect();
+        let weights: Vec<f64> = self.weights.iter().rev().copied().collect();
+        NurbsCurve::new(KnotVector::new(knots, self.degree())?, points, weights)
+    }
+    fn with_domain(&self, to: Interval) -> Result<Self> {
+        let knots = self.h.with_domain(to)?.knots().clone();
+        NurbsCurve::new(knots, self.points.clone(), self.weights.clone())
+    }
+}

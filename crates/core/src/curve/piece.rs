@@ -23,7 +23,7 @@ use crate::vector::Vector;
 /// use glam::DVec2;
 /// let c = BSplineCurve::clamped_uniform(vec![DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y], 2)?;
 /// let mut spans = Vec::new();
-/// c.for_each_piece(&mut |p: BezierPiece<'_, DVec2>| spans.push((p.interval(), p.point(1))));
+/// c.for_each_piece(&mut |p: BezierPiece<'_, DVec2>| spans.push((p.domain(), p.point(1))));
 /// assert_eq!(spans.len(), 2);
 /// assert_eq!(spans[0].1, DVec2::X); // the middle Bézier point of the first span
 /// # Ok::<(), casteljau::Error>(())
@@ -70,7 +70,7 @@ impl<'a, V: Vector> BezierPiece<'a, V> {
     }
 
     /// The global parameter interval of the piece.
-    pub fn interval(&self) -> Interval {
+    pub fn domain(&self) -> Interval {
         self.interval
     }
 

@@ -10,7 +10,7 @@ use alloc::vec::Vec;
 
 use crate::curve::frame::{Continuity, geometric_continuity};
 use crate::curve::piece::BezierPiece;
-use crate::curve::{ParamCurve, ParamCurveBezier, ParamCurveDeriv};
+use crate::curve::{ParamCurve, ParamCurveBezier, ParamCurveDeriv, ParamCurveSplit};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
 
@@ -138,6 +138,67 @@ impl<C: ParamCurve> Piecewise<C> {
         self.segments[self.segment_index(u)].eval(u)
     }
 
+    /// Evaluates at every parameter into `out` (same length); the segment
+    /// of each parameter is looked for next to the previous one's first, so
+    /// sorted parameters cost O(1) each. Outside the domain the first or last
+    /// segment extrapolates, as [`Piecewise::eval`] does.
+    ///
+    /// ```
+    /// use casteljau::BezierSpline;
+    /// use glam::DVec2;
+    /// let p = [DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::new(2.0, 1.0), DVec2::new(2.0, 0.0)];
+    /// let s = BezierSpline::from_joined_points(&p, 2, &[0.0, 1.0, 2.0])?;
+    /// let mut out = [DVec2::ZERO; 3];
+    /// s.eval_many(&[0.0, 1.0, 2.0], &mut out)?;
+    /// assert_eq!(out, [p[0], p[2], p[4]]);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`]; [`Error::NonFinite`] for a non-finite parameter.
+    pub fn eval_many(&self, params: &[f64], out: &mut [C::Point]) -> Result<()> {
+        if out.len() != params.len() {
+            return Err(Error::LengthMismatch {
+                what: "output points",
+                expected: params.len(),
+                got: out.len(),
+            });
+        }
+        crate::vector::check_scalars("parameters", params)?;
+        let last = self.segments.len() - 1;
+        let mut i = 0;
+        for (o, &u) in out.iter_mut().zip(params) {
+            let seg = &self.segments[i];
+            let inside =
+                (i == 0 || seg.domain().start() <= u) && (i == last || u < seg.domain().end());
+            if !inside {
+                i = if i < last
+                    && u >= seg.domain().end()
+                    && self.segments[i + 1].domain().end() > u
+                {
+                    i + 1
+                } else {
+                    self.segment_index(u)
+                };
+            }
+            *o = self.segments[i].eval(u);
+        }
+        crate::vector::check_result("piecewise evaluation", out)
+    }
+
+    /// [`Piecewise::eval_many`] on rayon's thread pool in chunks of 4096
+    /// parameters (feature `parallel`).
+    ///
+    /// # Errors
+    /// As [`Piecewise::eval_many`].
+    #[cfg(feature = "parallel")]
+    pub fn eval_many_par(&self, params: &[f64], out: &mut [C::Point]) -> Result<()>
+    where
+        C: Sync,
+    {
+        crate::vector::par_chunked(params, out, |p, o| self.eval_many(p, o))
+    }
+
     /// The two segments of join `join` (between segments `join` and `join + 1`).
     ///
     /// # Errors
@@ -218,3 +279,67 @@ impl<C: ParamCurveBezier> crate::curve::ParamCurveArclen for Piecewise<C> {}
 impl<C: ParamCurveBezier> crate::curve::ParamCurveNearest for Piecewise<C> {}
 impl<C: ParamCurveBezier> crate::curve::ParamCurveFlatten for Piecewise<C> {}
 impl<C: ParamCurveBezier> crate::curve::ParamCurveBounds for Piecewise<C> {}
+
+impl<C: ParamCurveSplit + Clone> ParamCurveSplit for Piecewise<C> {
+    /// At a break the segments are shared out; inside a segment that
+    /// segment is split.
+    fn split(&self, t: f64) -> Result<(Self, Self)> {
+        crate::vector::check_scalar("split parameter", t)?;
+        let d = self.domain();
+        if !(t > d.start() && t < d.end()) {
+            return Err(Error::ParameterOutOfRange {
+                what: "split parameter (strictly inside the domain)",
+                value: t,
+            });
+        }
+        let i = self.segment_index(t);
+        let mut left: Vec<C> = self.segments[..i].to_vec();
+        let mut right: Vec<C> = Vec::with_capacity(self.segments.len() - i);
+        if self.segments[i].domain().start() == t {
+            right.push(self.segments[i].clone());
+        } else {
+            let (a, b) = self.segments[i].split(t)?;
+            left.push(a);
+            right.push(b);
+        }
+        right.extend_from_slice(&self.segments[i + 1..]);
+        Ok((
+            Piecewise::from_chained(left),
+            Piecewise::from_chained(right),
+        ))
+    }
+
+    /// Every segment reversed and moved to its reflected interval, in
+    /// reverse order.
+    fn reverse(&self) -> Result<Self> {
+        let d = self.domain();
+        let mut out = Vec::with_capacity(self.segments.len());
+        let mut start = d.start();
+        for seg in self.segments.iter().rev() {
+            // The reflected breaks, exact at the ends.
+            let end = d.reflect(seg.domain().start());
+            let to = Interval::new(start, end)?;
+            out.push(seg.reverse()?.with_domain(to)?);
+            start = end;
+        }
+        Piecewise::new(out)
+    }
+
+    /// Every break mapped by the affine map of the domain onto `to`.
+    fn with_domain(&self, to: Interval) -> Result<Self> {
+        let d = self.domain();
+        let n = self.segments.len();
+        let mut out = Vec::with_capacity(n);
+        let mut start = to.start();
+        for (k, seg) in self.segments.iter().enumerate() {
+            let end = if k + 1 == n {
+                to.end()
+            } else {
+                to.global(d.local(seg.domain().end()))
+            };
+            out.push(seg.with_domain(Interval::new(start, end)?)?);
+            start = end;
+        }
+        Piecewise::new(out)
+    }
+}

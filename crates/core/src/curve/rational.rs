@@ -70,7 +70,7 @@ impl<V: Projective> TryFrom<RationalData<V>> for RationalBezierCurve<V> {
 impl<V: Projective> From<RationalBezierCurve<V>> for RationalData<V> {
     fn from(c: RationalBezierCurve<V>) -> Self {
         RationalData {
-            interval: c.h.interval(),
+            interval: c.h.domain(),
             points: c.points,
             weights: c.weights,
         }
@@ -155,7 +155,7 @@ impl<V: Projective> RationalBezierCurve<V> {
     /// [`Error::VanishingDenominator`] as for [`RationalBezierCurve::with_interval`].
     pub fn from_homogeneous(h: BezierCurve<V::Homogeneous>) -> Result<Self> {
         let (points, weights) = split::<V>(h.points());
-        check_denominator(&weights, h.interval())?;
+        check_denominator(&weights, h.domain())?;
         Ok(RationalBezierCurve { points, weights, h })
     }
 
@@ -180,8 +180,8 @@ impl<V: Projective> RationalBezierCurve<V> {
     }
 
     /// The parameter interval.
-    pub fn interval(&self) -> Interval {
-        self.h.interval()
+    pub fn domain(&self) -> Interval {
+        self.h.domain()
     }
 
     /// `R(u)` by homogeneous de Casteljau followed by the projection
@@ -252,7 +252,7 @@ impl<V: Projective> RationalBezierCurve<V> {
     /// intermediate weight `w_i^k` is zero (possible with zero or negative weights).
     pub fn eval_rational_de_casteljau(&self, u: f64) -> Result<V> {
         check_scalar("parameter", u)?;
-        let x = self.interval().local(u);
+        let x = self.domain().local(u);
         let mut b = self.points.clone();
         let mut w = self.weights.clone();
         let n = self.degree();
@@ -286,9 +286,6 @@ impl<V: Projective> RationalBezierCurve<V> {
     /// As [`BezierCurve::eval_many`]; [`Error::VanishingDenominator`] where
     /// the denominator vanishes (outside the interval).
     pub fn eval_many(&self, params: &[f64], out: &mut [V]) -> Result<()> {
-        let mut h =
-            crate::vector::try_vec("homogeneous points", params.len(), V::Homogeneous::zero())?;
-        self.h.eval_many(params, &mut h)?;
         if out.len() != params.len() {
             return Err(Error::LengthMismatch {
                 what: "output points",
@@ -296,13 +293,106 @@ impl<V: Projective> RationalBezierCurve<V> {
                 got: out.len(),
             });
         }
-        for ((o, q), &u) in out.iter_mut().zip(&h).zip(params) {
-            if V::weight(*q) == 0.0 {
-                return Err(Error::VanishingDenominator { at: u });
+        // Homogeneous points in chunks on the stack, then projected.
+        const CHUNK: usize = 256;
+        let mut buf = [V::Homogeneous::zero(); CHUNK];
+        for (pc, oc) in params.chunks(CHUNK).zip(out.chunks_mut(CHUNK)) {
+            let h = &mut buf[..pc.len()];
+            self.h.eval_many(pc, h)?;
+            for ((o, q), &u) in oc.iter_mut().zip(h.iter()).zip(pc) {
+                if V::weight(*q) == 0.0 {
+                    return Err(Error::VanishingDenominator { at: u });
+                }
+                *o = V::project(*q);
             }
-            *o = V::project(*q);
         }
         crate::vector::check_result("rational evaluation", out)
+    }
+
+    /// [`RationalBezierCurve::eval_many`] on rayon's thread pool, in chunks of
+    /// 4096 parameters (feature `parallel`).
+    ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, 0.5f64.sqrt(), 1.0])?;
+    /// let u: Vec<f64> = (0..10_000).map(|i| i as f64 / 9_999.0).collect();
+    /// let mut out = vec![DVec2::ZERO; u.len()];
+    /// q.eval_many_par(&u, &mut out)?;
+    /// assert!(out.iter().all(|p| (p.length() - 1.0).abs() < 1e-15));
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`RationalBezierCurve::eval_many`].
+    #[cfg(feature = "parallel")]
+    pub fn eval_many_par(&self, params: &[f64], out: &mut [V]) -> Result<()> {
+        crate::vector::par_chunked(params, out, |p, o| self.eval_many(p, o))
+    }
+
+    /// Replaces control point `i`, keeping its weight.
+    ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let mut q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, 2.0, 1.0])?;
+    /// q.set_point(1, DVec2::new(2.0, 2.0))?;
+    /// assert_eq!(q.points()[1], DVec2::new(2.0, 2.0));
+    /// assert_eq!(q.eval(0.0), DVec2::X);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`]; [`Error::NonFinite`];
+    /// [`Error::NumericOverflow`] where `w_i b_i` overflows; the curve is
+    /// unchanged on error.
+    pub fn set_point(&mut self, i: usize, p: V) -> Result<()> {
+        let w = *self.weights.get(i).ok_or(Error::IndexOutOfRange {
+            what: "control point",
+            index: i,
+            len: self.points.len(),
+        })?;
+        check_finite("control point", core::slice::from_ref(&p))?;
+        let h = p.lift(w);
+        crate::vector::check_result("homogeneous point", core::slice::from_ref(&h))?;
+        self.h.set_point(i, h)?;
+        self.points[i] = p;
+        Ok(())
+    }
+
+    /// Replaces weight `i`, keeping the point.
+    ///
+    /// ```
+    /// use casteljau::RationalBezierCurve;
+    /// use glam::DVec2;
+    /// let mut q = RationalBezierCurve::new(vec![DVec2::X, DVec2::ONE, DVec2::Y], vec![1.0, 1.0, 1.0])?;
+    /// q.set_weight(1, 0.5f64.sqrt())?; // the quarter circle
+    /// assert!((q.eval(0.3).length() - 1.0).abs() < 1e-15);
+    /// assert!(q.set_weight(1, -2.0).is_err()); // the denominator would vanish
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`]; [`Error::NonFinite`];
+    /// [`Error::NumericOverflow`] where `w_i b_i` overflows;
+    /// [`Error::VanishingDenominator`] if `Σ w_i B_i^n` would vanish on the
+    /// interval; the curve is unchanged on error.
+    pub fn set_weight(&mut self, i: usize, w: f64) -> Result<()> {
+        let p = *self.points.get(i).ok_or(Error::IndexOutOfRange {
+            what: "weight",
+            index: i,
+            len: self.points.len(),
+        })?;
+        check_scalar("weight", w)?;
+        let h = p.lift(w);
+        crate::vector::check_result("homogeneous point", core::slice::from_ref(&h))?;
+        let old = core::mem::replace(&mut self.weights[i], w);
+        if let Err(e) = check_denominator(&self.weights, self.domain()) {
+            self.weights[i] = old;
+            return Err(e);
+        }
+        self.h.set_point(i, h)?;
+        Ok(())
     }
 
     /// The derivatives of order `0..=k` at `u` into `out` (length `k + 1`),
@@ -402,13 +492,13 @@ impl<V: Projective> RationalBezierCurve<V> {
         if w[0] == 0.0 || w[n] == 0.0 {
             return Err(Error::VanishingDenominator {
                 at: if w[0] == 0.0 {
-                    self.interval().start()
+                    self.domain().start()
                 } else {
-                    self.interval().end()
+                    self.domain().end()
                 },
             });
         }
-        let f = n as f64 / self.interval().len();
+        let f = n as f64 / self.domain().len();
         Ok((
             (b[1] - b[0]) * (f * w[1] / w[0]),
             (b[n] - b[n - 1]) * (f * w[n - 1] / w[n]),
@@ -503,7 +593,7 @@ impl<V: Projective> RationalBezierCurve<V> {
             });
         }
         let w: Vec<f64> = self.weights.iter().map(|w| w * factor).collect();
-        Self::with_interval(self.points.clone(), w, self.interval())
+        Self::with_interval(self.points.clone(), w, self.domain())
     }
 
     /// The standard form `w_0 = w_n = 1` (lecture L2196): `w_i ↦ w_i ρ^i / w_0`
@@ -543,7 +633,7 @@ impl<V: Projective> RationalBezierCurve<V> {
                 }
             })
             .collect();
-        Self::with_interval(self.points.clone(), w, self.interval())
+        Self::with_interval(self.points.clone(), w, self.domain())
     }
 
     /// The conic type of a rational quadratic (lecture Thm. 5.2, chapter
@@ -624,7 +714,7 @@ pub(crate) fn rational_derivs<V: Projective>(
 impl<V: Projective> crate::curve::ParamCurve for RationalBezierCurve<V> {
     type Point = V;
     fn domain(&self) -> Interval {
-        self.interval()
+        RationalBezierCurve::domain(self)
     }
     fn eval(&self, t: f64) -> V {
         RationalBezierCurve::eval(self, t)
@@ -663,9 +753,33 @@ impl<V: Projective> crate::curve::ParamCurveBezier for RationalBezierCurve<V> {
         visit(crate::curve::BezierPiece::rational(
             alloc::borrow::Cow::Owned(weighted),
             alloc::borrow::Cow::Borrowed(&self.weights),
-            self.interval(),
+            self.domain(),
         ));
     }
 }
 
 crate::curve::traits::impl_piecewise_capabilities!(RationalBezierCurve<V: Projective>);
+
+impl<V: Projective> crate::curve::ParamCurveSplit for RationalBezierCurve<V> {
+    fn split(&self, t: f64) -> Result<(Self, Self)> {
+        check_scalar("split parameter", t)?;
+        let d = self.domain();
+        if !(t > d.start() && t < d.end()) {
+            return Err(Error::ParameterOutOfRange {
+                what: "split parameter (strictly inside the domain)",
+                value: t,
+            });
+        }
+        self.subdivide(t)
+    }
+    fn reverse(&self) -> Result<Self> {
+        Ok(RationalBezierCurve::reverse(self))
+    }
+    fn with_domain(&self, to: Interval) -> Result<Self> {
+        Ok(RationalBezierCurve {
+            points: self.points.clone(),
+            weights: self.weights.clone(),
+            h: self.h.with_domain(to),
+        })
+    }
+}

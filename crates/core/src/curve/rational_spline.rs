@@ -31,7 +31,7 @@ impl<V: Projective> RationalBezierSpline<V> {
             return Err(Error::InvalidTolerance { value: tol });
         }
         let (f, g) = self.join(join)?;
-        let u = g.interval().start();
+        let u = g.domain().start();
         let mut df = [V::zero(); 2];
         let mut dg = [V::zero(); 2];
         f.derivs_checked(u, &mut df)?;

@@ -30,7 +30,7 @@ impl<V: Vector> BezierCurve<V> {
     /// # Errors
     /// [`Error::NumericOverflow`]; [`Error::TooLarge`] for an absurd degree.
     pub fn compose(&self, phi: &BezierCurve<f64>) -> Result<BezierCurve<V>> {
-        let d = self.interval();
+        let d = self.domain();
         let x: Vec<f64> = phi.points().iter().map(|v| d.local(*v)).collect();
         let y: Vec<f64> = x.iter().map(|v| 1.0 - v).collect();
         let n = self.degree();
@@ -54,7 +54,7 @@ impl<V: Vector> BezierCurve<V> {
         }
         let points = level.pop().unwrap_or_default();
         crate::vector::check_result("composed control points", &points)?;
-        BezierCurve::with_interval(points, phi.interval())
+        BezierCurve::with_interval(points, phi.domain())
     }
 
     /// The reparametrization `F̃ = F ∘ φ` by a strictly increasing
@@ -78,7 +78,7 @@ impl<V: Vector> BezierCurve<V> {
         let increasing = d.points().iter().all(|v| *v > 0.0)
             || (d.points().iter().any(|v| *v > 0.0)
                 && matches!(bernstein_roots(d.points(), 1e-14), Ok(r) if r.is_empty())
-                && d.eval(d.interval().start()) > 0.0);
+                && d.eval(d.domain().start()) > 0.0);
         if !increasing {
             return Err(Error::Degenerate {
                 what: "the parameter map must increase strictly",
@@ -135,14 +135,14 @@ impl<V: Vector> BezierCurve<V> {
             let c: Vec<f64> = h.points().iter().map(|p| p.coord(axis)).collect();
             match bernstein_roots(&c, tol) {
                 Ok(r) => {
-                    let r: Vec<f64> = r.into_iter().map(|x| self.interval().global(x)).collect();
+                    let r: Vec<f64> = r.into_iter().map(|x| self.domain().global(x)).collect();
                     candidates = Some(match candidates {
                         None => r,
                         Some(prev) => prev
                             .into_iter()
                             .filter(|u| {
                                 r.iter()
-                                    .any(|v| (u - v).abs() <= 10.0 * tol * self.interval().len())
+                                    .any(|v| (u - v).abs() <= 10.0 * tol * self.domain().len())
                             })
                             .collect(),
                     });

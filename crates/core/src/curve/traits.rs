@@ -231,6 +231,47 @@ pub trait ParamCurveBounds: ParamCurveBezier {
     }
 }
 
+/// Curves that can be cut in two, traversed backwards and moved to another
+/// parameter domain — the operations [`crate::curve::Piecewise`] needs of
+/// its segments, and which it offers itself.
+///
+/// ```
+/// use casteljau::prelude::*;
+/// use casteljau::{BSplineCurve, Interval, NurbsCurve};
+/// use glam::DVec2;
+/// let c = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+/// let (a, b) = ParamCurveSplit::split(&c, 0.3)?;
+/// assert!((a.eval(0.1) - c.eval(0.1)).length() < 1e-14 && (b.eval(0.8) - c.eval(0.8)).length() < 1e-14);
+/// let r = ParamCurveSplit::reverse(&c)?;
+/// assert!((r.eval(0.2) - c.eval(0.8)).length() < 1e-14);
+/// let m = ParamCurveSplit::with_domain(&c, Interval::new(0.0, 10.0)?)?;
+/// assert!((m.eval(5.0) - c.eval(0.5)).length() < 1e-14);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+pub trait ParamCurveSplit: ParamCurve + Sized {
+    /// The parts before and after `t`, strictly inside the domain, each over
+    /// its part of the domain.
+    ///
+    /// # Errors
+    /// [`crate::Error::NonFinite`]; [`crate::Error::ParameterOutOfRange`]
+    /// unless `t` lies strictly inside the domain.
+    fn split(&self, t: f64) -> Result<(Self, Self)>;
+
+    /// The curve traversed backwards over the same domain,
+    /// `G(u) = F(s + e − u)`.
+    ///
+    /// # Errors
+    /// Where the reflected parameters round together (knots at the limits of f64).
+    fn reverse(&self) -> Result<Self>;
+
+    /// The same point set over the domain `to`, by the affine map of the
+    /// domain onto `to`.
+    ///
+    /// # Errors
+    /// Where the mapped parameters round together (knots at the limits of f64).
+    fn with_domain(&self, to: Interval) -> Result<Self>;
+}
+
 /// Every capability at once, for trait objects: `&dyn Curve<Point = DVec2>`.
 ///
 /// ```

@@ -145,7 +145,7 @@ impl EditorApp {
         let SceneObject::Bezier { curve, .. } = o else {
             return;
         };
-        if let Ok(s) = curve.de_casteljau(curve.interval().global(self.t)) {
+        if let Ok(s) = curve.de_casteljau(curve.domain().global(self.t)) {
             let levels: Vec<Vec<DVec2>> =
                 (1..=curve.degree()).map(|j| s.level(j).to_vec()).collect();
             self.draw_levels(painter, rect, &levels);
@@ -159,7 +159,7 @@ impl EditorApp {
             return;
         };
         let n = curve.degree();
-        let d = curve.interval();
+        let d = curve.domain();
         let args: Vec<f64> = (0..n)
             .map(|j| d.global(*self.blossom_args.get(j).unwrap_or(&self.t)))
             .collect();

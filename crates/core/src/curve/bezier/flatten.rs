@@ -75,7 +75,7 @@ impl<V: Vector> BezierCurve<V> {
     /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
     /// let pieces = c.subdivide_to_depth(3)?;
     /// assert_eq!(pieces.len(), 8);
-    /// assert_eq!(pieces[4].interval().start(), 0.5);
+    /// assert_eq!(pieces[4].domain().start(), 0.5);
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     ///

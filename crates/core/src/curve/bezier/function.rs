@@ -46,8 +46,8 @@ impl FunctionBezier {
     }
 
     /// The interval `[a, b]`.
-    pub fn interval(&self) -> Interval {
-        self.curve.interval()
+    pub fn domain(&self) -> Interval {
+        self.curve.domain()
     }
 
     /// The underlying 1-D Bézier curve.
@@ -63,7 +63,7 @@ impl FunctionBezier {
     /// The graph as a planar curve over the same interval, with control
     /// points `(a + i(b − a)/n, P_i)`; `graph().eval(x) = (x, c(x))`.
     pub fn graph(&self) -> BezierCurve<DVec2> {
-        let d = self.curve.interval();
+        let d = self.curve.domain();
         let n = self.curve.degree();
         let p = self.curve.points();
         if n == 0 {

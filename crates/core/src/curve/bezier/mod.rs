@@ -144,7 +144,7 @@ impl<V: Vector> BezierCurve<V> {
 
     /// The parameter interval `[s, t]`.
     #[inline]
-    pub fn interval(&self) -> Interval {
+    pub fn domain(&self) -> Interval {
         self.interval
     }
 
@@ -313,6 +313,25 @@ impl<V: Vector> crate::curve::ParamCurveBezier for BezierCurve<V> {
 }
 
 crate::curve::traits::impl_piecewise_capabilities!(BezierCurve<V: Vector>);
+
+impl<V: Vector> crate::curve::ParamCurveSplit for BezierCurve<V> {
+    fn split(&self, t: f64) -> Result<(Self, Self)> {
+        crate::vector::check_scalar("split parameter", t)?;
+        if !(t > self.interval.start() && t < self.interval.end()) {
+            return Err(Error::ParameterOutOfRange {
+                what: "split parameter (strictly inside the domain)",
+                value: t,
+            });
+        }
+        self.subdivide(t)
+    }
+    fn reverse(&self) -> Result<Self> {
+        Ok(BezierCurve::reverse(self))
+    }
+    fn with_domain(&self, to: Interval) -> Result<Self> {
+        Ok(BezierCurve::with_domain(self, to))
+    }
+}
 
 /// Runs `f` on a mutable copy of `points`, kept on the stack for degrees
 /// below 16 so that evaluation does not allocate.

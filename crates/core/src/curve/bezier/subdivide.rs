@@ -43,7 +43,7 @@ impl<V: Vector> BezierCurve<V> {
     /// let (l, r) = c.subdivide(0.5)?;
     /// assert_eq!(l.points()[3], DVec3::new(21.0 / 8.0, 11.0 / 8.0, 0.25));
     /// assert_eq!(r.points()[1], DVec3::new(15.0 / 4.0, 1.5, 0.25));
-    /// assert_eq!(l.interval().end(), 0.5);
+    /// assert_eq!(l.domain().end(), 0.5);
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     ///
@@ -102,7 +102,7 @@ impl<V: Vector> BezierCurve<V> {
     /// let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(2.0, 0.0)])?;
     /// let q = c.restrict_to_unit(0.0, 0.5)?;
     /// assert_eq!(q.points()[3], DVec2::new(1.75, 1.5)); // chapter §6.10 table
-    /// assert_eq!(q.interval(), casteljau::Interval::UNIT);
+    /// assert_eq!(q.domain(), casteljau::Interval::UNIT);
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     ///

@@ -904,3 +904,15 @@ impl<V: Vector> ParamCurveBezier for BSplineCurve<V> {
 }
 
 crate::curve::traits::impl_piecewise_capabilities!(BSplineCurve<V: Vector>);
+
+impl<V: Vector> crate::curve::ParamCurveSplit for BSplineCurve<V> {
+    fn split(&self, t: f64) -> Result<(Self, Self)> {
+        BSplineCurve::split(self, t)
+    }
+    fn reverse(&self) -> Result<Self> {
+        BSplineCurve::reverse(self)
+    }
+    fn with_domain(&self, to: Interval) -> Result<Self> {
+        BSplineCurve::with_domain(self, to)
+    }
+}

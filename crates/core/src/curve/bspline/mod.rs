@@ -10,6 +10,7 @@ mod fit;
 mod knots;
 mod parametrize;
 mod refine;
+mod split;
 mod subdivide;
 
 pub(crate) use curve::SpanCache;

@@ -25,13 +25,14 @@ pub struct BoehmInsertion<V: Vector> {
     pub curve: BSplineCurve<V>,
 }
 
-/// The result of a knot removal: the curve and the largest distance between
-/// its control points re-expressed on the old knots and the old control
-/// points, an upper bound of the distance between the curves (convex hull).
+/// The result of a knot removal from a curve of type `C` (a B-spline or a
+/// NURBS curve): the curve and the largest distance between its control
+/// points re-expressed on the old knots and the old control points, an
+/// upper bound of the distance between the curves (convex hull).
 #[derive(Clone, Debug, PartialEq)]
-pub struct KnotRemoval<V: Vector> {
+pub struct KnotRemoval<C> {
     /// The curve with one knot fewer.
-    pub curve: BSplineCurve<V>,
+    pub curve: C,
     /// The bound `max_i ‖(A d)_i − d̄_i‖` (lecture eq. 4.14).
     pub error: f64,
 }
@@ -251,7 +252,7 @@ impl<V: Vector> BSplineCurve<V> {
     /// [`Error::ParameterOutOfRange`] unless `knot` is a knot strictly inside the domain;
     /// [`Error::ToleranceNotMet`] if the error bound exceeds `tol`;
     /// [`Error::TooShort`] if the curve would have fewer than `n + 1` points.
-    pub fn remove_knot(&self, knot: f64, tol: f64) -> Result<KnotRemoval<V>> {
+    pub fn remove_knot(&self, knot: f64, tol: f64) -> Result<KnotRemoval<BSplineCurve<V>>> {
         check_scalar("knot", knot)?;
         if !(tol >= 0.0 && tol.is_finite()) {
             return Err(Error::InvalidTolerance { value: tol });
