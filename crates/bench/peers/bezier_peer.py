@@ -27,6 +27,10 @@ Tasks:
   over all N parameters per run.
 * ``evaluate_single``: a Python loop calling ``curve.evaluate(s)`` once per
   parameter per run.
+* ``intersect``: ``curve.intersect(other)`` called ``count`` times per run,
+  where ``other`` is the curve of the request's ``other`` nodes (same
+  layout as ``nodes``); ``params_file`` is not read. The checksum is the
+  ``math.fsum`` of every ``s`` and ``t`` of the hits of one call.
 
 The curve is built once, outside the timed region. Each run is timed with
 ``time.perf_counter`` and the fastest of the R runs is reported. The script
@@ -51,7 +55,7 @@ import time
 import bezier
 import numpy as np
 
-TASKS = ("evaluate_multi", "evaluate_single")
+TASKS = ("evaluate_multi", "evaluate_single", "intersect")
 
 
 class RequestError(Exception):
@@ -142,17 +146,36 @@ def bench_single(curve, params, repeats):
     return best, math.fsum(c for point in results for c in point.ravel().tolist())
 
 
+def bench_intersect(curve, other, count, repeats):
+    """Best time of `repeats` runs of `count` intersections; checksum of one."""
+    best = math.inf
+    hits = None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        for _ in range(count):
+            hits = curve.intersect(other)
+        best = min(best, time.perf_counter() - start)
+    return best, math.fsum(hits.ravel().tolist())
+
+
 def main(argv):
     if len(argv) != 2:
         fail(f"usage: {os.path.basename(argv[0])} REQUEST.json")
     try:
         task, rows, params_file, count, repeats = load_request(argv[1])
-        params = load_params(params_file, count)
         # bezier stores control points as columns: shape (dim, degree + 1).
         nodes = np.asfortranarray(rows.T)
         curve = bezier.Curve(nodes, degree=nodes.shape[1] - 1)
-        bench = bench_multi if task == "evaluate_multi" else bench_single
-        best, checksum = bench(curve, params, repeats)
+        if task == "intersect":
+            with open(argv[1], encoding="utf-8") as f:
+                other_rows = np.array(json.load(f)["other"], dtype=np.float64)
+            other_nodes = np.asfortranarray(other_rows.T)
+            other = bezier.Curve(other_nodes, degree=other_nodes.shape[1] - 1)
+            best, checksum = bench_intersect(curve, other, count, repeats)
+        else:
+            params = load_params(params_file, count)
+            bench = bench_multi if task == "evaluate_multi" else bench_single
+            best, checksum = bench(curve, params, repeats)
     except RequestError as e:
         fail(str(e))
     except Exception as e:  # anything unexpected still yields a JSON error

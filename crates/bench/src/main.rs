@@ -14,6 +14,7 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use casteljau::curve::bspline::{CubicEnds, interpolate_cubic};
+use casteljau::curve::intersect::intersect;
 use casteljau::curve::nurbs::NurbsCurve;
 use casteljau::glam::{DVec2, DVec3};
 use casteljau::{BSplineCurve, BezierCurve, KnotVector, Vector};
@@ -131,6 +132,33 @@ fn bezier_eval<V: Vector>(
     })
 }
 
+/// Curve–curve intersection by Bézier clipping against `bezier`'s
+/// `Curve.intersect` (its default geometric strategy), the same pair `count`
+/// times per run; the checksum is the sum of every `s` and `t`.
+fn intersect_pair(
+    name: &'static str,
+    python: &std::path::Path,
+    a: &BezierCurve<DVec2>,
+    b: &BezierCurve<DVec2>,
+    count: usize,
+) -> Result<Measure, String> {
+    let repeats = 5;
+    let answer = peer::call(
+        python,
+        "bezier_peer.py",
+        &json!({"task": "intersect", "nodes": nodes_json(a.points()), "other": nodes_json(b.points()),
+                "params_file": "", "count": count, "repeats": repeats}),
+    )?;
+    let mut sum = 0.0;
+    let ours_s = best_of(repeats, || {
+        for _ in 0..count {
+            let x = intersect(black_box(a), black_box(b), 1e-13).expect("finite curves");
+            sum = x.hits.iter().map(|h| h.s + h.t).sum();
+        }
+    });
+    finish(name, answer, count, ours_s, sum)
+}
+
 /// B-spline batch evaluation against `scipy.interpolate.BSpline.__call__`.
 fn bspline_eval(
     name: &'static str,
@@ -222,6 +250,33 @@ fn finish(
     })
 }
 
+/// The Bernstein coefficient `i` of the Chebyshev polynomial `T_n` on
+/// `[−1, 1]` (so that the graph `(x, T_n(x))` is a Bézier curve).
+fn chebyshev_bernstein(n: usize, i: usize) -> f64 {
+    // T_n(x) in the monomial basis of u = (x + 1)/2, then to Bernstein form.
+    let mut t0 = vec![1.0];
+    let mut t1 = vec![-1.0, 2.0]; // x = 2u − 1
+    if n == 0 {
+        return 1.0;
+    }
+    for _ in 1..n {
+        let mut t2 = vec![0.0; t1.len() + 1];
+        for (k, c) in t1.iter().enumerate() {
+            t2[k] -= 2.0 * c;
+            t2[k + 1] += 4.0 * c;
+        }
+        for (k, c) in t0.iter().enumerate() {
+            t2[k] -= c;
+        }
+        t0 = t1;
+        t1 = t2;
+    }
+    // b_i = Σ_{k ≤ i} C(i, k)/C(n, k) a_k
+    let binom =
+        |n: usize, k: usize| (0..k).fold(1.0, |acc, j| acc * (n - j) as f64 / (j + 1) as f64);
+    (0..=i).map(|k| binom(i, k) / binom(n, k) * t1[k]).sum()
+}
+
 fn random_points<V: Vector>(rng: &mut Rng, n: usize) -> Vec<V> {
     (0..n)
         .map(|_| {
@@ -246,6 +301,24 @@ fn main() {
     .expect("finite data");
     let mut sorted = many.clone();
     sorted.sort_by(f64::total_cmp);
+    // Two cubics crossing at 9 points and two degree-7 curves crossing at 49
+    // (graphs of Chebyshev polynomials, y = T_n(x) against x = T_n(y), shifted).
+    let cheb = |n: usize, shift: f64, swap: bool| {
+        let pts: Vec<DVec2> = (0..=n)
+            .map(|i| {
+                let x = -1.0 + 2.0 * i as f64 / n as f64;
+                let y = chebyshev_bernstein(n, i) * 0.95 + shift;
+                if swap {
+                    DVec2::new(y, x)
+                } else {
+                    DVec2::new(x, y)
+                }
+            })
+            .collect();
+        BezierCurve::new(pts).expect("finite data")
+    };
+    let (wave_a, wave_b) = (cheb(3, 0.0, false), cheb(3, 0.013, true));
+    let (cheb_a, cheb_b) = (cheb(7, 0.0, false), cheb(7, 0.011, true));
 
     type Job<'a> = Box<dyn Fn(&std::path::Path) -> Result<Measure, String> + 'a>;
     let jobs: Vec<(&str, Job<'_>)> = vec![
@@ -268,6 +341,14 @@ fn main() {
         (
             "bspline_eval_many_cubic_3d_60",
             Box::new(|py| bspline_eval("bspline_eval_many_cubic_3d_60", py, &spline60, &sorted)),
+        ),
+        (
+            "intersect_cubic_cubic",
+            Box::new(|py| intersect_pair("intersect_cubic_cubic", py, &wave_a, &wave_b, 200)),
+        ),
+        (
+            "intersect_deg7_deg7",
+            Box::new(|py| intersect_pair("intersect_deg7_deg7", py, &cheb_a, &cheb_b, 50)),
         ),
         (
             "bspline_interp_cubic_10000",

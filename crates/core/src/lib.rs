@@ -111,6 +111,23 @@
 //! # Ok::<(), casteljau::Error>(())
 //! ```
 //!
+//! **Intersections** ([`curve::intersect`]): curve–curve hits of any two
+//! planar curves by Bézier clipping with fat lines, curve–line hits,
+//! self-intersections; tangential contacts and coincident stretches are
+//! reported as such, and the clipping steps are data on request.
+//!
+//! ```
+//! use casteljau::curve::intersect::intersect;
+//! use casteljau::{BSplineCurve, NurbsCurve};
+//! use glam::DVec2;
+//! let circle = NurbsCurve::circle(DVec2::ZERO, 1.0)?;
+//! let s = BSplineCurve::clamped_uniform(vec![DVec2::new(-2.0, 0.5), DVec2::new(0.0, -1.0), DVec2::new(2.0, 0.5)], 2)?;
+//! let x = intersect(&s, &circle, 1e-12)?;
+//! assert_eq!(x.hits.len(), 2);
+//! assert!(x.hits.iter().all(|h| (h.point.length() - 1.0).abs() < 1e-13));
+//! # Ok::<(), casteljau::Error>(())
+//! ```
+//!
 //! **Differential geometry** ([`curve::arclen`], [`curve::frame`],
 //! [`curve::reparam`]): arc length to a requested accuracy and its
 //! inverse, arc-length sampling,

@@ -11,6 +11,7 @@ pub mod conic;
 pub mod flatten;
 pub mod frame;
 pub mod interpolate;
+pub mod intersect;
 pub mod nearest;
 pub mod nurbs;
 mod piece;

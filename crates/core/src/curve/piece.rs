@@ -132,6 +132,91 @@ impl<'a, V: Vector> BezierPiece<'a, V> {
         }
     }
 
+    /// The derivatives of orders `0..out.len()` at the local parameter `x`
+    /// with respect to the global parameter: the differences of the
+    /// (weighted) points give those of the numerator `A = Σ w_i b_i B_i^n`
+    /// and the denominator `W = Σ w_i B_i^n`, and the Leibniz rule
+    /// `R^(k) = (A^(k) − Σ_{i≥1} C(k, i) W^(i) R^(k−i)) / W` those of the
+    /// piece (lecture §5.1.3). O(k n²).
+    pub fn derivs_local(&self, x: f64, out: &mut [V]) {
+        let len = self.points.len();
+        const STACK: usize = 16;
+        if len <= STACK && out.len() <= STACK {
+            let mut pts = [V::zero(); STACK];
+            let mut wts = [0.0f64; STACK];
+            let mut a = [V::zero(); STACK];
+            let mut w = [0.0f64; STACK];
+            self.derivs_with(x, out, &mut pts[..len], &mut wts[..len], &mut a, &mut w);
+        } else {
+            let k = out.len();
+            let mut pts = alloc::vec![V::zero(); len];
+            let mut wts = alloc::vec![0.0f64; len];
+            let mut a = alloc::vec![V::zero(); k];
+            let mut w = alloc::vec![0.0f64; k];
+            self.derivs_with(x, out, &mut pts, &mut wts, &mut a, &mut w);
+        }
+    }
+
+    /// [`BezierPiece::derivs_local`] with scratch: `pts`, `wts` of the
+    /// piece's length, `a`, `w` of at least `out.len()`.
+    fn derivs_with(
+        &self,
+        x: f64,
+        out: &mut [V],
+        pts: &mut [V],
+        wts: &mut [f64],
+        a: &mut [V],
+        w: &mut [f64],
+    ) {
+        let n = self.points.len() - 1;
+        let h = self.interval.len();
+        pts.copy_from_slice(&self.points);
+        match &self.weights {
+            Some(ws) => wts.copy_from_slice(ws),
+            None => wts.iter_mut().for_each(|v| *v = 1.0),
+        }
+        let mut work_p = alloc::vec::Vec::new();
+        let mut work_w = alloc::vec::Vec::new();
+        // Order k: the k-th differences (times n!/(n−k)!/h^k) evaluated by de Casteljau.
+        let mut factor = 1.0;
+        for k in 0..out.len() {
+            if k > n {
+                a[k] = V::zero();
+                w[k] = 0.0;
+                continue;
+            }
+            let m = n - k;
+            work_p.clear();
+            work_p.extend_from_slice(&pts[..=m]);
+            work_w.clear();
+            work_w.extend_from_slice(&wts[..=m]);
+            for level in 1..=m {
+                for i in 0..=m - level {
+                    work_p[i] = V::lerp(work_p[i], work_p[i + 1], x);
+                    work_w[i] = <f64 as Vector>::lerp(work_w[i], work_w[i + 1], x);
+                }
+            }
+            a[k] = work_p[0] * factor;
+            w[k] = work_w[0] * factor;
+            for i in 0..m {
+                pts[i] = pts[i + 1] - pts[i];
+                wts[i] = wts[i + 1] - wts[i];
+            }
+            factor *= m as f64 / h;
+        }
+        if w[0] == 0.0 {
+            out.iter_mut().for_each(|o| *o = crate::vector::nan());
+            return;
+        }
+        for k in 0..out.len() {
+            let mut v = a[k];
+            for i in 1..=k {
+                v -= out[k - i] * (crate::poly::binomial(k, i) * w[i]);
+            }
+            out[k] = v / w[0];
+        }
+    }
+
     /// The two halves at the local parameter `x` (de Casteljau subdivision,
     /// lecture §3.2.1; for rational pieces on the homogeneous points).
     pub fn split(&self, x: f64) -> (BezierPiece<'static, V>, BezierPiece<'static, V>) {
@@ -228,3 +313,41 @@ pub(crate) fn distance_to_segment<V: Vector>(p: V, a: V, b: V) -> f64 {
     let s = ((p - a).dot(d) / len2).clamp(0.0, 1.0);
     (p - (a + d * s)).norm()
 }
+
+/// A piece is a curve of its own over its global interval, with every
+/// capability (the nearest point on one piece, its length, its box, …).
+impl<V: Vector> crate::curve::ParamCurve for BezierPiece<'_, V> {
+    type Point = V;
+    fn domain(&self) -> Interval {
+        self.interval
+    }
+    fn eval(&self, t: f64) -> V {
+        self.eval_local(self.interval.local(t))
+    }
+}
+
+impl<V: Vector> crate::curve::ParamCurveDeriv for BezierPiece<'_, V> {
+    fn deriv(&self, t: f64, k: usize) -> V {
+        let mut out = alloc::vec![V::zero(); k + 1];
+        self.derivs_local(self.interval.local(t), &mut out);
+        out[k]
+    }
+    fn derivs(&self, t: f64, out: &mut [V]) {
+        self.derivs_local(self.interval.local(t), out);
+    }
+}
+
+impl<V: Vector> crate::curve::ParamCurveBezier for BezierPiece<'_, V> {
+    fn for_each_piece(&self, visit: &mut dyn FnMut(BezierPiece<'_, V>)) {
+        visit(BezierPiece {
+            interval: self.interval,
+            points: Cow::Borrowed(&self.points),
+            weights: self.weights.as_deref().map(Cow::Borrowed),
+        });
+    }
+}
+
+impl<V: Vector> crate::curve::ParamCurveArclen for BezierPiece<'_, V> {}
+impl<V: Vector> crate::curve::ParamCurveNearest for BezierPiece<'_, V> {}
+impl<V: Vector> crate::curve::ParamCurveFlatten for BezierPiece<'_, V> {}
+impl<V: Vector> crate::curve::ParamCurveBounds for BezierPiece<'_, V> {}

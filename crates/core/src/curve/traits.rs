@@ -11,6 +11,8 @@
 //! | nearest point | [`ParamCurveNearest`] | Y | Y | Y | Y | Y | Y |
 //! | adaptive flattening | [`ParamCurveFlatten`] | Y | Y | Y | Y | Y | Y |
 //! | control box, tight box, hull | [`ParamCurveBounds`] | Y | Y | Y | Y | Y | Y |
+//! | split, reverse, new domain | [`ParamCurveSplit`] | Y | Y | Y | Y | Y | Y |
+//! | intersections (planar) | [`crate::curve::intersect`] | Y | Y | Y | Y | Y | Y |
 //!
 //! [`Curve`] gathers them all; it is object safe, so `&dyn Curve<Point = DVec2>`
 //! holds a curve of any type, and every generic function of the crate
