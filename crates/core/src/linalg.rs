@@ -334,9 +334,95 @@ pub(crate) fn lu_solve_in_place<V: Vector>(a: &mut [f64], n: usize, x: &mut [V])
     }
 }
 
+/// Solves `A x = b` for a cyclic band matrix given by its rows as
+/// `(column, value)` lists (every column within `half` of the row, counted
+/// around the cycle): `A = B + U Vᵀ` with `B` the entries within the band
+/// of the row without wrapping and `U Vᵀ` the wrapped corner entries, by the
+/// Sherman-Morrison-Woodbury formula
+/// `x = y − Z (I + Vᵀ Z)⁻¹ Vᵀ y`, `y = B⁻¹ b`, `Z = B⁻¹ U`: one band solve
+/// per corner row plus a small dense one, O(m h²). Falls back to dense
+/// elimination where `B` alone is singular.
+pub(crate) fn solve_cyclic_band<V: Vector>(
+    rows: &[Vec<(usize, f64)>],
+    half: usize,
+    b: &mut [V],
+) -> Result<()> {
+    let m = rows.len();
+    let mut band = Banded::new(m, half, half)?;
+    // Corner rows and their wrapped entries.
+    let mut corner: Vec<(usize, Vec<(usize, f64)>)> = Vec::new();
+    for (r, row) in rows.iter().enumerate() {
+        let mut wrapped = Vec::new();
+        for &(c, v) in row {
+            if c + half >= r && c <= r + half {
+                band.add(r, c, v);
+            } else {
+                wrapped.push((c, v));
+            }
+        }
+        if !wrapped.is_empty() {
+            corner.push((r, wrapped));
+        }
+    }
+    let dense = |b: &mut [V]| {
+        let mut a = alloc::vec![0.0; m * m];
+        for (r, row) in rows.iter().enumerate() {
+            for &(c, v) in row {
+                a[r * m + c] += v;
+            }
+        }
+        lu_solve_in_place(&mut a, m, b)
+    };
+    let mut y = b.to_vec();
+    if band.clone().solve(&mut y).is_err() {
+        return dense(b);
+    }
+    let k = corner.len();
+    // Z = B⁻¹ U, one column per corner row.
+    let mut z: Vec<Vec<f64>> = Vec::with_capacity(k);
+    for (r, _) in &corner {
+        let mut e = alloc::vec![0.0; m];
+        e[*r] = 1.0;
+        if band.clone().solve(&mut e).is_err() {
+            return dense(b);
+        }
+        z.push(e);
+    }
+    // S = I + Vᵀ Z and s = Vᵀ y.
+    let mut s = alloc::vec![0.0; k * k];
+    let mut rhs = alloc::vec![V::zero(); k];
+    for (i, (_, wrapped)) in corner.iter().enumerate() {
+        for j in 0..k {
+            s[i * k + j] = f64::from(u8::from(i == j))
+                + wrapped.iter().map(|&(c, v)| v * z[j][c]).sum::<f64>();
+        }
+        for &(c, v) in wrapped {
+            rhs[i] += y[c] * v;
+        }
+    }
+    if lu_solve_in_place(&mut s, k, &mut rhs).is_err() {
+        return dense(b);
+    }
+    for (q, o) in b.iter_mut().enumerate() {
+        let mut v = y[q];
+        for j in 0..k {
+            v -= rhs[j] * z[j][q];
+        }
+        *o = v;
+    }
+    if b.iter().all(Vector::is_finite_vec) {
+        Ok(())
+    } else {
+        Err(Error::Singular {
+            what: "cyclic band solve",
+        })
+    }
+}
+
 /// A square band matrix with `kl` sub- and `ku` super-diagonals, solved by
 /// Gaussian elimination with partial pivoting inside the band (the fill-in
 /// of pivoting widens the upper band to `ku + kl`). O(n (kl + ku) kl).
+#[derive(Clone)]
 pub(crate) struct Banded {
     n: usize,
     kl: usize,

@@ -6,7 +6,6 @@ use alloc::vec::Vec;
 use super::knots::KnotVector;
 use crate::error::{Error, Result};
 use crate::linalg::Matrix;
-use crate::vector::check_scalar;
 
 /// The `n + 1` non-zero `N_{j−n}^n(u) … N_j^n(u)` on span `j` into `out`,
 /// by the triangular scheme of the recursion (lecture L1293) written so that
@@ -266,7 +265,8 @@ impl KnotVector {
     }
 
     /// The collocation (design) matrix `A_{ki} = N_i^n(x_k)` (lecture eq.
-    /// 4.16), dense. O(#x · m).
+    /// 4.16), dense (see [`KnotVector::design_matrix_derivs`] for the band
+    /// form with derivative rows). O(#x · m).
     ///
     /// ```
     /// use casteljau::KnotVector;
@@ -279,17 +279,6 @@ impl KnotVector {
     /// # Errors
     /// [`Error::NonFinite`], [`Error::ParameterOutOfRange`]; [`Error::TooLarge`].
     pub fn design_matrix(&self, x: &[f64]) -> Result<Matrix> {
-        let n = self.degree();
-        let m = self.control_count();
-        let mut a = Matrix::try_zeros(x.len(), m)?;
-        let mut row = alloc::vec![0.0; n + 1];
-        for (k, &u) in x.iter().enumerate() {
-            check_scalar("parameter", u)?;
-            let j = self.basis(u, &mut row)?;
-            for (r, v) in row.iter().enumerate() {
-                a.set(k, j - n + r, *v);
-            }
-        }
-        Ok(a)
+        self.design_matrix_derivs(x, 0)?.dense(0)
     }
 }

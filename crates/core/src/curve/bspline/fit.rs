@@ -146,12 +146,8 @@ pub fn interpolate_cubic<V: Vector>(
     }
     let (x0, x1) = (params[0], params[big_n - 1]);
     match ends {
-        CubicEnds::NotAKnot => {
-            let interior = &params[2..big_n - 2];
-            let knots = KnotVector::clamped_with_interior(interior, 3, x0, x1)?;
-            interpolate(points, params, 3, Some(knots))
-        }
-        CubicEnds::Periodic => periodic_cubic(points, params),
+        CubicEnds::NotAKnot => super::interp::interpolate_not_a_knot(points, params, 3),
+        CubicEnds::Periodic => super::interp::interpolate_periodic(points, params, 3),
         CubicEnds::Tangents(..) | CubicEnds::Natural | CubicEnds::Bessel => {
             let (order, start, end) = match ends {
                 CubicEnds::Tangents(a, b) => {
@@ -225,142 +221,17 @@ fn bessel<V: Vector>(c: &[V], x: &[f64], at_end: bool) -> V {
     (d1 * h2 - d2 * h1) / (h2 - h1)
 }
 
-/// The closed C2 cubic interpolating closed data: knots at the parameters,
-/// extended periodically by three on each side (the spacings repeat); the last three de Boor
-/// points repeat the first three. A cyclic tridiagonal system, solved in O(N).
-fn periodic_cubic<V: Vector>(points: &[V], params: &[f64]) -> Result<BSplineCurve<V>> {
-    let big_n = params.len();
-    let (c0, cl) = (points[0], points[big_n - 1]);
-    let scale = 1.0f64.max(c0.max_abs()).max(cl.max_abs());
-    if (c0 - cl).max_abs() > 1e-12 * scale {
-        return Err(Error::Degenerate {
-            what: "periodic data must end where it starts",
-        });
-    }
-    // Extend the knots by repeating the spacings of the other end, step by
-    // step, so that the gaps of the closed curve repeat exactly.
-    // (With fewer than four points the spacings are reused cyclically.)
-    let gaps = big_n - 1;
-    let gap = |k: usize| params[k + 1] - params[k];
-    let mut t = alloc::vec![0.0; big_n + 6];
-    t[3..big_n + 3].copy_from_slice(params);
-    for i in 0..3 {
-        t[2 - i] = t[3 - i] - gap(gaps - 1 - i % gaps);
-        t[big_n + 3 + i] = t[big_n + 2 + i] + gap(i % gaps);
-    }
-    // Distinct unknowns e_0..e_{M−1}, M = N − 1: de Boor point i is e_{i mod M}.
-    let mm = big_n - 1;
-    let knots = KnotVector::new(t, 3)?;
-    let tk = knots.knots();
-    // At the simple knot x_k = t_{k+3} the non-zero functions are N_k, N_{k+1},
-    // N_{k+2}; row k reads row[0] e_k + row[1] e_{k+1} + row[2] e_{k+2} = c_k.
-    // Centred on unknown q = k + 1 (mod M) it is a cyclic tridiagonal row.
-    let (mut lo, mut di, mut up) = (
-        alloc::vec![0.0; mm],
-        alloc::vec![0.0; mm],
-        alloc::vec![0.0; mm],
-    );
-    let mut rhs = alloc::vec![V::zero(); mm];
-    let mut row = [0.0; 4];
-    let (mut left, mut right) = ([0.0; 4], [0.0; 4]);
-    for k in 0..mm {
-        basis_on_span(tk, 3, k + 3, params[k], &mut row, &mut left, &mut right);
-        let q = (k + 1) % mm;
-        lo[q] = row[0];
-        di[q] = row[1];
-        up[q] = row[2];
-        rhs[q] = points[k];
-    }
-    cyclic_tridiagonal(&lo, &di, &up, &mut rhs)?;
-    let d: Vec<V> = (0..mm + 3).map(|i| rhs[i % mm]).collect();
-    BSplineCurve::new(knots, d)
-}
-
-/// Solves the cyclic tridiagonal system
-/// `lo_q y_{q−1} + di_q y_q + up_q y_{q+1} = r_q` (indices mod M) in place:
-/// by Sherman-Morrison around the Thomas algorithm (O(M)), or densely for
-/// small M where the corners overlap the band.
-fn cyclic_tridiagonal<V: Vector>(lo: &[f64], di: &[f64], up: &[f64], r: &mut [V]) -> Result<()> {
-    let n = di.len();
-    if n < 8 {
-        let mut a = alloc::vec![0.0; n * n];
-        for q in 0..n {
-            a[q * n + (q + n - 1) % n] += lo[q];
-            a[q * n + q] += di[q];
-            a[q * n + (q + 1) % n] += up[q];
-        }
-        return crate::linalg::lu_solve_in_place(&mut a, n, r);
-    }
-    let singular = Error::Singular {
-        what: "periodic interpolation",
-    };
-    let (alpha, beta) = (up[n - 1], lo[0]); // A[n−1][0] and A[0][n−1]
-    let gamma = -di[0];
-    let mut b = di.to_vec();
-    b[0] -= gamma;
-    b[n - 1] -= alpha * beta / gamma;
-    thomas(lo, &b, up, r)?;
-    let mut z = alloc::vec![0.0; n];
-    z[0] = gamma;
-    z[n - 1] = alpha;
-    thomas(lo, &b, up, &mut z)?;
-    let den = 1.0 + z[0] + beta * z[n - 1] / gamma;
-    if den == 0.0 || !den.is_finite() {
-        return Err(singular);
-    }
-    let f = (r[0] + r[n - 1] * (beta / gamma)) / den;
-    for q in 0..n {
-        r[q] -= f * z[q];
-    }
-    if r.iter().all(Vector::is_finite_vec) {
-        Ok(())
-    } else {
-        Err(singular)
-    }
-}
-
-/// The Thomas algorithm for `lo_k y_{k−1} + di_k y_k + up_k y_{k+1} = r_k`.
-fn thomas<T>(lo: &[f64], di: &[f64], up: &[f64], r: &mut [T]) -> Result<()>
-where
-    T: Copy
-        + core::ops::Sub<Output = T>
-        + core::ops::Mul<f64, Output = T>
-        + core::ops::Div<f64, Output = T>,
-{
-    let n = di.len();
-    let mut c = alloc::vec![0.0; n];
-    let mut d = di[0];
-    if d == 0.0 {
-        return Err(Error::Singular {
-            what: "periodic interpolation",
-        });
-    }
-    c[0] = up[0] / d;
-    r[0] = r[0] / d;
-    for k in 1..n {
-        d = di[k] - lo[k] * c[k - 1];
-        if d == 0.0 {
-            return Err(Error::Singular {
-                what: "periodic interpolation",
-            });
-        }
-        c[k] = up[k] / d;
-        let prev = r[k - 1];
-        r[k] = (r[k] - prev * lo[k]) / d;
-    }
-    for k in (0..n - 1).rev() {
-        let next = r[k + 1];
-        r[k] = r[k] - next * c[k];
-    }
-    Ok(())
-}
-
 /// Least-squares approximation with given knots (lecture §4.6.3, eq. 4.17):
 /// minimizes `Σ w_k ‖F(x_k) − c_k‖²`, the solution of `AᵀWA d = AᵀW c`,
 /// computed by a banded QR factorization of `W^{1/2} A` with Givens
 /// rotations, row by row (better conditioned than forming the normal
 /// equations). The solution is unique exactly when the columns of `A` are
 /// independent; a rank-deficient system is an error. O(N n²).
+///
+/// **The weights multiply the squared residuals** (the lecture's `W`).
+/// scipy's `make_lsq_spline(x, y, t, k, w)` minimizes `Σ (w_k ‖F(x_k) −
+/// c_k‖)²` instead: pass the squares `w_k²` of scipy's weights to get its
+/// spline (tested against scipy 1.17 at 1e-12).
 ///
 /// ```
 /// use casteljau::{KnotVector, curve::bspline::fit_least_squares};

@@ -6,7 +6,10 @@
 mod basis;
 mod convert;
 mod curve;
+mod design;
+mod element;
 mod fit;
+mod interp;
 mod knots;
 mod parametrize;
 mod refine;
@@ -15,9 +18,12 @@ mod subdivide;
 
 pub(crate) use curve::SpanCache;
 pub use curve::{BSplineCurve, DeBoorScheme};
+pub use design::DesignMatrix;
+pub use element::BasisElement;
 pub use fit::{
     CubicEnds, Fit, fit_least_squares, fit_to_tolerance, interpolate, interpolate_cubic,
 };
+pub use interp::{interpolate_not_a_knot, interpolate_periodic, not_a_knot_knots, periodic_knots};
 pub use knots::KnotVector;
 pub use parametrize::{Parametrization, check_schoenberg_whitney, knots_by_averaging, parametrize};
 pub use refine::{BoehmInsertion, KnotRemoval};
