@@ -32,43 +32,43 @@ fn seg(points: Vec<DVec2>, a: f64, b: f64) -> BezierCurve<DVec2> {
 fn empty_inputs() {
     assert!(matches!(
         BezierCurve::<DVec2>::new(vec![]),
-        Err(Error::Empty { .. })
+        Err(Error::TooShort { got: 0, .. })
     ));
     assert!(matches!(
         MonomialCurve::<f64>::new(vec![]),
-        Err(Error::Empty { .. })
+        Err(Error::TooShort { got: 0, .. })
     ));
     assert!(matches!(
         LagrangeBasis::new(vec![]),
-        Err(Error::Empty { .. })
+        Err(Error::TooShort { got: 0, .. })
     ));
     assert!(matches!(
         FunctionBezier::new(vec![], Interval::UNIT),
-        Err(Error::Empty { .. })
+        Err(Error::TooShort { got: 0, .. })
     ));
     assert!(matches!(
         blossom_monomial::<f64>(&[], &[]),
-        Err(Error::Empty { .. })
+        Err(Error::TooShort { got: 0, .. })
     ));
     assert!(matches!(
         blossom_bezier::<f64>(&[], Interval::UNIT, &[]),
-        Err(Error::Empty { .. })
+        Err(Error::TooShort { got: 0, .. })
     ));
     assert!(matches!(
         bernstein_roots(&[], 1e-9),
-        Err(Error::Empty { .. })
+        Err(Error::TooShort { got: 0, .. })
     ));
     assert!(matches!(
         BezierSpline::<DVec2>::new(vec![]),
-        Err(Error::Empty { .. })
+        Err(Error::TooShort { got: 0, .. })
     ));
     assert!(matches!(
         BernsteinTable::new(3, vec![]),
-        Err(Error::Empty { .. })
+        Err(Error::TooShort { got: 0, .. })
     ));
     assert!(matches!(
         lagrange_to_monomial(&[]),
-        Err(Error::Empty { .. })
+        Err(Error::TooShort { got: 0, .. })
     ));
 }
 
@@ -77,7 +77,7 @@ fn non_finite_coordinates_and_parameters() {
     for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         assert!(matches!(
             BezierCurve::new(vec![v2(0.0, 0.0), v2(bad, 1.0)]),
-            Err(Error::NonFinite { index: 1, .. })
+            Err(Error::NonFinite { index: Some(1), .. })
         ));
         assert!(matches!(
             MonomialCurve::new(vec![bad]),
@@ -103,7 +103,7 @@ fn non_finite_coordinates_and_parameters() {
         let mut out = [DVec2::ZERO; 2];
         assert!(matches!(
             c.eval_many(&[0.5, bad], &mut out),
-            Err(Error::NonFinite { index: 1, .. })
+            Err(Error::NonFinite { index: Some(1), .. })
         ));
         assert!(matches!(c.map(|p| p * bad), Err(Error::NonFinite { .. })));
         let mut b = [0.0; 4];
@@ -316,11 +316,17 @@ fn splines_whose_intervals_do_not_chain() {
     let overlap = seg(vec![v2(1.0, 0.0), v2(2.0, 0.0)], 0.5, 2.0);
     assert!(matches!(
         BezierSpline::new(vec![a.clone(), gap]),
-        Err(Error::IntervalsDoNotChain { index: 1 })
+        Err(Error::DoesNotChain {
+            what: "segment intervals",
+            index: 1
+        })
     ));
     assert!(matches!(
         BezierSpline::new(vec![a.clone(), overlap]),
-        Err(Error::IntervalsDoNotChain { index: 1 })
+        Err(Error::DoesNotChain {
+            what: "segment intervals",
+            index: 1
+        })
     ));
     let pts = [v2(0.0, 0.0), v2(1.0, 0.0), v2(2.0, 0.0)];
     assert!(matches!(
@@ -492,15 +498,21 @@ fn matrices_read_from_json_are_validated() {
 fn duplicate_nodes_and_singular_systems() {
     assert!(matches!(
         LagrangeBasis::new(vec![0.0, 1.0, 0.0]),
-        Err(Error::DuplicateNodes { index: 2 })
+        Err(Error::Coincident {
+            what: "nodes",
+            index: 2
+        })
     ));
     assert!(matches!(
         lagrange_to_monomial(&[0.5, 0.5]),
-        Err(Error::DuplicateNodes { index: 1 })
+        Err(Error::Coincident {
+            what: "nodes",
+            index: 1
+        })
     ));
     assert!(matches!(
         bernstein_to_lagrange(&[0.5, 0.5], Interval::UNIT),
-        Err(Error::DuplicateNodes { .. })
+        Err(Error::Coincident { .. })
     ));
     let singular = Matrix::from_rows(2, 2, vec![1.0, 2.0, 2.0, 4.0]).unwrap();
     assert!(matches!(
@@ -573,15 +585,18 @@ fn degenerate_geometry() {
 
 #[test]
 fn overflow_is_reported() {
-    assert!(matches!(binomial_u64(68, 34), Err(Error::Overflow { .. })));
+    assert!(matches!(
+        binomial_u64(68, 34),
+        Err(Error::NumericOverflow { .. })
+    ));
     assert!(matches!(
         chapter_basis_matrix(37),
-        Err(Error::Overflow { .. })
+        Err(Error::NumericOverflow { .. })
     ));
     assert!(chapter_basis_matrix(36).is_ok());
     assert!(matches!(
         chapter_basis_matrix(usize::MAX),
-        Err(Error::Overflow { .. })
+        Err(Error::NumericOverflow { .. })
     ));
     let huge = BezierCurve::new(vec![DVec3::splat(-f64::MAX), DVec3::splat(f64::MAX)]).unwrap();
     assert!(matches!(

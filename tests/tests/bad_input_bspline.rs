@@ -21,11 +21,11 @@ fn cubic() -> BSplineCurve<f64> {
 fn bad_knot_vectors() {
     assert!(matches!(
         KnotVector::new(vec![0.0, 1.0, 0.5, 2.0], 1),
-        Err(Error::DecreasingKnots { index: 2 })
+        Err(Error::Knots(casteljau::KnotError::Decreasing { index: 2 }))
     ));
     assert!(matches!(
         KnotVector::new(vec![0.0, f64::NAN, 1.0, 2.0], 1),
-        Err(Error::NonFinite { index: 1, .. })
+        Err(Error::NonFinite { index: Some(1), .. })
     ));
     assert!(matches!(
         KnotVector::new(vec![0.0, 1.0, f64::INFINITY, 2.0], 1),
@@ -34,19 +34,19 @@ fn bad_knot_vectors() {
     // interior multiplicity above the degree, end multiplicity above degree + 1
     assert!(matches!(
         KnotVector::new(vec![0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0], 2),
-        Err(Error::MultiplicityTooHigh {
+        Err(Error::Knots(casteljau::KnotError::MultiplicityTooHigh {
             index: 3,
             multiplicity: 3,
             max: 2
-        })
+        }))
     ));
     assert!(matches!(
         KnotVector::new(vec![0.0, 0.0, 0.0, 0.0, 1.0, 2.0, 2.0, 2.0], 2),
-        Err(Error::MultiplicityTooHigh {
+        Err(Error::Knots(casteljau::KnotError::MultiplicityTooHigh {
             index: 0,
             multiplicity: 4,
             max: 3
-        })
+        }))
     ));
     // too few knots for the degree: fewer control points than n + 1
     assert!(matches!(
@@ -88,12 +88,12 @@ fn knots_that_f64_cannot_tell_apart_and_points_that_overflow() {
     // distinct, but closer than the range times the machine epsilon
     assert_eq!(
         KnotVector::new(vec![0.0, 0.0, 1e-320, 1.0, 1.0], 1).unwrap_err(),
-        Error::KnotsTooClose { index: 2 }
+        Error::Knots(casteljau::KnotError::TooClose { index: 2 })
     );
     let near = 1.0 + 2.0 * f64::EPSILON; // a gap of 2ε in a range of 4
     assert!(matches!(
         KnotVector::new(vec![0.0, 0.0, 1.0, near, 4.0, 4.0], 1),
-        Err(Error::KnotsTooClose { index: 3 })
+        Err(Error::Knots(casteljau::KnotError::TooClose { index: 3 }))
     ));
     // just apart enough is fine, and so are multiple knots
     assert!(KnotVector::new(vec![0.0, 0.0, 1.0, 1.0 + 8.0 * f64::EPSILON, 2.0, 2.0], 1).is_ok());
@@ -134,7 +134,7 @@ fn bad_curves_and_parameters() {
     ));
     assert!(matches!(
         BSplineCurve::new(t.clone(), vec![0.0, f64::NAN, 0.0, 0.0]),
-        Err(Error::NonFinite { index: 1, .. })
+        Err(Error::NonFinite { index: Some(1), .. })
     ));
     assert!(matches!(
         BSplineCurve::clamped_uniform(vec![0.0, 1.0], 2),
@@ -169,7 +169,7 @@ fn bad_curves_and_parameters() {
     let mut out = [0.0; 2];
     assert!(matches!(
         c.eval_many(&[0.0, f64::NAN], &mut out),
-        Err(Error::NonFinite { index: 1, .. })
+        Err(Error::NonFinite { index: Some(1), .. })
     ));
     assert!(matches!(
         c.eval_many(&[0.0], &mut out),
@@ -214,7 +214,9 @@ fn bad_curves_and_parameters() {
     .unwrap();
     assert!(matches!(
         c0.derivative_curve(),
-        Err(Error::MultiplicityTooHigh { .. })
+        Err(Error::Knots(
+            casteljau::KnotError::MultiplicityTooHigh { .. }
+        ))
     ));
     assert!(c0.deriv(1.0, 1).is_finite());
 }
@@ -232,15 +234,19 @@ fn bad_insertions_and_removals() {
     ));
     assert!(matches!(
         c.insert_knot_times(1.0, 3),
-        Err(Error::MultiplicityTooHigh { .. })
+        Err(Error::Knots(
+            casteljau::KnotError::MultiplicityTooHigh { .. }
+        ))
     ));
     assert!(matches!(
         c.insert_knot(0.0),
-        Err(Error::MultiplicityTooHigh { .. })
+        Err(Error::Knots(
+            casteljau::KnotError::MultiplicityTooHigh { .. }
+        ))
     ));
     assert!(matches!(
         c.refine(&[0.5, 0.2]),
-        Err(Error::DecreasingKnots { .. })
+        Err(Error::Knots(casteljau::KnotError::Decreasing { .. }))
     ));
     assert!(matches!(
         c.refine(&[0.5, 9.0]),
@@ -248,7 +254,9 @@ fn bad_insertions_and_removals() {
     ));
     assert!(matches!(
         c.refine(&[1.0, 1.0, 1.0]),
-        Err(Error::MultiplicityTooHigh { .. })
+        Err(Error::Knots(
+            casteljau::KnotError::MultiplicityTooHigh { .. }
+        ))
     ));
     assert!(matches!(
         c.refine(&[f64::NAN]),
@@ -304,7 +312,10 @@ fn bad_bezier_conversions() {
     let s = BezierSpline::new(vec![a, b]).unwrap();
     assert!(matches!(
         BSplineCurve::from_bezier_spline(&s),
-        Err(Error::NotContinuous { index: 1 })
+        Err(Error::DoesNotChain {
+            what: "segment points",
+            index: 1
+        })
     ));
     let p = BezierSpline::new(vec![BezierCurve::new(vec![v2(0.0, 0.0)]).unwrap()]).unwrap();
     assert!(matches!(
@@ -331,11 +342,17 @@ fn bad_parametrizations() {
     let c = [v2(0.0, 0.0), v2(1.0, 1.0), v2(1.0, 1.0), v2(2.0, 0.0)];
     assert!(matches!(
         parametrize(&c, Parametrization::Chordal, Interval::UNIT),
-        Err(Error::CoincidentPoints { index: 2 })
+        Err(Error::Coincident {
+            what: "data points",
+            index: 2
+        })
     ));
     assert!(matches!(
         parametrize(&c, Parametrization::Centripetal, Interval::UNIT),
-        Err(Error::CoincidentPoints { index: 2 })
+        Err(Error::Coincident {
+            what: "data points",
+            index: 2
+        })
     ));
     assert!(parametrize(&c, Parametrization::Uniform, Interval::UNIT).is_ok());
     assert!(matches!(
@@ -449,7 +466,7 @@ fn schoenberg_whitney_and_singular_systems() {
     back.reverse();
     assert!(matches!(
         fit_to_tolerance(&noisy, &back, 3, 1.0),
-        Err(Error::DecreasingKnots { .. })
+        Err(Error::Knots(casteljau::KnotError::Decreasing { .. }))
     ));
 }
 
@@ -483,7 +500,7 @@ fn bad_cubic_end_conditions() {
     ));
     assert!(matches!(
         interpolate_cubic(&[] as &[DVec2], &[], CubicEnds::Natural),
-        Err(Error::Empty { .. })
+        Err(Error::TooShort { got: 0, .. })
     ));
 }
 

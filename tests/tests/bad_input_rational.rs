@@ -41,7 +41,7 @@ fn weights_that_make_the_denominator_vanish() {
     ));
     assert!(matches!(
         RationalBezierCurve::<DVec2>::new(vec![], vec![]),
-        Err(Error::Empty { .. })
+        Err(Error::TooShort { got: 0, .. })
     ));
     let k = KnotVector::clamped(3, 2, 0.0, 1.0).unwrap();
     assert!(matches!(
@@ -189,11 +189,14 @@ fn bad_rational_splines() {
             .unwrap();
     assert!(matches!(
         RationalBezierSpline::new(vec![a.clone(), b]),
-        Err(Error::IntervalsDoNotChain { index: 1 })
+        Err(Error::DoesNotChain {
+            what: "segment intervals",
+            index: 1
+        })
     ));
     assert!(matches!(
         RationalBezierSpline::<DVec2>::new(vec![]),
-        Err(Error::Empty { .. })
+        Err(Error::TooShort { got: 0, .. })
     ));
     let s = RationalBezierSpline::new(vec![a]).unwrap();
     assert!(matches!(

@@ -105,7 +105,7 @@ proptest! {
         new.sort_by(f64::total_cmp);
         // Refinement is refused only where a knot would exceed the degree's multiplicity.
         let r = c.refine(&new);
-        prop_assume!(!matches!(r, Err(Error::MultiplicityTooHigh { .. })));
+        prop_assume!(!matches!(r, Err(Error::Knots(casteljau::KnotError::MultiplicityTooHigh { .. }))));
         let r = r.unwrap();
         same(&c, &r, 1e-12)?;
         let mut seq = c.clone();
@@ -122,7 +122,7 @@ proptest! {
     fn insert_then_remove_restores(c in curve(), x in 0.01..0.99f64) {
         let u = c.domain().global(x);
         let ins = c.insert_knot(u);
-        prop_assume!(!matches!(ins, Err(Error::MultiplicityTooHigh { .. })));
+        prop_assume!(!matches!(ins, Err(Error::Knots(casteljau::KnotError::MultiplicityTooHigh { .. }))));
         let ins = ins.unwrap();
         let r = ins.remove_knot(u, 1e-9).unwrap();
         prop_assert_eq!(r.curve.knots(), c.knots());
@@ -195,7 +195,7 @@ proptest! {
         // multiplicity n) makes the derivative jump.
         match c.derivative_curve() {
             Ok(dc) => prop_assert!((dc.eval(u) - dv).length() <= 1e-10 * (1.0 + dv.length())),
-            Err(Error::MultiplicityTooHigh { .. }) => {
+            Err(Error::Knots(casteljau::KnotError::MultiplicityTooHigh { .. })) => {
                 // only if the derivative's knots t_1 … t_{m+n−1} hold a knot of
                 // multiplicity above n − 1 inside (n at the ends)
                 let t = c.knots().knots();

@@ -160,7 +160,12 @@ fn interpolation_of_every_degree_with_scipys_knots() {
             Some("periodic") => {
                 let t = periodic_knots(&c.x, c.k).unwrap();
                 for (g, w) in t.knots().iter().zip(&c.t) {
-                    close(&format!("{}: knots", c.id), *g, *w, scale(std::slice::from_ref(&c.x)));
+                    close(
+                        &format!("{}: knots", c.id),
+                        *g,
+                        *w,
+                        scale(std::slice::from_ref(&c.x)),
+                    );
                 }
                 assert_eq!(t.knots().len(), c.t.len());
                 counted[1] += 1;
@@ -215,7 +220,7 @@ fn bad_input_to_the_scipy_style_functions() {
     ));
     assert!(matches!(
         BasisElement::new(&[0.0, 2.0, 1.0]),
-        Err(Error::DecreasingKnots { .. })
+        Err(Error::Knots(casteljau::KnotError::Decreasing { .. }))
     ));
     assert!(matches!(
         BasisElement::new(&[1.0, 1.0, 1.0]),

@@ -7,6 +7,19 @@ use core::fmt;
 
 /// Everything that can be wrong with the data handed to casteljau.
 ///
+/// The variants are grouped: sizes and lengths ([`Error::TooShort`],
+/// [`Error::LengthMismatch`], [`Error::TooLarge`]), values
+/// ([`Error::NonFinite`], [`Error::ParameterOutOfRange`],
+/// [`Error::IndexOutOfRange`], [`Error::InvalidInterval`],
+/// [`Error::InvalidDegree`]), orderings of lists ([`Error::NotIncreasing`],
+/// [`Error::Coincident`], [`Error::DoesNotChain`]), knot vectors
+/// ([`Error::Knots`] with a [`KnotError`]), tolerances
+/// ([`Error::InvalidTolerance`], [`Error::ToleranceTooSmall`],
+/// [`Error::ToleranceNotMet`]) and what the data makes impossible
+/// ([`Error::Degenerate`], [`Error::SchoenbergWhitney`],
+/// [`Error::VanishingDenominator`], [`Error::Singular`],
+/// [`Error::NumericOverflow`]).
+///
 /// The enum is `non_exhaustive`: later algorithms add variants without
 /// breaking `match` statements that end in a wildcard arm.
 ///
@@ -14,18 +27,13 @@ use core::fmt;
 /// use casteljau::{BezierCurve, Error};
 /// use glam::DVec2;
 /// let err = BezierCurve::<DVec2>::new(vec![]).unwrap_err();
-/// assert!(matches!(err, Error::Empty { .. }));
+/// assert!(matches!(err, Error::TooShort { got: 0, .. }));
 /// assert_eq!(err.to_string(), "control points must not be empty");
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum Error {
-    /// A list that must hold at least one item is empty.
-    Empty {
-        /// What the list holds.
-        what: &'static str,
-    },
-    /// A list is shorter than the operation needs.
+    /// A list is shorter than the operation needs (`got = 0`: it is empty).
     TooShort {
         /// What the list holds.
         what: &'static str,
@@ -43,12 +51,37 @@ pub enum Error {
         /// The length given.
         got: usize,
     },
+    /// A size asked for (samples, steps, a matrix of the degree) is too large
+    /// to allocate.
+    TooLarge {
+        /// What was to be allocated.
+        what: &'static str,
+        /// The number of items asked for (saturated at `usize::MAX`).
+        requested: usize,
+    },
     /// A coordinate, weight or parameter is NaN or infinite.
     NonFinite {
         /// What holds the value.
         what: &'static str,
-        /// The position of the offending item in its list.
+        /// The position of the offending item in its list (`None` for a
+        /// single value).
+        index: Option<usize>,
+    },
+    /// A parameter value lies outside the allowed range.
+    ParameterOutOfRange {
+        /// What the parameter is.
+        what: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// An index (of a join, a control point, a segment) is out of range.
+    IndexOutOfRange {
+        /// What is indexed.
+        what: &'static str,
+        /// The index given.
         index: usize,
+        /// The number of items.
+        len: usize,
     },
     /// A parameter interval `[start, end]` is empty, reversed or not finite.
     InvalidInterval {
@@ -57,6 +90,41 @@ pub enum Error {
         /// The end given.
         end: f64,
     },
+    /// A degree change is impossible, for example reducing a degree-0 curve.
+    InvalidDegree {
+        /// The degree of the object.
+        degree: usize,
+        /// The degree asked for.
+        requested: usize,
+    },
+    /// Values that must increase strictly do not: item `index` does not
+    /// exceed its predecessor.
+    NotIncreasing {
+        /// What the values are.
+        what: &'static str,
+        /// The position of the first value that does not exceed its predecessor.
+        index: usize,
+    },
+    /// Items that must be distinct coincide: item `index` equals an earlier
+    /// one (interpolation nodes, consecutive data points of a chordal or
+    /// centripetal parametrization).
+    Coincident {
+        /// What the items are.
+        what: &'static str,
+        /// The position of the second of two equal items.
+        index: usize,
+    },
+    /// Consecutive segments do not chain: segment `index` does not start
+    /// where segment `index − 1` ends (in its parameter interval, or in its
+    /// points where a C0 join is required).
+    DoesNotChain {
+        /// What must chain.
+        what: &'static str,
+        /// The segment that does not continue its predecessor.
+        index: usize,
+    },
+    /// A knot vector is invalid.
+    Knots(KnotError),
     /// A tolerance or accuracy is not a positive finite number.
     InvalidTolerance {
         /// The value given.
@@ -68,46 +136,10 @@ pub enum Error {
         /// The value given.
         value: f64,
     },
-    /// A degree change is impossible, for example reducing a degree-0 curve.
-    InvalidDegree {
-        /// The degree of the object.
-        degree: usize,
-        /// The degree asked for.
-        requested: usize,
-    },
-    /// Interpolation or basis nodes coincide.
-    DuplicateNodes {
-        /// The position of the second of two equal nodes.
-        index: usize,
-    },
-    /// Nodes or parameters that must increase strictly do not.
-    NotIncreasing {
-        /// What the values are.
-        what: &'static str,
-        /// The position of the first value that does not exceed its predecessor.
-        index: usize,
-    },
-    /// The parameter intervals of consecutive spline segments do not chain:
-    /// segment `index` does not start where segment `index - 1` ends.
-    IntervalsDoNotChain {
-        /// The segment whose start differs from its predecessor's end.
-        index: usize,
-    },
-    /// An index (of a join, a control point, a segment) is out of range.
-    IndexOutOfRange {
-        /// What is indexed.
-        what: &'static str,
-        /// The index given.
-        index: usize,
-        /// The number of items.
-        len: usize,
-    },
-    /// A parameter value lies outside the allowed range.
-    ParameterOutOfRange {
-        /// What the parameter is.
-        what: &'static str,
-        /// The value given.
-        value: f64,
+    /// An approximation could not reach the requested tolerance.
+    ToleranceNotMet {
+        /// The best error reached.
+        achieved: f64,
     },
     /// The input is degenerate for the operation: a zero normal, a curve that
     /// lies on the line it is intersected with, coincident points.
@@ -115,16 +147,46 @@ pub enum Error {
         /// What is degenerate.
         what: &'static str,
     },
-    /// A size asked for (samples, steps, a matrix of the degree) is too large
-    /// to allocate.
-    TooLarge {
-        /// What was to be allocated.
-        what: &'static str,
-        /// The number of items asked for (saturated at `usize::MAX`).
-        requested: usize,
+    /// The Schoenberg-Whitney condition fails: basis function `index`
+    /// vanishes at its data parameter (`t_i < x_i < t_{i+n+1}` is violated),
+    /// so the collocation matrix is singular (lecture Thm. 4.5).
+    SchoenbergWhitney {
+        /// The basis function (and data parameter) at fault.
+        index: usize,
     },
-    /// Knots decrease: knot `index` is smaller than its predecessor.
-    DecreasingKnots {
+    /// The denominator of a rational curve vanishes in its domain (or a
+    /// weight sum of the rational de Casteljau scheme does).
+    VanishingDenominator {
+        /// A parameter where it vanishes (or the first one found).
+        at: f64,
+    },
+    /// A linear system has no unique solution.
+    Singular {
+        /// The system that failed.
+        what: &'static str,
+    },
+    /// A computation produced a non-finite value from finite input (the
+    /// input is too large for f64 arithmetic), or a number does not fit the
+    /// type that must hold it exactly.
+    NumericOverflow {
+        /// The computation.
+        what: &'static str,
+    },
+}
+
+/// What is wrong with a knot vector (inside [`Error::Knots`]).
+///
+/// ```
+/// use casteljau::{Error, KnotError, KnotVector};
+/// let e = KnotVector::new(vec![0.0, 0.0, 2.0, 1.0], 1).unwrap_err();
+/// assert_eq!(e, Error::Knots(KnotError::Decreasing { index: 3 }));
+/// assert_eq!(e.to_string(), "knot 3 is smaller than its predecessor");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum KnotError {
+    /// Knot `index` is smaller than its predecessor.
+    Decreasing {
         /// The position of the offending knot.
         index: usize,
     },
@@ -142,61 +204,48 @@ pub enum Error {
     /// epsilon: in `f64` they cannot be told apart from a multiple knot, and
     /// the ratios `(u − t_i)/(t_{i+k} − t_i)` of the evaluation overflow.
     /// Make them equal (a multiple knot) or move them apart.
-    KnotsTooClose {
+    TooClose {
         /// The position of the second of the two knots.
         index: usize,
     },
-    /// Consecutive data points coincide where distinct ones are needed
-    /// (chordal or centripetal parametrization).
-    CoincidentPoints {
-        /// The position of the second of two equal points.
-        index: usize,
-    },
-    /// The Schoenberg-Whitney condition fails: basis function `index`
-    /// vanishes at its data parameter (`t_i < x_i < t_{i+n+1}` is violated),
-    /// so the collocation matrix is singular (lecture Thm. 4.5).
-    SchoenbergWhitney {
-        /// The basis function (and data parameter) at fault.
-        index: usize,
-    },
-    /// An approximation could not reach the requested tolerance.
-    ToleranceNotMet {
-        /// The best error reached.
-        achieved: f64,
-    },
-    /// Consecutive pieces do not meet (a C0 join was required).
-    NotContinuous {
-        /// The piece that does not start where its predecessor ends.
-        index: usize,
-    },
-    /// The denominator of a rational curve vanishes in its domain (or a
-    /// weight sum of the rational de Casteljau scheme does).
-    VanishingDenominator {
-        /// A parameter where it vanishes (or the first one found).
-        at: f64,
-    },
-    /// A linear system has no unique solution.
-    Singular {
-        /// The system that failed.
-        what: &'static str,
-    },
-    /// A number does not fit the type that must hold it exactly.
-    Overflow {
-        /// What overflowed.
-        what: &'static str,
-    },
-    /// A computation produced a non-finite value from finite input
-    /// (the input is too large for f64 arithmetic).
-    NumericOverflow {
-        /// The computation.
-        what: &'static str,
-    },
+}
+
+impl From<KnotError> for Error {
+    fn from(e: KnotError) -> Self {
+        Error::Knots(e)
+    }
+}
+
+impl fmt::Display for KnotError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            KnotError::Decreasing { index } => {
+                write!(f, "knot {index} is smaller than its predecessor")
+            }
+            KnotError::MultiplicityTooHigh {
+                index,
+                multiplicity,
+                max,
+            } => write!(
+                f,
+                "knot {index} has multiplicity {multiplicity}, at most {max} allowed there"
+            ),
+            KnotError::TooClose { index } => write!(
+                f,
+                "knot {index} is closer to its predecessor than the knot range times the machine epsilon: make them equal or move them apart"
+            ),
+        }
+    }
 }
 
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::Empty { what } => write!(f, "{what} must not be empty"),
+            Error::TooShort {
+                what,
+                needed: 1,
+                got: 0,
+            } => write!(f, "{what} must not be empty"),
             Error::TooShort { what, needed, got } => {
                 write!(f, "{what}: at least {needed} needed, {got} given")
             }
@@ -205,82 +254,57 @@ impl fmt::Display for Error {
                 expected,
                 got,
             } => write!(f, "{what}: expected length {expected}, got {got}"),
-            Error::NonFinite { what, index } => {
-                write!(f, "{what}: item {index} is NaN or infinite")
+            Error::TooLarge { what, requested } => {
+                write!(f, "{what}: {requested} items are too many to allocate")
             }
-            Error::InvalidInterval { start, end } => {
-                write!(
-                    f,
-                    "invalid parameter interval [{start}, {end}]: need finite start < end"
-                )
+            Error::NonFinite {
+                what,
+                index: Some(index),
+            } => write!(f, "{what}: item {index} is NaN or infinite"),
+            Error::NonFinite { what, index: None } => write!(f, "{what} is NaN or infinite"),
+            Error::ParameterOutOfRange { what, value } => {
+                write!(f, "{what} {value} is out of range")
             }
+            Error::IndexOutOfRange { what, index, len } => {
+                write!(f, "{what} index {index} out of range (0..{len})")
+            }
+            Error::InvalidInterval { start, end } => write!(
+                f,
+                "invalid parameter interval [{start}, {end}]: need finite start < end"
+            ),
+            Error::InvalidDegree { degree, requested } => {
+                write!(f, "cannot change degree {degree} to {requested}")
+            }
+            Error::NotIncreasing { what, index } => {
+                write!(f, "{what} must increase strictly; item {index} does not")
+            }
+            Error::Coincident { what, index } => {
+                write!(f, "{what}: item {index} coincides with an earlier one")
+            }
+            Error::DoesNotChain { what, index } => write!(
+                f,
+                "{what}: segment {index} does not continue segment {}",
+                index.saturating_sub(1)
+            ),
+            Error::Knots(e) => e.fmt(f),
             Error::InvalidTolerance { value } => {
                 write!(f, "tolerance {value} must be positive and finite")
             }
             Error::ToleranceTooSmall { value } => {
                 write!(f, "tolerance {value} is too small for this object")
             }
-            Error::InvalidDegree { degree, requested } => {
-                write!(f, "cannot change degree {degree} to {requested}")
-            }
-            Error::DuplicateNodes { index } => {
-                write!(f, "node {index} equals an earlier node")
-            }
-            Error::NotIncreasing { what, index } => {
-                write!(f, "{what} must increase strictly; item {index} does not")
-            }
-            Error::IntervalsDoNotChain { index } => write!(
-                f,
-                "segment {index} does not start where segment {} ends",
-                index.saturating_sub(1)
-            ),
-            Error::IndexOutOfRange { what, index, len } => {
-                write!(f, "{what} index {index} out of range (0..{len})")
-            }
-            Error::ParameterOutOfRange { what, value } => {
-                write!(f, "{what} {value} is out of range")
+            Error::ToleranceNotMet { achieved } => {
+                write!(f, "tolerance not met; best error {achieved}")
             }
             Error::Degenerate { what } => write!(f, "degenerate input: {what}"),
-            Error::TooLarge { what, requested } => {
-                write!(f, "{what}: {requested} items are too many to allocate")
-            }
-            Error::KnotsTooClose { index } => write!(
-                f,
-                "knot {index} is closer to its predecessor than the knot range times the machine epsilon: make them equal or move them apart"
-            ),
-            Error::DecreasingKnots { index } => {
-                write!(f, "knot {index} is smaller than its predecessor")
-            }
-            Error::MultiplicityTooHigh {
-                index,
-                multiplicity,
-                max,
-            } => write!(
-                f,
-                "knot {index} has multiplicity {multiplicity}, at most {max} allowed there"
-            ),
-            Error::CoincidentPoints { index } => {
-                write!(f, "data point {index} coincides with its predecessor")
-            }
             Error::SchoenbergWhitney { index } => write!(
                 f,
                 "Schoenberg-Whitney condition fails for basis function {index}"
             ),
-            Error::ToleranceNotMet { achieved } => {
-                write!(f, "tolerance not met; best error {achieved}")
-            }
-            Error::NotContinuous { index } => {
-                write!(
-                    f,
-                    "piece {index} does not start where piece {} ends",
-                    index.saturating_sub(1)
-                )
-            }
             Error::VanishingDenominator { at } => {
                 write!(f, "the rational curve's denominator vanishes at {at}")
             }
             Error::Singular { what } => write!(f, "{what}: the linear system is singular"),
-            Error::Overflow { what } => write!(f, "{what} overflows"),
             Error::NumericOverflow { what } => {
                 write!(f, "{what} overflowed f64 arithmetic")
             }
@@ -288,7 +312,16 @@ impl fmt::Display for Error {
     }
 }
 
-impl core::error::Error for Error {}
+impl core::error::Error for Error {
+    fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
+        match self {
+            Error::Knots(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl core::error::Error for KnotError {}
 
 /// The crate's result type.
 pub type Result<T, E = Error> = core::result::Result<T, E>;
@@ -299,10 +332,9 @@ mod tests {
     use alloc::string::ToString;
 
     /// Every variant with the extreme values a caller can build.
-    fn every_variant(index: usize, x: f64) -> [Error; 26] {
+    fn every_variant(index: usize, x: f64) -> [Error; 22] {
         let what = "items";
         [
-            Error::Empty { what },
             Error::TooShort {
                 what,
                 needed: index,
@@ -313,43 +345,43 @@ mod tests {
                 expected: index,
                 got: index,
             },
-            Error::NonFinite { what, index },
-            Error::InvalidInterval { start: x, end: x },
-            Error::InvalidTolerance { value: x },
-            Error::ToleranceTooSmall { value: x },
-            Error::InvalidDegree {
-                degree: index,
+            Error::TooLarge {
+                what,
                 requested: index,
             },
-            Error::DuplicateNodes { index },
-            Error::NotIncreasing { what, index },
-            Error::IntervalsDoNotChain { index },
+            Error::NonFinite {
+                what,
+                index: Some(index),
+            },
+            Error::ParameterOutOfRange { what, value: x },
             Error::IndexOutOfRange {
                 what,
                 index,
                 len: index,
             },
-            Error::ParameterOutOfRange { what, value: x },
-            Error::Degenerate { what },
-            Error::TooLarge {
-                what,
+            Error::InvalidInterval { start: x, end: x },
+            Error::InvalidDegree {
+                degree: index,
                 requested: index,
             },
-            Error::DecreasingKnots { index },
-            Error::MultiplicityTooHigh {
+            Error::NotIncreasing { what, index },
+            Error::Coincident { what, index },
+            Error::DoesNotChain { what, index },
+            Error::Knots(KnotError::Decreasing { index }),
+            Error::InvalidTolerance { value: x },
+            Error::ToleranceTooSmall { value: x },
+            Error::ToleranceNotMet { achieved: x },
+            Error::Degenerate { what },
+            Error::SchoenbergWhitney { index },
+            Error::VanishingDenominator { at: x },
+            Error::Singular { what },
+            Error::NumericOverflow { what },
+            Error::Knots(KnotError::MultiplicityTooHigh {
                 index,
                 multiplicity: index,
                 max: index,
-            },
-            Error::KnotsTooClose { index },
-            Error::CoincidentPoints { index },
-            Error::SchoenbergWhitney { index },
-            Error::ToleranceNotMet { achieved: x },
-            Error::NotContinuous { index },
-            Error::VanishingDenominator { at: x },
-            Error::Singular { what },
-            Error::Overflow { what },
-            Error::NumericOverflow { what },
+            }),
+            Error::Knots(KnotError::TooClose { index }),
         ]
     }
 
@@ -357,32 +389,28 @@ mod tests {
     /// added here and to [`every_variant`].
     fn ordinal(e: &Error) -> usize {
         match e {
-            Error::Empty { .. } => 0,
-            Error::TooShort { .. } => 1,
-            Error::LengthMismatch { .. } => 2,
+            Error::TooShort { .. } => 0,
+            Error::LengthMismatch { .. } => 1,
+            Error::TooLarge { .. } => 2,
             Error::NonFinite { .. } => 3,
-            Error::InvalidInterval { .. } => 4,
-            Error::InvalidTolerance { .. } => 5,
-            Error::ToleranceTooSmall { .. } => 6,
+            Error::ParameterOutOfRange { .. } => 4,
+            Error::IndexOutOfRange { .. } => 5,
+            Error::InvalidInterval { .. } => 6,
             Error::InvalidDegree { .. } => 7,
-            Error::DuplicateNodes { .. } => 8,
-            Error::NotIncreasing { .. } => 9,
-            Error::IntervalsDoNotChain { .. } => 10,
-            Error::IndexOutOfRange { .. } => 11,
-            Error::ParameterOutOfRange { .. } => 12,
-            Error::Degenerate { .. } => 13,
-            Error::TooLarge { .. } => 14,
-            Error::DecreasingKnots { .. } => 15,
-            Error::MultiplicityTooHigh { .. } => 16,
-            Error::KnotsTooClose { .. } => 17,
-            Error::CoincidentPoints { .. } => 18,
-            Error::SchoenbergWhitney { .. } => 19,
-            Error::ToleranceNotMet { .. } => 20,
-            Error::NotContinuous { .. } => 21,
-            Error::VanishingDenominator { .. } => 22,
-            Error::Singular { .. } => 23,
-            Error::Overflow { .. } => 24,
-            Error::NumericOverflow { .. } => 25,
+            Error::NotIncreasing { .. } => 8,
+            Error::Coincident { .. } => 9,
+            Error::DoesNotChain { .. } => 10,
+            Error::Knots(KnotError::Decreasing { .. }) => 11,
+            Error::InvalidTolerance { .. } => 12,
+            Error::ToleranceTooSmall { .. } => 13,
+            Error::ToleranceNotMet { .. } => 14,
+            Error::Degenerate { .. } => 15,
+            Error::SchoenbergWhitney { .. } => 16,
+            Error::VanishingDenominator { .. } => 17,
+            Error::Singular { .. } => 18,
+            Error::NumericOverflow { .. } => 19,
+            Error::Knots(KnotError::MultiplicityTooHigh { .. }) => 20,
+            Error::Knots(KnotError::TooClose { .. }) => 21,
         }
     }
 
@@ -405,11 +433,18 @@ mod tests {
                     let s = e.to_string();
                     assert!(!s.is_empty(), "{e:?}");
                 }
+                let single = Error::NonFinite {
+                    what: "tolerance",
+                    index: None,
+                };
+                assert_eq!(single.to_string(), "tolerance is NaN or infinite");
             }
         }
         assert_eq!(
-            Error::KnotsTooClose { index: 0 }.to_string(),
+            Error::Knots(KnotError::TooClose { index: 0 }).to_string(),
             "knot 0 is closer to its predecessor than the knot range times the machine epsilon: make them equal or move them apart"
         );
+        let e: Error = KnotError::Decreasing { index: 2 }.into();
+        assert!(core::error::Error::source(&e).is_some());
     }
 }

@@ -181,7 +181,7 @@ pub use curve::{
     BezierPiece, Curve, ParamCurve, ParamCurveArclen, ParamCurveBezier, ParamCurveBounds,
     ParamCurveDeriv, ParamCurveFlatten, ParamCurveNearest, ParamCurveSplit, Piecewise,
 };
-pub use error::{Error, Result};
+pub use error::{Error, KnotError, Result};
 pub use glam;
 pub use interval::Interval;
 pub use linalg::Matrix;

@@ -201,7 +201,10 @@ pub(crate) fn par_chunked<V: Vector>(
 
 pub(crate) fn check_finite<V: Vector>(what: &'static str, points: &[V]) -> Result<()> {
     match points.iter().position(|p| !p.is_finite_vec()) {
-        Some(index) => Err(Error::NonFinite { what, index }),
+        Some(index) => Err(Error::NonFinite {
+            what,
+            index: Some(index),
+        }),
         None => Ok(()),
     }
 }
@@ -225,14 +228,17 @@ pub(crate) fn check_scalar(what: &'static str, value: f64) -> Result<()> {
     if value.is_finite() {
         Ok(())
     } else {
-        Err(Error::NonFinite { what, index: 0 })
+        Err(Error::NonFinite { what, index: None })
     }
 }
 
 /// Checks that every scalar of `values` is finite.
 pub(crate) fn check_scalars(what: &'static str, values: &[f64]) -> Result<()> {
     match values.iter().position(|v| !v.is_finite()) {
-        Some(index) => Err(Error::NonFinite { what, index }),
+        Some(index) => Err(Error::NonFinite {
+            what,
+            index: Some(index),
+        }),
         None => Ok(()),
     }
 }

@@ -305,10 +305,10 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
                     .ok_or_else(|| Refused(format!("there is no knot {index}")))?;
                 *slot = *to;
                 KnotVector::new(t, k.degree()).map_err(|e| match e {
-                    Error::DecreasingKnots { .. } => {
+                    Error::Knots(casteljau::KnotError::Decreasing { .. }) => {
                         Refused("a knot cannot pass its neighbours".into())
                     }
-                    Error::MultiplicityTooHigh { max, .. } => {
+                    Error::Knots(casteljau::KnotError::MultiplicityTooHigh { max, .. }) => {
                         Refused(format!("a knot may appear at most {max} times there"))
                     }
                     e => e.into(),

@@ -58,7 +58,7 @@ mod tests {
         ));
         assert!(matches!(
             flatten_bezier_2d(&[], 1e-3),
-            Err(Error::Empty { .. })
+            Err(Error::TooShort { got: 0, .. })
         ));
         assert!(matches!(
             flatten_bezier_2d(&[0.0, 0.0, 1.0, 1.0], 0.0),

@@ -244,7 +244,7 @@ impl<V: Vector> BezierSpline<V> {
     /// ```
     ///
     /// # Errors
-    /// [`Error::IndexOutOfRange`]; [`Error::IntervalsDoNotChain`] for another interval.
+    /// [`Error::IndexOutOfRange`]; [`Error::DoesNotChain`] for another interval.
     pub fn replace_segment(&mut self, i: usize, seg: BezierCurve<V>) -> Result<()> {
         if i >= self.segments.len() {
             return Err(Error::IndexOutOfRange {
@@ -254,7 +254,10 @@ impl<V: Vector> BezierSpline<V> {
             });
         }
         if seg.domain() != self.segments[i].domain() {
-            return Err(Error::IntervalsDoNotChain { index: i });
+            return Err(Error::DoesNotChain {
+                what: "segment intervals",
+                index: i,
+            });
         }
         self.segments[i] = seg;
         Ok(())

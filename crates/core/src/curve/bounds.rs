@@ -124,7 +124,7 @@ fn piece_box<V: Vector>(p: &BezierPiece<'_, V>) -> Result<BoundingBox<V>> {
         }
         let roots = match bernstein_roots(&coeffs, 1e-15) {
             Ok(r) => r,
-            Err(Error::Degenerate { .. }) | Err(Error::Empty { .. }) => continue, // constant
+            Err(Error::Degenerate { .. }) | Err(Error::TooShort { got: 0, .. }) => continue, // constant
             Err(e) => return Err(e),
         };
         for r in roots {

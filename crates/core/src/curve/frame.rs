@@ -402,11 +402,14 @@ pub fn g2_a_frame(
         });
     }
     crate::vector::check_scalars("betas", &[beta1, beta2, len_left, len_right])?;
-    if beta1 <= 0.0 || len_left <= 0.0 || len_right <= 0.0 {
-        return Err(Error::ParameterOutOfRange {
-            what: "beta1 and the interval lengths must be positive",
-            value: beta1.min(len_left).min(len_right),
-        });
+    for (what, value) in [
+        ("beta1 (must be positive)", beta1),
+        ("left interval length (must be positive)", len_left),
+        ("right interval length (must be positive)", len_right),
+    ] {
+        if value <= 0.0 {
+            return Err(Error::ParameterOutOfRange { what, value });
+        }
     }
     let b1 = beta1 * len_right / len_left;
     let b2 = beta2 * len_right * len_right / len_left;

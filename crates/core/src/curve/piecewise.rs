@@ -61,15 +61,22 @@ impl<C: ParamCurve> Piecewise<C> {
     /// A piecewise curve from segments whose intervals chain exactly.
     ///
     /// # Errors
-    /// [`Error::Empty`] for no segments; [`Error::IntervalsDoNotChain`] if a
+    /// [`Error::TooShort`] for no segments; [`Error::DoesNotChain`] if a
     /// segment does not start where its predecessor ends.
     pub fn new(segments: Vec<C>) -> Result<Self> {
         if segments.is_empty() {
-            return Err(Error::Empty { what: "segments" });
+            return Err(Error::TooShort {
+                what: "segments",
+                needed: 1,
+                got: 0,
+            });
         }
         for (i, w) in segments.windows(2).enumerate() {
             if w[0].domain().end() != w[1].domain().start() {
-                return Err(Error::IntervalsDoNotChain { index: i + 1 });
+                return Err(Error::DoesNotChain {
+                    what: "segment intervals",
+                    index: i + 1,
+                });
             }
         }
         Ok(Piecewise { segments })

@@ -117,13 +117,15 @@ impl<V: Projective> RationalBezierCurve<V> {
     /// A curve over `interval` from its control points and weights.
     ///
     /// # Errors
-    /// [`Error::Empty`]; [`Error::LengthMismatch`] unless there is one weight
+    /// [`Error::TooShort`]; [`Error::LengthMismatch`] unless there is one weight
     /// per point; [`Error::NonFinite`]; [`Error::VanishingDenominator`] if
     /// `Σ w_i B_i^n` has a zero on the interval (all weights zero included).
     pub fn with_interval(points: Vec<V>, weights: Vec<f64>, interval: Interval) -> Result<Self> {
         if points.is_empty() {
-            return Err(Error::Empty {
+            return Err(Error::TooShort {
                 what: "control points",
+                needed: 1,
+                got: 0,
             });
         }
         if weights.len() != points.len() {

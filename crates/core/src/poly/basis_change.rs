@@ -107,7 +107,7 @@ pub fn bernstein_to_monomial(n: usize, interval: Interval) -> Result<Matrix> {
 /// ```
 ///
 /// # Errors
-/// [`Error::Empty`]/[`Error::NonFinite`] for bad nodes.
+/// [`Error::TooShort`]/[`Error::NonFinite`] for bad nodes.
 pub fn monomial_to_lagrange(nodes: &[f64]) -> Result<Matrix> {
     check_nodes(nodes)?;
     let n = nodes.len();
@@ -132,7 +132,7 @@ pub fn monomial_to_lagrange(nodes: &[f64]) -> Result<Matrix> {
 /// ```
 ///
 /// # Errors
-/// [`Error::Empty`], [`Error::NonFinite`], [`Error::DuplicateNodes`].
+/// [`Error::TooShort`], [`Error::NonFinite`], [`Error::Coincident`].
 pub fn lagrange_to_monomial(nodes: &[f64]) -> Result<Matrix> {
     check_nodes(nodes)?;
     let n = nodes.len();
@@ -179,7 +179,7 @@ pub fn lagrange_to_monomial(nodes: &[f64]) -> Result<Matrix> {
 /// ```
 ///
 /// # Errors
-/// [`Error::Empty`], [`Error::NonFinite`], [`Error::DuplicateNodes`].
+/// [`Error::TooShort`], [`Error::NonFinite`], [`Error::Coincident`].
 pub fn bernstein_to_lagrange(nodes: &[f64], interval: Interval) -> Result<Matrix> {
     check_nodes(nodes)?;
     let n = nodes.len() - 1;
@@ -228,14 +228,14 @@ pub fn lagrange_to_bernstein(nodes: &[f64], interval: Interval) -> Result<Matrix
 /// ```
 ///
 /// # Errors
-/// [`Error::Overflow`] when an entry exceeds 2^53 and so cannot be held
+/// [`Error::NumericOverflow`] when an entry exceeds 2^53 and so cannot be held
 /// exactly in an `f64` (from `n = 37` on).
 pub fn chapter_basis_matrix(n: usize) -> Result<Matrix> {
     // Row 0 holds C(n, c): if its middle entry passes 2^53 the matrix cannot be
     // exact, so refuse before allocating. (Other entries, trinomial coefficients,
     // pass 2^53 earlier, at n = 37; the loop below reports those.)
     if binomial_exact(n, n / 2).is_none_or(|v| v > 1u128 << 53) {
-        return Err(Error::Overflow {
+        return Err(Error::NumericOverflow {
             what: "basis matrix entry",
         });
     }
@@ -247,7 +247,7 @@ pub fn chapter_basis_matrix(n: usize) -> Result<Matrix> {
                 .zip(binomial_exact(n - c, k))
                 .and_then(|(a, b)| a.checked_mul(b))
                 .filter(|v| *v <= 1u128 << 53)
-                .ok_or(Error::Overflow {
+                .ok_or(Error::NumericOverflow {
                     what: "basis matrix entry",
                 })?;
             let sign = if k.is_multiple_of(2) { 1.0 } else { -1.0 };
@@ -259,12 +259,19 @@ pub fn chapter_basis_matrix(n: usize) -> Result<Matrix> {
 
 fn check_nodes(nodes: &[f64]) -> Result<()> {
     if nodes.is_empty() {
-        return Err(Error::Empty { what: "nodes" });
+        return Err(Error::TooShort {
+            what: "nodes",
+            needed: 1,
+            got: 0,
+        });
     }
     crate::vector::check_scalars("nodes", nodes)?;
     for i in 1..nodes.len() {
         if nodes[..i].contains(&nodes[i]) {
-            return Err(Error::DuplicateNodes { index: i });
+            return Err(Error::Coincident {
+                what: "nodes",
+                index: i,
+            });
         }
     }
     Ok(())

@@ -29,11 +29,11 @@ pub fn binomial_exact(n: usize, k: usize) -> Option<u128> {
 /// ```
 ///
 /// # Errors
-/// [`Error::Overflow`] when the value exceeds `u64::MAX` (first at `n = 68`).
+/// [`Error::NumericOverflow`] when the value exceeds `u64::MAX` (first at `n = 68`).
 pub fn binomial_u64(n: usize, k: usize) -> Result<u64> {
     binomial_exact(n, k)
         .and_then(|v| u64::try_from(v).ok())
-        .ok_or(Error::Overflow {
+        .ok_or(Error::NumericOverflow {
             what: "binomial coefficient",
         })
 }

@@ -38,12 +38,14 @@ pub(crate) fn elementary_symmetric(args: &[f64], out: &mut [f64]) {
 /// ```
 ///
 /// # Errors
-/// [`Error::Empty`] for no coefficients, [`Error::LengthMismatch`] if
+/// [`Error::TooShort`] for no coefficients, [`Error::LengthMismatch`] if
 /// `args.len() != n`, [`Error::NonFinite`] for NaN or infinite input.
 pub fn blossom_monomial<V: Vector>(coeffs: &[V], args: &[f64]) -> Result<V> {
     if coeffs.is_empty() {
-        return Err(Error::Empty {
+        return Err(Error::TooShort {
             what: "polynomial coefficients",
+            needed: 1,
+            got: 0,
         });
     }
     let n = coeffs.len() - 1;
@@ -88,8 +90,10 @@ pub fn blossom_monomial<V: Vector>(coeffs: &[V], args: &[f64]) -> Result<V> {
 /// As [`blossom_monomial`].
 pub fn blossom_bezier<V: Vector>(points: &[V], interval: Interval, args: &[f64]) -> Result<V> {
     if points.is_empty() {
-        return Err(Error::Empty {
+        return Err(Error::TooShort {
             what: "control points",
+            needed: 1,
+            got: 0,
         });
     }
     let n = points.len() - 1;

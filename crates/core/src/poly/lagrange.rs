@@ -33,17 +33,24 @@ impl LagrangeBasis {
     /// The basis of the given nodes (any order, pairwise distinct).
     ///
     /// # Errors
-    /// [`Error::Empty`], [`Error::NonFinite`], [`Error::DuplicateNodes`];
+    /// [`Error::TooShort`], [`Error::NonFinite`], [`Error::Coincident`];
     /// [`Error::NumericOverflow`] if the weights leave f64's range (nodes
     /// extremely close together or far apart).
     pub fn new(nodes: Vec<f64>) -> Result<Self> {
         if nodes.is_empty() {
-            return Err(Error::Empty { what: "nodes" });
+            return Err(Error::TooShort {
+                what: "nodes",
+                needed: 1,
+                got: 0,
+            });
         }
         check_scalars("nodes", &nodes)?;
         for i in 1..nodes.len() {
             if nodes[..i].contains(&nodes[i]) {
-                return Err(Error::DuplicateNodes { index: i });
+                return Err(Error::Coincident {
+                    what: "nodes",
+                    index: i,
+                });
             }
         }
         let weights: Vec<f64> = (0..nodes.len())

@@ -37,12 +37,14 @@ impl<V: Vector> MonomialCurve<V> {
     /// A curve from its coefficients `a_0, …, a_n`.
     ///
     /// # Errors
-    /// [`Error::Empty`] for no coefficients; [`Error::NonFinite`] for a NaN
+    /// [`Error::TooShort`] for no coefficients; [`Error::NonFinite`] for a NaN
     /// or infinite coordinate.
     pub fn new(coeffs: Vec<V>) -> Result<Self> {
         if coeffs.is_empty() {
-            return Err(Error::Empty {
+            return Err(Error::TooShort {
                 what: "polynomial coefficients",
+                needed: 1,
+                got: 0,
             });
         }
         check_finite("polynomial coefficients", &coeffs)?;

@@ -308,7 +308,7 @@ impl<V: Vector> BezierCurve<V> {
                 Err(Error::NonFinite { what, index }) => {
                     return Err(Error::NonFinite {
                         what,
-                        index: index + chunk * CHUNK,
+                        index: index.map(|i| i + chunk * CHUNK),
                     });
                 }
                 Err(e) => return Err(e),

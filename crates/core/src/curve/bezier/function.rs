@@ -33,7 +33,7 @@ impl FunctionBezier {
     /// The function with Bézier ordinates `values` over `interval`.
     ///
     /// # Errors
-    /// [`crate::Error::Empty`], [`crate::Error::NonFinite`].
+    /// [`crate::Error::TooShort`], [`crate::Error::NonFinite`].
     pub fn new(values: Vec<f64>, interval: Interval) -> Result<Self> {
         Ok(FunctionBezier {
             curve: BezierCurve::with_interval(values, interval)?,

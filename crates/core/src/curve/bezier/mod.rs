@@ -110,7 +110,7 @@ impl<V: Vector> BezierCurve<V> {
     /// A curve over `[0, 1]` from its control points.
     ///
     /// # Errors
-    /// [`Error::Empty`] for no points; [`Error::NonFinite`] for a NaN or
+    /// [`Error::TooShort`] for no points; [`Error::NonFinite`] for a NaN or
     /// infinite coordinate.
     pub fn new(points: Vec<V>) -> Result<Self> {
         Self::with_interval(points, Interval::UNIT)
@@ -122,8 +122,10 @@ impl<V: Vector> BezierCurve<V> {
     /// As [`BezierCurve::new`].
     pub fn with_interval(points: Vec<V>, interval: Interval) -> Result<Self> {
         if points.is_empty() {
-            return Err(Error::Empty {
+            return Err(Error::TooShort {
                 what: "control points",
+                needed: 1,
+                got: 0,
             });
         }
         check_finite("control points", &points)?;

@@ -26,13 +26,15 @@ use crate::vector::check_scalars;
 /// ```
 ///
 /// # Errors
-/// [`Error::Empty`] for no coefficients; [`Error::NonFinite`];
+/// [`Error::TooShort`] for no coefficients; [`Error::NonFinite`];
 /// [`Error::InvalidTolerance`] for `tol ≤ 0`; [`Error::Degenerate`] if every
 /// coefficient is zero (every point is a root).
 pub fn bernstein_roots(coeffs: &[f64], tol: f64) -> Result<Vec<f64>> {
     if coeffs.is_empty() {
-        return Err(Error::Empty {
+        return Err(Error::TooShort {
             what: "coefficients",
+            needed: 1,
+            got: 0,
         });
     }
     check_scalars("coefficients", coeffs)?;

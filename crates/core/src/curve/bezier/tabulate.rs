@@ -33,11 +33,15 @@ impl BernsteinTable {
     /// The table at local parameters `params` (any reals).
     ///
     /// # Errors
-    /// [`Error::Empty`] for no parameters; [`Error::NonFinite`];
+    /// [`Error::TooShort`] for no parameters; [`Error::NonFinite`];
     /// [`Error::TooLarge`] if the table cannot be allocated.
     pub fn new(degree: usize, params: Vec<f64>) -> Result<Self> {
         if params.is_empty() {
-            return Err(Error::Empty { what: "parameters" });
+            return Err(Error::TooShort {
+                what: "parameters",
+                needed: 1,
+                got: 0,
+            });
         }
         check_scalars("parameters", &params)?;
         let size = params

@@ -127,7 +127,7 @@ impl<V: Vector> BSplineCurve<V> {
     ///
     /// # Errors
     /// [`Error::InvalidDegree`] if every segment has degree 0;
-    /// [`Error::NotContinuous`] if consecutive segments do not meet (to 1e-12 relative).
+    /// [`Error::DoesNotChain`] if consecutive segments do not meet (to 1e-12 relative).
     pub fn from_bezier_spline(spline: &BezierSpline<V>) -> Result<Self> {
         let n = spline
             .segments()
@@ -148,7 +148,10 @@ impl<V: Vector> BSplineCurve<V> {
             if let Some(last) = points.last() {
                 let scale = 1.0f64.max(last.max_abs()).max(p[0].max_abs());
                 if (*last - p[0]).max_abs() > 1e-12 * scale {
-                    return Err(Error::NotContinuous { index: i });
+                    return Err(Error::DoesNotChain {
+                        what: "segment points",
+                        index: i,
+                    });
                 }
                 points.extend_from_slice(&p[1..]);
             } else {

@@ -521,7 +521,7 @@ impl<V: Vector> BSplineCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// [`Error::MultiplicityTooHigh`] for a C0 join, as above.
+    /// [`Error::Knots`] for a C0 join, as above.
     pub fn derivative_curve(&self) -> Result<BSplineCurve<V>> {
         let n = self.degree();
         let t = self.knots.knots();

@@ -33,7 +33,7 @@ impl BasisElement {
     /// not all equal); its degree is `knots.len() − 2`.
     ///
     /// # Errors
-    /// [`Error::TooShort`]; [`Error::NonFinite`]; [`Error::DecreasingKnots`];
+    /// [`Error::TooShort`]; [`Error::NonFinite`]; [`Error::Knots`];
     /// [`Error::Degenerate`] if every knot is the same (the function is zero).
     pub fn new(knots: &[f64]) -> Result<Self> {
         if knots.len() < 2 {
@@ -45,7 +45,9 @@ impl BasisElement {
         }
         check_scalars("local knots", knots)?;
         if let Some(i) = knots.windows(2).position(|w| w[1] < w[0]) {
-            return Err(Error::DecreasingKnots { index: i + 1 });
+            return Err(Error::Knots(crate::error::KnotError::Decreasing {
+                index: i + 1,
+            }));
         }
         if knots[0] == knots[knots.len() - 1] {
             return Err(Error::Degenerate {

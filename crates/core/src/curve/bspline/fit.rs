@@ -351,7 +351,7 @@ pub struct Fit<V: Vector> {
 ///
 /// # Errors
 /// As [`fit_least_squares`]; [`Error::InvalidTolerance`];
-/// [`Error::InvalidDegree`] for degree 0; [`Error::DecreasingKnots`] for
+/// [`Error::InvalidDegree`] for degree 0; [`Error::Knots`] for
 /// decreasing parameters; [`Error::InvalidInterval`] if they are all equal;
 /// [`Error::ToleranceNotMet`] when no further knot can be placed (every
 /// span is down to its data) before the tolerance is met.
@@ -373,7 +373,9 @@ pub fn fit_to_tolerance<V: Vector>(
     }
     // Repeated parameters are fine for least squares; decreasing ones are not.
     if let Some(i) = params.windows(2).position(|w| w[1] < w[0]) {
-        return Err(Error::DecreasingKnots { index: i + 1 });
+        return Err(Error::Knots(crate::error::KnotError::Decreasing {
+            index: i + 1,
+        }));
     }
     let (a, b) = (params[0], params[params.len() - 1]);
     if a >= b {
@@ -426,8 +428,10 @@ fn check_data<V: Vector>(points: &[V], params: &[f64]) -> Result<()> {
         });
     }
     if points.is_empty() {
-        return Err(Error::Empty {
+        return Err(Error::TooShort {
             what: "data points",
+            needed: 1,
+            got: 0,
         });
     }
     check_finite("data points", points)?;

@@ -75,10 +75,10 @@ impl KnotVector {
     ///
     /// # Errors
     /// [`Error::TooShort`] for fewer than `2n + 2` knots;
-    /// [`Error::NonFinite`]; [`Error::DecreasingKnots`];
-    /// [`Error::MultiplicityTooHigh`]; [`Error::InvalidInterval`] for an
+    /// [`Error::NonFinite`]; [`Error::Knots`];
+    /// [`Error::Knots`]; [`Error::InvalidInterval`] for an
     /// empty domain `t_n = t_m`; [`Error::NumericOverflow`] when the knot
-    /// range `t_last − t_0` overflows; [`Error::KnotsTooClose`] for two
+    /// range `t_last − t_0` overflows; [`Error::Knots`] for two
     /// knots that differ by less than the knot range times `f64::EPSILON`
     /// (evaluation would divide by a difference that is noise).
     ///
@@ -86,7 +86,7 @@ impl KnotVector {
     /// use casteljau::{Error, KnotVector};
     /// assert!(KnotVector::new(vec![0.0, 0.0, 1.0, 2.0, 2.0], 1).is_ok());
     /// let close = KnotVector::new(vec![0.0, 0.0, 1e-320, 2.0, 2.0], 1);
-    /// assert_eq!(close.unwrap_err(), Error::KnotsTooClose { index: 2 });
+    /// assert_eq!(close.unwrap_err(), Error::Knots(casteljau::KnotError::TooClose { index: 2 }));
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     pub fn new(knots: Vec<f64>, degree: usize) -> Result<Self> {
@@ -101,7 +101,9 @@ impl KnotVector {
         }
         check_scalars("knots", &knots)?;
         if let Some(i) = knots.windows(2).position(|w| w[1] < w[0]) {
-            return Err(Error::DecreasingKnots { index: i + 1 });
+            return Err(Error::Knots(crate::error::KnotError::Decreasing {
+                index: i + 1,
+            }));
         }
         let (first, last) = (knots[0], knots[knots.len() - 1]);
         let range = last - first;
@@ -114,7 +116,9 @@ impl KnotVector {
             .windows(2)
             .position(|w| w[1] > w[0] && w[1] - w[0] < range * f64::EPSILON)
         {
-            return Err(Error::KnotsTooClose { index: i + 1 });
+            return Err(Error::Knots(crate::error::KnotError::TooClose {
+                index: i + 1,
+            }));
         }
         let mut i = 0;
         while i < knots.len() {
@@ -130,11 +134,11 @@ impl KnotVector {
                 n.max(1)
             };
             if mult > max {
-                return Err(Error::MultiplicityTooHigh {
+                return Err(Error::Knots(crate::error::KnotError::MultiplicityTooHigh {
                     index: i,
                     multiplicity: mult,
                     max,
-                });
+                }));
             }
             i = j + 1;
         }

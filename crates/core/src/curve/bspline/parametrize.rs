@@ -52,7 +52,7 @@ impl Parametrization {
 /// # Errors
 /// [`Error::TooShort`] for fewer than 2 points; [`Error::NonFinite`];
 /// [`Error::ParameterOutOfRange`] for a negative or non-finite exponent;
-/// [`Error::CoincidentPoints`] when two consecutive points coincide and
+/// [`Error::Coincident`] when two consecutive points coincide and
 /// `p > 0` (their parameters would coincide).
 pub fn parametrize<V: Vector>(
     points: &[V],
@@ -82,7 +82,10 @@ pub fn parametrize<V: Vector>(
         let s = if p == 0.0 {
             1.0
         } else if d == 0.0 {
-            return Err(Error::CoincidentPoints { index: i + 1 });
+            return Err(Error::Coincident {
+                what: "data points",
+                index: i + 1,
+            });
         } else if p == 1.0 {
             d
         } else if p == 0.5 {

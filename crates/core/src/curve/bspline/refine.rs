@@ -54,7 +54,7 @@ impl<V: Vector> BSplineCurve<V> {
     ///
     /// # Errors
     /// [`Error::NonFinite`]; [`Error::ParameterOutOfRange`] outside the
-    /// domain; [`Error::MultiplicityTooHigh`] beyond `n` inside (or `n + 1`
+    /// domain; [`Error::Knots`] beyond `n` inside (or `n + 1`
     /// at the ends).
     pub fn boehm(&self, knot: f64) -> Result<BoehmInsertion<V>> {
         check_scalar("knot", knot)?;
@@ -129,11 +129,11 @@ impl<V: Vector> BSplineCurve<V> {
             self.degree()
         };
         if target > max && d.contains(knot) {
-            return Err(Error::MultiplicityTooHigh {
+            return Err(Error::Knots(crate::error::KnotError::MultiplicityTooHigh {
                 index: self.knots().knots().partition_point(|&x| x < knot),
                 multiplicity: target,
                 max,
-            });
+            }));
         }
         let mut c = self.clone();
         for _ in 0..times {
@@ -156,16 +156,18 @@ impl<V: Vector> BSplineCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// [`Error::NonFinite`]; [`Error::DecreasingKnots`] for unsorted knots;
+    /// [`Error::NonFinite`]; [`Error::Knots`] for unsorted knots;
     /// [`Error::ParameterOutOfRange`] outside the domain;
-    /// [`Error::MultiplicityTooHigh`].
+    /// [`Error::Knots`].
     pub fn refine(&self, new: &[f64]) -> Result<Self> {
         if new.is_empty() {
             return Ok(self.clone());
         }
         check_scalars("new knots", new)?;
         if let Some(i) = new.windows(2).position(|w| w[1] < w[0]) {
-            return Err(Error::DecreasingKnots { index: i + 1 });
+            return Err(Error::Knots(crate::error::KnotError::Decreasing {
+                index: i + 1,
+            }));
         }
         let dom = self.domain();
         if let Some(&v) = new.iter().find(|&&v| !dom.contains(v)) {

@@ -79,7 +79,7 @@ impl<V: Vector> BSplineCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// [`Error::KnotsTooClose`] if the reflection rounds two knots together
+    /// [`Error::Knots`] if the reflection rounds two knots together
     /// (knots near the limits of `f64`).
     pub fn reverse(&self) -> Result<Self> {
         let d = self.domain();
