@@ -85,6 +85,12 @@
 //! # Ok::<(), casteljau::Error>(())
 //! ```
 //!
+//! **Kernel** ([`kernel`]): the slice algorithms the curves are made of —
+//! de Casteljau, subdivision, blossoms, Horner, elevation, span lookup,
+//! Cox-de Boor with derivatives, Boehm and refinement — over control
+//! polygons and over the rows and columns of control nets ([`kernel::Strided`]),
+//! so that surfaces apply the same code along u and along v.
+//!
 //! **Capabilities** ([`curve::traits`]): every curve type implements the
 //! same small traits — [`ParamCurve`] (domain, point), [`ParamCurveDeriv`]
 //! (derivatives), [`ParamCurveBezier`] (its polynomial or rational Bézier
@@ -166,6 +172,7 @@ extern crate alloc;
 pub mod curve;
 mod error;
 mod interval;
+pub mod kernel;
 mod linalg;
 mod math;
 pub mod poly;

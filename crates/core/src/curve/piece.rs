@@ -8,7 +8,6 @@
 //! both without the projective machinery and any [`Vector`] type works.
 
 use alloc::borrow::Cow;
-use alloc::vec::Vec;
 
 use crate::curve::bezier::BoundingBox;
 use crate::curve::bezier::split_points;
@@ -111,24 +110,11 @@ impl<'a, V: Vector> BezierPiece<'a, V> {
     /// The point at the local parameter `x ∈ [0, 1]` by de Casteljau's
     /// algorithm (on the weighted points and the weights for a rational piece).
     pub fn eval_local(&self, x: f64) -> V {
-        let n = self.points.len();
-        let mut p: Vec<V> = self.points.to_vec();
-        for level in 1..n {
-            for i in 0..n - level {
-                p[i] = V::lerp(p[i], p[i + 1], x);
-            }
-        }
+        use crate::kernel::{de_casteljau_in_place, with_scratch};
+        let p = with_scratch(&self.points, |w| de_casteljau_in_place(w, x));
         match &self.weights {
-            None => p[0],
-            Some(w) => {
-                let mut q: Vec<f64> = w.to_vec();
-                for level in 1..n {
-                    for i in 0..n - level {
-                        q[i] = <f64 as Vector>::lerp(q[i], q[i + 1], x);
-                    }
-                }
-                p[0] / q[0]
-            }
+            None => p,
+            Some(w) => p / with_scratch(w, |w| de_casteljau_in_place(w, x)),
         }
     }
 

@@ -106,12 +106,6 @@ pub fn blossom_bezier<V: Vector>(points: &[V], interval: Interval, args: &[f64])
     }
     check_finite("control points", points)?;
     check_scalars("blossom arguments", args)?;
-    let mut work: Vec<V> = points.to_vec();
-    for (level, &u) in args.iter().enumerate() {
-        let x = interval.local(u);
-        for i in 0..n - level {
-            work[i] = V::lerp(work[i], work[i + 1], x);
-        }
-    }
-    Ok(work[0])
+    let local: Vec<f64> = args.iter().map(|&u| interval.local(u)).collect();
+    crate::kernel::blossom(points, &local)
 }

@@ -5,6 +5,7 @@ use alloc::vec::Vec;
 
 use super::BezierCurve;
 use crate::error::{Error, Result};
+use crate::kernel::elevate_points;
 use crate::vector::{Vector, check_result};
 
 /// The highest degree [`BezierCurve::elevate_by`] produces; repeated
@@ -22,20 +23,6 @@ pub struct DegreeReduction<V: Vector> {
     pub curve: BezierCurve<V>,
     /// `max_i ‖b̌*_i − b_i‖`, an upper bound of the distance between the curves.
     pub error: f64,
-}
-
-/// `b*_i = (i b_{i−1} + (n + 1 − i) b_i)/(n + 1)`, i = 0..n+1 (lecture eq. 3.8;
-/// chapter eq. 6.19), written with one division so that exact data stays exact.
-fn elevate_points<V: Vector>(b: &[V]) -> Vec<V> {
-    let n = b.len() - 1;
-    let m = (n + 1) as f64;
-    let mut out = Vec::with_capacity(n + 2);
-    out.push(b[0]);
-    for i in 1..=n {
-        out.push((b[i - 1] * i as f64 + b[i] * (n + 1 - i) as f64) / m);
-    }
-    out.push(b[n]);
-    out
 }
 
 impl<V: Vector> BezierCurve<V> {

@@ -6,6 +6,7 @@ use alloc::vec::Vec;
 use super::{BezierCurve, de_casteljau_in_place, with_scratch};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
+use crate::kernel::{bernstein_horner, binomial_scaled, cubic_bernstein};
 use crate::poly::{MonomialCurve, bernstein_to_monomial, monomial_to_bernstein};
 use crate::vector::{Vector, check_scalar, check_scalars};
 
@@ -406,50 +407,6 @@ fn gcd(mut a: u128, mut b: u128) -> u128 {
         (a, b) = (b, a % b);
     }
     a
-}
-
-/// The cubic Bernstein sum with the basis written out (chapter eq. 6.7):
-/// `p` holds four points, `x` is the local parameter.
-#[inline]
-pub(crate) fn cubic_bernstein<V: Vector>(p: &[V], x: f64) -> V {
-    let y = 1.0 - x;
-    let (x2, y2) = (x * x, y * y);
-    p[0] * (y2 * y) + p[1] * (3.0 * x * y2) + p[2] * (3.0 * x2 * y) + p[3] * (x2 * x)
-}
-
-/// `C(n, i) b_i` for [`bernstein_horner`].
-pub(crate) fn binomial_scaled<V: Vector>(points: &[V]) -> Vec<V> {
-    let n = points.len() - 1;
-    points
-        .iter()
-        .enumerate()
-        .map(|(i, p)| *p * crate::poly::binomial(n, i))
-        .collect()
-}
-
-/// Horner's scheme in Bernstein form (the Volk-Schumaker scheme) on the
-/// binomially scaled points: with `y = 1 − x`, `F = y^n Σ C(n,i) b_i (x/y)^i`
-/// for `x < 1/2` and `F = x^n Σ C(n,i) b_i (y/x)^(n−i)` otherwise, so the
-/// ratio never exceeds 1 in magnitude. O(n).
-#[inline]
-pub(crate) fn bernstein_horner<V: Vector>(scaled: &[V], x: f64) -> V {
-    let n = scaled.len() - 1;
-    let y = 1.0 - x;
-    if x < 0.5 {
-        let r = x / y;
-        let mut acc = scaled[n];
-        for p in scaled[..n].iter().rev() {
-            acc = acc * r + *p;
-        }
-        acc * crate::math::powi(y, n)
-    } else {
-        let r = y / x;
-        let mut acc = scaled[0];
-        for p in &scaled[1..] {
-            acc = acc * r + *p;
-        }
-        acc * crate::math::powi(x, n)
-    }
 }
 
 #[inline]

@@ -4,9 +4,10 @@
 
 use alloc::vec::Vec;
 
-use super::{BezierCurve, subdivide::split_points};
+use super::BezierCurve;
 use crate::error::{Error, Result};
 use crate::interval::Interval;
+use crate::kernel::split_points;
 use crate::vector::Vector;
 
 /// The deepest uniform subdivision [`BezierCurve::subdivide_to_depth`] makes (2^20 pieces).

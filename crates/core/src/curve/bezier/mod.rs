@@ -34,6 +34,7 @@ mod subdivide;
 mod tabulate;
 mod tension;
 
+pub(crate) use crate::kernel::{de_casteljau_in_place, split_points, with_scratch};
 pub use degree::{DegreeReduction, MAX_ELEVATED_DEGREE};
 pub use eval::DeCasteljauScheme;
 pub use flatten::MAX_SUBDIVISION_DEPTH;
@@ -41,7 +42,6 @@ pub(crate) use flatten::flatness_bound as flatness_bound_of;
 pub use function::FunctionBezier;
 pub use hull::{BoundingBox, Hyperplane, convex_hull};
 pub use roots::bernstein_roots;
-pub(crate) use subdivide::split_points;
 pub use tabulate::{BernsteinTable, ForwardDifferences};
 pub use tension::tension_matrix;
 
@@ -333,32 +333,4 @@ impl<V: Vector> crate::curve::ParamCurveSplit for BezierCurve<V> {
     fn with_domain(&self, to: Interval) -> Result<Self> {
         Ok(BezierCurve::with_domain(self, to))
     }
-}
-
-/// Runs `f` on a mutable copy of `points`, kept on the stack for degrees
-/// below 16 so that evaluation does not allocate.
-#[inline]
-pub(crate) fn with_scratch<V: Vector, R>(points: &[V], f: impl FnOnce(&mut [V]) -> R) -> R {
-    const STACK: usize = 16;
-    if points.len() <= STACK {
-        let mut buf = [V::zero(); STACK];
-        let work = &mut buf[..points.len()];
-        work.copy_from_slice(points);
-        f(work)
-    } else {
-        let mut work = points.to_vec();
-        f(&mut work)
-    }
-}
-
-/// de Casteljau in place at local parameter `x`; returns `F(x)`.
-#[inline]
-pub(crate) fn de_casteljau_in_place<V: Vector>(work: &mut [V], x: f64) -> V {
-    let n = work.len();
-    for level in 1..n {
-        for i in 0..n - level {
-            work[i] = V::lerp(work[i], work[i + 1], x);
-        }
-    }
-    work[0]
 }

@@ -4,8 +4,8 @@
 
 use alloc::vec::Vec;
 
-use super::subdivide::split_points;
 use crate::error::{Error, Result};
+use crate::kernel::split_points;
 use crate::vector::check_scalars;
 
 /// The roots in `[0, 1]` of `p(x) = Σ c_i B_i^n(x)`, in increasing order,

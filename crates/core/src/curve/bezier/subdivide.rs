@@ -6,26 +6,8 @@ use alloc::vec::Vec;
 use super::BezierCurve;
 use crate::error::{Error, Result};
 use crate::interval::Interval;
+use crate::kernel::split_points;
 use crate::vector::{Vector, check_result, check_scalar};
-
-/// Splits `points` at local parameter `x` (any real: outside `[0, 1]` the
-/// combinations extrapolate) into the upper edge and the diagonal of the
-/// de Casteljau scheme (lecture Thm. 3.4).
-pub(crate) fn split_points<V: Vector>(points: &[V], x: f64) -> (Vec<V>, Vec<V>) {
-    let n = points.len();
-    let mut right = points.to_vec();
-    let mut left = Vec::with_capacity(n);
-    left.push(right[0]);
-    for level in 1..n {
-        for i in 0..n - level {
-            right[i] = V::lerp(right[i], right[i + 1], x);
-        }
-        left.push(right[0]);
-    }
-    // Each level overwrites all but the last entry, so right[i] = b_i^{n-1-i}:
-    // the diagonal of the scheme, read from the apex to the last control point.
-    (left, right)
-}
 
 impl<V: Vector> BezierCurve<V> {
     /// Splits at a global parameter `u` strictly inside the interval into

@@ -5,11 +5,11 @@
 use alloc::borrow::Cow;
 use alloc::vec::Vec;
 
-use super::basis::basis_derivs_on_span;
 use super::knots::KnotVector;
 use crate::curve::{BezierPiece, ParamCurve, ParamCurveBezier, ParamCurveDeriv};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
+use crate::kernel::basis_derivs_on_span;
 use crate::vector::{Vector, check_finite, check_scalar, check_scalars};
 
 /// A B-spline curve `F(u) = Σ_{i=0}^{m−1} N_i^n(u) d_i` with de Boor points
@@ -325,8 +325,8 @@ impl<V: Vector> BSplineCurve<V> {
         let p = &self.pieces.points[k * w..(k + 1) * w];
         match n {
             1 => V::lerp(p[0], p[1], x),
-            3 => crate::curve::bezier::eval::cubic_bernstein(p, x),
-            _ => crate::curve::bezier::eval::bernstein_horner(p, x),
+            3 => crate::kernel::cubic_bernstein(p, x),
+            _ => crate::kernel::bernstein_horner(p, x),
         }
     }
 
@@ -489,7 +489,7 @@ impl<V: Vector> BSplineCurve<V> {
                 let p = &self.pieces.points[(j - 3) * 4..(j - 2) * 4];
                 let p = [p[0], p[1], p[2], p[3]];
                 while i < params.len() && lo <= params[i] && params[i] < hi {
-                    out[i] = crate::curve::bezier::eval::cubic_bernstein(&p, (params[i] - lo) / h);
+                    out[i] = crate::kernel::cubic_bernstein(&p, (params[i] - lo) / h);
                     i += 1;
                 }
             }

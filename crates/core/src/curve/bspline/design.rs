@@ -3,9 +3,9 @@
 
 use alloc::vec::Vec;
 
-use super::basis::basis_derivs_on_span;
 use super::knots::KnotVector;
 use crate::error::{Error, Result};
+use crate::kernel::basis_derivs_on_span;
 use crate::linalg::Matrix;
 use crate::vector::check_scalar;
 

@@ -4,11 +4,11 @@
 
 use alloc::vec::Vec;
 
-use super::basis::{basis_derivs_on_span, basis_on_span};
 use super::curve::BSplineCurve;
 use super::knots::KnotVector;
 use super::parametrize::{check_params, knots_by_averaging};
 use crate::error::{Error, Result};
+use crate::kernel::{basis_derivs_on_span, basis_on_span};
 use crate::linalg::Banded;
 use crate::vector::{Vector, check_finite, check_scalars};
 

@@ -5,11 +5,11 @@
 
 use alloc::vec::Vec;
 
-use super::basis::basis_on_span;
 use super::curve::BSplineCurve;
 use super::fit::interpolate;
 use super::knots::KnotVector;
 use crate::error::{Error, Result};
+use crate::kernel::basis_on_span;
 use crate::linalg::solve_cyclic_band;
 use crate::vector::{Vector, check_finite, check_scalars};
 

@@ -73,7 +73,7 @@ impl<V: Vector> BSplineCurve<V> {
         points.extend_from_slice(&d[..first]);
         let mut alphas = Vec::with_capacity(n);
         for i in first..=j {
-            let a = (knot - t[i]) / (t[i + n] - t[i]);
+            let a = crate::kernel::boehm_ratio(t, n, i, knot);
             alphas.push(a);
             points.push(V::lerp(d[i - 1], d[i], a));
         }
@@ -191,46 +191,7 @@ impl<V: Vector> BSplineCurve<V> {
             }
         }
         let kv = KnotVector::new(merged, p)?;
-        let pw = self.points();
-        let nn = pw.len() - 1; // Piegl's n
-        let mm = nn + p + 1; // last knot index
-        let r = new.len() - 1;
-        let x = new;
-        let ka = self.knots().span_clamped(x[0]);
-        let kb = self.knots().span_clamped(x[r]) + 1;
-        let mut q = alloc::vec![V::zero(); pw.len() + new.len()];
-        let mut ub = alloc::vec![0.0; u.len() + new.len()];
-        q[..=(ka - p)].copy_from_slice(&pw[..=(ka - p)]);
-        for j in kb - 1..=nn {
-            q[j + r + 1] = pw[j];
-        }
-        ub[..=ka].copy_from_slice(&u[..=ka]);
-        for j in kb + p..=mm {
-            ub[j + r + 1] = u[j];
-        }
-        let mut i = kb + p - 1;
-        let mut k = kb + p + r;
-        for j in (0..=r).rev() {
-            while x[j] <= u[i] && i > ka {
-                q[k - p - 1] = pw[i - p - 1];
-                ub[k] = u[i];
-                k -= 1;
-                i -= 1;
-            }
-            q[k - p - 1] = q[k - p];
-            for l in 1..=p {
-                let ind = k - p + l;
-                let alfa = ub[k + l] - x[j];
-                if alfa == 0.0 {
-                    q[ind - 1] = q[ind];
-                } else {
-                    let alfa = alfa / (ub[k + l] - u[i + l - p]);
-                    q[ind - 1] = q[ind - 1] * alfa + q[ind] * (1.0 - alfa);
-                }
-            }
-            ub[k] = x[j];
-            k -= 1;
-        }
+        let q = crate::kernel::refine_points(u, p, self.points(), new);
         check_result("refined control points", &q)?;
         Ok(BSplineCurve::from_parts(kv, q))
     }

@@ -1,0 +1,301 @@
+//! Bézier lanes: de Casteljau's algorithm in place, subdivision, blossoms,
+//! Horner's scheme in Bernstein form and degree elevation (lecture §3.1-3.2,
+//! Thm. 3.4-3.5; chapter §6.3, §6.7-6.9). The slice versions are what the
+//! curves call; the lane versions gather a row or column of a net first.
+
+use alloc::vec::Vec;
+
+use super::lane::{Lane, LaneMut};
+use crate::error::{Error, Result};
+use crate::vector::{Vector, check_scalar, check_scalars};
+
+/// Runs `f` on a mutable copy of `points`, kept on the stack for degrees
+/// below 16 so that evaluation does not allocate.
+#[inline]
+pub(crate) fn with_scratch<V: Vector, R>(points: &[V], f: impl FnOnce(&mut [V]) -> R) -> R {
+    const STACK: usize = 16;
+    if points.len() <= STACK {
+        let mut buf = [V::zero(); STACK];
+        let work = &mut buf[..points.len()];
+        work.copy_from_slice(points);
+        f(work)
+    } else {
+        let mut work = points.to_vec();
+        f(&mut work)
+    }
+}
+
+/// de Casteljau in place at local parameter `x`; returns `F(x)`.
+#[inline]
+pub(crate) fn de_casteljau_in_place<V: Vector>(work: &mut [V], x: f64) -> V {
+    let n = work.len();
+    for level in 1..n {
+        for i in 0..n - level {
+            work[i] = V::lerp(work[i], work[i + 1], x);
+        }
+    }
+    work[0]
+}
+
+/// Splits `points` at local parameter `x` (any real: outside `[0, 1]` the
+/// combinations extrapolate) into the upper edge and the diagonal of the
+/// de Casteljau scheme (lecture Thm. 3.4).
+pub(crate) fn split_points<V: Vector>(points: &[V], x: f64) -> (Vec<V>, Vec<V>) {
+    let n = points.len();
+    let mut right = points.to_vec();
+    let mut left = Vec::with_capacity(n);
+    left.push(right[0]);
+    for level in 1..n {
+        for i in 0..n - level {
+            right[i] = V::lerp(right[i], right[i + 1], x);
+        }
+        left.push(right[0]);
+    }
+    // Each level overwrites all but the last entry, so right[i] = b_i^{n-1-i}:
+    // the diagonal of the scheme, read from the apex to the last control point.
+    (left, right)
+}
+
+/// The cubic Bernstein sum with the basis written out (chapter eq. 6.7):
+/// `p` holds four points, `x` is the local parameter.
+#[inline]
+pub(crate) fn cubic_bernstein<V: Vector>(p: &[V], x: f64) -> V {
+    let y = 1.0 - x;
+    let (x2, y2) = (x * x, y * y);
+    p[0] * (y2 * y) + p[1] * (3.0 * x * y2) + p[2] * (3.0 * x2 * y) + p[3] * (x2 * x)
+}
+
+/// `C(n, i) b_i` for [`bernstein_horner`].
+pub(crate) fn binomial_scaled<V: Vector>(points: &[V]) -> Vec<V> {
+    let n = points.len() - 1;
+    points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| *p * crate::poly::binomial(n, i))
+        .collect()
+}
+
+/// Horner's scheme in Bernstein form (the Volk-Schumaker scheme) on the
+/// binomially scaled points: with `y = 1 − x`, `F = y^n Σ C(n,i) b_i (x/y)^i`
+/// for `x < 1/2` and `F = x^n Σ C(n,i) b_i (y/x)^(n−i)` otherwise, so the
+/// ratio never exceeds 1 in magnitude. O(n).
+#[inline]
+pub(crate) fn bernstein_horner<V: Vector>(scaled: &[V], x: f64) -> V {
+    let n = scaled.len() - 1;
+    let y = 1.0 - x;
+    if x < 0.5 {
+        let r = x / y;
+        let mut acc = scaled[n];
+        for p in scaled[..n].iter().rev() {
+            acc = acc * r + *p;
+        }
+        acc * crate::math::powi(y, n)
+    } else {
+        let r = y / x;
+        let mut acc = scaled[0];
+        for p in &scaled[1..] {
+            acc = acc * r + *p;
+        }
+        acc * crate::math::powi(x, n)
+    }
+}
+
+/// `b*_i = (i b_{i−1} + (n + 1 − i) b_i)/(n + 1)`, i = 0..n+1 (lecture eq. 3.8;
+/// chapter eq. 6.19), written with one division so that exact data stays exact.
+pub(crate) fn elevate_points<V: Vector>(b: &[V]) -> Vec<V> {
+    let n = b.len() - 1;
+    let m = (n + 1) as f64;
+    let mut out = Vec::with_capacity(n + 2);
+    out.push(b[0]);
+    for i in 1..=n {
+        out.push((b[i - 1] * i as f64 + b[i] * (n + 1 - i) as f64) / m);
+    }
+    out.push(b[n]);
+    out
+}
+
+/// Gathers a lane into a contiguous buffer (on the stack up to 16 points)
+/// and runs `f` on it.
+fn gathered<V: Vector, L: Lane<V> + ?Sized, R>(
+    points: &L,
+    f: impl FnOnce(&mut [V]) -> R,
+) -> Result<R> {
+    let n = points.len();
+    if n == 0 {
+        return Err(Error::TooShort {
+            what: "control points",
+            needed: 1,
+            got: 0,
+        });
+    }
+    const STACK: usize = 16;
+    if n <= STACK {
+        let mut buf = [V::zero(); STACK];
+        for (i, b) in buf[..n].iter_mut().enumerate() {
+            *b = points.at(i);
+        }
+        Ok(f(&mut buf[..n]))
+    } else {
+        let mut work: Vec<V> = (0..n).map(|i| points.at(i)).collect();
+        Ok(f(&mut work))
+    }
+}
+
+fn check_len<V: Vector, M: Lane<V> + ?Sized>(
+    what: &'static str,
+    out: &M,
+    expected: usize,
+) -> Result<()> {
+    if out.len() != expected {
+        return Err(Error::LengthMismatch {
+            what,
+            expected,
+            got: out.len(),
+        });
+    }
+    Ok(())
+}
+
+/// `F(x)` at the local parameter `x` by de Casteljau's algorithm (lecture
+/// Algorithm 3.1): `b_i^k = (1 − x) b_i^{k−1} + x b_{i+1}^{k−1}`. O(n²), no
+/// allocation below degree 16. Any real `x` (outside `[0, 1]` it extrapolates).
+///
+/// ```
+/// use casteljau::kernel::{de_casteljau, Strided};
+/// // the cubic of row 1 of a 2 × 4 net
+/// let net = [0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 4.0, 6.0];
+/// let row = Strided::row(&net, 4, 1)?;
+/// assert_eq!(de_casteljau(&row, 0.5)?, 2.625);
+/// assert_eq!(de_casteljau(&net[4..], 0.5)?, 2.625);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::TooShort`] for no points; [`Error::NonFinite`] for a non-finite `x`.
+pub fn de_casteljau<V: Vector, L: Lane<V> + ?Sized>(points: &L, x: f64) -> Result<V> {
+    check_scalar("parameter", x)?;
+    gathered(points, |w| de_casteljau_in_place(w, x))
+}
+
+/// Splits the Bézier lane at the local parameter `x` into the control points
+/// of its two halves (lecture Thm. 3.4: the upper edge and the diagonal of
+/// the scheme), written to `left` and `right` (each as long as `points`).
+///
+/// ```
+/// use casteljau::kernel::subdivide;
+/// let (mut l, mut r) = ([0.0; 3], [0.0; 3]);
+/// subdivide(&[0.0, 2.0, 0.0][..], 0.5, &mut l[..], &mut r[..])?;
+/// assert_eq!((l, r), ([0.0, 1.0, 1.0], [1.0, 1.0, 0.0]));
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::TooShort`]; [`Error::NonFinite`]; [`Error::LengthMismatch`].
+pub fn subdivide<V, L, ML, MR>(points: &L, x: f64, left: &mut ML, right: &mut MR) -> Result<()>
+where
+    V: Vector,
+    L: Lane<V> + ?Sized,
+    ML: LaneMut<V> + ?Sized,
+    MR: LaneMut<V> + ?Sized,
+{
+    check_scalar("parameter", x)?;
+    let n = points.len();
+    check_len("left half", left, n)?;
+    check_len("right half", right, n)?;
+    gathered(points, |w| {
+        left.set(0, w[0]);
+        for level in 1..n {
+            for i in 0..n - level {
+                w[i] = V::lerp(w[i], w[i + 1], x);
+            }
+            left.set(level, w[0]);
+        }
+        for (i, v) in w.iter().enumerate() {
+            right.set(i, *v);
+        }
+    })
+}
+
+/// The blossom `b[x_1, …, x_n]` of a Bézier lane at local arguments: de
+/// Casteljau with argument `x_k` at level `k` (lecture L816-L839; chapter
+/// §6.7). `b[0, …, 0, 1, …, 1]` with `i` ones is `b_i`.
+///
+/// ```
+/// use casteljau::kernel::blossom;
+/// assert_eq!(blossom(&[0.0, 3.0, 6.0][..], &[0.0, 1.0])?, 3.0);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::TooShort`]; [`Error::LengthMismatch`] unless there are `n`
+/// arguments; [`Error::NonFinite`].
+pub fn blossom<V: Vector, L: Lane<V> + ?Sized>(points: &L, args: &[f64]) -> Result<V> {
+    let n = points.len().saturating_sub(1);
+    if args.len() != n {
+        return Err(Error::LengthMismatch {
+            what: "blossom arguments",
+            expected: n,
+            got: args.len(),
+        });
+    }
+    check_scalars("blossom arguments", args)?;
+    gathered(points, |w| {
+        for (level, &x) in args.iter().enumerate() {
+            for i in 0..n - level {
+                w[i] = V::lerp(w[i], w[i + 1], x);
+            }
+        }
+        w[0]
+    })
+}
+
+/// `F(x)` by Horner's scheme in Bernstein form (the Volk-Schumaker scheme on
+/// `C(n, i) b_i`, lecture §2.3): O(n) instead of de Casteljau's O(n²), to
+/// rounding the same for `x ∈ [0, 1]`.
+///
+/// ```
+/// use casteljau::kernel::horner;
+/// assert_eq!(horner(&[0.0, 1.0, 4.0, 6.0][..], 0.5)?, 2.625);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::TooShort`]; [`Error::NonFinite`].
+pub fn horner<V: Vector, L: Lane<V> + ?Sized>(points: &L, x: f64) -> Result<V> {
+    check_scalar("parameter", x)?;
+    gathered(points, |w| {
+        let n = w.len() - 1;
+        for (i, p) in w.iter_mut().enumerate() {
+            *p = *p * crate::poly::binomial(n, i);
+        }
+        bernstein_horner(w, x)
+    })
+}
+
+/// Degree elevation of a Bézier lane (lecture Thm. 3.5, eq. 3.8; chapter
+/// eq. 6.19): `b̂_i = (i b_{i−1} + (n + 1 − i) b_i)/(n + 1)`, into `out`
+/// (one point longer).
+///
+/// ```
+/// use casteljau::kernel::elevate;
+/// let mut out = [0.0; 4];
+/// elevate(&[0.0, 3.0, 0.0][..], &mut out[..])?;
+/// assert_eq!(out, [0.0, 2.0, 2.0, 0.0]);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::TooShort`]; [`Error::LengthMismatch`] unless `out` has `n + 2` points.
+pub fn elevate<V, L, M>(points: &L, out: &mut M) -> Result<()>
+where
+    V: Vector,
+    L: Lane<V> + ?Sized,
+    M: LaneMut<V> + ?Sized,
+{
+    check_len("elevated points", out, points.len() + 1)?;
+    gathered(points, |w| {
+        for (i, p) in elevate_points(w).into_iter().enumerate() {
+            out.set(i, p);
+        }
+    })
+}
