@@ -63,11 +63,11 @@ pub fn flatten<C: ParamCurveBezier + ?Sized>(
             return;
         }
         // The start of a piece is the end of the one before it unless the
-        // curve jumps there (pieces built separately agree to rounding).
+        // curve jumps there by more than the tolerance (pieces built
+        // separately agree only to rounding; a smaller jump is within `tol`
+        // of the vertex already emitted).
         let start = piece.point(0);
-        let jumps = last.is_none_or(|l| {
-            (start - l).norm() > 8.0 * f64::EPSILON * (1.0 + start.max_abs().max(l.max_abs()))
-        });
+        let jumps = last.is_none_or(|l| (start - l).norm() > tol);
         if jumps {
             emit(piece.domain().start(), start);
         }

@@ -267,14 +267,15 @@ impl<V: Projective> NurbsCurve<V> {
                 got: out.len(),
             });
         }
-        check_scalars("parameters", params)?;
         // Homogeneous points in cache-sized chunks on the stack, then projected.
         const CHUNK: usize = 256;
         let mut buf = [V::Homogeneous::zero(); CHUNK];
         let mut cache = crate::curve::bspline::SpanCache::new(self.h.knots());
+        let mut outside = false;
         for (pc, oc) in params.chunks(CHUNK).zip(out.chunks_mut(CHUNK)) {
             let h = &mut buf[..pc.len()];
-            self.h.eval_many_unchecked(pc, h, &mut cache);
+            outside |= self.h.eval_many_unchecked(pc, h, &mut cache);
+            // Divided, not multiplied by a reciprocal: the same bits as `eval`.
             for ((o, q), &u) in oc.iter_mut().zip(h.iter()).zip(pc) {
                 let w = V::weight(*q);
                 if w == 0.0 {
@@ -283,7 +284,12 @@ impl<V: Projective> NurbsCurve<V> {
                 *o = V::head(*q) / w;
             }
         }
-        crate::vector::check_result("NURBS evaluation", out)
+        // Inside the domain the denominator is positive and the points finite.
+        if outside {
+            check_scalars("parameters", params)?;
+            crate::vector::check_result("NURBS evaluation", out)?;
+        }
+        Ok(())
     }
 
     /// [`NurbsCurve::eval_many`] on rayon's thread pool, in chunks of 4096

@@ -173,6 +173,7 @@ impl<V: Vector> BSplineCurve<V> {
             pieces: PieceTable {
                 points: Vec::new(),
                 len: Vec::new(),
+                power: Vec::new(),
             },
         };
         c.build_pieces();
@@ -312,7 +313,9 @@ impl<V: Vector> BSplineCurve<V> {
         self.eval(v)
     }
 
-    /// de Boor on span `j` (which must be non-empty).
+    /// The point on span `j` (which must be non-empty) from its piece: the
+    /// power form for cubics (exact at the span's end), Horner in Bernstein
+    /// form otherwise.
     #[inline]
     pub(crate) fn eval_on_span(&self, j: usize, u: f64) -> V {
         let n = self.degree();
@@ -321,6 +324,16 @@ impl<V: Vector> BSplineCurve<V> {
         }
         let w = n + 1;
         let k = j - n;
+        if n == 3 {
+            let t = self.knots.knots();
+            // The end of a span is its last Bézier point, exactly.
+            if u == t[j + 1] {
+                return self.pieces.points[k * 4 + 3];
+            }
+            let c = &self.pieces.power[k * 4..k * 4 + 4];
+            let d = u - t[j];
+            return power_cubic([c[0], c[1], c[2], c[3]], d);
+        }
         let x = (u - self.knots.knots()[j]) / self.pieces.len[k];
         let p = &self.pieces.points[k * w..(k + 1) * w];
         match n {
@@ -424,10 +437,14 @@ impl<V: Vector> BSplineCurve<V> {
                 got: out.len(),
             });
         }
-        check_scalars("parameters", params)?;
         let mut cache = SpanCache::new(&self.knots);
-        self.eval_many_unchecked(params, out, &mut cache);
-        crate::vector::check_result("batch evaluation", out)
+        if self.eval_many_unchecked(params, out, &mut cache) {
+            // Only a parameter outside the domain (or not finite) can give a
+            // non-finite point: look closer then.
+            check_scalars("parameters", params)?;
+            crate::vector::check_result("batch evaluation", out)?;
+        }
+        Ok(())
     }
 
     /// [`BSplineCurve::eval_many`] on rayon's thread pool, in chunks of 4096
@@ -447,23 +464,7 @@ impl<V: Vector> BSplineCurve<V> {
     /// As [`BSplineCurve::eval_many`].
     #[cfg(feature = "parallel")]
     pub fn eval_many_par(&self, params: &[f64], out: &mut [V]) -> Result<()> {
-        use rayon::prelude::*;
-        if params.len() != out.len() {
-            return Err(Error::LengthMismatch {
-                what: "output points",
-                expected: params.len(),
-                got: out.len(),
-            });
-        }
-        check_scalars("parameters", params)?;
-        params
-            .par_chunks(4096)
-            .zip(out.par_chunks_mut(4096))
-            .for_each(|(p, o)| {
-                let mut cache = SpanCache::new(&self.knots);
-                self.eval_many_unchecked(p, o, &mut cache);
-            });
-        crate::vector::check_result("batch evaluation", out)
+        crate::vector::par_chunked(params, out, |p, o| self.eval_many(p, o))
     }
 
     /// The batch loop of [`BSplineCurve::eval_many`] without the checks,
@@ -473,10 +474,28 @@ impl<V: Vector> BSplineCurve<V> {
         params: &[f64],
         out: &mut [V],
         cache: &mut SpanCache<'_>,
-    ) {
+    ) -> bool {
         let n = self.degree();
+        let d = self.domain();
+        let (d0, d1) = (d.start(), d.end());
+        // One pass finds whether the parameters are sorted and all inside
+        // the domain. Unsorted ones gain nothing from the span cache (its
+        // branches then mispredict): they are evaluated one by one.
+        let (mut sorted, mut outside) = (true, false);
+        let mut prev = f64::NEG_INFINITY;
+        for &u in params {
+            sorted &= prev <= u;
+            outside |= !(u >= d0 && u <= d1);
+            prev = u;
+        }
+        if !sorted {
+            for (o, &u) in out.iter_mut().zip(params) {
+                *o = self.eval(u);
+            }
+            return outside;
+        }
         if n == 3 {
-            // Runs of parameters in one span reuse its piece (kept in registers).
+            // Runs of parameters in one span reuse its power form (kept in registers).
             let t = self.knots.knots();
             let mut i = 0;
             while i < params.len() {
@@ -485,11 +504,10 @@ impl<V: Vector> BSplineCurve<V> {
                 out[i] = self.eval_on_span(j, u);
                 i += 1;
                 let (lo, hi) = (t[j], t[j + 1]);
-                let h = self.pieces.len[j - 3];
-                let p = &self.pieces.points[(j - 3) * 4..(j - 2) * 4];
-                let p = [p[0], p[1], p[2], p[3]];
+                let c = &self.pieces.power[(j - 3) * 4..(j - 2) * 4];
+                let c = [c[0], c[1], c[2], c[3]];
                 while i < params.len() && lo <= params[i] && params[i] < hi {
-                    out[i] = crate::kernel::cubic_bernstein(&p, (params[i] - lo) / h);
+                    out[i] = power_cubic(c, params[i] - lo);
                     i += 1;
                 }
             }
@@ -499,6 +517,7 @@ impl<V: Vector> BSplineCurve<V> {
                 *o = self.eval_on_span(j, u);
             }
         }
+        outside
     }
 
     /// The derivative curve `F' = Σ N_{i+1}^{n−1} d*_i` with
@@ -696,11 +715,15 @@ impl<V: Vector> BSplineCurve<V> {
 
 /// Every span's Bézier points (binomially scaled for degrees other than 1
 /// and 3) and the span length `t_{j+1} − t_j`; empty spans hold zeros and
-/// length 1 (they are never evaluated).
+/// length 1 (they are never evaluated). For cubics also the power form in
+/// the offset from the span's start, `F(t_j + d) = c_0 + d (c_1 + d (c_2 + d c_3))`
+/// with `c_1 = 3Δb_0/h`, `c_2 = 3Δ²b_0/h²`, `c_3 = Δ³b_0/h³`: evaluation by
+/// three multiply-adds per coordinate and no division.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct PieceTable<V: Vector> {
     pub(crate) points: Vec<V>,
     pub(crate) len: Vec<f64>,
+    pub(crate) power: Vec<V>,
 }
 
 impl<V: Vector> BSplineCurve<V> {
@@ -714,6 +737,11 @@ impl<V: Vector> BSplineCurve<V> {
             alloc::vec![V::zero(); spans * (n + 1)]
         };
         self.pieces.len = alloc::vec![1.0; spans];
+        self.pieces.power = if n == 3 {
+            alloc::vec![V::zero(); spans * 4]
+        } else {
+            Vec::new()
+        };
         let mut lattice = Vec::with_capacity((n + 1) * (n + 1));
         for j in n..self.points.len() {
             self.fill_piece(j, &mut lattice);
@@ -739,6 +767,9 @@ impl<V: Vector> BSplineCurve<V> {
             for r in 0..=n {
                 self.pieces.points[k0 * w + r] = V::zero();
             }
+            if n == 3 {
+                self.pieces.power[k0 * 4..(k0 + 1) * 4].fill(V::zero());
+            }
             self.pieces.len[k0] = 1.0;
             return;
         }
@@ -758,7 +789,12 @@ impl<V: Vector> BSplineCurve<V> {
             let b3 = aff(b2, rr, a, tp2, b);
             let out = &mut self.pieces.points[k0 * w..(k0 + 1) * w];
             out.copy_from_slice(&[b0, b1, b2, b3]);
-            self.pieces.len[k0] = b - a;
+            let h = b - a;
+            self.pieces.len[k0] = h;
+            let (d1, d2) = (b1 - b0, b2 - b1 * 2.0 + b0);
+            let d3 = b3 - b2 * 3.0 + b1 * 3.0 - b0;
+            let power = &mut self.pieces.power[k0 * 4..(k0 + 1) * 4];
+            power.copy_from_slice(&[b0, d1 * (3.0 / h), d2 * (3.0 / (h * h)), d3 / (h * h * h)]);
             return;
         }
         // lattice[r][q]: state r (r arguments equal to b), point q of the level.
@@ -805,6 +841,15 @@ impl<V: Vector> BSplineCurve<V> {
         }
         self.pieces.len[k0] = b - a;
     }
+}
+
+/// `c_0 + d (c_1 + d (c_2 + d c_3))`, by Estrin's scheme
+/// `(c_0 + c_1 d) + d² (c_2 + c_3 d)`: the same operations as Horner's
+/// with two steps of latency instead of three.
+#[inline(always)]
+fn power_cubic<V: Vector>(c: [V; 4], d: f64) -> V {
+    let d2 = d * d;
+    (c[1] * d + c[0]) + (c[3] * d + c[2]) * d2
 }
 
 /// Span lookup that remembers the last span (lecture §4.5; span caching for

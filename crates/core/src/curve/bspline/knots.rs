@@ -414,13 +414,26 @@ impl KnotVector {
         let k = &self.knots;
         // The cell of u (NaN and values before the domain give cell 0), then a
         // short forward scan: the largest j in n..m with t_j <= u.
-        let cell = ((u - k[n]) * self.scale).max(0.0);
-        let cell = if cell < self.lookup.len() as f64 {
-            cell as usize
-        } else {
-            self.lookup.len() - 1
-        };
-        let mut j = self.lookup[cell] as usize;
+        // (`as` saturates: NaN and negative values give cell 0.)
+        let cell = (((u - k[n]) * self.scale) as usize).min(self.lookup.len() - 1);
+        let j = self.lookup[cell] as usize;
+        // A cell holds at most one knot in the common case: one step forward
+        // without a branch, then the general scan only where that is not enough.
+        let j = j + usize::from((j + 1 < m) & (k[j + 1] <= u));
+        let settled =
+            ((j == n) | (k[j] <= u)) & ((j + 1 >= m) | (u < k[j + 1])) & (k[j] < k[j + 1]);
+        if settled {
+            return j;
+        }
+        self.span_scan(u, j)
+    }
+
+    /// The general scan of [`KnotVector::span_clamped`] from a first guess.
+    #[cold]
+    fn span_scan(&self, u: f64, mut j: usize) -> usize {
+        let n = self.degree;
+        let m = self.control_count();
+        let k = &self.knots;
         while j > n && k[j] > u {
             // Rounding in the cell index can land one cell late.
             j -= 1;
