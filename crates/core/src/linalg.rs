@@ -426,14 +426,28 @@ pub(crate) fn solve_cyclic_band<V: Vector>(
 pub(crate) struct Banded {
     n: usize,
     kl: usize,
+    ku: usize,
     width: usize,
+    pivoting: bool,
     data: Vec<f64>,
 }
 
 impl Banded {
-    /// An `n × n` zero band matrix, or [`Error::TooLarge`].
+    /// An `n × n` zero band matrix solved with partial pivoting, or [`Error::TooLarge`].
     pub(crate) fn new(n: usize, kl: usize, ku: usize) -> Result<Self> {
-        let width = 2 * kl + ku + 1;
+        Self::with_room(n, kl, ku, true)
+    }
+
+    /// An `n × n` zero band matrix for a totally positive system (a B-spline
+    /// collocation matrix whose parameters satisfy the Schoenberg-Whitney
+    /// condition): Gaussian elimination without pivoting is stable for it
+    /// (de Boor & Pinkus 1977), so the band needs no room for fill-in.
+    pub(crate) fn totally_positive(n: usize, kl: usize, ku: usize) -> Result<Self> {
+        Self::with_room(n, kl, ku, false)
+    }
+
+    fn with_room(n: usize, kl: usize, ku: usize, pivoting: bool) -> Result<Self> {
+        let width = kl + ku + 1 + if pivoting { kl } else { 0 };
         let len = n.checked_mul(width).ok_or(Error::TooLarge {
             what: "band matrix",
             requested: usize::MAX,
@@ -441,7 +455,9 @@ impl Banded {
         Ok(Banded {
             n,
             kl,
+            ku,
             width,
+            pivoting,
             data: crate::vector::try_vec("band matrix", len, 0.0)?,
         })
     }
@@ -453,7 +469,7 @@ impl Banded {
 
     /// Adds `v` to entry `(i, j)`, which must lie in the band.
     pub(crate) fn add(&mut self, i: usize, j: usize, v: f64) {
-        debug_assert!(j + self.kl >= i && j + self.kl - i < self.width - self.kl);
+        debug_assert!(j + self.kl >= i && j <= i + self.ku);
         let k = self.idx(i, j);
         self.data[k] += v;
     }
@@ -465,7 +481,10 @@ impl Banded {
     pub(crate) fn solve<V: Vector>(mut self, b: &mut [V]) -> Result<()> {
         let n = self.n;
         let kl = self.kl;
-        let reach = self.width - kl - 1; // ku + kl: columns right of the diagonal kept per row
+        let pivoting = self.pivoting;
+        // Columns right of the diagonal kept per row: ku + kl with the
+        // fill-in of pivoting, ku without.
+        let reach = self.width - kl - 1;
         let scale = self.data.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let tiny = scale * f64::EPSILON * (n.max(1) as f64);
         if scale == 0.0 && n > 0 {
@@ -476,11 +495,13 @@ impl Banded {
             let last_col = (k + reach).min(n - 1);
             let mut p = k;
             let mut best = self.data[self.idx(k, k)].abs();
-            for r in k + 1..=last_row {
-                let v = self.data[self.idx(r, k)].abs();
-                if v > best {
-                    best = v;
-                    p = r;
+            if pivoting {
+                for r in k + 1..=last_row {
+                    let v = self.data[self.idx(r, k)].abs();
+                    if v > best {
+                        best = v;
+                        p = r;
+                    }
                 }
             }
             if best <= tiny {

@@ -161,6 +161,11 @@ impl<V: Vector> BSplineCurve<V> {
                 what: "de Boor points too large: their Bézier pieces overflow",
             });
         }
+        if !c.pieces.inv_len.iter().all(|v| v.is_finite()) {
+            return Err(Error::NumericOverflow {
+                what: "knot spans too short for f64 (subnormal lengths)",
+            });
+        }
         Ok(c)
     }
 
@@ -172,8 +177,7 @@ impl<V: Vector> BSplineCurve<V> {
             points,
             pieces: PieceTable {
                 points: Vec::new(),
-                len: Vec::new(),
-                power: Vec::new(),
+                inv_len: Vec::new(),
             },
         };
         c.build_pieces();
@@ -313,9 +317,9 @@ impl<V: Vector> BSplineCurve<V> {
         self.eval(v)
     }
 
-    /// The point on span `j` (which must be non-empty) from its piece: the
-    /// power form for cubics (exact at the span's end), Horner in Bernstein
-    /// form otherwise.
+    /// The point on span `j` (which must be non-empty) from its piece in
+    /// Bernstein form: the Bernstein sum for cubics, Horner's scheme
+    /// otherwise; exact at the span's ends.
     #[inline]
     pub(crate) fn eval_on_span(&self, j: usize, u: f64) -> V {
         let n = self.degree();
@@ -324,17 +328,7 @@ impl<V: Vector> BSplineCurve<V> {
         }
         let w = n + 1;
         let k = j - n;
-        if n == 3 {
-            let t = self.knots.knots();
-            // The end of a span is its last Bézier point, exactly.
-            if u == t[j + 1] {
-                return self.pieces.points[k * 4 + 3];
-            }
-            let c = &self.pieces.power[k * 4..k * 4 + 4];
-            let d = u - t[j];
-            return power_cubic([c[0], c[1], c[2], c[3]], d);
-        }
-        let x = (u - self.knots.knots()[j]) / self.pieces.len[k];
+        let x = (u - self.knots.knots()[j]) * self.pieces.inv_len[k];
         let p = &self.pieces.points[k * w..(k + 1) * w];
         match n {
             1 => V::lerp(p[0], p[1], x),
@@ -495,7 +489,8 @@ impl<V: Vector> BSplineCurve<V> {
             return outside;
         }
         if n == 3 {
-            // Runs of parameters in one span reuse its power form (kept in registers).
+            // Runs of parameters in one span reuse its piece in power form,
+            // derived once per run and kept in registers.
             let t = self.knots.knots();
             let mut i = 0;
             while i < params.len() {
@@ -504,10 +499,11 @@ impl<V: Vector> BSplineCurve<V> {
                 out[i] = self.eval_on_span(j, u);
                 i += 1;
                 let (lo, hi) = (t[j], t[j + 1]);
-                let c = &self.pieces.power[(j - 3) * 4..(j - 2) * 4];
-                let c = [c[0], c[1], c[2], c[3]];
+                let b = &self.pieces.points[(j - 3) * 4..(j - 2) * 4];
+                let c = power_of_cubic([b[0], b[1], b[2], b[3]]);
+                let inv = self.pieces.inv_len[j - 3];
                 while i < params.len() && lo <= params[i] && params[i] < hi {
-                    out[i] = power_cubic(c, params[i] - lo);
+                    out[i] = power_cubic(c, (params[i] - lo) * inv);
                     i += 1;
                 }
             }
@@ -714,16 +710,13 @@ impl<V: Vector> BSplineCurve<V> {
 }
 
 /// Every span's Bézier points (binomially scaled for degrees other than 1
-/// and 3) and the span length `t_{j+1} − t_j`; empty spans hold zeros and
-/// length 1 (they are never evaluated). For cubics also the power form in
-/// the offset from the span's start, `F(t_j + d) = c_0 + d (c_1 + d (c_2 + d c_3))`
-/// with `c_1 = 3Δb_0/h`, `c_2 = 3Δ²b_0/h²`, `c_3 = Δ³b_0/h³`: evaluation by
-/// three multiply-adds per coordinate and no division.
+/// and 3) and the reciprocal `1/(t_{j+1} − t_j)` of the span's length, so
+/// that evaluation needs no division; empty spans hold zeros and 1 (they
+/// are never evaluated).
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct PieceTable<V: Vector> {
     pub(crate) points: Vec<V>,
-    pub(crate) len: Vec<f64>,
-    pub(crate) power: Vec<V>,
+    pub(crate) inv_len: Vec<f64>,
 }
 
 impl<V: Vector> BSplineCurve<V> {
@@ -736,12 +729,7 @@ impl<V: Vector> BSplineCurve<V> {
         } else {
             alloc::vec![V::zero(); spans * (n + 1)]
         };
-        self.pieces.len = alloc::vec![1.0; spans];
-        self.pieces.power = if n == 3 {
-            alloc::vec![V::zero(); spans * 4]
-        } else {
-            Vec::new()
-        };
+        self.pieces.inv_len = alloc::vec![1.0; spans];
         let mut lattice = Vec::with_capacity((n + 1) * (n + 1));
         for j in n..self.points.len() {
             self.fill_piece(j, &mut lattice);
@@ -767,10 +755,7 @@ impl<V: Vector> BSplineCurve<V> {
             for r in 0..=n {
                 self.pieces.points[k0 * w + r] = V::zero();
             }
-            if n == 3 {
-                self.pieces.power[k0 * 4..(k0 + 1) * 4].fill(V::zero());
-            }
-            self.pieces.len[k0] = 1.0;
+            self.pieces.inv_len[k0] = 1.0;
             return;
         }
         if n == 3 {
@@ -779,8 +764,17 @@ impl<V: Vector> BSplineCurve<V> {
             // d_{j−3} d_{j−2}; R = f(b,b,t_{j+2}) on d_{j−1} d_j; then b0, b3.
             let d = &self.points[k0..=j];
             let (tm2, tm1, tp2, tp3) = (t[j - 2], t[j - 1], t[j + 2], t[j + 3]);
-            let aff =
-                |p: V, q: V, lo: f64, hi: f64, u: f64| (p * (hi - u) + q * (u - lo)) / (hi - lo);
+            // One division per step; at an end of the step's interval (a
+            // multiple knot) the point itself, exactly.
+            let aff = |p: V, q: V, lo: f64, hi: f64, u: f64| {
+                if u == lo {
+                    p
+                } else if u == hi {
+                    q
+                } else {
+                    (p * (hi - u) + q * (u - lo)) * (1.0 / (hi - lo))
+                }
+            };
             let b1 = aff(d[1], d[2], tm1, tp2, a);
             let b2 = aff(d[1], d[2], tm1, tp2, b);
             let pp = aff(d[0], d[1], tm2, b, a);
@@ -789,12 +783,7 @@ impl<V: Vector> BSplineCurve<V> {
             let b3 = aff(b2, rr, a, tp2, b);
             let out = &mut self.pieces.points[k0 * w..(k0 + 1) * w];
             out.copy_from_slice(&[b0, b1, b2, b3]);
-            let h = b - a;
-            self.pieces.len[k0] = h;
-            let (d1, d2) = (b1 - b0, b2 - b1 * 2.0 + b0);
-            let d3 = b3 - b2 * 3.0 + b1 * 3.0 - b0;
-            let power = &mut self.pieces.power[k0 * 4..(k0 + 1) * 4];
-            power.copy_from_slice(&[b0, d1 * (3.0 / h), d2 * (3.0 / (h * h)), d3 / (h * h * h)]);
+            self.pieces.inv_len[k0] = 1.0 / (b - a);
             return;
         }
         // lattice[r][q]: state r (r arguments equal to b), point q of the level.
@@ -839,17 +828,27 @@ impl<V: Vector> BSplineCurve<V> {
             }
             self.pieces.points[k0 * w + r] = p;
         }
-        self.pieces.len[k0] = b - a;
+        self.pieces.inv_len[k0] = 1.0 / (b - a);
     }
 }
 
-/// `c_0 + d (c_1 + d (c_2 + d c_3))`, by Estrin's scheme
-/// `(c_0 + c_1 d) + d² (c_2 + c_3 d)`: the same operations as Horner's
+/// The power form `b_0 + x (3Δb_0 + x (3Δ²b_0 + x Δ³b_0))` of a cubic in
+/// Bernstein form over `[0, 1]` (lecture §2.3: the basis change).
+#[inline(always)]
+fn power_of_cubic<V: Vector>(b: [V; 4]) -> [V; 4] {
+    let d1 = b[1] - b[0];
+    let d2 = b[2] - b[1] * 2.0 + b[0];
+    let d3 = b[3] - b[2] * 3.0 + b[1] * 3.0 - b[0];
+    [b[0], d1 * 3.0, d2 * 3.0, d3]
+}
+
+/// `c_0 + x (c_1 + x (c_2 + x c_3))`, by Estrin's scheme
+/// `(c_0 + c_1 x) + x² (c_2 + c_3 x)`: the operations of Horner's scheme
 /// with two steps of latency instead of three.
 #[inline(always)]
-fn power_cubic<V: Vector>(c: [V; 4], d: f64) -> V {
-    let d2 = d * d;
-    (c[1] * d + c[0]) + (c[3] * d + c[2]) * d2
+fn power_cubic<V: Vector>(c: [V; 4], x: f64) -> V {
+    let x2 = x * x;
+    (c[1] * x + c[0]) + (c[3] * x + c[2]) * x2
 }
 
 /// Span lookup that remembers the last span (lecture §4.5; span caching for

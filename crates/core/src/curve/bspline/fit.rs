@@ -80,7 +80,8 @@ pub fn interpolate<V: Vector>(
             got: params.len(),
         });
     }
-    let mut a = Banded::new(m, n, n)?;
+    // The collocation matrix is totally positive where Schoenberg-Whitney holds.
+    let mut a = Banded::totally_positive(m, n, n)?;
     let mut row = alloc::vec![0.0; n + 1];
     for (k, &x) in params.iter().enumerate() {
         // The Schoenberg-Whitney condition, checked on the row itself: N_k(x_k) ≠ 0.

@@ -161,10 +161,12 @@ impl KnotVector {
         let (a, b) = (knots[n], knots[m]);
         let cells = (4 * (m - n)).clamp(1, u32::MAX as usize / 2);
         let scale = cells as f64 / (b - a);
+        let width = (b - a) / cells as f64;
         let mut lookup = Vec::with_capacity(cells);
         let mut j = n;
         for c in 0..cells {
-            let x = a + c as f64 / scale;
+            // (A cell's start one rounding off is fixed by the lookup's settle step.)
+            let x = a + c as f64 * width;
             while j + 1 < m && knots[j + 1] <= x {
                 j += 1;
             }
