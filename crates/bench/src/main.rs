@@ -9,6 +9,7 @@
 //! (or taken from `CASTELJAU_BENCH_PYTHON`).
 
 mod peer;
+mod rust_peers;
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -35,7 +36,7 @@ impl Rng {
 }
 
 /// The best wall time of `repeats` runs of `f`, in seconds.
-fn best_of(repeats: usize, mut f: impl FnMut()) -> f64 {
+pub(crate) fn best_of(repeats: usize, mut f: impl FnMut()) -> f64 {
     (0..repeats)
         .map(|_| {
             let t = Instant::now();
@@ -362,7 +363,34 @@ fn main() {
     let selected: Vec<_> = jobs.iter().filter(|(n, _)| n.contains(&filter)).collect();
     let single = "bspline_eval_single_cubic_3d_60".contains(&filter);
     let rational = "nurbs_eval_many_cubic_3d_60".contains(&filter);
+    // The Rust peers need no Python.
+    let mut lines = Vec::new();
+    if "kurbo_cubic_eval".contains(&filter) || filter.contains("kurbo_cubic_eval") {
+        lines.extend(rust_peers::cubic_eval(&cubic2, &many));
+    }
+    if "kurbo_cubic_flatten".contains(&filter) || filter.contains("kurbo_cubic_flatten") {
+        lines.push(rust_peers::cubic_flatten(&cubic2));
+    }
+    if "curvo_point_at".contains(&filter) || filter.contains("curvo") {
+        lines.extend(rust_peers::spline_eval(&spline60, &many[..200_000]));
+    }
+    let mut failed = false;
+    for l in &lines {
+        println!(
+            "{} ours={:.4e}/s peer={:.4e}/s ratio={:.2}{}{}",
+            l.name,
+            l.ours,
+            l.peer,
+            l.ours / l.peer,
+            l.note,
+            if l.agree { "" } else { " (RESULTS DIFFER)" }
+        );
+        failed |= !l.agree;
+    }
     if selected.is_empty() && !single && !rational {
+        if !lines.is_empty() {
+            std::process::exit(i32::from(failed));
+        }
         eprintln!("no measure matches {filter:?}");
         std::process::exit(2);
     }
@@ -374,7 +402,6 @@ fn main() {
         }
     };
     let mut peers = std::collections::BTreeSet::new();
-    let mut failed = false;
     for (name, job) in selected {
         match job(&python) {
             Ok(m) => {
@@ -420,6 +447,9 @@ fn main() {
             "bspline_eval_single_cubic_3d_60 ours={rate:.4e}/s ({:.1} ns per random parameter)",
             1e9 / rate
         );
+    }
+    if !lines.is_empty() {
+        peers.insert("kurbo 0.13.1, curvo 0.3.3 (Rust, same process)".to_owned());
     }
     for p in peers {
         println!("peer: {p}");

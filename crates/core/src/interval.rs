@@ -61,9 +61,13 @@ impl Interval {
         self.end - self.start
     }
 
-    /// The local parameter `(u − s)/(t − s)` of a global `u`.
+    /// The local parameter `(u − s)/(t − s)` of a global `u` (on `[0, 1]`
+    /// `u` itself, without the division).
     #[inline]
     pub fn local(&self, u: f64) -> f64 {
+        if self.start == 0.0 && self.end == 1.0 {
+            return u;
+        }
         (u - self.start) / (self.end - self.start)
     }
 

@@ -70,6 +70,9 @@ impl<V: Vector> BezierCurve<V> {
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     pub fn deriv(&self, u: f64, k: usize) -> V {
+        if k == 0 {
+            return self.eval(u);
+        }
         let x = self.interval.local(u);
         let h = self.interval.len();
         with_scratch(&self.points, |w| {

@@ -96,9 +96,12 @@ impl<V: Vector> DeCasteljauScheme<V> {
 impl<V: Vector> BezierCurve<V> {
     /// `F(u)` by de Casteljau (lecture Algorithm 3.1): convex combinations
     /// only for `u ∈ [s, t]`, hence numerically stable; O(n²), no allocation
-    /// below degree 16. Outside the interval it extrapolates; a non-finite
-    /// `u` gives a non-finite point (use [`BezierCurve::eval_checked`] to
-    /// get an error instead).
+    /// below degree 16, the cubic scheme written out on fixed-size arrays
+    /// (the same operations, so the same bits). Exact where the arithmetic
+    /// is: at `u = 1/2` with dyadic points every step halves exactly.
+    /// Outside the interval it extrapolates; a non-finite `u` gives a
+    /// non-finite point (use [`BezierCurve::eval_checked`] to get an error
+    /// instead).
     ///
     /// ```
     /// use casteljau::BezierCurve;
@@ -111,6 +114,12 @@ impl<V: Vector> BezierCurve<V> {
     #[inline]
     pub fn eval(&self, u: f64) -> V {
         let x = self.interval.local(u);
+        if let [p0, p1, p2, p3] = self.points[..] {
+            let l = V::lerp;
+            let (a, b, c) = (l(p0, p1, x), l(p1, p2, x), l(p2, p3, x));
+            let (d, e) = (l(a, b, x), l(b, c, x));
+            return l(d, e, x);
+        }
         with_scratch(&self.points, |w| de_casteljau_in_place(w, x))
     }
 
@@ -236,26 +245,32 @@ impl<V: Vector> BezierCurve<V> {
                 got: out.len(),
             });
         }
-        check_scalars("parameters", params)?;
-        let (s, h) = (self.interval.start(), self.interval.len());
-        match self.points.len() {
-            1 => out.iter_mut().for_each(|o| *o = self.points[0]),
-            2 => {
-                let [p0, p1] = [self.points[0], self.points[1]];
+        let (s, t) = (self.interval.start(), self.interval.end());
+        // Inside the interval the results are convex combinations of finite
+        // points: only parameters outside it (or not finite) need the checks.
+        let outside = params.iter().any(|&u| !(u >= s && u <= t));
+        if outside {
+            check_scalars("parameters", params)?;
+        }
+        let d = self.interval;
+        match self.points[..] {
+            [p0] => out.iter_mut().for_each(|o| *o = p0),
+            [p0, p1] => {
                 for (o, &u) in out.iter_mut().zip(params) {
-                    *o = V::lerp(p0, p1, (u - s) / h);
+                    *o = V::lerp(p0, p1, d.local(u));
                 }
             }
-            4 => {
+            [p0, p1, p2, p3] => {
+                let p = [p0, p1, p2, p3];
                 for (o, &u) in out.iter_mut().zip(params) {
-                    *o = cubic_bernstein(&self.points, (u - s) / h);
+                    *o = cubic_bernstein(&p, d.local(u));
                 }
             }
             _ => {
                 let scaled = binomial_scaled(&self.points);
                 if scaled.iter().all(|p| p.is_finite_vec()) {
                     for (o, &u) in out.iter_mut().zip(params) {
-                        *o = bernstein_horner(&scaled, (u - s) / h);
+                        *o = bernstein_horner(&scaled, d.local(u));
                     }
                     if crate::vector::check_result("batch evaluation", out).is_ok() {
                         return Ok(());
@@ -269,7 +284,12 @@ impl<V: Vector> BezierCurve<V> {
                 }
             }
         }
-        crate::vector::check_result("batch evaluation", out)
+        // (A sum of a few terms can round past f64::MAX only for points near it.)
+        let big = self.points.iter().any(|p| p.max_abs() > f64::MAX / 8.0);
+        if outside || big {
+            crate::vector::check_result("batch evaluation", out)?;
+        }
+        Ok(())
     }
 
     /// [`BezierCurve::eval_many`] on rayon's thread pool, in chunks of 4096
