@@ -167,6 +167,31 @@ fn coincident_curves_are_overlaps_not_clouds() {
     assert_eq!(x.overlaps[0].t, (1.0, 3.0));
 }
 
+/// The crossings of polylines within 1e-5 of two curves (segments whose
+/// directions make a sine of at most `parallel` are skipped).
+fn polyline_crossings(
+    a: &dyn Curve<Point = DVec2>,
+    b: &dyn Curve<Point = DVec2>,
+    parallel: f64,
+) -> usize {
+    let (pa, pb) = (a.flatten(1e-5).unwrap(), b.flatten(1e-5).unwrap());
+    let mut crossings = 0;
+    for u in pa.windows(2) {
+        for v in pb.windows(2) {
+            let (d1, d2) = (u[1] - u[0], v[1] - v[0]);
+            let den = d1.perp_dot(d2);
+            if den.abs() > parallel * d1.length() * d2.length() && den != 0.0 {
+                let r = v[0] - u[0];
+                let (s, t) = (r.perp_dot(d2) / den, r.perp_dot(d1) / den);
+                if (0.0..1.0).contains(&s) && (0.0..1.0).contains(&t) {
+                    crossings += 1;
+                }
+            }
+        }
+    }
+    crossings
+}
+
 #[test]
 fn every_curve_type_intersects_every_other() {
     let bez = BezierCurve::new(vec![
@@ -236,23 +261,7 @@ fn every_curve_type_intersects_every_other() {
                 );
             }
             // every crossing of fine polylines is a hit
-            let pa = a.flatten(1e-5).unwrap();
-            let pb = b.flatten(1e-5).unwrap();
-            let mut crossings = 0;
-            for u in pa.windows(2) {
-                for v in pb.windows(2) {
-                    let (d1, d2) = (u[1] - u[0], v[1] - v[0]);
-                    let den = d1.perp_dot(d2);
-                    if den != 0.0 {
-                        let r = v[0] - u[0];
-                        let (s, t) = (r.perp_dot(d2) / den, r.perp_dot(d1) / den);
-                        if (0.0..1.0).contains(&s) && (0.0..1.0).contains(&t) {
-                            crossings += 1;
-                        }
-                    }
-                }
-            }
-            assert_eq!(crossings, x.hits.len(), "{i} × {j}");
+            assert_eq!(polyline_crossings(*a, *b, 0.0), x.hits.len(), "{i} × {j}");
         }
     }
 }
@@ -409,23 +418,8 @@ proptest! {
             prop_assert!((a.eval(h.s) - b.eval(h.t)).length() < 1e-9);
             prop_assert!((0.0..=1.0).contains(&h.s) && (0.0..=1.0).contains(&h.t));
         }
-        // the hits are no fewer than the transversal crossings of fine polylines
-        let la = a.flatten(1e-5).unwrap();
-        let lb = b.flatten(1e-5).unwrap();
-        let mut crossings = 0;
-        for u in la.windows(2) {
-            for v in lb.windows(2) {
-                let (d1, d2) = (u[1] - u[0], v[1] - v[0]);
-                let den = d1.perp_dot(d2);
-                if den.abs() > 1e-6 * d1.length() * d2.length() {
-                    let r = v[0] - u[0];
-                    let (s, t) = (r.perp_dot(d2) / den, r.perp_dot(d1) / den);
-                    if (0.0..1.0).contains(&s) && (0.0..1.0).contains(&t) {
-                        crossings += 1;
-                    }
-                }
-            }
-        }
+        // as many hits as transversal crossings of fine polylines
+        let crossings = polyline_crossings(&a, &b, 1e-6);
         // near-tangent or very close hits are where polylines may disagree
         let steep = x.hits.iter().all(|h| {
             let (da, db) = (a.deriv(h.s, 1), b.deriv(h.t, 1));

@@ -171,6 +171,29 @@ impl_glam_vector!(DVec4, 4);
 ///
 /// # Errors
 /// [`Error::NonFinite`] naming `what` and the first offending index.
+/// The homogeneous point `(w p, w)` that replaces control point `i` (of
+/// `len`) of a rational curve: the index in range, `p` and `w` finite, and
+/// the product not overflowing.
+pub(crate) fn lift_control<V: Projective>(
+    i: usize,
+    len: usize,
+    p: V,
+    w: f64,
+) -> Result<V::Homogeneous> {
+    if i >= len {
+        return Err(Error::IndexOutOfRange {
+            what: "control point",
+            index: i,
+            len,
+        });
+    }
+    check_finite("control point", core::slice::from_ref(&p))?;
+    check_scalar("weight", w)?;
+    let h = p.lift(w);
+    check_result("homogeneous point", core::slice::from_ref(&h))?;
+    Ok(h)
+}
+
 /// A point with every coordinate NaN: the value of infallible evaluators
 /// where the result does not exist.
 pub(crate) fn nan<V: Vector>() -> V {

@@ -142,14 +142,8 @@ impl<V: Projective> NurbsCurve<V> {
     /// [`Error::NumericOverflow`] for a point whose homogeneous form or
     /// Bézier pieces overflow; the curve is unchanged on error.
     pub fn set_point(&mut self, i: usize, p: V) -> Result<()> {
-        let w = *self.weights.get(i).ok_or(Error::IndexOutOfRange {
-            what: "control point",
-            index: i,
-            len: self.points.len(),
-        })?;
-        check_finite("control point", core::slice::from_ref(&p))?;
-        let h = p.lift(w);
-        crate::vector::check_result("homogeneous point", core::slice::from_ref(&h))?;
+        let w = self.weights.get(i).copied().unwrap_or(1.0);
+        let h = crate::vector::lift_control(i, self.points.len(), p, w)?;
         self.h.set_point(i, h)?;
         self.points[i] = p;
         Ok(())
@@ -177,17 +171,11 @@ impl<V: Projective> NurbsCurve<V> {
     /// [`Error::VanishingDenominator`] if the denominator would vanish in the
     /// domain; the curve is unchanged on error.
     pub fn set_weight(&mut self, i: usize, w: f64) -> Result<()> {
-        let p = *self.points.get(i).ok_or(Error::IndexOutOfRange {
-            what: "weight",
-            index: i,
-            len: self.points.len(),
-        })?;
-        check_scalar("weight", w)?;
+        let p = self.points.get(i).copied().unwrap_or_default();
+        let h = crate::vector::lift_control(i, self.points.len(), p, w)?;
         let old = self.weights[i];
         self.weights[i] = w;
-        let h = p.lift(w);
-        let checked = crate::vector::check_result("homogeneous point", core::slice::from_ref(&h))
-            .and_then(|()| check_denominator(&self.h, &self.weights));
+        let checked = check_denominator(&self.h, &self.weights);
         if let Err(e) = checked {
             self.weights[i] = old;
             return Err(e);
@@ -652,17 +640,10 @@ impl<V: Projective> crate::curve::ParamCurveSplit for NurbsCurve<V> {
     }
     /// Knots reflected in the domain, points and weights in reverse order.
     fn reverse(&self) -> Result<Self> {
-        let d = self.domain();
-        let knots: Vec<f64> = self
-            .knots()
-            .knots()
-            .iter()
-            .rev()
-            .map(|&t| d.reflect(t))
-            .collect();
+        let knots = self.h.reverse()?.knots().clone();
         let points: Vec<V> = self.points.iter().rev().copied().collect();
         let weights: Vec<f64> = self.weights.iter().rev().copied().collect();
-        NurbsCurve::new(KnotVector::new(knots, self.degree())?, points, weights)
+        NurbsCurve::new(knots, points, weights)
     }
     fn with_domain(&self, to: Interval) -> Result<Self> {
         let knots = self.h.with_domain(to)?.knots().clone();

@@ -349,14 +349,8 @@ impl<V: Projective> RationalBezierCurve<V> {
     /// [`Error::NumericOverflow`] where `w_i b_i` overflows; the curve is
     /// unchanged on error.
     pub fn set_point(&mut self, i: usize, p: V) -> Result<()> {
-        let w = *self.weights.get(i).ok_or(Error::IndexOutOfRange {
-            what: "control point",
-            index: i,
-            len: self.points.len(),
-        })?;
-        check_finite("control point", core::slice::from_ref(&p))?;
-        let h = p.lift(w);
-        crate::vector::check_result("homogeneous point", core::slice::from_ref(&h))?;
+        let w = self.weights.get(i).copied().unwrap_or(1.0);
+        let h = crate::vector::lift_control(i, self.points.len(), p, w)?;
         self.h.set_point(i, h)?;
         self.points[i] = p;
         Ok(())
@@ -380,14 +374,8 @@ impl<V: Projective> RationalBezierCurve<V> {
     /// [`Error::VanishingDenominator`] if `Σ w_i B_i^n` would vanish on the
     /// interval; the curve is unchanged on error.
     pub fn set_weight(&mut self, i: usize, w: f64) -> Result<()> {
-        let p = *self.points.get(i).ok_or(Error::IndexOutOfRange {
-            what: "weight",
-            index: i,
-            len: self.points.len(),
-        })?;
-        check_scalar("weight", w)?;
-        let h = p.lift(w);
-        crate::vector::check_result("homogeneous point", core::slice::from_ref(&h))?;
+        let p = self.points.get(i).copied().unwrap_or_default();
+        let h = crate::vector::lift_control(i, self.points.len(), p, w)?;
         let old = core::mem::replace(&mut self.weights[i], w);
         if let Err(e) = check_denominator(&self.weights, self.domain()) {
             self.weights[i] = old;

@@ -71,13 +71,7 @@ pub fn interpolate_not_a_knot<V: Vector>(
     x: &[f64],
     k: usize,
 ) -> Result<BSplineCurve<V>> {
-    if points.len() != x.len() {
-        return Err(Error::LengthMismatch {
-            what: "data parameters",
-            expected: points.len(),
-            got: x.len(),
-        });
-    }
+    check_lengths(points, x)?;
     let knots = not_a_knot_knots(x, k)?;
     interpolate(points, x, k, Some(knots))
 }
@@ -154,13 +148,7 @@ pub fn interpolate_periodic<V: Vector>(
     x: &[f64],
     k: usize,
 ) -> Result<BSplineCurve<V>> {
-    if points.len() != x.len() {
-        return Err(Error::LengthMismatch {
-            what: "data parameters",
-            expected: points.len(),
-            got: x.len(),
-        });
-    }
+    check_lengths(points, x)?;
     check_finite("data points", points)?;
     let knots = periodic_knots(x, k)?;
     let n = x.len();
@@ -201,6 +189,18 @@ pub fn interpolate_periodic<V: Vector>(
     solve_cyclic_band(&rows, k.min(m), &mut rhs)?;
     let d: Vec<V> = (0..m + k).map(|i| rhs[i % m]).collect();
     BSplineCurve::new(knots, d)
+}
+
+/// One parameter per data point.
+fn check_lengths<V: Vector>(points: &[V], x: &[f64]) -> Result<()> {
+    if points.len() != x.len() {
+        return Err(Error::LengthMismatch {
+            what: "data parameters",
+            expected: points.len(),
+            got: x.len(),
+        });
+    }
+    Ok(())
 }
 
 /// Checks interpolation sites for degree `k`: at least `need`, finite and
