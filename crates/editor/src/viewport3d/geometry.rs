@@ -3,9 +3,9 @@
 //! drawn by the GPU pipeline, or projected by the fallback painter.
 
 use bytemuck::{Pod, Zeroable};
-use casteljau::BSplineCurve;
 use casteljau::curve::frame::{rotation_minimizing_frames, space_frame};
 use casteljau::glam::DVec3;
+use casteljau::{BSplineCurve, Curve, Vector as _};
 
 use crate::scene::{Scene, SceneObject};
 
@@ -151,22 +151,40 @@ pub struct Options {
     pub planar: bool,
 }
 
-/// Samples per curve.
+/// Samples per curve where adaptive flattening cannot meet its tolerance.
 const SAMPLES: usize = 240;
 
+/// The parameters of a polyline within 1/2000 of the curve's size (the core's
+/// adaptive flattening), or equal steps where that tolerance cannot be met.
+fn flat_params<C: Curve + ?Sized>(c: &C) -> Vec<f64> {
+    let b = c.control_box();
+    let size = (0..<C::Point as casteljau::Vector>::DIM)
+        .map(|i| b.max.coord(i) - b.min.coord(i))
+        .fold(0.0f64, f64::max);
+    let mut params = Vec::new();
+    let tol = (size / 2000.0).max(f64::MIN_POSITIVE);
+    if c.flatten_with(tol, &mut |u, _| params.push(u)).is_err() || params.len() < 2 {
+        let d = c.domain();
+        params = (0..=SAMPLES)
+            .map(|k| d.global(k as f64 / SAMPLES as f64))
+            .collect();
+    }
+    params
+}
+
 fn sample3(c: &BSplineCurve<DVec3>) -> Vec<DVec3> {
-    let d = c.domain();
-    (0..=SAMPLES)
-        .map(|k| c.eval(d.global(k as f64 / SAMPLES as f64)))
-        .collect()
+    flat_params(c).into_iter().map(|u| c.eval(u)).collect()
 }
 
 /// A planar curve sampled in the plane z = 0.
 fn sample_flat(o: &SceneObject) -> Vec<DVec3> {
-    let d = crate::canvas::domain(o);
-    (0..=SAMPLES)
-        .map(|k| crate::canvas::eval2(o, d.global(k as f64 / SAMPLES as f64)).extend(0.0))
-        .collect()
+    match o.curve2() {
+        Some(c) => flat_params(c)
+            .into_iter()
+            .map(|u| c.eval(u).extend(0.0))
+            .collect(),
+        None => Vec::new(),
+    }
 }
 
 /// The bounding box of every space curve's control points, if any.
@@ -258,10 +276,7 @@ fn frenet(g: &mut Geometry, c: &BSplineCurve<DVec3>, u: f64) {
 /// rotation-minimizing frames (they exist where the Frenet frame does not).
 fn tube(g: &mut Geometry, c: &BSplineCurve<DVec3>, r: f64) {
     const AROUND: usize = 12;
-    let d = c.domain();
-    let params: Vec<f64> = (0..=SAMPLES / 2)
-        .map(|k| d.global(k as f64 / (SAMPLES / 2) as f64))
-        .collect();
+    let params = flat_params(c);
     let t0 = c.deriv(params[0], 1);
     let seed = if t0.cross(DVec3::Z).length() > 1e-6 * t0.length() {
         DVec3::Z.cross(t0)
@@ -312,7 +327,18 @@ mod tests {
         // 12 control points of the space curve, one frame origin
         assert_eq!(g.dots.len(), 13);
         assert_eq!(g.triangles.len() % 3, 0);
-        assert_eq!(g.triangles.len(), (SAMPLES / 2) * 12 * 2 * 3);
+        // one ring of 12 quads (2 triangles each) between consecutive samples
+        let space = gallery()
+            .objects
+            .iter()
+            .find_map(|o| match o {
+                SceneObject::SpaceCurve { curve, .. } => Some(curve.clone()),
+                _ => None,
+            })
+            .unwrap();
+        let rings = flat_params(&space).len();
+        assert!(rings > 20, "{rings} samples");
+        assert_eq!(g.triangles.len(), (rings - 1) * 12 * 2 * 3);
         assert!(g.segments.iter().all(|s| s.a.iter().all(|x| x.is_finite())));
         let plain = build(
             &gallery(),
@@ -322,7 +348,7 @@ mod tests {
             },
         );
         assert!(plain.triangles.is_empty());
-        assert!(plain.segments.len() > SAMPLES);
+        assert!(plain.segments.len() > rings);
     }
 
     #[test]
