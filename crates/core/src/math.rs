@@ -73,3 +73,15 @@ pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
 pub(crate) fn sin_cos(x: f64) -> (f64, f64) {
     (libm::sin(x), libm::cos(x))
 }
+
+#[cfg(feature = "std")]
+#[inline]
+pub(crate) fn atan2(y: f64, x: f64) -> f64 {
+    y.atan2(x)
+}
+
+#[cfg(all(not(feature = "std"), feature = "libm"))]
+#[inline]
+pub(crate) fn atan2(y: f64, x: f64) -> f64 {
+    libm::atan2(y, x)
+}

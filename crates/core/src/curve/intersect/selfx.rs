@@ -128,7 +128,7 @@ fn directions_in_half_plane(p: &BezierPiece<'_, DVec2>) -> bool {
     let mut angles: Vec<f64> = dirs
         .iter()
         .filter(|d| d.length_squared() > 0.0)
-        .map(|d| d.y.atan2(d.x))
+        .map(|d| crate::math::atan2(d.y, d.x))
         .collect();
     if angles.len() < 2 {
         return true;
