@@ -2,12 +2,13 @@
 //! pieces ([`crate::curve::ParamCurveFlatten`]).
 //!
 //! Polynomial pieces follow lecture §3.2.3 (Algorithm 3.3, L882-L893):
-//! midpoint subdivision until Lemma 3.1's bound
-//! `n(n−1)/8 · max‖Δ²b_i‖ ≤ tol` holds on each sub-piece, so that every
-//! chord is within `tol` of the curve even in the parameter
-//! (`‖F(u) − L(u)‖ ≤ tol`). Each halving divides the bound by at least 4, so
-//! the depth is at most `⌈log_4(bound/tol)⌉`, and one scratch buffer serves
-//! the whole recursion. Rational pieces are split until their projected
+//! Lemma 3.1's bound `n(n−1)/8 · max‖Δ²b_i‖ ≤ tol` on every chord's piece,
+//! so that every chord is within `tol` of the curve even in the parameter
+//! (`‖F(u) − L(u)‖ ≤ tol`). A piece is halved while its halves need fewer
+//! equal steps together than it does alone, and otherwise cut into
+//! `⌈√(bound/tol)⌉` equal steps (a step of `1/N` divides the bound by `N²`),
+//! so the counts are not rounded up to powers of two. The halving depth is
+//! at most `⌈log_4(bound/tol)⌉`, and one scratch buffer serves it all. Rational pieces are split until their projected
 //! control points lie within `tol` of the chord: with positive weights the
 //! piece lies in their convex hull (lecture §5.1.1), so within `tol` of the
 //! chord segment; pieces whose weights are not all positive are split
@@ -151,8 +152,22 @@ fn flatten_rational<V: Vector>(
     Ok(())
 }
 
+/// The number of equal parameter steps after which Lemma 3.1's bound
+/// `bound` falls to `tol`: a step of `1/N` of the piece divides the bound
+/// by `N²`.
+fn steps(bound: f64, tol: f64) -> usize {
+    if bound <= tol {
+        1
+    } else {
+        crate::math::ceil(crate::math::sqrt(bound / tol)) as usize
+    }
+}
+
 /// Level `d` of the slab holds the current piece at `[2·len·d, 2·len·d + len)`
-/// and a spare right half after it. Emits the end point of every flat piece.
+/// and a spare right half after it. A piece is halved while its halves need
+/// fewer equal steps together than it does alone (where the curve bends
+/// unevenly); otherwise it is cut into its number of equal steps, each of
+/// which meets Lemma 3.1's bound (so that counts need not be powers of two).
 #[allow(clippy::too_many_arguments)]
 fn flatten_rec<V: Vector>(
     slab: &mut [V],
@@ -165,9 +180,13 @@ fn flatten_rec<V: Vector>(
     emit: &mut impl FnMut(f64, V),
 ) {
     let base = 2 * len * d;
-    let flat = flatness_bound(&slab[base..base + len]) <= tol;
-    if flat || d == max_depth {
+    let here = steps(flatness_bound(&slab[base..base + len]), tol);
+    if here <= 1 {
         emit(b, slab[base + len - 1]);
+        return;
+    }
+    if d == max_depth {
+        uniform_steps(&slab[base..base + len], here, a, b, emit);
         return;
     }
     // Split in place: the left half goes to level d+1's piece, the right half
@@ -183,10 +202,34 @@ fn flatten_rec<V: Vector>(
         }
         child[level] = spare[0];
     }
+    if steps(flatness_bound(child), tol) + steps(flatness_bound(spare), tol) >= here {
+        uniform_steps(&this[base..base + len], here, a, b, emit);
+        return;
+    }
     let m = 0.5 * (a + b);
     flatten_rec(slab, len, d + 1, max_depth, a, m, tol, emit);
     // The right half, saved in this level's spare slot, becomes level d+1's piece.
     let (this, next) = slab.split_at_mut(base + 2 * len);
     next[..len].copy_from_slice(&this[base + len..base + 2 * len]);
     flatten_rec(slab, len, d + 1, max_depth, m, b, tol, emit);
+}
+
+/// Emits the ends of `count` equal parameter steps of a piece over the local
+/// `[a, b]` (de Casteljau at each; the last point exactly).
+fn uniform_steps<V: Vector>(
+    piece: &[V],
+    count: usize,
+    a: f64,
+    b: f64,
+    emit: &mut impl FnMut(f64, V),
+) {
+    use crate::kernel::{de_casteljau_in_place, with_scratch};
+    for j in 1..count {
+        let x = j as f64 / count as f64;
+        emit(
+            a + x * (b - a),
+            with_scratch(piece, |w| de_casteljau_in_place(w, x)),
+        );
+    }
+    emit(b, piece[piece.len() - 1]);
 }
