@@ -222,6 +222,15 @@ pub(crate) fn par_chunked<V: Vector>(
         .try_for_each(|(p, o)| f(p, o))
 }
 
+/// A tolerance or accuracy must be positive and finite.
+pub(crate) fn check_tolerance(value: f64) -> Result<()> {
+    if value > 0.0 && value.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::InvalidTolerance { value })
+    }
+}
+
 pub(crate) fn check_finite<V: Vector>(what: &'static str, points: &[V]) -> Result<()> {
     match points.iter().position(|p| !p.is_finite_vec()) {
         Some(index) => Err(Error::NonFinite {

@@ -82,9 +82,7 @@ fn adaptive<C: ParamCurveDeriv + ?Sized>(
 pub fn arc_length<C: ParamCurveDeriv + ?Sized>(c: &C, a: f64, b: f64, tol: f64) -> Result<f64> {
     check_scalar("start", a)?;
     check_scalar("end", b)?;
-    if !(tol > 0.0 && tol.is_finite()) {
-        return Err(Error::InvalidTolerance { value: tol });
-    }
+    crate::vector::check_tolerance(tol)?;
     if a == b {
         return Ok(0.0);
     }
@@ -223,8 +221,11 @@ pub fn sample_by_arc_length<C: ParamCurveDeriv + ?Sized>(
     Ok(out)
 }
 
-/// The parameters of the piece ends strictly between `a < b`, in order.
-fn breaks_between<C: ParamCurveBezier + ?Sized>(c: &C, a: f64, b: f64) -> Vec<f64> {
+/// The stretches `(lo, hi, estimate)` of `[a, b]` (`a < b`) between the
+/// ends of the Bézier pieces of `c`, each with its Gauss estimate of the
+/// length, and the accuracy no stretch can beat: the rounding `4ε Σ|L_i|`
+/// of the whole length.
+fn stretches<C: ParamCurveBezier + ?Sized>(c: &C, a: f64, b: f64) -> (Vec<(f64, f64, f64)>, f64) {
     let mut cuts = Vec::new();
     c.for_each_piece(&mut |p| {
         let e = p.domain().end();
@@ -232,19 +233,28 @@ fn breaks_between<C: ParamCurveBezier + ?Sized>(c: &C, a: f64, b: f64) -> Vec<f6
             cuts.push(e);
         }
     });
-    cuts
-}
-
-/// The rounding of the whole length from `a` through the `cuts` (a
-/// Gauss estimate per piece times `4ε`): the accuracy no piece can beat.
-fn rounding_floor<C: ParamCurveDeriv + ?Sized>(c: &C, a: f64, cuts: &[f64]) -> f64 {
+    cuts.push(b);
     let mut lo = a;
-    let mut est = 0.0;
-    for &hi in cuts {
-        est += gauss(c, lo, hi).abs();
+    let mut out = Vec::with_capacity(cuts.len());
+    for hi in cuts {
+        out.push((lo, hi, gauss(c, lo, hi)));
         lo = hi;
     }
-    4.0 * f64::EPSILON * est
+    let floor = 4.0 * f64::EPSILON * out.iter().map(|s| s.2.abs()).sum::<f64>();
+    (out, floor)
+}
+
+/// The length of one stretch to its share of `tol` by parameter length
+/// (`span` the whole parameter length), never below `floor`.
+fn stretch_length<C: ParamCurveDeriv + ?Sized>(
+    c: &C,
+    (lo, hi, estimate): (f64, f64, f64),
+    span: f64,
+    tol: f64,
+    floor: f64,
+) -> Result<f64> {
+    let share = tol * ((hi - lo) / span);
+    adaptive(c, lo, hi, estimate, share.max(floor), floor, 40)
 }
 
 /// [`arc_length`] summed over the Bézier pieces of `c` between `a` and `b`,
@@ -260,26 +270,17 @@ pub(crate) fn piecewise_length<C: ParamCurveBezier + ?Sized>(
 ) -> Result<f64> {
     check_scalar("start", a)?;
     check_scalar("end", b)?;
-    if !(tol > 0.0 && tol.is_finite()) {
-        return Err(Error::InvalidTolerance { value: tol });
-    }
+    crate::vector::check_tolerance(tol)?;
     if a > b {
         return Ok(-piecewise_length(c, b, a, tol)?);
     }
     if a == b {
         return Ok(0.0);
     }
-    let cuts: Vec<f64> = breaks_between(c, a, b)
-        .into_iter()
-        .chain(core::iter::once(b))
-        .collect();
-    let floor = rounding_floor(c, a, &cuts);
-    let mut lo = a;
+    let (parts, floor) = stretches(c, a, b);
     let mut total = 0.0;
-    for &hi in &cuts {
-        let share = tol * ((hi - lo) / (b - a));
-        total += integrate(c, lo, hi, share.max(floor), floor)?;
-        lo = hi;
+    for part in parts {
+        total += stretch_length(c, part, b - a, tol, floor)?;
     }
     Ok(total)
 }
@@ -296,21 +297,14 @@ pub(crate) fn piecewise_param_at_length<C: ParamCurveBezier + ?Sized>(
     tol: f64,
 ) -> Result<f64> {
     check_scalar("length", s)?;
-    if !(tol > 0.0 && tol.is_finite()) {
-        return Err(Error::InvalidTolerance { value: tol });
-    }
+    crate::vector::check_tolerance(tol)?;
     let d = c.domain();
-    let cuts: Vec<f64> = breaks_between(c, d.start(), d.end())
-        .into_iter()
-        .chain(core::iter::once(d.end()))
-        .collect();
-    let floor = rounding_floor(c, d.start(), &cuts);
-    let count = cuts.len();
-    let mut lo = d.start();
+    let (parts, floor) = stretches(c, d.start(), d.end());
+    let count = parts.len();
     let mut before = 0.0;
-    for (i, &hi) in cuts.iter().enumerate() {
-        let share = tol * ((hi - lo) / d.len());
-        let len = integrate(c, lo, hi, share.max(floor), floor)?;
+    for (i, part) in parts.into_iter().enumerate() {
+        let (lo, hi, _) = part;
+        let len = stretch_length(c, part, d.len(), tol, floor)?;
         if s <= before + len || i + 1 == count {
             let local = (s - before).clamp(0.0, len.max(0.0));
             if !(s >= -tol && s <= before + len + tol) {
@@ -322,7 +316,6 @@ pub(crate) fn piecewise_param_at_length<C: ParamCurveBezier + ?Sized>(
             return param_at_length(c, lo, hi, local, tol);
         }
         before += len;
-        lo = hi;
     }
     Err(Error::ParameterOutOfRange {
         what: "arc length",

@@ -168,7 +168,7 @@ impl<V: Vector> BezierSpline<V> {
     /// # Errors
     /// [`Error::IndexOutOfRange`] for a bad join; [`Error::InvalidTolerance`].
     pub fn is_ck(&self, join: usize, k: usize, tol: f64) -> Result<bool> {
-        check_tol(tol)?;
+        crate::vector::check_tolerance(tol)?;
         let (f, g) = self.join(join)?;
         let u = g.domain().start();
         Ok((0..=k).all(|j| close(f.deriv(u, j), g.deriv(u, j), tol)))
@@ -181,7 +181,7 @@ impl<V: Vector> BezierSpline<V> {
     /// # Errors
     /// As [`BezierSpline::is_ck`].
     pub fn continuity(&self, join: usize, tol: f64) -> Result<Option<usize>> {
-        check_tol(tol)?;
+        crate::vector::check_tolerance(tol)?;
         let (f, g) = self.join(join)?;
         let u = g.domain().start();
         let top = f.degree().max(g.degree());
@@ -613,14 +613,6 @@ fn check_breaks(breaks: &[f64]) -> Result<usize> {
         });
     }
     Ok(breaks.len() - 1)
-}
-
-fn check_tol(tol: f64) -> Result<()> {
-    if tol > 0.0 && tol.is_finite() {
-        Ok(())
-    } else {
-        Err(Error::InvalidTolerance { value: tol })
-    }
 }
 
 fn close<V: Vector>(a: V, b: V, tol: f64) -> bool {

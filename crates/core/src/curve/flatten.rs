@@ -8,8 +8,9 @@
 //! equal steps together than it does alone, and otherwise cut into
 //! `⌈√(bound/tol)⌉` equal steps (a step of `1/N` divides the bound by `N²`),
 //! so the counts are not rounded up to powers of two. The halving depth is
-//! at most `⌈log_4(bound/tol)⌉`, and one scratch buffer serves it all. Rational pieces are split until their projected
-//! control points lie within `tol` of the chord: with positive weights the
+//! at most `⌈log_4(bound/tol)⌉`, and one scratch buffer serves it all.
+//! Rational pieces are split until their projected control points lie
+//! within `tol` of the chord: with positive weights the
 //! piece lies in their convex hull (lecture §5.1.1), so within `tol` of the
 //! chord segment; pieces whose weights are not all positive are split
 //! until they are.
@@ -53,9 +54,7 @@ pub fn flatten<C: ParamCurveBezier + ?Sized>(
     tol: f64,
     emit: &mut dyn FnMut(f64, C::Point),
 ) -> Result<()> {
-    if !(tol > 0.0 && tol.is_finite()) {
-        return Err(Error::InvalidTolerance { value: tol });
-    }
+    crate::vector::check_tolerance(tol)?;
     let mut result = Ok(());
     let mut last: Option<C::Point> = None;
     let mut slab = Vec::new();

@@ -320,9 +320,7 @@ pub fn geometric_continuity<V: Vector>(
     right: &[V; 3],
     tol: f64,
 ) -> Result<Option<Continuity>> {
-    if !(tol > 0.0 && tol.is_finite()) {
-        return Err(Error::InvalidTolerance { value: tol });
-    }
+    crate::vector::check_tolerance(tol)?;
     check_finite("left derivatives", left)?;
     check_finite("right derivatives", right)?;
     let close = |a: V, b: V| (a - b).norm() <= tol * 1.0f64.max(a.norm()).max(b.norm());

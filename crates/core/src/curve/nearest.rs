@@ -129,9 +129,7 @@ pub fn nearest<C: ParamCurveBezier + ?Sized>(
     tol: f64,
 ) -> Result<Nearest<C::Point>> {
     check_finite("query point", core::slice::from_ref(&p))?;
-    if !(tol > 0.0 && tol.is_finite()) {
-        return Err(Error::InvalidTolerance { value: tol });
-    }
+    crate::vector::check_tolerance(tol)?;
     let d = c.domain();
     let at = |u: f64| {
         let q = c.eval(u);

@@ -64,6 +64,17 @@ impl<C: ParamCurve> Piecewise<C> {
     /// [`Error::TooShort`] for no segments; [`Error::DoesNotChain`] if a
     /// segment does not start where its predecessor ends.
     pub fn new(segments: Vec<C>) -> Result<Self> {
+        Self::check_chain(&segments)?;
+        Ok(Piecewise { segments })
+    }
+
+    /// Segments known to chain (crate-internal constructions).
+    pub(crate) fn from_chained(segments: Vec<C>) -> Self {
+        debug_assert!(Self::check_chain(&segments).is_ok());
+        Piecewise { segments }
+    }
+
+    fn check_chain(segments: &[C]) -> Result<()> {
         if segments.is_empty() {
             return Err(Error::TooShort {
                 what: "segments",
@@ -71,28 +82,16 @@ impl<C: ParamCurve> Piecewise<C> {
                 got: 0,
             });
         }
-        for (i, w) in segments.windows(2).enumerate() {
-            if w[0].domain().end() != w[1].domain().start() {
-                return Err(Error::DoesNotChain {
-                    what: "segment intervals",
-                    index: i + 1,
-                });
-            }
+        match segments
+            .windows(2)
+            .position(|w| w[0].domain().end() != w[1].domain().start())
+        {
+            Some(i) => Err(Error::DoesNotChain {
+                what: "segment intervals",
+                index: i + 1,
+            }),
+            None => Ok(()),
         }
-        Ok(Piecewise { segments })
-    }
-
-    /// Segments known to chain (crate-internal constructions).
-    pub(crate) fn from_chained(segments: Vec<C>) -> Self {
-        debug_assert!(Piecewise::new_check(&segments));
-        Piecewise { segments }
-    }
-
-    fn new_check(segments: &[C]) -> bool {
-        !segments.is_empty()
-            && segments
-                .windows(2)
-                .all(|w| w[0].domain().end() == w[1].domain().start())
     }
 
     /// The segments.

@@ -27,9 +27,7 @@ impl<V: Projective> RationalBezierSpline<V> {
     /// # Errors
     /// [`Error::IndexOutOfRange`]; [`Error::InvalidTolerance`].
     pub fn is_c1(&self, join: usize, tol: f64) -> Result<bool> {
-        if !(tol > 0.0 && tol.is_finite()) {
-            return Err(Error::InvalidTolerance { value: tol });
-        }
+        crate::vector::check_tolerance(tol)?;
         let (f, g) = self.join(join)?;
         let u = g.domain().start();
         let mut df = [V::zero(); 2];

@@ -96,9 +96,7 @@ impl<V: Vector> BezierCurve<V> {
     /// # Errors
     /// [`Error::InvalidTolerance`].
     pub fn is_equivalent_to(&self, other: &BezierCurve<V>, tol: f64) -> Result<bool> {
-        if !(tol > 0.0 && tol.is_finite()) {
-            return Err(Error::InvalidTolerance { value: tol });
-        }
+        crate::vector::check_tolerance(tol)?;
         let (a, b) = if self.degree() <= other.degree() {
             (self, other)
         } else {

@@ -38,9 +38,7 @@ pub fn bernstein_roots(coeffs: &[f64], tol: f64) -> Result<Vec<f64>> {
         });
     }
     check_scalars("coefficients", coeffs)?;
-    if !(tol > 0.0 && tol.is_finite()) {
-        return Err(Error::InvalidTolerance { value: tol });
-    }
+    crate::vector::check_tolerance(tol)?;
     if coeffs.iter().all(|c| *c == 0.0) {
         return Err(Error::Degenerate {
             what: "the polynomial is identically zero",

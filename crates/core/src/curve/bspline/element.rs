@@ -104,9 +104,28 @@ impl BasisElement {
         if u < t[0] || u > t[k + 1] {
             return;
         }
-        // n[p][j]: N_{j,p}(u) on the knots t_j … t_{j+p+1}, for j ≤ k − p.
+        // Scratch on the stack up to degree 15: the table of lower-degree
+        // functions and the coefficients of the derivative formula.
         let w = k + 1;
-        let mut n = alloc::vec![0.0; w * w];
+        const STACK: usize = 16 * 16 + 17;
+        let len = w * w + w + 1;
+        if len <= STACK {
+            let mut buf = [0.0; STACK];
+            self.derivs_with(u, out, &mut buf[..len]);
+        } else {
+            let mut buf = alloc::vec![0.0; len];
+            self.derivs_with(u, out, &mut buf);
+        }
+    }
+
+    /// [`BasisElement::derivs`] for `u` in the support, with a zeroed scratch
+    /// of `(k + 1)² + k + 2` values.
+    fn derivs_with(&self, u: f64, out: &mut [f64], scratch: &mut [f64]) {
+        let t = &self.knots;
+        let k = self.degree();
+        let w = k + 1;
+        // n[p][j]: N_{j,p}(u) on the knots t_j … t_{j+p+1}, for j ≤ k − p.
+        let (n, a) = scratch.split_at_mut(w * w);
         // Degree 0: the indicator of [t_j, t_{j+1}); at the right end the last
         // non-empty interval is closed.
         let last = (0..=k).rev().find(|&j| t[j] < t[j + 1]).unwrap_or(0);
@@ -138,22 +157,21 @@ impl BasisElement {
         if let Some(o) = out.first_mut() {
             *o = n[k * w];
         }
-        // a_{d, j} for j = 0..=d, from a_{d−1, ·}.
-        let mut a = alloc::vec![1.0];
+        // a_{d, j} for j = 0..=d from a_{d−1, ·}, in place (from the top down,
+        // so that a_{d−1, j−1} is still there when a_{d, j} needs it).
+        a[0] = 1.0;
         let mut factor = 1.0;
         for (d, o) in out.iter_mut().enumerate().skip(1) {
             if d > k {
                 break;
             }
             let p = k - d; // the degree of the functions combined
-            let mut next = alloc::vec![0.0; d + 1];
-            for j in 0..=d {
+            for j in (0..=d).rev() {
                 let up = if j < d { a[j] } else { 0.0 };
                 let down = if j > 0 { a[j - 1] } else { 0.0 };
                 let h = t[j + p + 1] - t[j];
-                next[j] = if h > 0.0 { (up - down) / h } else { 0.0 };
+                a[j] = if h > 0.0 { (up - down) / h } else { 0.0 };
             }
-            a = next;
             factor *= (p + 1) as f64;
             *o = factor * (0..=d).map(|j| a[j] * n[p * w + j]).sum::<f64>();
         }

@@ -199,9 +199,7 @@ const MAX_STEPS: usize = 1_000_000;
 const MAX_DEPTH: usize = 80;
 
 pub(crate) fn check_accuracy(accuracy: f64) -> Result<f64> {
-    if !(accuracy > 0.0 && accuracy.is_finite()) {
-        return Err(Error::InvalidTolerance { value: accuracy });
-    }
+    crate::vector::check_tolerance(accuracy)?;
     Ok(accuracy.max(4.0 * f64::EPSILON))
 }
 
@@ -332,27 +330,15 @@ impl<'r> Clipper<'r> {
                     &p,
                     &q,
                     true,
-                    clip::fat_line(&q, false),
+                    || clip::fat_line(&q, false),
                     ClipAction::Converged,
                 );
-                self.candidates
-                    .push((p.domain().global(0.5), q.domain().global(0.5)));
+                self.candidate(&p, &q);
                 continue;
             }
             // Pieces without a hull are split until their weights are positive.
             if !p.has_hull() || !q.has_hull() {
-                let (l, r) = if !p.has_hull() {
-                    p.split(0.5)
-                } else {
-                    q.split(0.5)
-                };
-                if !p.has_hull() {
-                    stack.push((r, q.clone(), depth + 1, clip_p));
-                    stack.push((l, q, depth + 1, clip_p));
-                } else {
-                    stack.push((p.clone(), r, depth + 1, clip_p));
-                    stack.push((p, l, depth + 1, clip_p));
-                }
+                push_halves(&mut stack, p.has_hull(), p, q, depth, clip_p);
                 continue;
             }
             // Clip the subject (alternating; never one that has converged).
@@ -372,7 +358,7 @@ impl<'r> Clipper<'r> {
                 (z0 <= z1).then_some((z0, z1))
             });
             let Some((x0, x1)) = range else {
-                self.note(&p, &q, clip_p, along, ClipAction::Eliminated);
+                self.note(&p, &q, clip_p, || along, ClipAction::Eliminated);
                 continue;
             };
             if x1 - x0 > 0.8 {
@@ -381,27 +367,20 @@ impl<'r> Clipper<'r> {
                 // the boxes there, and the contact is only defined to that
                 // accuracy, so a small box with parallel tangents is a hit.
                 if wa <= TANGENT_BOX && wb <= TANGENT_BOX && parallel(&p, &q) {
-                    self.note(&p, &q, clip_p, along, ClipAction::Converged);
-                    self.candidates
-                        .push((p.domain().global(0.5), q.domain().global(0.5)));
+                    self.note(&p, &q, clip_p, || along, ClipAction::Converged);
+                    self.candidate(&p, &q);
                     continue;
                 }
-                self.note(&p, &q, clip_p, along, ClipAction::Split);
+                self.note(&p, &q, clip_p, || along, ClipAction::Split);
                 // Split the larger piece (a piece that stands still never).
-                if !done_a && (done_b || da >= db) {
-                    let (l, r) = p.split(0.5);
-                    stack.push((r, q.clone(), depth + 1, !clip_p));
-                    stack.push((l, q, depth + 1, !clip_p));
-                } else {
-                    let (l, r) = q.split(0.5);
-                    stack.push((p.clone(), r, depth + 1, !clip_p));
-                    stack.push((p, l, depth + 1, !clip_p));
-                }
+                let split_p = !done_a && (done_b || da >= db);
+                push_halves(&mut stack, !split_p, p, q, depth, !clip_p);
                 continue;
             }
-            self.note(&p, &q, clip_p, along, ClipAction::Clipped(x0, x1));
-            let (w_sub, l_sub, t_sub) = if clip_p { (wa, la, ta) } else { (wb, lb, tb) };
-            let sub = restrict(subject, x0, x1, 0.25 * t_sub * l_sub / (w_sub * l_sub));
+            self.note(&p, &q, clip_p, || along, ClipAction::Clipped(x0, x1));
+            // Never narrower than a quarter of the accuracy (in the local parameter).
+            let (w_sub, t_sub) = if clip_p { (wa, ta) } else { (wb, tb) };
+            let sub = restrict(subject, x0, x1, 0.25 * t_sub / w_sub);
             if clip_p {
                 stack.push((sub, q, depth, false));
             } else {
@@ -411,12 +390,19 @@ impl<'r> Clipper<'r> {
         Ok(())
     }
 
+    /// A hit candidate at the middles of the two ranges.
+    fn candidate(&mut self, p: &BezierPiece<'_, DVec2>, q: &BezierPiece<'_, DVec2>) {
+        self.candidates
+            .push((p.domain().global(0.5), q.domain().global(0.5)));
+    }
+
+    /// Records a step (the fat line is made only when there is a record).
     fn note(
         &mut self,
         p: &BezierPiece<'_, DVec2>,
         q: &BezierPiece<'_, DVec2>,
         clipped_first: bool,
-        fat_line: FatLine,
+        fat_line: impl FnOnce() -> FatLine,
         action: ClipAction,
     ) {
         if let Some(r) = self.record.as_deref_mut() {
@@ -424,10 +410,40 @@ impl<'r> Clipper<'r> {
                 s: p.domain(),
                 t: q.domain(),
                 clipped_first,
-                fat_line,
+                fat_line: fat_line(),
                 action,
             });
         }
+    }
+}
+
+/// A job of the clipping stack: the two pieces, the depth of splitting and
+/// whether the first piece is clipped next.
+type Job = (
+    BezierPiece<'static, DVec2>,
+    BezierPiece<'static, DVec2>,
+    usize,
+    bool,
+);
+
+/// Pushes the two jobs of splitting `q` (if `split_q`) or `p` in half, the
+/// left half on top.
+fn push_halves(
+    stack: &mut Vec<Job>,
+    split_q: bool,
+    p: BezierPiece<'static, DVec2>,
+    q: BezierPiece<'static, DVec2>,
+    depth: usize,
+    clip_p: bool,
+) {
+    if split_q {
+        let (l, r) = q.split(0.5);
+        stack.push((p.clone(), r, depth + 1, clip_p));
+        stack.push((p, l, depth + 1, clip_p));
+    } else {
+        let (l, r) = p.split(0.5);
+        stack.push((r, q.clone(), depth + 1, clip_p));
+        stack.push((l, q, depth + 1, clip_p));
     }
 }
 
