@@ -62,23 +62,32 @@ pub fn eval2(o: &SceneObject, u: f64) -> DVec2 {
     }
 }
 
+/// A polyline `(parameter, point)` within `tol` of the curve (the core's
+/// adaptive flattening), or 400 equal parameter steps where that tolerance
+/// cannot be met (an extreme zoom).
+pub(crate) fn polyline<C: casteljau::Curve + ?Sized>(c: &C, tol: f64) -> Vec<(f64, C::Point)> {
+    let mut line = Vec::new();
+    if c.flatten_with(tol, &mut |u, p| line.push((u, p))).is_err() || line.len() < 2 {
+        let d = c.domain();
+        line = (0..=400)
+            .map(|k| d.global(k as f64 / 400.0))
+            .map(|u| (u, c.eval(u)))
+            .collect();
+    }
+    line
+}
+
 /// A polyline of a planar curve within half a pixel at the zoom `scale`
-/// (pixels per unit), by the core's adaptive flattening; where the
-/// tolerance cannot be met (an extreme zoom) 400 equal parameter steps.
+/// (pixels per unit).
 pub(crate) fn samples(o: &SceneObject, scale: f64) -> Vec<DVec2> {
     let Some(c) = o.curve2() else {
         return Vec::new();
     };
-    match c.flatten(0.5 / scale) {
-        Ok(line) => line,
-        Err(_) => {
-            let d = c.domain();
-            (0..=400)
-                .map(|k| c.eval(d.global(k as f64 / 400.0)))
-                .filter(|p| p.is_finite())
-                .collect()
-        }
-    }
+    polyline(c, 0.5 / scale)
+        .into_iter()
+        .map(|(_, p)| p)
+        .filter(|p| p.is_finite())
+        .collect()
 }
 
 pub(crate) fn dashed(painter: &egui::Painter, pts: &[Pos2], stroke: Stroke) {

@@ -360,13 +360,9 @@ impl<V: Projective> NurbsCurve<V> {
             crate::curve::ParamCurveDeriv::derivs(self, u, &mut out[..=k]);
             return out[k];
         }
-        let mut a = alloc::vec![V::Homogeneous::zero(); k + 1];
-        crate::curve::ParamCurveDeriv::derivs(&self.h, u, &mut a);
         let mut out = alloc::vec![V::zero(); k + 1];
-        match rational_derivs::<V>(&a, &mut out, u) {
-            Ok(()) => out[k],
-            Err(_) => crate::vector::nan(),
-        }
+        crate::curve::ParamCurveDeriv::derivs(self, u, &mut out);
+        out[k]
     }
 
     /// Inserts a knot (Boehm in homogeneous space); the curve is unchanged.

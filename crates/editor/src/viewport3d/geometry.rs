@@ -151,37 +151,30 @@ pub struct Options {
     pub planar: bool,
 }
 
-/// Samples per curve where adaptive flattening cannot meet its tolerance.
-const SAMPLES: usize = 240;
-
-/// The parameters of a polyline within 1/2000 of the curve's size (the core's
-/// adaptive flattening), or equal steps where that tolerance cannot be met.
-fn flat_params<C: Curve + ?Sized>(c: &C) -> Vec<f64> {
+/// A polyline `(parameter, point)` within 1/2000 of the curve's size.
+fn flat_polyline<C: Curve + ?Sized>(c: &C) -> Vec<(f64, C::Point)> {
     let b = c.control_box();
     let size = (0..<C::Point as casteljau::Vector>::DIM)
         .map(|i| b.max.coord(i) - b.min.coord(i))
         .fold(0.0f64, f64::max);
-    let mut params = Vec::new();
-    let tol = (size / 2000.0).max(f64::MIN_POSITIVE);
-    if c.flatten_with(tol, &mut |u, _| params.push(u)).is_err() || params.len() < 2 {
-        let d = c.domain();
-        params = (0..=SAMPLES)
-            .map(|k| d.global(k as f64 / SAMPLES as f64))
-            .collect();
-    }
-    params
+    crate::canvas::polyline(c, (size / 2000.0).max(f64::MIN_POSITIVE))
+}
+
+/// The parameters of [`flat_polyline`].
+fn flat_params<C: Curve + ?Sized>(c: &C) -> Vec<f64> {
+    flat_polyline(c).into_iter().map(|(u, _)| u).collect()
 }
 
 fn sample3(c: &BSplineCurve<DVec3>) -> Vec<DVec3> {
-    flat_params(c).into_iter().map(|u| c.eval(u)).collect()
+    flat_polyline(c).into_iter().map(|(_, p)| p).collect()
 }
 
 /// A planar curve sampled in the plane z = 0.
 fn sample_flat(o: &SceneObject) -> Vec<DVec3> {
     match o.curve2() {
-        Some(c) => flat_params(c)
+        Some(c) => flat_polyline(c)
             .into_iter()
-            .map(|u| c.eval(u).extend(0.0))
+            .map(|(_, p)| p.extend(0.0))
             .collect(),
         None => Vec::new(),
     }

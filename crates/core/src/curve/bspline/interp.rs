@@ -8,10 +8,11 @@ use alloc::vec::Vec;
 use super::curve::BSplineCurve;
 use super::fit::interpolate;
 use super::knots::KnotVector;
+use super::parametrize::check_params;
 use crate::error::{Error, Result};
 use crate::kernel::basis_on_span;
 use crate::linalg::solve_cyclic_band;
-use crate::vector::{Vector, check_finite, check_scalars};
+use crate::vector::{Vector, check_finite};
 
 /// The not-a-knot knots of degree `k ≥ 1` for data parameters `x_0 < … <
 /// x_{N−1}`, as scipy places them: the ends repeated `k + 1` times and
@@ -36,7 +37,7 @@ use crate::vector::{Vector, check_finite, check_scalars};
 /// [`Error::InvalidDegree`] for `k = 0`; [`Error::TooShort`] for fewer
 /// than `k + 1` parameters; [`Error::NonFinite`]; [`Error::NotIncreasing`].
 pub fn not_a_knot_knots(x: &[f64], k: usize) -> Result<KnotVector> {
-    check_sites(x, k, k + 1)?;
+    check_params(x, k)?;
     let n = x.len();
     let mut t = Vec::with_capacity(n + k + 1);
     t.extend(core::iter::repeat_n(x[0], k + 1));
@@ -94,7 +95,14 @@ pub fn interpolate_not_a_knot<V: Vector>(
 /// [`Error::InvalidDegree`] for `k = 0`; [`Error::TooShort`] for fewer
 /// than 3 parameters; [`Error::NonFinite`]; [`Error::NotIncreasing`].
 pub fn periodic_knots(x: &[f64], k: usize) -> Result<KnotVector> {
-    check_sites(x, k, 3)?;
+    if k == 0 {
+        return Err(Error::InvalidDegree {
+            degree: 0,
+            requested: 1,
+        });
+    }
+    // At least three sites, finite and increasing (as for a quadratic).
+    check_params(x, 2)?;
     let n = x.len();
     let inner: Vec<f64> = if k % 2 == 1 {
         x.to_vec()
@@ -198,32 +206,6 @@ fn check_lengths<V: Vector>(points: &[V], x: &[f64]) -> Result<()> {
             what: "data parameters",
             expected: points.len(),
             got: x.len(),
-        });
-    }
-    Ok(())
-}
-
-/// Checks interpolation sites for degree `k`: at least `need`, finite and
-/// strictly increasing.
-fn check_sites(x: &[f64], k: usize, need: usize) -> Result<()> {
-    if k == 0 {
-        return Err(Error::InvalidDegree {
-            degree: 0,
-            requested: 1,
-        });
-    }
-    if x.len() < need {
-        return Err(Error::TooShort {
-            what: "data parameters",
-            needed: need,
-            got: x.len(),
-        });
-    }
-    check_scalars("data parameters", x)?;
-    if let Some(i) = x.windows(2).position(|w| w[1] <= w[0]) {
-        return Err(Error::NotIncreasing {
-            what: "data parameters",
-            index: i + 1,
         });
     }
     Ok(())
