@@ -321,3 +321,65 @@ proptest! {
         same(&c, &f, 1e-8)?;
     }
 }
+
+/// The span by definition: before the domain (or for NaN) the first
+/// non-empty span, otherwise the last non-empty span `j ≤ m − 1` with
+/// `t_j ≤ u`.
+fn span_by_definition(kv: &KnotVector, u: f64) -> usize {
+    let (t, n, m) = (kv.knots(), kv.degree(), kv.control_count());
+    let nonempty = |j: usize| t[j] < t[j + 1];
+    if u.is_nan() || u < t[n] {
+        return (n..m).find(|&j| nonempty(j)).unwrap();
+    }
+    (n..m).rev().find(|&j| nonempty(j) && t[j] <= u).unwrap()
+}
+
+/// Knot vectors whose interior knots cluster: runs of knots a few ulps of
+/// the range apart beside long empty stretches, so that lookup cells hold
+/// no knot, one, or many.
+fn clustered_knots() -> impl Strategy<Value = KnotVector> {
+    (
+        1usize..=4,
+        prop::collection::vec((0.0..1.0f64, 1usize..4, 0usize..6), 1..12),
+    )
+        .prop_filter_map("valid clustered knots", |(n, clusters)| {
+            let mut inner: Vec<f64> = Vec::new();
+            for (at, rep, spread) in clusters {
+                for s in 0..=spread {
+                    let x = at + s as f64 * 4.0 * f64::EPSILON;
+                    inner.extend(std::iter::repeat_n(x, rep.min(n)));
+                }
+            }
+            inner.retain(|&x| x > 0.0 && x < 1.0);
+            inner.sort_by(f64::total_cmp);
+            let mut t = vec![0.0; n + 1];
+            t.extend(inner);
+            t.extend(std::iter::repeat_n(1.0, n + 1));
+            KnotVector::new(t, n).ok()
+        })
+}
+
+proptest! {
+    #[test]
+    fn span_lookup_matches_the_definition(
+        kv in prop_oneof![knots(), clustered_knots()],
+        xs in prop::collection::vec(-0.2..1.2f64, 20),
+    ) {
+        let t = kv.knots().to_vec();
+        let (a, b) = (t[kv.degree()], t[kv.control_count()]);
+        let mut probes: Vec<f64> = xs.iter().map(|x| a + x * (b - a)).collect();
+        // every knot and its neighbouring floats, and the awkward values
+        for &k in &t {
+            probes.extend([k, k.next_up(), k.next_down()]);
+        }
+        probes.extend([f64::NAN, f64::INFINITY, f64::NEG_INFINITY, f64::MAX, -f64::MAX]);
+        for u in probes {
+            prop_assert_eq!(kv.span_clamped(u), span_by_definition(&kv, u), "u = {:e}", u);
+            if u >= a && u <= b {
+                prop_assert_eq!(kv.span(u).unwrap(), span_by_definition(&kv, u));
+            } else {
+                prop_assert!(kv.span(u).is_err());
+            }
+        }
+    }
+}

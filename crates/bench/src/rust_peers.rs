@@ -7,7 +7,7 @@ use std::hint::black_box;
 
 use casteljau::glam::{DVec2, DVec3};
 use casteljau::prelude::*;
-use casteljau::{BSplineCurve, BezierCurve, NurbsCurve};
+use casteljau::{BSplineCurve, BezierCurve, CubicBezier, NurbsCurve};
 use curvo::prelude::NurbsCurve3D;
 use kurbo::{CubicBez, ParamCurve as _, PathEl, Point};
 use nalgebra::Point4;
@@ -28,8 +28,9 @@ fn kurbo_cubic(c: &BezierCurve<DVec2>) -> CubicBez {
     CubicBez::new(p[0], p[1], p[2], p[3])
 }
 
-/// Cubic 2D evaluation, our batch and our single calls against kurbo's
-/// `CubicBez::eval` in a loop.
+/// Cubic 2D evaluation against kurbo's `CubicBez::eval` in a loop: our
+/// batch, our fixed-size cubic's single calls, and the single calls of the
+/// any-degree curve (de Casteljau).
 pub(crate) fn cubic_eval(c: &BezierCurve<DVec2>, params: &[f64]) -> Vec<Line> {
     let k = kurbo_cubic(c);
     let mut out = vec![DVec2::ZERO; params.len()];
@@ -38,9 +39,16 @@ pub(crate) fn cubic_eval(c: &BezierCurve<DVec2>, params: &[f64]) -> Vec<Line> {
         black_box(&out);
     });
     let ours_sum: f64 = out.iter().map(|p| p.x + p.y).sum();
-    let t_single = best_of(10, || {
+    let t_general = best_of(10, || {
         for (o, &t) in out.iter_mut().zip(params) {
             *o = c.eval(black_box(t));
+        }
+        black_box(&out);
+    });
+    let fixed = CubicBezier::try_from(c).expect("a cubic");
+    let t_single = best_of(10, || {
+        for (o, &t) in out.iter_mut().zip(params) {
+            *o = fixed.eval(black_box(t));
         }
         black_box(&out);
     });
@@ -66,7 +74,14 @@ pub(crate) fn cubic_eval(c: &BezierCurve<DVec2>, params: &[f64]) -> Vec<Line> {
             name: "kurbo_cubic_eval_single_2d",
             ours: n / t_single,
             peer: n / t_kurbo,
-            note: String::new(),
+            note: " (CubicBezier::eval)".into(),
+            agree,
+        },
+        Line {
+            name: "kurbo_cubic_eval_single_2d_any_degree",
+            ours: n / t_general,
+            peer: n / t_kurbo,
+            note: " (BezierCurve::eval, de Casteljau)".into(),
             agree,
         },
     ]

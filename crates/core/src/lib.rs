@@ -25,6 +25,8 @@
 //! subdivision, restriction and extrapolation, reversal and affine maps;
 //! degree elevation and reduction; boxes, hulls and crossings; sampling,
 //! recursive subdivision and adaptive flattening; tension; function graphs.
+//! [`CubicBezier`] is the fixed-size cubic (four points by value, `Copy`)
+//! for code that handles many separate cubic segments.
 //!
 //! ```
 //! use casteljau::BezierCurve;
@@ -178,7 +180,7 @@ mod math;
 pub mod poly;
 mod vector;
 
-pub use curve::bezier::BezierCurve;
+pub use curve::bezier::{BezierCurve, CubicBezier};
 pub use curve::bezier_spline::BezierSpline;
 pub use curve::bspline::{BSplineCurve, KnotVector};
 pub use curve::nurbs::NurbsCurve;

@@ -2,19 +2,22 @@
 //! curve can do, each implemented next to its type by every curve type,
 //! with the algorithms written once over the traits.
 //!
-//! | capability | trait | [`BezierCurve`](crate::BezierCurve) | [`BSplineCurve`](crate::BSplineCurve) | [`RationalBezierCurve`](crate::RationalBezierCurve) | [`NurbsCurve`](crate::NurbsCurve) | [`BezierSpline`](crate::BezierSpline) | [`RationalBezierSpline`](crate::curve::rational_spline::RationalBezierSpline) |
-//! |---|---|---|---|---|---|---|---|
-//! | domain, point | [`ParamCurve`] | Y | Y | Y | Y | Y | Y |
-//! | derivatives | [`ParamCurveDeriv`] | Y | Y | Y | Y | Y | Y |
-//! | Bézier pieces | [`ParamCurveBezier`] | Y | Y | Y | Y | Y | Y |
-//! | arc length and its inverse | [`ParamCurveArclen`] | Y | Y | Y | Y | Y | Y |
-//! | nearest point | [`ParamCurveNearest`] | Y | Y | Y | Y | Y | Y |
-//! | adaptive flattening | [`ParamCurveFlatten`] | Y | Y | Y | Y | Y | Y |
-//! | control box, tight box, hull | [`ParamCurveBounds`] | Y | Y | Y | Y | Y | Y |
-//! | split, reverse, new domain | [`ParamCurveSplit`] | Y | Y | Y | Y | Y | Y |
-//! | intersections (planar) | [`crate::curve::intersect`] | Y | Y | Y | Y | Y | Y |
+//! | capability | trait | [`BezierCurve`](crate::BezierCurve) | [`BSplineCurve`](crate::BSplineCurve) | [`RationalBezierCurve`](crate::RationalBezierCurve) | [`NurbsCurve`](crate::NurbsCurve) | [`BezierSpline`](crate::BezierSpline) | [`RationalBezierSpline`](crate::curve::rational_spline::RationalBezierSpline) | [`CubicBezier`](crate::CubicBezier) |
+//! |---|---|---|---|---|---|---|---|---|
+//! | domain, point | [`ParamCurve`] | Y | Y | Y | Y | Y | Y | Y |
+//! | derivatives | [`ParamCurveDeriv`] | Y | Y | Y | Y | Y | Y | Y |
+//! | Bézier pieces | [`ParamCurveBezier`] | Y | Y | Y | Y | Y | Y | Y |
+//! | arc length and its inverse | [`ParamCurveArclen`] | Y | Y | Y | Y | Y | Y | Y |
+//! | nearest point | [`ParamCurveNearest`] | Y | Y | Y | Y | Y | Y | Y |
+//! | adaptive flattening | [`ParamCurveFlatten`] | Y | Y | Y | Y | Y | Y | Y |
+//! | control box, tight box, hull | [`ParamCurveBounds`] | Y | Y | Y | Y | Y | Y | Y |
+//! | split, reverse, new domain | [`ParamCurveSplit`] | Y | Y | Y | Y | Y | Y | N¹ |
+//! | intersections (planar) | [`crate::curve::intersect`] | Y | Y | Y | Y | Y | Y | Y |
 //!
-//! [`Curve`] gathers them all; it is object safe, so `&dyn Curve<Point = DVec2>`
+//! ¹ A [`CubicBezier`](crate::CubicBezier) lives on `[0, 1]`; its
+//! `subdivide` and `reverse` give cubics on `[0, 1]` again.
+//!
+//! [`Curve`] gathers them all (every type but the fixed cubic); it is object safe, so `&dyn Curve<Point = DVec2>`
 //! holds a curve of any type, and every generic function of the crate
 //! accepts such unsized curves.
 

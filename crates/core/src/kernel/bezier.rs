@@ -57,9 +57,11 @@ pub(crate) fn split_points<V: Vector>(points: &[V], x: f64) -> (Vec<V>, Vec<V>) 
 }
 
 /// The cubic Bernstein sum with the basis written out (chapter eq. 6.7):
-/// `p` holds four points, `x` is the local parameter.
+/// `p` holds four points, `x` is the local parameter. Exact at `x = 0` and
+/// `x = 1`; on `[0, 1]` every weight is at most 1, so no partial sum
+/// exceeds the largest coordinate (no overflow for points near `f64::MAX`).
 #[inline]
-pub(crate) fn cubic_bernstein<V: Vector>(p: &[V], x: f64) -> V {
+pub(crate) fn cubic_bernstein<V: Vector>(p: &[V; 4], x: f64) -> V {
     let y = 1.0 - x;
     let (x2, y2) = (x * x, y * y);
     p[0] * (y2 * y) + p[1] * (3.0 * x * y2) + p[2] * (3.0 * x2 * y) + p[3] * (x2 * x)

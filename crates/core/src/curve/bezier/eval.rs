@@ -120,6 +120,13 @@ impl<V: Vector> BezierCurve<V> {
             let (d, e) = (l(a, b, x), l(b, c, x));
             return l(d, e, x);
         }
+        self.eval_local_general(x)
+    }
+
+    /// de Casteljau at a local parameter for every degree, out of line so
+    /// that the cubic path of [`BezierCurve::eval`] inlines into callers.
+    #[inline(never)]
+    fn eval_local_general(&self, x: f64) -> V {
         with_scratch(&self.points, |w| de_casteljau_in_place(w, x))
     }
 
@@ -236,7 +243,7 @@ impl<V: Vector> BezierCurve<V> {
     /// # Errors
     /// [`Error::LengthMismatch`] if the lengths differ; [`Error::NonFinite`]
     /// for a non-finite parameter; [`Error::NumericOverflow`] if a point
-    /// overflows.
+    /// overflows. After an error the contents of `out` are unspecified.
     pub fn eval_many(&self, params: &[f64], out: &mut [V]) -> Result<()> {
         if params.len() != out.len() {
             return Err(Error::LengthMismatch {
@@ -247,46 +254,55 @@ impl<V: Vector> BezierCurve<V> {
         }
         let (s, t) = (self.interval.start(), self.interval.end());
         // Inside the interval the results are convex combinations of finite
-        // points: only parameters outside it (or not finite) need the checks.
-        let outside = params.iter().any(|&u| !(u >= s && u <= t));
-        if outside {
-            check_scalars("parameters", params)?;
-        }
+        // points: only parameters outside it (or not finite) need the checks,
+        // and whether there are any is gathered in the evaluation loop.
+        let inside = |u: f64| (u >= s) & (u <= t);
+        let mut all_inside = true;
         let d = self.interval;
         match self.points[..] {
-            [p0] => out.iter_mut().for_each(|o| *o = p0),
+            [p0] => {
+                all_inside = params.iter().fold(true, |a, &u| a & inside(u));
+                out.iter_mut().for_each(|o| *o = p0);
+            }
             [p0, p1] => {
                 for (o, &u) in out.iter_mut().zip(params) {
+                    all_inside &= inside(u);
                     *o = V::lerp(p0, p1, d.local(u));
                 }
             }
             [p0, p1, p2, p3] => {
                 let p = [p0, p1, p2, p3];
                 for (o, &u) in out.iter_mut().zip(params) {
+                    all_inside &= inside(u);
                     *o = cubic_bernstein(&p, d.local(u));
                 }
             }
             _ => {
+                all_inside = params.iter().fold(true, |a, &u| a & inside(u));
                 let scaled = binomial_scaled(&self.points);
+                let mut done = false;
                 if scaled.iter().all(|p| p.is_finite_vec()) {
                     for (o, &u) in out.iter_mut().zip(params) {
                         *o = bernstein_horner(&scaled, d.local(u));
                     }
-                    if crate::vector::check_result("batch evaluation", out).is_ok() {
-                        return Ok(());
-                    }
+                    done = crate::vector::check_result("batch evaluation", out).is_ok();
                 }
-                // coordinates near f64::MAX / C(n, i): the scaled points or
-                // Horner's sums overflow; de Casteljau's convex combinations
-                // do not
-                for (o, &u) in out.iter_mut().zip(params) {
-                    *o = self.eval(u);
+                if !done {
+                    // coordinates near f64::MAX / C(n, i): the scaled points
+                    // or Horner's sums overflow; de Casteljau's convex
+                    // combinations do not
+                    for (o, &u) in out.iter_mut().zip(params) {
+                        *o = self.eval(u);
+                    }
                 }
             }
         }
+        if !all_inside {
+            check_scalars("parameters", params)?;
+        }
         // (A sum of a few terms can round past f64::MAX only for points near it.)
         let big = self.points.iter().any(|p| p.max_abs() > f64::MAX / 8.0);
-        if outside || big {
+        if !all_inside || big {
             crate::vector::check_result("batch evaluation", out)?;
         }
         Ok(())

@@ -23,6 +23,7 @@ use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::vector::{Vector, check_finite};
 
+mod cubic;
 mod degree;
 mod deriv;
 pub(crate) mod eval;
@@ -35,6 +36,7 @@ mod tabulate;
 mod tension;
 
 pub(crate) use crate::kernel::{de_casteljau_in_place, split_points, with_scratch};
+pub use cubic::CubicBezier;
 pub use degree::{DegreeReduction, MAX_ELEVATED_DEGREE};
 pub use eval::DeCasteljauScheme;
 pub use flatten::MAX_SUBDIVISION_DEPTH;

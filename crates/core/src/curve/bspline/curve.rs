@@ -286,6 +286,14 @@ impl<V: Vector> BSplineCurve<V> {
     #[inline]
     pub fn eval(&self, u: f64) -> V {
         let j = self.knots.span_clamped(u);
+        if self.degree() == 3 {
+            // the common case inline: one slice check, the cubic sum
+            let k = j - 3;
+            let x = (u - self.knots.knots()[j]) * self.pieces.inv_len[k];
+            if let [p0, p1, p2, p3] = self.pieces.points[4 * k..4 * k + 4] {
+                return crate::kernel::cubic_bernstein(&[p0, p1, p2, p3], x);
+            }
+        }
         self.eval_on_span(j, u)
     }
 
@@ -332,7 +340,7 @@ impl<V: Vector> BSplineCurve<V> {
         let p = &self.pieces.points[k * w..(k + 1) * w];
         match n {
             1 => V::lerp(p[0], p[1], x),
-            3 => crate::kernel::cubic_bernstein(p, x),
+            3 => crate::kernel::cubic_bernstein(&[p[0], p[1], p[2], p[3]], x),
             _ => crate::kernel::bernstein_horner(p, x),
         }
     }

@@ -37,11 +37,32 @@ use crate::vector::check_scalars;
 pub struct KnotVector {
     knots: Vec<f64>,
     degree: usize,
-    /// Span lookup: `buckets` equal cells over the domain, each holding the
-    /// span that contains the cell's start (derived from the knots).
-    lookup: Vec<u32>,
-    /// `buckets / (t_m − t_n)`.
+    /// Span lookup: equal cells over the domain (derived from the knots).
+    lookup: Vec<SpanCell>,
+    /// `cells / (t_m − t_n)`.
     scale: f64,
+    /// `t_n`, the start of the domain, beside `scale` for the lookup.
+    origin: f64,
+}
+
+/// One cell of the span lookup: the span of the cell's parameters below
+/// `threshold` and the span at or above it. A cell that holds two or more
+/// distinct knots is marked by `above == SLOW_CELL` and scanned instead.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct SpanCell {
+    threshold: f64,
+    below: u32,
+    above: u32,
+}
+
+/// The mark of a lookup cell that holds more than one distinct knot.
+const SLOW_CELL: u32 = u32::MAX;
+
+/// The cell of `u` among `cells` equal cells from `origin`, `scale` cells
+/// per unit (a signed conversion is shorter than an unsigned one on x86-64).
+#[inline]
+fn cell_index(u: f64, origin: f64, scale: f64, cells: usize) -> usize {
+    (((u - origin) * scale) as i64).min(cells as i64 - 1).max(0) as usize
 }
 
 /// The serialized form of a [`KnotVector`].
@@ -152,41 +173,77 @@ impl KnotVector {
         Ok(Self::with_lookup(knots, degree))
     }
 
-    /// Builds the span lookup table: four cells per span, each
-    /// cell holding the span containing the cell's start, so that a lookup
-    /// costs one multiplication and, on average, O(1) steps.
+    /// Builds the span lookup table: two cells per span. Which cell a knot
+    /// falls in is computed by the very expression the lookup uses
+    /// ([`KnotVector::cell`]), so the parameters of a cell lie above every
+    /// knot of the cells before it and below every knot of the cells after
+    /// it, exactly, rounding included. A cell with one distinct knot then
+    /// needs one comparison; one with none, no comparison.
     fn with_lookup(knots: Vec<f64>, degree: usize) -> Self {
         let n = degree;
         let m = knots.len() - n - 1;
         let (a, b) = (knots[n], knots[m]);
-        let cells = (4 * (m - n)).clamp(1, u32::MAX as usize / 2);
-        let scale = cells as f64 / (b - a);
-        let width = (b - a) / cells as f64;
-        let mut lookup = Vec::with_capacity(cells);
-        let mut j = n;
-        for c in 0..cells {
-            // (A cell's start one rounding off is fixed by the lookup's settle step.)
-            let x = a + c as f64 * width;
-            while j + 1 < m && knots[j + 1] <= x {
-                j += 1;
-            }
-            lookup.push(j as u32);
-        }
+        let cells = (2 * (m - n)).clamp(1, u32::MAX as usize / 2);
         let mut kv = KnotVector {
             knots,
             degree,
-            lookup,
-            scale,
+            lookup: Vec::new(),
+            scale: cells as f64 / (b - a),
+            origin: a,
         };
-        // Start cells on empty spans at the first non-empty one at or before them.
-        for c in 0..kv.lookup.len() {
-            let mut j = kv.lookup[c] as usize;
-            while j > n && kv.knots[j] == kv.knots[j + 1] {
-                j -= 1;
-            }
-            kv.lookup[c] = j as u32;
+        let k = &kv.knots;
+        // the first non-empty span (t_n < t_m, so there is one)
+        let mut span = n;
+        while k[span] == k[span + 1] {
+            span += 1;
         }
+        // Each distinct knot inside the domain, in order, with the span that
+        // starts there (the last index holding that value).
+        let mut next = span + 1;
+        let mut boundary = || -> Option<(f64, usize, usize)> {
+            if next >= m || k[next] >= b {
+                return None;
+            }
+            let t = k[next];
+            while k[next + 1] == t {
+                next += 1;
+            }
+            let j = next;
+            next += 1;
+            Some((t, j, cell_index(t, a, kv.scale, cells)))
+        };
+        let mut pending = boundary();
+        let mut lookup = Vec::with_capacity(cells);
+        for c in 0..cells {
+            let below = span as u32;
+            let mut cell = SpanCell {
+                threshold: f64::INFINITY,
+                below,
+                above: below,
+            };
+            let mut count = 0;
+            while let Some((t, j, _)) = pending.filter(|p| p.2 == c) {
+                if count == 0 {
+                    cell.threshold = t;
+                    cell.above = j as u32;
+                } else {
+                    cell.above = SLOW_CELL;
+                }
+                span = j;
+                count += 1;
+                pending = boundary();
+            }
+            lookup.push(cell);
+        }
+        kv.lookup = lookup;
         kv
+    }
+
+    /// The lookup cell of `u` (NaN and values before the domain give cell 0,
+    /// since `as` saturates; values after it the last cell).
+    #[inline]
+    fn cell(&self, u: f64) -> usize {
+        cell_index(u, self.origin, self.scale, self.lookup.len())
     }
 
     /// The uniform knot vector `t_i = a + i (b − a)/(m + n)` for `m` control
@@ -400,7 +457,9 @@ impl KnotVector {
 
     /// The span of `u` clamped to the domain (so that values outside it
     /// extrapolate the first or last polynomial piece). A NaN gives the first
-    /// span. O(1) on average through a lookup table of four cells per span.
+    /// span. O(1) through a lookup table of two cells per span: one
+    /// comparison, without a branch, unless a cell holds two or more
+    /// distinct knots (clustered knots), where a short scan follows.
     ///
     /// ```
     /// use casteljau::KnotVector;
@@ -411,23 +470,12 @@ impl KnotVector {
     /// ```
     #[inline]
     pub fn span_clamped(&self, u: f64) -> usize {
-        let n = self.degree;
-        let m = self.control_count();
-        let k = &self.knots;
-        // The cell of u (NaN and values before the domain give cell 0), then a
-        // short forward scan: the largest j in n..m with t_j <= u.
-        // (`as` saturates: NaN and negative values give cell 0.)
-        let cell = (((u - k[n]) * self.scale) as usize).min(self.lookup.len() - 1);
-        let j = self.lookup[cell] as usize;
-        // A cell holds at most one knot in the common case: one step forward
-        // without a branch, then the general scan only where that is not enough.
-        let j = j + usize::from((j + 1 < m) & (k[j + 1] <= u));
-        let settled =
-            ((j == n) | (k[j] <= u)) & ((j + 1 >= m) | (u < k[j + 1])) & (k[j] < k[j + 1]);
-        if settled {
-            return j;
+        let c = self.lookup[self.cell(u)];
+        if c.above != SLOW_CELL {
+            // the span below or above the cell's knot, without a branch
+            return if u >= c.threshold { c.above } else { c.below } as usize;
         }
-        self.span_scan(u, j)
+        self.span_scan(u, c.below as usize)
     }
 
     /// The general scan of [`KnotVector::span_clamped`] from a first guess.
