@@ -208,3 +208,24 @@ fn bad_rational_splines() {
         Err(Error::VanishingDenominator { .. })
     ));
 }
+
+#[test]
+fn nurbs_batch_reports_a_vanishing_denominator_outside_the_domain() {
+    // w(u) = 1 + 2u: zero at u = -1/2, where the curve extrapolates
+    let c = NurbsCurve::new(
+        KnotVector::clamped(2, 1, 0.0, 1.0).unwrap(),
+        vec![DVec2::ZERO, DVec2::X],
+        vec![1.0, 3.0],
+    )
+    .unwrap();
+    let mut out = [DVec2::ZERO; 3];
+    assert!(matches!(
+        c.eval_many(&[0.25, -0.5, 0.75], &mut out),
+        Err(Error::VanishingDenominator { at }) if at == -0.5
+    ));
+    // and beside it the batch extrapolates like single evaluation
+    c.eval_many(&[0.25, -0.4, 1.5], &mut out).unwrap();
+    for (p, u) in out.iter().zip([0.25, -0.4, 1.5]) {
+        assert_eq!(*p, c.eval(u));
+    }
+}

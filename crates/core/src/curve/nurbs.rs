@@ -255,26 +255,21 @@ impl<V: Projective> NurbsCurve<V> {
                 got: out.len(),
             });
         }
-        // Homogeneous points in cache-sized chunks on the stack, then projected.
-        const CHUNK: usize = 256;
-        let mut buf = [V::Homogeneous::zero(); CHUNK];
+        // Each homogeneous point projected as it is stored. Divided, not
+        // multiplied by a reciprocal: the same bits as `eval`.
         let mut cache = crate::curve::bspline::SpanCache::new(self.h.knots());
-        let mut outside = false;
-        for (pc, oc) in params.chunks(CHUNK).zip(out.chunks_mut(CHUNK)) {
-            let h = &mut buf[..pc.len()];
-            outside |= self.h.eval_many_unchecked(pc, h, &mut cache);
-            // Divided, not multiplied by a reciprocal: the same bits as `eval`.
-            for ((o, q), &u) in oc.iter_mut().zip(h.iter()).zip(pc) {
-                let w = V::weight(*q);
-                if w == 0.0 {
-                    return Err(Error::VanishingDenominator { at: u });
-                }
-                *o = V::head(*q) / w;
-            }
-        }
+        let outside = self
+            .h
+            .eval_many_unchecked(params, out, &mut cache, V::project);
         // Inside the domain the denominator is positive and the points finite.
         if outside {
             check_scalars("parameters", params)?;
+            if let Some(i) = out.iter().position(|p| !p.is_finite_vec()) {
+                // a vanishing denominator, or an overflow far outside
+                if V::weight(self.h.eval(params[i])) == 0.0 {
+                    return Err(Error::VanishingDenominator { at: params[i] });
+                }
+            }
             crate::vector::check_result("NURBS evaluation", out)?;
         }
         Ok(())

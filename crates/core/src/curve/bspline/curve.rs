@@ -440,7 +440,7 @@ impl<V: Vector> BSplineCurve<V> {
             });
         }
         let mut cache = SpanCache::new(&self.knots);
-        if self.eval_many_unchecked(params, out, &mut cache) {
+        if self.eval_many_unchecked(params, out, &mut cache, |p| p) {
             // Only a parameter outside the domain (or not finite) can give a
             // non-finite point: look closer then.
             check_scalars("parameters", params)?;
@@ -470,12 +470,17 @@ impl<V: Vector> BSplineCurve<V> {
     }
 
     /// The batch loop of [`BSplineCurve::eval_many`] without the checks,
-    /// with the caller's span cache (for chunked batches).
-    pub(crate) fn eval_many_unchecked(
+    /// with the caller's span cache (for chunked batches); each point goes
+    /// through `map` as it is stored (NURBS project their homogeneous points
+    /// there, in the same pass). Returns whether a parameter lies outside
+    /// the domain (or is not finite).
+    #[inline]
+    pub(crate) fn eval_many_unchecked<W>(
         &self,
         params: &[f64],
-        out: &mut [V],
+        out: &mut [W],
         cache: &mut SpanCache<'_>,
+        map: impl Fn(V) -> W,
     ) -> bool {
         let n = self.degree();
         let d = self.domain();
@@ -492,7 +497,7 @@ impl<V: Vector> BSplineCurve<V> {
         }
         if !sorted {
             for (o, &u) in out.iter_mut().zip(params) {
-                *o = self.eval(u);
+                *o = map(self.eval(u));
             }
             return outside;
         }
@@ -504,21 +509,21 @@ impl<V: Vector> BSplineCurve<V> {
             while i < params.len() {
                 let u = params[i];
                 let j = cache.find(u);
-                out[i] = self.eval_on_span(j, u);
+                out[i] = map(self.eval_on_span(j, u));
                 i += 1;
                 let (lo, hi) = (t[j], t[j + 1]);
                 let b = &self.pieces.points[(j - 3) * 4..(j - 2) * 4];
                 let c = power_of_cubic([b[0], b[1], b[2], b[3]]);
                 let inv = self.pieces.inv_len[j - 3];
                 while i < params.len() && lo <= params[i] && params[i] < hi {
-                    out[i] = power_cubic(c, (params[i] - lo) * inv);
+                    out[i] = map(power_cubic(c, (params[i] - lo) * inv));
                     i += 1;
                 }
             }
         } else {
             for (o, &u) in out.iter_mut().zip(params) {
                 let j = cache.find(u);
-                *o = self.eval_on_span(j, u);
+                *o = map(self.eval_on_span(j, u));
             }
         }
         outside
