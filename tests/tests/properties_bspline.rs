@@ -383,3 +383,29 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(100))]
+
+    /// The cubic not-a-knot interpolant on its own five-diagonal band is the
+    /// one of the general collocation solve.
+    #[test]
+    fn cubic_not_a_knot_band_matches_the_general_solve(
+        gaps in prop::collection::vec(0.01..2.0f64, 4..40),
+        ys in prop::collection::vec(-5.0..5.0f64, 40),
+    ) {
+        use casteljau::curve::bspline::{interpolate_not_a_knot, not_a_knot_knots};
+        let x: Vec<f64> = gaps.iter().scan(0.0, |s, g| { *s += g; Some(*s) }).collect();
+        let y: Vec<DVec2> = (0..x.len()).map(|i| DVec2::new(ys[i], ys[(i + 7) % 40])).collect();
+        let fast = interpolate_not_a_knot(&y, &x, 3).unwrap();
+        let general = interpolate(&y, &x, 3, Some(not_a_knot_knots(&x, 3).unwrap())).unwrap();
+        prop_assert_eq!(fast.knots(), general.knots());
+        let scale = fast.points().iter().chain(general.points()).map(|p| p.length()).fold(1.0, f64::max);
+        for (a, b) in fast.points().iter().zip(general.points()) {
+            prop_assert!((*a - *b).length() <= 1e-9 * scale, "{a} vs {b}");
+        }
+        for (xi, yi) in x.iter().zip(&y) {
+            prop_assert!((fast.eval(*xi) - *yi).length() <= 1e-9 * scale);
+        }
+    }
+}

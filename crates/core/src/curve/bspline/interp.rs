@@ -74,7 +74,83 @@ pub fn interpolate_not_a_knot<V: Vector>(
 ) -> Result<BSplineCurve<V>> {
     check_lengths(points, x)?;
     let knots = not_a_knot_knots(x, k)?;
+    if k == 3 {
+        check_finite("data points", points)?;
+        return not_a_knot_cubic(points, x, knots);
+    }
     interpolate(points, x, k, Some(knots))
+}
+
+/// The cubic case of [`interpolate_not_a_knot`] on its own band: the
+/// collocation matrix at the sites has at most two sub- and two
+/// super-diagonals (rows 1 and `N − 2`, whose sites are not knots, hold
+/// four entries; every other row three or one), so it is stored as five
+/// diagonals and eliminated without pivoting, which is stable for this
+/// totally positive matrix (de Boor & Pinkus 1977). O(N).
+fn not_a_knot_cubic<V: Vector>(
+    points: &[V],
+    x: &[f64],
+    knots: KnotVector,
+) -> Result<BSplineCurve<V>> {
+    const SINGULAR: Error = Error::Singular {
+        what: "not-a-knot collocation",
+    };
+    let m = x.len();
+    let t = knots.knots();
+    // Row i holds columns i − 2 ..= i + 2 at offsets 0..5.
+    let mut band = crate::vector::try_vec("band matrix", m, [0.0f64; 5])?;
+    let (mut row, mut left, mut right) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+    for (i, (&u, r)) in x.iter().zip(band.iter_mut()).enumerate() {
+        let j = knots.span_clamped(u);
+        basis_on_span(t, 3, j, u, &mut row, &mut left, &mut right);
+        for (q, &v) in row.iter().enumerate() {
+            if v != 0.0 {
+                let off = (j + q + 2 - 3).checked_sub(i).filter(|&o| o < 5);
+                r[off.ok_or(SINGULAR)?] = v;
+            }
+        }
+    }
+    let mut d = points.to_vec();
+    let scale = band.iter().flatten().fold(0.0f64, |s, v| s.max(v.abs()));
+    let tiny = scale * f64::EPSILON * m as f64;
+    // Forward elimination: row k clears column k from the (at most two)
+    // rows below it.
+    for k in 0..m {
+        let pivot = band[k][2];
+        if pivot.abs() <= tiny || !pivot.is_finite() {
+            return Err(SINGULAR);
+        }
+        let inv = 1.0 / pivot;
+        band[k][2] = inv; // kept for the back substitution
+        let (u1, u2) = (band[k][3], band[k][4]);
+        let dk = d[k];
+        for r in k + 1..(k + 3).min(m) {
+            let off = k + 2 - r; // column k in row r
+            let f = band[r][off] * inv;
+            if f != 0.0 {
+                band[r][off + 1] -= f * u1;
+                band[r][off + 2] -= f * u2;
+                d[r] -= dk * f;
+            }
+        }
+    }
+    // Back substitution (the diagonal now holds the pivots' reciprocals).
+    for k in (0..m).rev() {
+        let mut s = d[k];
+        if k + 1 < m {
+            s -= d[k + 1] * band[k][3];
+        }
+        if k + 2 < m {
+            s -= d[k + 2] * band[k][4];
+        }
+        d[k] = s * band[k][2];
+    }
+    if !d.iter().all(Vector::is_finite_vec) {
+        return Err(Error::NumericOverflow {
+            what: "not-a-knot interpolation",
+        });
+    }
+    BSplineCurve::new(knots, d)
 }
 
 /// The periodic knots of degree `k` for data parameters `x_0 < … <
