@@ -115,6 +115,9 @@ fn knots(count: usize, degree: usize, gaps: &[f64], clamped: bool) -> KnotVector
     KnotVector::new(t, degree).unwrap()
 }
 
+/// Geometric flattening meets its tolerance up to rounding.
+const GEOMETRIC_SLACK: f64 = 1.0 + 1e-9;
+
 fn any_curve() -> impl Strategy<Value = AnyCurve> {
     let bezier =
         (prop::collection::vec(pt(), 2..7), -2.0..2.0f64, 0.5..3.0f64).prop_map(|(p, a, len)| {
@@ -252,6 +255,31 @@ proptest! {
             }
         }
         prop_assert_eq!(c.flatten(tol).unwrap().len(), v.len());
+    }
+
+    #[test]
+    fn geometric_flattening_stays_within_its_tolerance(a in any_curve(), e in -5.0..-1.0f64) {
+        let c = a.get();
+        let tol = 10f64.powf(e) * scale(c);
+        let mut v: Vec<(f64, DVec2)> = Vec::new();
+        c.flatten_geometric_with(tol, &mut |u, p| v.push((u, p))).unwrap();
+        let d = c.domain();
+        prop_assert!(v.len() >= 2);
+        prop_assert_eq!(v[0].0, d.start());
+        prop_assert_eq!(v[v.len() - 1].0, d.end());
+        prop_assert!((v[v.len() - 1].1 - c.eval(d.end())).length() <= 1e-12 * scale(c));
+        let mut worst = 0.0f64;
+        for w in v.windows(2) {
+            let ((u0, p0), (u1, p1)) = (w[0], w[1]);
+            prop_assert!(u1 > u0);
+            prop_assert!((p1 - c.eval(u1)).length() <= 1e-9 * scale(c));
+            for k in 1..16 {
+                let u = u0 + (u1 - u0) * k as f64 / 16.0;
+                worst = worst.max(distance_to_segment(c.eval(u), p0, p1) / tol);
+            }
+        }
+        prop_assert!(worst <= GEOMETRIC_SLACK, "deviation {} tol", worst);
+        prop_assert_eq!(c.flatten_geometric(tol).unwrap().len(), v.len());
     }
 
     #[test]
@@ -545,6 +573,7 @@ fn polylines_flatten_exactly_at_any_tolerance() {
     let p = [DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0)];
     let s = BezierSpline::from_joined_points(&p, 1, &[0.0, 1.0, 2.0]).unwrap();
     assert_eq!(s.flatten(5e-324).unwrap(), p.to_vec());
+    assert_eq!(s.flatten_geometric(5e-324).unwrap(), p.to_vec());
 }
 
 #[test]
@@ -554,6 +583,13 @@ fn bad_tolerances_and_points_are_refused_by_every_type() {
         for tol in [0.0, -1.0, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             assert!(
                 matches!(c.flatten(tol), Err(Error::InvalidTolerance { .. })),
+                "{a:?}"
+            );
+            assert!(
+                matches!(
+                    c.flatten_geometric(tol),
+                    Err(Error::InvalidTolerance { .. })
+                ),
                 "{a:?}"
             );
             assert!(matches!(
@@ -580,6 +616,13 @@ fn bad_tolerances_and_points_are_refused_by_every_type() {
         for tol in [1e-300, 5e-324] {
             assert!(
                 matches!(c.flatten(tol), Err(Error::ToleranceTooSmall { .. })),
+                "{a:?}"
+            );
+            assert!(
+                matches!(
+                    c.flatten_geometric(tol),
+                    Err(Error::ToleranceTooSmall { .. })
+                ),
                 "{a:?}"
             );
         }

@@ -134,6 +134,10 @@ fn bad_input_is_refused() {
     assert!((dot.eval(0.3) - DVec2::ONE).length() <= 4.0 * f64::EPSILON); // weights sum to 1 to rounding
     assert_eq!(dot.deriv(0.3, 1), DVec2::ZERO);
     assert_eq!(dot.flatten(1e-3).unwrap().first(), Some(&DVec2::ONE));
+    assert_eq!(
+        dot.flatten_geometric(1e-3).unwrap(),
+        vec![DVec2::ONE, DVec2::ONE]
+    );
 }
 
 #[test]

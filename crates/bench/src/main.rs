@@ -369,7 +369,7 @@ fn main() {
         lines.extend(rust_peers::cubic_eval(&cubic2, &many));
     }
     if "kurbo_cubic_flatten".contains(&filter) || filter.contains("kurbo_cubic_flatten") {
-        lines.push(rust_peers::cubic_flatten(&cubic2));
+        lines.extend(rust_peers::cubic_flatten(&cubic2));
     }
     if "curvo_point_at".contains(&filter) || filter.contains("curvo") {
         lines.extend(rust_peers::spline_eval(&spline60, &many[..200_000]));

@@ -87,11 +87,20 @@ pub(crate) fn cubic_eval(c: &BezierCurve<DVec2>, params: &[f64]) -> Vec<Line> {
     ]
 }
 
-/// Adaptive flattening of a cubic at 1e-4: curves per second, and the
-/// number of points each needs.
-pub(crate) fn cubic_flatten(c: &BezierCurve<DVec2>) -> Line {
+/// Adaptive flattening of a cubic at 1e-4 against kurbo's `flatten`:
+/// curves per second, and the number of points each needs; ours by the
+/// curvature, and by Lemma 3.1's bound.
+pub(crate) fn cubic_flatten(c: &BezierCurve<DVec2>) -> Vec<Line> {
     let k = kurbo_cubic(c);
     let tol = 1e-4;
+    let mut geometric_points = 0;
+    let t_geometric = best_of(20, || {
+        for _ in 0..100 {
+            geometric_points = black_box(c)
+                .flatten_geometric(black_box(tol))
+                .map_or(0, |v| v.len());
+        }
+    });
     let mut ours_points = 0;
     let t_ours = best_of(20, || {
         for _ in 0..100 {
@@ -110,13 +119,24 @@ pub(crate) fn cubic_flatten(c: &BezierCurve<DVec2>) -> Line {
             peer_points = count;
         }
     });
-    Line {
-        name: "kurbo_cubic_flatten_1e-4",
-        ours: 100.0 / t_ours,
-        peer: 100.0 / t_peer,
-        note: format!(" points ours={ours_points} kurbo={peer_points}"),
-        agree: ours_points > 1 && peer_points > 1,
-    }
+    vec![
+        Line {
+            name: "kurbo_cubic_flatten_1e-4",
+            ours: 100.0 / t_geometric,
+            peer: 100.0 / t_peer,
+            note: format!(
+                " points ours={geometric_points} kurbo={peer_points} (flatten_geometric)"
+            ),
+            agree: geometric_points > 1 && peer_points > 1,
+        },
+        Line {
+            name: "kurbo_cubic_flatten_1e-4_lemma_3_1",
+            ours: 100.0 / t_ours,
+            peer: 100.0 / t_peer,
+            note: format!(" points ours={ours_points} kurbo={peer_points} (flatten)"),
+            agree: ours_points > 1 && peer_points > 1,
+        },
+    ]
 }
 
 /// B-spline and NURBS evaluation at random parameters against curvo's

@@ -54,10 +54,29 @@ pub fn flatten<C: ParamCurveBezier + ?Sized>(
     tol: f64,
     emit: &mut dyn FnMut(f64, C::Point),
 ) -> Result<()> {
+    let mut slab = Vec::new();
+    for_each_piece_chained(c, tol, emit, &mut |piece, emit| match piece.weights() {
+        None => flatten_polynomial(&piece, tol, &mut slab, emit),
+        Some(_) => flatten_rational(piece, tol, emit),
+    })
+}
+
+/// Flattens one piece, its start point excluded, into the emitter.
+pub(crate) type PieceFlattener<'f, V> =
+    dyn FnMut(BezierPiece<'_, V>, &mut dyn FnMut(f64, V)) -> Result<()> + 'f;
+
+/// The piece loop shared by the flattenings: checks `tol`, emits each
+/// piece's start where the curve jumps (else the previous piece's end
+/// stands for it), then lets `piece_fn` emit the rest of the piece.
+pub(crate) fn for_each_piece_chained<C: ParamCurveBezier + ?Sized>(
+    c: &C,
+    tol: f64,
+    emit: &mut dyn FnMut(f64, C::Point),
+    piece_fn: &mut PieceFlattener<'_, C::Point>,
+) -> Result<()> {
     crate::vector::check_tolerance(tol)?;
     let mut result = Ok(());
     let mut last: Option<C::Point> = None;
-    let mut slab = Vec::new();
     c.for_each_piece(&mut |piece| {
         if result.is_err() {
             return;
@@ -72,10 +91,7 @@ pub fn flatten<C: ParamCurveBezier + ?Sized>(
             emit(piece.domain().start(), start);
         }
         let end = piece.point(piece.degree());
-        result = match piece.weights() {
-            None => flatten_polynomial(&piece, tol, &mut slab, emit),
-            Some(_) => flatten_rational(piece, tol, emit),
-        };
+        result = piece_fn(piece, emit);
         last = Some(end);
     });
     result

@@ -9,6 +9,7 @@ pub mod bounds;
 pub mod bspline;
 pub mod conic;
 pub mod flatten;
+pub mod flatten_geometric;
 pub mod frame;
 pub mod interpolate;
 pub mod intersect;

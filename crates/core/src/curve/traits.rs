@@ -9,7 +9,7 @@
 //! | Bézier pieces | [`ParamCurveBezier`] | Y | Y | Y | Y | Y | Y | Y |
 //! | arc length and its inverse | [`ParamCurveArclen`] | Y | Y | Y | Y | Y | Y | Y |
 //! | nearest point | [`ParamCurveNearest`] | Y | Y | Y | Y | Y | Y | Y |
-//! | adaptive flattening | [`ParamCurveFlatten`] | Y | Y | Y | Y | Y | Y | Y |
+//! | adaptive flattening (Lemma 3.1, and by the curvature) | [`ParamCurveFlatten`] | Y | Y | Y | Y | Y | Y | Y |
 //! | control box, tight box, hull | [`ParamCurveBounds`] | Y | Y | Y | Y | Y | Y | Y |
 //! | split, reverse, new domain | [`ParamCurveSplit`] | Y | Y | Y | Y | Y | Y | N¹ |
 //! | intersections (planar) | [`crate::curve::intersect`] | Y | Y | Y | Y | Y | Y | Y |
@@ -198,6 +198,33 @@ pub trait ParamCurveFlatten: ParamCurveBezier {
     fn flatten(&self, tol: f64) -> Result<Vec<Self::Point>> {
         let mut out = Vec::new();
         self.flatten_with(tol, &mut |_, p| out.push(p))?;
+        Ok(out)
+    }
+
+    /// Flattening by the curvature ([`crate::curve::flatten_geometric`]):
+    /// every point of the curve within `tol` of the polyline, with fewer
+    /// chords than [`ParamCurveFlatten::flatten_with`] (whose bound holds
+    /// even in the parameter).
+    ///
+    /// # Errors
+    /// [`crate::Error::InvalidTolerance`] unless `tol` is positive and finite;
+    /// [`crate::Error::ToleranceTooSmall`] if a piece needs more than 2^26
+    /// chords or a chord more than 24 halvings.
+    fn flatten_geometric_with(
+        &self,
+        tol: f64,
+        emit: &mut dyn FnMut(f64, Self::Point),
+    ) -> Result<()> {
+        crate::curve::flatten_geometric::flatten_geometric(self, tol, emit)
+    }
+
+    /// [`ParamCurveFlatten::flatten_geometric_with`] collected into a polyline.
+    ///
+    /// # Errors
+    /// As [`ParamCurveFlatten::flatten_geometric_with`].
+    fn flatten_geometric(&self, tol: f64) -> Result<Vec<Self::Point>> {
+        let mut out = Vec::new();
+        self.flatten_geometric_with(tol, &mut |_, p| out.push(p))?;
         Ok(out)
     }
 }

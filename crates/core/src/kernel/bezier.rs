@@ -301,3 +301,22 @@ where
         }
     })
 }
+
+/// The power form `b_0 + x (3Δb_0 + x (3Δ²b_0 + x Δ³b_0))` of a cubic in
+/// Bernstein form over `[0, 1]` (lecture §2.3: the basis change).
+#[inline(always)]
+pub(crate) fn power_of_cubic<V: Vector>(b: [V; 4]) -> [V; 4] {
+    let d1 = b[1] - b[0];
+    let d2 = b[2] - b[1] * 2.0 + b[0];
+    let d3 = b[3] - b[2] * 3.0 + b[1] * 3.0 - b[0];
+    [b[0], d1 * 3.0, d2 * 3.0, d3]
+}
+
+/// `c_0 + x (c_1 + x (c_2 + x c_3))`, by Estrin's scheme
+/// `(c_0 + c_1 x) + x² (c_2 + c_3 x)`: the operations of Horner's scheme
+/// with two steps of latency instead of three.
+#[inline(always)]
+pub(crate) fn power_cubic<V: Vector>(c: [V; 4], x: f64) -> V {
+    let x2 = x * x;
+    (c[1] * x + c[0]) + (c[3] * x + c[2]) * x2
+}

@@ -513,10 +513,10 @@ impl<V: Vector> BSplineCurve<V> {
                 i += 1;
                 let (lo, hi) = (t[j], t[j + 1]);
                 let b = &self.pieces.points[(j - 3) * 4..(j - 2) * 4];
-                let c = power_of_cubic([b[0], b[1], b[2], b[3]]);
+                let c = crate::kernel::power_of_cubic([b[0], b[1], b[2], b[3]]);
                 let inv = self.pieces.inv_len[j - 3];
                 while i < params.len() && lo <= params[i] && params[i] < hi {
-                    out[i] = map(power_cubic(c, (params[i] - lo) * inv));
+                    out[i] = map(crate::kernel::power_cubic(c, (params[i] - lo) * inv));
                     i += 1;
                 }
             }
@@ -843,25 +843,6 @@ impl<V: Vector> BSplineCurve<V> {
         }
         self.pieces.inv_len[k0] = 1.0 / (b - a);
     }
-}
-
-/// The power form `b_0 + x (3Δb_0 + x (3Δ²b_0 + x Δ³b_0))` of a cubic in
-/// Bernstein form over `[0, 1]` (lecture §2.3: the basis change).
-#[inline(always)]
-fn power_of_cubic<V: Vector>(b: [V; 4]) -> [V; 4] {
-    let d1 = b[1] - b[0];
-    let d2 = b[2] - b[1] * 2.0 + b[0];
-    let d3 = b[3] - b[2] * 3.0 + b[1] * 3.0 - b[0];
-    [b[0], d1 * 3.0, d2 * 3.0, d3]
-}
-
-/// `c_0 + x (c_1 + x (c_2 + x c_3))`, by Estrin's scheme
-/// `(c_0 + c_1 x) + x² (c_2 + c_3 x)`: the operations of Horner's scheme
-/// with two steps of latency instead of three.
-#[inline(always)]
-fn power_cubic<V: Vector>(c: [V; 4], x: f64) -> V {
-    let x2 = x * x;
-    (c[1] * x + c[0]) + (c[3] * x + c[2]) * x2
 }
 
 /// Span lookup that remembers the last span (lecture §4.5; span caching for
