@@ -111,8 +111,8 @@ fn not_a_knot_cubic<V: Vector>(
         }
     }
     let mut d = points.to_vec();
-    let scale = band.iter().flatten().fold(0.0f64, |s, v| s.max(v.abs()));
-    let tiny = scale * f64::EPSILON * m as f64;
+    // The entries are B-spline values in [0, 1], each row summing to 1.
+    let tiny = f64::EPSILON * m as f64;
     // Forward elimination: row k clears column k from the (at most two)
     // rows below it.
     for k in 0..m {
