@@ -46,6 +46,21 @@ pub(crate) fn best_of(repeats: usize, mut f: impl FnMut()) -> f64 {
         .fold(f64::INFINITY, f64::min)
 }
 
+/// The best wall time of each of `fs` over `repeats` rounds, the
+/// functions taking turns within every round, so that a slow phase of a
+/// shared machine weighs on all of them alike.
+pub(crate) fn best_of_each(repeats: usize, fs: &mut [&mut dyn FnMut()]) -> Vec<f64> {
+    let mut best = vec![f64::INFINITY; fs.len()];
+    for _ in 0..repeats {
+        for (b, f) in best.iter_mut().zip(fs.iter_mut()) {
+            let t = Instant::now();
+            f();
+            *b = b.min(t.elapsed().as_secs_f64());
+        }
+    }
+    best
+}
+
 /// The correctly rounded sum of all coordinates (Neumaier summation is
 /// close enough to compare with the peer's `math.fsum` at 1e-9).
 fn checksum<V: Vector>(points: &[V]) -> f64 {
@@ -427,13 +442,22 @@ fn main() {
         let w: Vec<f64> = (0..60).map(|i| 0.5 + (i % 7) as f64 * 0.25).collect();
         let nurbs = NurbsCurve::new(spline60.knots().clone(), spline60.points().to_vec(), w)
             .expect("positive weights");
-        let mut out = vec![DVec3::ZERO; sorted.len()];
-        let tb = best_of(10, || {
-            spline60.eval_many(black_box(&sorted), &mut out).ok();
-        });
-        let tn = best_of(10, || {
-            nurbs.eval_many(black_box(&sorted), &mut out).ok();
-        });
+        let (mut ob, mut on) = (
+            vec![DVec3::ZERO; sorted.len()],
+            vec![DVec3::ZERO; sorted.len()],
+        );
+        let t = best_of_each(
+            10,
+            &mut [
+                &mut || {
+                    spline60.eval_many(black_box(&sorted), &mut ob).ok();
+                },
+                &mut || {
+                    nurbs.eval_many(black_box(&sorted), &mut on).ok();
+                },
+            ],
+        );
+        let (tb, tn) = (t[0], t[1]);
         println!(
             "nurbs_eval_many_cubic_3d_60 ours={:.4e}/s bspline={:.4e}/s nurbs_time/bspline_time={:.2}",
             sorted.len() as f64 / tn,

@@ -12,7 +12,7 @@ use curvo::prelude::NurbsCurve3D;
 use kurbo::{CubicBez, ParamCurve as _, PathEl, Point};
 use nalgebra::Point4;
 
-use crate::best_of;
+use crate::best_of_each;
 
 /// One comparison: a name, rates in items per second, agreement.
 pub(crate) struct Line {
@@ -33,32 +33,39 @@ fn kurbo_cubic(c: &BezierCurve<DVec2>) -> CubicBez {
 /// any-degree curve (de Casteljau).
 pub(crate) fn cubic_eval(c: &BezierCurve<DVec2>, params: &[f64]) -> Vec<Line> {
     let k = kurbo_cubic(c);
-    let mut out = vec![DVec2::ZERO; params.len()];
-    let t_batch = best_of(10, || {
-        c.eval_many(black_box(params), &mut out).ok();
-        black_box(&out);
-    });
-    let ours_sum: f64 = out.iter().map(|p| p.x + p.y).sum();
-    let t_general = best_of(10, || {
-        for (o, &t) in out.iter_mut().zip(params) {
-            *o = c.eval(black_box(t));
-        }
-        black_box(&out);
-    });
     let fixed = CubicBezier::try_from(c).expect("a cubic");
-    let t_single = best_of(10, || {
-        for (o, &t) in out.iter_mut().zip(params) {
-            *o = fixed.eval(black_box(t));
-        }
-        black_box(&out);
-    });
+    let mut out = vec![DVec2::ZERO; params.len()];
+    let (mut general, mut single) = (out.clone(), out.clone());
     let mut kout = vec![Point::ZERO; params.len()];
-    let t_kurbo = best_of(10, || {
-        for (o, &t) in kout.iter_mut().zip(params) {
-            *o = k.eval(black_box(t));
-        }
-        black_box(&kout);
-    });
+    let t = best_of_each(
+        10,
+        &mut [
+            &mut || {
+                c.eval_many(black_box(params), &mut out).ok();
+                black_box(&out);
+            },
+            &mut || {
+                for (o, &t) in general.iter_mut().zip(params) {
+                    *o = c.eval(black_box(t));
+                }
+                black_box(&general);
+            },
+            &mut || {
+                for (o, &t) in single.iter_mut().zip(params) {
+                    *o = fixed.eval(black_box(t));
+                }
+                black_box(&single);
+            },
+            &mut || {
+                for (o, &t) in kout.iter_mut().zip(params) {
+                    *o = k.eval(black_box(t));
+                }
+                black_box(&kout);
+            },
+        ],
+    );
+    let (t_batch, t_general, t_single, t_kurbo) = (t[0], t[1], t[2], t[3]);
+    let ours_sum: f64 = out.iter().map(|p| p.x + p.y).sum();
     let peer_sum: f64 = kout.iter().map(|p| p.x + p.y).sum();
     let agree = (ours_sum - peer_sum).abs() <= 1e-9 * ours_sum.abs().max(1.0);
     let n = params.len() as f64;
@@ -87,38 +94,48 @@ pub(crate) fn cubic_eval(c: &BezierCurve<DVec2>, params: &[f64]) -> Vec<Line> {
     ]
 }
 
-/// Adaptive flattening of a cubic at 1e-4 against kurbo's `flatten`:
-/// curves per second, and the number of points each needs; ours by the
-/// curvature, and by Lemma 3.1's bound.
+/// Adaptive flattening of a cubic at 1e-4 against kurbo's `flatten`, each
+/// counting its points in a callback: curves per second, and the number of
+/// points each needs; ours by the curvature, and by Lemma 3.1's bound.
 pub(crate) fn cubic_flatten(c: &BezierCurve<DVec2>) -> Vec<Line> {
     let k = kurbo_cubic(c);
     let tol = 1e-4;
-    let mut geometric_points = 0;
-    let t_geometric = best_of(20, || {
-        for _ in 0..100 {
-            geometric_points = black_box(c)
-                .flatten_geometric(black_box(tol))
-                .map_or(0, |v| v.len());
-        }
-    });
-    let mut ours_points = 0;
-    let t_ours = best_of(20, || {
-        for _ in 0..100 {
-            ours_points = black_box(c).flatten(black_box(tol)).map_or(0, |v| v.len());
-        }
-    });
-    let mut peer_points = 0;
-    let t_peer = best_of(20, || {
-        for _ in 0..100 {
-            let mut count = 0;
-            kurbo::flatten(
-                [PathEl::MoveTo(k.p0), PathEl::CurveTo(k.p1, k.p2, k.p3)],
-                black_box(tol),
-                |_| count += 1,
-            );
-            peer_points = count;
-        }
-    });
+    let (mut geometric_points, mut ours_points, mut peer_points) = (0, 0, 0);
+    let t = best_of_each(
+        20,
+        &mut [
+            &mut || {
+                for _ in 0..100 {
+                    let mut count = 0;
+                    black_box(c)
+                        .flatten_geometric_with(black_box(tol), &mut |_, _| count += 1)
+                        .ok();
+                    geometric_points = count;
+                }
+            },
+            &mut || {
+                for _ in 0..100 {
+                    let mut count = 0;
+                    black_box(c)
+                        .flatten_with(black_box(tol), &mut |_, _| count += 1)
+                        .ok();
+                    ours_points = count;
+                }
+            },
+            &mut || {
+                for _ in 0..100 {
+                    let mut count = 0;
+                    kurbo::flatten(
+                        [PathEl::MoveTo(k.p0), PathEl::CurveTo(k.p1, k.p2, k.p3)],
+                        black_box(tol),
+                        |_| count += 1,
+                    );
+                    peer_points = count;
+                }
+            },
+        ],
+    );
+    let (t_geometric, t_ours, t_peer) = (t[0], t[1], t[2]);
     vec![
         Line {
             name: "kurbo_cubic_flatten_1e-4",
@@ -161,23 +178,28 @@ pub(crate) fn spline_eval(spline: &BSplineCurve<DVec3>, params: &[f64]) -> Vec<L
     let (c_plain, c_rational) = (cv(&vec![1.0; w.len()]), cv(&w));
     let n = params.len() as f64;
     let compare = |name: &'static str, ours: &dyn Fn(f64) -> DVec3, peer: &NurbsCurve3D<f64>| {
-        let mut acc = DVec3::ZERO;
-        let t_ours = best_of(5, || {
-            acc = DVec3::ZERO;
-            for &u in params {
-                acc += ours(black_box(u));
-            }
-            black_box(acc);
-        });
-        let mut pacc = DVec3::ZERO;
-        let t_peer = best_of(5, || {
-            pacc = DVec3::ZERO;
-            for &u in params {
-                let p = peer.point_at(black_box(u));
-                pacc += DVec3::new(p.x, p.y, p.z);
-            }
-            black_box(pacc);
-        });
+        let (mut acc, mut pacc) = (DVec3::ZERO, DVec3::ZERO);
+        let t = best_of_each(
+            5,
+            &mut [
+                &mut || {
+                    acc = DVec3::ZERO;
+                    for &u in params {
+                        acc += ours(black_box(u));
+                    }
+                    black_box(acc);
+                },
+                &mut || {
+                    pacc = DVec3::ZERO;
+                    for &u in params {
+                        let p = peer.point_at(black_box(u));
+                        pacc += DVec3::new(p.x, p.y, p.z);
+                    }
+                    black_box(pacc);
+                },
+            ],
+        );
+        let (t_ours, t_peer) = (t[0], t[1]);
         Line {
             name,
             ours: n / t_ours,
@@ -199,17 +221,26 @@ pub(crate) fn spline_eval(spline: &BSplineCurve<DVec3>, params: &[f64]) -> Vec<L
         ),
     ];
     // Our batch at unsorted parameters against our single calls.
-    let mut out = vec![DVec3::ZERO; params.len()];
-    let t_batch = best_of(10, || {
-        spline.eval_many(black_box(params), &mut out).ok();
-        black_box(&out);
-    });
-    let t_single = best_of(10, || {
-        for (o, &u) in out.iter_mut().zip(params) {
-            *o = spline.eval(black_box(u));
-        }
-        black_box(&out);
-    });
+    let (mut ob, mut os) = (
+        vec![DVec3::ZERO; params.len()],
+        vec![DVec3::ZERO; params.len()],
+    );
+    let t = best_of_each(
+        10,
+        &mut [
+            &mut || {
+                spline.eval_many(black_box(params), &mut ob).ok();
+                black_box(&ob);
+            },
+            &mut || {
+                for (o, &u) in os.iter_mut().zip(params) {
+                    *o = spline.eval(black_box(u));
+                }
+                black_box(&os);
+            },
+        ],
+    );
+    let (t_batch, t_single) = (t[0], t[1]);
     lines.push(Line {
         name: "bspline_batch_vs_single_unsorted_3d_60",
         ours: n / t_batch,

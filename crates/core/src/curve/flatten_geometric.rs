@@ -7,7 +7,7 @@
 //! in any parameter, `√κ ds = √‖F″⊥‖ dt`, where `F″⊥` is the part of `F″`
 //! normal to `F′`.
 //!
-//! Per Bézier piece the integral is taken by 3-point Gauss–Legendre rules
+//! Per Bézier piece the integral is taken by 2-point Gauss–Legendre rules
 //! on 16 equal parts of the parameter, and the chords are placed at equal
 //! shares of it (for `0.9 tol`, so that few fail their check). Then every
 //! chord is checked, and halved (its halves checked again) where it fails:
@@ -212,54 +212,150 @@ fn flatten_piece<V: Vector>(
         return Ok(());
     }
     let e = Evaluator::new(piece);
-    // 3-point Gauss–Legendre on each part: nodes 1/2 ∓ √(3/5)/2, weights 5/18, 8/18.
-    const G: f64 = 0.387_298_334_620_741_7; // √(3/5)/2
+    if e.n == 3 {
+        // the common case, monomorphized: everything from the power form
+        let c = e.power;
+        let first = move |x: f64| c[1] + (c[2] * 2.0 + c[3] * (3.0 * x)) * x;
+        let second = move |x: f64| (c[2] + c[3] * (3.0 * x)) * 2.0;
+        let placement = place(|x| (first(x), second(x)), tol)?;
+        let at = |x: f64| (crate::kernel::power_cubic(c, x), first(x));
+        chord_loop(&e, &placement, at, tol, emit)
+    } else {
+        let placement = place(|x| e.derivatives(x), tol)?;
+        chord_loop(&e, &placement, |x| (e.point(x), e.tangent(x)), tol, emit)
+    }
+}
+
+/// The chords' placement from the curvature integral of a piece whose local
+/// first and second derivatives `derivs` gives.
+#[inline(always)]
+fn place<V: Vector>(derivs: impl Fn(f64) -> (V, V), tol: f64) -> Result<Placement> {
+    // 2-point Gauss–Legendre on each part: nodes 1/2 ∓ 1/(2√3), weights 1/2.
+    const G: f64 = 0.288_675_134_594_812_9; // 1/(2√3)
     let mut cum = [0.0f64; PARTS + 1];
     let w = 1.0 / PARTS as f64;
     for m in 0..PARTS {
         let a = m as f64 * w;
         let node = |x: f64| {
-            let (d1, d2) = e.derivatives(a + x * w);
+            let (d1, d2) = derivs(a + x * w);
             density(d1, d2)
         };
-        let part = (5.0 * node(0.5 - G) + 8.0 * node(0.5) + 5.0 * node(0.5 + G)) / 18.0 * w;
+        let part = 0.5 * (node(0.5 - G) + node(0.5 + G)) * w;
         cum[m + 1] = cum[m] + part;
     }
     let total = cum[PARTS];
+    let mut inv_part = [0.0f64; PARTS];
+    for (i, v) in inv_part.iter_mut().enumerate() {
+        let part = cum[i + 1] - cum[i];
+        *v = if part > 0.0 { 1.0 / part } else { 0.0 };
+    }
     let chords = crate::math::ceil(total / crate::math::sqrt(8.0 * TARGET * tol)).max(1.0);
     if chords.is_nan() || chords > MAX_CHORDS {
         return Err(Error::ToleranceTooSmall { value: tol });
     }
     let chords = chords as usize;
+    Ok(Placement {
+        cum,
+        inv_part,
+        step: total / chords as f64,
+        chords,
+    })
+}
+
+/// Where the chords go: at equal shares `step` of the cumulated integral
+/// `cum` (over the parts of the parameter, with their reciprocals).
+struct Placement {
+    cum: [f64; PARTS + 1],
+    inv_part: [f64; PARTS],
+    step: f64,
+    chords: usize,
+}
+
+/// Places, checks and emits the chords of one piece; `at(x)` gives the
+/// point and the tangent at the local parameter `x`.
+#[inline(always)]
+fn chord_loop<V: Vector>(
+    e: &Evaluator<'_, '_, V>,
+    pl: &Placement,
+    at: impl Fn(f64) -> (V, V),
+    tol: f64,
+    emit: &mut dyn FnMut(f64, V),
+) -> Result<()> {
+    let piece = e.piece;
     let iv = piece.domain();
-    let step = total / chords as f64;
-    let mut a = Knot::at(&e, 0.0, piece.point(0));
+    let exact = e.exact_hermite();
+    let w = 1.0 / PARTS as f64;
+    let knot = |x: f64, p: V| Knot { x, p, t: at(x).1 };
+    let mut a = knot(0.0, piece.point(0));
+    let mut ready = Ready::new();
     let mut m = 0;
-    for k in 1..=chords {
-        let b = if k == chords {
-            Knot::at(&e, 1.0, piece.point(piece.degree()))
+    for k in 1..=pl.chords {
+        let b = if k == pl.chords {
+            knot(1.0, piece.point(piece.degree()))
         } else {
-            let c = step * k as f64;
-            while m + 1 < PARTS && cum[m + 1] < c {
+            let c = pl.step * k as f64;
+            while m + 1 < PARTS && pl.cum[m + 1] < c {
                 m += 1;
             }
-            let span = cum[m + 1] - cum[m];
-            let f = if span > 0.0 {
-                ((c - cum[m]) / span).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
+            let f = ((c - pl.cum[m]) * pl.inv_part[m]).clamp(0.0, 1.0);
             let x = (m as f64 + f) * w;
-            Knot::at(&e, x, e.point(x))
+            let (p, t) = at(x);
+            Knot { x, p, t }
         };
-        if within(&e, &a, &b, tol) {
-            emit(iv.global(b.x), b.p);
+        let ok = if exact {
+            hermite_within(&a, &b, tol)
         } else {
-            halve_chord(&e, tol, a, b, 0, iv, emit)?;
+            arc_within(e, &a, &b, tol)
+        };
+        if ok {
+            if ready.len() == BATCH {
+                ready.flush(emit);
+            }
+            ready.push(iv.global(b.x), b.p);
+        } else {
+            ready.flush(emit);
+            halve_chord(e, tol, a, b, 0, iv, emit)?;
         }
         a = b;
     }
+    ready.flush(emit);
     Ok(())
+}
+
+/// The chord ends waiting for the emitter: handed over in batches, so that
+/// the chord loop makes no call (a call would spill its registers).
+const BATCH: usize = 32;
+
+struct Ready<V: Vector> {
+    items: [(f64, V); BATCH],
+    len: usize,
+}
+
+impl<V: Vector> Ready<V> {
+    fn new() -> Self {
+        Ready {
+            items: [(0.0, V::zero()); BATCH],
+            len: 0,
+        }
+    }
+
+    fn len(&self) -> usize {
+        self.len
+    }
+
+    #[inline(always)]
+    fn push(&mut self, t: f64, p: V) {
+        self.items[self.len] = (t, p);
+        self.len += 1;
+    }
+
+    #[inline(never)]
+    fn flush(&mut self, emit: &mut dyn FnMut(f64, V)) {
+        for &(t, p) in &self.items[..self.len] {
+            emit(t, p);
+        }
+        self.len = 0;
+    }
 }
 
 /// A chord's end: its local parameter, point and tangent.
@@ -367,13 +463,21 @@ fn halve_chord<V: Vector>(
 /// arc's asymmetry.
 #[inline(always)]
 fn within<V: Vector>(e: &Evaluator<'_, '_, V>, a: &Knot<V>, b: &Knot<V>, tol: f64) -> bool {
-    if !e.exact_hermite() {
-        return arc_within(e, a, b, tol);
+    if e.exact_hermite() {
+        hermite_within(a, b, tol)
+    } else {
+        arc_within(e, a, b, tol)
     }
+}
+
+/// [`within`] for pieces of degree at most 3.
+#[inline(always)]
+fn hermite_within<V: Vector>(a: &Knot<V>, b: &Knot<V>, tol: f64) -> bool {
     let h = b.x - a.x;
     let d = b.p - a.p;
     let dd = d.norm_squared();
-    let (t1, t2) = (a.t * (h / 3.0), b.t * (h / 3.0));
+    let third = h * (1.0 / 3.0);
+    let (t1, t2) = (a.t * third, b.t * third);
     // The inner Bézier points must lie over the chord (their feet on the
     // segment): then so does the arc, and its distance from the segment is
     // that from the line.
@@ -381,17 +485,24 @@ fn within<V: Vector>(e: &Evaluator<'_, '_, V>, a: &Knot<V>, b: &Knot<V>, tol: f6
     if !(f1 >= 0.0 && f1 <= dd && f2 >= 0.0 && f2 <= dd) {
         return false;
     }
-    // dd times the offsets normal to d
-    let normal = |v: V| v * dd - d * v.dot(d);
-    let (e1, e2) = (normal(t1), normal(t2));
-    let (q1, q2) = (e1.norm_squared(), e2.norm_squared());
-    let limit = tol * dd;
-    if q1.max(q2) * (9.0 / 16.0) <= limit * limit {
+    // ‖d‖ times the offsets' lengths ‖E_i‖ normal to d, squared: in the
+    // plane by cross products, else ‖dd v − d (v·d)‖²/dd.
+    let (q1, q2) = if V::DIM == 2 {
+        let cross = |v: V| v.coord(0) * d.coord(1) - v.coord(1) * d.coord(0);
+        let (c1, c2) = (cross(t1), cross(t2));
+        (c1 * c1, c2 * c2)
+    } else {
+        let normal = |v: V| (v * dd - d * v.dot(d)).norm_squared() / dd;
+        (normal(t1), normal(t2))
+    };
+    let limit2 = tol * tol * dd;
+    if (if q1 > q2 { q1 } else { q2 }) * (9.0 / 16.0) <= limit2 {
         return true;
     }
     // With l = ‖E‖: |(1−s)E_1 + sE_2| ≤ m + (s − ½)(l_2 − l_1), m = (l_1 + l_2)/2,
     // and 3s(1−s) ≤ 3/4, |3s(1−s)(s − ½)| ≤ 1/(4√3).
     let (l1, l2) = (crate::math::sqrt(q1), crate::math::sqrt(q2));
+    let limit = crate::math::sqrt(limit2);
     if 0.375 * (l1 + l2) + 0.144_337_567_297_406_4 * (l1 - l2).abs() <= limit {
         return true;
     }
