@@ -741,3 +741,21 @@ fn huge_coordinates_evaluate_in_batches_as_one_by_one() {
         Err(Error::NumericOverflow { .. })
     ));
 }
+
+#[test]
+fn tight_boxes_of_curves_near_f64_max() {
+    // the hodograph's differences overflow; the box's extrema do not move
+    let big = f64::MAX;
+    let c = BezierCurve::new(vec![v2(big, 0.0), v2(-big, 1.0), v2(big, 0.0)]).unwrap();
+    let b = c.bounding_box().unwrap();
+    assert_eq!(b.max.x, big);
+    // x(t) = big (1 − 2t)²: its minimum 0 at t = 1/2, found as a root
+    assert!(b.min.x.abs() <= big * 1e-15);
+    assert!((b.max.y - 0.5).abs() < 1e-15);
+    let r = casteljau::RationalBezierCurve::new(
+        vec![v2(big / 4.0, 0.0), v2(-big / 4.0, 1.0), v2(big / 4.0, 0.0)],
+        vec![1.0, 2.0, 1.0],
+    )
+    .unwrap();
+    assert!(r.bounding_box().unwrap().max.y > 0.5);
+}

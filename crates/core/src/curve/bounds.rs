@@ -104,19 +104,41 @@ fn piece_box<V: Vector>(p: &BezierPiece<'_, V>) -> Result<BoundingBox<V>> {
     let pts = p.weighted_points();
     for axis in 0..V::DIM {
         let x: Vec<f64> = pts.iter().map(|q| q.coord(axis)).collect();
-        let coeffs = match p.weights() {
-            None => x.windows(2).map(|w| w[1] - w[0]).collect::<Vec<f64>>(),
-            Some(w) => {
-                let dx: Vec<f64> = x.windows(2).map(|v| v[1] - v[0]).collect();
-                let dw: Vec<f64> = w.windows(2).map(|v| v[1] - v[0]).collect();
-                if dx.is_empty() {
-                    continue;
+        // The derivative's coefficients (up to a positive factor): they
+        // overflow only for coordinates (or weights) near f64::MAX, and
+        // scaling by powers of two moves no root.
+        let derivative = |sx: f64, sw: f64| -> Vec<f64> {
+            let x: Vec<f64> = x.iter().map(|v| v * sx).collect();
+            match p.weights() {
+                None => x.windows(2).map(|w| w[1] - w[0]).collect(),
+                Some(w) => {
+                    let w: Vec<f64> = w.iter().map(|v| v * sw).collect();
+                    let dx: Vec<f64> = x.windows(2).map(|v| v[1] - v[0]).collect();
+                    let dw: Vec<f64> = w.windows(2).map(|v| v[1] - v[0]).collect();
+                    let a = bernstein_product(&dx, &w);
+                    let c = bernstein_product(&x, &dw);
+                    a.iter().zip(&c).map(|(a, c)| a - c).collect()
                 }
-                let a = bernstein_product(&dx, w);
-                let c = bernstein_product(&x, &dw);
-                a.iter().zip(&c).map(|(a, c)| a - c).collect()
             }
         };
+        if x.len() < 2 {
+            continue;
+        }
+        let mut coeffs = derivative(1.0, 1.0);
+        if coeffs.iter().any(|c| !c.is_finite()) {
+            let unit = |v: &mut dyn Iterator<Item = f64>| {
+                let m = v.fold(0.0f64, |m, a| m.max(a.abs()));
+                if m > 1.0 {
+                    // 2^−e with 2^e ≥ m: a power of two, so exact
+                    crate::math::powi(0.5, crate::math::ceil(crate::math::log2(m)) as usize)
+                } else {
+                    1.0
+                }
+            };
+            let sx = unit(&mut x.iter().copied());
+            let sw = p.weights().map_or(1.0, |w| unit(&mut w.iter().copied()));
+            coeffs = derivative(sx, sw);
+        }
         if coeffs.iter().any(|c| !c.is_finite()) {
             return Err(Error::NumericOverflow {
                 what: "derivative of a coordinate",

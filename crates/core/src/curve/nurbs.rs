@@ -124,8 +124,8 @@ impl<V: Projective> NurbsCurve<V> {
     }
 
     /// Replaces control point `i`, keeping its weight; only
-    /// `[t_i, t_{i+n+1}]` changes (local control, lecture §5.2), and only the
-    /// pieces there are rebuilt (no new curve per edit).
+    /// `[t_i, t_{i+n+1}]` changes (local control, lecture §5.2). The curve is
+    /// edited in place (no new curve per edit).
     ///
     /// ```
     /// use casteljau::NurbsCurve;

@@ -3,7 +3,10 @@
 //! Algorithm 4.1, eq. 4.12).
 
 use alloc::borrow::Cow;
+use alloc::boxed::Box;
 use alloc::vec::Vec;
+
+use once_cell::race::OnceBox;
 
 use super::knots::KnotVector;
 use crate::curve::{BezierPiece, ParamCurve, ParamCurveBezier, ParamCurveDeriv};
@@ -33,7 +36,7 @@ use crate::vector::{Vector, check_finite, check_scalar, check_scalars};
 /// assert_eq!(c.eval(0.0), d[0]); // clamped ends interpolate (lecture Thm. 4.4)
 /// # Ok::<(), casteljau::Error>(())
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(
     feature = "serde",
@@ -46,9 +49,19 @@ use crate::vector::{Vector, check_finite, check_scalar, check_scalars};
 pub struct BSplineCurve<V: Vector> {
     knots: KnotVector,
     points: Vec<V>,
-    /// Every piece in Bézier form (derived from knots and points; kept in step
-    /// by every edit), so that evaluation needs no division but one.
-    pieces: PieceTable<V>,
+    /// Every piece in Bézier form, so that evaluation needs no division but
+    /// one: derived from knots and points when first needed (a curve that is
+    /// built and not evaluated, an interpolant handed on, costs nothing
+    /// more), dropped by every edit.
+    pieces: OnceBox<PieceTable<V>>,
+}
+
+/// Curves are equal when their knots and de Boor points are (the pieces
+/// follow from them).
+impl<V: Vector> PartialEq for BSplineCurve<V> {
+    fn eq(&self, other: &Self) -> bool {
+        self.knots == other.knots && self.points == other.points
+    }
 }
 
 /// The serialized form of a [`BSplineCurve`].
@@ -148,40 +161,39 @@ impl<V: Vector> BSplineCurve<V> {
             });
         }
         check_finite("de Boor points", &points)?;
-        let c = Self::from_parts(knots, points);
-        // Horner's scheme in Bernstein form sums up to 2^n times the
-        // largest piece coordinate: that must stay finite.
-        let headroom = crate::math::powi(2.0, c.degree().min(1023));
-        if c.pieces
-            .points
-            .iter()
-            .any(|p| !(*p * headroom).is_finite_vec())
-        {
+        let limit = piece_limit(knots.degree());
+        if points.iter().any(|p| p.max_abs() > limit) {
             return Err(Error::NumericOverflow {
                 what: "de Boor points too large: their Bézier pieces overflow",
             });
         }
-        if !c.pieces.inv_len.iter().all(|v| v.is_finite()) {
+        // 1/(t_{j+1} − t_j) must be finite for every non-empty span
+        let t = knots.knots();
+        if t.windows(2)
+            .any(|w| w[1] > w[0] && !(1.0 / (w[1] - w[0])).is_finite())
+        {
             return Err(Error::NumericOverflow {
                 what: "knot spans too short for f64 (subnormal lengths)",
             });
         }
-        Ok(c)
+        Ok(Self::from_parts(knots, points))
     }
 
     /// A curve from parts known to be valid.
     pub(crate) fn from_parts(knots: KnotVector, points: Vec<V>) -> Self {
         debug_assert_eq!(points.len(), knots.control_count());
-        let mut c = BSplineCurve {
+        BSplineCurve {
             knots,
             points,
-            pieces: PieceTable {
-                points: Vec::new(),
-                inv_len: Vec::new(),
-            },
-        };
-        c.build_pieces();
-        c
+            pieces: OnceBox::new(),
+        }
+    }
+
+    /// The pieces in Bézier form, built on first use.
+    #[inline]
+    pub(crate) fn pieces(&self) -> &PieceTable<V> {
+        self.pieces
+            .get_or_init(|| Box::new(PieceTable::build(&self.knots, &self.points)))
     }
 
     /// The clamped curve of degree `n` over `[0, 1]` with uniform interior
@@ -228,8 +240,8 @@ impl<V: Vector> BSplineCurve<V> {
     ///
     /// # Errors
     /// [`Error::IndexOutOfRange`], [`Error::NonFinite`];
-    /// [`Error::NumericOverflow`] if the Bézier pieces would overflow (the
-    /// curve is then unchanged).
+    /// [`Error::NumericOverflow`] if the Bézier pieces could overflow
+    /// (coordinates near `f64::MAX / 2^n`; the curve is then unchanged).
     pub fn set_point(&mut self, i: usize, p: V) -> Result<()> {
         if i >= self.points.len() {
             return Err(Error::IndexOutOfRange {
@@ -239,30 +251,13 @@ impl<V: Vector> BSplineCurve<V> {
             });
         }
         check_finite("de Boor point", core::slice::from_ref(&p))?;
-        let old = core::mem::replace(&mut self.points[i], p);
-        // Only the pieces of spans i..=i+n depend on d_i.
-        let n = self.degree();
-        let first = i.max(n);
-        let last = (i + n).min(self.points.len() - 1);
-        let mut lattice = Vec::with_capacity((n + 1) * (n + 1));
-        let refill = |c: &mut Self, lattice: &mut Vec<V>| {
-            for j in first..=last {
-                c.fill_piece(j, lattice);
-            }
-        };
-        refill(self, &mut lattice);
-        if n > 0 {
-            let w = n + 1;
-            let span = &self.pieces.points[(first - n) * w..(last - n + 1) * w];
-            if !span.iter().all(|q| q.is_finite_vec()) {
-                // The Bézier pieces overflow: keep the curve as it was.
-                self.points[i] = old;
-                refill(self, &mut lattice);
-                return Err(Error::NumericOverflow {
-                    what: "Bézier pieces of the B-spline",
-                });
-            }
+        if p.max_abs() > piece_limit(self.degree()) {
+            return Err(Error::NumericOverflow {
+                what: "Bézier pieces of the B-spline",
+            });
         }
+        self.points[i] = p;
+        self.pieces = OnceBox::new();
         Ok(())
     }
 
@@ -289,8 +284,9 @@ impl<V: Vector> BSplineCurve<V> {
         if self.degree() == 3 {
             // the common case inline: one slice check, the cubic sum
             let k = j - 3;
-            let x = (u - self.knots.knots()[j]) * self.pieces.inv_len[k];
-            if let [p0, p1, p2, p3] = self.pieces.points[4 * k..4 * k + 4] {
+            let pieces = self.pieces();
+            let x = (u - self.knots.knots()[j]) * pieces.inv_len[k];
+            if let [p0, p1, p2, p3] = pieces.points[4 * k..4 * k + 4] {
                 return crate::kernel::cubic_bernstein(&[p0, p1, p2, p3], x);
             }
         }
@@ -336,8 +332,9 @@ impl<V: Vector> BSplineCurve<V> {
         }
         let w = n + 1;
         let k = j - n;
-        let x = (u - self.knots.knots()[j]) * self.pieces.inv_len[k];
-        let p = &self.pieces.points[k * w..(k + 1) * w];
+        let pieces = self.pieces();
+        let x = (u - self.knots.knots()[j]) * pieces.inv_len[k];
+        let p = &pieces.points[k * w..(k + 1) * w];
         match n {
             1 => V::lerp(p[0], p[1], x),
             3 => crate::kernel::cubic_bernstein(&[p[0], p[1], p[2], p[3]], x),
@@ -502,6 +499,7 @@ impl<V: Vector> BSplineCurve<V> {
             return outside;
         }
         if n == 3 {
+            let pieces = self.pieces();
             // Runs of parameters in one span reuse its piece in power form,
             // derived once per run and kept in registers.
             let t = self.knots.knots();
@@ -512,9 +510,9 @@ impl<V: Vector> BSplineCurve<V> {
                 out[i] = map(self.eval_on_span(j, u));
                 i += 1;
                 let (lo, hi) = (t[j], t[j + 1]);
-                let b = &self.pieces.points[(j - 3) * 4..(j - 2) * 4];
+                let b = &pieces.points[(j - 3) * 4..(j - 2) * 4];
                 let c = crate::kernel::power_of_cubic([b[0], b[1], b[2], b[3]]);
-                let inv = self.pieces.inv_len[j - 3];
+                let inv = pieces.inv_len[j - 3];
                 while i < params.len() && lo <= params[i] && params[i] < hi {
                     out[i] = map(crate::kernel::power_cubic(c, (params[i] - lo) * inv));
                     i += 1;
@@ -732,21 +730,25 @@ pub(crate) struct PieceTable<V: Vector> {
     pub(crate) inv_len: Vec<f64>,
 }
 
-impl<V: Vector> BSplineCurve<V> {
-    /// Builds the Bézier form of every piece.
-    fn build_pieces(&mut self) {
-        let n = self.degree();
-        let spans = self.points.len() - n;
-        self.pieces.points = if n == 0 {
-            Vec::new()
-        } else {
-            alloc::vec![V::zero(); spans * (n + 1)]
+impl<V: Vector> PieceTable<V> {
+    /// The Bézier form of every piece of the curve with these knots and
+    /// de Boor points.
+    fn build(knots: &KnotVector, points: &[V]) -> Self {
+        let n = knots.degree();
+        let spans = points.len() - n;
+        let mut table = PieceTable {
+            points: if n == 0 {
+                Vec::new()
+            } else {
+                alloc::vec![V::zero(); spans * (n + 1)]
+            },
+            inv_len: alloc::vec![1.0; spans],
         };
-        self.pieces.inv_len = alloc::vec![1.0; spans];
         let mut lattice = Vec::with_capacity((n + 1) * (n + 1));
-        for j in n..self.points.len() {
-            self.fill_piece(j, &mut lattice);
+        for j in n..points.len() {
+            table.fill_piece(knots, points, j, &mut lattice);
         }
+        table
     }
 
     /// The Bézier points `b_r = f_j(t_j^(n−r), t_{j+1}^r)` of span `j`
@@ -755,27 +757,27 @@ impl<V: Vector> BSplineCurve<V> {
     /// prefixes: level `k` of the lattice holds, for each count `r` of
     /// arguments `t_{j+1}` among the first `k`, the `n + 1 − k` points of the
     /// de Boor step, so a cubic piece costs 16 affine steps and 6 divisions.
-    fn fill_piece(&mut self, j: usize, lattice: &mut Vec<V>) {
-        let n = self.degree();
+    fn fill_piece(&mut self, knots: &KnotVector, points: &[V], j: usize, lattice: &mut Vec<V>) {
+        let n = knots.degree();
         if n == 0 {
             return;
         }
-        let t = self.knots.knots();
+        let t = knots.knots();
         let (a, b) = (t[j], t[j + 1]);
         let k0 = j - n;
         let w = n + 1;
         if a >= b {
             for r in 0..=n {
-                self.pieces.points[k0 * w + r] = V::zero();
+                self.points[k0 * w + r] = V::zero();
             }
-            self.pieces.inv_len[k0] = 1.0;
+            self.inv_len[k0] = 1.0;
             return;
         }
         if n == 3 {
             // The cubic lattice written out (the same blossoms, 6 affine steps):
             // b1 = f(a,a,b), b2 = f(a,b,b) on d_{j−2} d_{j−1}; P = f(t_{j−1},a,a) on
             // d_{j−3} d_{j−2}; R = f(b,b,t_{j+2}) on d_{j−1} d_j; then b0, b3.
-            let d = &self.points[k0..=j];
+            let d = &points[k0..=j];
             let (tm2, tm1, tp2, tp3) = (t[j - 2], t[j - 1], t[j + 2], t[j + 3]);
             // One division per step; at an end of the step's interval (a
             // multiple knot) the point itself, exactly.
@@ -794,14 +796,14 @@ impl<V: Vector> BSplineCurve<V> {
             let rr = aff(d[2], d[3], a, tp3, b);
             let b0 = aff(pp, b1, tm1, b, a);
             let b3 = aff(b2, rr, a, tp2, b);
-            let out = &mut self.pieces.points[k0 * w..(k0 + 1) * w];
+            let out = &mut self.points[k0 * w..(k0 + 1) * w];
             out.copy_from_slice(&[b0, b1, b2, b3]);
-            self.pieces.inv_len[k0] = 1.0 / (b - a);
+            self.inv_len[k0] = 1.0 / (b - a);
             return;
         }
         // lattice[r][q]: state r (r arguments equal to b), point q of the level.
         lattice.clear();
-        lattice.extend_from_slice(&self.points[k0..=j]);
+        lattice.extend_from_slice(&points[k0..=j]);
         for _ in 1..w {
             lattice.extend(core::iter::repeat_n(V::zero(), w));
         }
@@ -839,9 +841,9 @@ impl<V: Vector> BSplineCurve<V> {
             if n != 1 && n != 3 {
                 p = p * crate::poly::binomial(n, r);
             }
-            self.pieces.points[k0 * w + r] = p;
+            self.points[k0 * w + r] = p;
         }
-        self.pieces.inv_len[k0] = 1.0 / (b - a);
+        self.inv_len[k0] = 1.0 / (b - a);
     }
 }
 
@@ -910,12 +912,13 @@ impl<V: Vector> ParamCurveDeriv for BSplineCurve<V> {
 }
 
 impl<V: Vector> ParamCurveBezier for BSplineCurve<V> {
-    /// The Bézier pieces of the non-empty spans, from the piece table the
-    /// curve keeps (lecture §4.5.2), with one buffer for all of them.
+    /// The Bézier pieces of the non-empty spans, from the piece table of
+    /// the curve (lecture §4.5.2), with one buffer for all of them.
     fn for_each_piece(&self, visit: &mut dyn FnMut(BezierPiece<'_, V>)) {
         let n = self.degree();
         let t = self.knots.knots();
         let w = n + 1;
+        let pieces = self.pieces();
         let mut buf: Vec<V> = Vec::with_capacity(w);
         for j in n..self.points.len() {
             let Ok(iv) = Interval::new(t[j], t[j + 1]) else {
@@ -925,7 +928,7 @@ impl<V: Vector> ParamCurveBezier for BSplineCurve<V> {
             if n == 0 {
                 buf.push(self.points[j]);
             } else {
-                let stored = &self.pieces.points[(j - n) * w..(j - n + 1) * w];
+                let stored = &pieces.points[(j - n) * w..(j - n + 1) * w];
                 match n {
                     1 | 3 => buf.extend_from_slice(stored),
                     _ => buf.extend(
@@ -953,4 +956,17 @@ impl<V: Vector> crate::curve::ParamCurveSplit for BSplineCurve<V> {
     fn with_domain(&self, to: Interval) -> Result<Self> {
         BSplineCurve::with_domain(self, to)
     }
+}
+
+/// The largest coordinate a de Boor point may have: the Bézier pieces are
+/// convex combinations of the de Boor points, scaled by `C(n, r)` for
+/// Horner's scheme (degrees other than 1 and 3), whose sums reach `2^n`
+/// times the largest of them.
+fn piece_limit(n: usize) -> f64 {
+    let scale = if n == 1 || n == 3 {
+        1.0
+    } else {
+        crate::poly::binomial(n, n / 2)
+    };
+    f64::MAX / (scale * crate::math::powi(2.0, n.min(1023)))
 }

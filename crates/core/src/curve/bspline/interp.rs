@@ -84,9 +84,12 @@ pub fn interpolate_not_a_knot<V: Vector>(
 /// The cubic case of [`interpolate_not_a_knot`] on its own band: the
 /// collocation matrix at the sites has at most two sub- and two
 /// super-diagonals (rows 1 and `N − 2`, whose sites are not knots, hold
-/// four entries; every other row three or one), so it is stored as five
-/// diagonals and eliminated without pivoting, which is stable for this
-/// totally positive matrix (de Boor & Pinkus 1977). O(N).
+/// four entries; every other row three, at a knot, in closed form, or
+/// one), so each row is eliminated as it is built, without pivoting, which
+/// is stable for this totally positive matrix (de Boor & Pinkus 1977), and
+/// only its pivot and its two entries right of the diagonal are kept for
+/// the back substitution. O(N), and no span lookup: the span of every site
+/// is known.
 fn not_a_knot_cubic<V: Vector>(
     points: &[V],
     x: &[f64],
@@ -97,53 +100,69 @@ fn not_a_knot_cubic<V: Vector>(
     };
     let m = x.len();
     let t = knots.knots();
-    // Row i holds columns i − 2 ..= i + 2 at offsets 0..5.
-    let mut band = crate::vector::try_vec("band matrix", m, [0.0f64; 5])?;
-    let (mut row, mut left, mut right) = ([0.0; 4], [0.0; 4], [0.0; 4]);
-    for (i, (&u, r)) in x.iter().zip(band.iter_mut()).enumerate() {
-        let j = knots.span_clamped(u);
-        basis_on_span(t, 3, j, u, &mut row, &mut left, &mut right);
-        for (q, &v) in row.iter().enumerate() {
-            if v != 0.0 {
-                let off = (j + q + 2 - 3).checked_sub(i).filter(|&o| o < 5);
-                r[off.ok_or(SINGULAR)?] = v;
-            }
-        }
-    }
-    let mut d = points.to_vec();
     // The entries are B-spline values in [0, 1], each row summing to 1.
     let tiny = f64::EPSILON * m as f64;
-    // Forward elimination: row k clears column k from the (at most two)
-    // rows below it.
-    for k in 0..m {
-        let pivot = band[k][2];
+    let mut d = points.to_vec();
+    // Row k once eliminated: 1/pivot and the entries of columns k+1, k+2.
+    let mut rows: Vec<[f64; 3]> = Vec::new();
+    rows.try_reserve_exact(m).map_err(|_| Error::TooLarge {
+        what: "band matrix",
+        requested: m,
+    })?;
+    let (mut basis, mut left, mut right) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+    for (i, &u) in x.iter().enumerate() {
+        // Row i: columns i − 2 ..= i + 2 at offsets 0..5. The span of x_i is
+        // known: x_i = t_{i+2} inside, the first and the last span at the
+        // two sites on each end.
+        let j = (i + 2).clamp(3, m - 1);
+        let mut r = [0.0f64; 5];
+        if i >= 2 && i + 3 <= m {
+            // x_i = t_j, a knot: only N_{j−3}, N_{j−2}, N_{j−1} are non-zero
+            let (tm2, tm1, t0, tp1, tp2) = (t[j - 2], t[j - 1], t[j], t[j + 1], t[j + 2]);
+            let a = (tp1 - t0) * (tp1 - t0) / ((tp1 - tm2) * (tp1 - tm1));
+            let c = (t0 - tm1) * (t0 - tm1) / ((tp2 - tm1) * (tp1 - tm1));
+            r[1] = a;
+            r[2] = 1.0 - a - c;
+            r[3] = c;
+        } else {
+            basis_on_span(t, 3, j, u, &mut basis, &mut left, &mut right);
+            for (q, &v) in basis.iter().enumerate() {
+                if v != 0.0 {
+                    let off = (j + q + 2 - 3).checked_sub(i).filter(|&o| o < 5);
+                    r[off.ok_or(SINGULAR)?] = v;
+                }
+            }
+        }
+        // Eliminate columns i − 2 and i − 1 with the rows above (Gaussian
+        // elimination row by row: the same operations as column by column).
+        let mut di = d[i];
+        for (off, k) in [(0usize, i.wrapping_sub(2)), (1, i.wrapping_sub(1))] {
+            if r[off] != 0.0 && k < i {
+                let [inv, u1, u2] = rows[k];
+                let f = r[off] * inv;
+                r[off + 1] -= f * u1;
+                r[off + 2] -= f * u2;
+                di -= d[k] * f;
+            }
+        }
+        d[i] = di;
+        let pivot = r[2];
         if pivot.abs() <= tiny || !pivot.is_finite() {
             return Err(SINGULAR);
         }
-        let inv = 1.0 / pivot;
-        band[k][2] = inv; // kept for the back substitution
-        let (u1, u2) = (band[k][3], band[k][4]);
-        let dk = d[k];
-        for r in k + 1..(k + 3).min(m) {
-            let off = k + 2 - r; // column k in row r
-            let f = band[r][off] * inv;
-            if f != 0.0 {
-                band[r][off + 1] -= f * u1;
-                band[r][off + 2] -= f * u2;
-                d[r] -= dk * f;
-            }
-        }
+        rows.push([1.0 / pivot, r[3], r[4]]);
     }
-    // Back substitution (the diagonal now holds the pivots' reciprocals).
+    // Back substitution.
     for k in (0..m).rev() {
+        let [inv, u1, u2] = rows[k];
         let mut s = d[k];
         if k + 1 < m {
-            s -= d[k + 1] * band[k][3];
+            s -= d[k + 1] * u1;
         }
         if k + 2 < m {
-            s -= d[k + 2] * band[k][4];
+            s -= d[k + 2] * u2;
         }
-        d[k] = s * band[k][2];
+        d[k] = s * inv;
     }
     if !d.iter().all(Vector::is_finite_vec) {
         return Err(Error::NumericOverflow {

@@ -1,7 +1,10 @@
 //! Knot vectors (lecture §4.1, §4.4, eq. 4.7; Def. 4.3).
 
+use alloc::boxed::Box;
 use alloc::vec::Vec;
 use core::ops::RangeInclusive;
+
+use once_cell::race::OnceBox;
 
 use crate::error::{Error, Result};
 use crate::interval::Interval;
@@ -31,17 +34,30 @@ use crate::vector::check_scalars;
 /// assert_eq!(t.greville(), vec![0.0, 1.0 / 3.0, 1.0, 2.0, 8.0 / 3.0, 3.0]);
 /// # Ok::<(), casteljau::Error>(())
 /// ```
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(try_from = "KnotData", into = "KnotData"))]
 pub struct KnotVector {
     knots: Vec<f64>,
     degree: usize,
-    /// Span lookup: equal cells over the domain (derived from the knots).
-    lookup: Vec<SpanCell>,
+    /// The span lookup, derived from the knots when first needed.
+    lookup: OnceBox<SpanLookup>,
+}
+
+/// Knot vectors are equal when their degrees and knots are.
+impl PartialEq for KnotVector {
+    fn eq(&self, other: &Self) -> bool {
+        self.degree == other.degree && self.knots == other.knots
+    }
+}
+
+/// The span lookup of a knot vector: equal cells over the domain.
+#[derive(Clone, Debug)]
+struct SpanLookup {
+    cells: Vec<SpanCell>,
     /// `cells / (t_m − t_n)`.
     scale: f64,
-    /// `t_n`, the start of the domain, beside `scale` for the lookup.
+    /// `t_n`, the start of the domain.
     origin: f64,
 }
 
@@ -170,28 +186,26 @@ impl KnotVector {
                 end: knots[m],
             });
         }
-        Ok(Self::with_lookup(knots, degree))
+        Ok(KnotVector {
+            knots,
+            degree,
+            lookup: OnceBox::new(),
+        })
     }
 
-    /// Builds the span lookup table: two cells per span. Which cell a knot
-    /// falls in is computed by the very expression the lookup uses
-    /// ([`KnotVector::cell`]), so the parameters of a cell lie above every
+    /// Builds the span lookup table (on the first lookup): two cells per
+    /// span. Which cell a knot falls in is computed by the very expression
+    /// the lookup uses ([`cell_index`]), so the parameters of a cell lie above every
     /// knot of the cells before it and below every knot of the cells after
     /// it, exactly, rounding included. A cell with one distinct knot then
     /// needs one comparison; one with none, no comparison.
-    fn with_lookup(knots: Vec<f64>, degree: usize) -> Self {
-        let n = degree;
-        let m = knots.len() - n - 1;
-        let (a, b) = (knots[n], knots[m]);
+    fn build_lookup(&self) -> SpanLookup {
+        let n = self.degree;
+        let k = &self.knots;
+        let m = k.len() - n - 1;
+        let (a, b) = (k[n], k[m]);
         let cells = (2 * (m - n)).clamp(1, u32::MAX as usize / 2);
-        let mut kv = KnotVector {
-            knots,
-            degree,
-            lookup: Vec::new(),
-            scale: cells as f64 / (b - a),
-            origin: a,
-        };
-        let k = &kv.knots;
+        let scale = cells as f64 / (b - a);
         // the first non-empty span (t_n < t_m, so there is one)
         let mut span = n;
         while k[span] == k[span + 1] {
@@ -210,7 +224,7 @@ impl KnotVector {
             }
             let j = next;
             next += 1;
-            Some((t, j, cell_index(t, a, kv.scale, cells)))
+            Some((t, j, cell_index(t, a, scale, cells)))
         };
         let mut pending = boundary();
         let mut lookup = Vec::with_capacity(cells);
@@ -235,15 +249,18 @@ impl KnotVector {
             }
             lookup.push(cell);
         }
-        kv.lookup = lookup;
-        kv
+        SpanLookup {
+            cells: lookup,
+            scale,
+            origin: a,
+        }
     }
 
     /// The lookup cell of `u` (NaN and values before the domain give cell 0,
     /// since `as` saturates; values after it the last cell).
     #[inline]
-    fn cell(&self, u: f64) -> usize {
-        cell_index(u, self.origin, self.scale, self.lookup.len())
+    fn lookup(&self) -> &SpanLookup {
+        self.lookup.get_or_init(|| Box::new(self.build_lookup()))
     }
 
     /// The uniform knot vector `t_i = a + i (b − a)/(m + n)` for `m` control
@@ -470,7 +487,8 @@ impl KnotVector {
     /// ```
     #[inline]
     pub fn span_clamped(&self, u: f64) -> usize {
-        let c = self.lookup[self.cell(u)];
+        let l = self.lookup();
+        let c = l.cells[cell_index(u, l.origin, l.scale, l.cells.len())];
         if c.above != SLOW_CELL {
             // the span below or above the cell's knot, without a branch
             return if u >= c.threshold { c.above } else { c.below } as usize;
