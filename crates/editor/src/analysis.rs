@@ -37,19 +37,22 @@ pub(crate) fn nearest_param(o: &SceneObject, p: DVec2) -> Option<f64> {
 }
 
 impl EditorApp {
-    pub(crate) fn analysis_rows(&mut self, ui: &mut egui::Ui, o: &SceneObject) {
+    /// The rows of the measures of object `i` (`o`): arc length, frame,
+    /// curvature at the marked parameter.
+    pub(crate) fn analysis_rows(&mut self, ui: &mut egui::Ui, i: usize, o: &SceneObject) {
         let u = crate::canvas::global_t(o, self.t);
-        // the arc length is integrated once per shape, not once per frame,
-        // and not during a drag
-        if self.gesture.is_none() && self.length_cache.as_ref().is_none_or(|(c, _)| c != o) {
+        // the arc length is integrated once per revision of the object (a
+        // revision is never reused), not once per frame, and not during a drag
+        let rev = self.scene.objects.revision(i);
+        if self.gesture.is_none() && self.length_cache.is_none_or(|(r, _)| r != rev) {
             let len = length_of(o).and_then(Result::ok);
-            self.length_cache = Some((o.clone(), len));
+            self.length_cache = Some((rev, len));
         }
         match &self.length_cache {
-            Some((c, Some(len))) if c == o => {
+            Some((r, Some(len))) if *r == rev => {
                 ui.label(format!("arc length {len:.6}"));
             }
-            Some((c, None)) if c == o => {
+            Some((r, None)) if *r == rev => {
                 ui.label("arc length: not defined");
             }
             _ => {

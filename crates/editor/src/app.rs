@@ -123,8 +123,8 @@ pub struct EditorApp {
     pub(crate) ghost: Option<(usize, Vec<casteljau::glam::DVec2>)>,
     /// The hovered basis function (knot-ruler plot) or control point.
     pub(crate) hover_basis: Option<usize>,
-    /// The arc length of the last inspected object shape.
-    pub(crate) length_cache: Option<(crate::scene::SceneObject, Option<f64>)>,
+    /// The arc length of the inspected object, keyed by its revision.
+    pub(crate) length_cache: Option<(crate::objects::Revision, Option<f64>)>,
     /// The scene point under the pointer on the canvas.
     pub(crate) hover_scene: Option<casteljau::glam::DVec2>,
     /// The tolerance of knot removal.
@@ -321,7 +321,7 @@ impl EditorApp {
         if let Some(g) = self.gesture.take() {
             let changed = g.before != self.scene;
             if changed {
-                self.history.record(g.before);
+                self.history.record(g.before, &self.scene);
             }
             self.status = match (changed, g.refused) {
                 (true, None) => what.to_owned(),
@@ -335,7 +335,7 @@ impl EditorApp {
     /// Replaces the whole scene (one undo step).
     pub fn replace_scene(&mut self, scene: Scene, what: &str) {
         let before = std::mem::replace(&mut self.scene, scene);
-        self.history.record(before);
+        self.history.record(before, &self.scene);
         self.selected = (!self.scene.objects.is_empty()).then_some(0);
         self.clamp_selection();
         self.status = what.to_owned();

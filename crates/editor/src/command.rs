@@ -440,15 +440,47 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
     Ok(next)
 }
 
-/// Applied commands with undo and redo (whole-scene snapshots: simple and
-/// exact; scenes are small).
+/// How much undo may hold.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct HistoryLimits {
+    /// The most undo steps kept (older ones are dropped first).
+    pub steps: usize,
+    /// The most memory, in bytes, that the undo and redo snapshots may hold
+    /// beyond the current scene (objects they share with it or with each
+    /// other count once); older steps are dropped first.
+    pub bytes: usize,
+}
+
+impl Default for HistoryLimits {
+    /// 1,000 steps and 256 MiB.
+    fn default() -> Self {
+        HistoryLimits {
+            steps: 1_000,
+            bytes: 256 << 20,
+        }
+    }
+}
+
+/// Applied commands with undo and redo. A step is a snapshot of the scene,
+/// which copies pointers only: the objects an edit did not touch are shared
+/// by every snapshot ([`crate::objects::ObjectList`]). The steps kept are
+/// bounded by [`HistoryLimits`].
 #[derive(Clone, Debug, Default)]
 pub struct History {
-    undo: Vec<Scene>,
+    undo: std::collections::VecDeque<Scene>,
     redo: Vec<Scene>,
+    limits: HistoryLimits,
 }
 
 impl History {
+    /// An empty history with the given limits.
+    pub fn with_limits(limits: HistoryLimits) -> Self {
+        History {
+            limits,
+            ..History::default()
+        }
+    }
+
     /// Applies `cmd` to `scene`; on success the old scene can be restored by
     /// [`History::undo`] and the redo stack is cleared.
     ///
@@ -456,21 +488,50 @@ impl History {
     /// [`Refused`]: `scene` is left as it was.
     pub fn execute(&mut self, scene: &mut Scene, cmd: &Command) -> Result<(), Refused> {
         let next = apply(scene, cmd)?;
-        self.undo.push(std::mem::replace(scene, next));
-        self.redo.clear();
+        let before = std::mem::replace(scene, next);
+        self.record(before, scene);
         Ok(())
     }
 
     /// Records an edit made outside [`History::execute`] (a drag applied
-    /// frame by frame): `before` is the scene as it was when it began.
-    pub fn record(&mut self, before: Scene) {
-        self.undo.push(before);
+    /// frame by frame, a replaced scene): `before` is the scene as it was
+    /// when it began, `now` the scene after it.
+    pub fn record(&mut self, before: Scene, now: &Scene) {
+        self.undo.push_back(before);
         self.redo.clear();
+        self.trim(now);
+    }
+
+    /// Drops the oldest steps beyond the limits.
+    fn trim(&mut self, now: &Scene) {
+        while self.undo.len() > self.limits.steps {
+            self.undo.pop_front();
+        }
+        while !self.undo.is_empty() && self.memory_bytes(now) > self.limits.bytes {
+            self.undo.pop_front();
+        }
+    }
+
+    /// The memory the undo and redo steps hold beyond `now` (an estimate
+    /// from the objects' control data, [`SceneObject::heap_bytes`]).
+    pub fn memory_bytes(&self, now: &Scene) -> usize {
+        let mut seen = std::collections::HashSet::new();
+        let _ = now.objects.heap_bytes(&mut seen);
+        self.undo
+            .iter()
+            .chain(&self.redo)
+            .map(|s| s.objects.heap_bytes(&mut seen))
+            .sum()
+    }
+
+    /// The number of undo steps.
+    pub fn undo_steps(&self) -> usize {
+        self.undo.len()
     }
 
     /// Restores the scene before the last command; false if there is none.
     pub fn undo(&mut self, scene: &mut Scene) -> bool {
-        match self.undo.pop() {
+        match self.undo.pop_back() {
             Some(prev) => {
                 self.redo.push(std::mem::replace(scene, prev));
                 true
@@ -483,7 +544,7 @@ impl History {
     pub fn redo(&mut self, scene: &mut Scene) -> bool {
         match self.redo.pop() {
             Some(next) => {
-                self.undo.push(std::mem::replace(scene, next));
+                self.undo.push_back(std::mem::replace(scene, next));
                 true
             }
             None => false,
@@ -533,7 +594,8 @@ mod tests {
                     name: "circle".into(),
                     curve: NurbsCurve::circle(DVec2::ZERO, 1.0).unwrap(),
                 },
-            ],
+            ]
+            .into(),
         }
     }
 
@@ -683,7 +745,8 @@ mod tests {
             objects: vec![SceneObject::Bezier {
                 name: "l".into(),
                 curve: BezierCurve::new(vec![DVec2::ZERO, DVec2::X]).unwrap(),
-            }],
+            }]
+            .into(),
         };
         assert!(
             h.execute(

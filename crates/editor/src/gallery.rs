@@ -57,7 +57,8 @@ pub fn gallery() -> Scene {
                 name: "space curve".into(),
                 curve: helix,
             },
-        ],
+        ]
+        .into(),
     }
 }
 
@@ -76,6 +77,7 @@ pub fn benchmark(n: usize) -> Scene {
         objects: vec![SceneObject::BSpline {
             name: format!("B-spline of {n} points"),
             curve,
-        }],
+        }]
+        .into(),
     }
 }

@@ -39,9 +39,11 @@ impl EditorApp {
         };
         ui.heading("Inspector");
         let mut e = Edits::default();
-        // the panels edit the app while they read the object: a copy of it
-        let object = &self.scene.objects[i].clone();
-        self.analysis_rows(ui, object);
+        // the panels edit the app while they read the object: a shared
+        // handle on it (a pointer copied, not the object)
+        let shared = self.scene.objects.shared(i);
+        let object = &*shared;
+        self.analysis_rows(ui, i, object);
         match object {
             SceneObject::Bezier { curve, .. } => self.bezier_panel(ui, i, curve, &mut e),
             SceneObject::BezierSpline { spline, .. } => {

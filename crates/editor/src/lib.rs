@@ -41,6 +41,7 @@ pub mod gallery;
 pub mod inspector;
 pub mod io;
 pub mod knots_ui;
+pub mod objects;
 pub mod plots;
 pub mod scene;
 pub mod tools;

@@ -6,6 +6,8 @@ use casteljau::glam::{DVec2, DVec3};
 use casteljau::{BSplineCurve, BezierCurve, BezierSpline, Curve, NurbsCurve};
 use serde::{Deserialize, Serialize};
 
+pub use crate::objects::ObjectList;
+
 /// The file format's identifier, written into every scene file.
 pub const FORMAT: &str = "casteljau-scene";
 /// The version of the file format.
@@ -94,6 +96,32 @@ impl SceneObject {
         }
     }
 
+    /// An estimate of the object's heap memory: its name and its control
+    /// data (points, weights, knots), counted at their sizes.
+    pub fn heap_bytes(&self) -> usize {
+        const F: usize = std::mem::size_of::<f64>();
+        let data = match self {
+            SceneObject::Bezier { curve, .. } => curve.points().len() * 2 * F,
+            SceneObject::BezierSpline { spline, .. } => spline
+                .segments()
+                .iter()
+                .map(|s| s.points().len() * 2 * F)
+                .sum(),
+            SceneObject::BSpline { curve, .. } => {
+                curve.points().len() * 2 * F + curve.knots().knots().len() * F
+            }
+            SceneObject::Nurbs { curve, .. } => {
+                curve.points().len() * 2 * F
+                    + curve.weights().len() * F
+                    + curve.knots().knots().len() * F
+            }
+            SceneObject::SpaceCurve { curve, .. } => {
+                curve.points().len() * 3 * F + curve.knots().knots().len() * F
+            }
+        };
+        self.name().len() + data
+    }
+
     /// Renames the object.
     pub fn set_name(&mut self, new: String) {
         match self {
@@ -120,11 +148,12 @@ pub fn write_atomic(path: &Path, text: &str) -> std::io::Result<()> {
     std::fs::rename(&tmp, path)
 }
 
-/// A scene: the document the editor edits.
+/// A scene: the document the editor edits. Cloning it copies pointers
+/// ([`ObjectList`]); an edit copies the one object it changes.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Scene {
     /// The objects, in drawing order.
-    pub objects: Vec<SceneObject>,
+    pub objects: ObjectList,
 }
 
 /// Why a scene could not be read or written.
@@ -222,7 +251,8 @@ mod tests {
                     DVec2::new(2.0, 0.0),
                 ])
                 .unwrap(),
-            }],
+            }]
+            .into(),
         }
     }
 

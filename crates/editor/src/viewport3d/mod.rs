@@ -175,7 +175,7 @@ impl Viewport3d {
             && let Some(d) = self.drag.take()
             && d.before != *scene
         {
-            history.record(d.before);
+            history.record(d.before, scene);
             out.status = Some(format!(
                 "moved control point {} of {} in 3D",
                 d.index,
