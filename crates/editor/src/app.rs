@@ -48,12 +48,11 @@ pub(crate) enum Grab {
     Knot { object: usize, index: usize },
 }
 
-/// An interactive edit in progress: what is grabbed and the scene before
-/// the gesture (so that it is one undo step).
+/// An interactive edit in progress: what is grabbed (the edits coalesce
+/// into one undo step in [`crate::command::History`]).
 #[derive(Clone, Debug)]
 pub(crate) struct Gesture {
     pub(crate) grab: Grab,
-    pub(crate) before: Scene,
     /// The last refusal during the gesture (the edit stopped there).
     pub(crate) refused: Option<String>,
 }
@@ -265,7 +264,7 @@ impl EditorApp {
 
     /// Whether a drag is in progress (the scene is a preview until it ends).
     pub fn is_gesture_active(&self) -> bool {
-        self.gesture.is_some()
+        self.gesture.is_some() || self.history.in_gesture()
     }
 
     /// The CPU time of drawing the editor, ms, smoothed over the last frames.
@@ -296,17 +295,17 @@ impl EditorApp {
 
     /// Starts a gesture on `grab`.
     pub(crate) fn begin(&mut self, grab: Grab) {
+        self.history.begin_gesture(&self.scene);
         self.gesture = Some(Gesture {
             grab,
-            before: self.scene.clone(),
             refused: None,
         });
     }
 
     /// Shows the effect of `cmd` during a gesture (no undo step yet).
     pub(crate) fn preview(&mut self, cmd: &Command) {
-        match crate::command::apply(&self.scene, cmd) {
-            Ok(s) => self.scene = s,
+        match self.history.gesture_step(&mut self.scene, cmd) {
+            Ok(()) => {}
             Err(e) => {
                 self.status = format!("refused: {e}");
                 if let Some(g) = self.gesture.as_mut() {
@@ -319,10 +318,7 @@ impl EditorApp {
     /// Ends the gesture: one undo step if the scene changed.
     pub(crate) fn finish(&mut self, what: &str) {
         if let Some(g) = self.gesture.take() {
-            let changed = g.before != self.scene;
-            if changed {
-                self.history.record(g.before, &self.scene);
-            }
+            let changed = self.history.end_gesture(&self.scene);
             self.status = match (changed, g.refused) {
                 (true, None) => what.to_owned(),
                 (true, Some(r)) => format!("{what}, as far as allowed (refused beyond: {r})"),

@@ -470,6 +470,8 @@ pub struct History {
     undo: std::collections::VecDeque<Scene>,
     redo: Vec<Scene>,
     limits: HistoryLimits,
+    /// The scene when the gesture in progress began.
+    gesture: Option<Scene>,
 }
 
 impl History {
@@ -487,6 +489,7 @@ impl History {
     /// # Errors
     /// [`Refused`]: `scene` is left as it was.
     pub fn execute(&mut self, scene: &mut Scene, cmd: &Command) -> Result<(), Refused> {
+        self.end_gesture(scene);
         let next = apply(scene, cmd)?;
         let before = std::mem::replace(scene, next);
         self.record(before, scene);
@@ -500,6 +503,45 @@ impl History {
         self.undo.push_back(before);
         self.redo.clear();
         self.trim(now);
+    }
+
+    /// Begins a gesture (a drag): the edits until [`History::end_gesture`]
+    /// coalesce into one undo step. A gesture already open is ended first.
+    pub fn begin_gesture(&mut self, scene: &Scene) {
+        self.end_gesture(scene);
+        self.gesture = Some(scene.clone());
+    }
+
+    /// One frame of the gesture: `cmd` applied to `scene` without an undo
+    /// step of its own (outside a gesture, the same as [`History::execute`]).
+    ///
+    /// # Errors
+    /// [`Refused`]: `scene` is left as it was (the gesture goes on).
+    pub fn gesture_step(&mut self, scene: &mut Scene, cmd: &Command) -> Result<(), Refused> {
+        if self.gesture.is_none() {
+            return self.execute(scene, cmd);
+        }
+        *scene = apply(scene, cmd)?;
+        Ok(())
+    }
+
+    /// Ends the gesture: one undo step if it changed the scene. Returns
+    /// whether it did (false without a gesture).
+    pub fn end_gesture(&mut self, scene: &Scene) -> bool {
+        let Some(before) = self.gesture.take() else {
+            return false;
+        };
+        // revisions first: equal ones mean nothing was touched
+        let changed = !before.objects.same_revisions(&scene.objects) && before != *scene;
+        if changed {
+            self.record(before, scene);
+        }
+        changed
+    }
+
+    /// Whether a gesture is in progress.
+    pub fn in_gesture(&self) -> bool {
+        self.gesture.is_some()
     }
 
     /// Drops the oldest steps beyond the limits.
@@ -529,8 +571,10 @@ impl History {
         self.undo.len()
     }
 
-    /// Restores the scene before the last command; false if there is none.
+    /// Restores the scene before the last command (a gesture in progress
+    /// ends first, so that it is the step undone); false if there is none.
     pub fn undo(&mut self, scene: &mut Scene) -> bool {
+        self.end_gesture(scene);
         match self.undo.pop_back() {
             Some(prev) => {
                 self.redo.push(std::mem::replace(scene, prev));
@@ -542,6 +586,7 @@ impl History {
 
     /// Re-applies the last undone command; false if there is none.
     pub fn redo(&mut self, scene: &mut Scene) -> bool {
+        self.end_gesture(scene);
         match self.redo.pop() {
             Some(next) => {
                 self.undo.push_back(std::mem::replace(scene, next));

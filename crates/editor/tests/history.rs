@@ -79,3 +79,61 @@ fn the_default_limits_keep_a_thousand_steps() {
     assert_eq!(history.undo_steps(), HistoryLimits::default().steps);
     assert!(history.memory_bytes(&scene) <= HistoryLimits::default().bytes);
 }
+
+#[test]
+fn a_drag_is_one_undo_step() {
+    let mut history = History::default();
+    let mut scene = benchmark(50);
+    let start = scene.clone();
+    history.begin_gesture(&scene);
+    assert!(history.in_gesture());
+    for k in 0..200 {
+        let to = DVec2::new(k as f64 * 0.01, 1.0);
+        history
+            .gesture_step(
+                &mut scene,
+                &Command::MovePoint {
+                    object: 0,
+                    index: 7,
+                    to,
+                },
+            )
+            .unwrap();
+    }
+    // a refused frame leaves the scene as the last accepted one
+    let last = scene.clone();
+    assert!(
+        history
+            .gesture_step(
+                &mut scene,
+                &Command::MovePoint {
+                    object: 0,
+                    index: 99,
+                    to: DVec2::ZERO
+                }
+            )
+            .is_err()
+    );
+    assert_eq!(scene, last);
+    assert!(history.end_gesture(&scene));
+    assert!(!history.in_gesture());
+    assert_eq!(history.undo_steps(), 1);
+    assert!(history.undo(&mut scene));
+    assert_eq!(scene, start);
+    assert!(history.redo(&mut scene));
+    assert_eq!(scene, last);
+    // a gesture that changes nothing leaves no step
+    history.begin_gesture(&scene);
+    assert!(!history.end_gesture(&scene));
+    assert_eq!(history.undo_steps(), 1);
+    // undo in the middle of a drag undoes the drag
+    history.begin_gesture(&scene);
+    let cmd = Command::MovePoint {
+        object: 0,
+        index: 3,
+        to: DVec2::new(9.0, 9.0),
+    };
+    history.gesture_step(&mut scene, &cmd).unwrap();
+    assert!(history.undo(&mut scene));
+    assert_eq!(scene, last);
+}

@@ -14,7 +14,7 @@ use casteljau::glam::DVec3;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
 
 use crate::camera::OrbitCamera;
-use crate::command::{Command, History, apply};
+use crate::command::{Command, History};
 use crate::scene::{Scene, SceneObject};
 
 const BACKGROUND: Color32 = Color32::from_rgb(20, 22, 26);
@@ -23,7 +23,6 @@ const BACKGROUND: Color32 = Color32::from_rgb(20, 22, 26);
 struct Drag3 {
     object: usize,
     index: usize,
-    before: Scene,
 }
 
 /// The state of the 3D view.
@@ -137,13 +136,12 @@ impl Viewport3d {
         if response.drag_started()
             && let Some(pos) = origin.or(response.interact_pointer_pos())
         {
-            self.drag = self.pick(scene, pos).map(|(object, index)| Drag3 {
-                object,
-                index,
-                before: scene.clone(),
-            });
+            self.drag = self
+                .pick(scene, pos)
+                .map(|(object, index)| Drag3 { object, index });
             if let Some(d) = &self.drag {
                 out.select = Some(d.object);
+                history.begin_gesture(scene);
             }
         }
         if response.dragged() {
@@ -161,9 +159,8 @@ impl Viewport3d {
                             index: d.index,
                             to,
                         };
-                        match apply(scene, &cmd) {
-                            Ok(s) => *scene = s,
-                            Err(e) => out.status = Some(format!("refused: {e}")),
+                        if let Err(e) = history.gesture_step(scene, &cmd) {
+                            out.status = Some(format!("refused: {e}"));
                         }
                     }
                 }
@@ -173,9 +170,8 @@ impl Viewport3d {
         }
         if response.drag_stopped()
             && let Some(d) = self.drag.take()
-            && d.before != *scene
+            && history.end_gesture(scene)
         {
-            history.record(d.before, scene);
             out.status = Some(format!(
                 "moved control point {} of {} in 3D",
                 d.index,
