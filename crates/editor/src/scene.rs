@@ -176,20 +176,33 @@ impl std::fmt::Display for SceneError {
 
 impl std::error::Error for SceneError {}
 
-#[derive(Serialize, Deserialize)]
-struct SceneFile {
-    format: String,
+#[derive(Serialize)]
+struct SceneFile<'a> {
+    format: &'a str,
     version: u32,
-    scene: Scene,
+    scene: &'a Scene,
+}
+
+/// The first version this editor reads; older ones do not exist.
+pub const OLDEST_VERSION: u32 = 1;
+
+/// A file of version `from` brought to the current version, step by step
+/// (each format change adds its step; version 1 is the current one, so
+/// there is none yet).
+fn migrate(scene: serde_json::Value, from: u32) -> Result<serde_json::Value, SceneError> {
+    match from {
+        VERSION => Ok(scene),
+        v => Err(SceneError::Format(format!("no migration from version {v}"))),
+    }
 }
 
 impl Scene {
     /// The scene as JSON text.
     pub fn to_json(&self) -> String {
         let file = SceneFile {
-            format: FORMAT.to_owned(),
+            format: FORMAT,
             version: VERSION,
-            scene: self.clone(),
+            scene: self,
         };
         // Serializing plain data with finite floats cannot fail.
         serde_json::to_string_pretty(&file).unwrap_or_default()
@@ -198,24 +211,38 @@ impl Scene {
     /// A scene from JSON text. Every curve is validated as it is read.
     ///
     /// # Errors
-    /// [`SceneError::Format`] for malformed JSON, another format or version,
-    /// or invalid curve data.
+    /// [`SceneError::Format`] for malformed JSON, another format, a version
+    /// this editor does not read (files of older versions are migrated; a
+    /// newer one is refused with a message saying so), or invalid curve data.
     pub fn from_json(text: &str) -> Result<Scene, SceneError> {
-        let file: SceneFile =
-            serde_json::from_str(text).map_err(|e| SceneError::Format(e.to_string()))?;
-        if file.format != FORMAT {
-            return Err(SceneError::Format(format!(
-                "unknown format {:?}",
-                file.format
+        let bad = |m: String| SceneError::Format(m);
+        let mut file: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| bad(e.to_string()))?;
+        let format = file.get("format").and_then(|f| f.as_str());
+        if format != Some(FORMAT) {
+            return Err(bad(match format {
+                Some(f) => format!("unknown format {f:?}"),
+                None => "no format field: not a scene file".into(),
+            }));
+        }
+        let version = file
+            .get("version")
+            .and_then(|v| v.as_u64())
+            .ok_or_else(|| bad("no version number".into()))?;
+        if version > u64::from(VERSION) {
+            return Err(bad(format!(
+                "written by a newer casteljau (file version {version}; this one reads versions {OLDEST_VERSION} to {VERSION})"
             )));
         }
-        if file.version != VERSION {
-            return Err(SceneError::Format(format!(
-                "unsupported version {}",
-                file.version
-            )));
+        if version < u64::from(OLDEST_VERSION) {
+            return Err(bad(format!("unsupported version {version}")));
         }
-        Ok(file.scene)
+        let scene = file
+            .get_mut("scene")
+            .map(serde_json::Value::take)
+            .ok_or_else(|| bad("no scene".into()))?;
+        let scene = migrate(scene, version as u32)?;
+        serde_json::from_value(scene).map_err(|e| bad(e.to_string()))
     }
 
     /// Writes the scene atomically: a temporary file beside `path`, then a rename.

@@ -72,3 +72,65 @@ proptest! {
         }
     }
 }
+
+/// A scene file of version 1, as the first editor wrote it: every later
+/// editor must still open it.
+const SCENE_V1: &str = include_str!("data/scene_v1.json");
+
+#[test]
+fn version_1_files_still_open() {
+    let s = Scene::from_json(SCENE_V1).unwrap();
+    let kinds: Vec<&str> = s
+        .objects
+        .iter()
+        .map(|o| match o {
+            SceneObject::Bezier { .. } => "bezier",
+            SceneObject::BezierSpline { .. } => "bezier_spline",
+            SceneObject::BSpline { .. } => "b_spline",
+            SceneObject::Nurbs { .. } => "nurbs",
+            SceneObject::SpaceCurve { .. } => "space_curve",
+        })
+        .collect();
+    assert_eq!(kinds, ["bezier", "b_spline", "nurbs", "space_curve"]);
+    assert_eq!(s.objects[0].name(), "cubic Bézier");
+    assert!(finite_everywhere(&s));
+    // and it reads back the same after writing
+    assert_eq!(Scene::from_json(&s.to_json()).unwrap(), s);
+}
+
+#[test]
+fn newer_and_foreign_files_are_refused_with_a_reason() {
+    let newer = SCENE_V1.replacen("\"version\": 1", "\"version\": 7", 1);
+    let e = Scene::from_json(&newer).unwrap_err().to_string();
+    assert!(
+        e.contains("newer casteljau") && e.contains("version 7"),
+        "{e}"
+    );
+    let zero = SCENE_V1.replacen("\"version\": 1", "\"version\": 0", 1);
+    assert!(
+        Scene::from_json(&zero)
+            .unwrap_err()
+            .to_string()
+            .contains("unsupported version 0")
+    );
+    let unversioned = SCENE_V1.replacen("\"version\": 1,", "", 1);
+    assert!(
+        Scene::from_json(&unversioned)
+            .unwrap_err()
+            .to_string()
+            .contains("no version")
+    );
+    let foreign = SCENE_V1.replacen("casteljau-scene", "svg", 1);
+    assert!(
+        Scene::from_json(&foreign)
+            .unwrap_err()
+            .to_string()
+            .contains("unknown format")
+    );
+    assert!(
+        Scene::from_json("[1, 2]")
+            .unwrap_err()
+            .to_string()
+            .contains("not a scene file")
+    );
+}
