@@ -126,6 +126,9 @@ pub struct EditorApp {
     pub(crate) length_cache: Option<(crate::objects::Revision, Option<f64>)>,
     /// The scene point under the pointer on the canvas.
     pub(crate) hover_scene: Option<casteljau::glam::DVec2>,
+    /// The name being typed for an object (committed on Enter or when the
+    /// field loses focus).
+    pub(crate) name_edit: Option<(crate::objects::ObjectId, String)>,
     /// The tolerance of knot removal.
     pub knot_tolerance: f64,
     /// Show Boehm's insertion of a knot at `t` on the canvas.
@@ -188,6 +191,7 @@ impl EditorApp {
             viewport: Viewport3d::default(),
             ghost: None,
             hover_basis: None,
+            name_edit: None,
             knot_tolerance: 1e-6,
             hover_scene: None,
             length_cache: None,

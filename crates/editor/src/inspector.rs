@@ -18,6 +18,7 @@ impl EditorApp {
         for (i, o) in self.scene.objects.iter().enumerate() {
             if ui
                 .selectable_label(self.selected == Some(i), o.name())
+                .on_hover_text(o.kind_label())
                 .clicked()
             {
                 pick = Some(i);
@@ -39,6 +40,7 @@ impl EditorApp {
         };
         ui.heading("Inspector");
         let mut e = Edits::default();
+        self.name_row(ui, i, &mut e);
         // the panels edit the app while they read the object: a shared
         // handle on it (a pointer copied, not the object)
         let shared = self.scene.objects.shared(i);
@@ -61,6 +63,46 @@ impl EditorApp {
         for a in e.actions {
             self.run(a);
         }
+    }
+}
+
+impl EditorApp {
+    /// The object's name, editable (Enter or leaving the field renames it,
+    /// as one undo step; Esc keeps the old name), and beside it what the
+    /// object is now.
+    fn name_row(&mut self, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
+        let id = self.scene.objects.id(i);
+        let current = self.scene.objects[i].name().to_owned();
+        let field = ui.make_persistent_id(("object name", id));
+        // while the field is not being typed in, it shows the current name
+        // (after an undo, a rename elsewhere, another selection)
+        if !ui.memory(|m| m.has_focus(field))
+            || self.name_edit.as_ref().is_none_or(|(o, _)| *o != id)
+        {
+            self.name_edit = Some((id, current.clone()));
+        }
+        ui.horizontal(|ui| {
+            let l = ui.label("Name");
+            if let Some((_, text)) = self.name_edit.as_mut() {
+                let r = ui.add(
+                    egui::TextEdit::singleline(text)
+                        .id(field)
+                        .desired_width(140.0)
+                        .char_limit(64),
+                );
+                let r = r.labelled_by(l.id);
+                if r.lost_focus() {
+                    let escaped = ui.input(|i| i.key_pressed(egui::Key::Escape));
+                    let name = text.trim().to_owned();
+                    if escaped || name.is_empty() {
+                        *text = current.clone();
+                    } else if name != current {
+                        e.cmds.push(Command::Rename { object: i, name });
+                    }
+                }
+            }
+        });
+        ui.weak(self.scene.objects[i].kind_label());
     }
 }
 

@@ -96,6 +96,63 @@ impl SceneObject {
         }
     }
 
+    /// What the object is now, in words (it follows every edit, unlike the
+    /// name): `cubic Bézier curve`, `B-spline of degree 3, 8 points`,
+    /// `NURBS: hyperbola arc`, …
+    pub fn kind_label(&self) -> String {
+        fn degree_word(n: usize) -> String {
+            match n {
+                0 => "constant".into(),
+                1 => "linear".into(),
+                2 => "quadratic".into(),
+                3 => "cubic".into(),
+                n => format!("degree-{n}"),
+            }
+        }
+        match self {
+            SceneObject::Bezier { curve, .. } => {
+                format!("{} Bézier curve", degree_word(curve.degree()))
+            }
+            SceneObject::BezierSpline { spline, .. } => {
+                let n = spline.segments().first().map_or(0, |c| c.degree());
+                let k = spline.len();
+                let pieces = if k == 1 { "piece" } else { "pieces" };
+                format!("{} Bézier spline, {k} {pieces}", degree_word(n))
+            }
+            SceneObject::BSpline { curve, .. } => format!(
+                "{} B-spline, {} points",
+                degree_word(curve.degree()),
+                curve.points().len()
+            ),
+            SceneObject::Nurbs { curve, .. } => {
+                let w = curve.weights();
+                if curve.degree() == 2 && w.len() == 3 {
+                    // one rational quadratic arc: a conic by w1²/(w0 w2) (lecture Thm. 5.2)
+                    let k = w[1] * w[1] / (w[0] * w[2]);
+                    let conic = if (k - 1.0).abs() <= 1e-12 {
+                        "parabola"
+                    } else if k < 1.0 {
+                        "ellipse"
+                    } else {
+                        "hyperbola"
+                    };
+                    format!("NURBS: {conic} arc")
+                } else {
+                    format!(
+                        "{} NURBS, {} points",
+                        degree_word(curve.degree()),
+                        curve.points().len()
+                    )
+                }
+            }
+            SceneObject::SpaceCurve { curve, .. } => format!(
+                "{} space B-spline, {} points",
+                degree_word(curve.degree()),
+                curve.points().len()
+            ),
+        }
+    }
+
     /// An estimate of the object's heap memory: its name and its control
     /// data (points, weights, knots), counted at their sizes.
     pub fn heap_bytes(&self) -> usize {

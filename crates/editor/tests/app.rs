@@ -499,3 +499,66 @@ fn export_writes_svg_and_polylines_next_to_the_scene_file() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn the_name_is_edited_in_the_inspector_and_the_type_follows_the_curve() {
+    let mut h = harness();
+    h.state_mut().selected = Some(0);
+    h.run();
+    let name = |h: &Harness<'static, EditorApp>| h.state().scene.objects[0].name().to_owned();
+    let before = name(&h);
+    // what the object is, beside its name
+    h.get_by_label("cubic Bézier curve");
+    // typing does not rename letter by letter: Enter commits once
+    h.get_by_label("Name").click();
+    h.run();
+    h.key_press_modifiers(Modifiers::COMMAND, Key::A);
+    h.run();
+    h.event(egui::Event::Text("arch".into()));
+    h.run();
+    assert_eq!(name(&h), before);
+    h.key_press(Key::Enter);
+    h.run();
+    assert_eq!(name(&h), "arch");
+    // one undo step for the whole name
+    h.state_mut().undo();
+    h.run();
+    assert_eq!(name(&h), before);
+    // Esc keeps the old name
+    h.get_by_label("Name").click();
+    h.run();
+    h.event(egui::Event::Text("zzz".into()));
+    h.run();
+    h.key_press(Key::Escape);
+    h.run();
+    assert_eq!(name(&h), before);
+    // the type follows an edit of the degree; the name stays
+    h.state_mut().execute(Command::ElevateDegree { object: 0 });
+    h.run();
+    h.get_by_label("degree-4 Bézier curve");
+    assert_eq!(name(&h), before);
+}
+
+#[test]
+fn the_conic_type_follows_its_weight() {
+    let mut h = harness();
+    h.run();
+    h.state_mut()
+        .run(casteljau_editor::actions::Action::ToolConic);
+    h.run();
+    let c = h.state().handle_screen_pos(2, 0).unwrap() + Vec2::new(200.0, 0.0);
+    for d in [Vec2::ZERO, Vec2::new(50.0, -80.0), Vec2::new(100.0, 0.0)] {
+        click(&mut h, c + d);
+    }
+    let i = h.state().scene.objects.len() - 1;
+    let kind = |h: &Harness<'static, EditorApp>| h.state().scene.objects[i].kind_label();
+    assert_eq!(kind(&h), "NURBS: ellipse arc");
+    h.state_mut().execute(Command::SetWeight {
+        object: i,
+        index: 1,
+        weight: 3.0,
+    });
+    h.run();
+    assert_eq!(kind(&h), "NURBS: hyperbola arc");
+    assert!(h.state().scene.objects[i].name().contains("Ellipse"));
+}

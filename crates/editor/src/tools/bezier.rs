@@ -26,7 +26,6 @@ impl EditorApp {
         curve: &BezierCurve<DVec2>,
         e: &mut Edits,
     ) {
-        ui.label(format!("Bézier curve of degree {}", curve.degree()));
         point_editors(ui, i, curve.points(), &mut e.cmds);
         ui.horizontal_wrapped(|ui| {
             for a in [

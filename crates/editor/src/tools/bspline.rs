@@ -27,11 +27,6 @@ impl EditorApp {
         curve: &BSplineCurve<DVec2>,
         e: &mut Edits,
     ) {
-        ui.label(format!(
-            "B-spline of degree {}, {} control points",
-            curve.degree(),
-            curve.points().len()
-        ));
         self.degree_row(ui, e);
         point_editors(ui, i, curve.points(), &mut e.cmds);
         knot_editors(ui, i, curve.knots().knots(), &mut e.cmds);
@@ -47,7 +42,6 @@ impl EditorApp {
         curve: &BSplineCurve<DVec3>,
         e: &mut Edits,
     ) {
-        ui.label(format!("space B-spline of degree {}", curve.degree()));
         self.degree_row(ui, e);
         long_list(ui, "Control points", curve.points().len(), |ui| {
             for (k, p) in curve.points().iter().enumerate() {

@@ -18,7 +18,6 @@ impl EditorApp {
         curve: &NurbsCurve<DVec2>,
         e: &mut Edits,
     ) {
-        ui.label(format!("NURBS of degree {}", curve.degree()));
         if curve.degree() == 2
             && curve.points().len() == 3
             && let Ok(r) =
