@@ -3,11 +3,14 @@
 //! of its kind, [`crate::tools`]), with the shared widgets: numeric entry
 //! for coordinates and knots, folded long lists, action buttons.
 
+use std::cell::RefCell;
+
 use casteljau::glam::DVec2;
 
 use crate::actions::Action;
 use crate::app::EditorApp;
 use crate::command::Command;
+use crate::fields::{self, FieldChange, number_field};
 use crate::scene::SceneObject;
 use crate::tools::Tool;
 
@@ -57,6 +60,18 @@ impl EditorApp {
         }
         ui.separator();
         action_button(ui, Action::DeleteObject, &mut e);
+        if let Some(why) = e.refusal.take() {
+            self.status = format!("refused: {why}");
+        }
+        if e.drag_start {
+            self.history.begin_gesture(&self.scene);
+        }
+        for c in &e.drag {
+            self.preview(c);
+        }
+        if e.drag_end {
+            self.history.end_gesture(&self.scene);
+        }
         for c in e.cmds {
             self.execute(c);
         }
@@ -113,6 +128,30 @@ pub(crate) struct Edits {
     pub(crate) cmds: Vec<Command>,
     /// Actions to run.
     pub(crate) actions: Vec<Action>,
+    /// Edits of a value being dragged (the drag is one undo step).
+    pub(crate) drag: Vec<Command>,
+    /// A drag of a value began in this frame.
+    pub(crate) drag_start: bool,
+    /// A drag of a value ended in this frame.
+    pub(crate) drag_end: bool,
+    /// Why a typed value was refused.
+    pub(crate) refusal: RefCell<Option<String>>,
+}
+
+impl Edits {
+    /// Routes the change of a number field: a drag's edits coalesce, a
+    /// typed value is one command.
+    pub(crate) fn field(&mut self, change: FieldChange, cmd: impl FnOnce() -> Command) {
+        self.drag_start |= change.drag_start;
+        self.drag_end |= change.drag_end;
+        if change.changed {
+            if change.dragging || change.drag_start {
+                self.drag.push(cmd());
+            } else {
+                self.cmds.push(cmd());
+            }
+        }
+    }
 }
 
 /// A button for action `a`, with its help as the tooltip.
@@ -122,18 +161,22 @@ pub(crate) fn action_button(ui: &mut egui::Ui, a: Action, e: &mut Edits) {
     }
 }
 
-/// One labelled row of coordinate drag values; true when any changed.
-pub(crate) fn coordinate_row(ui: &mut egui::Ui, label: &str, coords: &mut [f64]) -> bool {
+/// One labelled row of coordinate fields ([`fields::COORDINATE`]).
+pub(crate) fn coordinate_row(
+    ui: &mut egui::Ui,
+    label: &str,
+    coords: &mut [f64],
+    refusal: &RefCell<Option<String>>,
+) -> FieldChange {
     ui.horizontal(|ui| {
         let l = ui.label(label);
-        let mut changed = false;
+        let mut change = FieldChange::default();
         for c in coords {
-            changed |= ui
-                .add(egui::DragValue::new(c).speed(0.05))
-                .labelled_by(l.id)
-                .changed();
+            let (r, ch) = number_field(ui, c, &fields::COORDINATE, refusal);
+            r.labelled_by(l.id);
+            change = change.or(ch);
         }
-        changed
+        change
     })
     .inner
 }
@@ -150,57 +193,42 @@ pub(crate) fn long_list(ui: &mut egui::Ui, title: &str, n: usize, add: impl FnOn
     }
 }
 
-pub(crate) fn point_editors(
-    ui: &mut egui::Ui,
-    object: usize,
-    points: &[DVec2],
-    cmds: &mut Vec<Command>,
-) {
+pub(crate) fn point_editors(ui: &mut egui::Ui, object: usize, points: &[DVec2], e: &mut Edits) {
     long_list(ui, "Control points", points.len(), |ui| {
-        point_rows(ui, object, points, cmds)
+        point_rows(ui, object, points, e)
     });
 }
 
-fn point_rows(ui: &mut egui::Ui, object: usize, points: &[DVec2], cmds: &mut Vec<Command>) {
+fn point_rows(ui: &mut egui::Ui, object: usize, points: &[DVec2], e: &mut Edits) {
     for (k, p) in points.iter().enumerate() {
         let mut q = p.to_array();
-        if coordinate_row(ui, &format!("P{k}"), &mut q) {
-            cmds.push(Command::MovePoint {
-                object,
-                index: k,
-                to: q.into(),
-            });
-        }
+        let change = coordinate_row(ui, &format!("P{k}"), &mut q, &e.refusal);
+        e.field(change, || Command::MovePoint {
+            object,
+            index: k,
+            to: q.into(),
+        });
     }
 }
 
-pub(crate) fn knot_editors(
-    ui: &mut egui::Ui,
-    object: usize,
-    knots: &[f64],
-    cmds: &mut Vec<Command>,
-) {
+pub(crate) fn knot_editors(ui: &mut egui::Ui, object: usize, knots: &[f64], e: &mut Edits) {
     long_list(ui, "Knots", knots.len(), |ui| {
-        knot_rows(ui, object, knots, cmds)
+        knot_rows(ui, object, knots, e)
     });
 }
 
-fn knot_rows(ui: &mut egui::Ui, object: usize, knots: &[f64], cmds: &mut Vec<Command>) {
+fn knot_rows(ui: &mut egui::Ui, object: usize, knots: &[f64], e: &mut Edits) {
     let l = ui.label("Knots");
     ui.horizontal_wrapped(|ui| {
         for (k, t) in knots.iter().enumerate() {
             let mut v = *t;
-            if ui
-                .add(egui::DragValue::new(&mut v).speed(0.01))
-                .labelled_by(l.id)
-                .changed()
-            {
-                cmds.push(Command::MoveKnot {
-                    object,
-                    index: k,
-                    to: v,
-                });
-            }
+            let (r, change) = number_field(ui, &mut v, &fields::KNOT, &e.refusal);
+            r.labelled_by(l.id);
+            e.field(change, || Command::MoveKnot {
+                object,
+                index: k,
+                to: v,
+            });
         }
     });
 }

@@ -37,6 +37,7 @@ pub mod app;
 pub mod camera;
 pub mod canvas;
 pub mod command;
+pub(crate) mod fields;
 pub mod gallery;
 pub mod inspector;
 pub mod io;

@@ -562,3 +562,91 @@ fn the_conic_type_follows_its_weight() {
     assert_eq!(kind(&h), "NURBS: hyperbola arc");
     assert!(h.state().scene.objects[i].name().contains("Ellipse"));
 }
+
+/// Types `text` into the first field labelled `label` (a click turns a
+/// number field into text) and presses `end`.
+fn type_into(h: &mut Harness<'static, EditorApp>, label: &str, text: &str, end: Key) {
+    let field = field_pos(h, label);
+    click(h, field);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::A);
+    h.run();
+    h.event(egui::Event::Text(text.into()));
+    h.run();
+    h.key_press(end);
+    h.run();
+}
+
+/// The centre of the first field labelled `label` (the last one for a
+/// weight, whose slider comes first).
+fn field_pos(h: &Harness<'static, EditorApp>, label: &str) -> egui::Pos2 {
+    let mut all = h.get_all_by_label(label);
+    let node = if label.starts_with('w') {
+        all.last()
+    } else {
+        all.next()
+    };
+    node.unwrap().rect().center()
+}
+
+#[test]
+fn typed_coordinates_apply_once_and_out_of_range_ones_are_refused() {
+    let mut h = harness();
+    h.state_mut().selected = Some(0);
+    h.run();
+    let p0 = point(h.state(), 0, 0);
+    let panel = h.get_by_label("Inspector").rect().width();
+    // 25 typed is one edit: Ctrl+Z gives the old value back, not 2
+    type_into(&mut h, "P0", "25", Key::Enter);
+    assert_eq!(point(h.state(), 0, 0).x, 25.0, "{}", h.state().status);
+    h.state_mut().undo();
+    h.run();
+    assert_eq!(point(h.state(), 0, 0), p0);
+    // 1e308, nan and words are refused with a message; the scene is kept
+    for (text, why) in [
+        ("1e308", "within"),
+        ("nan", "finite"),
+        ("hello", "not a number"),
+    ] {
+        type_into(&mut h, "P0", text, Key::Enter);
+        assert_eq!(point(h.state(), 0, 0), p0, "{text}");
+        assert!(
+            h.state().status.contains(why),
+            "{text}: {}",
+            h.state().status
+        );
+    }
+    // Esc keeps the value
+    type_into(&mut h, "P0", "3", Key::Escape);
+    assert_eq!(point(h.state(), 0, 0), p0);
+    // and the panel kept its size
+    h.run();
+    assert_eq!(h.get_by_label("Inspector").rect().width(), panel);
+}
+
+#[test]
+fn weights_refuse_nan_zero_negative_and_words_with_one_message() {
+    let mut h = harness();
+    h.state_mut().selected = Some(2); // the NURBS circle
+    h.run();
+    let w = |h: &Harness<'static, EditorApp>| match &h.state().scene.objects[2] {
+        SceneObject::Nurbs { curve, .. } => curve.weights()[1],
+        _ => unreachable!(),
+    };
+    let w0 = w(&h);
+    for (text, why) in [
+        ("nan", "finite"),
+        ("0", "positive"),
+        ("-1", "positive"),
+        ("hello", "not a number"),
+    ] {
+        type_into(&mut h, "w1", text, Key::Enter);
+        assert_eq!(w(&h), w0, "{text}");
+        assert!(
+            h.state().status.contains(why),
+            "{text}: {}",
+            h.state().status
+        );
+    }
+    type_into(&mut h, "w1", "2.5", Key::Enter);
+    assert_eq!(w(&h), 2.5, "{}", h.state().status);
+}

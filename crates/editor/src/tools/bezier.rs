@@ -26,7 +26,7 @@ impl EditorApp {
         curve: &BezierCurve<DVec2>,
         e: &mut Edits,
     ) {
-        point_editors(ui, i, curve.points(), &mut e.cmds);
+        point_editors(ui, i, curve.points(), e);
         ui.horizontal_wrapped(|ui| {
             for a in [
                 Action::ElevateDegree,
@@ -99,7 +99,7 @@ impl EditorApp {
     ) {
         ui.label(format!("Bézier spline of {} segments", spline.len()));
         let pts = crate::canvas::handles(object);
-        point_editors(ui, i, &pts, &mut e.cmds);
+        point_editors(ui, i, &pts, e);
         if spline.len() < 2 {
             return;
         }

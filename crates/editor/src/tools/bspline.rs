@@ -28,8 +28,8 @@ impl EditorApp {
         e: &mut Edits,
     ) {
         self.degree_row(ui, e);
-        point_editors(ui, i, curve.points(), &mut e.cmds);
-        knot_editors(ui, i, curve.knots().knots(), &mut e.cmds);
+        point_editors(ui, i, curve.points(), e);
+        knot_editors(ui, i, curve.knots().knots(), e);
         self.knot_buttons(ui, e);
         self.de_boor_rows(ui, curve);
     }
@@ -46,16 +46,15 @@ impl EditorApp {
         long_list(ui, "Control points", curve.points().len(), |ui| {
             for (k, p) in curve.points().iter().enumerate() {
                 let mut q = p.to_array();
-                if coordinate_row(ui, &format!("d{k}"), &mut q) {
-                    e.cmds.push(Command::MovePoint3 {
-                        object: i,
-                        index: k,
-                        to: q.into(),
-                    });
-                }
+                let change = coordinate_row(ui, &format!("d{k}"), &mut q, &e.refusal);
+                e.field(change, || Command::MovePoint3 {
+                    object: i,
+                    index: k,
+                    to: q.into(),
+                });
             }
         });
-        knot_editors(ui, i, curve.knots().knots(), &mut e.cmds);
+        knot_editors(ui, i, curve.knots().knots(), e);
         self.knot_buttons(ui, e);
         ui.checkbox(&mut self.viewport.frenet, "Frenet frame in 3D");
         ui.checkbox(&mut self.viewport.tube, "tube");
