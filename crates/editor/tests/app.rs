@@ -650,3 +650,37 @@ fn weights_refuse_nan_zero_negative_and_words_with_one_message() {
     type_into(&mut h, "w1", "2.5", Key::Enter);
     assert_eq!(w(&h), 2.5, "{}", h.state().status);
 }
+
+#[test]
+fn a_kinked_bezier_spline_has_an_arc_length() {
+    use casteljau::BezierSpline;
+    use casteljau::glam::DVec2 as P;
+    let mut h = harness();
+    let joined = [
+        P::new(-6.0, -4.0),
+        P::new(-5.0, -2.0),
+        P::new(-4.0, -2.0),
+        P::new(-3.0, -4.0),
+        P::new(-2.0, -6.0),
+        P::new(-1.0, -6.0),
+        P::new(0.0, -4.0),
+    ];
+    let spline = BezierSpline::from_joined_points(&joined, 3, &[0.0, 1.0, 2.0]).unwrap();
+    h.state_mut()
+        .execute(Command::AddObject(SceneObject::BezierSpline {
+            name: "kinked".into(),
+            spline,
+        }));
+    let i = h.state().scene.objects.len() - 1;
+    // the control point after the join moved: a C0 corner
+    h.state_mut().execute(Command::MovePoint {
+        object: i,
+        index: 4,
+        to: P::new(-2.0, -1.0),
+    });
+    h.state_mut().selected = Some(i);
+    h.run();
+    h.get_by_label_contains("arc length");
+    assert!(h.query_by_label_contains("not defined").is_none());
+    assert!(h.query_by_label_contains("after the drag").is_none());
+}
