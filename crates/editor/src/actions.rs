@@ -383,75 +383,58 @@ fn toggle(b: &mut bool, app_status: &mut String, what: &str) {
     *app_status = format!("{what} {}", if *b { "on" } else { "off" });
 }
 
-/// Runs `a` on the application.
-pub fn run(app: &mut EditorApp, a: Action) {
+/// The command action `a` stands for, for the current selection: `Ok(None)`
+/// for actions that are not edits of the document, `Err` with the reason
+/// when it needs something not selected.
+pub fn command_for(app: &EditorApp, a: Action) -> Result<Option<Command>, String> {
     use Action::*;
-    let sel = app.selected;
-    let cmd_on = |f: &dyn Fn(usize) -> Command| sel.map(f);
-    let mut cmd: Option<Command> = None;
-    match a {
-        NewGallery => app.replace_scene(gallery(), "gallery scene"),
-        NewEmpty => app.replace_scene(Scene::default(), "empty scene"),
-        Save => crate::io::save(app),
-        Open => crate::io::open(app),
-        ExportSvg => crate::io::export_svg(app),
-        ExportPolyline => crate::io::export_polylines(app),
-        Undo => app.undo(),
-        Redo => app.redo(),
-        DeleteObject => cmd = cmd_on(&|object| Command::RemoveObject { object }),
-        DeletePoint => {
-            cmd = match (sel, app.selected_point) {
-                (Some(object), Some(index)) => Some(Command::DeletePoint { object, index }),
-                _ => {
-                    app.status = "select a control point first (click it)".into();
-                    None
-                }
-            }
-        }
-        ElevateDegree => cmd = cmd_on(&|object| Command::ElevateDegree { object }),
-        ReduceDegree => cmd = cmd_on(&|object| Command::ReduceDegree { object }),
+    let sel = app.selected.filter(|i| *i < app.scene.objects.len());
+    let object = || sel.ok_or_else(|| "select an object first".to_owned());
+    Ok(Some(match a {
+        DeleteObject => Command::RemoveObject { object: object()? },
+        DeletePoint => match (sel, app.selected_point) {
+            (Some(object), Some(index)) => Command::DeletePoint { object, index },
+            _ => return Err("select a control point first (click it)".into()),
+        },
+        ElevateDegree => Command::ElevateDegree { object: object()? },
+        ReduceDegree => Command::ReduceDegree { object: object()? },
         DegreeUp | DegreeDown => {
-            if let Some(object) = sel
-                && let Some(d) = app.scene.objects.get(object).and_then(degree_of)
-            {
-                let degree = if a == DegreeUp {
-                    d + 1
-                } else {
-                    d.saturating_sub(1)
-                };
-                cmd = Some(Command::SetDegree { object, degree });
-            }
+            let object = object()?;
+            let d = degree_of(&app.scene.objects[object])
+                .ok_or_else(|| "this curve has no degree to set".to_owned())?;
+            let degree = if a == DegreeUp {
+                d + 1
+            } else {
+                d.saturating_sub(1)
+            };
+            Command::SetDegree { object, degree }
         }
         SplitAtT => {
-            let at = sel
-                .and_then(|i| app.scene.objects.get(i))
-                .map(|o| crate::canvas::global_t(o, app.t))
-                .unwrap_or(app.t);
-            cmd = cmd_on(&|object| Command::Subdivide { object, at });
+            let object = object()?;
+            let at = crate::canvas::global_t(&app.scene.objects[object], app.t);
+            Command::Subdivide { object, at }
         }
         InsertKnotAtT => {
-            if let Some(o) = sel.and_then(|i| app.scene.objects.get(i)) {
-                let knot = crate::canvas::global_t(o, app.t);
-                cmd = cmd_on(&|object| Command::InsertKnot { object, knot });
-            }
+            let object = object()?;
+            let knot = crate::canvas::global_t(&app.scene.objects[object], app.t);
+            Command::InsertKnot { object, knot }
         }
         RemoveKnot => {
-            let knot = sel.zip(app.selected_knot).and_then(|(i, k)| {
-                crate::knots_ui::knot_vector(app.scene.objects.get(i)?)
+            let object = object()?;
+            let knot = app.selected_knot.and_then(|k| {
+                crate::knots_ui::knot_vector(&app.scene.objects[object])
                     .and_then(|kv| kv.knots().get(k).copied())
             });
-            match (sel, knot) {
-                (Some(object), Some(knot)) => {
-                    cmd = Some(Command::RemoveKnot {
-                        object,
-                        knot,
-                        tol: app.knot_tolerance,
-                    })
-                }
-                _ => app.status = "select a knot on the ruler first".into(),
+            match knot {
+                Some(knot) => Command::RemoveKnot {
+                    object,
+                    knot,
+                    tol: app.knot_tolerance,
+                },
+                None => return Err("select a knot on the ruler first".into()),
             }
         }
-        RefineMidpoints => cmd = cmd_on(&|object| Command::RefineMidpoints { object }),
+        RefineMidpoints => Command::RefineMidpoints { object: object()? },
         MakeC1 | MakeC2 | MakeG1 | MakeG2 => {
             let kind = match a {
                 MakeC1 => JoinKind::C1,
@@ -462,9 +445,56 @@ pub fn run(app: &mut EditorApp, a: Action) {
                     beta2: app.beta.1,
                 },
             };
-            let join = app.selected_join;
-            cmd = cmd_on(&|object| Command::MakeJoin { object, join, kind });
+            Command::MakeJoin {
+                object: object()?,
+                join: app.selected_join,
+                kind,
+            }
         }
+        _ => return Ok(None),
+    }))
+}
+
+/// Whether action `a` applies now, or why not (the reason a greyed-out
+/// menu entry shows): edits are tried on a copy of the document, which
+/// costs a pointer copy and the one object they change.
+pub fn availability(app: &EditorApp, a: Action) -> Result<(), String> {
+    match a {
+        Action::Undo if !app.history.can_undo() => return Err("nothing to undo".into()),
+        Action::Redo if !app.history.can_redo() => return Err("nothing to redo".into()),
+        _ => {}
+    }
+    match command_for(app, a)? {
+        Some(cmd) => crate::command::apply(&app.scene, &cmd)
+            .map(|_| ())
+            .map_err(|e| e.to_string()),
+        None => Ok(()),
+    }
+}
+
+/// Runs `a` on the application.
+pub fn run(app: &mut EditorApp, a: Action) {
+    use Action::*;
+    match command_for(app, a) {
+        Ok(Some(cmd)) => {
+            app.execute(cmd);
+            return;
+        }
+        Err(why) => {
+            app.status = why;
+            return;
+        }
+        Ok(None) => {}
+    }
+    match a {
+        NewGallery => app.replace_scene(gallery(), "gallery scene"),
+        NewEmpty => app.replace_scene(Scene::default(), "empty scene"),
+        Save => crate::io::save(app),
+        Open => crate::io::open(app),
+        ExportSvg => crate::io::export_svg(app),
+        ExportPolyline => crate::io::export_polylines(app),
+        Undo => app.undo(),
+        Redo => app.redo(),
         ToolSelect => app.set_tool(Tool::Select),
         ToolBezier => app.set_tool(Tool::Pen(PenKind::Bezier)),
         ToolCatmullRom => app.set_tool(Tool::Pen(PenKind::CatmullRom)),
@@ -501,9 +531,8 @@ pub fn run(app: &mut EditorApp, a: Action) {
         Animate => toggle(&mut app.animate, &mut app.status, "animation"),
         Palette => app.palette = Some(String::new()),
         Help => app.show_help = !app.show_help,
-    }
-    if let Some(c) = cmd {
-        app.execute(c);
+        // the edits were handled above
+        _ => {}
     }
 }
 

@@ -512,11 +512,21 @@ impl EditorApp {
                         if let Some(s) = a.shortcut() {
                             label = format!("{label}    {}", ui.ctx().format_shortcut(&s));
                         }
+                        // what does not apply to the selection is greyed out,
+                        // with the reason
+                        let available = crate::actions::availability(self, *a);
+                        let enabled = available.is_ok();
                         let response = match a.state(self) {
-                            Some(mut on) => ui.checkbox(&mut on, label),
-                            None => ui.button(label),
+                            Some(mut on) => {
+                                ui.add_enabled(enabled, egui::Checkbox::new(&mut on, label))
+                            }
+                            None => ui.add_enabled(enabled, egui::Button::new(label)),
                         }
-                        .on_hover_text(a.help());
+                        .on_hover_text(a.help())
+                        .on_disabled_hover_text(match &available {
+                            Err(why) => format!("{}: {why}", a.help()),
+                            Ok(()) => a.help().to_owned(),
+                        });
                         self.menu_rects.push((MenuItem::Action(*a), response.rect));
                         if response.clicked() {
                             self.run(*a);

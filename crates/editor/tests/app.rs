@@ -684,3 +684,31 @@ fn a_kinked_bezier_spline_has_an_arc_length() {
     assert!(h.query_by_label_contains("not defined").is_none());
     assert!(h.query_by_label_contains("after the drag").is_none());
 }
+
+#[test]
+fn menu_entries_that_do_not_apply_are_greyed_out_with_the_reason() {
+    use casteljau_editor::actions::{Action, availability};
+    use egui_kittest::kittest::NodeT as _;
+    let mut h = harness();
+    h.state_mut().selected = None;
+    h.run();
+    let why = |h: &Harness<'static, EditorApp>, a| availability(h.state(), a).unwrap_err();
+    assert!(why(&h, Action::ElevateDegree).contains("select an object"));
+    assert!(why(&h, Action::Undo).contains("nothing to undo"));
+    h.state_mut().selected = Some(0); // the cubic Bézier
+    h.run();
+    assert!(availability(h.state(), Action::ElevateDegree).is_ok());
+    // joins belong to Bézier splines: the command's own refusal is the reason
+    assert!(!why(&h, Action::MakeC1).is_empty());
+    // in the menu itself
+    h.get_by_label("Curve").click();
+    h.run();
+    let c1 = h.get_by_label(Action::MakeC1.label());
+    assert!(c1.accesskit_node().is_disabled());
+    // the menu entry (with its shortcut) and the inspector's button
+    let elevate: Vec<_> = h
+        .get_all_by_label_contains(Action::ElevateDegree.label())
+        .collect();
+    assert!(elevate.len() >= 2);
+    assert!(elevate.iter().all(|n| !n.accesskit_node().is_disabled()));
+}
