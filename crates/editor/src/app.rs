@@ -462,13 +462,18 @@ impl EditorApp {
                 }
             });
             ui.separator();
+            // one line whatever the message: the tool on the right, the
+            // status truncated (whole on hover), so nothing above moves
             ui.horizontal(|ui| {
-                ui.label(&self.status);
                 ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                    ui.label(format!("tool: {}", self.tool.name()));
                     if self.show_frame_time {
                         ui.weak(format!("frame {:.1} ms", self.frame_ms));
                     }
-                    ui.weak(self.tool.name());
+                    ui.with_layout(egui::Layout::left_to_right(egui::Align::Center), |ui| {
+                        ui.add(egui::Label::new(&self.status).truncate())
+                            .on_hover_text(&self.status);
+                    });
                 });
             });
         });
@@ -689,7 +694,7 @@ pub(crate) fn describe(cmd: &Command) -> String {
         Command::ReduceDegree { .. } => "degree reduced (old polygon dashed)".into(),
         Command::Subdivide { at, .. } => format!("split at {at:.4}"),
         Command::SetDegree { degree, .. } => format!("degree set to {degree}"),
-        Command::MakeJoin { join, kind, .. } => format!("join {join} made {kind:?}"),
+        Command::MakeJoin { join, kind, .. } => format!("join {join} made {}", kind.describe()),
         Command::RefineMidpoints { .. } => "every knot span halved".into(),
         Command::Replace { object, .. } => format!("object {object} replaced"),
     }

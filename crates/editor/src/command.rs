@@ -165,6 +165,18 @@ pub enum JoinKind {
     },
 }
 
+impl JoinKind {
+    /// The continuity in words, rounded: `C1`, `G1 (β1 = 1.50)`.
+    pub fn describe(&self) -> String {
+        match *self {
+            JoinKind::C1 => "C1".into(),
+            JoinKind::C2 => "C2".into(),
+            JoinKind::G1 { beta1 } => format!("G1 (β1 = {beta1:.2})"),
+            JoinKind::G2 { beta1, beta2 } => format!("G2 (β1 = {beta1:.2}, β2 = {beta2:.2})"),
+        }
+    }
+}
+
 /// Why a command was refused: a message for the status bar.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Refused(pub String);

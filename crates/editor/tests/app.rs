@@ -712,3 +712,56 @@ fn menu_entries_that_do_not_apply_are_greyed_out_with_the_reason() {
     assert!(elevate.len() >= 2);
     assert!(elevate.iter().all(|n| !n.accesskit_node().is_disabled()));
 }
+
+#[test]
+fn a_finished_pen_returns_to_the_select_tool_and_says_so() {
+    use casteljau_editor::actions::Action;
+    let mut h = harness();
+    h.run();
+    h.state_mut().run(Action::ToolConic);
+    h.run();
+    assert_eq!(Action::ToolConic.state(h.state()), Some(true));
+    let c = h.state().handle_screen_pos(2, 0).unwrap() + Vec2::new(200.0, 0.0);
+    for d in [Vec2::ZERO, Vec2::new(50.0, -80.0), Vec2::new(100.0, 0.0)] {
+        click(&mut h, c + d);
+    }
+    assert_eq!(Action::ToolSelect.state(h.state()), Some(true));
+    assert!(
+        h.state().status.contains("Select tool"),
+        "{}",
+        h.state().status
+    );
+    h.get_by_label("tool: Select");
+}
+
+#[test]
+fn the_join_inspector_speaks_in_words_and_rounded_numbers() {
+    use casteljau::BezierSpline;
+    use casteljau::glam::DVec2 as P;
+    let mut h = harness();
+    // a G1 join: the tangents line up with a speed ratio of 2
+    let joined = [
+        P::new(-6.0, -4.0),
+        P::new(-5.0, -2.0),
+        P::new(-4.0, -2.0),
+        P::new(-3.0, -2.0),
+        P::new(-1.0, -2.0),
+        P::new(0.0, -4.0),
+        P::new(1.0, -4.0),
+    ];
+    let spline = BezierSpline::from_joined_points(&joined, 3, &[0.0, 1.0, 2.0]).unwrap();
+    h.state_mut()
+        .execute(Command::AddObject(SceneObject::BezierSpline {
+            name: "joined".into(),
+            spline,
+        }));
+    let i = h.state().scene.objects.len() - 1;
+    h.state_mut().selected = Some(i);
+    h.run();
+    h.get_by_label("geometric: G1, β1 = 2.000");
+    assert!(h.query_by_label_contains("Continuity").is_none());
+    assert!(h.query_by_label_contains("Some(").is_none());
+    h.state_mut().run(casteljau_editor::actions::Action::MakeC1);
+    h.run();
+    assert_eq!(h.state().status, "join 0 made C1");
+}

@@ -114,8 +114,12 @@ impl EditorApp {
             Err(err) => err.to_string(),
         };
         let g = match spline.geometric_continuity(self.selected_join, 1e-9) {
-            Ok(Some(c)) => format!("{c:?}"),
-            Ok(None) => "no geometric continuity".into(),
+            Ok(Some(c)) => match (c.order, c.beta1, c.beta2) {
+                (2, Some(b1), Some(b2)) => format!("G2, β1 = {b1:.3}, β2 = {b2:.3}"),
+                (1, Some(b1), _) => format!("G1, β1 = {b1:.3}"),
+                (k, ..) => format!("G{k}"),
+            },
+            Ok(None) => "none (the pieces do not meet)".into(),
             Err(err) => err.to_string(),
         };
         ui.label(format!("parametric: {text}"));

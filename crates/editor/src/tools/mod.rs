@@ -23,7 +23,7 @@ impl Tool {
     /// The tool's name for the status bar.
     pub fn name(self) -> &'static str {
         match self {
-            Tool::Select => "select",
+            Tool::Select => "Select",
             Tool::Pen(PenKind::Bezier) => "Bézier pen",
             Tool::Pen(PenKind::CatmullRom) => "Catmull-Rom pen",
             Tool::Pen(PenKind::Chapter) => "interpolating Bézier pen",

@@ -328,7 +328,8 @@ impl EditorApp {
         }
     }
 
-    /// Builds the pen's curve from the placed points and adds it.
+    /// Builds the pen's curve from the placed points, adds it, selects it
+    /// and returns to the Select tool.
     pub fn finish_pen(&mut self, kind: PenKind) {
         let pts = std::mem::take(&mut self.pen);
         match build(kind, &pts, &self.pen_options) {
@@ -341,7 +342,9 @@ impl EditorApp {
                     points: pts,
                     params,
                 });
-                self.status = b.note;
+                // back to selection, so that the next drag edits the new curve
+                self.tool = Tool::Select;
+                self.status = format!("{}; the Select tool is on again", b.note);
             }
             Err(e) => self.status = format!("refused: {e}"),
         }
