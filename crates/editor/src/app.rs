@@ -131,6 +131,9 @@ pub struct EditorApp {
     pub(crate) name_edit: Option<(crate::objects::ObjectId, String)>,
     /// The tolerance of knot removal.
     pub knot_tolerance: f64,
+    /// A knot removal refused for its tolerance: the object, the knot and
+    /// the tolerance that removes it (offered in the inspector).
+    pub(crate) removal_offer: Option<(crate::objects::ObjectId, f64, f64)>,
     /// Show Boehm's insertion of a knot at `t` on the canvas.
     pub boehm_preview: bool,
     /// The step of Boehm's insertion shown (0: all of them).
@@ -193,6 +196,7 @@ impl EditorApp {
             hover_basis: None,
             name_edit: None,
             knot_tolerance: 1e-6,
+            removal_offer: None,
             hover_scene: None,
             length_cache: None,
             boehm_preview: false,
@@ -245,7 +249,17 @@ impl EditorApp {
                     self.ghost = before;
                 }
             }
-            Err(e) => self.status = format!("refused: {e}"),
+            Err(e) => {
+                self.status = format!("refused: {e}");
+                // a knot that a larger tolerance removes: offer it
+                if let Command::RemoveKnot { object, knot, tol } = cmd
+                    && let Some(needed) =
+                        crate::command::tolerance_to_remove(&self.scene, object, knot)
+                    && needed > tol
+                {
+                    self.removal_offer = Some((self.scene.objects.id(object), knot, needed));
+                }
+            }
         }
         self.clamp_selection();
     }

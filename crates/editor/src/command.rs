@@ -199,6 +199,30 @@ fn refuse<T>(msg: &str) -> Result<T, Refused> {
     Err(Refused(msg.to_owned()))
 }
 
+/// The removal tolerance to offer for a knot whose removal moves the curve
+/// by `achieved`: that bound rounded up to two significant digits.
+pub fn removal_tolerance_for(achieved: f64) -> f64 {
+    if !(achieved > 0.0 && achieved.is_finite()) {
+        return achieved.max(0.0);
+    }
+    let scale = 10f64.powi(achieved.log10().floor() as i32 - 1);
+    let t = (achieved / scale).ceil() * scale;
+    // rounding in the scale must not land below the bound
+    if t < achieved { t * (1.0 + 1e-12) } else { t }
+}
+
+/// The tolerance that removes `knot` from object `i` of `scene`, if the
+/// object has that knot and only the tolerance stands in the way.
+pub fn tolerance_to_remove(scene: &Scene, i: usize, knot: f64) -> Option<f64> {
+    let bound = match scene.objects.get(i)? {
+        SceneObject::BSpline { curve, .. } => curve.remove_knot(knot, f64::MAX).ok()?.error,
+        SceneObject::Nurbs { curve, .. } => curve.remove_knot(knot, f64::MAX).ok()?.error,
+        SceneObject::SpaceCurve { curve, .. } => curve.remove_knot(knot, f64::MAX).ok()?.error,
+        _ => return None,
+    };
+    Some(removal_tolerance_for(bound))
+}
+
 /// Applies `cmd` to a copy of `scene` and returns it, or why not.
 ///
 /// # Errors
@@ -299,12 +323,31 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
             object: i,
             knot,
             tol,
-        } => match &mut next.objects[object(*i)?] {
-            SceneObject::BSpline { curve, .. } => *curve = curve.remove_knot(*knot, *tol)?.curve,
-            SceneObject::Nurbs { curve, .. } => *curve = curve.remove_knot(*knot, *tol)?.curve,
-            SceneObject::SpaceCurve { curve, .. } => *curve = curve.remove_knot(*knot, *tol)?.curve,
-            _ => return refuse("only B-splines and NURBS have knots"),
-        },
+        } => {
+            let o = &mut next.objects[object(*i)?];
+            let result = match o {
+                SceneObject::BSpline { curve, .. } => {
+                    curve.remove_knot(*knot, *tol).map(|r| *curve = r.curve)
+                }
+                SceneObject::Nurbs { curve, .. } => {
+                    curve.remove_knot(*knot, *tol).map(|r| *curve = r.curve)
+                }
+                SceneObject::SpaceCurve { curve, .. } => {
+                    curve.remove_knot(*knot, *tol).map(|r| *curve = r.curve)
+                }
+                _ => return refuse("only B-splines and NURBS have knots"),
+            };
+            match result {
+                Err(Error::ToleranceNotMet { achieved }) => {
+                    return refuse(&format!(
+                        "removing the knot {knot:.4} moves the curve by up to {achieved:.2e}, \
+                         more than the removal tolerance {tol:.2e}; a tolerance of {:.2e} removes it",
+                        removal_tolerance_for(achieved)
+                    ));
+                }
+                r => r?,
+            }
+        }
         Command::MoveKnot {
             object: i,
             index,
@@ -911,5 +954,22 @@ mod tests {
         assert!(
             matches!(&s.objects[2], SceneObject::Nurbs { curve, .. } if (curve.eval(curve.domain().start()).length() - 1.0).abs() < 1e-12)
         );
+    }
+
+    #[test]
+    fn the_offered_removal_tolerance_covers_the_bound_in_two_digits() {
+        for (bound, want) in [
+            (1.234e-3, 1.3e-3),
+            (9.91e-7, 1.0e-6),
+            (5.0, 5.0),
+            (0.0, 0.0),
+        ] {
+            let t = removal_tolerance_for(bound);
+            assert!(t >= bound, "{bound}: {t}");
+            assert!(
+                (t - want).abs() <= 1e-12 * want.max(1.0),
+                "{bound}: {t} vs {want}"
+            );
+        }
     }
 }

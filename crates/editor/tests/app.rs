@@ -765,3 +765,33 @@ fn the_join_inspector_speaks_in_words_and_rounded_numbers() {
     h.run();
     assert_eq!(h.state().status, "join 0 made C1");
 }
+
+#[test]
+fn a_refused_knot_removal_says_which_tolerance_removes_it_and_offers_it() {
+    let mut h = spline_harness();
+    let n0 = spline_knots(h.state()).len();
+    let i = h.state().selected.unwrap();
+    h.state_mut().knot_tolerance = 1e-9;
+    h.state_mut().execute(Command::RemoveKnot {
+        object: i,
+        knot: 2.0,
+        tol: 1e-9,
+    });
+    h.run();
+    let status = h.state().status.clone();
+    assert!(
+        status.contains("a tolerance of") && status.contains("removes it"),
+        "{status}"
+    );
+    assert_eq!(spline_knots(h.state()).len(), n0);
+    let offer = h.get_by_label_contains("Remove knot 2.0000 with tolerance");
+    offer.click();
+    h.run();
+    assert_eq!(
+        spline_knots(h.state()).len(),
+        n0 - 1,
+        "{}",
+        h.state().status
+    );
+    assert!(h.state().knot_tolerance > 1e-9);
+}

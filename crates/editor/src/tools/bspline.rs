@@ -98,6 +98,28 @@ impl EditorApp {
             )
             .labelled_by(l.id);
         });
+        if let Some((id, knot, needed)) = self.removal_offer
+            && self
+                .selected
+                .is_some_and(|s| s < self.scene.objects.len() && self.scene.objects.id(s) == id)
+        {
+            let label = format!("Remove knot {knot:.4} with tolerance {needed:.2e}");
+            if ui
+                .button(label)
+                .on_hover_text("sets the removal tolerance to the change this removal makes, and removes the knot")
+                .clicked()
+            {
+                self.knot_tolerance = needed;
+                self.removal_offer = None;
+                if let Some(object) = self.selected {
+                    e.cmds.push(Command::RemoveKnot {
+                        object,
+                        knot,
+                        tol: needed,
+                    });
+                }
+            }
+        }
         ui.checkbox(
             &mut self.overlays.local_hull,
             "local convex hull of t's span",
