@@ -152,12 +152,16 @@ impl OrbitCamera {
         }
     }
 
-    /// Aims at the box `[lo, hi]` so that it fills the view.
-    pub fn frame_box(&mut self, lo: DVec3, hi: DVec3) {
+    /// Aims at the box `[lo, hi]` so that all of it shows in a viewport of
+    /// `aspect` = width / height, with a margin: the box's bounding sphere
+    /// fits the narrower of the two fields of view with 10% to spare.
+    pub fn frame_box(&mut self, lo: DVec3, hi: DVec3, aspect: f64) {
         if lo.is_finite() && hi.is_finite() {
             self.target = (lo + hi) * 0.5;
             let r = ((hi - lo).length() * 0.5).max(1e-3);
-            self.distance = r / (self.fov_y * 0.5).sin() * 1.1;
+            let half_y = self.fov_y * 0.5;
+            let half_x = (half_y.tan() * aspect.max(1e-3)).atan();
+            self.distance = r / half_y.min(half_x).sin() * 1.1;
         }
     }
 }
@@ -202,7 +206,30 @@ mod tests {
         c.zoom(f64::NAN);
         c.zoom(-2.0);
         assert_eq!(c.distance, d);
-        c.frame_box(DVec3::ZERO, DVec3::ONE);
+        c.frame_box(DVec3::ZERO, DVec3::ONE, 1.0);
         assert!((c.target - DVec3::splat(0.5)).length() < 1e-12);
+    }
+
+    #[test]
+    fn a_framed_box_shows_whole_with_a_margin_in_narrow_and_wide_views() {
+        for (w, h) in [(300.0, 700.0), (700.0, 300.0), (400.0, 400.0)] {
+            let rect = Rect::from_min_size(Pos2::new(10.0, 20.0), Vec2::new(w, h));
+            let mut c = OrbitCamera::default();
+            let (lo, hi) = (DVec3::new(-3.0, -1.0, 0.0), DVec3::new(5.0, 2.0, 4.0));
+            c.frame_box(lo, hi, f64::from(w / h));
+            let inner = rect.shrink2(Vec2::new(w * 0.03, h * 0.03));
+            for k in 0..8 {
+                let p = DVec3::new(
+                    if k & 1 == 0 { lo.x } else { hi.x },
+                    if k & 2 == 0 { lo.y } else { hi.y },
+                    if k & 4 == 0 { lo.z } else { hi.z },
+                );
+                let s = c.to_screen(rect, p).unwrap();
+                assert!(
+                    inner.contains(s),
+                    "{w}x{h}: corner {k} at {s:?} outside {inner:?}"
+                );
+            }
+        }
     }
 }

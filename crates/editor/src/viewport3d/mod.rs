@@ -130,7 +130,8 @@ impl Viewport3d {
         if response.double_clicked()
             && let Some((lo, hi)) = geometry::space_bounds(scene)
         {
-            self.camera.frame_box(lo, hi);
+            self.camera
+                .frame_box(lo, hi, f64::from(rect.width() / rect.height().max(1.0)));
         }
         let origin = ui.input(|i| i.pointer.press_origin());
         if response.drag_started()
