@@ -68,6 +68,7 @@ pub enum Action {
     DeletePoint,
     ElevateDegree,
     ReduceDegree,
+    ReduceDegreeKeepEnds,
     DegreeUp,
     DegreeDown,
     SplitAtT,
@@ -123,7 +124,7 @@ double-click to frame the curves.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 46] = [
+    pub const ALL: [Action; 47] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
@@ -136,6 +137,7 @@ impl Action {
         Action::DeletePoint,
         Action::ElevateDegree,
         Action::ReduceDegree,
+        Action::ReduceDegreeKeepEnds,
         Action::DegreeUp,
         Action::DegreeDown,
         Action::SplitAtT,
@@ -178,8 +180,9 @@ impl Action {
         match self {
             NewGallery | NewEmpty | Save | Open | ExportSvg | ExportPolyline => Group::File,
             Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
-            ElevateDegree | ReduceDegree | DegreeUp | DegreeDown | SplitAtT | InsertKnotAtT
-            | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2 | MakeG1 | MakeG2 => Group::Curve,
+            ElevateDegree | ReduceDegree | ReduceDegreeKeepEnds | DegreeUp | DegreeDown
+            | SplitAtT | InsertKnotAtT | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2
+            | MakeG1 | MakeG2 => Group::Curve,
             ToolSelect | ToolBezier | ToolCatmullRom | ToolChapter | ToolBezierThrough
             | ToolInterpolate | ToolFit | ToolConic | ToolCircle | ToolArc => Group::Tools,
             ToggleConstruction | ToggleBlossom | ToggleHull | ToggleLocalHull
@@ -268,6 +271,7 @@ impl Action {
             DeletePoint => "Delete control point",
             ElevateDegree => "Elevate degree",
             ReduceDegree => "Reduce degree",
+            ReduceDegreeKeepEnds => "Reduce degree, keeping the ends",
             DegreeUp => "B-spline degree +1 (new knots)",
             DegreeDown => "B-spline degree −1 (new knots)",
             SplitAtT => "Subdivide at t",
@@ -320,7 +324,12 @@ impl Action {
             DeleteObject => "delete the selected object",
             DeletePoint => "delete the selected control point of a Bézier curve",
             ElevateDegree => "raise the degree, same curve (old polygon shown dashed)",
-            ReduceDegree => "lower a Bézier curve's degree by least squares",
+            ReduceDegree => {
+                "lower a Bézier curve's degree by least squares (the end points move too)"
+            }
+            ReduceDegreeKeepEnds => {
+                "lower a Bézier curve's degree by least squares with its end points fixed"
+            }
             DegreeUp => "rebuild a B-spline on the same points one degree higher",
             DegreeDown => "rebuild a B-spline on the same points one degree lower",
             SplitAtT => "subdivide a Bézier curve at the slider's t (de Casteljau)",
@@ -397,7 +406,14 @@ pub fn command_for(app: &EditorApp, a: Action) -> Result<Option<Command>, String
             _ => return Err("select a control point first (click it)".into()),
         },
         ElevateDegree => Command::ElevateDegree { object: object()? },
-        ReduceDegree => Command::ReduceDegree { object: object()? },
+        ReduceDegree => Command::ReduceDegree {
+            object: object()?,
+            keep_ends: false,
+        },
+        ReduceDegreeKeepEnds => Command::ReduceDegree {
+            object: object()?,
+            keep_ends: true,
+        },
         DegreeUp | DegreeDown => {
             let object = object()?;
             let d = degree_of(&app.scene.objects[object])

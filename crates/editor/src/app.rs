@@ -57,6 +57,15 @@ pub(crate) struct Gesture {
     pub(crate) refused: Option<String>,
 }
 
+/// The shape of an object before a change of its control points: its
+/// control polygon, and, when the change moved the curve, the curve.
+#[derive(Clone, Debug)]
+pub(crate) struct Ghost {
+    pub(crate) object: usize,
+    pub(crate) polygon: Vec<casteljau::glam::DVec2>,
+    pub(crate) curve: Option<Vec<casteljau::glam::DVec2>>,
+}
+
 /// What the canvas shows besides the curves.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Overlays {
@@ -119,7 +128,7 @@ pub struct EditorApp {
     /// The 3D view.
     pub viewport: Viewport3d,
     /// The polygon before the last degree change (shown with the new one).
-    pub(crate) ghost: Option<(usize, Vec<casteljau::glam::DVec2>)>,
+    pub(crate) ghost: Option<Ghost>,
     /// The hovered basis function (knot-ruler plot) or control point.
     pub(crate) hover_basis: Option<usize>,
     /// The arc length of the inspected object, keyed by its revision.
@@ -231,20 +240,50 @@ impl EditorApp {
     pub fn execute(&mut self, cmd: Command) {
         let ghost = match &cmd {
             Command::ElevateDegree { object }
-            | Command::ReduceDegree { object }
+            | Command::ReduceDegree { object, .. }
             | Command::RefineMidpoints { object }
             | Command::InsertKnot { object, .. } => Some(*object),
             _ => None,
         };
+        // a reduction changes the curve: the old one is kept to be drawn
+        // dashed, and the bound of the change is reported
+        let reduced = match &cmd {
+            Command::ReduceDegree { object, keep_ends } => {
+                self.scene.objects.get(*object).and_then(|o| match o {
+                    crate::scene::SceneObject::Bezier { curve, .. } => {
+                        let r = if *keep_ends {
+                            curve.reduce_keep_ends()
+                        } else {
+                            curve.reduce()
+                        };
+                        r.ok().map(|r| (r.error, *keep_ends))
+                    }
+                    _ => None,
+                })
+            }
+            _ => None,
+        };
         let before = ghost.and_then(|o| {
-            self.scene
-                .objects
-                .get(o)
-                .map(|x| (o, crate::canvas::handles(x)))
+            self.scene.objects.get(o).map(|x| Ghost {
+                object: o,
+                polygon: crate::canvas::handles(x),
+                curve: reduced.and(x.curve2()).and_then(|c| {
+                    let b = c.control_box();
+                    c.flatten(1e-3 * (1.0 + (b.max - b.min).length())).ok()
+                }),
+            })
         });
         match self.history.execute(&mut self.scene, &cmd) {
             Ok(()) => {
-                self.status = describe(&cmd);
+                self.status = match reduced {
+                    Some((error, true)) => format!(
+                        "degree reduced with the end points kept: the curve moves by up to {error:.2e} (old curve dashed)"
+                    ),
+                    Some((error, false)) => format!(
+                        "degree reduced: the curve moves by up to {error:.2e}, its end points too (old curve dashed); \"Reduce degree, keeping the ends\" keeps them"
+                    ),
+                    None => describe(&cmd),
+                };
                 if before.is_some() {
                     self.ghost = before;
                 }

@@ -118,13 +118,19 @@ impl EditorApp {
 
         let hover = response.hover_pos().and_then(|p| self.pick(p));
         self.hover_scene = response.hover_pos().map(|p| self.view.to_scene(rect, p));
-        if let Some((o, k)) = &self.ghost
-            && self.selected == Some(*o)
+        if let Some(g) = &self.ghost
+            && self.selected == Some(g.object)
         {
-            let pts: Vec<Pos2> = k.iter().map(|p| self.view.to_screen(rect, *p)).collect();
+            let to_screen = |k: &[DVec2]| -> Vec<Pos2> {
+                k.iter().map(|p| self.view.to_screen(rect, *p)).collect()
+            };
+            let pts = to_screen(&g.polygon);
             dashed(&painter, &pts, Stroke::new(1.2, GHOST));
             for p in &pts {
                 painter.circle_stroke(*p, 3.0, Stroke::new(1.0, GHOST));
+            }
+            if let Some(c) = &g.curve {
+                dashed(&painter, &to_screen(c), Stroke::new(1.6, GHOST));
             }
         }
         for (i, o) in self.scene.objects.iter().enumerate() {

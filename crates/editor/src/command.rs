@@ -98,10 +98,13 @@ pub enum Command {
         /// The object index.
         object: usize,
     },
-    /// Lowers the degree of a Bézier curve by one (least squares).
+    /// Lowers the degree of a Bézier curve by one (least squares, lecture
+    /// §3.5; with `keep_ends` the end points stay where they are).
     ReduceDegree {
         /// The object index.
         object: usize,
+        /// Keep the end points (constrained least squares).
+        keep_ends: bool,
     },
     /// Splits a Bézier curve at a parameter into a two-segment spline.
     Subdivide {
@@ -393,8 +396,17 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
             SceneObject::SpaceCurve { curve, .. } => *curve = curve.elevate()?,
             SceneObject::BezierSpline { .. } => return refuse("elevate the segments one by one"),
         },
-        Command::ReduceDegree { object: i } => match &mut next.objects[object(*i)?] {
-            SceneObject::Bezier { curve, .. } => *curve = curve.reduce()?.curve,
+        Command::ReduceDegree {
+            object: i,
+            keep_ends,
+        } => match &mut next.objects[object(*i)?] {
+            SceneObject::Bezier { curve, .. } => {
+                *curve = if *keep_ends {
+                    curve.reduce_keep_ends()?.curve
+                } else {
+                    curve.reduce()?.curve
+                }
+            }
             _ => return refuse("degree reduction applies to Bézier curves"),
         },
         Command::Subdivide { object: i, at } => {
@@ -750,8 +762,14 @@ mod tests {
         .unwrap();
         h.execute(&mut s, &Command::ElevateDegree { object: 0 })
             .unwrap();
-        h.execute(&mut s, &Command::ReduceDegree { object: 0 })
-            .unwrap();
+        h.execute(
+            &mut s,
+            &Command::ReduceDegree {
+                object: 0,
+                keep_ends: false,
+            },
+        )
+        .unwrap();
         h.execute(
             &mut s,
             &Command::MoveKnot {

@@ -795,3 +795,48 @@ fn a_refused_knot_removal_says_which_tolerance_removes_it_and_offers_it() {
     );
     assert!(h.state().knot_tolerance > 1e-9);
 }
+
+#[test]
+fn degree_reduction_reports_its_change_and_can_keep_the_ends() {
+    use casteljau_editor::actions::Action;
+    let mut h = harness();
+    h.state_mut().selected = Some(0);
+    h.run();
+    h.state_mut().run(Action::ElevateDegree);
+    h.state_mut().execute(Command::MovePoint {
+        object: 0,
+        index: 2,
+        to: casteljau::glam::DVec2::new(-3.0, 5.0),
+    });
+    let ends = |h: &Harness<'static, EditorApp>| {
+        let p = casteljau_editor::canvas::handles(&h.state().scene.objects[0]);
+        (p[0], *p.last().unwrap(), p.len())
+    };
+    let (a, b, n) = ends(&h);
+    h.state_mut().run(Action::ReduceDegree);
+    h.run();
+    let status = h.state().status.clone();
+    assert!(
+        status.contains("moves by up to") && status.contains("end points too"),
+        "{status}"
+    );
+    assert!(status.contains("keeping the ends"), "{status}");
+    let (a1, b1, n1) = ends(&h);
+    assert_eq!(n1, n - 1);
+    assert!(
+        a1 != a || b1 != b,
+        "least squares moves the ends of this curve"
+    );
+    h.state_mut().undo();
+    h.state_mut().run(Action::ReduceDegreeKeepEnds);
+    h.run();
+    assert!(
+        h.state().status.contains("end points kept"),
+        "{}",
+        h.state().status
+    );
+    assert_eq!(ends(&h), (a, b, n - 1));
+    // both are in the inspector
+    h.get_by_label("Reduce degree");
+    h.get_by_label("Reduce degree, keeping the ends");
+}

@@ -1,7 +1,8 @@
 //! Snapshot pictures of the editor, rendered headless by wgpu (lavapipe on
 //! machines without a GPU) with the 3D view's own pipeline installed: the
 //! gallery, the B-spline view with its knot ruler and basis plot, and the
-//! 3D view of the space curve with its Frenet frame and tube. The PNGs are
+//! 3D view of the space curve with its Frenet frame and tube, a degree
+//! reduction with the old curve dashed. The PNGs are
 //! committed under `tests/snapshots/`; `UPDATE_SNAPSHOTS=1` rewrites them.
 
 use casteljau_editor::EditorApp;
@@ -49,4 +50,19 @@ fn space_curve_in_3d() {
         app.viewport.tube = true;
     });
     h.snapshot("space_curve_3d");
+}
+
+#[test]
+fn degree_reduction_with_the_old_curve_dashed() {
+    let mut h = harness(|app| {
+        app.selected = Some(0);
+        app.run(casteljau_editor::actions::Action::ElevateDegree);
+        app.execute(casteljau_editor::Command::MovePoint {
+            object: 0,
+            index: 2,
+            to: casteljau::glam::DVec2::new(-3.0, 5.0),
+        });
+        app.run(casteljau_editor::actions::Action::ReduceDegree);
+    });
+    h.snapshot("degree_reduction");
 }

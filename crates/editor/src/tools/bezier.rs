@@ -31,6 +31,7 @@ impl EditorApp {
             for a in [
                 Action::ElevateDegree,
                 Action::ReduceDegree,
+                Action::ReduceDegreeKeepEnds,
                 Action::SplitAtT,
                 Action::DeletePoint,
             ] {
