@@ -137,3 +137,146 @@ fn a_drag_is_one_undo_step() {
     assert!(history.undo(&mut scene));
     assert_eq!(scene, last);
 }
+
+mod random_sessions {
+    use super::*;
+    use casteljau::glam::DVec3;
+    use casteljau_editor::command::JoinKind;
+    use casteljau_editor::{Scene, SceneObject};
+    use proptest::prelude::*;
+
+    /// One step of a session: an edit (sensible or not) or an undo/redo.
+    #[derive(Clone, Debug)]
+    enum Step {
+        Edit(Command),
+        Undo,
+        Redo,
+    }
+
+    /// Numbers a user may type: ordinary ones, extreme ones, non-finite ones.
+    fn number() -> impl Strategy<Value = f64> {
+        prop_oneof![
+            8 => -8.0..8.0f64,
+            1 => Just(0.0),
+            1 => Just(1e308),
+            1 => Just(-1e-320),
+            1 => Just(f64::NAN),
+            1 => Just(f64::INFINITY),
+        ]
+    }
+
+    fn command() -> impl Strategy<Value = Command> {
+        let o = 0usize..5;
+        let i = 0usize..14;
+        prop_oneof![
+            (o.clone(), i.clone(), number(), number()).prop_map(|(object, index, x, y)| {
+                Command::MovePoint {
+                    object,
+                    index,
+                    to: DVec2::new(x, y),
+                }
+            }),
+            (o.clone(), i.clone(), number(), number(), number()).prop_map(
+                |(object, index, x, y, z)| {
+                    Command::MovePoint3 {
+                        object,
+                        index,
+                        to: DVec3::new(x, y, z),
+                    }
+                }
+            ),
+            (o.clone(), i.clone(), number(), number()).prop_map(|(object, index, x, y)| {
+                Command::InsertPoint {
+                    object,
+                    index,
+                    at: DVec2::new(x, y),
+                }
+            }),
+            (o.clone(), i.clone())
+                .prop_map(|(object, index)| Command::DeletePoint { object, index }),
+            (o.clone(), i.clone(), number()).prop_map(|(object, index, weight)| {
+                Command::SetWeight {
+                    object,
+                    index,
+                    weight,
+                }
+            }),
+            (o.clone(), number()).prop_map(|(object, knot)| Command::InsertKnot { object, knot }),
+            (o.clone(), number(), number()).prop_map(|(object, knot, tol)| Command::RemoveKnot {
+                object,
+                knot,
+                tol
+            }),
+            (o.clone(), i.clone(), number()).prop_map(|(object, index, to)| Command::MoveKnot {
+                object,
+                index,
+                to
+            }),
+            o.clone()
+                .prop_map(|object| Command::ElevateDegree { object }),
+            (o.clone(), any::<bool>())
+                .prop_map(|(object, keep_ends)| Command::ReduceDegree { object, keep_ends }),
+            (o.clone(), number()).prop_map(|(object, at)| Command::Subdivide { object, at }),
+            (o.clone(), 0usize..9)
+                .prop_map(|(object, degree)| Command::SetDegree { object, degree }),
+            (o.clone(), 0usize..3).prop_map(|(object, join)| Command::MakeJoin {
+                object,
+                join,
+                kind: JoinKind::C2
+            }),
+            o.clone()
+                .prop_map(|object| Command::RefineMidpoints { object }),
+            (o.clone(), "[a-z]{0,8}").prop_map(|(object, name)| Command::Rename { object, name }),
+            o.prop_map(|object| Command::RemoveObject { object }),
+        ]
+    }
+
+    fn step() -> impl Strategy<Value = Step> {
+        prop_oneof![
+            6 => command().prop_map(Step::Edit),
+            1 => Just(Step::Undo),
+            1 => Just(Step::Redo),
+        ]
+    }
+
+    /// Every curve of the scene evaluates to finite points over its domain.
+    fn finite(s: &Scene) -> bool {
+        s.objects.iter().all(|o| {
+            let d = casteljau_editor::canvas::domain(o);
+            (0..=8).all(|k| {
+                let u = d.global(f64::from(k) / 8.0);
+                match o {
+                    SceneObject::SpaceCurve { curve, .. } => curve.eval(u).is_finite(),
+                    _ => casteljau_editor::canvas::eval2(o, u).is_finite(),
+                }
+            })
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+
+        #[test]
+        fn random_edits_and_undos_keep_the_document_whole(steps in prop::collection::vec(step(), 1..40)) {
+            let mut history = History::default();
+            let first = gallery();
+            let mut scene = first.clone();
+            for s in &steps {
+                match s {
+                    Step::Edit(c) => {
+                        let before = scene.clone();
+                        if history.execute(&mut scene, c).is_err() {
+                            // a refused edit leaves the document as it was
+                            prop_assert_eq!(&scene, &before);
+                        }
+                    }
+                    Step::Undo => { history.undo(&mut scene); }
+                    Step::Redo => { history.redo(&mut scene); }
+                }
+                prop_assert!(finite(&scene), "after {:?}", s);
+            }
+            while history.undo(&mut scene) {}
+            prop_assert_eq!(&scene, &first);
+        }
+    }
+}
