@@ -3,9 +3,14 @@
 //! This crate holds the editor's document model, apart from any UI: a
 //! [`Scene`] of named curves that saves to and loads from JSON, validated on
 //! the way in (a corrupt or foreign file is an error, never a half-read
-//! scene) and written atomically on the desktop; and the [`Command`] enum of
-//! every edit, applied through a [`History`] with undo and redo, which
-//! refuses impossible edits with a message and leaves the scene unchanged;
+//! scene; files carry a version, older ones are migrated, newer ones are
+//! refused with a message) and written atomically on the desktop. Its
+//! objects are shared ([`objects::ObjectList`]: each in an `Arc` with a
+//! stable id and a revision), so that copying a scene copies pointers and
+//! an edit copies the one object it changes. The [`Command`] enum holds
+//! every edit, applied through a [`History`] with undo and redo (bounded in
+//! steps and memory; a drag coalesces into one step), which refuses
+//! impossible edits with a message and leaves the scene unchanged;
 //! and [`EditorApp`], the egui application over them (`cargo run --release
 //! -p casteljau-editor`), with its views: the 2D [`canvas`], the knot
 //! ruler ([`knots_ui`]) and [`plots`], the [`viewport3d`] with its own wgpu
