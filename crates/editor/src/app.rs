@@ -479,7 +479,11 @@ impl EditorApp {
                 let side = Vec2::new(270.0, body.y);
                 ui.allocate_ui_with_layout(side, egui::Layout::top_down(egui::Align::Min), |ui| {
                     ui.set_width(side.x);
-                    egui::ScrollArea::vertical().show(ui, |ui| self.side_panel(ui));
+                    egui::ScrollArea::vertical()
+                        .scroll_bar_visibility(
+                            egui::scroll_area::ScrollBarVisibility::AlwaysVisible,
+                        )
+                        .show(ui, |ui| self.side_panel(ui));
                 });
                 ui.separator();
                 let rest = ui.available_width();
@@ -489,12 +493,12 @@ impl EditorApp {
                     centre,
                     egui::Layout::top_down(egui::Align::Min),
                     |ui| {
-                        let strip = if self.has_strip() { 190.0 } else { 0.0 };
+                        // the strip is always there, so that the canvas keeps
+                        // its size whatever is selected
+                        let strip = 190.0;
                         let canvas = Vec2::new(centre.x, body.y - strip);
                         self.canvas_ui(ui, canvas);
-                        if strip > 0.0 {
-                            self.strip_ui(ui, Vec2::new(centre.x, strip - 8.0));
-                        }
+                        self.strip_ui(ui, Vec2::new(centre.x, strip - 8.0));
                     },
                 );
                 ui.separator();

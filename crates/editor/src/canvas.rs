@@ -104,6 +104,16 @@ impl EditorApp {
         let painter = painter.with_clip_rect(rect);
         painter.rect_filled(rect, 0.0, Color32::from_gray(24));
         self.draw_grid(&painter, rect);
+        if self.scene.objects.is_empty() && self.pen.is_empty() {
+            painter.text(
+                rect.center(),
+                Align2::CENTER_CENTER,
+                "The scene is empty: pick a pen in Tools and click to place points,\n\
+                 or File > New (gallery) for the example curves.",
+                FontId::proportional(15.0),
+                Color32::from_gray(150),
+            );
+        }
 
         if let Some(pos) = response.hover_pos() {
             let scroll = ui.input(|i| i.smooth_scroll_delta.y + i.zoom_delta().ln() * 200.0);

@@ -15,12 +15,20 @@ const SAMPLES: usize = 240;
 
 impl EditorApp {
     /// Whether the selected object has a strip.
-    pub(crate) fn has_strip(&self) -> bool {
-        self.selected.is_some_and(|i| i < self.scene.objects.len())
-    }
-
+    /// The strip under the canvas: the knot ruler and basis plot of a
+    /// B-spline or NURBS, the curvature plot of another curve, a hint when
+    /// nothing is selected (the strip keeps its place either way).
     pub(crate) fn strip_ui(&mut self, ui: &mut egui::Ui, size: Vec2) {
         let Some(i) = self.selected.filter(|i| *i < self.scene.objects.len()) else {
+            self.hover_basis = None;
+            ui.allocate_ui(size, |ui| {
+                ui.set_min_size(size);
+                ui.centered_and_justified(|ui| {
+                    ui.weak(
+                        "select a curve to see its knot ruler and basis functions, or its curvature",
+                    );
+                });
+            });
             return;
         };
         if crate::knots_ui::knot_vector(&self.scene.objects[i]).is_some() {

@@ -840,3 +840,53 @@ fn degree_reduction_reports_its_change_and_can_keep_the_ends() {
     h.get_by_label("Reduce degree");
     h.get_by_label("Reduce degree, keeping the ends");
 }
+
+#[test]
+fn the_canvas_keeps_its_size_whatever_is_selected() {
+    let mut h = harness();
+    let at = |h: &mut Harness<'static, EditorApp>, sel| {
+        h.state_mut().selected = sel;
+        h.run();
+        h.run();
+        h.state().handle_screen_pos(0, 0).unwrap()
+    };
+    let bspline = at(&mut h, Some(1));
+    assert_eq!(at(&mut h, Some(0)), bspline);
+    assert_eq!(at(&mut h, Some(2)), bspline);
+    assert_eq!(at(&mut h, None), bspline);
+    // with nothing selected the strip says what it would show
+    h.get_by_label_contains("select a curve to see");
+}
+
+#[test]
+fn panels_fit_the_window_from_1024_by_700_up() {
+    for (w, hgt) in [
+        (1024.0, 700.0),
+        (1200.0, 800.0),
+        (1280.0, 800.0),
+        (1600.0, 1000.0),
+    ] {
+        let mut h = Harness::builder()
+            .with_size(Vec2::new(w, hgt))
+            .build_ui_state(|ui, app: &mut EditorApp| app.ui(ui), EditorApp::new());
+        h.state_mut().selected = Some(3); // the space curve: the 3D view is busiest
+        h.run();
+        h.run();
+        let view3d = h.state().viewport.screen_rect();
+        assert!(
+            view3d.right() <= w + 0.5,
+            "{w}x{hgt}: 3D view ends at {}",
+            view3d.right()
+        );
+        assert!(view3d.width() >= 200.0, "{w}x{hgt}");
+        // every control point of the 3D view's curve is on the screen
+        for k in 0..12 {
+            if let Some(p) = h.state().handle_screen_pos(3, k) {
+                assert!(
+                    view3d.expand(1.0).contains(p),
+                    "{w}x{hgt}: point {k} at {p:?}"
+                );
+            }
+        }
+    }
+}

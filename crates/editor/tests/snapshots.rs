@@ -2,7 +2,7 @@
 //! machines without a GPU) with the 3D view's own pipeline installed: the
 //! gallery, the B-spline view with its knot ruler and basis plot, and the
 //! 3D view of the space curve with its Frenet frame and tube, a degree
-//! reduction with the old curve dashed. The PNGs are
+//! reduction with the old curve dashed, the hint of an empty scene. The PNGs are
 //! committed under `tests/snapshots/`; `UPDATE_SNAPSHOTS=1` rewrites them.
 
 use casteljau_editor::EditorApp;
@@ -65,4 +65,10 @@ fn degree_reduction_with_the_old_curve_dashed() {
         app.run(casteljau_editor::actions::Action::ReduceDegree);
     });
     h.snapshot("degree_reduction");
+}
+
+#[test]
+fn an_empty_scene_says_how_to_begin() {
+    let mut h = harness(|app| app.run(casteljau_editor::actions::Action::NewEmpty));
+    h.snapshot("empty_scene");
 }

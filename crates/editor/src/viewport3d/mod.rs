@@ -73,6 +73,11 @@ pub struct Outcome {
 }
 
 impl Viewport3d {
+    /// The 3D view's rectangle on the screen in the last frame.
+    pub fn screen_rect(&self) -> Rect {
+        self.rect
+    }
+
     /// The screen positions of every control point of space curve
     /// `object` in the last frame (`None` behind the camera).
     pub fn handle_screen_positions(&self, scene: &Scene, object: usize) -> Vec<Option<Pos2>> {
