@@ -261,11 +261,12 @@ impl<V: Vector> BSplineCurve<V> {
         Ok(())
     }
 
-    /// `F(u)`: the span from the knot vector's lookup table (O(1) on
-    /// average), then the piece in Bézier form, kept by the curve and built
-    /// from the polar form (lecture Thm. 4.2, §4.5.2), by the Bernstein sum
-    /// (cubics) or Horner's scheme in Bernstein form: O(n), one division, no
-    /// allocation. It agrees with de Boor's algorithm
+    /// `F(u)`: the span from the knot vector's lookup table (O(1)), then the
+    /// piece in Bézier form, built from the polar form (lecture Thm. 4.2,
+    /// §4.5.2), by the Bernstein sum (cubics) or Horner's scheme in Bernstein
+    /// form: O(n), no allocation. The table of pieces and the span lookup
+    /// are built by the first evaluation (O(m)) and kept until an edit. It
+    /// agrees with de Boor's algorithm
     /// ([`BSplineCurve::de_boor`], lecture Algorithm 4.1) to rounding.
     /// Outside the domain the first or last polynomial piece is
     /// extrapolated; a NaN gives NaN.
