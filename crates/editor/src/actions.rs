@@ -315,6 +315,9 @@ impl Action {
         match self {
             NewGallery => "replace the scene by the gallery (undoable)",
             NewEmpty => "start an empty scene (undoable)",
+            Save if cfg!(target_arch = "wasm32") => {
+                "download the scene as a JSON file (your browser asks where, or saves it to Downloads)"
+            }
             Save => "save the scene as JSON to the file named in the File menu",
             Open => "open a scene file; a bad file leaves the current scene",
             ExportSvg => "write every planar curve as an SVG path next to the scene file",

@@ -59,6 +59,14 @@ impl EditorApp {
                 ui.label("arc length: after the drag");
             }
         }
+        if self.overlays.comb {
+            ui.add(
+                egui::Slider::new(&mut self.overlays.comb_scale, 0.05..=50.0)
+                    .logarithmic(true)
+                    .text("comb length"),
+            )
+            .on_hover_text("the length of the comb's teeth per unit of curvature");
+        }
         match frame_of(o, u) {
             Some(Ok(f)) => {
                 ui.label(format!("at t: κ = {:.5}", f.curvature));
@@ -71,7 +79,7 @@ impl EditorApp {
     }
 
     pub(crate) fn draw_comb(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let scale = 1.5;
+        let scale = self.overlays.comb_scale;
         let Some(Ok(teeth)) = o.curve2().map(|c| curvature_comb(c, 121, scale)) else {
             return;
         };

@@ -81,6 +81,8 @@ pub struct Overlays {
     pub bezier_points: bool,
     /// The curvature comb.
     pub comb: bool,
+    /// The length of the comb's teeth per unit of curvature.
+    pub comb_scale: f64,
     /// The osculating circle and Frenet frame at `t`.
     pub osculating: bool,
     /// Snap dragged points to the grid.
@@ -96,6 +98,7 @@ impl Default for Overlays {
             local_hull: false,
             bezier_points: false,
             comb: false,
+            comb_scale: 1.5,
             osculating: false,
             snap: false,
         }
@@ -600,12 +603,22 @@ impl EditorApp {
                     .push((MenuItem::Menu(group), menu.response.rect));
             }
             ui.separator();
-            ui.add(egui::Slider::new(&mut self.t, 0.0..=1.0).text("t"))
-                .on_hover_text(
-                    "the parameter of the constructions; Shift+click a curve to pick it",
-                );
+            ui.add(
+                egui::Slider::new(&mut self.t, 0.0..=1.0)
+                    .fixed_decimals(3)
+                    .text("t"),
+            )
+            .on_hover_text("the parameter of the constructions; Shift+click a curve to pick it");
             let play = if self.animate { "Pause" } else { "Play" };
-            if ui.button(play).on_hover_text("animate t (Space)").clicked() {
+            // one width for both words, so that the toolbar does not shift
+            if ui
+                .add_sized(
+                    [52.0, ui.spacing().interact_size.y],
+                    egui::Button::new(play),
+                )
+                .on_hover_text("animate t (Space)")
+                .clicked()
+            {
                 self.run(Action::Animate);
             }
             if let Some(crate::scene::SceneObject::Bezier { curve, .. }) =

@@ -890,3 +890,28 @@ fn panels_fit_the_window_from_1024_by_700_up() {
         }
     }
 }
+
+#[test]
+fn the_curvature_comb_has_a_length_control_and_play_keeps_its_width() {
+    use casteljau_editor::actions::Action;
+    let mut h = harness();
+    h.state_mut().selected = Some(0);
+    h.run();
+    assert!(h.query_by_label_contains("comb length").is_none());
+    h.state_mut().run(Action::ToggleComb);
+    h.run();
+    assert!(h.get_all_by_label_contains("comb length").next().is_some());
+    let before = h.state().overlays.comb_scale;
+    h.state_mut().overlays.comb_scale = before * 4.0;
+    h.run();
+    // the toolbar does not shift when Play turns into Pause
+    let play = h.get_by_label("Play").rect();
+    let commands = h.get_by_label("Commands… (Ctrl+P)").rect();
+    h.state_mut().run(Action::Animate);
+    // the animation keeps repainting: a few frames, not until it settles
+    h.run_steps(3);
+    assert_eq!(h.get_by_label("Pause").rect(), play);
+    assert_eq!(h.get_by_label("Commands… (Ctrl+P)").rect(), commands);
+    h.state_mut().run(Action::Animate);
+    h.run();
+}
