@@ -275,6 +275,12 @@ pub(crate) fn check_scalars(what: &'static str, values: &[f64]) -> Result<()> {
     }
 }
 
+/// `p` itself if it is finite, else [`Error::NumericOverflow`] (a point
+/// computed from finite data that overflowed).
+pub(crate) fn check_point<V: Vector>(what: &'static str, p: V) -> Result<V> {
+    check_result(what, core::slice::from_ref(&p)).map(|()| p)
+}
+
 /// Checks a freshly computed list of points: a non-finite result from finite
 /// input means f64 overflowed.
 pub(crate) fn check_result<V: Vector>(what: &'static str, points: &[V]) -> Result<()> {

@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use casteljau::curve::rational::ConicType;
 use casteljau::glam::{DVec2, DVec3};
 use casteljau::{BSplineCurve, BezierCurve, BezierSpline, Curve, NurbsCurve};
 use serde::{Deserialize, Serialize};
@@ -125,18 +126,24 @@ impl SceneObject {
                 curve.points().len()
             ),
             SceneObject::Nurbs { curve, .. } => {
-                let w = curve.weights();
-                if curve.degree() == 2 && w.len() == 3 {
-                    // one rational quadratic arc: a conic by w1²/(w0 w2) (lecture Thm. 5.2)
-                    let k = w[1] * w[1] / (w[0] * w[2]);
-                    let conic = if (k - 1.0).abs() <= 1e-12 {
-                        "parabola"
-                    } else if k < 1.0 {
-                        "ellipse"
-                    } else {
-                        "hyperbola"
+                // one rational quadratic arc is a conic (lecture Thm. 5.2)
+                let conic = (curve.degree() == 2 && curve.points().len() == 3)
+                    .then(|| {
+                        casteljau::RationalBezierCurve::new(
+                            curve.points().to_vec(),
+                            curve.weights().to_vec(),
+                        )
+                        .and_then(|r| r.conic_type())
+                        .ok()
+                    })
+                    .flatten();
+                if let Some(kind) = conic {
+                    let word = match kind {
+                        ConicType::Ellipse => "ellipse",
+                        ConicType::Parabola => "parabola",
+                        ConicType::Hyperbola => "hyperbola",
                     };
-                    format!("NURBS: {conic} arc")
+                    format!("NURBS: {word} arc")
                 } else {
                     format!(
                         "{} NURBS, {} points",

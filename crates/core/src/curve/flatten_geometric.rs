@@ -33,7 +33,9 @@ use crate::curve::flatten::for_each_piece_chained;
 use crate::curve::piece::BezierPiece;
 use crate::error::{Error, Result};
 use crate::interval::Interval;
-use crate::kernel::{bernstein_horner, power_cubic, power_of_cubic};
+use crate::kernel::{
+    bernstein_horner, power_cubic, power_cubic_deriv, power_cubic_deriv2, power_of_cubic,
+};
 use crate::vector::Vector;
 
 /// The parts of a piece's parameter the curvature integral is taken on.
@@ -151,10 +153,7 @@ impl<'p, 'a, V: Vector> Evaluator<'p, 'a, V> {
     fn tangent(&self, x: f64) -> V {
         match self.n {
             0 => self.derivatives(x).0,
-            3 => {
-                let c = self.power;
-                c[1] + (c[2] * 2.0 + c[3] * (3.0 * x)) * x
-            }
+            3 => power_cubic_deriv(self.power, x),
             n => bernstein_horner(&self.scaled[1][..n], x),
         }
     }
@@ -164,11 +163,10 @@ impl<'p, 'a, V: Vector> Evaluator<'p, 'a, V> {
     fn derivatives(&self, x: f64) -> (V, V) {
         let n = self.n;
         if n == 3 {
-            // the scaled hodographs: (a, 2b, c) and (d, e)
-            let [a, b, c] = [self.scaled[1][0], self.scaled[1][1], self.scaled[1][2]];
-            let y = 1.0 - x;
-            let first = a * (y * y) + b * (x * y) + c * (x * x);
-            return (first, V::lerp(self.scaled[2][0], self.scaled[2][1], x));
+            return (
+                power_cubic_deriv(self.power, x),
+                power_cubic_deriv2(self.power, x),
+            );
         }
         if n >= 2 {
             return (
@@ -215,10 +213,8 @@ fn flatten_piece<V: Vector>(
     if e.n == 3 {
         // the common case, monomorphized: everything from the power form
         let c = e.power;
-        let first = move |x: f64| c[1] + (c[2] * 2.0 + c[3] * (3.0 * x)) * x;
-        let second = move |x: f64| (c[2] + c[3] * (3.0 * x)) * 2.0;
-        let placement = place(|x| (first(x), second(x)), tol)?;
-        let at = |x: f64| (crate::kernel::power_cubic(c, x), first(x));
+        let placement = place(|x| (power_cubic_deriv(c, x), power_cubic_deriv2(c, x)), tol)?;
+        let at = |x: f64| (power_cubic(c, x), power_cubic_deriv(c, x));
         chord_loop(&e, &placement, at, tol, emit)
     } else {
         let placement = place(|x| e.derivatives(x), tol)?;

@@ -225,14 +225,7 @@ impl<V: Projective> RationalBezierCurve<V> {
         if V::weight(q) == 0.0 {
             return Err(Error::VanishingDenominator { at: u });
         }
-        let p = V::project(q);
-        if p.is_finite_vec() {
-            Ok(p)
-        } else {
-            Err(Error::NumericOverflow {
-                what: "rational evaluation",
-            })
-        }
+        crate::vector::check_point("rational evaluation", V::project(q))
     }
 
     /// `R(u)` by the rational de Casteljau algorithm (lecture §5.1.2,

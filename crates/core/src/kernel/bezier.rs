@@ -320,3 +320,15 @@ pub(crate) fn power_cubic<V: Vector>(c: [V; 4], x: f64) -> V {
     let x2 = x * x;
     (c[1] * x + c[0]) + (c[3] * x + c[2]) * x2
 }
+
+/// The first derivative `c_1 + x (2c_2 + 3x c_3)` of [`power_cubic`].
+#[inline(always)]
+pub(crate) fn power_cubic_deriv<V: Vector>(c: [V; 4], x: f64) -> V {
+    c[1] + (c[2] * 2.0 + c[3] * (3.0 * x)) * x
+}
+
+/// The second derivative `2c_2 + 6x c_3` of [`power_cubic`].
+#[inline(always)]
+pub(crate) fn power_cubic_deriv2<V: Vector>(c: [V; 4], x: f64) -> V {
+    (c[2] + c[3] * (3.0 * x)) * 2.0
+}

@@ -27,7 +27,7 @@ mod lane;
 
 pub(crate) use bezier::{
     bernstein_horner, binomial_scaled, cubic_bernstein, de_casteljau_in_place, elevate_points,
-    power_cubic, power_of_cubic, split_points, with_scratch,
+    power_cubic, power_cubic_deriv, power_cubic_deriv2, power_of_cubic, split_points, with_scratch,
 };
 pub use bezier::{blossom, de_casteljau, elevate, horner, subdivide};
 pub use bspline::{basis_derivs, basis_funs, boehm, find_span, refine};

@@ -122,14 +122,7 @@ impl<V: Vector> CubicBezier<V> {
     /// if the point overflows (far extrapolation).
     pub fn eval_checked(&self, t: f64) -> Result<V> {
         check_scalar("parameter", t)?;
-        let p = self.eval(t);
-        if p.is_finite_vec() {
-            Ok(p)
-        } else {
-            Err(Error::NumericOverflow {
-                what: "cubic evaluation",
-            })
-        }
+        crate::vector::check_point("cubic evaluation", self.eval(t))
     }
 
     /// Evaluates at every parameter of `params` into `out` (same length).

@@ -146,14 +146,7 @@ impl<V: Vector> BezierCurve<V> {
     /// if the point overflows (far extrapolation).
     pub fn eval_checked(&self, u: f64) -> Result<V> {
         check_scalar("parameter", u)?;
-        let p = self.eval(u);
-        if p.is_finite_vec() {
-            Ok(p)
-        } else {
-            Err(Error::NumericOverflow {
-                what: "curve evaluation",
-            })
-        }
+        crate::vector::check_point("curve evaluation", self.eval(u))
     }
 
     /// The whole de Casteljau scheme at `u` (for drawing the construction).
