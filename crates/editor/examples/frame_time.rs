@@ -5,7 +5,7 @@
 //! `cargo run --release -p casteljau-editor --example frame_time [-- N]`
 
 use casteljau_editor::EditorApp;
-use casteljau_editor::gallery::benchmark;
+use casteljau_editor::document::gallery::benchmark;
 use egui::Vec2;
 use egui_kittest::Harness;
 

@@ -5,9 +5,9 @@
 use egui::{Key, KeyboardShortcut, Modifiers};
 
 use crate::app::EditorApp;
-use crate::command::{Command, JoinKind};
-use crate::gallery::gallery;
-use crate::scene::{Scene, SceneObject};
+use crate::document::command::{Command, JoinKind};
+use crate::document::gallery::gallery;
+use crate::document::scene::{Scene, SceneObject};
 use crate::tools::{PenKind, Tool};
 use crate::view::View;
 
@@ -484,7 +484,7 @@ pub fn availability(app: &EditorApp, a: Action) -> Result<(), String> {
         _ => {}
     }
     match command_for(app, a)? {
-        Some(cmd) => crate::command::apply(&app.scene, &cmd)
+        Some(cmd) => crate::document::command::apply(&app.scene, &cmd)
             .map(|_| ())
             .map_err(|e| e.to_string()),
         None => Ok(()),
@@ -557,12 +557,7 @@ pub fn run(app: &mut EditorApp, a: Action) {
 
 /// The degree of a B-spline or NURBS object.
 fn degree_of(o: &SceneObject) -> Option<usize> {
-    match o {
-        SceneObject::BSpline { curve, .. } => Some(curve.degree()),
-        SceneObject::SpaceCurve { curve, .. } => Some(curve.degree()),
-        SceneObject::Nurbs { curve, .. } => Some(curve.degree()),
-        _ => None,
-    }
+    o.knots().map(|_| o.degree())
 }
 
 #[cfg(test)]

@@ -9,7 +9,7 @@ use egui::{Align2, Color32, FontId, Rect, Shape, Stroke, Vec2};
 
 use crate::app::EditorApp;
 use crate::canvas::{SCAFFOLD, global_t};
-use crate::scene::SceneObject;
+use crate::document::scene::SceneObject;
 
 const COMB: Color32 = Color32::from_rgb(200, 90, 200);
 

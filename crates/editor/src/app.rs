@@ -7,9 +7,9 @@
 use egui::{Pos2, Rect, Vec2};
 
 use crate::actions::{Action, Group};
-use crate::command::{Command, History};
-use crate::gallery::gallery;
-use crate::scene::Scene;
+use crate::document::gallery::gallery;
+use crate::document::scene::Scene;
+use crate::document::{Command, History};
 use crate::tools::Tool;
 use crate::view::View;
 use crate::viewport3d::Viewport3d;
@@ -49,7 +49,7 @@ pub(crate) enum Grab {
 }
 
 /// An interactive edit in progress: what is grabbed (the edits coalesce
-/// into one undo step in [`crate::command::History`]).
+/// into one undo step in [`crate::document::History`]).
 #[derive(Clone, Debug)]
 pub(crate) struct Gesture {
     pub(crate) grab: Grab,
@@ -135,17 +135,17 @@ pub struct EditorApp {
     /// The hovered basis function (knot-ruler plot) or control point.
     pub(crate) hover_basis: Option<usize>,
     /// The arc length of the inspected object, keyed by its revision.
-    pub(crate) length_cache: Option<(crate::objects::Revision, Option<f64>)>,
+    pub(crate) length_cache: Option<(crate::document::objects::Revision, Option<f64>)>,
     /// The scene point under the pointer on the canvas.
     pub(crate) hover_scene: Option<casteljau::glam::DVec2>,
     /// The name being typed for an object (committed on Enter or when the
     /// field loses focus).
-    pub(crate) name_edit: Option<(crate::objects::ObjectId, String)>,
+    pub(crate) name_edit: Option<(crate::document::objects::ObjectId, String)>,
     /// The tolerance of knot removal.
     pub knot_tolerance: f64,
     /// A knot removal refused for its tolerance: the object, the knot and
     /// the tolerance that removes it (offered in the inspector).
-    pub(crate) removal_offer: Option<(crate::objects::ObjectId, f64, f64)>,
+    pub(crate) removal_offer: Option<(crate::document::objects::ObjectId, f64, f64)>,
     /// Show Boehm's insertion of a knot at `t` on the canvas.
     pub boehm_preview: bool,
     /// The step of Boehm's insertion shown (0: all of them).
@@ -251,19 +251,12 @@ impl EditorApp {
         // a reduction changes the curve: the old one is kept to be drawn
         // dashed, and the bound of the change is reported
         let reduced = match &cmd {
-            Command::ReduceDegree { object, keep_ends } => {
-                self.scene.objects.get(*object).and_then(|o| match o {
-                    crate::scene::SceneObject::Bezier { curve, .. } => {
-                        let r = if *keep_ends {
-                            curve.reduce_keep_ends()
-                        } else {
-                            curve.reduce()
-                        };
-                        r.ok().map(|r| (r.error, *keep_ends))
-                    }
-                    _ => None,
-                })
-            }
+            Command::ReduceDegree { object, keep_ends } => self
+                .scene
+                .objects
+                .get(*object)
+                .and_then(|o| o.reduction_error(*keep_ends))
+                .map(|e| (e, *keep_ends)),
             _ => None,
         };
         let before = ghost.and_then(|o| {
@@ -296,7 +289,7 @@ impl EditorApp {
                 // a knot that a larger tolerance removes: offer it
                 if let Command::RemoveKnot { object, knot, tol } = cmd
                     && let Some(needed) =
-                        crate::command::tolerance_to_remove(&self.scene, object, knot)
+                        crate::document::command::tolerance_to_remove(&self.scene, object, knot)
                     && needed > tol
                 {
                     self.removal_offer = Some((self.scene.objects.id(object), knot, needed));
@@ -436,7 +429,7 @@ impl EditorApp {
         let Some(o) = self.scene.objects.get(object) else {
             return Vec::new();
         };
-        if matches!(o, crate::scene::SceneObject::SpaceCurve { .. }) {
+        if o.curve3().is_some() {
             return self.viewport.handle_screen_positions(&self.scene, object);
         }
         crate::canvas::handles(o)
@@ -621,11 +614,9 @@ impl EditorApp {
             {
                 self.run(Action::Animate);
             }
-            if let Some(crate::scene::SceneObject::Bezier { curve, .. }) =
-                self.selected.and_then(|i| self.scene.objects.get(i))
-            {
+            if let Some(o) = self.selected.and_then(|i| self.scene.objects.get(i)) {
                 let t = self.t;
-                self.blossom_args.resize(curve.degree(), t);
+                self.blossom_args.resize(o.degree(), t);
             }
             if self.overlays.blossom {
                 let l = ui.label("blossom arguments");

@@ -9,8 +9,8 @@ use casteljau::glam::DVec2;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, Vec2};
 
 use crate::app::{EditorApp, Grab};
-use crate::command::Command;
-use crate::scene::SceneObject;
+use crate::document::command::Command;
+use crate::document::scene::SceneObject;
 use crate::tools::Tool;
 
 /// Colours of the canvas.
@@ -34,13 +34,7 @@ pub(crate) const SNAP: f64 = 0.25;
 /// The planar control points of an object, as the canvas shows them (for a
 /// Bézier spline the joins once), in the numbering of [`Command::MovePoint`].
 pub fn handles(o: &SceneObject) -> Vec<DVec2> {
-    match o {
-        SceneObject::Bezier { curve, .. } => curve.points().to_vec(),
-        SceneObject::BSpline { curve, .. } => curve.points().to_vec(),
-        SceneObject::Nurbs { curve, .. } => curve.points().to_vec(),
-        SceneObject::BezierSpline { spline, .. } => spline.joined_points(),
-        SceneObject::SpaceCurve { .. } => Vec::new(),
-    }
+    o.points2().into_owned()
 }
 
 /// The parameter domain of an object.
@@ -190,7 +184,7 @@ impl EditorApp {
             self.selected = Some(object);
             self.selected_point = Some(index);
             let alt = ui.input(|i| i.modifiers.alt);
-            let nurbs = matches!(self.scene.objects[object], SceneObject::Nurbs { .. });
+            let nurbs = self.scene.objects[object].weights().is_some();
             self.begin(if alt && nurbs {
                 Grab::Weight { object, index }
             } else {
@@ -210,9 +204,8 @@ impl EditorApp {
                     }
                 }
                 Some(Grab::Weight { object, index }) => {
-                    if let SceneObject::Nurbs { curve, .. } = &self.scene.objects[object] {
-                        let w = curve.weights()[index]
-                            * f64::from(-response.drag_delta().y / 80.0).exp();
+                    if let Some(w) = self.scene.objects[object].weights() {
+                        let w = w[index] * f64::from(-response.drag_delta().y / 80.0).exp();
                         self.preview(&Command::SetWeight {
                             object,
                             index,
@@ -348,10 +341,7 @@ impl EditorApp {
             }
             self.draw_tension(painter, rect, o);
         }
-        let weights = match o {
-            SceneObject::Nurbs { curve, .. } => Some(curve.weights()),
-            _ => None,
-        };
+        let weights = o.weights();
         for (k, p) in hs.iter().enumerate() {
             let c = if selected { SELECTED } else { HANDLE };
             // a NURBS handle grows with its weight

@@ -9,9 +9,10 @@ use casteljau::glam::DVec2;
 
 use crate::actions::Action;
 use crate::app::EditorApp;
-use crate::command::Command;
+use crate::document::command::Command;
+use crate::document::kinds::{BSplineObject, BezierObject, NurbsObject, SplineObject};
+use crate::document::scene::SceneObject;
 use crate::fields::{self, FieldChange, number_field};
-use crate::scene::SceneObject;
 use crate::tools::Tool;
 
 impl EditorApp {
@@ -50,13 +51,19 @@ impl EditorApp {
         let object = &*shared;
         self.analysis_rows(ui, i, object);
         match object {
-            SceneObject::Bezier { curve, .. } => self.bezier_panel(ui, i, curve, &mut e),
-            SceneObject::BezierSpline { spline, .. } => {
+            SceneObject::Bezier(BezierObject { curve, .. }) => {
+                self.bezier_panel(ui, i, curve, &mut e)
+            }
+            SceneObject::BezierSpline(SplineObject { spline, .. }) => {
                 self.spline_panel(ui, i, spline, object, &mut e)
             }
-            SceneObject::BSpline { curve, .. } => self.bspline_panel(ui, i, curve, &mut e),
-            SceneObject::Nurbs { curve, .. } => self.nurbs_panel(ui, i, curve, &mut e),
-            SceneObject::SpaceCurve { curve, .. } => self.space_panel(ui, i, curve, &mut e),
+            SceneObject::BSpline(BSplineObject { curve, .. }) => {
+                self.bspline_panel(ui, i, curve, &mut e)
+            }
+            SceneObject::Nurbs(NurbsObject { curve, .. }) => self.nurbs_panel(ui, i, curve, &mut e),
+            SceneObject::SpaceCurve(BSplineObject { curve, .. }) => {
+                self.space_panel(ui, i, curve, &mut e)
+            }
         }
         ui.separator();
         action_button(ui, Action::DeleteObject, &mut e);

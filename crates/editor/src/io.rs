@@ -7,33 +7,34 @@ use casteljau::glam::DVec2;
 use casteljau::prelude::*;
 
 use crate::app::EditorApp;
-use crate::scene::{Scene, SceneObject};
+use crate::document::scene::{Scene, SceneObject};
 
-/// The pieces of a planar object as SVG path commands: Bézier curves of
-/// degree ≤ 3 (and cubic B-splines through their Bézier pieces) exactly,
-/// everything else as a fine polyline (SVG has no rational curves).
+/// The pieces of a planar object as SVG path commands: polynomial Bézier
+/// pieces of degree ≤ 3 (Bézier curves and splines, cubic B-splines through
+/// their Bézier pieces) exactly, higher degrees as chords within `tol`, and
+/// a curve with rational pieces as chords within `tol` (SVG has no
+/// rational curves).
 fn svg_path(o: &SceneObject, tol: f64) -> Option<String> {
     let f = |p: DVec2| format!("{:.6} {:.6}", p.x, -p.y);
-    let pieces: Vec<BezierCurve<DVec2>> = match o {
-        SceneObject::Bezier { curve, .. } => vec![curve.clone()],
-        SceneObject::BezierSpline { spline, .. } => spline.segments().to_vec(),
-        SceneObject::BSpline { curve, .. } => curve.to_bezier_spline().ok()?.segments().to_vec(),
-        SceneObject::Nurbs { curve, .. } => {
-            // SVG has no rational curves: chords within `tol` of the curve.
-            let pts: Vec<String> = curve.flatten(tol).ok()?.into_iter().map(f).collect();
-            return Some(format!("M {} L {}", pts[0], pts[1..].join(" ")));
-        }
-        SceneObject::SpaceCurve { .. } => return None,
-    };
-    let mut d = format!("M {}", f(pieces.first()?.points()[0]));
+    let curve = o.curve2()?;
+    let pieces = curve.pieces();
+    let rational = pieces
+        .iter()
+        .any(|p| p.weights().is_some_and(|w| w.iter().any(|&x| x != 1.0)));
+    if rational {
+        let pts: Vec<String> = curve.flatten(tol).ok()?.into_iter().map(f).collect();
+        return Some(format!("M {} L {}", pts.first()?, pts[1..].join(" ")));
+    }
+    let mut d = format!("M {}", f(pieces.first()?.point(0)));
     for c in &pieces {
-        let p = c.points();
+        let p: Vec<DVec2> = (0..=c.degree()).map(|i| c.point(i)).collect();
         match p.len() {
+            1 => {}
             2 => d += &format!(" L {}", f(p[1])),
             3 => d += &format!(" Q {} {}", f(p[1]), f(p[2])),
             4 => d += &format!(" C {} {} {}", f(p[1]), f(p[2]), f(p[3])),
             _ => {
-                for q in c.flatten(tol).ok()?.iter().skip(1) {
+                for q in BezierCurve::new(p).ok()?.flatten(tol).ok()?.iter().skip(1) {
                     d += &format!(" L {}", f(*q));
                 }
             }
@@ -72,12 +73,12 @@ pub fn polylines(scene: &Scene, samples: usize) -> String {
         let d = crate::canvas::domain(o);
         for k in 0..=n {
             let u = d.global(k as f64 / n as f64);
-            match o {
-                SceneObject::SpaceCurve { curve, .. } => {
+            match o.curve3() {
+                Some(curve) => {
                     let p = curve.eval(u);
                     out += &format!("{} {} {}\n", p.x, p.y, p.z);
                 }
-                _ => {
+                None => {
                     let p = crate::canvas::eval2(o, u);
                     out += &format!("{} {}\n", p.x, p.y);
                 }
@@ -143,7 +144,7 @@ fn export(app: &mut EditorApp, ext: &str, text: String) {
     #[cfg(not(target_arch = "wasm32"))]
     {
         let path = sibling(app, ext);
-        app.status = match crate::scene::write_atomic(&path, &text) {
+        app.status = match crate::document::scene::write_atomic(&path, &text) {
             Ok(()) => format!("exported {}", path.display()),
             Err(e) => format!("not exported: {e}"),
         };
@@ -171,7 +172,7 @@ pub fn export_polylines(app: &mut EditorApp) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::gallery::gallery;
+    use crate::document::gallery::gallery;
 
     #[test]
     fn svg_has_one_path_per_planar_curve_with_exact_cubics() {

@@ -8,17 +8,12 @@ use casteljau::KnotVector;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
 
 use crate::app::{EditorApp, Grab};
-use crate::command::Command;
-use crate::scene::SceneObject;
+use crate::document::command::Command;
+use crate::document::scene::SceneObject;
 
 /// The knot vector of an object, if it has one.
 pub fn knot_vector(o: &SceneObject) -> Option<&KnotVector> {
-    match o {
-        SceneObject::BSpline { curve, .. } => Some(curve.knots()),
-        SceneObject::Nurbs { curve, .. } => Some(curve.knots()),
-        SceneObject::SpaceCurve { curve, .. } => Some(curve.knots()),
-        _ => None,
-    }
+    o.knots()
 }
 
 const MARGIN: f32 = 16.0;

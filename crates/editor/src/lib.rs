@@ -20,7 +20,7 @@
 //! The document model works without any UI:
 //!
 //! ```
-//! use casteljau_editor::{Command, History, Scene, gallery::gallery};
+//! use casteljau_editor::{Command, History, Scene, document::gallery::gallery};
 //!
 //! let mut scene = gallery();
 //! let mut history = History::default();
@@ -41,19 +41,15 @@ pub mod analysis;
 pub mod app;
 pub mod camera;
 pub mod canvas;
-pub mod command;
+pub mod document;
 pub(crate) mod fields;
-pub mod gallery;
 pub mod inspector;
 pub mod io;
 pub mod knots_ui;
-pub mod objects;
 pub mod plots;
-pub mod scene;
 pub mod tools;
 pub mod view;
 pub mod viewport3d;
 
 pub use app::EditorApp;
-pub use command::{Command, History, Refused, apply};
-pub use scene::{Scene, SceneError, SceneObject};
+pub use document::{Command, History, ObjectKind, Refused, Scene, SceneError, SceneObject, apply};

@@ -9,7 +9,6 @@ use egui::{Align2, Color32, FontId, Pos2, Sense, Shape, Stroke, Vec2};
 use crate::analysis::frame_of;
 use crate::app::EditorApp;
 use crate::canvas::{SCAFFOLD, domain};
-use crate::scene::SceneObject;
 
 const SAMPLES: usize = 240;
 
@@ -48,10 +47,7 @@ impl EditorApp {
         let Some(kv) = crate::knots_ui::knot_vector(o) else {
             return;
         };
-        let weights = match o {
-            SceneObject::Nurbs { curve, .. } => Some(curve.weights()),
-            _ => None,
-        };
+        let weights = o.weights();
         let (response, painter) = ui.allocate_painter(size, Sense::hover());
         let rect = response.rect;
         painter.rect_filled(rect, 2.0, Color32::from_gray(28));

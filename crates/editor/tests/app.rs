@@ -3,6 +3,8 @@
 //! clicking the ruler, change a weight, save and load, the palette and a
 //! pen; refused edits and bad files keep the scene.
 
+#[allow(unused_imports)]
+use casteljau_editor::document::{BSplineObject, BezierObject, NurbsObject, SplineObject};
 use casteljau_editor::{Command, EditorApp, Scene, SceneObject};
 use egui::{Key, Modifiers, Pos2, Vec2};
 use egui_kittest::Harness;
@@ -61,7 +63,7 @@ fn click(h: &mut Harness<'static, EditorApp>, p: Pos2) {
 /// The knots of the gallery's cubic B-spline (object 1).
 fn spline_knots(app: &EditorApp) -> Vec<f64> {
     match &app.scene.objects[1] {
-        SceneObject::BSpline { curve, .. } => curve.knots().knots().to_vec(),
+        SceneObject::BSpline(BSplineObject { curve, .. }) => curve.knots().knots().to_vec(),
         _ => panic!("the gallery's second object is a B-spline"),
     }
 }
@@ -130,10 +132,10 @@ fn clicking_the_knot_ruler_inserts_a_knot_and_right_click_removes_it() {
     let added = k.iter().find(|u| (**u - 2.5).abs() < 0.02).copied();
     let added = added.expect("a knot near 2.5");
     // the curve did not move: Boehm insertion
-    let SceneObject::BSpline { curve: old, .. } = &before.objects[1] else {
+    let SceneObject::BSpline(BSplineObject { curve: old, .. }) = &before.objects[1] else {
         unreachable!()
     };
-    let SceneObject::BSpline { curve: new, .. } = &h.state().scene.objects[1] else {
+    let SceneObject::BSpline(BSplineObject { curve: new, .. }) = &h.state().scene.objects[1] else {
         unreachable!()
     };
     for s in 0..=40 {
@@ -151,7 +153,7 @@ fn alt_drag_on_a_nurbs_point_changes_its_weight() {
     let mut h = harness();
     h.run();
     let weight = |app: &EditorApp| match &app.scene.objects[2] {
-        SceneObject::Nurbs { curve, .. } => curve.weights()[1],
+        SceneObject::Nurbs(NurbsObject { curve, .. }) => curve.weights()[1],
         _ => f64::NAN,
     };
     let (w0, p0) = (weight(h.state()), point(h.state(), 2, 1));
@@ -326,7 +328,9 @@ fn the_catmull_rom_pen_makes_a_spline_through_the_clicked_points() {
         "{}",
         h.state().status
     );
-    let SceneObject::BezierSpline { spline, .. } = h.state().scene.objects.last().unwrap() else {
+    let SceneObject::BezierSpline(SplineObject { spline, .. }) =
+        h.state().scene.objects.last().unwrap()
+    else {
         panic!("a Catmull-Rom spline is a Bézier spline");
     };
     assert_eq!(spline.len(), 3);
@@ -344,7 +348,7 @@ fn shift_click_on_the_curve_picks_the_parameter() {
     // the curve point at local t = 0.8, on screen
     let target = {
         let app = h.state();
-        let SceneObject::Bezier { curve, .. } = &app.scene.objects[0] else {
+        let SceneObject::Bezier(BezierObject { curve, .. }) = &app.scene.objects[0] else {
             unreachable!()
         };
         let p = curve.eval(0.8);
@@ -381,7 +385,8 @@ fn the_conic_tool_makes_a_rational_quadratic_after_three_clicks() {
         click(&mut h, c + d);
     }
     assert_eq!(h.state().scene.objects.len(), n0 + 1);
-    let SceneObject::Nurbs { curve, name } = h.state().scene.objects.last().unwrap() else {
+    let SceneObject::Nurbs(NurbsObject { curve, name }) = h.state().scene.objects.last().unwrap()
+    else {
         panic!("a conic is a NURBS curve");
     };
     assert_eq!(curve.degree(), 2);
@@ -458,7 +463,10 @@ fn every_overlay_draws_on_every_gallery_curve() {
     h.key_press_modifiers(Modifiers::COMMAND, Key::P);
     h.run();
     // drawing explains; it never edits
-    assert_eq!(h.state().scene, casteljau_editor::gallery::gallery());
+    assert_eq!(
+        h.state().scene,
+        casteljau_editor::document::gallery::gallery()
+    );
     assert!(
         h.state().status.starts_with("Drag a control point"),
         "{}",
@@ -629,7 +637,7 @@ fn weights_refuse_nan_zero_negative_and_words_with_one_message() {
     h.state_mut().selected = Some(2); // the NURBS circle
     h.run();
     let w = |h: &Harness<'static, EditorApp>| match &h.state().scene.objects[2] {
-        SceneObject::Nurbs { curve, .. } => curve.weights()[1],
+        SceneObject::Nurbs(NurbsObject { curve, .. }) => curve.weights()[1],
         _ => unreachable!(),
     };
     let w0 = w(&h);
@@ -667,10 +675,12 @@ fn a_kinked_bezier_spline_has_an_arc_length() {
     ];
     let spline = BezierSpline::from_joined_points(&joined, 3, &[0.0, 1.0, 2.0]).unwrap();
     h.state_mut()
-        .execute(Command::AddObject(SceneObject::BezierSpline {
-            name: "kinked".into(),
-            spline,
-        }));
+        .execute(Command::AddObject(SceneObject::BezierSpline(
+            SplineObject {
+                name: "kinked".into(),
+                spline,
+            },
+        )));
     let i = h.state().scene.objects.len() - 1;
     // the control point after the join moved: a C0 corner
     h.state_mut().execute(Command::MovePoint {
@@ -751,10 +761,12 @@ fn the_join_inspector_speaks_in_words_and_rounded_numbers() {
     ];
     let spline = BezierSpline::from_joined_points(&joined, 3, &[0.0, 1.0, 2.0]).unwrap();
     h.state_mut()
-        .execute(Command::AddObject(SceneObject::BezierSpline {
-            name: "joined".into(),
-            spline,
-        }));
+        .execute(Command::AddObject(SceneObject::BezierSpline(
+            SplineObject {
+                name: "joined".into(),
+                spline,
+            },
+        )));
     let i = h.state().scene.objects.len() - 1;
     h.state_mut().selected = Some(i);
     h.run();

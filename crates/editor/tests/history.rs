@@ -5,8 +5,10 @@
 use std::sync::Arc;
 
 use casteljau::glam::DVec2;
-use casteljau_editor::command::{Command, History, HistoryLimits, apply};
-use casteljau_editor::gallery::{benchmark, gallery};
+#[allow(unused_imports)]
+use casteljau_editor::document::{BSplineObject, BezierObject, NurbsObject, SplineObject};
+use casteljau_editor::document::gallery::{benchmark, gallery};
+use casteljau_editor::document::{Command, History, HistoryLimits, apply};
 
 /// The `k`-th edit of a session on a curve of `n` points.
 fn move_point(k: usize, n: usize) -> Command {
@@ -141,7 +143,7 @@ fn a_drag_is_one_undo_step() {
 mod random_sessions {
     use super::*;
     use casteljau::glam::DVec3;
-    use casteljau_editor::command::JoinKind;
+    use casteljau_editor::document::command::JoinKind;
     use casteljau_editor::{Scene, SceneObject};
     use proptest::prelude::*;
 
@@ -246,7 +248,9 @@ mod random_sessions {
             (0..=8).all(|k| {
                 let u = d.global(f64::from(k) / 8.0);
                 match o {
-                    SceneObject::SpaceCurve { curve, .. } => curve.eval(u).is_finite(),
+                    SceneObject::SpaceCurve(BSplineObject { curve, .. }) => {
+                        curve.eval(u).is_finite()
+                    }
                     _ => casteljau_editor::canvas::eval2(o, u).is_finite(),
                 }
             })

@@ -2,7 +2,9 @@
 //! whose every curve evaluates to finite points, or an error — never a
 //! panic and never a half-read scene.
 
-use casteljau_editor::gallery::gallery;
+#[allow(unused_imports)]
+use casteljau_editor::document::{BSplineObject, BezierObject, NurbsObject, SplineObject};
+use casteljau_editor::document::gallery::gallery;
 use casteljau_editor::{Scene, SceneObject};
 use proptest::prelude::*;
 
@@ -12,7 +14,7 @@ fn finite_everywhere(s: &Scene) -> bool {
         (0..=16).all(|k| {
             let u = d.global(f64::from(k) / 16.0);
             match o {
-                SceneObject::SpaceCurve { curve, .. } => curve.eval(u).is_finite(),
+                SceneObject::SpaceCurve(BSplineObject { curve, .. }) => curve.eval(u).is_finite(),
                 _ => casteljau_editor::canvas::eval2(o, u).is_finite(),
             }
         })
@@ -84,11 +86,11 @@ fn version_1_files_still_open() {
         .objects
         .iter()
         .map(|o| match o {
-            SceneObject::Bezier { .. } => "bezier",
-            SceneObject::BezierSpline { .. } => "bezier_spline",
-            SceneObject::BSpline { .. } => "b_spline",
-            SceneObject::Nurbs { .. } => "nurbs",
-            SceneObject::SpaceCurve { .. } => "space_curve",
+            SceneObject::Bezier(BezierObject { .. }) => "bezier",
+            SceneObject::BezierSpline(SplineObject { .. }) => "bezier_spline",
+            SceneObject::BSpline(BSplineObject { .. }) => "b_spline",
+            SceneObject::Nurbs(NurbsObject { .. }) => "nurbs",
+            SceneObject::SpaceCurve(BSplineObject { .. }) => "space_curve",
         })
         .collect();
     assert_eq!(kinds, ["bezier", "b_spline", "nurbs", "space_curve"]);

@@ -272,7 +272,7 @@ fn send(incoming: (String, String)) {
 /// Opens the benchmark scene: one cubic B-spline of `n` control points.
 #[wasm_bindgen]
 pub fn open_benchmark_scene(n: usize) {
-    let scene = casteljau_editor::gallery::benchmark(n);
+    let scene = casteljau_editor::document::gallery::benchmark(n);
     send(("benchmark".into(), scene.to_json()));
 }
 

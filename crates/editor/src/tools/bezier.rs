@@ -13,9 +13,10 @@ use egui::{Align2, Color32, FontId, Pos2, Rect, Stroke, Vec2};
 use crate::actions::Action;
 use crate::app::EditorApp;
 use crate::canvas::dashed;
-use crate::command::Command;
+use crate::document::command::Command;
+use crate::document::kinds::{BezierObject, SplineObject};
+use crate::document::scene::SceneObject;
 use crate::inspector::{Edits, action_button, point_editors};
-use crate::scene::SceneObject;
 
 impl EditorApp {
     /// The inspector of a Bézier curve.
@@ -77,10 +78,7 @@ impl EditorApp {
                 match BezierCurve::cubic_with_tension(p[0], p[1], p[2], p[3], self.tension) {
                     Ok(c) => e.cmds.push(Command::Replace {
                         object: i,
-                        with: Box::new(SceneObject::Bezier {
-                            name: String::new(),
-                            curve: c,
-                        }),
+                        with: Box::new(SceneObject::from(BezierObject::new(String::new(), c))),
                     }),
                     Err(err) => self.status = format!("refused: {err}"),
                 }
@@ -146,7 +144,7 @@ impl EditorApp {
 
     /// The de Casteljau scheme at `t` (lecture Alg. 3.1), level by level.
     pub(crate) fn draw_construction(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let SceneObject::Bezier { curve, .. } = o else {
+        let SceneObject::Bezier(BezierObject { curve, .. }) = o else {
             return;
         };
         if let Ok(s) = curve.de_casteljau(curve.domain().global(self.t)) {
@@ -159,7 +157,7 @@ impl EditorApp {
     /// Blossom mode: level `j` of the scheme is `b[t_1, …, t_j, a^{n−j−i}, b^i]`,
     /// the de Casteljau step at the `j`-th argument (lecture §2.4, Thm. 2.6).
     pub(crate) fn draw_blossom(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let SceneObject::Bezier { curve, .. } = o else {
+        let SceneObject::Bezier(BezierObject { curve, .. }) = o else {
             return;
         };
         let n = curve.degree();
@@ -198,7 +196,7 @@ impl EditorApp {
     /// The cubic with the inspector's tension `s` (chapter §6.11), dashed,
     /// while it differs from the curve (`s = 3` is the curve itself).
     pub(crate) fn draw_tension(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let SceneObject::Bezier { curve, .. } = o else {
+        let SceneObject::Bezier(BezierObject { curve, .. }) = o else {
             return;
         };
         if curve.degree() != 3 || self.tension == 3.0 {
@@ -222,7 +220,7 @@ impl EditorApp {
     /// last leg before and the first after it (collinear for G1, in the
     /// ratio of the intervals for C1).
     pub(crate) fn draw_join(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let SceneObject::BezierSpline { spline, .. } = o else {
+        let SceneObject::BezierSpline(SplineObject { spline, .. }) = o else {
             return;
         };
         let Some(a) = spline.segments().get(self.selected_join) else {

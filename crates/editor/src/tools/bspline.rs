@@ -12,11 +12,12 @@ use egui::{Align2, Color32, FontId, Pos2, Rect, Shape, Stroke, Vec2};
 use crate::actions::Action;
 use crate::app::EditorApp;
 use crate::canvas::{PEN, SCAFFOLD, dashed};
-use crate::command::Command;
+use crate::document::command::Command;
+use crate::document::kinds::{BSplineObject, NurbsObject};
+use crate::document::scene::SceneObject;
 use crate::inspector::{
     Edits, action_button, coordinate_row, knot_editors, long_list, point_editors,
 };
-use crate::scene::SceneObject;
 
 impl EditorApp {
     /// The inspector of a planar B-spline.
@@ -169,7 +170,7 @@ impl EditorApp {
 
     /// The de Boor scheme at `t` (lecture Alg. 4.1), level by level.
     pub(crate) fn draw_de_boor(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let SceneObject::BSpline { curve, .. } = o else {
+        let SceneObject::BSpline(BSplineObject { curve, .. }) = o else {
             return;
         };
         if let Ok(s) = curve.de_boor(curve.domain().global(self.t)) {
@@ -181,8 +182,8 @@ impl EditorApp {
 
     pub(crate) fn draw_local_hull(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
         let (pts, knots) = match o {
-            SceneObject::BSpline { curve, .. } => (curve.points(), curve.knots()),
-            SceneObject::Nurbs { curve, .. } => (curve.points(), curve.knots()),
+            SceneObject::BSpline(BSplineObject { curve, .. }) => (curve.points(), curve.knots()),
+            SceneObject::Nurbs(NurbsObject { curve, .. }) => (curve.points(), curve.knots()),
             _ => return,
         };
         let active = knots.active_controls(knots.domain().global(self.t));
@@ -198,7 +199,7 @@ impl EditorApp {
 
     pub(crate) fn draw_bezier_points(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
         let pieces = match o {
-            SceneObject::BSpline { curve, .. } => curve.to_bezier_spline().ok(),
+            SceneObject::BSpline(BSplineObject { curve, .. }) => curve.to_bezier_spline().ok(),
             _ => None,
         };
         let Some(p) = pieces else { return };
@@ -220,7 +221,7 @@ impl EditorApp {
     /// point `d̄_i = (1 − α_i) d_{i−1} + α_i d_i` on its leg of the old
     /// polygon, labelled with `α_i`, and the new polygon dashed.
     pub(crate) fn draw_boehm(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let SceneObject::BSpline { curve, .. } = o else {
+        let SceneObject::BSpline(BSplineObject { curve, .. }) = o else {
             return;
         };
         let Ok(b) = curve.boehm(curve.domain().global(self.t)) else {

@@ -7,7 +7,7 @@ use casteljau::NurbsCurve;
 use casteljau::glam::DVec2;
 
 use crate::app::EditorApp;
-use crate::command::Command;
+use crate::document::command::Command;
 use crate::fields::{FieldChange, WEIGHT, number_field};
 use crate::inspector::{Edits, knot_editors, long_list, point_editors};
 

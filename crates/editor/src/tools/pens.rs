@@ -22,8 +22,9 @@ use egui::{Align2, Color32, FontId, Key, Pos2, Rect, Shape, Stroke, Vec2};
 use super::Tool;
 use crate::app::EditorApp;
 use crate::canvas::{PEN, SNAP, dashed, eval2, samples};
-use crate::command::Command;
-use crate::scene::SceneObject;
+use crate::document::command::Command;
+use crate::document::kinds::{BSplineObject, BezierObject, NurbsObject, SplineObject};
+use crate::document::scene::SceneObject;
 
 /// What a pen creates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -136,10 +137,7 @@ pub fn build(kind: PenKind, pts: &[DVec2], opts: &PenOptions) -> Result<Built, S
             let c = BezierCurve::new(pts.to_vec()).map_err(err)?;
             let n = c.degree();
             Ok(built(
-                SceneObject::Bezier {
-                    name: format!("Bézier of degree {n}"),
-                    curve: c,
-                },
+                SceneObject::from(BezierObject::new(format!("Bézier of degree {n}"), c)),
                 format!("Bézier curve of degree {n}"),
                 None,
             ))
@@ -150,10 +148,7 @@ pub fn build(kind: PenKind, pts: &[DVec2], opts: &PenOptions) -> Result<Built, S
             let s = catmull_rom(pts, &u, CatmullRomEnds::Natural, CatmullRomTangents::Secant)
                 .map_err(err)?;
             Ok(built(
-                SceneObject::BezierSpline {
-                    name: "Catmull-Rom".into(),
-                    spline: s,
-                },
+                SceneObject::from(SplineObject::new("Catmull-Rom", s)),
                 format!("Catmull-Rom spline through {} points", pts.len()),
                 Some(u),
             ))
@@ -163,10 +158,7 @@ pub fn build(kind: PenKind, pts: &[DVec2], opts: &PenOptions) -> Result<Built, S
             let s = chapter_interpolant(pts).map_err(err)?;
             let u = (0..pts.len()).map(|i| i as f64).collect();
             Ok(built(
-                SceneObject::BezierSpline {
-                    name: "interpolant".into(),
-                    spline: s,
-                },
+                SceneObject::from(SplineObject::new("interpolant", s)),
                 format!("C1 cubic interpolant through {} points", pts.len()),
                 Some(u),
             ))
@@ -177,10 +169,10 @@ pub fn build(kind: PenKind, pts: &[DVec2], opts: &PenOptions) -> Result<Built, S
             let c = interpolating_bezier(pts, &u).map_err(err)?;
             let n = c.degree();
             Ok(built(
-                SceneObject::Bezier {
-                    name: format!("Bézier of degree {n} through points"),
-                    curve: c,
-                },
+                SceneObject::from(BezierObject::new(
+                    format!("Bézier of degree {n} through points"),
+                    c,
+                )),
                 format!(
                     "Bézier of degree {n} through {} points ({:?} parameters)",
                     pts.len(),
@@ -194,10 +186,7 @@ pub fn build(kind: PenKind, pts: &[DVec2], opts: &PenOptions) -> Result<Built, S
             let u = params()?;
             let c = interpolate_cubic(pts, &u, CubicEnds::Natural).map_err(err)?;
             Ok(built(
-                SceneObject::BSpline {
-                    name: "interpolating B-spline".into(),
-                    curve: c,
-                },
+                SceneObject::from(BSplineObject::new("interpolating B-spline", c)),
                 format!(
                     "natural cubic through {} points ({:?} parameters)",
                     pts.len(),
@@ -214,10 +203,7 @@ pub fn build(kind: PenKind, pts: &[DVec2], opts: &PenOptions) -> Result<Built, S
             let c = fit_least_squares(pts, &u, None, knots).map_err(err)?;
             let (max, rms) = residual(pts, &u, |x| c.eval(x));
             Ok(built(
-                SceneObject::BSpline {
-                    name: format!("fit, {m} points"),
-                    curve: c,
-                },
+                SceneObject::from(BSplineObject::new(format!("fit, {m} points"), c)),
                 format!(
                     "least-squares cubic, {m} control points: residual max {max:.4}, rms {rms:.4}"
                 ),
@@ -236,10 +222,7 @@ pub fn build(kind: PenKind, pts: &[DVec2], opts: &PenOptions) -> Result<Built, S
             let knots = KnotVector::clamped(3, 2, 0.0, 1.0).map_err(err)?;
             let c = NurbsCurve::new(knots, pts3, vec![1.0, w, 1.0]).map_err(err)?;
             Ok(built(
-                SceneObject::Nurbs {
-                    name: format!("conic ({kind:?})"),
-                    curve: c,
-                },
+                SceneObject::from(NurbsObject::new(format!("conic ({kind:?})"), c)),
                 format!("rational quadratic, w1 = {w}: {kind:?}"),
                 None,
             ))
@@ -249,10 +232,7 @@ pub fn build(kind: PenKind, pts: &[DVec2], opts: &PenOptions) -> Result<Built, S
             let r = (pts[1] - pts[0]).length();
             let c = NurbsCurve::circle(pts[0], r).map_err(err)?;
             Ok(built(
-                SceneObject::Nurbs {
-                    name: "circle".into(),
-                    curve: c,
-                },
+                SceneObject::from(NurbsObject::new("circle", c)),
                 format!("exact circle of radius {r:.4}"),
                 None,
             ))
@@ -273,10 +253,7 @@ pub fn build(kind: PenKind, pts: &[DVec2], opts: &PenOptions) -> Result<Built, S
             }
             let c = NurbsCurve::arc(m, r, a0, sweep).map_err(err)?;
             Ok(built(
-                SceneObject::Nurbs {
-                    name: "arc".into(),
-                    curve: c,
-                },
+                SceneObject::from(NurbsObject::new("arc", c)),
                 format!("exact arc of radius {r:.4}, {:.1}°", sweep.to_degrees()),
                 None,
             ))
@@ -489,9 +466,9 @@ mod tests {
             let b = build(kind, &pts(), &o).unwrap();
             let u = b.params.unwrap();
             let eval = |x: f64| match &b.object {
-                SceneObject::Bezier { curve, .. } => curve.eval(x),
-                SceneObject::BezierSpline { spline, .. } => spline.eval(x),
-                SceneObject::BSpline { curve, .. } => curve.eval(x),
+                SceneObject::Bezier(BezierObject { curve, .. }) => curve.eval(x),
+                SceneObject::BezierSpline(SplineObject { spline, .. }) => spline.eval(x),
+                SceneObject::BSpline(BSplineObject { curve, .. }) => curve.eval(x),
                 _ => unreachable!(),
             };
             let (max, _) = residual(&pts(), &u, eval);
@@ -535,7 +512,7 @@ mod tests {
         assert!(m.length() < 1e-14 && (r - 2.0).abs() < 1e-14);
         for order in [[a, b, c], [c, b, a], [b, a, c]] {
             let built = build(PenKind::Arc, &order, &PenOptions::default()).unwrap();
-            let SceneObject::Nurbs { curve, .. } = built.object else {
+            let SceneObject::Nurbs(NurbsObject { curve, .. }) = built.object else {
                 unreachable!()
             };
             let d = curve.domain();

@@ -5,9 +5,9 @@
 use bytemuck::{Pod, Zeroable};
 use casteljau::curve::frame::{rotation_minimizing_frames, space_frame};
 use casteljau::glam::DVec3;
-use casteljau::{BSplineCurve, Curve, Vector as _};
+use casteljau::{Curve, Vector as _};
 
-use crate::scene::{Scene, SceneObject};
+use crate::document::scene::{Scene, SceneObject};
 
 /// A line segment from `a` to `b`, `width` pixels wide.
 #[repr(C)]
@@ -165,7 +165,7 @@ fn flat_params<C: Curve + ?Sized>(c: &C) -> Vec<f64> {
     flat_polyline(c).into_iter().map(|(u, _)| u).collect()
 }
 
-fn sample3(c: &BSplineCurve<DVec3>) -> Vec<DVec3> {
+fn sample3(c: &dyn Curve<Point = DVec3>) -> Vec<DVec3> {
     flat_polyline(c).into_iter().map(|(_, p)| p).collect()
 }
 
@@ -182,15 +182,7 @@ fn sample_flat(o: &SceneObject) -> Vec<DVec3> {
 
 /// The bounding box of every space curve's control points, if any.
 pub fn space_bounds(scene: &Scene) -> Option<(DVec3, DVec3)> {
-    let mut it = scene
-        .objects
-        .iter()
-        .filter_map(|o| match o {
-            SceneObject::SpaceCurve { curve, .. } => Some(curve.points()),
-            _ => None,
-        })
-        .flatten()
-        .copied();
+    let mut it = scene.objects.iter().flat_map(|o| o.points3()).copied();
     let first = it.next()?;
     Some(it.fold((first, first), |(lo, hi), p| (lo.min(p), hi.max(p))))
 }
@@ -217,26 +209,26 @@ pub fn build(scene: &Scene, opts: &Options) -> Geometry {
     }
     for (i, o) in scene.objects.iter().enumerate() {
         let selected = opts.selected == Some(i);
-        match o {
-            SceneObject::SpaceCurve { curve, .. } => {
+        match o.curve3() {
+            Some(curve) => {
                 let pts = sample3(curve);
                 if opts.tube {
                     tube(&mut g, curve, 0.12);
                 } else {
                     g.polyline(&pts, if selected { 3.0 } else { 2.2 }, CURVE);
                 }
-                g.polyline(curve.points(), 1.0, POLYGON);
-                for p in curve.points() {
+                g.polyline(o.points3(), 1.0, POLYGON);
+                for p in o.points3() {
                     g.dot(*p, 9.0, if selected { SELECTED } else { HANDLE });
                 }
                 if selected && opts.frenet {
                     frenet(&mut g, curve, curve.domain().global(opts.t));
                 }
             }
-            _ if opts.planar => {
+            None if opts.planar => {
                 g.polyline(&sample_flat(o), 1.2, FLAT);
             }
-            _ => {}
+            None => {}
         }
     }
     g
@@ -245,7 +237,7 @@ pub fn build(scene: &Scene, opts: &Options) -> Geometry {
 /// The Frenet frame `e1, e2, e3` at `u` and the osculating circle
 /// (lecture Def. 6.4): radius `1/κ` about `F + e2/κ` in the plane of
 /// `e1, e2`.
-fn frenet(g: &mut Geometry, c: &BSplineCurve<DVec3>, u: f64) {
+fn frenet(g: &mut Geometry, c: &dyn Curve<Point = DVec3>, u: f64) {
     let Ok(f) = space_frame(c, u) else { return };
     let len = 1.2;
     for (k, v) in [f.tangent, f.normal, f.binormal].into_iter().enumerate() {
@@ -267,7 +259,7 @@ fn frenet(g: &mut Geometry, c: &BSplineCurve<DVec3>, u: f64) {
 
 /// A shaded tube of radius `r` around the curve, oriented by
 /// rotation-minimizing frames (they exist where the Frenet frame does not).
-fn tube(g: &mut Geometry, c: &BSplineCurve<DVec3>, r: f64) {
+fn tube(g: &mut Geometry, c: &dyn Curve<Point = DVec3>, r: f64) {
     const AROUND: usize = 12;
     let params = flat_params(c);
     let t0 = c.deriv(params[0], 1);
@@ -302,7 +294,7 @@ fn tube(g: &mut Geometry, c: &BSplineCurve<DVec3>, r: f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::gallery::gallery;
+    use crate::document::gallery::gallery;
 
     fn opts() -> Options {
         Options {
@@ -324,12 +316,9 @@ mod tests {
         let space = gallery()
             .objects
             .iter()
-            .find_map(|o| match o {
-                SceneObject::SpaceCurve { curve, .. } => Some(curve.clone()),
-                _ => None,
-            })
+            .find_map(|o| flat_params(o.curve3()?).len().into())
             .unwrap();
-        let rings = flat_params(&space).len();
+        let rings = space;
         assert!(rings > 20, "{rings} samples");
         assert_eq!(g.triangles.len(), (rings - 1) * 12 * 2 * 3);
         assert!(g.segments.iter().all(|s| s.a.iter().all(|x| x.is_finite())));
@@ -347,7 +336,7 @@ mod tests {
     #[test]
     fn the_frenet_frame_is_drawn_from_the_curve_point() {
         let scene = gallery();
-        let SceneObject::SpaceCurve { curve, .. } = &scene.objects[3] else {
+        let Some(curve) = scene.objects[3].curve3() else {
             panic!("the gallery's fourth object is the space curve");
         };
         let mut g = Geometry::default();

@@ -14,8 +14,8 @@ use casteljau::glam::DVec3;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
 
 use crate::camera::OrbitCamera;
-use crate::command::{Command, History};
-use crate::scene::{Scene, SceneObject};
+use crate::document::scene::Scene;
+use crate::document::{Command, History};
 
 const BACKGROUND: Color32 = Color32::from_rgb(20, 22, 26);
 
@@ -55,14 +55,6 @@ impl Default for Viewport3d {
     }
 }
 
-/// The control points of space curve `o` (empty for planar objects).
-fn points3(o: &SceneObject) -> &[DVec3] {
-    match o {
-        SceneObject::SpaceCurve { curve, .. } => curve.points(),
-        _ => &[],
-    }
-}
-
 /// What the view reports to the application after a frame.
 #[derive(Debug, Default)]
 pub struct Outcome {
@@ -85,7 +77,7 @@ impl Viewport3d {
         scene
             .objects
             .get(object)
-            .map_or(&[][..], points3)
+            .map_or(&[][..], |o| o.points3())
             .iter()
             .map(|p| to(*p))
             .collect()
@@ -96,7 +88,7 @@ impl Viewport3d {
         let mut best = None;
         let mut best_d = 10.0f32;
         for (i, o) in scene.objects.iter().enumerate() {
-            for (k, p) in points3(o).iter().enumerate() {
+            for (k, p) in o.points3().iter().enumerate() {
                 if let Some(s) = to(*p) {
                     let d = s.distance(pos);
                     if d < best_d {
@@ -156,7 +148,7 @@ impl Viewport3d {
                 || response.dragged_by(egui::PointerButton::Secondary);
             match &self.drag {
                 Some(d) => {
-                    let from = points3(&scene.objects[d.object])[d.index];
+                    let from = scene.objects[d.object].points3()[d.index];
                     if let Some(pos) = response.interact_pointer_pos()
                         && let Some(to) = self.camera.drag_in_view_plane(rect, from, pos)
                     {
@@ -271,10 +263,7 @@ impl Viewport3d {
         );
         let curve = selected
             .and_then(|i| scene.objects.get(i))
-            .and_then(|o| match o {
-                SceneObject::SpaceCurve { curve, .. } => Some(curve),
-                _ => None,
-            });
+            .and_then(|o| o.curve3());
         if let Some(c) = curve {
             let line = match space_frame(c, c.domain().global(t)) {
                 Ok(f) => format!(

@@ -4,7 +4,8 @@
 use casteljau::glam::{DVec2, DVec3};
 use casteljau::{BSplineCurve, BezierCurve, KnotVector, NurbsCurve};
 
-use crate::scene::{Scene, SceneObject};
+use crate::document::kinds::{BSplineObject, BezierObject, NurbsObject};
+use crate::document::scene::{Scene, SceneObject};
 
 /// The gallery scene (every curve valid by construction).
 pub fn gallery() -> Scene {
@@ -41,22 +42,10 @@ pub fn gallery() -> Scene {
     .expect("enough points");
     Scene {
         objects: vec![
-            SceneObject::Bezier {
-                name: "cubic Bézier".into(),
-                curve: cubic,
-            },
-            SceneObject::BSpline {
-                name: "cubic B-spline".into(),
-                curve: spline,
-            },
-            SceneObject::Nurbs {
-                name: "NURBS circle".into(),
-                curve: circle,
-            },
-            SceneObject::SpaceCurve {
-                name: "space curve".into(),
-                curve: helix,
-            },
+            SceneObject::from(BezierObject::new("cubic Bézier", cubic)),
+            SceneObject::from(BSplineObject::new("cubic B-spline", spline)),
+            SceneObject::from(NurbsObject::new("NURBS circle", circle)),
+            SceneObject::from(BSplineObject::new("space curve", helix)),
         ]
         .into(),
     }
@@ -74,10 +63,10 @@ pub fn benchmark(n: usize) -> Scene {
         .collect();
     let curve = BSplineCurve::clamped_uniform(points, 3).expect("n >= 4 finite points");
     Scene {
-        objects: vec![SceneObject::BSpline {
+        objects: vec![SceneObject::BSpline(BSplineObject {
             name: format!("B-spline of {n} points"),
             curve,
-        }]
+        })]
         .into(),
     }
 }

@@ -8,7 +8,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-use crate::scene::SceneObject;
+use crate::document::scene::SceneObject;
 
 /// An object's identity: stable across edits, undo and redo, fresh for every
 /// object added or read from a file.
@@ -49,11 +49,10 @@ impl Entry {
 /// Two lists are equal when their objects are (ids and revisions aside).
 ///
 /// ```
-/// use casteljau_editor::objects::ObjectList;
-/// use casteljau_editor::scene::SceneObject;
+/// use casteljau_editor::document::{BezierObject, objects::ObjectList};
 /// use casteljau::{glam::DVec2, BezierCurve};
 /// let curve = BezierCurve::new(vec![DVec2::ZERO, DVec2::X]).unwrap();
-/// let mut list = ObjectList::from(vec![SceneObject::Bezier { name: "line".into(), curve }]);
+/// let mut list = ObjectList::from(vec![BezierObject::new("line", curve).into()]);
 /// let snapshot = list.clone(); // pointers only
 /// let before = list.revision(0);
 /// list[0].set_name("renamed".into());

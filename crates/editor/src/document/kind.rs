@@ -1,0 +1,290 @@
+//! What every kind of object of a scene can say about itself and which
+//! edits it takes: the [`ObjectKind`] trait. Each kind implements it in its
+//! own module under [`crate::document::kinds`]; the editor's commands, views
+//! and tools reach an object only through it (and the kind's UI through
+//! the tools' panel of the same kind), so a new kind of object is one new
+//! module and one variant of [`crate::document::SceneObject`].
+//!
+//! Every edit has a default that refuses it with a message saying which
+//! kinds take it, and a kind overrides the edits it supports. An edit that
+//! is refused leaves the object as it was.
+
+use std::borrow::Cow;
+
+use casteljau::glam::{DVec2, DVec3};
+use casteljau::{Curve, Interval, KnotVector};
+
+use casteljau::Error;
+
+use super::kinds::SceneObject;
+
+/// The continuity a join is made to have.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum JoinKind {
+    /// Equal first derivatives.
+    C1,
+    /// Equal first and second derivatives.
+    C2,
+    /// Tangent continuity with the speed ratio `beta1 > 0`.
+    G1 {
+        /// The ratio of the derivatives.
+        beta1: f64,
+    },
+    /// Curvature continuity with the shape parameters `beta1 > 0`, `beta2`.
+    G2 {
+        /// The first shape parameter.
+        beta1: f64,
+        /// The second shape parameter.
+        beta2: f64,
+    },
+}
+
+impl JoinKind {
+    /// The continuity in words, rounded: `C1`, `G1 (β1 = 1.50)`.
+    pub fn describe(&self) -> String {
+        match *self {
+            JoinKind::C1 => "C1".into(),
+            JoinKind::C2 => "C2".into(),
+            JoinKind::G1 { beta1 } => format!("G1 (β1 = {beta1:.2})"),
+            JoinKind::G2 { beta1, beta2 } => format!("G2 (β1 = {beta1:.2}, β2 = {beta2:.2})"),
+        }
+    }
+}
+
+/// Why a command was refused: a message for the status bar.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refused(pub String);
+
+impl std::fmt::Display for Refused {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Refused {}
+
+impl From<Error> for Refused {
+    fn from(e: Error) -> Self {
+        Refused(e.to_string())
+    }
+}
+
+/// A refusal with `msg`.
+pub(crate) fn refuse<T>(msg: &str) -> Result<T, Refused> {
+    Err(Refused(msg.to_owned()))
+}
+
+/// The size of one coordinate, for [`ObjectKind::heap_bytes`].
+pub(crate) const F64: usize = std::mem::size_of::<f64>();
+
+/// A kind of object of a scene: its data as the views need it (handles,
+/// curve, knots, weights), and its edits.
+pub trait ObjectKind {
+    /// The name shown in the object list (the user's; see
+    /// [`ObjectKind::kind_label`] for what the object is).
+    fn name(&self) -> &str;
+
+    /// Renames the object.
+    fn set_name(&mut self, name: String);
+
+    /// What the object is now, in words (it follows every edit, unlike the
+    /// name): `cubic Bézier curve`, `B-spline of degree 3, 8 points`,
+    /// `NURBS: hyperbola arc`, ...
+    fn kind_label(&self) -> String;
+
+    /// An estimate of the object's heap memory: its name and its control
+    /// data (points, weights, knots), counted at their sizes.
+    fn heap_bytes(&self) -> usize;
+
+    /// The object as a planar curve with every capability of the core
+    /// (flattening, nearest points, arc length, bounds, derivatives).
+    fn curve2(&self) -> Option<&dyn Curve<Point = DVec2>> {
+        None
+    }
+
+    /// The object as a space curve.
+    fn curve3(&self) -> Option<&dyn Curve<Point = DVec3>> {
+        None
+    }
+
+    /// The parameter domain (of the curve; the unit interval otherwise).
+    fn domain(&self) -> Interval {
+        match (self.curve2(), self.curve3()) {
+            (Some(c), _) => c.domain(),
+            (None, Some(c)) => c.domain(),
+            (None, None) => Interval::UNIT,
+        }
+    }
+
+    /// The handles the 2D canvas draws and drags, numbered as
+    /// [`ObjectKind::move_point`] numbers them (a Bézier spline's join
+    /// counts once); empty for an object without planar handles.
+    fn points2(&self) -> Cow<'_, [DVec2]> {
+        Cow::Borrowed(&[])
+    }
+
+    /// The handles the 3D view draws and drags; empty for a planar object.
+    fn points3(&self) -> &[DVec3] {
+        &[]
+    }
+
+    /// The weights of the handles, for a rational object.
+    fn weights(&self) -> Option<&[f64]> {
+        None
+    }
+
+    /// The knot vector, for a B-spline or NURBS object.
+    fn knots(&self) -> Option<&KnotVector> {
+        None
+    }
+
+    /// The polynomial degree (of every segment, for a spline).
+    fn degree(&self) -> usize;
+
+    /// The tight bound on how far removing one copy of `knot` moves the
+    /// curve (`None` without that knot, or without knots).
+    fn removal_bound(&self, knot: f64) -> Option<f64> {
+        let _ = knot;
+        None
+    }
+
+    /// How far lowering the degree by one (see [`ObjectKind::reduce`])
+    /// would move the curve at most; `None` where it cannot be lowered.
+    fn reduction_error(&self, keep_ends: bool) -> Option<f64> {
+        let _ = keep_ends;
+        None
+    }
+
+    /// Moves planar handle `index` to `to`.
+    ///
+    /// # Errors
+    /// [`Refused`]: no such handle, a non-finite position, no planar handles.
+    fn move_point(&mut self, index: usize, to: DVec2) -> Result<(), Refused> {
+        let _ = (index, to);
+        refuse("this object has no planar control points")
+    }
+
+    /// Moves 3D handle `index` to `to`.
+    ///
+    /// # Errors
+    /// [`Refused`]: no such handle, a non-finite position, no 3D handles.
+    fn move_point3(&mut self, index: usize, to: DVec3) -> Result<(), Refused> {
+        let _ = (index, to);
+        refuse("only space curves have 3D points")
+    }
+
+    /// Inserts a control point before `index`.
+    ///
+    /// # Errors
+    /// [`Refused`]: out of range, non-finite, or a kind without free points.
+    fn insert_point(&mut self, index: usize, at: DVec2) -> Result<(), Refused> {
+        let _ = (index, at);
+        refuse("points are inserted into Bézier curves; B-splines take knots")
+    }
+
+    /// Deletes control point `index`.
+    ///
+    /// # Errors
+    /// [`Refused`]: out of range, too few points left, or a kind without
+    /// free points.
+    fn delete_point(&mut self, index: usize) -> Result<(), Refused> {
+        let _ = index;
+        refuse("points are deleted from Bézier curves; B-splines lose knots")
+    }
+
+    /// Sets the weight of handle `index` (positive and finite).
+    ///
+    /// # Errors
+    /// [`Refused`]: a weight ≤ 0 or not finite, out of range, no weights.
+    fn set_weight(&mut self, index: usize, weight: f64) -> Result<(), Refused> {
+        let _ = (index, weight);
+        refuse("only NURBS curves have weights")
+    }
+
+    /// Inserts `knot` once (Boehm, lecture §4.5).
+    ///
+    /// # Errors
+    /// [`Refused`]: outside the domain, a multiplicity above the degree,
+    /// no knots.
+    fn insert_knot(&mut self, knot: f64) -> Result<(), Refused> {
+        let _ = knot;
+        refuse("only B-splines and NURBS have knots")
+    }
+
+    /// Removes one copy of `knot` if the curve moves by at most `tol`.
+    ///
+    /// # Errors
+    /// [`Refused`]: no such knot, the tolerance not met (the message says
+    /// which tolerance would do), no knots.
+    fn remove_knot(&mut self, knot: f64, tol: f64) -> Result<(), Refused> {
+        let _ = (knot, tol);
+        refuse("only B-splines and NURBS have knots")
+    }
+
+    /// Moves knot `index` to `to` (between its neighbours).
+    ///
+    /// # Errors
+    /// [`Refused`]: past a neighbour, a multiplicity too high, no knots.
+    fn move_knot(&mut self, index: usize, to: f64) -> Result<(), Refused> {
+        let _ = (index, to);
+        refuse("only B-splines and NURBS have knots")
+    }
+
+    /// Inserts the midpoint of every non-empty knot span (one
+    /// corner-cutting subdivision step, lecture §4.7).
+    ///
+    /// # Errors
+    /// [`Refused`] for a kind without knots.
+    fn refine_midpoints(&mut self) -> Result<(), Refused> {
+        refuse("corner cutting applies to B-splines and NURBS")
+    }
+
+    /// Raises the degree by one, keeping the curve.
+    ///
+    /// # Errors
+    /// [`Refused`] for a kind whose degree cannot be raised as a whole.
+    fn elevate(&mut self) -> Result<(), Refused> {
+        refuse("the degree of this object cannot be raised")
+    }
+
+    /// Lowers the degree by one (least squares, lecture §3.5; with
+    /// `keep_ends` the end points stay).
+    ///
+    /// # Errors
+    /// [`Refused`]: degree 1 already, or a kind without degree reduction.
+    fn reduce(&mut self, keep_ends: bool) -> Result<(), Refused> {
+        let _ = keep_ends;
+        refuse("degree reduction applies to Bézier curves")
+    }
+
+    /// Rebuilds the object on the same control points with another degree
+    /// and clamped uniform knots.
+    ///
+    /// # Errors
+    /// [`Refused`]: a degree outside 1 ..= points − 1, or a kind whose
+    /// degree changes otherwise.
+    fn set_degree(&mut self, degree: usize) -> Result<(), Refused> {
+        let _ = degree;
+        refuse("the degree of a Bézier curve changes by elevation or reduction")
+    }
+
+    /// Makes join `join` C1, C2, G1 or G2 by moving the points after it
+    /// (lecture Thm. 3.2, §6.3).
+    ///
+    /// # Errors
+    /// [`Refused`]: no such join, or a kind without joins.
+    fn make_join(&mut self, join: usize, kind: JoinKind) -> Result<(), Refused> {
+        let _ = (join, kind);
+        refuse("joins belong to Bézier splines (subdivide a Bézier curve first)")
+    }
+
+    /// The object split at parameter `at` (a new object, possibly of
+    /// another kind: a Bézier curve becomes a two-segment spline).
+    ///
+    /// # Errors
+    /// [`Refused`]: `at` outside the domain, or a kind without this split.
+    fn subdivided(&self, at: f64) -> Result<SceneObject, Refused> {
+        let _ = at;
+        refuse("subdivision at a parameter applies to Bézier curves")
+    }
+}
