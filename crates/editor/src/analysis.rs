@@ -7,9 +7,9 @@ use casteljau::curve::frame::{curvature_comb, planar_frame};
 use casteljau::glam::DVec2;
 use egui::{Align2, Color32, FontId, Rect, Shape, Stroke, Vec2};
 
-use crate::app::EditorApp;
 use crate::canvas::{SCAFFOLD, global_t};
 use crate::document::scene::SceneObject;
+use crate::session::Session;
 
 const COMB: Color32 = Color32::from_rgb(200, 90, 200);
 
@@ -36,7 +36,7 @@ pub(crate) fn nearest_param(o: &SceneObject, p: DVec2) -> Option<f64> {
     o.curve2()?.nearest(p, 1e-10).ok().map(|n| n.param)
 }
 
-impl EditorApp {
+impl Session {
     /// The rows of the measures of object `i` (`o`): arc length, frame,
     /// curvature at the marked parameter.
     pub(crate) fn analysis_rows(&mut self, ui: &mut egui::Ui, i: usize, o: &SceneObject) {

@@ -8,9 +8,9 @@ use casteljau::curve::bezier::convex_hull;
 use casteljau::glam::DVec2;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, Vec2};
 
-use crate::app::{EditorApp, Grab};
 use crate::document::command::Command;
 use crate::document::scene::SceneObject;
+use crate::session::{Grab, Session};
 use crate::tools::Tool;
 
 /// Colours of the canvas.
@@ -90,7 +90,7 @@ pub(crate) fn dashed(painter: &egui::Painter, pts: &[Pos2], stroke: Stroke) {
     }
 }
 
-impl EditorApp {
+impl Session {
     pub(crate) fn canvas_ui(&mut self, ui: &mut egui::Ui, size: Vec2) {
         let (response, painter) = ui.allocate_painter(size, Sense::click_and_drag());
         let rect = response.rect;

@@ -8,14 +8,14 @@ use std::cell::RefCell;
 use casteljau::glam::DVec2;
 
 use crate::actions::Action;
-use crate::app::EditorApp;
 use crate::document::command::Command;
 use crate::document::kinds::{BSplineObject, BezierObject, NurbsObject, SplineObject};
 use crate::document::scene::SceneObject;
 use crate::fields::{self, FieldChange, number_field};
+use crate::session::Session;
 use crate::tools::Tool;
 
-impl EditorApp {
+impl Session {
     pub(crate) fn side_panel(&mut self, ui: &mut egui::Ui) {
         ui.heading("Objects");
         let mut pick = None;
@@ -88,7 +88,7 @@ impl EditorApp {
     }
 }
 
-impl EditorApp {
+impl Session {
     /// The object's name, editable (Enter or leaving the field renames it,
     /// as one undo step; Esc keeps the old name), and beside it what the
     /// object is now.

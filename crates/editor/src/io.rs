@@ -6,8 +6,8 @@ use casteljau::BezierCurve;
 use casteljau::glam::DVec2;
 use casteljau::prelude::*;
 
-use crate::app::EditorApp;
 use crate::document::scene::{Scene, SceneObject};
+use crate::session::Session;
 
 /// The pieces of a planar object as SVG path commands: polynomial Bézier
 /// pieces of degree ≤ 3 (Bézier curves and splines, cubic B-splines through
@@ -91,12 +91,12 @@ pub fn polylines(scene: &Scene, samples: usize) -> String {
 
 /// A file next to the scene file with another extension.
 #[cfg(not(target_arch = "wasm32"))]
-fn sibling(app: &EditorApp, ext: &str) -> std::path::PathBuf {
+fn sibling(app: &Session, ext: &str) -> std::path::PathBuf {
     std::path::Path::new(&app.path).with_extension(ext)
 }
 
 /// Saves the scene to the file named in the File menu (atomically).
-pub fn save(app: &mut EditorApp) {
+pub fn save(app: &mut Session) {
     #[cfg(not(target_arch = "wasm32"))]
     {
         app.status = match app.scene.save(std::path::Path::new(&app.path)) {
@@ -106,7 +106,7 @@ pub fn save(app: &mut EditorApp) {
     }
     #[cfg(target_arch = "wasm32")]
     {
-        app.web_request = Some(crate::app::WebRequest::Download {
+        app.web_request = Some(crate::session::WebRequest::Download {
             name: app.path.clone(),
             text: app.scene.to_json(),
         });
@@ -115,7 +115,7 @@ pub fn save(app: &mut EditorApp) {
 }
 
 /// Opens the file named in the File menu; a bad file keeps the scene.
-pub fn open(app: &mut EditorApp) {
+pub fn open(app: &mut Session) {
     #[cfg(not(target_arch = "wasm32"))]
     match Scene::load(std::path::Path::new(&app.path)) {
         Ok(s) => {
@@ -126,21 +126,21 @@ pub fn open(app: &mut EditorApp) {
     }
     #[cfg(target_arch = "wasm32")]
     {
-        app.web_request = Some(crate::app::WebRequest::Upload);
+        app.web_request = Some(crate::session::WebRequest::Upload);
         app.status = "choose a scene file".into();
     }
 }
 
 /// Opens a scene from JSON text (an upload, local storage); a bad text
 /// keeps the scene and says why.
-pub fn open_text(app: &mut EditorApp, name: &str, text: &str) {
+pub fn open_text(app: &mut Session, name: &str, text: &str) {
     match Scene::from_json(text) {
         Ok(s) => app.replace_scene(s, &format!("opened {name}")),
         Err(e) => app.status = format!("kept the current scene: {e}"),
     }
 }
 
-fn export(app: &mut EditorApp, ext: &str, text: String) {
+fn export(app: &mut Session, ext: &str, text: String) {
     #[cfg(not(target_arch = "wasm32"))]
     {
         let path = sibling(app, ext);
@@ -153,18 +153,18 @@ fn export(app: &mut EditorApp, ext: &str, text: String) {
     {
         let name = format!("casteljau.{ext}");
         app.status = format!("downloading {name}");
-        app.web_request = Some(crate::app::WebRequest::Download { name, text });
+        app.web_request = Some(crate::session::WebRequest::Download { name, text });
     }
 }
 
 /// Exports the planar curves as SVG.
-pub fn export_svg(app: &mut EditorApp) {
+pub fn export_svg(app: &mut Session) {
     let text = svg(&app.scene);
     export(app, "svg", text);
 }
 
 /// Exports every curve as sampled polylines.
-pub fn export_polylines(app: &mut EditorApp) {
+pub fn export_polylines(app: &mut Session) {
     let text = polylines(&app.scene, 256);
     export(app, "txt", text);
 }

@@ -7,9 +7,9 @@
 use casteljau::KnotVector;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
 
-use crate::app::{EditorApp, Grab};
 use crate::document::command::Command;
 use crate::document::scene::SceneObject;
+use crate::session::{Grab, Session};
 
 /// The knot vector of an object, if it has one.
 pub fn knot_vector(o: &SceneObject) -> Option<&KnotVector> {
@@ -57,7 +57,7 @@ fn pick_knot(rect: Rect, k: &KnotVector, x: f32) -> Option<usize> {
     best
 }
 
-impl EditorApp {
+impl Session {
     /// The knot ruler of the selected object (a `size` strip).
     pub(crate) fn knot_ruler_ui(&mut self, ui: &mut egui::Ui, size: Vec2, object: usize) {
         // the ruler edits the scene while it reads these knots: a copy

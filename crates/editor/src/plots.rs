@@ -7,12 +7,12 @@
 use egui::{Align2, Color32, FontId, Pos2, Sense, Shape, Stroke, Vec2};
 
 use crate::analysis::frame_of;
-use crate::app::EditorApp;
 use crate::canvas::{SCAFFOLD, domain};
+use crate::session::Session;
 
 const SAMPLES: usize = 240;
 
-impl EditorApp {
+impl Session {
     /// Whether the selected object has a strip.
     /// The strip under the canvas: the knot ruler and basis plot of a
     /// B-spline or NURBS, the curvature plot of another curve, a hint when

@@ -697,17 +697,17 @@ fn a_kinked_bezier_spline_has_an_arc_length() {
 
 #[test]
 fn menu_entries_that_do_not_apply_are_greyed_out_with_the_reason() {
-    use casteljau_editor::actions::{Action, availability};
+    use casteljau_editor::actions::Action;
     use egui_kittest::kittest::NodeT as _;
     let mut h = harness();
     h.state_mut().selected = None;
     h.run();
-    let why = |h: &Harness<'static, EditorApp>, a| availability(h.state(), a).unwrap_err();
+    let why = |h: &Harness<'static, EditorApp>, a| h.state().availability(a).unwrap_err();
     assert!(why(&h, Action::ElevateDegree).contains("select an object"));
     assert!(why(&h, Action::Undo).contains("nothing to undo"));
     h.state_mut().selected = Some(0); // the cubic Bézier
     h.run();
-    assert!(availability(h.state(), Action::ElevateDegree).is_ok());
+    assert!(h.state().availability(Action::ElevateDegree).is_ok());
     // joins belong to Bézier splines: the command's own refusal is the reason
     assert!(!why(&h, Action::MakeC1).is_empty());
     // in the menu itself
@@ -730,12 +730,12 @@ fn a_finished_pen_returns_to_the_select_tool_and_says_so() {
     h.run();
     h.state_mut().run(Action::ToolConic);
     h.run();
-    assert_eq!(Action::ToolConic.state(h.state()), Some(true));
+    assert_eq!(h.state().action_state(Action::ToolConic), Some(true));
     let c = h.state().handle_screen_pos(2, 0).unwrap() + Vec2::new(200.0, 0.0);
     for d in [Vec2::ZERO, Vec2::new(50.0, -80.0), Vec2::new(100.0, 0.0)] {
         click(&mut h, c + d);
     }
-    assert_eq!(Action::ToolSelect.state(h.state()), Some(true));
+    assert_eq!(h.state().action_state(Action::ToolSelect), Some(true));
     assert!(
         h.state().status.contains("Select tool"),
         "{}",

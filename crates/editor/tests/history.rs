@@ -5,9 +5,9 @@
 use std::sync::Arc;
 
 use casteljau::glam::DVec2;
+use casteljau_editor::document::gallery::{benchmark, gallery};
 #[allow(unused_imports)]
 use casteljau_editor::document::{BSplineObject, BezierObject, NurbsObject, SplineObject};
-use casteljau_editor::document::gallery::{benchmark, gallery};
 use casteljau_editor::document::{Command, History, HistoryLimits, apply};
 
 /// The `k`-th edit of a session on a curve of `n` points.

@@ -2,9 +2,9 @@
 //! whose every curve evaluates to finite points, or an error — never a
 //! panic and never a half-read scene.
 
+use casteljau_editor::document::gallery::gallery;
 #[allow(unused_imports)]
 use casteljau_editor::document::{BSplineObject, BezierObject, NurbsObject, SplineObject};
-use casteljau_editor::document::gallery::gallery;
 use casteljau_editor::{Scene, SceneObject};
 use proptest::prelude::*;
 

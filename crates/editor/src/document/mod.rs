@@ -24,4 +24,76 @@ pub use command::{Command, JoinKind, Refused, apply};
 pub use history::{History, HistoryLimits};
 pub use kind::ObjectKind;
 pub use kinds::{BSplineObject, BezierObject, NurbsObject, SceneObject, SplineObject};
+use objects::ObjectList;
 pub use scene::{Scene, SceneError};
+
+/// The document being edited: the scene, its undo history and the file it
+/// is saved to.
+#[derive(Clone, Debug)]
+pub struct Document {
+    /// The scene.
+    pub scene: Scene,
+    /// Undo and redo of the scene's edits.
+    pub history: History,
+    /// The file Save and Open use (a download's name on the web).
+    pub path: String,
+}
+
+impl Document {
+    /// A document on `scene`, with no history, saved to `path`.
+    pub fn new(scene: Scene, path: impl Into<String>) -> Self {
+        Document {
+            scene,
+            history: History::default(),
+            path: path.into(),
+        }
+    }
+
+    /// The objects of the scene.
+    pub fn objects(&self) -> &ObjectList {
+        &self.scene.objects
+    }
+
+    /// Applies `cmd` as one undo step.
+    ///
+    /// # Errors
+    /// [`Refused`]: the scene is left as it was.
+    pub fn execute(&mut self, cmd: &Command) -> Result<(), Refused> {
+        self.history.execute(&mut self.scene, cmd)
+    }
+
+    /// Replaces the whole scene, as one undo step.
+    pub fn replace(&mut self, scene: Scene) {
+        let before = std::mem::replace(&mut self.scene, scene);
+        self.history.record(before, &self.scene);
+    }
+
+    /// Undoes the last step; false if there is none.
+    pub fn undo(&mut self) -> bool {
+        self.history.undo(&mut self.scene)
+    }
+
+    /// Redoes the last undone step; false if there is none.
+    pub fn redo(&mut self) -> bool {
+        self.history.redo(&mut self.scene)
+    }
+
+    /// Begins a gesture: the edits until [`Document::end_gesture`] are one
+    /// undo step.
+    pub fn begin_gesture(&mut self) {
+        self.history.begin_gesture(&self.scene);
+    }
+
+    /// One frame of a gesture.
+    ///
+    /// # Errors
+    /// [`Refused`]: the scene is left as it was (the gesture goes on).
+    pub fn gesture_step(&mut self, cmd: &Command) -> Result<(), Refused> {
+        self.history.gesture_step(&mut self.scene, cmd)
+    }
+
+    /// Ends the gesture; whether it changed the scene.
+    pub fn end_gesture(&mut self) -> bool {
+        self.history.end_gesture(&self.scene)
+    }
+}

@@ -11,14 +11,14 @@ use casteljau::{BezierCurve, BezierSpline};
 use egui::{Align2, Color32, FontId, Pos2, Rect, Stroke, Vec2};
 
 use crate::actions::Action;
-use crate::app::EditorApp;
 use crate::canvas::dashed;
 use crate::document::command::Command;
 use crate::document::kinds::{BezierObject, SplineObject};
 use crate::document::scene::SceneObject;
 use crate::inspector::{Edits, action_button, point_editors};
+use crate::session::Session;
 
-impl EditorApp {
+impl Session {
     /// The inspector of a Bézier curve.
     pub(crate) fn bezier_panel(
         &mut self,

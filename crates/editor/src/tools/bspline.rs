@@ -10,7 +10,6 @@ use casteljau::glam::{DVec2, DVec3};
 use egui::{Align2, Color32, FontId, Pos2, Rect, Shape, Stroke, Vec2};
 
 use crate::actions::Action;
-use crate::app::EditorApp;
 use crate::canvas::{PEN, SCAFFOLD, dashed};
 use crate::document::command::Command;
 use crate::document::kinds::{BSplineObject, NurbsObject};
@@ -18,8 +17,9 @@ use crate::document::scene::SceneObject;
 use crate::inspector::{
     Edits, action_button, coordinate_row, knot_editors, long_list, point_editors,
 };
+use crate::session::Session;
 
-impl EditorApp {
+impl Session {
     /// The inspector of a planar B-spline.
     pub(crate) fn bspline_panel(
         &mut self,

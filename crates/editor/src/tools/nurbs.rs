@@ -6,12 +6,12 @@
 use casteljau::NurbsCurve;
 use casteljau::glam::DVec2;
 
-use crate::app::EditorApp;
 use crate::document::command::Command;
 use crate::fields::{FieldChange, WEIGHT, number_field};
 use crate::inspector::{Edits, knot_editors, long_list, point_editors};
+use crate::session::Session;
 
-impl EditorApp {
+impl Session {
     /// The inspector of a NURBS curve.
     pub(crate) fn nurbs_panel(
         &mut self,

@@ -20,11 +20,11 @@ use casteljau::{BezierCurve, Interval, KnotVector, NurbsCurve, RationalBezierCur
 use egui::{Align2, Color32, FontId, Key, Pos2, Rect, Shape, Stroke, Vec2};
 
 use super::Tool;
-use crate::app::EditorApp;
 use crate::canvas::{PEN, SNAP, dashed, eval2, samples};
 use crate::document::command::Command;
 use crate::document::kinds::{BSplineObject, BezierObject, NurbsObject, SplineObject};
 use crate::document::scene::SceneObject;
+use crate::session::Session;
 
 /// What a pen creates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -274,7 +274,7 @@ pub fn residual(pts: &[DVec2], params: &[f64], f: impl Fn(f64) -> DVec2) -> (f64
     (max, rms)
 }
 
-impl EditorApp {
+impl Session {
     pub(crate) fn pen_input(
         &mut self,
         ui: &egui::Ui,

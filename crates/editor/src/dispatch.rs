@@ -1,0 +1,219 @@
+//! What the named actions do ([`crate::actions::Action`]): the edit an
+//! action stands for given the selection, whether it applies now (the
+//! greyed-out menu entries), and running it on the session. The window's
+//! own actions (the palette, the help) are the application's.
+
+use crate::actions::Action;
+use crate::document::command::{Command, JoinKind};
+use crate::document::gallery::gallery;
+use crate::document::scene::{Scene, SceneObject};
+use crate::session::Session;
+use crate::tools::{PenKind, Tool};
+use crate::view::View;
+
+fn toggle(b: &mut bool, app_status: &mut String, what: &str) {
+    *b = !*b;
+    *app_status = format!("{what} {}", if *b { "on" } else { "off" });
+}
+
+impl Session {
+    /// Whether a toggle or tool is on (`None` for plain commands).
+    pub fn action_state(&self, a: Action) -> Option<bool> {
+        let app = self;
+        use Action::*;
+        let o = &app.overlays;
+        let tool = |k: PenKind| Some(app.tool == Tool::Pen(k));
+        match a {
+            ToolSelect => Some(app.tool == Tool::Select),
+            ToolBezier => tool(PenKind::Bezier),
+            ToolCatmullRom => tool(PenKind::CatmullRom),
+            ToolChapter => tool(PenKind::Chapter),
+            ToolBezierThrough => tool(PenKind::BezierThrough),
+            ToolInterpolate => tool(PenKind::Interpolate),
+            ToolFit => tool(PenKind::Fit),
+            ToolConic => tool(PenKind::Conic),
+            ToolCircle => tool(PenKind::Circle),
+            ToolArc => tool(PenKind::Arc),
+            ToggleConstruction => Some(o.construction),
+            ToggleBlossom => Some(o.blossom),
+            ToggleHull => Some(o.hull),
+            ToggleLocalHull => Some(o.local_hull),
+            ToggleBezierPoints => Some(o.bezier_points),
+            ToggleComb => Some(o.comb),
+            ToggleOsculating => Some(o.osculating),
+            ToggleSnap => Some(o.snap),
+            ToggleFrenet3d => Some(app.viewport.frenet),
+            ToggleTube => Some(app.viewport.tube),
+            Animate => Some(app.animate),
+            _ => None,
+        }
+    }
+
+    /// The command action `a` stands for, for the current selection: `Ok(None)`
+    /// for actions that are not edits of the document, `Err` with the reason
+    /// when it needs something not selected.
+    pub fn command_for(&self, a: Action) -> Result<Option<Command>, String> {
+        let app = self;
+        use Action::*;
+        let sel = app.selected.filter(|i| *i < app.scene.objects.len());
+        let object = || sel.ok_or_else(|| "select an object first".to_owned());
+        Ok(Some(match a {
+            DeleteObject => Command::RemoveObject { object: object()? },
+            DeletePoint => match (sel, app.selected_point) {
+                (Some(object), Some(index)) => Command::DeletePoint { object, index },
+                _ => return Err("select a control point first (click it)".into()),
+            },
+            ElevateDegree => Command::ElevateDegree { object: object()? },
+            ReduceDegree => Command::ReduceDegree {
+                object: object()?,
+                keep_ends: false,
+            },
+            ReduceDegreeKeepEnds => Command::ReduceDegree {
+                object: object()?,
+                keep_ends: true,
+            },
+            DegreeUp | DegreeDown => {
+                let object = object()?;
+                let d = degree_of(&app.scene.objects[object])
+                    .ok_or_else(|| "this curve has no degree to set".to_owned())?;
+                let degree = if a == DegreeUp {
+                    d + 1
+                } else {
+                    d.saturating_sub(1)
+                };
+                Command::SetDegree { object, degree }
+            }
+            SplitAtT => {
+                let object = object()?;
+                let at = crate::canvas::global_t(&app.scene.objects[object], app.t);
+                Command::Subdivide { object, at }
+            }
+            InsertKnotAtT => {
+                let object = object()?;
+                let knot = crate::canvas::global_t(&app.scene.objects[object], app.t);
+                Command::InsertKnot { object, knot }
+            }
+            RemoveKnot => {
+                let object = object()?;
+                let knot = app.selected_knot.and_then(|k| {
+                    crate::knots_ui::knot_vector(&app.scene.objects[object])
+                        .and_then(|kv| kv.knots().get(k).copied())
+                });
+                match knot {
+                    Some(knot) => Command::RemoveKnot {
+                        object,
+                        knot,
+                        tol: app.knot_tolerance,
+                    },
+                    None => return Err("select a knot on the ruler first".into()),
+                }
+            }
+            RefineMidpoints => Command::RefineMidpoints { object: object()? },
+            MakeC1 | MakeC2 | MakeG1 | MakeG2 => {
+                let kind = match a {
+                    MakeC1 => JoinKind::C1,
+                    MakeC2 => JoinKind::C2,
+                    MakeG1 => JoinKind::G1 { beta1: app.beta.0 },
+                    _ => JoinKind::G2 {
+                        beta1: app.beta.0,
+                        beta2: app.beta.1,
+                    },
+                };
+                Command::MakeJoin {
+                    object: object()?,
+                    join: app.selected_join,
+                    kind,
+                }
+            }
+            _ => return Ok(None),
+        }))
+    }
+
+    /// Whether action `a` applies now, or why not (the reason a greyed-out
+    /// menu entry shows): edits are tried on a copy of the document, which
+    /// costs a pointer copy and the one object they change.
+    pub fn availability(&self, a: Action) -> Result<(), String> {
+        let app = self;
+        match a {
+            Action::Undo if !app.history.can_undo() => return Err("nothing to undo".into()),
+            Action::Redo if !app.history.can_redo() => return Err("nothing to redo".into()),
+            _ => {}
+        }
+        match self.command_for(a)? {
+            Some(cmd) => crate::document::command::apply(&app.scene, &cmd)
+                .map(|_| ())
+                .map_err(|e| e.to_string()),
+            None => Ok(()),
+        }
+    }
+
+    /// Runs `a` on the application.
+    pub fn run(&mut self, a: Action) {
+        let app = self;
+        use Action::*;
+        match app.command_for(a) {
+            Ok(Some(cmd)) => {
+                app.execute(cmd);
+                return;
+            }
+            Err(why) => {
+                app.status = why;
+                return;
+            }
+            Ok(None) => {}
+        }
+        match a {
+            NewGallery => app.replace_scene(gallery(), "gallery scene"),
+            NewEmpty => app.replace_scene(Scene::default(), "empty scene"),
+            Save => crate::io::save(app),
+            Open => crate::io::open(app),
+            ExportSvg => crate::io::export_svg(app),
+            ExportPolyline => crate::io::export_polylines(app),
+            Undo => app.undo(),
+            Redo => app.redo(),
+            ToolSelect => app.set_tool(Tool::Select),
+            ToolBezier => app.set_tool(Tool::Pen(PenKind::Bezier)),
+            ToolCatmullRom => app.set_tool(Tool::Pen(PenKind::CatmullRom)),
+            ToolChapter => app.set_tool(Tool::Pen(PenKind::Chapter)),
+            ToolBezierThrough => app.set_tool(Tool::Pen(PenKind::BezierThrough)),
+            ToolInterpolate => app.set_tool(Tool::Pen(PenKind::Interpolate)),
+            ToolFit => app.set_tool(Tool::Pen(PenKind::Fit)),
+            ToolConic => app.set_tool(Tool::Pen(PenKind::Conic)),
+            ToolCircle => app.set_tool(Tool::Pen(PenKind::Circle)),
+            ToolArc => app.set_tool(Tool::Pen(PenKind::Arc)),
+            ToggleConstruction => toggle(
+                &mut app.overlays.construction,
+                &mut app.status,
+                "construction",
+            ),
+            ToggleBlossom => toggle(&mut app.overlays.blossom, &mut app.status, "blossom mode"),
+            ToggleHull => toggle(&mut app.overlays.hull, &mut app.status, "convex hull"),
+            ToggleLocalHull => toggle(&mut app.overlays.local_hull, &mut app.status, "local hull"),
+            ToggleBezierPoints => toggle(
+                &mut app.overlays.bezier_points,
+                &mut app.status,
+                "Bézier points",
+            ),
+            ToggleComb => toggle(&mut app.overlays.comb, &mut app.status, "curvature comb"),
+            ToggleOsculating => toggle(
+                &mut app.overlays.osculating,
+                &mut app.status,
+                "osculating circle",
+            ),
+            ToggleSnap => toggle(&mut app.overlays.snap, &mut app.status, "snapping"),
+            ToggleFrenet3d => toggle(&mut app.viewport.frenet, &mut app.status, "3D Frenet frame"),
+            ToggleTube => toggle(&mut app.viewport.tube, &mut app.status, "3D tube"),
+            ResetView => app.view = View::default(),
+            Animate => toggle(&mut app.animate, &mut app.status, "animation"),
+            // the palette and the help belong to the window
+            Palette | Help => {}
+            // the edits were handled above
+            _ => {}
+        }
+    }
+}
+
+/// The degree of a B-spline or NURBS object.
+fn degree_of(o: &SceneObject) -> Option<usize> {
+    o.knots().map(|_| o.degree())
+}

@@ -1,0 +1,438 @@
+//! The editor's state apart from its window ([`Session`]): the document,
+//! the selection, the 2D view and its overlays, the tools, and what the
+//! panels remember between frames, with the edits every panel and tool
+//! goes through ([`Session::execute`], the gesture methods, undo, redo).
+
+use egui::{Pos2, Rect};
+
+use crate::document::gallery::gallery;
+use crate::document::{Command, History, Scene};
+use crate::tools::Tool;
+use crate::view::View;
+use crate::viewport3d::Viewport3d;
+
+/// A file operation only the browser can do, left for the web shell.
+#[derive(Clone, Debug, PartialEq)]
+pub enum WebRequest {
+    /// Offer `text` as a download named `name`.
+    Download {
+        /// The file name.
+        name: String,
+        /// The contents.
+        text: String,
+    },
+    /// Ask the user for a scene file to open.
+    Upload,
+}
+
+/// What a drag on the 2D canvas moves.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) enum Grab {
+    /// Control point `index` of object `object`.
+    Point { object: usize, index: usize },
+    /// Its weight (a NURBS point dragged with Alt held).
+    Weight { object: usize, index: usize },
+    /// Knot `index` of object `object` on the knot ruler.
+    Knot { object: usize, index: usize },
+}
+
+/// An interactive edit in progress: what is grabbed (the edits coalesce
+/// into one undo step in [`crate::document::History`]).
+#[derive(Clone, Debug)]
+pub(crate) struct Gesture {
+    pub(crate) grab: Grab,
+    /// The last refusal during the gesture (the edit stopped there).
+    pub(crate) refused: Option<String>,
+}
+
+/// The shape of an object before a change of its control points: its
+/// control polygon, and, when the change moved the curve, the curve.
+#[derive(Clone, Debug)]
+pub(crate) struct Ghost {
+    pub(crate) object: usize,
+    pub(crate) polygon: Vec<casteljau::glam::DVec2>,
+    pub(crate) curve: Option<Vec<casteljau::glam::DVec2>>,
+}
+
+/// What the canvas shows besides the curves.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Overlays {
+    /// The de Casteljau / de Boor construction at `t`.
+    pub construction: bool,
+    /// Blossom mode: the de Casteljau levels at distinct arguments.
+    pub blossom: bool,
+    /// The convex hull of the control polygon.
+    pub hull: bool,
+    /// The local convex hull of the active B-spline span.
+    pub local_hull: bool,
+    /// The Bézier points of every B-spline segment.
+    pub bezier_points: bool,
+    /// The curvature comb.
+    pub comb: bool,
+    /// The length of the comb's teeth per unit of curvature.
+    pub comb_scale: f64,
+    /// The osculating circle and Frenet frame at `t`.
+    pub osculating: bool,
+    /// Snap dragged points to the grid.
+    pub snap: bool,
+}
+
+impl Default for Overlays {
+    fn default() -> Self {
+        Overlays {
+            construction: true,
+            blossom: false,
+            hull: false,
+            local_hull: false,
+            bezier_points: false,
+            comb: false,
+            comb_scale: 1.5,
+            osculating: false,
+            snap: false,
+        }
+    }
+}
+
+/// The editor's state apart from its window: the document, the
+/// selection, the view, the tools and what the panels remember between
+/// frames. The panels and tools read and change it; the application
+/// ([`crate::app::EditorApp`]) lays them out around it.
+pub struct Session {
+    /// The document.
+    pub scene: Scene,
+    pub(crate) history: History,
+    /// The selected object.
+    pub selected: Option<usize>,
+    /// The selected control point of the selected object.
+    pub selected_point: Option<usize>,
+    /// The selected knot (index into the knot vector) of the selected object.
+    pub selected_knot: Option<usize>,
+    pub(crate) view: View,
+    pub(crate) canvas: Rect,
+    pub(crate) ruler: Rect,
+    pub(crate) gesture: Option<Gesture>,
+    /// The construction parameter (de Casteljau, de Boor), local in `[0, 1]`.
+    pub t: f64,
+    /// The blossom arguments, local in `[0, 1]`, one per level (blossom mode).
+    pub blossom_args: Vec<f64>,
+    /// What the canvas shows.
+    pub overlays: Overlays,
+    /// The active canvas tool.
+    pub tool: Tool,
+    /// The 3D view.
+    pub viewport: Viewport3d,
+    /// The polygon before the last degree change (shown with the new one).
+    pub(crate) ghost: Option<Ghost>,
+    /// The hovered basis function (knot-ruler plot) or control point.
+    pub(crate) hover_basis: Option<usize>,
+    /// The arc length of the inspected object, keyed by its revision.
+    pub(crate) length_cache: Option<(crate::document::objects::Revision, Option<f64>)>,
+    /// The scene point under the pointer on the canvas.
+    pub(crate) hover_scene: Option<casteljau::glam::DVec2>,
+    /// The name being typed for an object (committed on Enter or when the
+    /// field loses focus).
+    pub(crate) name_edit: Option<(crate::document::objects::ObjectId, String)>,
+    /// The tolerance of knot removal.
+    pub knot_tolerance: f64,
+    /// A knot removal refused for its tolerance: the object, the knot and
+    /// the tolerance that removes it (offered in the inspector).
+    pub(crate) removal_offer: Option<(crate::document::objects::ObjectId, f64, f64)>,
+    /// Show Boehm's insertion of a knot at `t` on the canvas.
+    pub boehm_preview: bool,
+    /// The step of Boehm's insertion shown (0: all of them).
+    pub boehm_step: usize,
+    /// The data of the last interpolation or fit (ticks and residuals).
+    pub data_fit: Option<crate::tools::DataFit>,
+    /// A browser file operation for the web shell to carry out.
+    pub web_request: Option<WebRequest>,
+    /// Sweep `t` back and forth.
+    pub animate: bool,
+    pub(crate) animate_dir: f64,
+    /// The tension of a cubic (chapter §6.11): previewed, applied on demand.
+    pub tension: f64,
+    /// Show the frame time in the status bar.
+    pub show_frame_time: bool,
+    /// The last message for the status bar.
+    pub status: String,
+    pub(crate) path: String,
+    /// The join of a Bézier spline the join inspector works on.
+    pub selected_join: usize,
+    /// The shape parameters β1, β2 of G1 / G2 joins.
+    pub beta: (f64, f64),
+    /// The points placed by the active pen tool.
+    pub pen: Vec<casteljau::glam::DVec2>,
+    /// Options of the pen tools.
+    pub pen_options: crate::tools::PenOptions,
+}
+
+impl Default for Session {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl Session {
+    /// The session on the gallery scene.
+    pub fn new() -> Self {
+        Session {
+            scene: gallery(),
+            history: History::default(),
+            selected: Some(0),
+            selected_point: None,
+            selected_knot: None,
+            view: View::default(),
+            canvas: Rect::NOTHING,
+            ruler: Rect::NOTHING,
+            gesture: None,
+            t: 0.4,
+            blossom_args: vec![0.2, 0.5, 0.8],
+            overlays: Overlays::default(),
+            tool: Tool::Select,
+            viewport: Viewport3d::default(),
+            ghost: None,
+            hover_basis: None,
+            name_edit: None,
+            knot_tolerance: 1e-6,
+            removal_offer: None,
+            hover_scene: None,
+            length_cache: None,
+            boehm_preview: false,
+            boehm_step: 0,
+            show_frame_time: true,
+            animate: false,
+            animate_dir: 1.0,
+            tension: 3.0,
+            data_fit: None,
+            web_request: None,
+            status: "Drag a control point; Ctrl+P opens the command palette, F1 the help.".into(),
+            path: "scene.json".into(),
+            selected_join: 0,
+            beta: (1.0, 0.0),
+            pen: Vec::new(),
+            pen_options: crate::tools::PenOptions::default(),
+        }
+    }
+
+    /// Installs the 3D view's wgpu pipeline into egui's renderer.
+    pub fn init_gpu(&mut self, render_state: &eframe::egui_wgpu::RenderState) {
+        crate::viewport3d::gpu::Gpu::install(render_state);
+        self.viewport.gpu = true;
+    }
+
+    /// Executes a command, reporting a refusal in the status bar.
+    pub fn execute(&mut self, cmd: Command) {
+        let ghost = match &cmd {
+            Command::ElevateDegree { object }
+            | Command::ReduceDegree { object, .. }
+            | Command::RefineMidpoints { object }
+            | Command::InsertKnot { object, .. } => Some(*object),
+            _ => None,
+        };
+        // a reduction changes the curve: the old one is kept to be drawn
+        // dashed, and the bound of the change is reported
+        let reduced = match &cmd {
+            Command::ReduceDegree { object, keep_ends } => self
+                .scene
+                .objects
+                .get(*object)
+                .and_then(|o| o.reduction_error(*keep_ends))
+                .map(|e| (e, *keep_ends)),
+            _ => None,
+        };
+        let before = ghost.and_then(|o| {
+            self.scene.objects.get(o).map(|x| Ghost {
+                object: o,
+                polygon: crate::canvas::handles(x),
+                curve: reduced.and(x.curve2()).and_then(|c| {
+                    let b = c.control_box();
+                    c.flatten(1e-3 * (1.0 + (b.max - b.min).length())).ok()
+                }),
+            })
+        });
+        match self.history.execute(&mut self.scene, &cmd) {
+            Ok(()) => {
+                self.status = match reduced {
+                    Some((error, true)) => format!(
+                        "degree reduced with the end points kept: the curve moves by up to {error:.2e} (old curve dashed)"
+                    ),
+                    Some((error, false)) => format!(
+                        "degree reduced: the curve moves by up to {error:.2e}, its end points too (old curve dashed); \"Reduce degree, keeping the ends\" keeps them"
+                    ),
+                    None => describe(&cmd),
+                };
+                if before.is_some() {
+                    self.ghost = before;
+                }
+            }
+            Err(e) => {
+                self.status = format!("refused: {e}");
+                // a knot that a larger tolerance removes: offer it
+                if let Command::RemoveKnot { object, knot, tol } = cmd
+                    && let Some(needed) =
+                        crate::document::command::tolerance_to_remove(&self.scene, object, knot)
+                    && needed > tol
+                {
+                    self.removal_offer = Some((self.scene.objects.id(object), knot, needed));
+                }
+            }
+        }
+        self.clamp_selection();
+    }
+
+    pub(crate) fn clamp_selection(&mut self) {
+        if let Some(s) = self.selected
+            && s >= self.scene.objects.len()
+        {
+            self.selected = self.scene.objects.len().checked_sub(1);
+        }
+        let n = self
+            .selected
+            .map(|s| crate::canvas::handles(&self.scene.objects[s]).len())
+            .unwrap_or(0);
+        if self.selected_point.is_some_and(|p| p >= n) {
+            self.selected_point = None;
+        }
+        self.selected_knot = None;
+    }
+
+    /// Whether a drag is in progress (the scene is a preview until it ends).
+    pub fn is_gesture_active(&self) -> bool {
+        self.gesture.is_some() || self.history.in_gesture()
+    }
+
+    /// Sets the scene file of Save and Open.
+    pub fn set_path(&mut self, path: &str) {
+        path.clone_into(&mut self.path);
+    }
+
+    /// Switches the canvas tool (dropping unfinished pen points).
+    pub fn set_tool(&mut self, tool: Tool) {
+        self.tool = tool;
+        self.pen.clear();
+        self.status = format!("{}: {}", tool.name(), tool.hint());
+    }
+
+    /// Starts a gesture on `grab`.
+    pub(crate) fn begin(&mut self, grab: Grab) {
+        self.history.begin_gesture(&self.scene);
+        self.gesture = Some(Gesture {
+            grab,
+            refused: None,
+        });
+    }
+
+    /// Shows the effect of `cmd` during a gesture (no undo step yet).
+    pub(crate) fn preview(&mut self, cmd: &Command) {
+        match self.history.gesture_step(&mut self.scene, cmd) {
+            Ok(()) => {}
+            Err(e) => {
+                self.status = format!("refused: {e}");
+                if let Some(g) = self.gesture.as_mut() {
+                    g.refused = Some(e.to_string());
+                }
+            }
+        }
+    }
+
+    /// Ends the gesture: one undo step if the scene changed.
+    pub(crate) fn finish(&mut self, what: &str) {
+        if let Some(g) = self.gesture.take() {
+            let changed = self.history.end_gesture(&self.scene);
+            self.status = match (changed, g.refused) {
+                (true, None) => what.to_owned(),
+                (true, Some(r)) => format!("{what}, as far as allowed (refused beyond: {r})"),
+                (false, Some(r)) => format!("refused: {r}"),
+                (false, None) => return,
+            };
+        }
+    }
+
+    /// Replaces the whole scene (one undo step).
+    pub fn replace_scene(&mut self, scene: Scene, what: &str) {
+        let before = std::mem::replace(&mut self.scene, scene);
+        self.history.record(before, &self.scene);
+        self.selected = (!self.scene.objects.is_empty()).then_some(0);
+        self.clamp_selection();
+        self.status = what.to_owned();
+    }
+
+    /// Undoes the last edit.
+    pub fn undo(&mut self) {
+        self.status = if self.history.undo(&mut self.scene) {
+            "undone".into()
+        } else {
+            "nothing to undo".into()
+        };
+        self.ghost = None;
+        self.clamp_selection();
+    }
+
+    /// Redoes the last undone edit.
+    pub fn redo(&mut self) {
+        self.status = if self.history.redo(&mut self.scene) {
+            "redone".into()
+        } else {
+            "nothing to redo".into()
+        };
+        self.ghost = None;
+        self.clamp_selection();
+    }
+
+    /// The screen position of control point `index` of object `object` in
+    /// the last frame: on the 2D canvas for planar curves, in the 3D view
+    /// for space curves.
+    pub fn handle_screen_pos(&self, object: usize, index: usize) -> Option<Pos2> {
+        self.handle_screen_positions(object)
+            .get(index)
+            .copied()
+            .flatten()
+    }
+
+    /// The screen positions of every control point of object `object` in
+    /// the last frame: on the canvas, or in the 3D view for space curves
+    /// (`None` for a point behind the 3D camera).
+    pub fn handle_screen_positions(&self, object: usize) -> Vec<Option<Pos2>> {
+        let Some(o) = self.scene.objects.get(object) else {
+            return Vec::new();
+        };
+        if o.curve3().is_some() {
+            return self.viewport.handle_screen_positions(&self.scene, object);
+        }
+        crate::canvas::handles(o)
+            .iter()
+            .map(|p| Some(self.view.to_screen(self.canvas, *p)))
+            .collect()
+    }
+
+    /// The screen position of knot value `u` on the knot ruler of the
+    /// selected object in the last frame.
+    pub fn ruler_screen_pos(&self, u: f64) -> Option<Pos2> {
+        let k = crate::knots_ui::knot_vector(self.scene.objects.get(self.selected?)?)?;
+        Some(crate::knots_ui::ruler_pos(self.ruler, k, u))
+    }
+}
+
+/// A status-bar message for an applied command.
+pub(crate) fn describe(cmd: &Command) -> String {
+    match cmd {
+        Command::AddObject(o) => format!("added {}", o.name()),
+        Command::RemoveObject { object } => format!("removed object {object}"),
+        Command::Rename { name, .. } => format!("renamed to {name}"),
+        Command::MovePoint { index, .. } | Command::MovePoint3 { index, .. } => {
+            format!("moved point {index}")
+        }
+        Command::InsertPoint { index, .. } => format!("inserted point {index}"),
+        Command::DeletePoint { index, .. } => format!("deleted point {index}"),
+        Command::SetWeight { index, weight, .. } => format!("weight {index} = {weight}"),
+        Command::InsertKnot { knot, .. } => format!("inserted knot {knot:.4}"),
+        Command::RemoveKnot { knot, .. } => format!("removed knot {knot:.4}"),
+        Command::MoveKnot { index, to, .. } => format!("knot {index} = {to:.4}"),
+        Command::ElevateDegree { .. } => "degree elevated (old polygon dashed)".into(),
+        Command::ReduceDegree { .. } => "degree reduced (old polygon dashed)".into(),
+        Command::Subdivide { at, .. } => format!("split at {at:.4}"),
+        Command::SetDegree { degree, .. } => format!("degree set to {degree}"),
+        Command::MakeJoin { join, kind, .. } => format!("join {join} made {}", kind.describe()),
+        Command::RefineMidpoints { .. } => "every knot span halved".into(),
+        Command::Replace { object, .. } => format!("object {object} replaced"),
+    }
+}
