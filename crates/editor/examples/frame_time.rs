@@ -39,7 +39,7 @@ fn main() {
     h.drop_at(p0);
     h.step();
     times.sort_by(f64::total_cmp);
-    let moved = h.state().scene != benchmark(n);
+    let moved = h.state().doc.scene != benchmark(n);
     println!(
         "frame CPU time while dragging a point of a {n}-point B-spline: median {:.2} ms, 95th percentile {:.2} ms, max {:.2} ms ({} frames, document changed: {moved})",
         times[times.len() / 2],

@@ -43,7 +43,7 @@ impl Session {
         let u = crate::canvas::global_t(o, self.t);
         // the arc length is integrated once per revision of the object (a
         // revision is never reused), not once per frame, and not during a drag
-        let rev = self.scene.objects.revision(i);
+        let rev = self.doc.scene.objects.revision(i);
         if self.gesture.is_none() && self.length_cache.is_none_or(|(r, _)| r != rev) {
             let len = length_of(o).and_then(Result::ok);
             self.length_cache = Some((rev, len));

@@ -132,11 +132,9 @@ impl EditorApp {
                 ui.separator();
                 let size = Vec2::new(ui.available_width(), body.y);
                 let s = &mut self.session;
-                let out = s
-                    .viewport
-                    .ui(ui, size, &mut s.scene, &mut s.history, s.selected, s.t);
+                let out = s.viewport.ui(ui, size, &mut s.doc, s.selection.object, s.t);
                 if let Some(s) = out.select {
-                    self.selected = Some(s);
+                    self.selection.object = Some(s);
                 }
                 if let Some(s) = out.status {
                     self.status = s;
@@ -191,7 +189,7 @@ impl EditorApp {
                 let menu = ui.menu_button(group.name(), |ui| {
                     if group == Group::File {
                         ui.label("Scene file:");
-                        ui.text_edit_singleline(&mut self.path);
+                        ui.text_edit_singleline(&mut self.doc.path);
                     }
                     for a in Action::ALL.iter().filter(|a| a.group() == group) {
                         let mut label = a.label().to_owned();
@@ -243,7 +241,7 @@ impl EditorApp {
                 self.run(Action::Animate);
             }
             let s = &mut self.session;
-            if let Some(o) = s.selected.and_then(|i| s.scene.objects.get(i)) {
+            if let Some(o) = s.selection.object.and_then(|i| s.doc.scene.objects.get(i)) {
                 s.blossom_args.resize(o.degree(), s.t);
             }
             if self.overlays.blossom {

@@ -98,7 +98,7 @@ impl Session {
         let painter = painter.with_clip_rect(rect);
         painter.rect_filled(rect, 0.0, Color32::from_gray(24));
         self.draw_grid(&painter, rect);
-        if self.scene.objects.is_empty() && self.pen.is_empty() {
+        if self.doc.scene.objects.is_empty() && self.pen.is_empty() {
             painter.text(
                 rect.center(),
                 Align2::CENTER_CENTER,
@@ -123,7 +123,7 @@ impl Session {
         let hover = response.hover_pos().and_then(|p| self.pick(p));
         self.hover_scene = response.hover_pos().map(|p| self.view.to_scene(rect, p));
         if let Some(g) = &self.ghost
-            && self.selected == Some(g.object)
+            && self.selection.object == Some(g.object)
         {
             let to_screen = |k: &[DVec2]| -> Vec<Pos2> {
                 k.iter().map(|p| self.view.to_screen(rect, *p)).collect()
@@ -137,7 +137,7 @@ impl Session {
                 dashed(&painter, &to_screen(c), Stroke::new(1.6, GHOST));
             }
         }
-        for (i, o) in self.scene.objects.iter().enumerate() {
+        for (i, o) in self.doc.scene.objects.iter().enumerate() {
             self.draw_object(&painter, rect, i, o, hover);
         }
         self.draw_pen(&painter, rect, response.hover_pos());
@@ -160,7 +160,10 @@ impl Session {
         if response.clicked()
             && shift
             && let Some(pos) = response.interact_pointer_pos()
-            && let Some(o) = self.selected.and_then(|i| self.scene.objects.get(i))
+            && let Some(o) = self
+                .selection
+                .object
+                .and_then(|i| self.doc.scene.objects.get(i))
             && let Some(u) = crate::analysis::nearest_param(o, self.view.to_scene(rect, pos))
         {
             self.t = domain(o).local(u).clamp(0.0, 1.0);
@@ -170,21 +173,22 @@ impl Session {
         {
             match self.pick(pos) {
                 Some((o, k)) => {
-                    self.selected = Some(o);
-                    self.selected_point = Some(k);
-                    self.status = format!("selected point {k} of {}", self.scene.objects[o].name());
+                    self.selection.object = Some(o);
+                    self.selection.point = Some(k);
+                    self.status =
+                        format!("selected point {k} of {}", self.doc.scene.objects[o].name());
                 }
-                None => self.selected_point = None,
+                None => self.selection.point = None,
             }
         }
         if response.drag_started()
             && let Some(pos) = origin.or(response.interact_pointer_pos())
             && let Some((object, index)) = self.pick(pos)
         {
-            self.selected = Some(object);
-            self.selected_point = Some(index);
+            self.selection.object = Some(object);
+            self.selection.point = Some(index);
             let alt = ui.input(|i| i.modifiers.alt);
-            let nurbs = self.scene.objects[object].weights().is_some();
+            let nurbs = self.doc.scene.objects[object].weights().is_some();
             self.begin(if alt && nurbs {
                 Grab::Weight { object, index }
             } else {
@@ -204,7 +208,7 @@ impl Session {
                     }
                 }
                 Some(Grab::Weight { object, index }) => {
-                    if let Some(w) = self.scene.objects[object].weights() {
+                    if let Some(w) = self.doc.scene.objects[object].weights() {
                         let w = w[index] * f64::from(-response.drag_delta().y / 80.0).exp();
                         self.preview(&Command::SetWeight {
                             object,
@@ -222,7 +226,7 @@ impl Session {
                 Some(Grab::Weight { index, .. }) => format!("changed weight {index}"),
                 Some(Grab::Point { index, object }) => format!(
                     "moved control point {index} of {}",
-                    self.scene.objects[object].name()
+                    self.doc.scene.objects[object].name()
                 ),
                 _ => String::new(),
             };
@@ -233,7 +237,7 @@ impl Session {
     pub(crate) fn pick(&self, pos: Pos2) -> Option<(usize, usize)> {
         let mut best = None;
         let mut best_d = 10.0f32;
-        for (i, o) in self.scene.objects.iter().enumerate() {
+        for (i, o) in self.doc.scene.objects.iter().enumerate() {
             for (k, p) in handles(o).iter().enumerate() {
                 let d = self.view.to_screen(self.canvas, *p).distance(pos);
                 if d < best_d {
@@ -291,7 +295,7 @@ impl Session {
         o: &SceneObject,
         hover: Option<(usize, usize)>,
     ) {
-        let selected = self.selected == Some(i);
+        let selected = self.selection.object == Some(i);
         let to = |p: DVec2| self.view.to_screen(rect, p);
         let hs = handles(o);
         if hs.is_empty() {
@@ -348,7 +352,7 @@ impl Session {
             let r = weights.map_or(4.0, |w| (3.0 + 2.0 * w[k].sqrt()).min(9.0) as f32);
             painter.circle_filled(to(*p), r, c);
             let hot = hover == Some((i, k))
-                || (selected && self.selected_point == Some(k))
+                || (selected && self.selection.point == Some(k))
                 || (selected && self.hover_basis == Some(k));
             if hot {
                 painter.circle_stroke(to(*p), r + 3.0, Stroke::new(1.5, Color32::WHITE));

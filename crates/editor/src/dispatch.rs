@@ -55,11 +55,14 @@ impl Session {
     pub fn command_for(&self, a: Action) -> Result<Option<Command>, String> {
         let app = self;
         use Action::*;
-        let sel = app.selected.filter(|i| *i < app.scene.objects.len());
+        let sel = app
+            .selection
+            .object
+            .filter(|i| *i < app.doc.scene.objects.len());
         let object = || sel.ok_or_else(|| "select an object first".to_owned());
         Ok(Some(match a {
             DeleteObject => Command::RemoveObject { object: object()? },
-            DeletePoint => match (sel, app.selected_point) {
+            DeletePoint => match (sel, app.selection.point) {
                 (Some(object), Some(index)) => Command::DeletePoint { object, index },
                 _ => return Err("select a control point first (click it)".into()),
             },
@@ -74,7 +77,7 @@ impl Session {
             },
             DegreeUp | DegreeDown => {
                 let object = object()?;
-                let d = degree_of(&app.scene.objects[object])
+                let d = degree_of(&app.doc.scene.objects[object])
                     .ok_or_else(|| "this curve has no degree to set".to_owned())?;
                 let degree = if a == DegreeUp {
                     d + 1
@@ -85,18 +88,18 @@ impl Session {
             }
             SplitAtT => {
                 let object = object()?;
-                let at = crate::canvas::global_t(&app.scene.objects[object], app.t);
+                let at = crate::canvas::global_t(&app.doc.scene.objects[object], app.t);
                 Command::Subdivide { object, at }
             }
             InsertKnotAtT => {
                 let object = object()?;
-                let knot = crate::canvas::global_t(&app.scene.objects[object], app.t);
+                let knot = crate::canvas::global_t(&app.doc.scene.objects[object], app.t);
                 Command::InsertKnot { object, knot }
             }
             RemoveKnot => {
                 let object = object()?;
-                let knot = app.selected_knot.and_then(|k| {
-                    crate::knots_ui::knot_vector(&app.scene.objects[object])
+                let knot = app.selection.knot.and_then(|k| {
+                    crate::knots_ui::knot_vector(&app.doc.scene.objects[object])
                         .and_then(|kv| kv.knots().get(k).copied())
                 });
                 match knot {
@@ -121,7 +124,7 @@ impl Session {
                 };
                 Command::MakeJoin {
                     object: object()?,
-                    join: app.selected_join,
+                    join: app.selection.join,
                     kind,
                 }
             }
@@ -135,12 +138,12 @@ impl Session {
     pub fn availability(&self, a: Action) -> Result<(), String> {
         let app = self;
         match a {
-            Action::Undo if !app.history.can_undo() => return Err("nothing to undo".into()),
-            Action::Redo if !app.history.can_redo() => return Err("nothing to redo".into()),
+            Action::Undo if !app.doc.history.can_undo() => return Err("nothing to undo".into()),
+            Action::Redo if !app.doc.history.can_redo() => return Err("nothing to redo".into()),
             _ => {}
         }
         match self.command_for(a)? {
-            Some(cmd) => crate::document::command::apply(&app.scene, &cmd)
+            Some(cmd) => crate::document::command::apply(&app.doc.scene, &cmd)
                 .map(|_| ())
                 .map_err(|e| e.to_string()),
             None => Ok(()),

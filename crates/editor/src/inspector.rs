@@ -19,9 +19,9 @@ impl Session {
     pub(crate) fn side_panel(&mut self, ui: &mut egui::Ui) {
         ui.heading("Objects");
         let mut pick = None;
-        for (i, o) in self.scene.objects.iter().enumerate() {
+        for (i, o) in self.doc.scene.objects.iter().enumerate() {
             if ui
-                .selectable_label(self.selected == Some(i), o.name())
+                .selectable_label(self.selection.object == Some(i), o.name())
                 .on_hover_text(o.kind_label())
                 .clicked()
             {
@@ -29,16 +29,20 @@ impl Session {
             }
         }
         if let Some(i) = pick {
-            self.selected = Some(i);
-            self.selected_point = None;
-            self.selected_knot = None;
+            self.selection.object = Some(i);
+            self.selection.point = None;
+            self.selection.knot = None;
         }
         if let Tool::Pen(kind) = self.tool {
             ui.separator();
             self.pen_panel(ui, kind);
         }
         ui.separator();
-        let Some(i) = self.selected.filter(|i| *i < self.scene.objects.len()) else {
+        let Some(i) = self
+            .selection
+            .object
+            .filter(|i| *i < self.doc.scene.objects.len())
+        else {
             ui.label("Nothing selected.");
             return;
         };
@@ -47,7 +51,7 @@ impl Session {
         self.name_row(ui, i, &mut e);
         // the panels edit the app while they read the object: a shared
         // handle on it (a pointer copied, not the object)
-        let shared = self.scene.objects.shared(i);
+        let shared = self.doc.scene.objects.shared(i);
         let object = &*shared;
         self.analysis_rows(ui, i, object);
         match object {
@@ -71,13 +75,13 @@ impl Session {
             self.status = format!("refused: {why}");
         }
         if e.drag_start {
-            self.history.begin_gesture(&self.scene);
+            self.doc.begin_gesture();
         }
         for c in &e.drag {
             self.preview(c);
         }
         if e.drag_end {
-            self.history.end_gesture(&self.scene);
+            self.doc.end_gesture();
         }
         for c in e.cmds {
             self.execute(c);
@@ -93,8 +97,8 @@ impl Session {
     /// as one undo step; Esc keeps the old name), and beside it what the
     /// object is now.
     fn name_row(&mut self, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
-        let id = self.scene.objects.id(i);
-        let current = self.scene.objects[i].name().to_owned();
+        let id = self.doc.scene.objects.id(i);
+        let current = self.doc.scene.objects[i].name().to_owned();
         let field = ui.make_persistent_id(("object name", id));
         // while the field is not being typed in, it shows the current name
         // (after an undo, a rename elsewhere, another selection)
@@ -124,7 +128,7 @@ impl Session {
                 }
             }
         });
-        ui.weak(self.scene.objects[i].kind_label());
+        ui.weak(self.doc.scene.objects[i].kind_label());
     }
 }
 

@@ -92,34 +92,34 @@ pub fn polylines(scene: &Scene, samples: usize) -> String {
 /// A file next to the scene file with another extension.
 #[cfg(not(target_arch = "wasm32"))]
 fn sibling(app: &Session, ext: &str) -> std::path::PathBuf {
-    std::path::Path::new(&app.path).with_extension(ext)
+    std::path::Path::new(&app.doc.path).with_extension(ext)
 }
 
 /// Saves the scene to the file named in the File menu (atomically).
 pub fn save(app: &mut Session) {
     #[cfg(not(target_arch = "wasm32"))]
     {
-        app.status = match app.scene.save(std::path::Path::new(&app.path)) {
-            Ok(()) => format!("saved {}", app.path),
+        app.status = match app.doc.scene.save(std::path::Path::new(&app.doc.path)) {
+            Ok(()) => format!("saved {}", app.doc.path),
             Err(e) => format!("not saved: {e}"),
         };
     }
     #[cfg(target_arch = "wasm32")]
     {
         app.web_request = Some(crate::session::WebRequest::Download {
-            name: app.path.clone(),
-            text: app.scene.to_json(),
+            name: app.doc.path.clone(),
+            text: app.doc.scene.to_json(),
         });
-        app.status = format!("downloading {}", app.path);
+        app.status = format!("downloading {}", app.doc.path);
     }
 }
 
 /// Opens the file named in the File menu; a bad file keeps the scene.
 pub fn open(app: &mut Session) {
     #[cfg(not(target_arch = "wasm32"))]
-    match Scene::load(std::path::Path::new(&app.path)) {
+    match Scene::load(std::path::Path::new(&app.doc.path)) {
         Ok(s) => {
-            let what = format!("opened {}", app.path);
+            let what = format!("opened {}", app.doc.path);
             app.replace_scene(s, &what);
         }
         Err(e) => app.status = format!("kept the current scene: {e}"),
@@ -159,13 +159,13 @@ fn export(app: &mut Session, ext: &str, text: String) {
 
 /// Exports the planar curves as SVG.
 pub fn export_svg(app: &mut Session) {
-    let text = svg(&app.scene);
+    let text = svg(&app.doc.scene);
     export(app, "svg", text);
 }
 
 /// Exports every curve as sampled polylines.
 pub fn export_polylines(app: &mut Session) {
-    let text = polylines(&app.scene, 256);
+    let text = polylines(&app.doc.scene, 256);
     export(app, "txt", text);
 }
 

@@ -61,7 +61,7 @@ impl Session {
     /// The knot ruler of the selected object (a `size` strip).
     pub(crate) fn knot_ruler_ui(&mut self, ui: &mut egui::Ui, size: Vec2, object: usize) {
         // the ruler edits the scene while it reads these knots: a copy
-        let Some(kv) = knot_vector(&self.scene.objects[object]).cloned() else {
+        let Some(kv) = knot_vector(&self.doc.scene.objects[object]).cloned() else {
             return;
         };
         let (response, painter) = ui.allocate_painter(size, Sense::click_and_drag());
@@ -93,7 +93,8 @@ impl Session {
             let p = ruler_pos(rect, &kv, u);
             let first = kv.knots().iter().position(|x| *x == u).unwrap_or(0);
             let sel = self
-                .selected_knot
+                .selection
+                .knot
                 .is_some_and(|s| kv.knots().get(s) == Some(&u));
             let hot = hover.is_some_and(|h| kv.knots()[h] == u);
             let c = if sel {
@@ -131,7 +132,7 @@ impl Session {
             && let Some(pos) = origin.or(response.interact_pointer_pos())
             && let Some(index) = pick_knot(rect, &kv, pos.x)
         {
-            self.selected_knot = Some(index);
+            self.selection.knot = Some(index);
             self.begin(Grab::Knot { object, index });
         }
         if response.dragged()
@@ -151,7 +152,7 @@ impl Session {
             if let Some(g) = self.gesture.as_mut() {
                 g.grab = Grab::Knot { object, index: idx };
             }
-            self.selected_knot = Some(idx);
+            self.selection.knot = Some(idx);
             self.preview(&Command::MoveKnot {
                 object,
                 index: idx,
@@ -166,7 +167,7 @@ impl Session {
         {
             match pick_knot(rect, &kv, pos.x) {
                 Some(i) => {
-                    self.selected_knot = Some(i);
+                    self.selection.knot = Some(i);
                     self.status = format!(
                         "knot t{i} = {:.4}, multiplicity {}",
                         kv.knots()[i],
@@ -193,12 +194,12 @@ impl Session {
 
     /// `+` and `−` for the multiplicity of the selected knot.
     pub(crate) fn multiplicity_ui(&mut self, ui: &mut egui::Ui, object: usize) {
-        let Some(kv) = knot_vector(&self.scene.objects[object]).cloned() else {
+        let Some(kv) = knot_vector(&self.doc.scene.objects[object]).cloned() else {
             return;
         };
         ui.horizontal(|ui| {
             ui.label("Knot ruler: drag a knot, click to insert, right-click to remove.");
-            if let Some(u) = self.selected_knot.and_then(|i| kv.knots().get(i).copied()) {
+            if let Some(u) = self.selection.knot.and_then(|i| kv.knots().get(i).copied()) {
                 ui.separator();
                 ui.label(format!("u = {u:.4}, multiplicity {}", kv.multiplicity(u)));
                 if ui
@@ -207,7 +208,7 @@ impl Session {
                     .clicked()
                 {
                     self.execute(Command::InsertKnot { object, knot: u });
-                    self.selected_knot = knot_vector(&self.scene.objects[object])
+                    self.selection.knot = knot_vector(&self.doc.scene.objects[object])
                         .and_then(|k| k.knots().iter().position(|x| *x == u));
                 }
                 if ui

@@ -18,7 +18,11 @@ impl Session {
     /// B-spline or NURBS, the curvature plot of another curve, a hint when
     /// nothing is selected (the strip keeps its place either way).
     pub(crate) fn strip_ui(&mut self, ui: &mut egui::Ui, size: Vec2) {
-        let Some(i) = self.selected.filter(|i| *i < self.scene.objects.len()) else {
+        let Some(i) = self
+            .selection
+            .object
+            .filter(|i| *i < self.doc.scene.objects.len())
+        else {
             self.hover_basis = None;
             ui.allocate_ui(size, |ui| {
                 ui.set_min_size(size);
@@ -30,7 +34,7 @@ impl Session {
             });
             return;
         };
-        if crate::knots_ui::knot_vector(&self.scene.objects[i]).is_some() {
+        if crate::knots_ui::knot_vector(&self.doc.scene.objects[i]).is_some() {
             self.multiplicity_ui(ui, i);
             self.knot_ruler_ui(ui, Vec2::new(size.x, 34.0), i);
             let rest = (size.y - 34.0 - 26.0).max(40.0);
@@ -43,7 +47,7 @@ impl Session {
 
     /// The basis functions over the whole knot range.
     fn basis_plot_ui(&mut self, ui: &mut egui::Ui, size: Vec2, object: usize) {
-        let o = &self.scene.objects[object];
+        let o = &self.doc.scene.objects[object];
         let Some(kv) = crate::knots_ui::knot_vector(o) else {
             return;
         };
@@ -126,7 +130,7 @@ impl Session {
     }
 
     fn curvature_plot_ui(&mut self, ui: &mut egui::Ui, size: Vec2, object: usize) {
-        let o = &self.scene.objects[object];
+        let o = &self.doc.scene.objects[object];
         let (response, painter) = ui.allocate_painter(size, Sense::hover());
         let rect = response.rect;
         painter.rect_filled(rect, 2.0, Color32::from_gray(28));

@@ -6,7 +6,7 @@
 use egui::{Pos2, Rect};
 
 use crate::document::gallery::gallery;
-use crate::document::{Command, History, Scene};
+use crate::document::{Command, Document, Scene};
 use crate::tools::Tool;
 use crate::view::View;
 use crate::viewport3d::Viewport3d;
@@ -93,20 +93,30 @@ impl Default for Overlays {
     }
 }
 
+/// What is selected: an object, and in it a control point, a knot and a
+/// join (each an index; the point and knot are cleared when the object
+/// changes under them).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Selection {
+    /// The selected object.
+    pub object: Option<usize>,
+    /// The selected control point of the selected object.
+    pub point: Option<usize>,
+    /// The selected knot (index into the knot vector) of the selected object.
+    pub knot: Option<usize>,
+    /// The join of a Bézier spline the join inspector works on.
+    pub join: usize,
+}
+
 /// The editor's state apart from its window: the document, the
 /// selection, the view, the tools and what the panels remember between
 /// frames. The panels and tools read and change it; the application
 /// ([`crate::app::EditorApp`]) lays them out around it.
 pub struct Session {
-    /// The document.
-    pub scene: Scene,
-    pub(crate) history: History,
-    /// The selected object.
-    pub selected: Option<usize>,
-    /// The selected control point of the selected object.
-    pub selected_point: Option<usize>,
-    /// The selected knot (index into the knot vector) of the selected object.
-    pub selected_knot: Option<usize>,
+    /// The document: the scene, its undo history and its file.
+    pub doc: Document,
+    /// What is selected.
+    pub selection: Selection,
     pub(crate) view: View,
     pub(crate) canvas: Rect,
     pub(crate) ruler: Rect,
@@ -154,9 +164,6 @@ pub struct Session {
     pub show_frame_time: bool,
     /// The last message for the status bar.
     pub status: String,
-    pub(crate) path: String,
-    /// The join of a Bézier spline the join inspector works on.
-    pub selected_join: usize,
     /// The shape parameters β1, β2 of G1 / G2 joins.
     pub beta: (f64, f64),
     /// The points placed by the active pen tool.
@@ -175,11 +182,11 @@ impl Session {
     /// The session on the gallery scene.
     pub fn new() -> Self {
         Session {
-            scene: gallery(),
-            history: History::default(),
-            selected: Some(0),
-            selected_point: None,
-            selected_knot: None,
+            doc: Document::new(gallery(), "scene.json"),
+            selection: Selection {
+                object: Some(0),
+                ..Selection::default()
+            },
             view: View::default(),
             canvas: Rect::NOTHING,
             ruler: Rect::NOTHING,
@@ -205,8 +212,6 @@ impl Session {
             data_fit: None,
             web_request: None,
             status: "Drag a control point; Ctrl+P opens the command palette, F1 the help.".into(),
-            path: "scene.json".into(),
-            selected_join: 0,
             beta: (1.0, 0.0),
             pen: Vec::new(),
             pen_options: crate::tools::PenOptions::default(),
@@ -232,6 +237,7 @@ impl Session {
         // dashed, and the bound of the change is reported
         let reduced = match &cmd {
             Command::ReduceDegree { object, keep_ends } => self
+                .doc
                 .scene
                 .objects
                 .get(*object)
@@ -240,7 +246,7 @@ impl Session {
             _ => None,
         };
         let before = ghost.and_then(|o| {
-            self.scene.objects.get(o).map(|x| Ghost {
+            self.doc.scene.objects.get(o).map(|x| Ghost {
                 object: o,
                 polygon: crate::canvas::handles(x),
                 curve: reduced.and(x.curve2()).and_then(|c| {
@@ -249,7 +255,7 @@ impl Session {
                 }),
             })
         });
-        match self.history.execute(&mut self.scene, &cmd) {
+        match self.doc.execute(&cmd) {
             Ok(()) => {
                 self.status = match reduced {
                     Some((error, true)) => format!(
@@ -269,10 +275,10 @@ impl Session {
                 // a knot that a larger tolerance removes: offer it
                 if let Command::RemoveKnot { object, knot, tol } = cmd
                     && let Some(needed) =
-                        crate::document::command::tolerance_to_remove(&self.scene, object, knot)
+                        crate::document::command::tolerance_to_remove(&self.doc.scene, object, knot)
                     && needed > tol
                 {
-                    self.removal_offer = Some((self.scene.objects.id(object), knot, needed));
+                    self.removal_offer = Some((self.doc.scene.objects.id(object), knot, needed));
                 }
             }
         }
@@ -280,29 +286,30 @@ impl Session {
     }
 
     pub(crate) fn clamp_selection(&mut self) {
-        if let Some(s) = self.selected
-            && s >= self.scene.objects.len()
+        if let Some(s) = self.selection.object
+            && s >= self.doc.scene.objects.len()
         {
-            self.selected = self.scene.objects.len().checked_sub(1);
+            self.selection.object = self.doc.scene.objects.len().checked_sub(1);
         }
         let n = self
-            .selected
-            .map(|s| crate::canvas::handles(&self.scene.objects[s]).len())
+            .selection
+            .object
+            .map(|s| crate::canvas::handles(&self.doc.scene.objects[s]).len())
             .unwrap_or(0);
-        if self.selected_point.is_some_and(|p| p >= n) {
-            self.selected_point = None;
+        if self.selection.point.is_some_and(|p| p >= n) {
+            self.selection.point = None;
         }
-        self.selected_knot = None;
+        self.selection.knot = None;
     }
 
     /// Whether a drag is in progress (the scene is a preview until it ends).
     pub fn is_gesture_active(&self) -> bool {
-        self.gesture.is_some() || self.history.in_gesture()
+        self.gesture.is_some() || self.doc.history.in_gesture()
     }
 
     /// Sets the scene file of Save and Open.
     pub fn set_path(&mut self, path: &str) {
-        path.clone_into(&mut self.path);
+        path.clone_into(&mut self.doc.path);
     }
 
     /// Switches the canvas tool (dropping unfinished pen points).
@@ -314,7 +321,7 @@ impl Session {
 
     /// Starts a gesture on `grab`.
     pub(crate) fn begin(&mut self, grab: Grab) {
-        self.history.begin_gesture(&self.scene);
+        self.doc.begin_gesture();
         self.gesture = Some(Gesture {
             grab,
             refused: None,
@@ -323,7 +330,7 @@ impl Session {
 
     /// Shows the effect of `cmd` during a gesture (no undo step yet).
     pub(crate) fn preview(&mut self, cmd: &Command) {
-        match self.history.gesture_step(&mut self.scene, cmd) {
+        match self.doc.gesture_step(cmd) {
             Ok(()) => {}
             Err(e) => {
                 self.status = format!("refused: {e}");
@@ -337,7 +344,7 @@ impl Session {
     /// Ends the gesture: one undo step if the scene changed.
     pub(crate) fn finish(&mut self, what: &str) {
         if let Some(g) = self.gesture.take() {
-            let changed = self.history.end_gesture(&self.scene);
+            let changed = self.doc.end_gesture();
             self.status = match (changed, g.refused) {
                 (true, None) => what.to_owned(),
                 (true, Some(r)) => format!("{what}, as far as allowed (refused beyond: {r})"),
@@ -349,16 +356,15 @@ impl Session {
 
     /// Replaces the whole scene (one undo step).
     pub fn replace_scene(&mut self, scene: Scene, what: &str) {
-        let before = std::mem::replace(&mut self.scene, scene);
-        self.history.record(before, &self.scene);
-        self.selected = (!self.scene.objects.is_empty()).then_some(0);
+        self.doc.replace(scene);
+        self.selection.object = (!self.doc.scene.objects.is_empty()).then_some(0);
         self.clamp_selection();
         self.status = what.to_owned();
     }
 
     /// Undoes the last edit.
     pub fn undo(&mut self) {
-        self.status = if self.history.undo(&mut self.scene) {
+        self.status = if self.doc.undo() {
             "undone".into()
         } else {
             "nothing to undo".into()
@@ -369,7 +375,7 @@ impl Session {
 
     /// Redoes the last undone edit.
     pub fn redo(&mut self) {
-        self.status = if self.history.redo(&mut self.scene) {
+        self.status = if self.doc.redo() {
             "redone".into()
         } else {
             "nothing to redo".into()
@@ -392,11 +398,13 @@ impl Session {
     /// the last frame: on the canvas, or in the 3D view for space curves
     /// (`None` for a point behind the 3D camera).
     pub fn handle_screen_positions(&self, object: usize) -> Vec<Option<Pos2>> {
-        let Some(o) = self.scene.objects.get(object) else {
+        let Some(o) = self.doc.scene.objects.get(object) else {
             return Vec::new();
         };
         if o.curve3().is_some() {
-            return self.viewport.handle_screen_positions(&self.scene, object);
+            return self
+                .viewport
+                .handle_screen_positions(&self.doc.scene, object);
         }
         crate::canvas::handles(o)
             .iter()
@@ -407,7 +415,7 @@ impl Session {
     /// The screen position of knot value `u` on the knot ruler of the
     /// selected object in the last frame.
     pub fn ruler_screen_pos(&self, u: f64) -> Option<Pos2> {
-        let k = crate::knots_ui::knot_vector(self.scene.objects.get(self.selected?)?)?;
+        let k = crate::knots_ui::knot_vector(self.doc.scene.objects.get(self.selection.object?)?)?;
         Some(crate::knots_ui::ruler_pos(self.ruler, k, u))
     }
 }

@@ -62,7 +62,7 @@ fn click(h: &mut Harness<'static, EditorApp>, p: Pos2) {
 
 /// The knots of the gallery's cubic B-spline (object 1).
 fn spline_knots(app: &EditorApp) -> Vec<f64> {
-    match &app.scene.objects[1] {
+    match &app.doc.scene.objects[1] {
         SceneObject::BSpline(BSplineObject { curve, .. }) => curve.knots().knots().to_vec(),
         _ => panic!("the gallery's second object is a B-spline"),
     }
@@ -72,20 +72,20 @@ fn spline_knots(app: &EditorApp) -> Vec<f64> {
 fn spline_harness() -> Harness<'static, EditorApp> {
     let mut h = harness();
     h.run();
-    h.state_mut().selected = Some(1);
+    h.state_mut().selection.object = Some(1);
     h.run();
     h
 }
 
 fn point(app: &EditorApp, object: usize, index: usize) -> casteljau::glam::DVec2 {
-    casteljau_editor::canvas::handles(&app.scene.objects[object])[index]
+    casteljau_editor::canvas::handles(&app.doc.scene.objects[object])[index]
 }
 
 #[test]
 fn dragging_a_control_point_changes_the_document_and_undo_restores_it() {
     let mut h = harness();
     h.run();
-    let before = h.state().scene.clone();
+    let before = h.state().doc.scene.clone();
     let p0 = h
         .state()
         .handle_screen_pos(0, 1)
@@ -93,12 +93,16 @@ fn dragging_a_control_point_changes_the_document_and_undo_restores_it() {
     let p1 = p0 + Vec2::new(40.0, 25.0);
     drag(&mut h, p0, p1, Modifiers::NONE);
     let moved = point(h.state(), 0, 1);
-    assert_ne!(h.state().scene, before, "the drag moved the point");
+    assert_ne!(h.state().doc.scene, before, "the drag moved the point");
     let now: Pos2 = h.state().handle_screen_pos(0, 1).unwrap();
     assert!(now.distance(p1) < 1.5, "{now:?} vs {p1:?}");
     h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
     h.run();
-    assert_eq!(h.state().scene, before, "one undo step for the whole drag");
+    assert_eq!(
+        h.state().doc.scene,
+        before,
+        "one undo step for the whole drag"
+    );
     h.key_press_modifiers(Modifiers::COMMAND, Key::Y);
     h.run();
     assert_eq!(point(h.state(), 0, 1), moved);
@@ -108,22 +112,22 @@ fn dragging_a_control_point_changes_the_document_and_undo_restores_it() {
 fn dragging_a_space_curve_point_in_the_3d_view_moves_it_in_the_view_plane() {
     let mut h = harness();
     h.run();
-    let before = h.state().scene.clone();
+    let before = h.state().doc.scene.clone();
     let p0 = h.state().handle_screen_pos(3, 5).expect("in the 3D view");
     let p1 = p0 + Vec2::new(-30.0, 20.0);
     drag(&mut h, p0, p1, Modifiers::NONE);
-    assert_eq!(h.state().selected, Some(3));
+    assert_eq!(h.state().selection.object, Some(3));
     let now = h.state().handle_screen_pos(3, 5).unwrap();
     assert!(now.distance(p1) < 1.5, "{now:?} vs {p1:?}");
     h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
     h.run();
-    assert_eq!(h.state().scene, before);
+    assert_eq!(h.state().doc.scene, before);
 }
 
 #[test]
 fn clicking_the_knot_ruler_inserts_a_knot_and_right_click_removes_it() {
     let mut h = spline_harness();
-    let before = h.state().scene.clone();
+    let before = h.state().doc.scene.clone();
     let n0 = spline_knots(h.state()).len();
     let at = h.state().ruler_screen_pos(2.5).expect("the ruler is shown");
     click(&mut h, at);
@@ -135,7 +139,8 @@ fn clicking_the_knot_ruler_inserts_a_knot_and_right_click_removes_it() {
     let SceneObject::BSpline(BSplineObject { curve: old, .. }) = &before.objects[1] else {
         unreachable!()
     };
-    let SceneObject::BSpline(BSplineObject { curve: new, .. }) = &h.state().scene.objects[1] else {
+    let SceneObject::BSpline(BSplineObject { curve: new, .. }) = &h.state().doc.scene.objects[1]
+    else {
         unreachable!()
     };
     for s in 0..=40 {
@@ -152,7 +157,7 @@ fn clicking_the_knot_ruler_inserts_a_knot_and_right_click_removes_it() {
 fn alt_drag_on_a_nurbs_point_changes_its_weight() {
     let mut h = harness();
     h.run();
-    let weight = |app: &EditorApp| match &app.scene.objects[2] {
+    let weight = |app: &EditorApp| match &app.doc.scene.objects[2] {
         SceneObject::Nurbs(NurbsObject { curve, .. }) => curve.weights()[1],
         _ => f64::NAN,
     };
@@ -177,17 +182,17 @@ fn save_then_open_gives_an_equal_document_and_a_bad_file_keeps_it() {
     h.run();
     h.key_press_modifiers(Modifiers::COMMAND, Key::S);
     h.run();
-    let saved = h.state().scene.clone();
+    let saved = h.state().doc.scene.clone();
     assert!(
         h.state().status.starts_with("saved"),
         "{}",
         h.state().status
     );
     h.state_mut().execute(Command::ElevateDegree { object: 0 });
-    assert_ne!(h.state().scene, saved);
+    assert_ne!(h.state().doc.scene, saved);
     h.key_press_modifiers(Modifiers::COMMAND, Key::O);
     h.run();
-    assert_eq!(h.state().scene, saved);
+    assert_eq!(h.state().doc.scene, saved);
     assert_eq!(Scene::load(&file).unwrap(), saved);
     // corrupt and foreign files: a message, and the scene stays
     for text in [
@@ -196,10 +201,10 @@ fn save_then_open_gives_an_equal_document_and_a_bad_file_keeps_it() {
     ] {
         std::fs::write(&file, text).unwrap();
         h.state_mut().execute(Command::ElevateDegree { object: 0 });
-        let current = h.state().scene.clone();
+        let current = h.state().doc.scene.clone();
         h.key_press_modifiers(Modifiers::COMMAND, Key::O);
         h.run();
-        assert_eq!(h.state().scene, current);
+        assert_eq!(h.state().doc.scene, current);
         assert!(
             h.state().status.starts_with("kept the current scene"),
             "{}",
@@ -213,7 +218,7 @@ fn save_then_open_gives_an_equal_document_and_a_bad_file_keeps_it() {
 fn refused_edits_keep_the_scene_and_say_why() {
     let mut h = harness();
     h.run();
-    let before = h.state().scene.clone();
+    let before = h.state().doc.scene.clone();
     let cases = [
         (
             Command::SetWeight {
@@ -242,7 +247,7 @@ fn refused_edits_keep_the_scene_and_say_why() {
     for (cmd, why) in cases {
         h.state_mut().execute(cmd);
         h.run();
-        assert_eq!(h.state().scene, before);
+        assert_eq!(h.state().doc.scene, before);
         let s = &h.state().status;
         assert!(s.starts_with("refused") && s.contains(why), "{s}");
     }
@@ -253,12 +258,12 @@ fn refused_edits_keep_the_scene_and_say_why() {
             knot: 2.0,
         });
     }
-    let full = h.state().scene.clone();
+    let full = h.state().doc.scene.clone();
     h.state_mut().execute(Command::InsertKnot {
         object: 1,
         knot: 2.0,
     });
-    assert_eq!(h.state().scene, full);
+    assert_eq!(h.state().doc.scene, full);
     assert!(
         h.state().status.starts_with("refused"),
         "{}",
@@ -267,15 +272,15 @@ fn refused_edits_keep_the_scene_and_say_why() {
     // deleting below the minimum number of points
     let mut h = harness();
     h.run();
-    h.state_mut().selected_point = Some(0);
+    h.state_mut().selection.point = Some(0);
     for _ in 0..2 {
         h.key_press(Key::Delete);
         h.run();
     }
-    let line = h.state().scene.clone();
+    let line = h.state().doc.scene.clone();
     h.key_press(Key::Delete);
     h.run();
-    assert_eq!(h.state().scene, line);
+    assert_eq!(h.state().doc.scene, line);
     assert!(
         h.state().status.starts_with("refused"),
         "{}",
@@ -312,7 +317,7 @@ fn the_catmull_rom_pen_makes_a_spline_through_the_clicked_points() {
     h.run();
     h.key_press(Key::C);
     h.run();
-    let n0 = h.state().scene.objects.len();
+    let n0 = h.state().doc.scene.objects.len();
     let base = h.state().handle_screen_pos(0, 0).unwrap() + Vec2::new(0.0, 120.0);
     let clicks: Vec<Pos2> = (0..4)
         .map(|k| base + Vec2::new(60.0 * k as f32, if k % 2 == 0 { 0.0 } else { -50.0 }))
@@ -323,19 +328,20 @@ fn the_catmull_rom_pen_makes_a_spline_through_the_clicked_points() {
     h.key_press(Key::Enter);
     h.run();
     assert_eq!(
-        h.state().scene.objects.len(),
+        h.state().doc.scene.objects.len(),
         n0 + 1,
         "{}",
         h.state().status
     );
     let SceneObject::BezierSpline(SplineObject { spline, .. }) =
-        h.state().scene.objects.last().unwrap()
+        h.state().doc.scene.objects.last().unwrap()
     else {
         panic!("a Catmull-Rom spline is a Bézier spline");
     };
     assert_eq!(spline.len(), 3);
     // it passes through the clicks
-    let ends: Vec<_> = casteljau_editor::canvas::handles(h.state().scene.objects.last().unwrap());
+    let ends: Vec<_> =
+        casteljau_editor::canvas::handles(h.state().doc.scene.objects.last().unwrap());
     let first = h.state().handle_screen_pos(n0, 0).unwrap();
     assert!(first.distance(clicks[0]) < 1.0);
     assert!(ends.len() == 10);
@@ -348,7 +354,7 @@ fn shift_click_on_the_curve_picks_the_parameter() {
     // the curve point at local t = 0.8, on screen
     let target = {
         let app = h.state();
-        let SceneObject::Bezier(BezierObject { curve, .. }) = &app.scene.objects[0] else {
+        let SceneObject::Bezier(BezierObject { curve, .. }) = &app.doc.scene.objects[0] else {
             unreachable!()
         };
         let p = curve.eval(0.8);
@@ -379,13 +385,14 @@ fn the_conic_tool_makes_a_rational_quadratic_after_three_clicks() {
     h.state_mut()
         .run(casteljau_editor::actions::Action::ToolConic);
     h.run();
-    let n0 = h.state().scene.objects.len();
+    let n0 = h.state().doc.scene.objects.len();
     let c = h.state().handle_screen_pos(2, 0).unwrap() + Vec2::new(200.0, 0.0);
     for d in [Vec2::ZERO, Vec2::new(50.0, -80.0), Vec2::new(100.0, 0.0)] {
         click(&mut h, c + d);
     }
-    assert_eq!(h.state().scene.objects.len(), n0 + 1);
-    let SceneObject::Nurbs(NurbsObject { curve, name }) = h.state().scene.objects.last().unwrap()
+    assert_eq!(h.state().doc.scene.objects.len(), n0 + 1);
+    let SceneObject::Nurbs(NurbsObject { curve, name }) =
+        h.state().doc.scene.objects.last().unwrap()
     else {
         panic!("a conic is a NURBS curve");
     };
@@ -450,7 +457,7 @@ fn every_overlay_draws_on_every_gallery_curve() {
     }
     for object in 0..4 {
         for step in [0, 1, 2] {
-            h.state_mut().selected = Some(object);
+            h.state_mut().selection.object = Some(object);
             h.state_mut().boehm_step = step;
             h.run();
         }
@@ -464,7 +471,7 @@ fn every_overlay_draws_on_every_gallery_curve() {
     h.run();
     // drawing explains; it never edits
     assert_eq!(
-        h.state().scene,
+        h.state().doc.scene,
         casteljau_editor::document::gallery::gallery()
     );
     assert!(
@@ -511,9 +518,9 @@ fn export_writes_svg_and_polylines_next_to_the_scene_file() {
 #[test]
 fn the_name_is_edited_in_the_inspector_and_the_type_follows_the_curve() {
     let mut h = harness();
-    h.state_mut().selected = Some(0);
+    h.state_mut().selection.object = Some(0);
     h.run();
-    let name = |h: &Harness<'static, EditorApp>| h.state().scene.objects[0].name().to_owned();
+    let name = |h: &Harness<'static, EditorApp>| h.state().doc.scene.objects[0].name().to_owned();
     let before = name(&h);
     // what the object is, beside its name
     h.get_by_label("cubic Bézier curve");
@@ -558,8 +565,8 @@ fn the_conic_type_follows_its_weight() {
     for d in [Vec2::ZERO, Vec2::new(50.0, -80.0), Vec2::new(100.0, 0.0)] {
         click(&mut h, c + d);
     }
-    let i = h.state().scene.objects.len() - 1;
-    let kind = |h: &Harness<'static, EditorApp>| h.state().scene.objects[i].kind_label();
+    let i = h.state().doc.scene.objects.len() - 1;
+    let kind = |h: &Harness<'static, EditorApp>| h.state().doc.scene.objects[i].kind_label();
     assert_eq!(kind(&h), "NURBS: ellipse arc");
     h.state_mut().execute(Command::SetWeight {
         object: i,
@@ -568,7 +575,7 @@ fn the_conic_type_follows_its_weight() {
     });
     h.run();
     assert_eq!(kind(&h), "NURBS: hyperbola arc");
-    assert!(h.state().scene.objects[i].name().contains("Ellipse"));
+    assert!(h.state().doc.scene.objects[i].name().contains("Ellipse"));
 }
 
 /// Types `text` into the first field labelled `label` (a click turns a
@@ -599,7 +606,7 @@ fn field_pos(h: &Harness<'static, EditorApp>, label: &str) -> egui::Pos2 {
 #[test]
 fn typed_coordinates_apply_once_and_out_of_range_ones_are_refused() {
     let mut h = harness();
-    h.state_mut().selected = Some(0);
+    h.state_mut().selection.object = Some(0);
     h.run();
     let p0 = point(h.state(), 0, 0);
     let panel = h.get_by_label("Inspector").rect().width();
@@ -634,9 +641,9 @@ fn typed_coordinates_apply_once_and_out_of_range_ones_are_refused() {
 #[test]
 fn weights_refuse_nan_zero_negative_and_words_with_one_message() {
     let mut h = harness();
-    h.state_mut().selected = Some(2); // the NURBS circle
+    h.state_mut().selection.object = Some(2); // the NURBS circle
     h.run();
-    let w = |h: &Harness<'static, EditorApp>| match &h.state().scene.objects[2] {
+    let w = |h: &Harness<'static, EditorApp>| match &h.state().doc.scene.objects[2] {
         SceneObject::Nurbs(NurbsObject { curve, .. }) => curve.weights()[1],
         _ => unreachable!(),
     };
@@ -681,14 +688,14 @@ fn a_kinked_bezier_spline_has_an_arc_length() {
                 spline,
             },
         )));
-    let i = h.state().scene.objects.len() - 1;
+    let i = h.state().doc.scene.objects.len() - 1;
     // the control point after the join moved: a C0 corner
     h.state_mut().execute(Command::MovePoint {
         object: i,
         index: 4,
         to: P::new(-2.0, -1.0),
     });
-    h.state_mut().selected = Some(i);
+    h.state_mut().selection.object = Some(i);
     h.run();
     h.get_by_label_contains("arc length");
     assert!(h.query_by_label_contains("not defined").is_none());
@@ -700,12 +707,12 @@ fn menu_entries_that_do_not_apply_are_greyed_out_with_the_reason() {
     use casteljau_editor::actions::Action;
     use egui_kittest::kittest::NodeT as _;
     let mut h = harness();
-    h.state_mut().selected = None;
+    h.state_mut().selection.object = None;
     h.run();
     let why = |h: &Harness<'static, EditorApp>, a| h.state().availability(a).unwrap_err();
     assert!(why(&h, Action::ElevateDegree).contains("select an object"));
     assert!(why(&h, Action::Undo).contains("nothing to undo"));
-    h.state_mut().selected = Some(0); // the cubic Bézier
+    h.state_mut().selection.object = Some(0); // the cubic Bézier
     h.run();
     assert!(h.state().availability(Action::ElevateDegree).is_ok());
     // joins belong to Bézier splines: the command's own refusal is the reason
@@ -767,8 +774,8 @@ fn the_join_inspector_speaks_in_words_and_rounded_numbers() {
                 spline,
             },
         )));
-    let i = h.state().scene.objects.len() - 1;
-    h.state_mut().selected = Some(i);
+    let i = h.state().doc.scene.objects.len() - 1;
+    h.state_mut().selection.object = Some(i);
     h.run();
     h.get_by_label("geometric: G1, β1 = 2.000");
     assert!(h.query_by_label_contains("Continuity").is_none());
@@ -782,7 +789,7 @@ fn the_join_inspector_speaks_in_words_and_rounded_numbers() {
 fn a_refused_knot_removal_says_which_tolerance_removes_it_and_offers_it() {
     let mut h = spline_harness();
     let n0 = spline_knots(h.state()).len();
-    let i = h.state().selected.unwrap();
+    let i = h.state().selection.object.unwrap();
     h.state_mut().knot_tolerance = 1e-9;
     h.state_mut().execute(Command::RemoveKnot {
         object: i,
@@ -812,7 +819,7 @@ fn a_refused_knot_removal_says_which_tolerance_removes_it_and_offers_it() {
 fn degree_reduction_reports_its_change_and_can_keep_the_ends() {
     use casteljau_editor::actions::Action;
     let mut h = harness();
-    h.state_mut().selected = Some(0);
+    h.state_mut().selection.object = Some(0);
     h.run();
     h.state_mut().run(Action::ElevateDegree);
     h.state_mut().execute(Command::MovePoint {
@@ -821,7 +828,7 @@ fn degree_reduction_reports_its_change_and_can_keep_the_ends() {
         to: casteljau::glam::DVec2::new(-3.0, 5.0),
     });
     let ends = |h: &Harness<'static, EditorApp>| {
-        let p = casteljau_editor::canvas::handles(&h.state().scene.objects[0]);
+        let p = casteljau_editor::canvas::handles(&h.state().doc.scene.objects[0]);
         (p[0], *p.last().unwrap(), p.len())
     };
     let (a, b, n) = ends(&h);
@@ -857,7 +864,7 @@ fn degree_reduction_reports_its_change_and_can_keep_the_ends() {
 fn the_canvas_keeps_its_size_whatever_is_selected() {
     let mut h = harness();
     let at = |h: &mut Harness<'static, EditorApp>, sel| {
-        h.state_mut().selected = sel;
+        h.state_mut().selection.object = sel;
         h.run();
         h.run();
         h.state().handle_screen_pos(0, 0).unwrap()
@@ -881,7 +888,7 @@ fn panels_fit_the_window_from_1024_by_700_up() {
         let mut h = Harness::builder()
             .with_size(Vec2::new(w, hgt))
             .build_ui_state(|ui, app: &mut EditorApp| app.ui(ui), EditorApp::new());
-        h.state_mut().selected = Some(3); // the space curve: the 3D view is busiest
+        h.state_mut().selection.object = Some(3); // the space curve: the 3D view is busiest
         h.run();
         h.run();
         let view3d = h.state().viewport.screen_rect();
@@ -907,7 +914,7 @@ fn panels_fit_the_window_from_1024_by_700_up() {
 fn the_curvature_comb_has_a_length_control_and_play_keeps_its_width() {
     use casteljau_editor::actions::Action;
     let mut h = harness();
-    h.state_mut().selected = Some(0);
+    h.state_mut().selection.object = Some(0);
     h.run();
     assert!(h.query_by_label_contains("comb length").is_none());
     h.state_mut().run(Action::ToggleComb);

@@ -35,7 +35,7 @@ fn gallery() {
 #[test]
 fn bspline_with_ruler_and_basis_plot() {
     let mut h = harness(|app| {
-        app.selected = Some(1);
+        app.selection.object = Some(1);
         app.t = 0.55;
         app.overlays.local_hull = true;
     });
@@ -45,7 +45,7 @@ fn bspline_with_ruler_and_basis_plot() {
 #[test]
 fn space_curve_in_3d() {
     let mut h = harness(|app| {
-        app.selected = Some(3);
+        app.selection.object = Some(3);
         app.t = 0.3;
         app.viewport.tube = true;
     });
@@ -55,7 +55,7 @@ fn space_curve_in_3d() {
 #[test]
 fn degree_reduction_with_the_old_curve_dashed() {
     let mut h = harness(|app| {
-        app.selected = Some(0);
+        app.selection.object = Some(0);
         app.run(casteljau_editor::actions::Action::ElevateDegree);
         app.execute(casteljau_editor::Command::MovePoint {
             object: 0,

@@ -157,19 +157,19 @@ impl eframe::App for WebApp {
             None => {}
         }
         // written when the scene has changed (not during a drag)
-        if self.stored.as_ref() != Some(&self.app.scene) && !self.app.is_gesture_active() {
-            let kept = storage().map(|s| s.set_item(STORAGE_KEY, &self.app.scene.to_json()));
+        if self.stored.as_ref() != Some(&self.app.doc.scene) && !self.app.is_gesture_active() {
+            let kept = storage().map(|s| s.set_item(STORAGE_KEY, &self.app.doc.scene.to_json()));
             if let Some(Err(e)) = kept {
                 // said once per change of the scene, not every frame
                 self.app.status = format!(
                     "the scene is not kept in local storage ({e:?}); File › Save downloads it"
                 );
             }
-            self.stored = Some(self.app.scene.clone());
+            self.stored = Some(self.app.doc.scene.clone());
         }
         let b = bridge();
         let mut b = b.borrow_mut();
-        b.handles = (0..self.app.scene.objects.len())
+        b.handles = (0..self.app.doc.scene.objects.len())
             .map(|o| {
                 self.app
                     .handle_screen_positions(o)
@@ -178,8 +178,8 @@ impl eframe::App for WebApp {
                     .collect()
             })
             .collect();
-        if b.scene != self.app.scene {
-            b.scene.clone_from(&self.app.scene);
+        if b.scene != self.app.doc.scene {
+            b.scene.clone_from(&self.app.doc.scene);
         }
         b.frame_ms = self.app.frame_time_ms();
         b.status.clone_from(&self.app.status);

@@ -46,7 +46,7 @@ impl Session {
                 .clicked()
             {
                 let p = curve.points();
-                let (index, at) = match self.selected_point {
+                let (index, at) = match self.selection.point {
                     Some(k) if k > 0 && k < p.len() => (k, (p[k - 1] + p[k]) * 0.5),
                     _ => (
                         p.len(),
@@ -105,14 +105,14 @@ impl Session {
         ui.separator();
         ui.strong("Join inspector");
         let max = spline.len() - 2;
-        ui.add(egui::Slider::new(&mut self.selected_join, 0..=max).text("join"));
-        self.selected_join = self.selected_join.min(max);
-        let text = match spline.continuity(self.selected_join, 1e-9) {
+        ui.add(egui::Slider::new(&mut self.selection.join, 0..=max).text("join"));
+        self.selection.join = self.selection.join.min(max);
+        let text = match spline.continuity(self.selection.join, 1e-9) {
             Ok(Some(k)) => format!("C{k}"),
             Ok(None) => "not even C0".into(),
             Err(err) => err.to_string(),
         };
-        let g = match spline.geometric_continuity(self.selected_join, 1e-9) {
+        let g = match spline.geometric_continuity(self.selection.join, 1e-9) {
             Ok(Some(c)) => match (c.order, c.beta1, c.beta2) {
                 (2, Some(b1), Some(b2)) => format!("G2, β1 = {b1:.3}, β2 = {b2:.3}"),
                 (1, Some(b1), _) => format!("G1, β1 = {b1:.3}"),
@@ -223,10 +223,10 @@ impl Session {
         let SceneObject::BezierSpline(SplineObject { spline, .. }) = o else {
             return;
         };
-        let Some(a) = spline.segments().get(self.selected_join) else {
+        let Some(a) = spline.segments().get(self.selection.join) else {
             return;
         };
-        let Some(b) = spline.segments().get(self.selected_join + 1) else {
+        let Some(b) = spline.segments().get(self.selection.join + 1) else {
             return;
         };
         let to = |p: DVec2| self.view.to_screen(rect, p);

@@ -100,9 +100,9 @@ impl Session {
             .labelled_by(l.id);
         });
         if let Some((id, knot, needed)) = self.removal_offer
-            && self
-                .selected
-                .is_some_and(|s| s < self.scene.objects.len() && self.scene.objects.id(s) == id)
+            && self.selection.object.is_some_and(|s| {
+                s < self.doc.scene.objects.len() && self.doc.scene.objects.id(s) == id
+            })
         {
             let label = format!("Remove knot {knot:.4} with tolerance {needed:.2e}");
             if ui
@@ -112,7 +112,7 @@ impl Session {
             {
                 self.knot_tolerance = needed;
                 self.removal_offer = None;
-                if let Some(object) = self.selected {
+                if let Some(object) = self.selection.object {
                     e.cmds.push(Command::RemoveKnot {
                         object,
                         knot,

@@ -312,8 +312,8 @@ impl Session {
         match build(kind, &pts, &self.pen_options) {
             Ok(b) => {
                 self.execute(Command::AddObject(b.object));
-                let object = self.scene.objects.len() - 1;
-                self.selected = Some(object);
+                let object = self.doc.scene.objects.len() - 1;
+                self.selection.object = Some(object);
                 self.data_fit = b.params.map(|params| DataFit {
                     object,
                     points: pts,
@@ -410,7 +410,7 @@ impl Session {
     /// point at each parameter (the tick), and the residual between them.
     pub(crate) fn draw_data_fit(&self, painter: &egui::Painter, rect: Rect) {
         let Some(fit) = &self.data_fit else { return };
-        let Some(o) = self.scene.objects.get(fit.object) else {
+        let Some(o) = self.doc.scene.objects.get(fit.object) else {
             return;
         };
         let to = |p: DVec2| self.view.to_screen(rect, p);

@@ -15,7 +15,7 @@ use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
 
 use crate::camera::OrbitCamera;
 use crate::document::scene::Scene;
-use crate::document::{Command, History};
+use crate::document::{Command, Document};
 
 const BACKGROUND: Color32 = Color32::from_rgb(20, 22, 26);
 
@@ -109,8 +109,7 @@ impl Viewport3d {
         &mut self,
         ui: &mut egui::Ui,
         size: Vec2,
-        scene: &mut Scene,
-        history: &mut History,
+        doc: &mut Document,
         selected: Option<usize>,
         t: f64,
     ) -> Outcome {
@@ -125,7 +124,7 @@ impl Viewport3d {
             }
         }
         if response.double_clicked()
-            && let Some((lo, hi)) = geometry::space_bounds(scene)
+            && let Some((lo, hi)) = geometry::space_bounds(&doc.scene)
         {
             self.camera
                 .frame_box(lo, hi, f64::from(rect.width() / rect.height().max(1.0)));
@@ -135,11 +134,11 @@ impl Viewport3d {
             && let Some(pos) = origin.or(response.interact_pointer_pos())
         {
             self.drag = self
-                .pick(scene, pos)
+                .pick(&doc.scene, pos)
                 .map(|(object, index)| Drag3 { object, index });
             if let Some(d) = &self.drag {
                 out.select = Some(d.object);
-                history.begin_gesture(scene);
+                doc.begin_gesture();
             }
         }
         if response.dragged() {
@@ -148,7 +147,7 @@ impl Viewport3d {
                 || response.dragged_by(egui::PointerButton::Secondary);
             match &self.drag {
                 Some(d) => {
-                    let from = scene.objects[d.object].points3()[d.index];
+                    let from = doc.scene.objects[d.object].points3()[d.index];
                     if let Some(pos) = response.interact_pointer_pos()
                         && let Some(to) = self.camera.drag_in_view_plane(rect, from, pos)
                     {
@@ -157,7 +156,7 @@ impl Viewport3d {
                             index: d.index,
                             to,
                         };
-                        if let Err(e) = history.gesture_step(scene, &cmd) {
+                        if let Err(e) = doc.gesture_step(&cmd) {
                             out.status = Some(format!("refused: {e}"));
                         }
                     }
@@ -168,12 +167,12 @@ impl Viewport3d {
         }
         if response.drag_stopped()
             && let Some(d) = self.drag.take()
-            && history.end_gesture(scene)
+            && doc.end_gesture()
         {
             out.status = Some(format!(
                 "moved control point {} of {} in 3D",
                 d.index,
-                scene.objects[d.object].name()
+                doc.scene.objects[d.object].name()
             ));
         }
 
@@ -184,7 +183,7 @@ impl Viewport3d {
             tube: self.tube && self.gpu,
             planar: self.planar,
         };
-        let geo = geometry::build(scene, &opts);
+        let geo = geometry::build(&doc.scene, &opts);
         if self.gpu {
             let ppp = ui.ctx().pixels_per_point();
             let size_px = [
@@ -213,7 +212,7 @@ impl Viewport3d {
             painter.rect_filled(rect, 0.0, BACKGROUND);
             self.paint_flat(&painter, rect, &geo);
         }
-        self.overlay(&painter, rect, scene, selected, t);
+        self.overlay(&painter, rect, &doc.scene, selected, t);
         out
     }
 
