@@ -7,8 +7,8 @@ use casteljau::curve::frame::{curvature_comb, planar_frame};
 use casteljau::glam::DVec2;
 use egui::{Align2, Color32, FontId, Rect, Shape, Stroke, Vec2};
 
-use crate::canvas::{SCAFFOLD, global_t};
 use crate::document::scene::SceneObject;
+use crate::draw::{SCAFFOLD, global_t, nearest_param};
 use crate::session::Session;
 
 const COMB: Color32 = Color32::from_rgb(200, 90, 200);
@@ -31,16 +31,11 @@ pub(crate) fn length_of(o: &SceneObject) -> Option<casteljau::Result<f64>> {
     }
 }
 
-/// The parameter of the point of `o` nearest to `p`.
-pub(crate) fn nearest_param(o: &SceneObject, p: DVec2) -> Option<f64> {
-    o.curve2()?.nearest(p, 1e-10).ok().map(|n| n.param)
-}
-
 impl Session {
     /// The rows of the measures of object `i` (`o`): arc length, frame,
     /// curvature at the marked parameter.
     pub(crate) fn analysis_rows(&mut self, ui: &mut egui::Ui, i: usize, o: &SceneObject) {
-        let u = crate::canvas::global_t(o, self.t);
+        let u = crate::draw::global_t(o, self.t);
         // the arc length is integrated once per revision of the object (a
         // revision is never reused), not once per frame, and not during a drag
         let rev = self.doc.scene.objects.revision(i);
@@ -98,7 +93,7 @@ impl Session {
     pub(crate) fn draw_osculating(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
         let at_cursor = self.hover_scene.and_then(|p| {
             let u = nearest_param(o, p)?;
-            let q = crate::canvas::eval2(o, u);
+            let q = crate::draw::eval2(o, u);
             ((q - p).length() * self.view.scale < 24.0).then_some(u)
         });
         let u = at_cursor.unwrap_or_else(|| global_t(o, self.t));

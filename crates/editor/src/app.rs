@@ -8,6 +8,7 @@ use egui::{Rect, Vec2};
 
 use crate::actions::{Action, Group};
 pub use crate::session::{Overlays, Session, WebRequest};
+use crate::tools::{CanvasTool, PenKind, Tool};
 
 /// A menu of the menu bar, or an entry of an open menu.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -23,6 +24,8 @@ pub enum MenuItem {
 pub struct EditorApp {
     /// The editor's state.
     pub session: Session,
+    /// The active canvas tool.
+    tool: Box<dyn CanvasTool>,
     palette: Option<String>,
     menu_rects: Vec<(MenuItem, Rect)>,
     show_help: bool,
@@ -55,6 +58,7 @@ impl EditorApp {
     pub fn new() -> Self {
         EditorApp {
             session: Session::new(),
+            tool: Tool::Select.start(),
             palette: None,
             menu_rects: Vec::new(),
             show_help: false,
@@ -111,7 +115,11 @@ impl EditorApp {
                         .scroll_bar_visibility(
                             egui::scroll_area::ScrollBarVisibility::AlwaysVisible,
                         )
-                        .show(ui, |ui| self.side_panel(ui));
+                        .show(ui, |ui| {
+                            if let Some(t) = self.session.side_panel(ui, &mut *self.tool) {
+                                self.tool = t.start();
+                            }
+                        });
                 });
                 ui.separator();
                 let rest = ui.available_width();
@@ -125,7 +133,9 @@ impl EditorApp {
                         // its size whatever is selected
                         let strip = 190.0;
                         let canvas = Vec2::new(centre.x, body.y - strip);
-                        self.canvas_ui(ui, canvas);
+                        if let Some(t) = self.session.canvas_ui(ui, canvas, &mut *self.tool) {
+                            self.tool = t.start();
+                        }
                         self.strip_ui(ui, Vec2::new(centre.x, strip - 8.0));
                     },
                 );
@@ -145,7 +155,7 @@ impl EditorApp {
             // status truncated (whole on hover), so nothing above moves
             ui.horizontal(|ui| {
                 ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
-                    ui.label(format!("tool: {}", self.tool.name()));
+                    ui.label(format!("tool: {}", self.tool.id().name()));
                     if self.show_frame_time {
                         ui.weak(format!("frame {:.1} ms", self.frame_ms));
                     }
@@ -200,7 +210,7 @@ impl EditorApp {
                         // with the reason
                         let available = self.session.availability(*a);
                         let enabled = available.is_ok();
-                        let response = match self.session.action_state(*a) {
+                        let response = match self.action_state(*a) {
                             Some(mut on) => {
                                 ui.add_enabled(enabled, egui::Checkbox::new(&mut on, label))
                             }
@@ -262,8 +272,30 @@ impl EditorApp {
         match a {
             Action::Palette => self.palette = Some(String::new()),
             Action::Help => self.show_help = !self.show_help,
-            a => self.session.run(a),
+            a => match tool_of(a) {
+                Some(tool) => self.set_tool(tool),
+                None => self.session.run(a),
+            },
         }
+    }
+
+    /// Whether a toggle or tool action is on (`None` for plain commands).
+    pub fn action_state(&self, a: Action) -> Option<bool> {
+        match tool_of(a) {
+            Some(tool) => Some(self.tool.id() == tool),
+            None => self.session.action_state(a),
+        }
+    }
+
+    /// The active canvas tool.
+    pub fn tool(&self) -> Tool {
+        self.tool.id()
+    }
+
+    /// Switches the canvas tool (dropping unfinished pen points).
+    pub fn set_tool(&mut self, tool: Tool) {
+        self.tool = tool.start();
+        self.session.status = format!("{}: {}", tool.name(), tool.hint());
     }
 
     fn palette_ui(&mut self, ui: &egui::Ui) {
@@ -288,7 +320,7 @@ impl EditorApp {
                     .max_height(360.0)
                     .show(ui, |ui| {
                         for a in matches {
-                            let state = match self.session.action_state(a) {
+                            let state = match self.action_state(a) {
                                 Some(true) => "  (on)",
                                 Some(false) => "  (off)",
                                 None => "",
@@ -364,4 +396,22 @@ impl eframe::App for EditorApp {
         }
         EditorApp::ui(self, ui);
     }
+}
+
+/// The tool an action switches to.
+fn tool_of(a: Action) -> Option<Tool> {
+    use Action::*;
+    Some(match a {
+        ToolSelect => Tool::Select,
+        ToolBezier => Tool::Pen(PenKind::Bezier),
+        ToolCatmullRom => Tool::Pen(PenKind::CatmullRom),
+        ToolChapter => Tool::Pen(PenKind::Chapter),
+        ToolBezierThrough => Tool::Pen(PenKind::BezierThrough),
+        ToolInterpolate => Tool::Pen(PenKind::Interpolate),
+        ToolFit => Tool::Pen(PenKind::Fit),
+        ToolConic => Tool::Pen(PenKind::Conic),
+        ToolCircle => Tool::Pen(PenKind::Circle),
+        ToolArc => Tool::Pen(PenKind::Arc),
+        _ => return None,
+    })
 }

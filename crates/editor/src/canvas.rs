@@ -3,102 +3,31 @@
 //! and Shift+click to pick `t`. The overlays of each kind of curve are
 //! drawn by its tool module ([`crate::tools`]) and by [`crate::analysis`].
 
-use casteljau::Interval;
 use casteljau::curve::bezier::convex_hull;
 use casteljau::glam::DVec2;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, Vec2};
 
-use crate::document::command::Command;
 use crate::document::scene::SceneObject;
-use crate::session::{Grab, Session};
-use crate::tools::Tool;
-
-/// Colours of the canvas.
-pub(crate) const CURVE: Color32 = Color32::from_rgb(66, 135, 245);
-const POLYGON: Color32 = Color32::from_gray(140);
-const HANDLE: Color32 = Color32::from_rgb(240, 240, 240);
-pub(crate) const SELECTED: Color32 = Color32::from_rgb(255, 170, 40);
-const GHOST: Color32 = Color32::from_rgb(200, 120, 120);
-/// Points placed by a pen and new points of a construction.
-pub(crate) const PEN: Color32 = Color32::from_rgb(120, 230, 140);
-/// The colours of successive construction levels.
-pub(crate) const SCAFFOLD: [Color32; 4] = [
-    Color32::from_rgb(230, 90, 60),
-    Color32::from_rgb(90, 190, 90),
-    Color32::from_rgb(180, 110, 220),
-    Color32::from_rgb(60, 180, 200),
-];
-/// The grid step that snapping rounds to.
-pub(crate) const SNAP: f64 = 0.25;
-
-/// The planar control points of an object, as the canvas shows them (for a
-/// Bézier spline the joins once), in the numbering of [`Command::MovePoint`].
-pub fn handles(o: &SceneObject) -> Vec<DVec2> {
-    o.points2().into_owned()
-}
-
-/// The parameter domain of an object.
-pub fn domain(o: &SceneObject) -> Interval {
-    o.domain()
-}
-
-/// The global parameter of local `t ∈ [0, 1]`.
-pub fn global_t(o: &SceneObject, t: f64) -> f64 {
-    domain(o).global(t)
-}
-
-/// The point at `u` of a planar object (the xy of a space curve).
-pub fn eval2(o: &SceneObject, u: f64) -> DVec2 {
-    match (o.curve2(), o.curve3()) {
-        (Some(c), _) => c.eval(u),
-        (None, Some(c)) => c.eval(u).truncate(),
-        (None, None) => DVec2::NAN,
-    }
-}
-
-/// A polyline `(parameter, point)` within `tol` of the curve (the core's
-/// adaptive flattening), or 400 equal parameter steps where that tolerance
-/// cannot be met (an extreme zoom).
-pub(crate) fn polyline<C: casteljau::Curve + ?Sized>(c: &C, tol: f64) -> Vec<(f64, C::Point)> {
-    let mut line = Vec::new();
-    if c.flatten_with(tol, &mut |u, p| line.push((u, p))).is_err() || line.len() < 2 {
-        let d = c.domain();
-        line = (0..=400)
-            .map(|k| d.global(k as f64 / 400.0))
-            .map(|u| (u, c.eval(u)))
-            .collect();
-    }
-    line
-}
-
-/// A polyline of a planar curve within half a pixel at the zoom `scale`
-/// (pixels per unit).
-pub(crate) fn samples(o: &SceneObject, scale: f64) -> Vec<DVec2> {
-    let Some(c) = o.curve2() else {
-        return Vec::new();
-    };
-    polyline(c, 0.5 / scale)
-        .into_iter()
-        .map(|(_, p)| p)
-        .filter(|p| p.is_finite())
-        .collect()
-}
-
-pub(crate) fn dashed(painter: &egui::Painter, pts: &[Pos2], stroke: Stroke) {
-    for w in pts.windows(2) {
-        painter.extend(Shape::dashed_line(&[w[0], w[1]], stroke, 6.0, 4.0));
-    }
-}
+use crate::draw::{CURVE, GHOST, HANDLE, POLYGON, SCAFFOLD, SELECTED, dashed, handles, samples};
+use crate::session::Session;
+use crate::tools::{CanvasTool, Tool};
 
 impl Session {
-    pub(crate) fn canvas_ui(&mut self, ui: &mut egui::Ui, size: Vec2) {
+    /// The canvas, with `tool` handling its input and drawing over it.
+    /// Returns the tool to switch to, if the tool asks for one.
+    pub(crate) fn canvas_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        size: Vec2,
+        tool: &mut dyn CanvasTool,
+    ) -> Option<Tool> {
         let (response, painter) = ui.allocate_painter(size, Sense::click_and_drag());
         let rect = response.rect;
         self.canvas = rect;
         let painter = painter.with_clip_rect(rect);
         painter.rect_filled(rect, 0.0, Color32::from_gray(24));
         self.draw_grid(&painter, rect);
-        if self.doc.scene.objects.is_empty() && self.pen.is_empty() {
+        if self.doc.scene.objects.is_empty() && tool.is_idle() {
             painter.text(
                 rect.center(),
                 Align2::CENTER_CENTER,
@@ -115,10 +44,7 @@ impl Session {
                 self.view.zoom(rect, pos, (f64::from(scroll) / 300.0).exp());
             }
         }
-        match self.tool {
-            Tool::Select => self.select_input(ui, &response, rect),
-            Tool::Pen(kind) => self.pen_input(ui, &response, rect, kind),
-        }
+        let next = tool.input(self, ui, &response, rect);
 
         let hover = response.hover_pos().and_then(|p| self.pick(p));
         self.hover_scene = response.hover_pos().map(|p| self.view.to_scene(rect, p));
@@ -140,7 +66,7 @@ impl Session {
         for (i, o) in self.doc.scene.objects.iter().enumerate() {
             self.draw_object(&painter, rect, i, o, hover);
         }
-        self.draw_pen(&painter, rect, response.hover_pos());
+        tool.draw(self, &painter, rect, response.hover_pos());
         self.draw_data_fit(&painter, rect);
         if let Some(pos) = response.hover_pos() {
             let p = self.view.to_scene(rect, pos);
@@ -152,101 +78,7 @@ impl Session {
                 Color32::from_gray(150),
             );
         }
-    }
-
-    fn select_input(&mut self, ui: &egui::Ui, response: &egui::Response, rect: Rect) {
-        let origin = ui.input(|i| i.pointer.press_origin());
-        let shift = ui.input(|i| i.modifiers.shift);
-        if response.clicked()
-            && shift
-            && let Some(pos) = response.interact_pointer_pos()
-            && let Some(o) = self
-                .selection
-                .object
-                .and_then(|i| self.doc.scene.objects.get(i))
-            && let Some(u) = crate::analysis::nearest_param(o, self.view.to_scene(rect, pos))
-        {
-            self.t = domain(o).local(u).clamp(0.0, 1.0);
-            self.status = format!("t picked on the curve: u = {u:.4}");
-        } else if response.clicked()
-            && let Some(pos) = response.interact_pointer_pos()
-        {
-            match self.pick(pos) {
-                Some((o, k)) => {
-                    self.selection.object = Some(o);
-                    self.selection.point = Some(k);
-                    self.status =
-                        format!("selected point {k} of {}", self.doc.scene.objects[o].name());
-                }
-                None => self.selection.point = None,
-            }
-        }
-        if response.drag_started()
-            && let Some(pos) = origin.or(response.interact_pointer_pos())
-            && let Some((object, index)) = self.pick(pos)
-        {
-            self.selection.object = Some(object);
-            self.selection.point = Some(index);
-            let alt = ui.input(|i| i.modifiers.alt);
-            let nurbs = self.doc.scene.objects[object].weights().is_some();
-            self.begin(if alt && nurbs {
-                Grab::Weight { object, index }
-            } else {
-                Grab::Point { object, index }
-            });
-        }
-        if response.dragged() {
-            let grab = self.gesture.as_ref().map(|g| g.grab.clone());
-            match grab {
-                Some(Grab::Point { object, index }) => {
-                    if let Some(pos) = response.interact_pointer_pos() {
-                        let mut to = self.view.to_scene(rect, pos);
-                        if self.overlays.snap {
-                            to = (to / SNAP).round() * SNAP;
-                        }
-                        self.preview(&Command::MovePoint { object, index, to });
-                    }
-                }
-                Some(Grab::Weight { object, index }) => {
-                    if let Some(w) = self.doc.scene.objects[object].weights() {
-                        let w = w[index] * f64::from(-response.drag_delta().y / 80.0).exp();
-                        self.preview(&Command::SetWeight {
-                            object,
-                            index,
-                            weight: w,
-                        });
-                        self.status = format!("weight {index} = {w:.4}");
-                    }
-                }
-                _ => self.view.pan(response.drag_delta()),
-            }
-        }
-        if response.drag_stopped() {
-            let what = match self.gesture.as_ref().map(|g| g.grab.clone()) {
-                Some(Grab::Weight { index, .. }) => format!("changed weight {index}"),
-                Some(Grab::Point { index, object }) => format!(
-                    "moved control point {index} of {}",
-                    self.doc.scene.objects[object].name()
-                ),
-                _ => String::new(),
-            };
-            self.finish(&what);
-        }
-    }
-
-    pub(crate) fn pick(&self, pos: Pos2) -> Option<(usize, usize)> {
-        let mut best = None;
-        let mut best_d = 10.0f32;
-        for (i, o) in self.doc.scene.objects.iter().enumerate() {
-            for (k, p) in handles(o).iter().enumerate() {
-                let d = self.view.to_screen(self.canvas, *p).distance(pos);
-                if d < best_d {
-                    best_d = d;
-                    best = Some((i, k));
-                }
-            }
-        }
-        best
+        next
     }
 
     fn draw_grid(&self, painter: &egui::Painter, rect: Rect) {

@@ -8,7 +8,6 @@ use crate::document::command::{Command, JoinKind};
 use crate::document::gallery::gallery;
 use crate::document::scene::{Scene, SceneObject};
 use crate::session::Session;
-use crate::tools::{PenKind, Tool};
 use crate::view::View;
 
 fn toggle(b: &mut bool, app_status: &mut String, what: &str) {
@@ -22,18 +21,7 @@ impl Session {
         let app = self;
         use Action::*;
         let o = &app.overlays;
-        let tool = |k: PenKind| Some(app.tool == Tool::Pen(k));
         match a {
-            ToolSelect => Some(app.tool == Tool::Select),
-            ToolBezier => tool(PenKind::Bezier),
-            ToolCatmullRom => tool(PenKind::CatmullRom),
-            ToolChapter => tool(PenKind::Chapter),
-            ToolBezierThrough => tool(PenKind::BezierThrough),
-            ToolInterpolate => tool(PenKind::Interpolate),
-            ToolFit => tool(PenKind::Fit),
-            ToolConic => tool(PenKind::Conic),
-            ToolCircle => tool(PenKind::Circle),
-            ToolArc => tool(PenKind::Arc),
             ToggleConstruction => Some(o.construction),
             ToggleBlossom => Some(o.blossom),
             ToggleHull => Some(o.hull),
@@ -88,18 +76,19 @@ impl Session {
             }
             SplitAtT => {
                 let object = object()?;
-                let at = crate::canvas::global_t(&app.doc.scene.objects[object], app.t);
+                let at = crate::draw::global_t(&app.doc.scene.objects[object], app.t);
                 Command::Subdivide { object, at }
             }
             InsertKnotAtT => {
                 let object = object()?;
-                let knot = crate::canvas::global_t(&app.doc.scene.objects[object], app.t);
+                let knot = crate::draw::global_t(&app.doc.scene.objects[object], app.t);
                 Command::InsertKnot { object, knot }
             }
             RemoveKnot => {
                 let object = object()?;
                 let knot = app.selection.knot.and_then(|k| {
-                    crate::knots_ui::knot_vector(&app.doc.scene.objects[object])
+                    app.doc.scene.objects[object]
+                        .knots()
                         .and_then(|kv| kv.knots().get(k).copied())
                 });
                 match knot {
@@ -174,16 +163,6 @@ impl Session {
             ExportPolyline => crate::io::export_polylines(app),
             Undo => app.undo(),
             Redo => app.redo(),
-            ToolSelect => app.set_tool(Tool::Select),
-            ToolBezier => app.set_tool(Tool::Pen(PenKind::Bezier)),
-            ToolCatmullRom => app.set_tool(Tool::Pen(PenKind::CatmullRom)),
-            ToolChapter => app.set_tool(Tool::Pen(PenKind::Chapter)),
-            ToolBezierThrough => app.set_tool(Tool::Pen(PenKind::BezierThrough)),
-            ToolInterpolate => app.set_tool(Tool::Pen(PenKind::Interpolate)),
-            ToolFit => app.set_tool(Tool::Pen(PenKind::Fit)),
-            ToolConic => app.set_tool(Tool::Pen(PenKind::Conic)),
-            ToolCircle => app.set_tool(Tool::Pen(PenKind::Circle)),
-            ToolArc => app.set_tool(Tool::Pen(PenKind::Arc)),
             ToggleConstruction => toggle(
                 &mut app.overlays.construction,
                 &mut app.status,

@@ -70,7 +70,7 @@ pub fn polylines(scene: &Scene, samples: usize) -> String {
     let mut out = String::new();
     for o in &scene.objects {
         out += &format!("# {}\n", o.name());
-        let d = crate::canvas::domain(o);
+        let d = o.domain();
         for k in 0..=n {
             let u = d.global(k as f64 / n as f64);
             match o.curve3() {
@@ -79,7 +79,7 @@ pub fn polylines(scene: &Scene, samples: usize) -> String {
                     out += &format!("{} {} {}\n", p.x, p.y, p.z);
                 }
                 None => {
-                    let p = crate::canvas::eval2(o, u);
+                    let p = crate::draw::eval2(o, u);
                     out += &format!("{} {}\n", p.x, p.y);
                 }
             }

@@ -4,64 +4,17 @@
 //! lecture Alg. 4.2), right-click a knot to remove it (lecture §4.5.4),
 //! click a knot to select it; `+`/`−` in the strip change its multiplicity.
 
-use casteljau::KnotVector;
-use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
+use egui::{Align2, Color32, FontId, Pos2, Sense, Stroke, Vec2};
 
 use crate::document::command::Command;
-use crate::document::scene::SceneObject;
+use crate::draw::{pick_knot, range, ruler_pos, ruler_value};
 use crate::session::{Grab, Session};
-
-/// The knot vector of an object, if it has one.
-pub fn knot_vector(o: &SceneObject) -> Option<&KnotVector> {
-    o.knots()
-}
-
-const MARGIN: f32 = 16.0;
-
-/// The full range of the knot vector shown on the ruler.
-fn range(k: &KnotVector) -> (f64, f64) {
-    let t = k.knots();
-    let (a, b) = (t[0], t[t.len() - 1]);
-    if b > a { (a, b) } else { (a, a + 1.0) }
-}
-
-/// The screen point of knot value `u` on a ruler `rect`.
-pub fn ruler_pos(rect: Rect, k: &KnotVector, u: f64) -> Pos2 {
-    let (a, b) = range(k);
-    let w = f64::from(rect.width() - 2.0 * MARGIN);
-    Pos2::new(
-        rect.left() + MARGIN + ((u - a) / (b - a) * w) as f32,
-        rect.center().y,
-    )
-}
-
-/// The knot value at screen x on a ruler `rect`.
-pub fn ruler_value(rect: Rect, k: &KnotVector, x: f32) -> f64 {
-    let (a, b) = range(k);
-    let w = f64::from(rect.width() - 2.0 * MARGIN).max(1.0);
-    a + f64::from(x - rect.left() - MARGIN) / w * (b - a)
-}
-
-/// The index of the knot nearest to screen x, within 6 points.
-fn pick_knot(rect: Rect, k: &KnotVector, x: f32) -> Option<usize> {
-    let t = k.knots();
-    let mut best = None;
-    let mut best_d = 6.0f32;
-    for (i, u) in t.iter().enumerate() {
-        let d = (ruler_pos(rect, k, *u).x - x).abs();
-        if d < best_d {
-            best_d = d;
-            best = Some(i);
-        }
-    }
-    best
-}
 
 impl Session {
     /// The knot ruler of the selected object (a `size` strip).
     pub(crate) fn knot_ruler_ui(&mut self, ui: &mut egui::Ui, size: Vec2, object: usize) {
         // the ruler edits the scene while it reads these knots: a copy
-        let Some(kv) = knot_vector(&self.doc.scene.objects[object]).cloned() else {
+        let Some(kv) = self.doc.scene.objects[object].knots().cloned() else {
             return;
         };
         let (response, painter) = ui.allocate_painter(size, Sense::click_and_drag());
@@ -98,7 +51,7 @@ impl Session {
                 .is_some_and(|s| kv.knots().get(s) == Some(&u));
             let hot = hover.is_some_and(|h| kv.knots()[h] == u);
             let c = if sel {
-                crate::canvas::SELECTED
+                crate::draw::SELECTED
             } else if hot {
                 Color32::WHITE
             } else {
@@ -194,7 +147,7 @@ impl Session {
 
     /// `+` and `−` for the multiplicity of the selected knot.
     pub(crate) fn multiplicity_ui(&mut self, ui: &mut egui::Ui, object: usize) {
-        let Some(kv) = knot_vector(&self.doc.scene.objects[object]).cloned() else {
+        let Some(kv) = self.doc.scene.objects[object].knots().cloned() else {
             return;
         };
         ui.horizontal(|ui| {
@@ -208,7 +161,8 @@ impl Session {
                     .clicked()
                 {
                     self.execute(Command::InsertKnot { object, knot: u });
-                    self.selection.knot = knot_vector(&self.doc.scene.objects[object])
+                    self.selection.knot = self.doc.scene.objects[object]
+                        .knots()
                         .and_then(|k| k.knots().iter().position(|x| *x == u));
                 }
                 if ui
@@ -224,22 +178,5 @@ impl Session {
                 }
             }
         });
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn ruler_positions_and_values_are_inverse() {
-        let k = KnotVector::clamped(7, 3, 0.0, 4.0).unwrap();
-        let r = Rect::from_min_size(Pos2::new(10.0, 5.0), Vec2::new(300.0, 30.0));
-        for u in [0.0, 1.25, 4.0] {
-            let p = ruler_pos(r, &k, u);
-            assert!((ruler_value(r, &k, p.x) - u).abs() < 1e-5);
-        }
-        assert_eq!(pick_knot(r, &k, ruler_pos(r, &k, 1.0).x + 2.0), Some(4));
-        assert_eq!(pick_knot(r, &k, ruler_pos(r, &k, 0.5).x), None);
     }
 }

@@ -43,6 +43,7 @@ pub mod camera;
 pub mod canvas;
 pub mod dispatch;
 pub mod document;
+pub mod draw;
 pub(crate) mod fields;
 pub mod inspector;
 pub mod io;
@@ -52,6 +53,7 @@ pub mod session;
 pub mod tools;
 pub mod view;
 pub mod viewport3d;
+pub(crate) mod widgets;
 
 pub use app::EditorApp;
 pub use document::{Command, History, ObjectKind, Refused, Scene, SceneError, SceneObject, apply};

@@ -7,7 +7,7 @@
 use egui::{Align2, Color32, FontId, Pos2, Sense, Shape, Stroke, Vec2};
 
 use crate::analysis::frame_of;
-use crate::canvas::{SCAFFOLD, domain};
+use crate::draw::SCAFFOLD;
 use crate::session::Session;
 
 const SAMPLES: usize = 240;
@@ -34,7 +34,7 @@ impl Session {
             });
             return;
         };
-        if crate::knots_ui::knot_vector(&self.doc.scene.objects[i]).is_some() {
+        if self.doc.scene.objects[i].knots().is_some() {
             self.multiplicity_ui(ui, i);
             self.knot_ruler_ui(ui, Vec2::new(size.x, 34.0), i);
             let rest = (size.y - 34.0 - 26.0).max(40.0);
@@ -48,7 +48,7 @@ impl Session {
     /// The basis functions over the whole knot range.
     fn basis_plot_ui(&mut self, ui: &mut egui::Ui, size: Vec2, object: usize) {
         let o = &self.doc.scene.objects[object];
-        let Some(kv) = crate::knots_ui::knot_vector(o) else {
+        let Some(kv) = o.knots() else {
             return;
         };
         let weights = o.weights();
@@ -67,7 +67,7 @@ impl Session {
         let y_of = |v: f64| plot.bottom() - (v as f32) * plot.height();
         for s in 0..=samples {
             let u = d.global(s as f64 / samples as f64);
-            let x = crate::knots_ui::ruler_pos(rect, kv, u).x;
+            let x = crate::draw::ruler_pos(rect, kv, u).x;
             let active = kv.active_controls(u);
             if kv.basis(u, &mut vals).is_err() {
                 continue;
@@ -108,7 +108,7 @@ impl Session {
             painter.add(Shape::line(c.clone(), stroke));
         }
         let tu = d.global(self.t);
-        let tx = crate::knots_ui::ruler_pos(rect, kv, tu).x;
+        let tx = crate::draw::ruler_pos(rect, kv, tu).x;
         painter.line_segment(
             [Pos2::new(tx, plot.top()), Pos2::new(tx, plot.bottom())],
             Stroke::new(1.0, Color32::from_gray(200)),
@@ -135,7 +135,7 @@ impl Session {
         let rect = response.rect;
         painter.rect_filled(rect, 2.0, Color32::from_gray(28));
         let plot = rect.shrink2(Vec2::new(16.0, 14.0));
-        let d = domain(o);
+        let d = o.domain();
         let ks: Vec<(f64, f64)> = (0..=SAMPLES)
             .filter_map(|s| {
                 let u = d.global(s as f64 / SAMPLES as f64);

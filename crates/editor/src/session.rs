@@ -3,11 +3,12 @@
 //! panels remember between frames, with the edits every panel and tool
 //! goes through ([`Session::execute`], the gesture methods, undo, redo).
 
+use casteljau::curve::bspline::Parametrization;
+use casteljau::glam::DVec2;
 use egui::{Pos2, Rect};
 
 use crate::document::gallery::gallery;
 use crate::document::{Command, Document, Scene};
-use crate::tools::Tool;
 use crate::view::View;
 use crate::viewport3d::Viewport3d;
 
@@ -93,6 +94,39 @@ impl Default for Overlays {
     }
 }
 
+/// Options of the pens.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PenOptions {
+    /// Parameters of the data points (interpolation, fitting, Catmull-Rom).
+    pub parametrization: Parametrization,
+    /// The number of control points of a least-squares fit.
+    pub fit_controls: usize,
+    /// The middle weight of a conic (`< 1` ellipse, `1` parabola, `> 1` hyperbola).
+    pub conic_weight: f64,
+}
+
+impl Default for PenOptions {
+    fn default() -> Self {
+        PenOptions {
+            parametrization: Parametrization::Centripetal,
+            fit_controls: 6,
+            conic_weight: 0.7,
+        }
+    }
+}
+
+/// Data points with their parameters, kept to show an interpolation or a
+/// fit: the ticks at the parameters and the residual vectors.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DataFit {
+    /// The object made from the data.
+    pub object: usize,
+    /// The data points.
+    pub points: Vec<DVec2>,
+    /// Their parameters.
+    pub params: Vec<f64>,
+}
+
 /// What is selected: an object, and in it a control point, a knot and a
 /// join (each an index; the point and knot are cleared when the object
 /// changes under them).
@@ -111,7 +145,8 @@ pub struct Selection {
 /// The editor's state apart from its window: the document, the
 /// selection, the view, the tools and what the panels remember between
 /// frames. The panels and tools read and change it; the application
-/// ([`crate::app::EditorApp`]) lays them out around it.
+/// (the editor application) lays them out around it and holds the active
+/// canvas tool.
 pub struct Session {
     /// The document: the scene, its undo history and its file.
     pub doc: Document,
@@ -127,8 +162,6 @@ pub struct Session {
     pub blossom_args: Vec<f64>,
     /// What the canvas shows.
     pub overlays: Overlays,
-    /// The active canvas tool.
-    pub tool: Tool,
     /// The 3D view.
     pub viewport: Viewport3d,
     /// The polygon before the last degree change (shown with the new one).
@@ -152,7 +185,7 @@ pub struct Session {
     /// The step of Boehm's insertion shown (0: all of them).
     pub boehm_step: usize,
     /// The data of the last interpolation or fit (ticks and residuals).
-    pub data_fit: Option<crate::tools::DataFit>,
+    pub data_fit: Option<DataFit>,
     /// A browser file operation for the web shell to carry out.
     pub web_request: Option<WebRequest>,
     /// Sweep `t` back and forth.
@@ -166,10 +199,8 @@ pub struct Session {
     pub status: String,
     /// The shape parameters β1, β2 of G1 / G2 joins.
     pub beta: (f64, f64),
-    /// The points placed by the active pen tool.
-    pub pen: Vec<casteljau::glam::DVec2>,
     /// Options of the pen tools.
-    pub pen_options: crate::tools::PenOptions,
+    pub pen_options: PenOptions,
 }
 
 impl Default for Session {
@@ -194,7 +225,6 @@ impl Session {
             t: 0.4,
             blossom_args: vec![0.2, 0.5, 0.8],
             overlays: Overlays::default(),
-            tool: Tool::Select,
             viewport: Viewport3d::default(),
             ghost: None,
             hover_basis: None,
@@ -213,8 +243,7 @@ impl Session {
             web_request: None,
             status: "Drag a control point; Ctrl+P opens the command palette, F1 the help.".into(),
             beta: (1.0, 0.0),
-            pen: Vec::new(),
-            pen_options: crate::tools::PenOptions::default(),
+            pen_options: PenOptions::default(),
         }
     }
 
@@ -248,7 +277,7 @@ impl Session {
         let before = ghost.and_then(|o| {
             self.doc.scene.objects.get(o).map(|x| Ghost {
                 object: o,
-                polygon: crate::canvas::handles(x),
+                polygon: crate::draw::handles(x),
                 curve: reduced.and(x.curve2()).and_then(|c| {
                     let b = c.control_box();
                     c.flatten(1e-3 * (1.0 + (b.max - b.min).length())).ok()
@@ -294,7 +323,7 @@ impl Session {
         let n = self
             .selection
             .object
-            .map(|s| crate::canvas::handles(&self.doc.scene.objects[s]).len())
+            .map(|s| crate::draw::handles(&self.doc.scene.objects[s]).len())
             .unwrap_or(0);
         if self.selection.point.is_some_and(|p| p >= n) {
             self.selection.point = None;
@@ -310,13 +339,6 @@ impl Session {
     /// Sets the scene file of Save and Open.
     pub fn set_path(&mut self, path: &str) {
         path.clone_into(&mut self.doc.path);
-    }
-
-    /// Switches the canvas tool (dropping unfinished pen points).
-    pub fn set_tool(&mut self, tool: Tool) {
-        self.tool = tool;
-        self.pen.clear();
-        self.status = format!("{}: {}", tool.name(), tool.hint());
     }
 
     /// Starts a gesture on `grab`.
@@ -406,7 +428,7 @@ impl Session {
                 .viewport
                 .handle_screen_positions(&self.doc.scene, object);
         }
-        crate::canvas::handles(o)
+        crate::draw::handles(o)
             .iter()
             .map(|p| Some(self.view.to_screen(self.canvas, *p)))
             .collect()
@@ -415,8 +437,30 @@ impl Session {
     /// The screen position of knot value `u` on the knot ruler of the
     /// selected object in the last frame.
     pub fn ruler_screen_pos(&self, u: f64) -> Option<Pos2> {
-        let k = crate::knots_ui::knot_vector(self.doc.scene.objects.get(self.selection.object?)?)?;
-        Some(crate::knots_ui::ruler_pos(self.ruler, k, u))
+        let k = self
+            .doc
+            .scene
+            .objects
+            .get(self.selection.object?)?
+            .knots()?;
+        Some(crate::draw::ruler_pos(self.ruler, k, u))
+    }
+
+    /// The handle under screen point `pos` on the canvas (within 10
+    /// points): object and control point.
+    pub(crate) fn pick(&self, pos: Pos2) -> Option<(usize, usize)> {
+        let mut best = None;
+        let mut best_d = 10.0f32;
+        for (i, o) in self.doc.scene.objects.iter().enumerate() {
+            for (k, p) in crate::draw::handles(o).iter().enumerate() {
+                let d = self.view.to_screen(self.canvas, *p).distance(pos);
+                if d < best_d {
+                    best_d = d;
+                    best = Some((i, k));
+                }
+            }
+        }
+        best
     }
 }
 

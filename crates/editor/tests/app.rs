@@ -78,7 +78,7 @@ fn spline_harness() -> Harness<'static, EditorApp> {
 }
 
 fn point(app: &EditorApp, object: usize, index: usize) -> casteljau::glam::DVec2 {
-    casteljau_editor::canvas::handles(&app.doc.scene.objects[object])[index]
+    casteljau_editor::draw::handles(&app.doc.scene.objects[object])[index]
 }
 
 #[test]
@@ -340,8 +340,7 @@ fn the_catmull_rom_pen_makes_a_spline_through_the_clicked_points() {
     };
     assert_eq!(spline.len(), 3);
     // it passes through the clicks
-    let ends: Vec<_> =
-        casteljau_editor::canvas::handles(h.state().doc.scene.objects.last().unwrap());
+    let ends: Vec<_> = casteljau_editor::draw::handles(h.state().doc.scene.objects.last().unwrap());
     let first = h.state().handle_screen_pos(n0, 0).unwrap();
     assert!(first.distance(clicks[0]) < 1.0);
     assert!(ends.len() == 10);
@@ -828,7 +827,7 @@ fn degree_reduction_reports_its_change_and_can_keep_the_ends() {
         to: casteljau::glam::DVec2::new(-3.0, 5.0),
     });
     let ends = |h: &Harness<'static, EditorApp>| {
-        let p = casteljau_editor::canvas::handles(&h.state().doc.scene.objects[0]);
+        let p = casteljau_editor::draw::handles(&h.state().doc.scene.objects[0]);
         (p[0], *p.last().unwrap(), p.len())
     };
     let (a, b, n) = ends(&h);

@@ -244,14 +244,14 @@ mod random_sessions {
     /// Every curve of the scene evaluates to finite points over its domain.
     fn finite(s: &Scene) -> bool {
         s.objects.iter().all(|o| {
-            let d = casteljau_editor::canvas::domain(o);
+            let d = o.domain();
             (0..=8).all(|k| {
                 let u = d.global(f64::from(k) / 8.0);
                 match o {
                     SceneObject::SpaceCurve(BSplineObject { curve, .. }) => {
                         curve.eval(u).is_finite()
                     }
-                    _ => casteljau_editor::canvas::eval2(o, u).is_finite(),
+                    _ => casteljau_editor::draw::eval2(o, u).is_finite(),
                 }
             })
         })

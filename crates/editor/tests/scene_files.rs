@@ -10,12 +10,12 @@ use proptest::prelude::*;
 
 fn finite_everywhere(s: &Scene) -> bool {
     s.objects.iter().all(|o| {
-        let d = casteljau_editor::canvas::domain(o);
+        let d = o.domain();
         (0..=16).all(|k| {
             let u = d.global(f64::from(k) / 16.0);
             match o {
                 SceneObject::SpaceCurve(BSplineObject { curve, .. }) => curve.eval(u).is_finite(),
-                _ => casteljau_editor::canvas::eval2(o, u).is_finite(),
+                _ => casteljau_editor::draw::eval2(o, u).is_finite(),
             }
         })
     })

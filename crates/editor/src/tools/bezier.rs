@@ -11,12 +11,12 @@ use casteljau::{BezierCurve, BezierSpline};
 use egui::{Align2, Color32, FontId, Pos2, Rect, Stroke, Vec2};
 
 use crate::actions::Action;
-use crate::canvas::dashed;
 use crate::document::command::Command;
 use crate::document::kinds::{BezierObject, SplineObject};
 use crate::document::scene::SceneObject;
-use crate::inspector::{Edits, action_button, point_editors};
+use crate::draw::dashed;
 use crate::session::Session;
+use crate::widgets::{Edits, action_button, point_editors};
 
 impl Session {
     /// The inspector of a Bézier curve.
@@ -97,7 +97,7 @@ impl Session {
         e: &mut Edits,
     ) {
         ui.label(format!("Bézier spline of {} segments", spline.len()));
-        let pts = crate::canvas::handles(object);
+        let pts = crate::draw::handles(object);
         point_editors(ui, i, &pts, e);
         if spline.len() < 2 {
             return;

@@ -10,14 +10,14 @@ use casteljau::glam::{DVec2, DVec3};
 use egui::{Align2, Color32, FontId, Pos2, Rect, Shape, Stroke, Vec2};
 
 use crate::actions::Action;
-use crate::canvas::{PEN, SCAFFOLD, dashed};
 use crate::document::command::Command;
 use crate::document::kinds::{BSplineObject, NurbsObject};
 use crate::document::scene::SceneObject;
-use crate::inspector::{
+use crate::draw::{PEN, SCAFFOLD, dashed};
+use crate::session::Session;
+use crate::widgets::{
     Edits, action_button, coordinate_row, knot_editors, long_list, point_editors,
 };
-use crate::session::Session;
 
 impl Session {
     /// The inspector of a planar B-spline.

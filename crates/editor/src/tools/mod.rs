@@ -1,16 +1,59 @@
-//! The tools, one module per kind of object, each owning its inspector
-//! panel and its canvas overlays: [`bezier`] (curves and splines), [`bspline`]
-//! (B-splines and space curves), [`nurbs`] (weights, conics), and [`pens`]
-//! (the canvas tools that create curves).
+//! The tools. One module per kind of object, each owning its inspector
+//! panel and its canvas overlays: [`bezier`] (curves and splines),
+//! [`bspline`] (B-splines and space curves), [`nurbs`] (weights, conics).
+//! And the canvas tools, each a type implementing [`CanvasTool`]:
+//! [`SelectTool`] and the pens ([`PenTool`], the tools that create curves).
 
 pub mod bezier;
 pub mod bspline;
 pub mod nurbs;
 pub mod pens;
+pub mod select;
 
-pub use pens::{Built, DataFit, PenKind, PenOptions, build, circumcircle, residual};
+use egui::{Pos2, Rect};
 
-/// The active canvas tool.
+pub use pens::{Built, DataFit, PenKind, PenOptions, PenTool, build, circumcircle, residual};
+pub use select::SelectTool;
+
+use crate::session::Session;
+
+/// A canvas tool: what clicks, drags and keys on the canvas do, what it
+/// draws over the scene, and its section of the side panel. A tool that is
+/// done asks for the next one (a pen hands over to Select).
+pub trait CanvasTool {
+    /// Which tool this is.
+    fn id(&self) -> Tool;
+
+    /// Handles the canvas input of one frame (`rect` is the canvas);
+    /// returns the tool to switch to, if any.
+    fn input(
+        &mut self,
+        s: &mut Session,
+        ui: &egui::Ui,
+        response: &egui::Response,
+        rect: Rect,
+    ) -> Option<Tool>;
+
+    /// Draws the tool's own marks over the scene (`hover`: the pointer).
+    fn draw(&self, s: &Session, painter: &egui::Painter, rect: Rect, hover: Option<Pos2>) {
+        let _ = (s, painter, rect, hover);
+    }
+
+    /// The tool's section of the side panel; returns the tool to switch
+    /// to, if any.
+    fn panel(&mut self, s: &mut Session, ui: &mut egui::Ui) -> Option<Tool> {
+        let _ = (s, ui);
+        None
+    }
+
+    /// Whether the tool holds no unfinished input (placed points).
+    fn is_idle(&self) -> bool {
+        true
+    }
+}
+
+/// Which canvas tool: the identity of a [`CanvasTool`] (for the menus,
+/// the status bar and [`Tool::start`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Tool {
     /// Select and drag.
@@ -20,6 +63,14 @@ pub enum Tool {
 }
 
 impl Tool {
+    /// A fresh tool of this kind.
+    pub fn start(self) -> Box<dyn CanvasTool> {
+        match self {
+            Tool::Select => Box::new(SelectTool),
+            Tool::Pen(kind) => Box::new(PenTool::new(kind)),
+        }
+    }
+
     /// The tool's name for the status bar.
     pub fn name(self) -> &'static str {
         match self {

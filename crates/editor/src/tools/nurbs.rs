@@ -8,8 +8,8 @@ use casteljau::glam::DVec2;
 
 use crate::document::command::Command;
 use crate::fields::{FieldChange, WEIGHT, number_field};
-use crate::inspector::{Edits, knot_editors, long_list, point_editors};
 use crate::session::Session;
+use crate::widgets::{Edits, knot_editors, long_list, point_editors};
 
 impl Session {
     /// The inspector of a NURBS curve.

@@ -19,12 +19,13 @@ use casteljau::{BezierCurve, Interval, KnotVector, NurbsCurve, RationalBezierCur
 
 use egui::{Align2, Color32, FontId, Key, Pos2, Rect, Shape, Stroke, Vec2};
 
-use super::Tool;
-use crate::canvas::{PEN, SNAP, dashed, eval2, samples};
+use super::{CanvasTool, Tool};
 use crate::document::command::Command;
 use crate::document::kinds::{BSplineObject, BezierObject, NurbsObject, SplineObject};
 use crate::document::scene::SceneObject;
+use crate::draw::{PEN, SNAP, dashed, eval2, samples};
 use crate::session::Session;
+pub use crate::session::{DataFit, PenOptions};
 
 /// What a pen creates.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -47,39 +48,6 @@ pub enum PenKind {
     Circle,
     /// A circular arc through three points.
     Arc,
-}
-
-/// Options of the pens.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PenOptions {
-    /// Parameters of the data points (interpolation, fitting, Catmull-Rom).
-    pub parametrization: Parametrization,
-    /// The number of control points of a least-squares fit.
-    pub fit_controls: usize,
-    /// The middle weight of a conic (`< 1` ellipse, `1` parabola, `> 1` hyperbola).
-    pub conic_weight: f64,
-}
-
-impl Default for PenOptions {
-    fn default() -> Self {
-        PenOptions {
-            parametrization: Parametrization::Centripetal,
-            fit_controls: 6,
-            conic_weight: 0.7,
-        }
-    }
-}
-
-/// Data points with their parameters, kept to show an interpolation or a
-/// fit: the ticks at the parameters and the residual vectors.
-#[derive(Clone, Debug, PartialEq)]
-pub struct DataFit {
-    /// The object made from the data.
-    pub object: usize,
-    /// The data points.
-    pub points: Vec<DVec2>,
-    /// Their parameters.
-    pub params: Vec<f64>,
 }
 
 /// A new curve, and a line for the status bar.
@@ -274,64 +242,95 @@ pub fn residual(pts: &[DVec2], params: &[f64], f: impl Fn(f64) -> DVec2) -> (f64
     (max, rms)
 }
 
-impl Session {
-    pub(crate) fn pen_input(
-        &mut self,
-        ui: &egui::Ui,
-        response: &egui::Response,
-        rect: Rect,
-        kind: PenKind,
-    ) {
-        if response.clicked()
-            && let Some(pos) = response.interact_pointer_pos()
-        {
-            let mut p = self.view.to_scene(rect, pos);
-            if self.overlays.snap {
-                p = (p / SNAP).round() * SNAP;
-            }
-            self.pen.push(p);
-            self.status = format!("{} point(s): {}", self.pen.len(), self.tool.hint());
-        }
-        if response.dragged() {
-            self.view.pan(response.drag_delta());
-        }
-        let done = self
-            .tool
-            .points_needed()
-            .is_some_and(|n| self.pen.len() >= n)
-            || (!ui.ctx().egui_wants_keyboard_input() && ui.input(|i| i.key_pressed(Key::Enter)));
-        if done {
-            self.finish_pen(kind);
+/// A pen: the points placed so far for a curve of kind `kind`. It builds
+/// the curve when it has the points it needs (or on Enter), adds it and
+/// hands over to the Select tool.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PenTool {
+    kind: PenKind,
+    points: Vec<DVec2>,
+}
+
+impl PenTool {
+    /// A pen with no points placed.
+    pub fn new(kind: PenKind) -> Self {
+        PenTool {
+            kind,
+            points: Vec::new(),
         }
     }
 
-    /// Builds the pen's curve from the placed points, adds it, selects it
-    /// and returns to the Select tool.
-    pub fn finish_pen(&mut self, kind: PenKind) {
-        let pts = std::mem::take(&mut self.pen);
-        match build(kind, &pts, &self.pen_options) {
+    /// The points placed so far.
+    pub fn points(&self) -> &[DVec2] {
+        &self.points
+    }
+
+    /// Builds the curve from the placed points and adds it to the
+    /// document (selected); the Select tool follows. A refusal (too few
+    /// points, coincident ones) keeps the pen and its points.
+    pub fn finish(&mut self, s: &mut Session) -> Option<Tool> {
+        match build(self.kind, &self.points, &s.pen_options) {
             Ok(b) => {
-                self.execute(Command::AddObject(b.object));
-                let object = self.doc.scene.objects.len() - 1;
-                self.selection.object = Some(object);
-                self.data_fit = b.params.map(|params| DataFit {
+                let pts = std::mem::take(&mut self.points);
+                s.execute(Command::AddObject(b.object));
+                let object = s.doc.scene.objects.len() - 1;
+                s.selection.object = Some(object);
+                s.data_fit = b.params.map(|params| DataFit {
                     object,
                     points: pts,
                     params,
                 });
                 // back to selection, so that the next drag edits the new curve
-                self.tool = Tool::Select;
-                self.status = format!("{}; the Select tool is on again", b.note);
+                s.status = format!("{}; the Select tool is on again", b.note);
+                Some(Tool::Select)
             }
-            Err(e) => self.status = format!("refused: {e}"),
+            Err(e) => {
+                s.status = format!("refused: {e}");
+                None
+            }
         }
     }
+}
 
-    pub(crate) fn pen_panel(&mut self, ui: &mut egui::Ui, kind: PenKind) {
-        ui.heading(self.tool.name());
-        ui.label(self.tool.hint());
-        ui.label(format!("{} point(s) placed", self.pen.len()));
-        let o = &mut self.pen_options;
+impl CanvasTool for PenTool {
+    fn id(&self) -> Tool {
+        Tool::Pen(self.kind)
+    }
+
+    fn input(
+        &mut self,
+        s: &mut Session,
+        ui: &egui::Ui,
+        response: &egui::Response,
+        rect: Rect,
+    ) -> Option<Tool> {
+        if response.clicked()
+            && let Some(pos) = response.interact_pointer_pos()
+        {
+            let mut p = s.view.to_scene(rect, pos);
+            if s.overlays.snap {
+                p = (p / SNAP).round() * SNAP;
+            }
+            self.points.push(p);
+            s.status = format!("{} point(s): {}", self.points.len(), self.id().hint());
+        }
+        if response.dragged() {
+            s.view.pan(response.drag_delta());
+        }
+        let done = self
+            .id()
+            .points_needed()
+            .is_some_and(|n| self.points.len() >= n)
+            || (!ui.ctx().egui_wants_keyboard_input() && ui.input(|i| i.key_pressed(Key::Enter)));
+        if done { self.finish(s) } else { None }
+    }
+
+    fn panel(&mut self, s: &mut Session, ui: &mut egui::Ui) -> Option<Tool> {
+        let kind = self.kind;
+        ui.heading(self.id().name());
+        ui.label(self.id().hint());
+        ui.label(format!("{} point(s) placed", self.points.len()));
+        let o = &mut s.pen_options;
         if matches!(
             kind,
             PenKind::CatmullRom | PenKind::Interpolate | PenKind::Fit
@@ -366,24 +365,26 @@ impl Session {
             };
             ui.label(format!("type: {t}"));
         }
+        let mut next = None;
         ui.horizontal(|ui| {
             if ui.button("Finish (Enter)").clicked() {
-                self.finish_pen(kind);
+                next = self.finish(s);
             }
             if ui.button("Cancel (Esc)").clicked() {
-                self.set_tool(Tool::Select);
+                next = Some(Tool::Select);
             }
         });
+        next
     }
 
-    pub(crate) fn draw_pen(&self, painter: &egui::Painter, rect: Rect, hover: Option<Pos2>) {
-        if self.pen.is_empty() {
+    fn draw(&self, s: &Session, painter: &egui::Painter, rect: Rect, hover: Option<Pos2>) {
+        if self.points.is_empty() {
             return;
         }
         let mut pts: Vec<Pos2> = self
-            .pen
+            .points
             .iter()
-            .map(|p| self.view.to_screen(rect, *p))
+            .map(|p| s.view.to_screen(rect, *p))
             .collect();
         for p in &pts {
             painter.circle_filled(*p, 4.0, PEN);
@@ -392,20 +393,21 @@ impl Session {
             pts.push(h);
         }
         dashed(painter, &pts, Stroke::new(1.0, PEN));
-        if let Tool::Pen(kind) = self.tool
-            && let Ok(b) = build(kind, &self.pen, &self.pen_options)
-        {
-            let preview = samples(&b.object, self.view.scale);
+        if let Ok(b) = build(self.kind, &self.points, &s.pen_options) {
+            let preview = samples(&b.object, s.view.scale);
             painter.add(Shape::line(
-                preview
-                    .iter()
-                    .map(|p| self.view.to_screen(rect, *p))
-                    .collect(),
+                preview.iter().map(|p| s.view.to_screen(rect, *p)).collect(),
                 Stroke::new(1.5, PEN),
             ));
         }
     }
 
+    fn is_idle(&self) -> bool {
+        self.points.is_empty()
+    }
+}
+
+impl Session {
     /// The data of the last interpolation or fit: the points, the curve
     /// point at each parameter (the tick), and the residual between them.
     pub(crate) fn draw_data_fit(&self, painter: &egui::Painter, rect: Rect) {

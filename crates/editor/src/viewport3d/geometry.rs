@@ -157,7 +157,7 @@ fn flat_polyline<C: Curve + ?Sized>(c: &C) -> Vec<(f64, C::Point)> {
     let size = (0..<C::Point as casteljau::Vector>::DIM)
         .map(|i| b.max.coord(i) - b.min.coord(i))
         .fold(0.0f64, f64::max);
-    crate::canvas::polyline(c, (size / 2000.0).max(f64::MIN_POSITIVE))
+    crate::draw::polyline(c, (size / 2000.0).max(f64::MIN_POSITIVE))
 }
 
 /// The parameters of [`flat_polyline`].
