@@ -1,6 +1,6 @@
 //! The editor application: its state, the layout of its panels, menus,
 //! shortcuts, the command palette and the status bar. Every edit goes
-//! through [`Command`]s and the [`History`]; the panels live in their own
+//! through [`crate::document::Command`]s and the [`crate::document::History`]; the panels live in their own
 //! modules ([`crate::canvas`], [`crate::inspector`], [`crate::knots_ui`],
 //! [`crate::viewport3d`], [`crate::plots`]).
 

@@ -27,7 +27,7 @@ pub(crate) const SCAFFOLD: [Color32; 4] = [
 pub(crate) const SNAP: f64 = 0.25;
 
 /// The planar control points of an object, as the canvas shows them (for a
-/// Bézier spline the joins once), in the numbering of [`Command::MovePoint`].
+/// Bézier spline the joins once), in the numbering of [`crate::document::Command::MovePoint`].
 pub fn handles(o: &SceneObject) -> Vec<DVec2> {
     o.points2().into_owned()
 }

@@ -1,21 +1,38 @@
 //! The interactive editor of casteljau.
 //!
-//! This crate holds the editor's document model, apart from any UI: a
-//! [`Scene`] of named curves that saves to and loads from JSON, validated on
-//! the way in (a corrupt or foreign file is an error, never a half-read
-//! scene; files carry a version, older ones are migrated, newer ones are
-//! refused with a message) and written atomically on the desktop. Its
-//! objects are shared ([`objects::ObjectList`]: each in an `Arc` with a
-//! stable id and a revision), so that copying a scene copies pointers and
-//! an edit copies the one object it changes. The [`Command`] enum holds
-//! every edit, applied through a [`History`] with undo and redo (bounded in
-//! steps and memory; a drag coalesces into one step), which refuses
-//! impossible edits with a message and leaves the scene unchanged;
-//! and [`EditorApp`], the egui application over them (`cargo run --release
-//! -p casteljau-editor`), with its views: the 2D [`canvas`], the knot
-//! ruler ([`knots_ui`]) and [`plots`], the [`viewport3d`] with its own wgpu
-//! pipeline, one [`tools`] module per kind of curve, and the [`actions`]
-//! table behind the menus, shortcuts, command palette and help.
+//! Its modules are layered, each depending only on those below it:
+//!
+//! - [`document`]: the model, apart from any UI. A [`Scene`] of named
+//!   objects that saves to and loads from JSON, validated on the way in (a
+//!   corrupt or foreign file is an error, never a half-read scene; files
+//!   carry a version, older ones are migrated, newer ones are refused with
+//!   a message) and written atomically on the desktop. Every kind of object
+//!   implements one trait, [`ObjectKind`] (its handles, curve, knots,
+//!   weights and edits), in its own module under [`document::kinds`]. The
+//!   objects are shared ([`document::objects::ObjectList`]: each in an
+//!   `Arc` with a stable id and a revision), so that copying a scene copies
+//!   pointers and an edit copies the one object it changes. The [`Command`]
+//!   enum holds every edit, applied through a [`History`] with undo and redo
+//!   (bounded in steps and memory; a drag coalesces into one step), which
+//!   refuses impossible edits with a message and leaves the scene unchanged.
+//! - [`session`]: the editor's state apart from its window: the
+//!   [`document::Document`], the [`session::Selection`], the 2D view, the
+//!   overlays, and what the panels remember between frames.
+//! - [`draw`] and the panel widgets: colours, screen polylines through the
+//!   core's adaptive flattening, ruler geometry.
+//! - [`tools`]: the canvas tools as types ([`tools::CanvasTool`]: the Select
+//!   tool and the pens) and one module per kind of object with its
+//!   inspector panel and canvas overlays.
+//! - the views: the 2D [`canvas`], the knot ruler ([`knots_ui`]), the
+//!   [`plots`], the [`inspector`] and the [`viewport3d`] with its own wgpu
+//!   pipeline; [`dispatch`]: what the named actions of the [`actions`]
+//!   table do.
+//! - [`EditorApp`], the egui application over them (`cargo run --release
+//!   -p casteljau-editor`): the layout, menus, shortcuts, command palette,
+//!   status bar and the active tool.
+//!
+//! A test (`tests/layers.rs`) keeps the layers: no module cycles, nothing
+//! depends on the application, the document names no UI.
 //!
 //! The document model works without any UI:
 //!

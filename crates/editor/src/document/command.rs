@@ -1,4 +1,4 @@
-//! Every edit of a scene is a [`Command`]; [`History`] applies commands,
+//! Every edit of a scene is a [`Command`]; [`super::History`] applies commands,
 //! refuses impossible ones with a message (the document stays as it was),
 //! and undoes and redoes them.
 

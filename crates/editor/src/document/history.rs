@@ -120,7 +120,7 @@ impl History {
     }
 
     /// The memory the undo and redo steps hold beyond `now` (an estimate
-    /// from the objects' control data, [`SceneObject::heap_bytes`]).
+    /// from the objects' control data, [`crate::document::ObjectKind::heap_bytes`]).
     pub fn memory_bytes(&self, now: &Scene) -> usize {
         let mut seen = std::collections::HashSet::new();
         let _ = now.objects.heap_bytes(&mut seen);

@@ -1,6 +1,6 @@
 //! The document: a [`Scene`] of named objects as plain serde data wrapping
 //! the core's types, the [`Command`]s that edit it and the [`History`] that
-//! undoes them. Nothing here knows about egui; the views and tools above
+//! undoes them. Nothing here knows about the user interface; the views and tools above
 //! read the document and send it commands.
 //!
 //! - [`kind`]: the [`ObjectKind`] trait, what any kind of object says about

@@ -444,6 +444,28 @@ impl Session {
 mod tests {
     use super::*;
 
+    #[test]
+    fn a_pen_keeps_its_points_until_it_can_build_then_hands_over_to_select() {
+        let mut s = Session::new();
+        let n = s.doc.scene.objects.len();
+        let mut pen = PenTool::new(PenKind::Circle);
+        pen.points.push(DVec2::ZERO);
+        // one point is not a circle: refused, the point kept
+        assert_eq!(pen.finish(&mut s), None);
+        assert!(s.status.starts_with("refused"), "{}", s.status);
+        assert_eq!(pen.points(), &[DVec2::ZERO]);
+        assert!(!pen.is_idle() && s.doc.scene.objects.len() == n);
+        pen.points.push(DVec2::new(2.0, 0.0));
+        assert_eq!(pen.finish(&mut s), Some(Tool::Select));
+        assert!(pen.is_idle());
+        assert_eq!(s.doc.scene.objects.len(), n + 1);
+        assert_eq!(s.selection.object, Some(n));
+        assert_eq!(pen.id(), Tool::Pen(PenKind::Circle));
+        // one undo step removes the new curve
+        s.undo();
+        assert_eq!(s.doc.scene.objects.len(), n);
+    }
+
     fn pts() -> Vec<DVec2> {
         vec![
             DVec2::new(0.0, 0.0),

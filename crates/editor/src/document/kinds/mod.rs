@@ -102,3 +102,83 @@ pub(crate) fn degree_word(n: usize) -> String {
         n => format!("degree-{n}"),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::document::gallery::gallery;
+    use casteljau::glam::DVec2;
+
+    fn every_kind() -> Vec<SceneObject> {
+        let mut all: Vec<SceneObject> = gallery().objects.iter().cloned().collect();
+        all.push(all[0].subdivided(0.5).unwrap());
+        all
+    }
+
+    #[test]
+    fn every_kind_answers_for_itself() {
+        let all = every_kind();
+        let tags: Vec<String> = all
+            .iter()
+            .map(|o| {
+                serde_json::to_value(o).unwrap()["kind"]
+                    .as_str()
+                    .unwrap()
+                    .to_owned()
+            })
+            .collect();
+        assert_eq!(
+            tags,
+            [
+                "bezier",
+                "b_spline",
+                "nurbs",
+                "space_curve",
+                "bezier_spline"
+            ]
+        );
+        for o in &all {
+            assert!(!o.kind_label().is_empty() && o.heap_bytes() > o.name().len());
+            // a curve in the plane or in space, never both
+            assert!(o.curve2().is_some() != o.curve3().is_some(), "{}", o.name());
+            assert_eq!(o.points2().is_empty(), o.curve2().is_none());
+            assert_eq!(o.points3().is_empty(), o.curve3().is_none());
+            assert_eq!(o.weights().is_some(), matches!(o, SceneObject::Nurbs(_)));
+            assert!(o.degree() >= 1);
+            let back: SceneObject =
+                serde_json::from_value(serde_json::to_value(o).unwrap()).unwrap();
+            assert_eq!(&back, o);
+        }
+    }
+
+    #[test]
+    fn an_edit_a_kind_does_not_take_is_refused_and_changes_nothing() {
+        for mut o in every_kind() {
+            let before = o.clone();
+            let planar = o.curve2().is_some();
+            let knots = o.knots().is_some();
+            let bezier = matches!(o, SceneObject::Bezier(_));
+            let u = o.domain().global(0.3);
+            assert_eq!(o.insert_knot(u).is_ok(), knots, "{}", o.name());
+            o = before.clone();
+            assert_eq!(o.set_weight(0, 2.0).is_ok(), o.weights().is_some());
+            o = before.clone();
+            assert_eq!(o.insert_point(1, DVec2::ONE).is_ok(), bezier);
+            o = before.clone();
+            assert_eq!(o.subdivided(0.5).is_ok(), bezier);
+            assert_eq!(o.reduction_error(false).is_some(), bezier);
+            assert_eq!(o.move_point(0, DVec2::ONE).is_ok(), planar);
+            o = before.clone();
+            // refusals leave the object as it was
+            for refused in [
+                o.move_point(999, DVec2::ZERO),
+                o.move_knot(999, 0.0),
+                o.set_degree(0),
+                o.make_join(99, crate::document::JoinKind::C1),
+            ] {
+                assert!(refused.is_err());
+            }
+            assert_eq!(o, before);
+        }
+    }
+}
