@@ -8,9 +8,9 @@ use casteljau::glam::DVec2;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, Vec2};
 
 use crate::document::scene::SceneObject;
-use crate::draw::{CURVE, GHOST, HANDLE, POLYGON, SCAFFOLD, SELECTED, dashed, handles, samples};
+use crate::draw::{CURVE, GHOST, HANDLE, POLYGON, SELECTED, dashed, handles, samples};
 use crate::session::Session;
-use crate::tools::{CanvasTool, Tool};
+use crate::tools::{CanvasTool, Layer, Tool};
 
 impl Session {
     /// The canvas, with `tool` handling its input and drawing over it.
@@ -143,8 +143,9 @@ impl Session {
                 ));
             }
         }
-        if selected && self.overlays.local_hull {
-            self.draw_local_hull(painter, rect, o);
+        let kind = crate::tools::ui_of(o);
+        if selected {
+            kind.overlays(self, painter, rect, Layer::Under);
         }
         painter.add(Shape::line(
             hs.iter().map(|p| to(*p)).collect(),
@@ -156,26 +157,13 @@ impl Session {
             Stroke::new(width, CURVE),
         ));
         if selected {
-            if self.overlays.bezier_points {
-                self.draw_bezier_points(painter, rect, o);
-            }
+            kind.overlays(self, painter, rect, Layer::Over);
             if self.overlays.comb {
                 self.draw_comb(painter, rect, o);
-            }
-            if self.overlays.blossom {
-                self.draw_blossom(painter, rect, o);
-            } else if self.overlays.construction {
-                self.draw_construction(painter, rect, o);
-                self.draw_de_boor(painter, rect, o);
             }
             if self.overlays.osculating {
                 self.draw_osculating(painter, rect, o);
             }
-            self.draw_join(painter, rect, o);
-            if self.boehm_preview {
-                self.draw_boehm(painter, rect, o);
-            }
-            self.draw_tension(painter, rect, o);
         }
         let weights = o.weights();
         for (k, p) in hs.iter().enumerate() {
@@ -206,22 +194,5 @@ impl Session {
             FontId::proportional(12.0),
             Color32::from_gray(200),
         );
-    }
-
-    pub(crate) fn draw_levels(&self, painter: &egui::Painter, rect: Rect, levels: &[Vec<DVec2>]) {
-        let to = |p: DVec2| self.view.to_screen(rect, p);
-        for (j, level) in levels.iter().enumerate() {
-            let c = SCAFFOLD[j % SCAFFOLD.len()];
-            painter.add(Shape::line(
-                level.iter().map(|p| to(*p)).collect(),
-                Stroke::new(1.2, c),
-            ));
-            for p in level {
-                painter.circle_filled(to(*p), 3.0, c);
-            }
-        }
-        if let Some(last) = levels.last().and_then(|l| l.first()) {
-            painter.circle_stroke(to(*last), 6.0, Stroke::new(2.0, Color32::WHITE));
-        }
     }
 }

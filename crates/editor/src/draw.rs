@@ -7,6 +7,7 @@ use casteljau::glam::DVec2;
 use egui::{Color32, Pos2, Rect, Shape, Stroke};
 
 use crate::document::scene::SceneObject;
+use crate::view::View;
 
 /// Colours of the canvas.
 pub(crate) const CURVE: Color32 = Color32::from_rgb(66, 135, 245);
@@ -82,6 +83,25 @@ pub(crate) fn samples(o: &SceneObject, scale: f64) -> Vec<DVec2> {
 pub(crate) fn dashed(painter: &egui::Painter, pts: &[Pos2], stroke: Stroke) {
     for w in pts.windows(2) {
         painter.extend(Shape::dashed_line(&[w[0], w[1]], stroke, 6.0, 4.0));
+    }
+}
+
+/// The levels of a de Casteljau or de Boor scheme, one colour each, the
+/// last point ringed.
+pub(crate) fn draw_levels(painter: &egui::Painter, view: &View, rect: Rect, levels: &[Vec<DVec2>]) {
+    let to = |p: DVec2| view.to_screen(rect, p);
+    for (j, level) in levels.iter().enumerate() {
+        let c = SCAFFOLD[j % SCAFFOLD.len()];
+        painter.add(Shape::line(
+            level.iter().map(|p| to(*p)).collect(),
+            Stroke::new(1.2, c),
+        ));
+        for p in level {
+            painter.circle_filled(to(*p), 3.0, c);
+        }
+    }
+    if let Some(last) = levels.last().and_then(|l| l.first()) {
+        painter.circle_stroke(to(*last), 6.0, Stroke::new(2.0, Color32::WHITE));
     }
 }
 

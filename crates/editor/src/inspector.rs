@@ -5,8 +5,6 @@
 
 use crate::actions::Action;
 use crate::document::command::Command;
-use crate::document::kinds::{BSplineObject, BezierObject, NurbsObject, SplineObject};
-use crate::document::scene::SceneObject;
 use crate::session::Session;
 use crate::tools::{CanvasTool, Tool};
 use crate::widgets::{Edits, action_button};
@@ -65,21 +63,7 @@ impl Session {
         let shared = self.doc.scene.objects.shared(i);
         let object = &*shared;
         self.analysis_rows(ui, i, object);
-        match object {
-            SceneObject::Bezier(BezierObject { curve, .. }) => {
-                self.bezier_panel(ui, i, curve, &mut e)
-            }
-            SceneObject::BezierSpline(SplineObject { spline, .. }) => {
-                self.spline_panel(ui, i, spline, object, &mut e)
-            }
-            SceneObject::BSpline(BSplineObject { curve, .. }) => {
-                self.bspline_panel(ui, i, curve, &mut e)
-            }
-            SceneObject::Nurbs(NurbsObject { curve, .. }) => self.nurbs_panel(ui, i, curve, &mut e),
-            SceneObject::SpaceCurve(BSplineObject { curve, .. }) => {
-                self.space_panel(ui, i, curve, &mut e)
-            }
-        }
+        crate::tools::ui_of(object).inspector(self, ui, i, &mut e);
         ui.separator();
         action_button(ui, Action::DeleteObject, &mut e);
         if let Some(why) = e.refusal.take() {

@@ -10,6 +10,7 @@ use casteljau::poly::blossom_bezier;
 use casteljau::{BezierCurve, BezierSpline};
 use egui::{Align2, Color32, FontId, Pos2, Rect, Stroke, Vec2};
 
+use super::{KindUi, Layer};
 use crate::actions::Action;
 use crate::document::command::Command;
 use crate::document::kinds::{BezierObject, SplineObject};
@@ -93,11 +94,10 @@ impl Session {
         ui: &mut egui::Ui,
         i: usize,
         spline: &BezierSpline<DVec2>,
-        object: &SceneObject,
         e: &mut Edits,
     ) {
         ui.label(format!("Bézier spline of {} segments", spline.len()));
-        let pts = crate::draw::handles(object);
+        let pts = spline.joined_points();
         point_editors(ui, i, &pts, e);
         if spline.len() < 2 {
             return;
@@ -143,23 +143,17 @@ impl Session {
     }
 
     /// The de Casteljau scheme at `t` (lecture Alg. 3.1), level by level.
-    pub(crate) fn draw_construction(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let SceneObject::Bezier(BezierObject { curve, .. }) = o else {
-            return;
-        };
+    fn draw_construction(&self, painter: &egui::Painter, rect: Rect, curve: &BezierCurve<DVec2>) {
         if let Ok(s) = curve.de_casteljau(curve.domain().global(self.t)) {
             let levels: Vec<Vec<DVec2>> =
                 (1..=curve.degree()).map(|j| s.level(j).to_vec()).collect();
-            self.draw_levels(painter, rect, &levels);
+            crate::draw::draw_levels(painter, &self.view, rect, &levels);
         }
     }
 
     /// Blossom mode: level `j` of the scheme is `b[t_1, …, t_j, a^{n−j−i}, b^i]`,
     /// the de Casteljau step at the `j`-th argument (lecture §2.4, Thm. 2.6).
-    pub(crate) fn draw_blossom(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let SceneObject::Bezier(BezierObject { curve, .. }) = o else {
-            return;
-        };
+    fn draw_blossom(&self, painter: &egui::Painter, rect: Rect, curve: &BezierCurve<DVec2>) {
         let n = curve.degree();
         let d = curve.domain();
         let args: Vec<f64> = (0..n)
@@ -180,7 +174,7 @@ impl Session {
                 None => return,
             }
         }
-        self.draw_levels(painter, rect, &levels);
+        crate::draw::draw_levels(painter, &self.view, rect, &levels);
         if let Some(p) = levels.last().and_then(|l| l.first()) {
             let label: Vec<String> = args.iter().map(|a| format!("{a:.2}")).collect();
             painter.text(
@@ -195,10 +189,7 @@ impl Session {
 
     /// The cubic with the inspector's tension `s` (chapter §6.11), dashed,
     /// while it differs from the curve (`s = 3` is the curve itself).
-    pub(crate) fn draw_tension(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let SceneObject::Bezier(BezierObject { curve, .. }) = o else {
-            return;
-        };
+    fn draw_tension(&self, painter: &egui::Painter, rect: Rect, curve: &BezierCurve<DVec2>) {
         if curve.degree() != 3 || self.tension == 3.0 {
             return;
         }
@@ -219,10 +210,7 @@ impl Session {
     /// The construction lines of the selected join of a Bézier spline: the
     /// last leg before and the first after it (collinear for G1, in the
     /// ratio of the intervals for C1).
-    pub(crate) fn draw_join(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let SceneObject::BezierSpline(SplineObject { spline, .. }) = o else {
-            return;
-        };
+    fn draw_join(&self, painter: &egui::Painter, rect: Rect, spline: &BezierSpline<DVec2>) {
         let Some(a) = spline.segments().get(self.selection.join) else {
             return;
         };
@@ -241,5 +229,35 @@ impl Session {
             7.0,
             Stroke::new(1.5, Color32::from_rgb(230, 200, 90)),
         );
+    }
+}
+
+impl KindUi for BezierObject {
+    fn inspector(&self, s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
+        s.bezier_panel(ui, i, &self.curve, e);
+    }
+
+    fn overlays(&self, s: &Session, painter: &egui::Painter, rect: Rect, layer: Layer) {
+        if layer != Layer::Over {
+            return;
+        }
+        if s.overlays.blossom {
+            s.draw_blossom(painter, rect, &self.curve);
+        } else if s.overlays.construction {
+            s.draw_construction(painter, rect, &self.curve);
+        }
+        s.draw_tension(painter, rect, &self.curve);
+    }
+}
+
+impl KindUi for SplineObject {
+    fn inspector(&self, s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
+        s.spline_panel(ui, i, &self.spline, e);
+    }
+
+    fn overlays(&self, s: &Session, painter: &egui::Painter, rect: Rect, layer: Layer) {
+        if layer == Layer::Over {
+            s.draw_join(painter, rect, &self.spline);
+        }
     }
 }

@@ -9,10 +9,10 @@ use casteljau::curve::bezier::convex_hull;
 use casteljau::glam::{DVec2, DVec3};
 use egui::{Align2, Color32, FontId, Pos2, Rect, Shape, Stroke, Vec2};
 
+use super::{KindUi, Layer};
 use crate::actions::Action;
 use crate::document::command::Command;
-use crate::document::kinds::{BSplineObject, NurbsObject};
-use crate::document::scene::SceneObject;
+use crate::document::kinds::BSplineObject;
 use crate::draw::{PEN, SCAFFOLD, dashed};
 use crate::session::Session;
 use crate::widgets::{
@@ -169,23 +169,23 @@ impl Session {
     }
 
     /// The de Boor scheme at `t` (lecture Alg. 4.1), level by level.
-    pub(crate) fn draw_de_boor(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let SceneObject::BSpline(BSplineObject { curve, .. }) = o else {
-            return;
-        };
+    fn draw_de_boor(&self, painter: &egui::Painter, rect: Rect, curve: &BSplineCurve<DVec2>) {
         if let Ok(s) = curve.de_boor(curve.domain().global(self.t)) {
             let levels: Vec<Vec<DVec2>> =
                 (1..=curve.degree()).map(|j| s.level(j).to_vec()).collect();
-            self.draw_levels(painter, rect, &levels);
+            crate::draw::draw_levels(painter, &self.view, rect, &levels);
         }
     }
 
-    pub(crate) fn draw_local_hull(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let (pts, knots) = match o {
-            SceneObject::BSpline(BSplineObject { curve, .. }) => (curve.points(), curve.knots()),
-            SceneObject::Nurbs(NurbsObject { curve, .. }) => (curve.points(), curve.knots()),
-            _ => return,
-        };
+    /// The convex hull of the control points of the span at `t` (the
+    /// local convex hull property, lecture §4.4).
+    pub(crate) fn draw_local_hull(
+        &self,
+        painter: &egui::Painter,
+        rect: Rect,
+        pts: &[DVec2],
+        knots: &casteljau::KnotVector,
+    ) {
         let active = knots.active_controls(knots.domain().global(self.t));
         let hull = convex_hull(&pts[active]);
         if hull.len() >= 3 {
@@ -197,12 +197,10 @@ impl Session {
         }
     }
 
-    pub(crate) fn draw_bezier_points(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let pieces = match o {
-            SceneObject::BSpline(BSplineObject { curve, .. }) => curve.to_bezier_spline().ok(),
-            _ => None,
+    fn draw_bezier_points(&self, painter: &egui::Painter, rect: Rect, curve: &BSplineCurve<DVec2>) {
+        let Ok(p) = curve.to_bezier_spline() else {
+            return;
         };
-        let Some(p) = pieces else { return };
         for (s, seg) in p.segments().iter().enumerate() {
             let c = SCAFFOLD[s % SCAFFOLD.len()];
             let pts: Vec<Pos2> = seg
@@ -220,10 +218,7 @@ impl Session {
     /// Boehm's insertion of `t` (lecture Alg. 4.2, eq. 4.13): each new
     /// point `d̄_i = (1 − α_i) d_{i−1} + α_i d_i` on its leg of the old
     /// polygon, labelled with `α_i`, and the new polygon dashed.
-    pub(crate) fn draw_boehm(&self, painter: &egui::Painter, rect: Rect, o: &SceneObject) {
-        let SceneObject::BSpline(BSplineObject { curve, .. }) = o else {
-            return;
-        };
+    fn draw_boehm(&self, painter: &egui::Painter, rect: Rect, curve: &BSplineCurve<DVec2>) {
         let Ok(b) = curve.boehm(curve.domain().global(self.t)) else {
             return;
         };
@@ -255,5 +250,38 @@ impl Session {
             let moved: Vec<Pos2> = new.iter().map(|p| to(*p)).collect();
             dashed(painter, &moved, Stroke::new(1.2, PEN));
         }
+    }
+}
+
+impl KindUi for BSplineObject<DVec2> {
+    fn inspector(&self, s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
+        s.bspline_panel(ui, i, &self.curve, e);
+    }
+
+    fn overlays(&self, s: &Session, painter: &egui::Painter, rect: Rect, layer: Layer) {
+        let c = &self.curve;
+        match layer {
+            Layer::Under if s.overlays.local_hull => {
+                s.draw_local_hull(painter, rect, c.points(), c.knots());
+            }
+            Layer::Under => {}
+            Layer::Over => {
+                if s.overlays.bezier_points {
+                    s.draw_bezier_points(painter, rect, c);
+                }
+                if !s.overlays.blossom && s.overlays.construction {
+                    s.draw_de_boor(painter, rect, c);
+                }
+                if s.boehm_preview {
+                    s.draw_boehm(painter, rect, c);
+                }
+            }
+        }
+    }
+}
+
+impl KindUi for BSplineObject<DVec3> {
+    fn inspector(&self, s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
+        s.space_panel(ui, i, &self.curve, e);
     }
 }

@@ -15,7 +15,45 @@ use egui::{Pos2, Rect};
 pub use pens::{Built, DataFit, PenKind, PenOptions, PenTool, build, circumcircle, residual};
 pub use select::SelectTool;
 
+use crate::document::SceneObject;
 use crate::session::Session;
+use crate::widgets::Edits;
+
+/// Where a kind's canvas overlays go: under the control polygon (the local
+/// hull) or over the curve (the constructions).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Layer {
+    /// Under the control polygon and the curve.
+    Under,
+    /// Over the curve.
+    Over,
+}
+
+/// The user interface of a kind of object, beside its
+/// [`crate::document::ObjectKind`]: its section of the inspector and the
+/// overlays it draws on the canvas while it is selected. Each kind
+/// implements it in its tool module.
+pub(crate) trait KindUi {
+    /// The kind's section of the inspector for object `i` (edits go to `e`).
+    fn inspector(&self, s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits);
+
+    /// The kind's overlays on the canvas in `layer` (their switches are in
+    /// the session's overlays).
+    fn overlays(&self, s: &Session, painter: &egui::Painter, rect: Rect, layer: Layer) {
+        let _ = (s, painter, rect, layer);
+    }
+}
+
+/// The user interface of object `o`'s kind.
+pub(crate) fn ui_of(o: &SceneObject) -> &dyn KindUi {
+    match o {
+        SceneObject::Bezier(o) => o,
+        SceneObject::BezierSpline(o) => o,
+        SceneObject::BSpline(o) => o,
+        SceneObject::Nurbs(o) => o,
+        SceneObject::SpaceCurve(o) => o,
+    }
+}
 
 /// A canvas tool: what clicks, drags and keys on the canvas do, what it
 /// draws over the scene, and its section of the side panel. A tool that is

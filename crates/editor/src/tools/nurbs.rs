@@ -5,8 +5,11 @@
 
 use casteljau::NurbsCurve;
 use casteljau::glam::DVec2;
+use egui::Rect;
 
+use super::{KindUi, Layer};
 use crate::document::command::Command;
+use crate::document::kinds::NurbsObject;
 use crate::fields::{FieldChange, WEIGHT, number_field};
 use crate::session::Session;
 use crate::widgets::{Edits, knot_editors, long_list, point_editors};
@@ -56,5 +59,18 @@ impl Session {
         });
         knot_editors(ui, i, curve.knots().knots(), e);
         self.knot_buttons(ui, e);
+    }
+}
+
+impl KindUi for NurbsObject {
+    fn inspector(&self, s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
+        s.nurbs_panel(ui, i, &self.curve, e);
+    }
+
+    fn overlays(&self, s: &Session, painter: &egui::Painter, rect: Rect, layer: Layer) {
+        if layer == Layer::Under && s.overlays.local_hull {
+            let c = &self.curve;
+            s.draw_local_hull(painter, rect, c.points(), c.knots());
+        }
     }
 }
