@@ -128,7 +128,7 @@ console.log('the scene was restored from local storage after a reload');
 const upload = async (name, text) => {
   const chooserEvent = page.waitForEvent('filechooser', { timeout: 10000 });
   await clickLabel('File');
-  await clickLabel('Open');
+  await clickLabel('Open…');
   let chooser;
   try {
     chooser = await chooserEvent;

@@ -52,6 +52,7 @@ pub enum Action {
     NewGallery,
     NewEmpty,
     Save,
+    SaveAs,
     Open,
     ExportSvg,
     ExportPolyline,
@@ -117,10 +118,11 @@ double-click to frame the curves.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 47] = [
+    pub const ALL: [Action; 48] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
+        Action::SaveAs,
         Action::Open,
         Action::ExportSvg,
         Action::ExportPolyline,
@@ -171,7 +173,9 @@ impl Action {
     pub fn group(self) -> Group {
         use Action::*;
         match self {
-            NewGallery | NewEmpty | Save | Open | ExportSvg | ExportPolyline => Group::File,
+            NewGallery | NewEmpty | Save | SaveAs | Open | ExportSvg | ExportPolyline => {
+                Group::File
+            }
             Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
             ElevateDegree | ReduceDegree | ReduceDegreeKeepEnds | DegreeUp | DegreeDown
             | SplitAtT | InsertKnotAtT | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2
@@ -190,6 +194,12 @@ impl Action {
         use Action::*;
         match self {
             Save => ctrl(Key::S),
+            // in the browser Save always asks (it downloads)
+            SaveAs if cfg!(target_arch = "wasm32") => None,
+            SaveAs => Some(KeyboardShortcut::new(
+                Modifiers::COMMAND.plus(Modifiers::SHIFT),
+                Key::S,
+            )),
             // browsers keep Ctrl+O, and open file pickers only on a click
             Open if cfg!(target_arch = "wasm32") => None,
             Open => ctrl(Key::O),
@@ -224,9 +234,10 @@ impl Action {
             NewGallery => "New (gallery)",
             NewEmpty => "New (empty)",
             Save => "Save",
-            Open => "Open",
-            ExportSvg => "Export SVG",
-            ExportPolyline => "Export polylines",
+            SaveAs => "Save as…",
+            Open => "Open…",
+            ExportSvg => "Export SVG…",
+            ExportPolyline => "Export polylines…",
             Undo => "Undo",
             Redo => "Redo",
             DeleteObject => "Delete object",
@@ -280,10 +291,23 @@ impl Action {
             Save if cfg!(target_arch = "wasm32") => {
                 "download the scene as a JSON file (your browser asks where, or saves it to Downloads)"
             }
-            Save => "save the scene as JSON to the file named in the File menu",
-            Open => "open a scene file; a bad file leaves the current scene",
-            ExportSvg => "write every planar curve as an SVG path next to the scene file",
-            ExportPolyline => "write sampled polylines (x y per line) next to the scene file",
+            Save => "save the scene as JSON to its file (a new scene asks where)",
+            SaveAs if cfg!(target_arch = "wasm32") => {
+                "download the scene as a JSON file, as Save does"
+            }
+            SaveAs => "save the scene as JSON to a file you choose",
+            Open if cfg!(target_arch = "wasm32") => {
+                "open a scene file from your computer; a bad file leaves the current scene"
+            }
+            Open => "open a scene file you choose; a bad file leaves the current scene",
+            ExportSvg if cfg!(target_arch = "wasm32") => {
+                "download every planar curve as an SVG path"
+            }
+            ExportSvg => "write every planar curve as an SVG path to a file you choose",
+            ExportPolyline if cfg!(target_arch = "wasm32") => {
+                "download sampled polylines (x y per line)"
+            }
+            ExportPolyline => "write sampled polylines (x y per line) to a file you choose",
             Undo => "undo the last edit",
             Redo => "redo the last undone edit",
             DeleteObject => "delete the selected object",

@@ -17,6 +17,8 @@ pub enum MenuItem {
     Menu(Group),
     /// An action's entry.
     Action(Action),
+    /// Entry `k` of the recent files (newest first).
+    Recent(usize),
 }
 
 /// The editor application: a [`Session`] and the window around it (menus,
@@ -198,8 +200,7 @@ impl EditorApp {
             for group in Group::ALL {
                 let menu = ui.menu_button(group.name(), |ui| {
                     if group == Group::File {
-                        ui.label("Scene file:");
-                        ui.text_edit_singleline(&mut self.doc.path);
+                        self.file_heading(ui);
                     }
                     for a in Action::ALL.iter().filter(|a| a.group() == group) {
                         let mut label = a.label().to_owned();
@@ -226,6 +227,9 @@ impl EditorApp {
                             self.run(*a);
                             ui.close();
                         }
+                    }
+                    if group == Group::File {
+                        self.recent_menu(ui);
                     }
                 });
                 self.menu_rects
@@ -265,6 +269,54 @@ impl EditorApp {
                 self.palette = Some(String::new());
             }
         });
+    }
+
+    /// The editor on the desktop: the gallery scene, the operating system's
+    /// file dialogs and the user's recent files.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn desktop() -> Self {
+        let mut app = EditorApp::new();
+        app.session.files = crate::session::Files::native();
+        app
+    }
+
+    /// The top of the File menu: the document's file, in full.
+    fn file_heading(&self, ui: &mut egui::Ui) {
+        let file = if self.doc.path.is_empty() {
+            "a new scene, not saved yet".to_owned()
+        } else if cfg!(target_arch = "wasm32") {
+            self.doc.file_name()
+        } else {
+            self.doc.path.clone()
+        };
+        ui.weak(file);
+        ui.separator();
+    }
+
+    /// The File menu's list of recent scene files (full paths); choosing
+    /// one opens it.
+    fn recent_menu(&mut self, ui: &mut egui::Ui) {
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            let recent = self.session.files.recent.paths().to_vec();
+            ui.separator();
+            let menu = ui.add_enabled_ui(!recent.is_empty(), |ui| {
+                ui.menu_button("Open recent", |ui| {
+                    for (k, p) in recent.iter().enumerate() {
+                        let r = ui.button(p.display().to_string());
+                        self.menu_rects.push((MenuItem::Recent(k), r.rect));
+                        if r.clicked() {
+                            crate::io::open_path(&mut self.session, p);
+                            ui.close();
+                        }
+                    }
+                })
+            });
+            menu.response
+                .on_disabled_hover_text("no scene opened or saved yet");
+        }
+        #[cfg(target_arch = "wasm32")]
+        let _ = ui;
     }
 
     /// Runs a named action (menus, shortcuts and the palette all come here).

@@ -161,6 +161,7 @@ impl Session {
             Open => crate::io::open(app),
             ExportSvg => crate::io::export_svg(app),
             ExportPolyline => crate::io::export_polylines(app),
+            SaveAs => crate::io::save_as(app),
             Undo => app.undo(),
             Redo => app.redo(),
             ToggleConstruction => toggle(

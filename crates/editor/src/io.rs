@@ -1,12 +1,21 @@
 //! Saving, opening and exporting. The SVG and polyline writers are pure
-//! functions of the scene; on the desktop the files go next to the scene
-//! file, in the browser they are downloaded (see the `casteljau-wasm` crate).
+//! functions of the scene. On the desktop the files are chosen in file
+//! dialogs ([`crate::files`]; Save reuses the document's file) and every
+//! message names the full path; the scene files opened and saved go to
+//! the recent files. In the browser they are downloaded and uploaded (see
+//! the `casteljau-wasm` crate).
 
 use casteljau::BezierCurve;
 use casteljau::glam::DVec2;
 use casteljau::prelude::*;
 
 use crate::document::scene::{Scene, SceneObject};
+use std::path::Path;
+#[cfg(not(target_arch = "wasm32"))]
+use std::path::PathBuf;
+
+#[cfg(not(target_arch = "wasm32"))]
+use crate::files::Purpose;
 use crate::session::Session;
 
 /// The pieces of a planar object as SVG path commands: polynomial Bézier
@@ -89,45 +98,119 @@ pub fn polylines(scene: &Scene, samples: usize) -> String {
     out
 }
 
-/// A file next to the scene file with another extension.
+/// Where a new file of the document goes by default: next to its file,
+/// with extension `ext` (in the working folder for a new document).
 #[cfg(not(target_arch = "wasm32"))]
-fn sibling(app: &Session, ext: &str) -> std::path::PathBuf {
-    std::path::Path::new(&app.doc.path).with_extension(ext)
+fn suggested(app: &Session, ext: &str) -> PathBuf {
+    let name = Path::new(&app.doc.file_name()).with_extension(ext);
+    match Path::new(&app.doc.path).parent() {
+        Some(dir) if !app.doc.path.is_empty() => crate::files::full_path(&dir.join(name)),
+        _ => crate::files::full_path(&name),
+    }
 }
 
-/// Saves the scene to the file named in the File menu (atomically).
+/// Saves the scene to its file (atomically); a new document asks where
+/// first. In the browser the scene is downloaded.
 pub fn save(app: &mut Session) {
     #[cfg(not(target_arch = "wasm32"))]
     {
-        app.status = match app.doc.scene.save(std::path::Path::new(&app.doc.path)) {
-            Ok(()) => format!("saved {}", app.doc.path),
-            Err(e) => format!("not saved: {e}"),
-        };
+        if app.doc.path.is_empty() {
+            save_as(app);
+        } else {
+            let path = PathBuf::from(&app.doc.path);
+            write_scene(app, &path);
+        }
     }
     #[cfg(target_arch = "wasm32")]
+    download_scene(app);
+}
+
+/// Saves the scene to a file the user chooses, which becomes its file. In
+/// the browser the scene is downloaded.
+pub fn save_as(app: &mut Session) {
+    #[cfg(not(target_arch = "wasm32"))]
     {
-        app.web_request = Some(crate::session::WebRequest::Download {
-            name: app.doc.path.clone(),
-            text: app.doc.scene.to_json(),
-        });
-        app.status = format!("downloading {}", app.doc.path);
+        let start = suggested(app, "json");
+        match app.files.dialogs.choose(Purpose::Save, &start) {
+            Some(path) => write_scene(app, &path),
+            None => app.status = "not saved: no file chosen".into(),
+        }
+    }
+    #[cfg(target_arch = "wasm32")]
+    download_scene(app);
+}
+
+#[cfg(target_arch = "wasm32")]
+fn download_scene(app: &mut Session) {
+    let name = app.doc.file_name();
+    app.status = format!("downloading {name}");
+    app.web_request = Some(crate::session::WebRequest::Download {
+        name,
+        text: app.doc.scene.to_json(),
+    });
+}
+
+/// Writes the scene to `path`, makes it the document's file and the most
+/// recent one; the status bar gives the full path.
+#[cfg(not(target_arch = "wasm32"))]
+fn write_scene(app: &mut Session, path: &Path) {
+    let full = crate::files::full_path(path);
+    app.status = match app.doc.scene.save(&full) {
+        Ok(()) => {
+            app.doc.path = full.to_string_lossy().into_owned();
+            remember(app, &full);
+            format!("saved {}", full.display())
+        }
+        Err(e) => format!("not saved to {}: {e}", full.display()),
+    };
+}
+
+/// Puts `path` first among the recent files (a list that cannot be
+/// written is said in the status bar).
+#[cfg(not(target_arch = "wasm32"))]
+fn remember(app: &mut Session, path: &Path) {
+    if let Err(e) = app.files.recent.add(path) {
+        app.status = format!("{}; the recent files were not written: {e}", app.status);
     }
 }
 
-/// Opens the file named in the File menu; a bad file keeps the scene.
+/// Opens a scene file the user chooses; a bad file keeps the scene. In
+/// the browser the web shell asks for an upload.
 pub fn open(app: &mut Session) {
     #[cfg(not(target_arch = "wasm32"))]
-    match Scene::load(std::path::Path::new(&app.doc.path)) {
-        Ok(s) => {
-            let what = format!("opened {}", app.doc.path);
-            app.replace_scene(s, &what);
+    {
+        let start = suggested(app, "json");
+        match app.files.dialogs.choose(Purpose::Open, &start) {
+            Some(path) => open_path(app, &path),
+            None => app.status = "nothing opened: no file chosen".into(),
         }
-        Err(e) => app.status = format!("kept the current scene: {e}"),
     }
     #[cfg(target_arch = "wasm32")]
     {
         app.web_request = Some(crate::session::WebRequest::Upload);
         app.status = "choose a scene file".into();
+    }
+}
+
+/// Opens the scene file `path` (one step of undo), which becomes the
+/// document's file and the most recent one; a file that cannot be read or
+/// is not a scene keeps the scene, says why with the full path, and leaves
+/// the recent files.
+#[cfg(not(target_arch = "wasm32"))]
+pub fn open_path(app: &mut Session, path: &Path) {
+    let full = crate::files::full_path(path);
+    match Scene::load(&full) {
+        Ok(s) => {
+            app.replace_scene(s, &format!("opened {}", full.display()));
+            app.doc.path = full.to_string_lossy().into_owned();
+            remember(app, &full);
+        }
+        Err(e) => {
+            app.status = format!("kept the current scene: {}: {e}", full.display());
+            if let Err(w) = app.files.recent.remove(&full) {
+                app.status = format!("{}; the recent files were not written: {w}", app.status);
+            }
+        }
     }
 }
 
@@ -140,18 +223,26 @@ pub fn open_text(app: &mut Session, name: &str, text: &str) {
     }
 }
 
-fn export(app: &mut Session, ext: &str, text: String) {
+fn export(app: &mut Session, ext: &'static str, text: String) {
     #[cfg(not(target_arch = "wasm32"))]
     {
-        let path = sibling(app, ext);
-        app.status = match crate::document::scene::write_atomic(&path, &text) {
-            Ok(()) => format!("exported {}", path.display()),
-            Err(e) => format!("not exported: {e}"),
+        let start = suggested(app, ext);
+        let Some(path) = app.files.dialogs.choose(Purpose::Export(ext), &start) else {
+            app.status = "not exported: no file chosen".into();
+            return;
+        };
+        let full = crate::files::full_path(&path);
+        app.status = match crate::document::scene::write_atomic(&full, &text) {
+            Ok(()) => format!("exported {}", full.display()),
+            Err(e) => format!("not exported to {}: {e}", full.display()),
         };
     }
     #[cfg(target_arch = "wasm32")]
     {
-        let name = format!("casteljau.{ext}");
+        let name = Path::new(&app.doc.file_name())
+            .with_extension(ext)
+            .to_string_lossy()
+            .into_owned();
         app.status = format!("downloading {name}");
         app.web_request = Some(crate::session::WebRequest::Download { name, text });
     }

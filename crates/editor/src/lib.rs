@@ -62,6 +62,7 @@ pub mod dispatch;
 pub mod document;
 pub mod draw;
 pub(crate) mod fields;
+pub mod files;
 pub mod inspector;
 pub mod io;
 pub mod knots_ui;

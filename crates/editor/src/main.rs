@@ -10,6 +10,6 @@ fn main() -> eframe::Result {
     eframe::run_native(
         "casteljau",
         options,
-        Box::new(|_cc| Ok(Box::new(casteljau_editor::EditorApp::new()))),
+        Box::new(|_cc| Ok(Box::new(casteljau_editor::EditorApp::desktop()))),
     )
 }

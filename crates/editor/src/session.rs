@@ -9,6 +9,7 @@ use egui::{Pos2, Rect};
 
 use crate::document::gallery::gallery;
 use crate::document::{Command, Document, Scene};
+use crate::files::{FileDialogs, Recent, Scripted};
 use crate::view::View;
 use crate::viewport3d::Viewport3d;
 
@@ -127,6 +128,43 @@ pub struct DataFit {
     pub params: Vec<f64>,
 }
 
+/// How the session reaches files: the dialogs that choose them and the
+/// list of recent scene files.
+pub struct Files {
+    /// The dialogs.
+    pub dialogs: Box<dyn FileDialogs>,
+    /// The recent scene files.
+    pub recent: Recent,
+}
+
+impl Files {
+    /// No dialogs (every question is cancelled) and recent files in memory:
+    /// for tests, scripts and the browser.
+    pub fn offline() -> Self {
+        Files {
+            dialogs: Box::new(Scripted::default()),
+            recent: Recent::in_memory(),
+        }
+    }
+
+    /// The operating system's dialogs and the user's recent files.
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn native() -> Self {
+        Files {
+            dialogs: Box::new(crate::files::Native),
+            recent: Recent::for_user(),
+        }
+    }
+}
+
+impl std::fmt::Debug for Files {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Files")
+            .field("recent", &self.recent)
+            .finish()
+    }
+}
+
 /// What is selected: an object, and in it a control point, a knot and a
 /// join (each an index; the point and knot are cleared when the object
 /// changes under them).
@@ -148,6 +186,8 @@ pub struct Selection {
 /// (the editor application) lays them out around it and holds the active
 /// canvas tool.
 pub struct Session {
+    /// The file dialogs and the recent files (on the desktop).
+    pub files: Files,
     /// The document: the scene, its undo history and its file.
     pub doc: Document,
     /// What is selected.
@@ -213,7 +253,7 @@ impl Session {
     /// The session on the gallery scene.
     pub fn new() -> Self {
         Session {
-            doc: Document::new(gallery(), "scene.json"),
+            doc: Document::new(gallery(), ""),
             selection: Selection {
                 object: Some(0),
                 ..Selection::default()
@@ -241,6 +281,7 @@ impl Session {
             tension: 3.0,
             data_fit: None,
             web_request: None,
+            files: Files::offline(),
             status: "Drag a control point; Ctrl+P opens the command palette, F1 the help.".into(),
             beta: (1.0, 0.0),
             pen_options: PenOptions::default(),

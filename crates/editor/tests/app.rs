@@ -3,8 +3,11 @@
 //! clicking the ruler, change a weight, save and load, the palette and a
 //! pen; refused edits and bad files keep the scene.
 
+use casteljau_editor::actions::{Action, Group};
+use casteljau_editor::app::MenuItem;
 #[allow(unused_imports)]
 use casteljau_editor::document::{BSplineObject, BezierObject, NurbsObject, SplineObject};
+use casteljau_editor::files::Scripted;
 use casteljau_editor::{Command, EditorApp, Scene, SceneObject};
 use egui::{Key, Modifiers, Pos2, Vec2};
 use egui_kittest::Harness;
@@ -172,45 +175,120 @@ fn alt_drag_on_a_nurbs_point_changes_its_weight() {
     assert_eq!(weight(h.state()), w0);
 }
 
+/// Scripted file dialogs: `answers` in turn, then cancel.
+fn dialogs(h: &mut Harness<'static, EditorApp>, answers: Vec<Option<std::path::PathBuf>>) {
+    h.state_mut().session.files.dialogs = Box::new(Scripted::new(answers));
+}
+
 #[test]
 fn save_then_open_gives_an_equal_document_and_a_bad_file_keeps_it() {
     let dir = std::env::temp_dir().join(format!("casteljau-editor-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let file = dir.join("scene.json");
     let mut h = harness();
-    h.state_mut().set_path(file.to_str().unwrap());
+    // a new scene has no file: Save asks where, and the status names it in full
+    dialogs(&mut h, vec![Some(file.clone())]);
     h.run();
     h.key_press_modifiers(Modifiers::COMMAND, Key::S);
     h.run();
     let saved = h.state().doc.scene.clone();
+    assert_eq!(
+        h.state().status,
+        format!("saved {}", file.display()),
+        "{}",
+        h.state().status
+    );
+    assert_eq!(h.state().doc.path, file.to_str().unwrap());
+    // the second Save asks nothing (the dialogs would cancel now)
+    h.state_mut().execute(Command::ElevateDegree { object: 0 });
+    h.key_press_modifiers(Modifiers::COMMAND, Key::S);
+    h.run();
     assert!(
         h.state().status.starts_with("saved"),
         "{}",
         h.state().status
     );
+    assert_ne!(Scene::load(&file).unwrap(), saved);
+    let saved = h.state().doc.scene.clone();
+    assert_eq!(Scene::load(&file).unwrap(), saved);
+    // Open asks for a file
     h.state_mut().execute(Command::ElevateDegree { object: 0 });
     assert_ne!(h.state().doc.scene, saved);
+    dialogs(&mut h, vec![Some(file.clone())]);
     h.key_press_modifiers(Modifiers::COMMAND, Key::O);
     h.run();
     assert_eq!(h.state().doc.scene, saved);
     assert_eq!(Scene::load(&file).unwrap(), saved);
-    // corrupt and foreign files: a message, and the scene stays
+    assert_eq!(h.state().session.files.recent.paths(), std::slice::from_ref(&file));
+    // a cancelled dialog changes nothing and says so
+    h.state_mut().execute(Command::ElevateDegree { object: 0 });
+    let current = h.state().doc.scene.clone();
+    dialogs(&mut h, vec![None]);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::O);
+    h.run();
+    assert_eq!(h.state().doc.scene, current);
+    assert!(
+        h.state().status.contains("no file chosen"),
+        "{}",
+        h.state().status
+    );
+    // corrupt and foreign files: a message with the full path, and the scene stays
     for text in [
         "{ not json",
         r#"{"format":"other","version":1,"scene":{"objects":[]}}"#,
     ] {
         std::fs::write(&file, text).unwrap();
-        h.state_mut().execute(Command::ElevateDegree { object: 0 });
-        let current = h.state().doc.scene.clone();
+        dialogs(&mut h, vec![Some(file.clone())]);
         h.key_press_modifiers(Modifiers::COMMAND, Key::O);
         h.run();
         assert_eq!(h.state().doc.scene, current);
         assert!(
-            h.state().status.starts_with("kept the current scene"),
+            h.state()
+                .status
+                .starts_with(&format!("kept the current scene: {}", file.display())),
             "{}",
             h.state().status
         );
     }
+    // and it leaves the recent files
+    assert!(h.state().session.files.recent.paths().is_empty());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn save_as_and_open_recent_through_the_file_menu() {
+    let dir = std::env::temp_dir().join(format!("casteljau-recent-menu-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (a, b) = (dir.join("a.json"), dir.join("b.json"));
+    let mut h = harness();
+    dialogs(&mut h, vec![Some(a.clone()), Some(b.clone())]);
+    h.state_mut().run(Action::SaveAs);
+    let first = h.state().doc.scene.clone();
+    h.state_mut().execute(Command::ElevateDegree { object: 0 });
+    h.key_press_modifiers(Modifiers::COMMAND | Modifiers::SHIFT, Key::S);
+    h.run();
+    assert_eq!(h.state().doc.path, b.to_str().unwrap());
+    assert_eq!(
+        h.state().session.files.recent.paths(),
+        &[b.clone(), a.clone()]
+    );
+    // File > Open recent > a.json (the second entry)
+    h.run();
+    assert!(
+        h.state()
+            .menu_item_rect(MenuItem::Menu(Group::File))
+            .is_some()
+    );
+    h.get_by_label("File").click();
+    h.run();
+    let recent = h.get_by_label("Open recent");
+    recent.hover();
+    h.run();
+    h.get_by_label(a.to_str().unwrap()).click();
+    h.run();
+    assert_eq!(h.state().doc.scene, first, "{}", h.state().status);
+    assert_eq!(h.state().doc.path, a.to_str().unwrap());
+    assert_eq!(h.state().session.files.recent.paths()[0], a);
     std::fs::remove_dir_all(&dir).ok();
 }
 
@@ -488,6 +566,11 @@ fn export_writes_svg_and_polylines_next_to_the_scene_file() {
     h.state_mut()
         .set_path(dir.join("drawing.json").to_str().unwrap());
     h.run();
+    // the dialogs start next to the scene file, with its name
+    dialogs(
+        &mut h,
+        vec![Some(dir.join("drawing.svg")), Some(dir.join("drawing.txt"))],
+    );
     h.state_mut()
         .run(casteljau_editor::actions::Action::ExportSvg);
     h.state_mut()
@@ -502,8 +585,7 @@ fn export_writes_svg_and_polylines_next_to_the_scene_file() {
         h.state().status
     );
     // an export into a folder that does not exist says so
-    h.state_mut()
-        .set_path(dir.join("missing/drawing.json").to_str().unwrap());
+    dialogs(&mut h, vec![Some(dir.join("missing/drawing.svg"))]);
     h.state_mut()
         .run(casteljau_editor::actions::Action::ExportSvg);
     assert!(

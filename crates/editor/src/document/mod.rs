@@ -35,7 +35,8 @@ pub struct Document {
     pub scene: Scene,
     /// Undo and redo of the scene's edits.
     pub history: History,
-    /// The file Save and Open use (a download's name on the web).
+    /// The file the document is saved to (empty for a new document: Save
+    /// asks where).
     pub path: String,
 }
 
@@ -47,6 +48,14 @@ impl Document {
             history: History::default(),
             path: path.into(),
         }
+    }
+
+    /// The name of the document's file (`untitled.json` for a new one).
+    pub fn file_name(&self) -> String {
+        std::path::Path::new(&self.path).file_name().map_or_else(
+            || "untitled.json".into(),
+            |n| n.to_string_lossy().into_owned(),
+        )
     }
 
     /// The objects of the scene.
