@@ -8,7 +8,7 @@ use casteljau::glam::DVec2;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, Vec2};
 
 use crate::document::scene::SceneObject;
-use crate::draw::{CURVE, GHOST, HANDLE, POLYGON, SELECTED, dashed, handles, samples};
+use crate::draw::{CURVE, GHOST, HANDLE, POLYGON, SCAFFOLD, SELECTED, dashed, handles, samples};
 use crate::session::Session;
 use crate::tools::{CanvasTool, Layer, Tool};
 
@@ -171,11 +171,22 @@ impl Session {
             // a NURBS handle grows with its weight
             let r = weights.map_or(4.0, |w| (3.0 + 2.0 * w[k].sqrt()).min(9.0) as f32);
             painter.circle_filled(to(*p), r, c);
-            let hot = hover == Some((i, k))
-                || (selected && self.selection.point == Some(k))
-                || (selected && self.hover_basis == Some(k));
+            let hot = hover == Some((i, k)) || (selected && self.selection.point == Some(k));
             if hot {
                 painter.circle_stroke(to(*p), r + 3.0, Stroke::new(1.5, Color32::WHITE));
+            }
+            // the point of the basis function hovered in the plot: a wider
+            // ring in that function's colour, named like it
+            if selected && self.hover_basis == Some(k) {
+                let col = SCAFFOLD[k % SCAFFOLD.len()];
+                painter.circle_stroke(to(*p), r + 7.0, Stroke::new(2.5, col));
+                painter.text(
+                    to(*p) + Vec2::new(-10.0, -10.0),
+                    Align2::RIGHT_BOTTOM,
+                    format!("N_{k}"),
+                    FontId::proportional(12.0),
+                    col,
+                );
             }
             if selected && weights.is_some() {
                 painter.text(
@@ -187,9 +198,12 @@ impl Session {
                 );
             }
         }
+        // the name below and left of the first point: clear of the parameter
+        // ticks' labels (above right of the curve points) and the weights
+        // (below right of the handles)
         painter.text(
-            to(hs[0]) + Vec2::new(6.0, -6.0),
-            Align2::LEFT_BOTTOM,
+            to(hs[0]) + Vec2::new(-8.0, 8.0),
+            Align2::RIGHT_TOP,
             o.name(),
             FontId::proportional(12.0),
             Color32::from_gray(200),

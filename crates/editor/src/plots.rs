@@ -101,7 +101,7 @@ impl Session {
             let hot = self.hover_basis == Some(i);
             let col = SCAFFOLD[i % SCAFFOLD.len()];
             let stroke = if hot {
-                Stroke::new(3.0, Color32::WHITE)
+                Stroke::new(3.0, col)
             } else {
                 Stroke::new(1.3, col.gamma_multiply(0.8))
             };

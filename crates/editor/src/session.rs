@@ -475,6 +475,12 @@ impl Session {
             .collect()
     }
 
+    /// The basis function hovered in the basis plot in the last frame (its
+    /// control point is marked on the canvas).
+    pub fn hover_basis(&self) -> Option<usize> {
+        self.hover_basis
+    }
+
     /// The screen position of knot value `u` on the knot ruler of the
     /// selected object in the last frame.
     pub fn ruler_screen_pos(&self, u: f64) -> Option<Pos2> {

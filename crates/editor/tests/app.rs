@@ -219,7 +219,10 @@ fn save_then_open_gives_an_equal_document_and_a_bad_file_keeps_it() {
     h.run();
     assert_eq!(h.state().doc.scene, saved);
     assert_eq!(Scene::load(&file).unwrap(), saved);
-    assert_eq!(h.state().session.files.recent.paths(), std::slice::from_ref(&file));
+    assert_eq!(
+        h.state().session.files.recent.paths(),
+        std::slice::from_ref(&file)
+    );
     // a cancelled dialog changes nothing and says so
     h.state_mut().execute(Command::ElevateDegree { object: 0 });
     let current = h.state().doc.scene.clone();

@@ -2,7 +2,9 @@
 //! machines without a GPU) with the 3D view's own pipeline installed: the
 //! gallery, the B-spline view with its knot ruler and basis plot, and the
 //! 3D view of the space curve with its Frenet frame and tube, a degree
-//! reduction with the old curve dashed, the hint of an empty scene. The PNGs are
+//! reduction with the old curve dashed, the hint of an empty scene, a
+//! hovered basis function with its control point marked, and the live
+//! preview of the circle pen after its first click. The PNGs are
 //! committed under `tests/snapshots/`; `UPDATE_SNAPSHOTS=1` rewrites them.
 
 use casteljau_editor::EditorApp;
@@ -71,4 +73,45 @@ fn degree_reduction_with_the_old_curve_dashed() {
 fn an_empty_scene_says_how_to_begin() {
     let mut h = harness(|app| app.run(casteljau_editor::actions::Action::NewEmpty));
     h.snapshot("empty_scene");
+}
+
+#[test]
+fn hovering_a_basis_function_marks_its_control_point() {
+    let mut h = harness(|app| {
+        app.selection.object = Some(1);
+        app.t = 0.55;
+    });
+    // N_3 peaks (2/3) at the middle knot u = 2 of the gallery's B-spline
+    let x = h.state().ruler_screen_pos(2.0).unwrap().x;
+    h.hover_at(egui::Pos2::new(x, 674.0));
+    h.run();
+    assert_eq!(h.state().hover_basis(), Some(3));
+    h.snapshot("basis_hover");
+}
+
+#[test]
+fn a_circle_pen_previews_the_circle_from_its_first_point() {
+    let mut h = harness(|app| {
+        app.set_tool(casteljau_editor::tools::Tool::Pen(
+            casteljau_editor::tools::PenKind::Circle,
+        ));
+    });
+    let centre = egui::Pos2::new(700.0, 420.0);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: centre,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run();
+    }
+    h.hover_at(egui::Pos2::new(780.0, 380.0));
+    h.run();
+    assert!(
+        h.state().status.starts_with("1 point(s)"),
+        "{}",
+        h.state().status
+    );
+    h.snapshot("circle_preview");
 }

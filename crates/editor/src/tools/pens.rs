@@ -307,10 +307,7 @@ impl CanvasTool for PenTool {
         if response.clicked()
             && let Some(pos) = response.interact_pointer_pos()
         {
-            let mut p = s.view.to_scene(rect, pos);
-            if s.overlays.snap {
-                p = (p / SNAP).round() * SNAP;
-            }
+            let p = snapped(s, s.view.to_scene(rect, pos));
             self.points.push(p);
             s.status = format!("{} point(s): {}", self.points.len(), self.id().hint());
         }
@@ -393,8 +390,9 @@ impl CanvasTool for PenTool {
             pts.push(h);
         }
         dashed(painter, &pts, Stroke::new(1.0, PEN));
-        if let Ok(b) = build(self.kind, &self.points, &s.pen_options) {
-            let preview = samples(&b.object, s.view.scale);
+        let under = hover.map(|h| snapped(s, s.view.to_scene(rect, h)));
+        if let Some(object) = self.preview(s, under) {
+            let preview = samples(&object, s.view.scale);
             painter.add(Shape::line(
                 preview.iter().map(|p| s.view.to_screen(rect, *p)).collect(),
                 Stroke::new(1.5, PEN),
@@ -404,6 +402,38 @@ impl CanvasTool for PenTool {
 
     fn is_idle(&self) -> bool {
         self.points.is_empty()
+    }
+}
+
+impl PenTool {
+    /// The curve the pen would make if the next click were at `next` (the
+    /// point under the pointer; while the pen still needs points), or else
+    /// from the points placed so far: the live preview, for every pen
+    /// (a circle shows from its first point on).
+    pub fn preview(&self, s: &Session, next: Option<DVec2>) -> Option<SceneObject> {
+        let room = self
+            .id()
+            .points_needed()
+            .is_none_or(|n| self.points.len() < n);
+        if let Some(p) = next.filter(|_| room) {
+            let mut pts = self.points.clone();
+            pts.push(p);
+            if let Ok(b) = build(self.kind, &pts, &s.pen_options) {
+                return Some(b.object);
+            }
+        }
+        build(self.kind, &self.points, &s.pen_options)
+            .ok()
+            .map(|b| b.object)
+    }
+}
+
+/// `p` on the snapping grid when snapping is on.
+fn snapped(s: &Session, p: DVec2) -> DVec2 {
+    if s.overlays.snap {
+        (p / SNAP).round() * SNAP
+    } else {
+        p
     }
 }
 
@@ -443,6 +473,28 @@ impl Session {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn pens_preview_their_curve_from_the_point_under_the_pointer() {
+        let s = Session::new();
+        let mut circle = PenTool::new(PenKind::Circle);
+        assert!(circle.preview(&s, Some(DVec2::X)).is_none());
+        circle.points.push(DVec2::ZERO);
+        // one point placed: the circle through the pointer
+        let c = circle.preview(&s, Some(DVec2::new(0.0, 2.0))).unwrap();
+        let r = c.curve2().unwrap().eval(0.3).length();
+        assert!((r - 2.0).abs() < 1e-12, "{r}");
+        assert!(circle.preview(&s, None).is_none());
+        // an arc and a conic show from their second point
+        for kind in [PenKind::Arc, PenKind::Conic] {
+            let mut pen = PenTool::new(kind);
+            pen.points.extend([DVec2::ZERO, DVec2::new(1.0, 1.0)]);
+            let o = pen.preview(&s, Some(DVec2::new(2.0, 0.0))).unwrap();
+            let c = o.curve2().unwrap();
+            let end = c.eval(c.domain().end());
+            assert!((end - DVec2::new(2.0, 0.0)).length() < 1e-12, "{kind:?}");
+        }
+    }
 
     #[test]
     fn a_pen_keeps_its_points_until_it_can_build_then_hands_over_to_select() {
