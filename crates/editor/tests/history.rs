@@ -57,7 +57,7 @@ fn a_long_session_stays_within_the_undo_limits() {
         history.execute(&mut scene, &move_point(k, 1000)).unwrap();
         states.push(scene.clone());
         assert!(history.undo_steps() <= limits.steps);
-        assert!(history.memory_bytes(&scene) <= limits.bytes);
+        assert!(history.memory_bytes() <= limits.bytes);
     }
     // a 1,000-point B-spline holds about 24 KB: the byte limit binds first
     let kept = history.undo_steps();
@@ -79,7 +79,7 @@ fn the_default_limits_keep_a_thousand_steps() {
         history.execute(&mut scene, &move_point(k, 100)).unwrap();
     }
     assert_eq!(history.undo_steps(), HistoryLimits::default().steps);
-    assert!(history.memory_bytes(&scene) <= HistoryLimits::default().bytes);
+    assert!(history.memory_bytes() <= HistoryLimits::default().bytes);
 }
 
 #[test]

@@ -30,13 +30,39 @@ impl Default for HistoryLimits {
 /// which copies pointers only: the objects an edit did not touch are shared
 /// by every snapshot ([`crate::document::objects::ObjectList`]). The steps kept are
 /// bounded by [`HistoryLimits`].
+///
+/// Each step keeps, beside its snapshot, the memory of the objects it holds
+/// that its neighbour towards the current scene does not (an edit's old
+/// objects): as an object lives in one unbroken run of the snapshots, these
+/// add up to the memory of the whole history, kept up to date at the cost
+/// of one scene per step.
 #[derive(Clone, Debug, Default)]
 pub struct History {
-    undo: std::collections::VecDeque<Scene>,
-    redo: Vec<Scene>,
+    undo: std::collections::VecDeque<Step>,
+    redo: Vec<Step>,
+    /// The sum of the steps' own memory.
+    bytes: usize,
     limits: HistoryLimits,
     /// The scene when the gesture in progress began.
     gesture: Option<Scene>,
+}
+
+/// A snapshot and the memory of the objects it holds beyond its neighbour
+/// towards the current scene.
+#[derive(Clone, Debug)]
+struct Step {
+    scene: Scene,
+    bytes: usize,
+}
+
+impl Step {
+    /// `scene`, whose neighbour towards the current scene is `toward`.
+    fn new(scene: Scene, toward: &Scene) -> Self {
+        let mut seen = std::collections::HashSet::new();
+        let _ = toward.objects.heap_bytes(&mut seen);
+        let bytes = scene.objects.heap_bytes(&mut seen);
+        Step { scene, bytes }
+    }
 }
 
 impl History {
@@ -65,9 +91,13 @@ impl History {
     /// frame by frame, a replaced scene): `before` is the scene as it was
     /// when it began, `now` the scene after it.
     pub fn record(&mut self, before: Scene, now: &Scene) {
-        self.undo.push_back(before);
-        self.redo.clear();
-        self.trim(now);
+        let step = Step::new(before, now);
+        self.bytes += step.bytes;
+        self.undo.push_back(step);
+        for s in self.redo.drain(..) {
+            self.bytes -= s.bytes;
+        }
+        self.trim();
     }
 
     /// Begins a gesture (a drag): the edits until [`History::end_gesture`]
@@ -109,26 +139,25 @@ impl History {
         self.gesture.is_some()
     }
 
-    /// Drops the oldest steps beyond the limits.
-    fn trim(&mut self, now: &Scene) {
-        while self.undo.len() > self.limits.steps {
-            self.undo.pop_front();
-        }
-        while !self.undo.is_empty() && self.memory_bytes(now) > self.limits.bytes {
-            self.undo.pop_front();
+    /// Drops the oldest steps beyond the limits (the oldest step is
+    /// nobody's neighbour towards the current scene: dropping it changes no
+    /// other step's memory).
+    fn trim(&mut self) {
+        while self.undo.len() > self.limits.steps
+            || (!self.undo.is_empty() && self.bytes > self.limits.bytes)
+        {
+            if let Some(s) = self.undo.pop_front() {
+                self.bytes -= s.bytes;
+            }
         }
     }
 
-    /// The memory the undo and redo steps hold beyond `now` (an estimate
-    /// from the objects' control data, [`crate::document::ObjectKind::heap_bytes`]).
-    pub fn memory_bytes(&self, now: &Scene) -> usize {
-        let mut seen = std::collections::HashSet::new();
-        let _ = now.objects.heap_bytes(&mut seen);
-        self.undo
-            .iter()
-            .chain(&self.redo)
-            .map(|s| s.objects.heap_bytes(&mut seen))
-            .sum()
+    /// The memory the undo and redo steps hold beyond the current scene
+    /// (an estimate from the objects' control data,
+    /// [`crate::document::ObjectKind::heap_bytes`]; an object shared by
+    /// several steps counts once).
+    pub fn memory_bytes(&self) -> usize {
+        self.bytes
     }
 
     /// The number of undo steps.
@@ -142,7 +171,11 @@ impl History {
         self.end_gesture(scene);
         match self.undo.pop_back() {
             Some(prev) => {
-                self.redo.push(std::mem::replace(scene, prev));
+                self.bytes -= prev.bytes;
+                let old = std::mem::replace(scene, prev.scene);
+                let step = Step::new(old, scene);
+                self.bytes += step.bytes;
+                self.redo.push(step);
                 true
             }
             None => false,
@@ -154,7 +187,11 @@ impl History {
         self.end_gesture(scene);
         match self.redo.pop() {
             Some(next) => {
-                self.undo.push_back(std::mem::replace(scene, next));
+                self.bytes -= next.bytes;
+                let old = std::mem::replace(scene, next.scene);
+                let step = Step::new(old, scene);
+                self.bytes += step.bytes;
+                self.undo.push_back(step);
                 true
             }
             None => false,
@@ -169,5 +206,63 @@ impl History {
     /// Whether [`History::redo`] would do something.
     pub fn can_redo(&self) -> bool {
         !self.redo.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::document::gallery::gallery;
+    use casteljau::glam::DVec2;
+    use proptest::prelude::*;
+
+    /// The memory of the history counted from scratch: every object of the
+    /// undo and redo snapshots once, less those of the current scene.
+    fn counted(h: &History, now: &Scene) -> usize {
+        let mut seen = std::collections::HashSet::new();
+        let _ = now.objects.heap_bytes(&mut seen);
+        h.undo
+            .iter()
+            .chain(&h.redo)
+            .map(|s| s.scene.objects.heap_bytes(&mut seen))
+            .sum()
+    }
+
+    proptest! {
+        #[test]
+        fn the_kept_memory_is_what_the_snapshots_hold(
+            ops in proptest::collection::vec((0u8..6, 0usize..4, -3.0f64..3.0), 1..80),
+            steps in 3usize..20,
+        ) {
+            let mut h = History::with_limits(HistoryLimits { steps, bytes: usize::MAX });
+            let mut scene = gallery();
+            for (op, object, x) in ops {
+                let object = object % scene.objects.len().max(1);
+                match op {
+                    0 | 1 => {
+                        let _ = h.execute(&mut scene, &Command::MovePoint {
+                            object,
+                            index: 0,
+                            to: DVec2::new(x, 1.0),
+                        });
+                    }
+                    2 => {
+                        let o = gallery().objects[object % 4].clone();
+                        h.execute(&mut scene, &Command::AddObject(o)).unwrap();
+                    }
+                    3 if scene.objects.len() > 1 => {
+                        h.execute(&mut scene, &Command::RemoveObject { object }).unwrap();
+                    }
+                    4 => {
+                        h.undo(&mut scene);
+                    }
+                    _ => {
+                        h.redo(&mut scene);
+                    }
+                }
+                prop_assert_eq!(h.memory_bytes(), counted(&h, &scene));
+                prop_assert!(h.undo_steps() <= steps);
+            }
+        }
     }
 }
