@@ -29,6 +29,9 @@ try {
 } catch (e) {
   await fail('the editor did not start: ' + e + '\n' + errors.join('\n'));
 }
+// the page's clock starts at navigation: the first frame was drawn by now
+const firstFrame = await page.evaluate(() => performance.now());
+console.log(`first frame ${(firstFrame / 1000).toFixed(2)} s after navigation (bundle fetched, compiled, started, drawn)`);
 await page.waitForTimeout(500);
 
 // Pixel statistics of a screenshot, decoded by the page itself.
