@@ -52,28 +52,13 @@ pub(crate) fn nearest_param(o: &SceneObject, p: DVec2) -> Option<f64> {
     o.curve2()?.nearest(p, 1e-10).ok().map(|n| n.param)
 }
 
-/// A polyline `(parameter, point)` within `tol` of the curve (the core's
-/// adaptive flattening), or 400 equal parameter steps where that tolerance
-/// cannot be met (an extreme zoom).
-pub(crate) fn polyline<C: casteljau::Curve + ?Sized>(c: &C, tol: f64) -> Vec<(f64, C::Point)> {
-    let mut line = Vec::new();
-    if c.flatten_with(tol, &mut |u, p| line.push((u, p))).is_err() || line.len() < 2 {
-        let d = c.domain();
-        line = (0..=400)
-            .map(|k| d.global(k as f64 / 400.0))
-            .map(|u| (u, c.eval(u)))
-            .collect();
-    }
-    line
-}
-
 /// A polyline of a planar curve within half a pixel at the zoom `scale`
 /// (pixels per unit).
 pub(crate) fn samples(o: &SceneObject, scale: f64) -> Vec<DVec2> {
     let Some(c) = o.curve2() else {
         return Vec::new();
     };
-    polyline(c, 0.5 / scale)
+    crate::document::kind::polyline(c, 0.5 / scale)
         .into_iter()
         .map(|(_, p)| p)
         .filter(|p| p.is_finite())

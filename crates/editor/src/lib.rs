@@ -7,7 +7,7 @@
 //!   corrupt or foreign file is an error, never a half-read scene; files
 //!   carry a version, older ones are migrated, newer ones are refused with
 //!   a message) and written atomically on the desktop. Every kind of object
-//!   implements one trait, [`ObjectKind`] (its handles, curve, knots,
+//!   implements one trait, [`ObjectKind`] (its handles, curve, 3D shape, knots,
 //!   weights and edits), in its own module under [`document::kinds`]. The
 //!   objects are shared ([`document::objects::ObjectList`]: each in an
 //!   `Arc` with a stable id and a revision), so that copying a scene copies

@@ -12,7 +12,7 @@
 use std::borrow::Cow;
 
 use casteljau::glam::{DVec2, DVec3};
-use casteljau::{Curve, Interval, KnotVector};
+use casteljau::{Curve, Interval, KnotVector, Vector as _};
 
 use casteljau::Error;
 
@@ -69,6 +69,48 @@ impl From<Error> for Refused {
     }
 }
 
+/// A polyline `(parameter, point)` within `tol` of the curve (the core's
+/// adaptive flattening), or 400 equal parameter steps where that tolerance
+/// cannot be met (an extreme zoom, a degenerate curve).
+pub fn polyline<C: Curve + ?Sized>(c: &C, tol: f64) -> Vec<(f64, C::Point)> {
+    let mut line = Vec::new();
+    if c.flatten_with(tol, &mut |u, p| line.push((u, p))).is_err() || line.len() < 2 {
+        let d = c.domain();
+        line = (0..=400)
+            .map(|k| d.global(k as f64 / 400.0))
+            .map(|u| (u, c.eval(u)))
+            .collect();
+    }
+    line
+}
+
+/// A polyline of a curve within 1/2000 of the size of its control box.
+pub fn fine_polyline<C: Curve + ?Sized>(c: &C) -> Vec<(f64, C::Point)> {
+    let b = c.control_box();
+    let size = (0..<C::Point as casteljau::Vector>::DIM)
+        .map(|i| b.max.coord(i) - b.min.coord(i))
+        .fold(0.0f64, f64::max);
+    polyline(c, (size / 2000.0).max(f64::MIN_POSITIVE))
+}
+
+/// The shape of an object in space, as plain data for the 3D view: its
+/// curves as polylines, its control net, its handles and its lit
+/// triangles (surfaces).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Shape3 {
+    /// The curves, each within 1/2000 of the object's size.
+    pub curves: Vec<Vec<DVec3>>,
+    /// The control polygon or net, as polylines.
+    pub net: Vec<Vec<DVec3>>,
+    /// The handles, numbered as [`ObjectKind::move_point3`] numbers them.
+    pub handles: Vec<DVec3>,
+    /// Triangles: three corners, each with its unit normal.
+    pub triangles: Vec<[(DVec3, DVec3); 3]>,
+    /// A planar object shown in the plane z = 0 (its handles are edited
+    /// on the 2D canvas, not in space).
+    pub planar: bool,
+}
+
 /// A refusal with `msg`.
 pub(crate) fn refuse<T>(msg: &str) -> Result<T, Refused> {
     Err(Refused(msg.to_owned()))
@@ -78,7 +120,7 @@ pub(crate) fn refuse<T>(msg: &str) -> Result<T, Refused> {
 pub(crate) const F64: usize = std::mem::size_of::<f64>();
 
 /// A kind of object of a scene: its data as the views need it (handles,
-/// curve, knots, weights), and its edits.
+/// curve, shape in space, knots, weights), and its edits.
 pub trait ObjectKind {
     /// The name shown in the object list (the user's; see
     /// [`ObjectKind::kind_label`] for what the object is).
@@ -126,6 +168,34 @@ pub trait ObjectKind {
     /// The handles the 3D view draws and drags; empty for a planar object.
     fn points3(&self) -> &[DVec3] {
         &[]
+    }
+
+    /// The object's shape in space for the 3D view. By default: a space
+    /// curve with its control polygon and handles, or a planar curve in the
+    /// plane z = 0; a surface kind adds its triangles.
+    fn shape3(&self) -> Shape3 {
+        if let Some(c) = self.curve3() {
+            let handles = self.points3().to_vec();
+            Shape3 {
+                curves: vec![fine_polyline(c).into_iter().map(|(_, p)| p).collect()],
+                net: vec![handles.clone()],
+                handles,
+                ..Shape3::default()
+            }
+        } else if let Some(c) = self.curve2() {
+            Shape3 {
+                curves: vec![
+                    fine_polyline(c)
+                        .into_iter()
+                        .map(|(_, p)| p.extend(0.0))
+                        .collect(),
+                ],
+                planar: true,
+                ..Shape3::default()
+            }
+        } else {
+            Shape3::default()
+        }
     }
 
     /// The weights of the handles, for a rational object.

@@ -3,11 +3,12 @@
 //! drawn by the GPU pipeline, or projected by the fallback painter.
 
 use bytemuck::{Pod, Zeroable};
+use casteljau::Curve;
 use casteljau::curve::frame::{rotation_minimizing_frames, space_frame};
 use casteljau::glam::DVec3;
-use casteljau::{Curve, Vector as _};
 
-use crate::document::scene::{Scene, SceneObject};
+use crate::document::kind::{Shape3, fine_polyline};
+use crate::document::scene::Scene;
 
 /// A line segment from `a` to `b`, `width` pixels wide.
 #[repr(C)]
@@ -77,6 +78,7 @@ const HANDLE: [f32; 4] = rgba(235, 235, 235, 255);
 const SELECTED: [f32; 4] = rgba(255, 170, 40, 255);
 const GRID: [f32; 4] = rgba(55, 58, 64, 255);
 const TUBE: [f32; 4] = rgba(70, 120, 210, 255);
+const SURFACE: [f32; 4] = rgba(110, 150, 220, 255);
 /// The colours of the Frenet frame: tangent, main normal, binormal.
 pub const FRAME: [[f32; 4]; 3] = [
     rgba(235, 80, 70, 255),
@@ -151,33 +153,9 @@ pub struct Options {
     pub planar: bool,
 }
 
-/// A polyline `(parameter, point)` within 1/2000 of the curve's size.
-fn flat_polyline<C: Curve + ?Sized>(c: &C) -> Vec<(f64, C::Point)> {
-    let b = c.control_box();
-    let size = (0..<C::Point as casteljau::Vector>::DIM)
-        .map(|i| b.max.coord(i) - b.min.coord(i))
-        .fold(0.0f64, f64::max);
-    crate::draw::polyline(c, (size / 2000.0).max(f64::MIN_POSITIVE))
-}
-
-/// The parameters of [`flat_polyline`].
+/// The parameters of a fine polyline of `c` (the rings of the tube).
 fn flat_params<C: Curve + ?Sized>(c: &C) -> Vec<f64> {
-    flat_polyline(c).into_iter().map(|(u, _)| u).collect()
-}
-
-fn sample3(c: &dyn Curve<Point = DVec3>) -> Vec<DVec3> {
-    flat_polyline(c).into_iter().map(|(_, p)| p).collect()
-}
-
-/// A planar curve sampled in the plane z = 0.
-fn sample_flat(o: &SceneObject) -> Vec<DVec3> {
-    match o.curve2() {
-        Some(c) => flat_polyline(c)
-            .into_iter()
-            .map(|(_, p)| p.extend(0.0))
-            .collect(),
-        None => Vec::new(),
-    }
+    fine_polyline(c).into_iter().map(|(u, _)| u).collect()
 }
 
 /// The bounding box of every space curve's control points, if any.
@@ -209,29 +187,55 @@ pub fn build(scene: &Scene, opts: &Options) -> Geometry {
     }
     for (i, o) in scene.objects.iter().enumerate() {
         let selected = opts.selected == Some(i);
+        let shape = o.shape3();
+        if shape.planar {
+            if opts.planar {
+                for c in &shape.curves {
+                    g.polyline(c, 1.2, FLAT);
+                }
+            }
+            continue;
+        }
         match o.curve3() {
-            Some(curve) => {
-                let pts = sample3(curve);
-                if opts.tube {
-                    tube(&mut g, curve, 0.12);
-                } else {
-                    g.polyline(&pts, if selected { 3.0 } else { 2.2 }, CURVE);
-                }
-                g.polyline(o.points3(), 1.0, POLYGON);
-                for p in o.points3() {
-                    g.dot(*p, 9.0, if selected { SELECTED } else { HANDLE });
-                }
-                if selected && opts.frenet {
-                    frenet(&mut g, curve, curve.domain().global(opts.t));
-                }
+            // the tube replaces the curve's line
+            Some(curve) if opts.tube => {
+                tube(&mut g, curve, 0.12);
+                add_shape(
+                    &mut g,
+                    &Shape3 {
+                        curves: Vec::new(),
+                        ..shape
+                    },
+                    selected,
+                );
             }
-            None if opts.planar => {
-                g.polyline(&sample_flat(o), 1.2, FLAT);
-            }
-            None => {}
+            _ => add_shape(&mut g, &shape, selected),
+        }
+        if selected
+            && opts.frenet
+            && let Some(curve) = o.curve3()
+        {
+            frenet(&mut g, curve, curve.domain().global(opts.t));
         }
     }
     g
+}
+
+/// An object's shape: its curves, lit triangles, control net and handles
+/// (highlighted when `selected`).
+fn add_shape(g: &mut Geometry, shape: &Shape3, selected: bool) {
+    for c in &shape.curves {
+        g.polyline(c, if selected { 3.0 } else { 2.2 }, CURVE);
+    }
+    for t in &shape.triangles {
+        g.triangle(t.map(|(p, _)| p), t.map(|(_, n)| n), SURFACE);
+    }
+    for n in &shape.net {
+        g.polyline(n, 1.0, POLYGON);
+    }
+    for p in &shape.handles {
+        g.dot(*p, 9.0, if selected { SELECTED } else { HANDLE });
+    }
 }
 
 /// The Frenet frame `e1, e2, e3` at `u` and the osculating circle
@@ -294,6 +298,32 @@ fn tube(g: &mut Geometry, c: &dyn Curve<Point = DVec3>, r: f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_shape_brings_its_curves_net_handles_and_lit_triangles() {
+        let (a, b, c) = (DVec3::ZERO, DVec3::X, DVec3::Y);
+        let shape = Shape3 {
+            curves: vec![vec![a, b, c]],
+            net: vec![vec![a, c]],
+            handles: vec![a, b, c],
+            triangles: vec![[(a, DVec3::Z), (b, DVec3::Z), (c, DVec3::Z)]],
+            planar: false,
+        };
+        let mut g = Geometry::default();
+        add_shape(&mut g, &shape, true);
+        assert_eq!(
+            (g.segments.len(), g.dots.len(), g.triangles.len()),
+            (3, 3, 3)
+        );
+        assert!(g.triangles.iter().all(|v| v.normal[2] == 1.0));
+        assert!(g.dots.iter().all(|d| d.color == SELECTED));
+        // non-finite corners are left out, never drawn
+        let mut bad = shape.clone();
+        bad.triangles[0][1].0 = DVec3::NAN;
+        let mut g = Geometry::default();
+        add_shape(&mut g, &bad, false);
+        assert!(g.triangles.is_empty());
+    }
     use crate::document::gallery::gallery;
 
     fn opts() -> Options {

@@ -145,6 +145,13 @@ mod tests {
             assert_eq!(o.points3().is_empty(), o.curve3().is_none());
             assert_eq!(o.weights().is_some(), matches!(o, SceneObject::Nurbs(_)));
             assert!(o.degree() >= 1);
+            // the 3D view's shape: a fine polyline, flat for a planar curve
+            let shape = o.shape3();
+            assert_eq!(shape.planar, o.curve2().is_some());
+            assert_eq!(shape.handles, o.points3());
+            assert_eq!(shape.curves.len(), 1);
+            assert!(shape.curves[0].len() > 10 && shape.curves[0].iter().all(|p| p.is_finite()));
+            assert!(shape.planar == shape.curves[0].iter().all(|p| p.z == 0.0));
             let back: SceneObject =
                 serde_json::from_value(serde_json::to_value(o).unwrap()).unwrap();
             assert_eq!(&back, o);
