@@ -639,6 +639,36 @@ fn the_name_is_edited_in_the_inspector_and_the_type_follows_the_curve() {
 }
 
 #[test]
+fn single_key_shortcuts_do_not_fire_while_a_text_field_has_focus() {
+    let mut h = harness();
+    h.state_mut().selection.object = Some(0);
+    h.run();
+    let degree = |h: &Harness<'static, EditorApp>| h.state().doc.scene.objects[0].degree();
+    let d0 = degree(&h);
+    // E elevates the degree on the canvas...
+    h.key_press(Key::E);
+    h.run();
+    assert_eq!(degree(&h), d0 + 1);
+    h.state_mut().undo();
+    h.run();
+    // ...but typed into the name field, E (and R, Delete) are text
+    h.get_by_label("Name").click();
+    h.run();
+    for key in [Key::E, Key::R, Key::Delete] {
+        h.key_press(key);
+        h.run();
+    }
+    h.event(egui::Event::Text("er".into()));
+    h.run();
+    assert_eq!(degree(&h), d0);
+    assert_eq!(h.state().doc.scene.objects.len(), 4);
+    h.key_press(Key::Enter);
+    h.run();
+    assert!(h.state().doc.scene.objects[0].name().ends_with("er"));
+    assert_eq!(degree(&h), d0);
+}
+
+#[test]
 fn the_conic_type_follows_its_weight() {
     let mut h = harness();
     h.run();
