@@ -2,8 +2,10 @@
 //!
 //! Geometric modelling done exactly: polynomial bases and blossoms, Bézier
 //! curves and splines, B-spline curves, rational curves, conics and NURBS,
-//! the differential geometry of curves. Patches and meshes are not part of
-//! this release. Every algorithm names its source: the lecture course on
+//! the differential geometry of curves, and tensor-product Bézier patches
+//! ([`surface`]). Rational, B-spline, NURBS, trimmed and Gregory patches,
+//! triangular patches and meshes are not part of this release. Every
+//! algorithm names its source: the lecture course on
 //! geometric modelling (`lecture §n`) or the textbook chapter on Bézier
 //! methods (`chapter §6.n`).
 //!
@@ -93,6 +95,24 @@
 //! polygons and over the rows and columns of control nets ([`kernel::Strided`]),
 //! so that surfaces apply the same code along u and along v.
 //!
+//! **Surfaces** ([`surface`]): [`surface::ParamSurface`] and
+//! [`surface::ParamSurfaceDeriv`] are the curve traits with `(u, v)`; the
+//! tensor-product [`surface::BezierPatch`] evaluates, differentiates,
+//! subdivides and elevates by running the kernel on its rows and columns.
+//!
+//! ```
+//! use casteljau::surface::{BezierPatch, ParamSurface, surface_normal};
+//! use glam::DVec3;
+//! // a bilinear patch over the unit square, lifted at one corner
+//! let s = BezierPatch::new(vec![
+//!     vec![DVec3::ZERO, DVec3::Y],
+//!     vec![DVec3::X, DVec3::new(1.0, 1.0, 1.0)],
+//! ])?;
+//! assert_eq!(s.eval(0.5, 0.5), DVec3::new(0.5, 0.5, 0.25));
+//! assert_eq!(surface_normal(&s, 0.0, 0.0)?, DVec3::Z);
+//! # Ok::<(), casteljau::Error>(())
+//! ```
+//!
 //! **Capabilities** ([`curve::traits`]): every curve type implements the
 //! same small traits — [`ParamCurve`] (domain, point), [`ParamCurveDeriv`]
 //! (derivatives), [`ParamCurveBezier`] (its polynomial or rational Bézier
@@ -178,6 +198,7 @@ pub mod kernel;
 mod linalg;
 mod math;
 pub mod poly;
+pub mod surface;
 mod vector;
 
 pub use curve::bezier::{BezierCurve, CubicBezier};

@@ -37,6 +37,38 @@ pub(crate) fn de_casteljau_in_place<V: Vector>(work: &mut [V], x: f64) -> V {
     work[0]
 }
 
+/// Replaces `w[0..len]` by its `k`-th forward differences scaled by
+/// `n!/((n−k)! h^k)`, returning the new length `len − k` (0 if `k ≥ len`).
+#[inline]
+pub(crate) fn difference_in_place<V: Vector>(w: &mut [V], k: usize, h: f64) -> usize {
+    let n = w.len() - 1;
+    if k > n {
+        return 0;
+    }
+    let mut len = w.len();
+    for j in 0..k {
+        let f = (n - j) as f64 / h;
+        for i in 0..len - 1 {
+            w[i] = (w[i + 1] - w[i]) * f;
+        }
+        len -= 1;
+    }
+    len
+}
+
+/// The `k`-th derivative at local `x` of the Bézier lane in `work` (which it
+/// overwrites) over an interval of length `h`: its `k`-th differences, then
+/// de Casteljau on them. Zero for `k` above the degree.
+#[inline]
+pub(crate) fn deriv_in_place<V: Vector>(work: &mut [V], k: usize, h: f64, x: f64) -> V {
+    let len = difference_in_place(work, k, h);
+    if len == 0 {
+        V::zero()
+    } else {
+        de_casteljau_in_place(&mut work[..len], x)
+    }
+}
+
 /// Splits `points` at local parameter `x` (any real: outside `[0, 1]` the
 /// combinations extrapolate) into the upper edge and the diagonal of the
 /// de Casteljau scheme (lecture Thm. 3.4).

@@ -26,8 +26,9 @@ mod bspline;
 mod lane;
 
 pub(crate) use bezier::{
-    bernstein_horner, binomial_scaled, cubic_bernstein, de_casteljau_in_place, elevate_points,
-    power_cubic, power_cubic_deriv, power_cubic_deriv2, power_of_cubic, split_points, with_scratch,
+    bernstein_horner, binomial_scaled, cubic_bernstein, de_casteljau_in_place, deriv_in_place,
+    difference_in_place, elevate_points, power_cubic, power_cubic_deriv, power_cubic_deriv2,
+    power_of_cubic, split_points, with_scratch,
 };
 pub use bezier::{blossom, de_casteljau, elevate, horner, subdivide};
 pub use bspline::{basis_derivs, basis_funs, boehm, find_span, refine};

@@ -1,27 +1,9 @@
 //! Derivatives: hodographs of any order and end tangents (lecture Thm. 3.2,
 //! Cor. 3.1, L1135; chapter §6.4, eq. 6.13).
 
-use super::{BezierCurve, de_casteljau_in_place, with_scratch};
+use super::{BezierCurve, with_scratch};
+use crate::kernel::{deriv_in_place, difference_in_place};
 use crate::vector::Vector;
-
-/// Replaces `w[0..len]` by its `k`-th forward differences scaled by
-/// `n!/((n−k)! h^k)`, returning the new length `len − k` (0 if `k ≥ len`).
-#[inline]
-fn difference_in_place<V: Vector>(w: &mut [V], k: usize, h: f64) -> usize {
-    let n = w.len() - 1;
-    if k > n {
-        return 0;
-    }
-    let mut len = w.len();
-    for j in 0..k {
-        let f = (n - j) as f64 / h;
-        for i in 0..len - 1 {
-            w[i] = (w[i + 1] - w[i]) * f;
-        }
-        len -= 1;
-    }
-    len
-}
 
 impl<V: Vector> BezierCurve<V> {
     /// The derivative curve (hodograph) `F'(u) = n/(t−s) Σ B_i^{Δ,n−1}(u) (b_{i+1} − b_i)`
@@ -75,14 +57,7 @@ impl<V: Vector> BezierCurve<V> {
         }
         let x = self.interval.local(u);
         let h = self.interval.len();
-        with_scratch(&self.points, |w| {
-            let len = difference_in_place(w, k, h);
-            if len == 0 {
-                V::zero()
-            } else {
-                de_casteljau_in_place(&mut w[..len], x)
-            }
-        })
+        with_scratch(&self.points, |w| deriv_in_place(w, k, h, x))
     }
 
     /// The end tangents `(F'(s), F'(t)) = (n/(t−s)(b_1 − b_0), n/(t−s)(b_n − b_{n−1}))`

@@ -1,0 +1,15 @@
+//! Surfaces (lecture ch. 7; chapter §6.16-6.26): the capability traits
+//! ([`ParamSurface`], [`ParamSurfaceDeriv`], [`surface_normal`]) and the
+//! tensor-product Bézier patch ([`BezierPatch`]), whose algorithms are the
+//! curve kernel applied along `u` and along `v`.
+//!
+//! | type | [`ParamSurface`] (domain, point, grid) | [`ParamSurfaceDeriv`] (partials of every order) | [`surface_normal`] (3D) |
+//! |---|---|---|---|
+//! | [`BezierPatch`] | Y | Y | Y |
+
+pub mod bezier;
+pub mod traits;
+
+pub use bezier::BezierPatch;
+pub use bezier::ops::Direction;
+pub use traits::{ParamSurface, ParamSurfaceDeriv, surface_normal};

@@ -1,0 +1,142 @@
+//! What a surface can do, kurbo-style: a parametric surface has a domain
+//! (two intervals) and `eval(u, v)`; one with derivatives has
+//! `deriv(u, v, ku, kv)` and all partials up to an order at once; a surface
+//! in space has a normal. Every surface type implements them next to its
+//! definition; the algorithms written once over the traits live here.
+
+use crate::error::{Error, Result};
+use crate::interval::Interval;
+use crate::vector::Vector;
+use glam::DVec3;
+
+/// A parametric surface `S(u, v)` over a rectangle of parameters.
+pub trait ParamSurface {
+    /// The type of its points.
+    type Point: Vector;
+
+    /// The parameter rectangle `[u0, u1] × [v0, v1]`.
+    fn domain(&self) -> (Interval, Interval);
+
+    /// The point at `(u, v)`. Outside the domain the polynomial pieces
+    /// extrapolate.
+    fn eval(&self, u: f64, v: f64) -> Self::Point;
+
+    /// `S(u_k, v_l)` on the grid of `us × vs`, row by row (`out[k·|vs| + l]`).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds `|us|·|vs|` points;
+    /// [`Error::NonFinite`] for a non-finite parameter.
+    fn eval_grid(&self, us: &[f64], vs: &[f64], out: &mut [Self::Point]) -> Result<()> {
+        check_grid(us, vs, out.len())?;
+        for (k, &u) in us.iter().enumerate() {
+            for (l, &v) in vs.iter().enumerate() {
+                out[k * vs.len() + l] = self.eval(u, v);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Checks the parameters and the output length of a grid evaluation.
+pub(crate) fn check_grid(us: &[f64], vs: &[f64], out: usize) -> Result<()> {
+    crate::vector::check_scalars("u parameters", us)?;
+    crate::vector::check_scalars("v parameters", vs)?;
+    let expected = us.len().checked_mul(vs.len()).ok_or(Error::TooLarge {
+        what: "grid",
+        requested: usize::MAX,
+    })?;
+    if out != expected {
+        return Err(Error::LengthMismatch {
+            what: "grid output",
+            expected,
+            got: out,
+        });
+    }
+    Ok(())
+}
+
+/// A surface with partial derivatives of every order.
+pub trait ParamSurfaceDeriv: ParamSurface {
+    /// `∂^{ku+kv} S / ∂u^{ku} ∂v^{kv}` at `(u, v)` (`(0, 0)` is the point).
+    fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> Self::Point;
+
+    /// All partials of total order at most `order` at `(u, v)`, by order
+    /// and then by `kv`: `S, S_u, S_v, S_uu, S_uv, S_vv, …` — partial
+    /// `(ku, kv)` of total order `k = ku + kv` at index `k(k+1)/2 + kv`.
+    /// `out` must hold `(order+1)(order+2)/2` points.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] for another length of `out`.
+    fn derivs(&self, u: f64, v: f64, order: usize, out: &mut [Self::Point]) -> Result<()> {
+        let expected = (order + 1) * (order + 2) / 2;
+        if out.len() != expected {
+            return Err(Error::LengthMismatch {
+                what: "partial derivatives",
+                expected,
+                got: out.len(),
+            });
+        }
+        for k in 0..=order {
+            for kv in 0..=k {
+                out[k * (k + 1) / 2 + kv] = self.deriv(u, v, k - kv, kv);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The unit normal `S_u × S_v / |S_u × S_v|` of a surface in space at
+/// `(u, v)`. Where the first partials are parallel or one vanishes (a
+/// degenerate corner: two control points coincide, a pole), the normal is
+/// the limit along the surface: with `S_u = 0` it is along `S_uv × S_v`,
+/// with `S_v = 0` along `S_u × S_uv`, and with both zero along
+/// `S_uu × S_vv` (the leading terms of `S_u × S_v` near the point).
+///
+/// ```
+/// use casteljau::surface::{BezierPatch, surface_normal};
+/// use glam::DVec3;
+/// // a triangle-like patch: the edge u = 0 collapses to one point
+/// let apex = DVec3::ZERO;
+/// let p = BezierPatch::new(vec![
+///     vec![apex, apex],
+///     vec![DVec3::X, DVec3::new(1.0, 1.0, 0.0)],
+/// ])?;
+/// assert_eq!(surface_normal(&p, 0.0, 0.5)?, DVec3::Z);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::Degenerate`] where no direction is defined (a surface that
+/// collapses to a curve or a point there).
+pub fn surface_normal<S>(s: &S, u: f64, v: f64) -> Result<DVec3>
+where
+    S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
+{
+    let (su, sv) = (s.deriv(u, v, 1, 0), s.deriv(u, v, 0, 1));
+    let scale = |a: DVec3, b: DVec3| a.length() * b.length();
+    let tiny = |a: DVec3, b: DVec3| {
+        let n = a.cross(b).length();
+        n.is_nan() || n <= 1e-12 * scale(a, b)
+    };
+    let candidates = [
+        (su, sv),
+        (s.deriv(u, v, 1, 1), sv),
+        (su, s.deriv(u, v, 1, 1)),
+        (s.deriv(u, v, 2, 0), s.deriv(u, v, 0, 2)),
+    ];
+    for (k, (a, b)) in candidates.into_iter().enumerate() {
+        // the fallbacks apply only where their first partial vanishes
+        let applies = match k {
+            0 => true,
+            1 => su.length() <= 1e-12 * sv.length().max(1.0),
+            2 => sv.length() <= 1e-12 * su.length().max(1.0),
+            _ => true,
+        };
+        if applies && !tiny(a, b) {
+            return Ok(a.cross(b).normalize());
+        }
+    }
+    Err(Error::Degenerate {
+        what: "surface normal (the surface collapses here)",
+    })
+}
