@@ -17,7 +17,8 @@ use core::fmt;
 /// ([`Error::InvalidTolerance`], [`Error::ToleranceTooSmall`],
 /// [`Error::ToleranceNotMet`]) and what the data makes impossible
 /// ([`Error::Degenerate`], [`Error::SchoenbergWhitney`],
-/// [`Error::VanishingDenominator`], [`Error::Singular`],
+/// [`Error::VanishingDenominator`], [`Error::VanishingDenominatorAt`],
+/// [`Error::Singular`],
 /// [`Error::NumericOverflow`]).
 ///
 /// The enum is `non_exhaustive`: later algorithms add variants without
@@ -159,6 +160,14 @@ pub enum Error {
     VanishingDenominator {
         /// A parameter where it vanishes (or the first one found).
         at: f64,
+    },
+    /// The denominator of a rational surface vanishes (or cannot be shown
+    /// not to) at `(u, v)` of its domain.
+    VanishingDenominatorAt {
+        /// The parameter in `u`.
+        u: f64,
+        /// The parameter in `v`.
+        v: f64,
     },
     /// A linear system has no unique solution.
     Singular {
@@ -304,6 +313,10 @@ impl fmt::Display for Error {
             Error::VanishingDenominator { at } => {
                 write!(f, "the rational curve's denominator vanishes at {at}")
             }
+            Error::VanishingDenominatorAt { u, v } => write!(
+                f,
+                "the rational surface's denominator vanishes at (u, v) = ({u}, {v})"
+            ),
             Error::Singular { what } => write!(f, "{what}: the linear system is singular"),
             Error::NumericOverflow { what } => {
                 write!(f, "{what} overflowed f64 arithmetic")
@@ -332,7 +345,7 @@ mod tests {
     use alloc::string::ToString;
 
     /// Every variant with the extreme values a caller can build.
-    fn every_variant(index: usize, x: f64) -> [Error; 22] {
+    fn every_variant(index: usize, x: f64) -> [Error; 23] {
         let what = "items";
         [
             Error::TooShort {
@@ -382,6 +395,7 @@ mod tests {
                 max: index,
             }),
             Error::Knots(KnotError::TooClose { index }),
+            Error::VanishingDenominatorAt { u: x, v: x },
         ]
     }
 
@@ -411,6 +425,7 @@ mod tests {
             Error::NumericOverflow { .. } => 19,
             Error::Knots(KnotError::MultiplicityTooHigh { .. }) => 20,
             Error::Knots(KnotError::TooClose { .. }) => 21,
+            Error::VanishingDenominatorAt { .. } => 22,
         }
     }
 

@@ -1,15 +1,20 @@
 //! Surfaces (lecture ch. 7; chapter §6.16-6.26): the capability traits
 //! ([`ParamSurface`], [`ParamSurfaceDeriv`], [`surface_normal`]) and the
 //! tensor-product Bézier patch ([`BezierPatch`]), whose algorithms are the
-//! curve kernel applied along `u` and along `v`.
+//! curve kernel applied along `u` and along `v`, and the rational patch
+//! ([`RationalBezierPatch`]: the same on homogeneous points, with the exact
+//! surfaces of revolution).
 //!
 //! | type | [`ParamSurface`] (domain, point, grid) | [`ParamSurfaceDeriv`] (partials of every order) | [`surface_normal`] (3D) |
 //! |---|---|---|---|
 //! | [`BezierPatch`] | Y | Y | Y |
+//! | [`RationalBezierPatch`] | Y | Y | Y |
 
 pub mod bezier;
+pub mod rational;
 pub mod traits;
 
 pub use bezier::BezierPatch;
 pub use bezier::ops::Direction;
+pub use rational::RationalBezierPatch;
 pub use traits::{ParamSurface, ParamSurfaceDeriv, surface_normal};
