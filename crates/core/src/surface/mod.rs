@@ -9,12 +9,18 @@
 //! |---|---|---|---|
 //! | [`BezierPatch`] | Y | Y | Y |
 //! | [`RationalBezierPatch`] | Y | Y | Y |
+//! | [`BSplineSurface`] | Y | Y | Y |
+//! | [`NurbsSurface`] | Y | Y | Y |
 
 pub mod bezier;
+pub mod bspline;
+pub mod nurbs;
 pub mod rational;
 pub mod traits;
 
 pub use bezier::BezierPatch;
 pub use bezier::ops::Direction;
+pub use bspline::BSplineSurface;
+pub use nurbs::NurbsSurface;
 pub use rational::RationalBezierPatch;
 pub use traits::{ParamSurface, ParamSurfaceDeriv, surface_normal};

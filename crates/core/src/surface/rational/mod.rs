@@ -76,6 +76,52 @@ fn check_sign(
     check_sign(&d, sign, (um, u1, vm, v1), depth - 1)
 }
 
+/// The partials `S^(k, l)` (`k ≤ a`, `l ≤ b`, `out[k·(b+1) + l]`) of the
+/// projection `S = head(A) / weight(A)` of the homogeneous surface `A`, by
+/// the quotient rule: `w S^(k,l) = A^(k,l) − Σ_{(i,j) ≠ 0} C(k,i) C(l,j) w^(i,j) S^(k−i,l−j)`.
+/// Shared by every rational surface.
+pub(crate) fn rational_partials<V, S>(
+    h: &S,
+    u: f64,
+    v: f64,
+    a: usize,
+    b: usize,
+    out: &mut [V],
+) -> Result<()>
+where
+    V: Projective,
+    S: ParamSurfaceDeriv<Point = V::Homogeneous> + ?Sized,
+{
+    let (rows, cols) = (a + 1, b + 1);
+    if out.len() != rows * cols {
+        return Err(Error::LengthMismatch {
+            what: "partial derivatives",
+            expected: rows * cols,
+            got: out.len(),
+        });
+    }
+    let w0 = V::weight(h.deriv(u, v, 0, 0));
+    if w0 == 0.0 || !w0.is_finite() {
+        return Err(Error::VanishingDenominatorAt { u, v });
+    }
+    for k in 0..rows {
+        for l in 0..cols {
+            let mut s = V::head(h.deriv(u, v, k, l));
+            for i in 0..=k {
+                for j in 0..=l {
+                    if i + j > 0 {
+                        let wij = V::weight(h.deriv(u, v, i, j));
+                        s -=
+                            out[(k - i) * cols + (l - j)] * (binomial(k, i) * binomial(l, j) * wij);
+                    }
+                }
+            }
+            out[k * cols + l] = s / w0;
+        }
+    }
+    crate::vector::check_result("rational partial derivatives", out)
+}
+
 impl<V: Projective> RationalBezierPatch<V> {
     /// A patch from its rows of control points and the matching rows of
     /// weights (row `i` holds the points of `u` index `i`).
@@ -184,35 +230,7 @@ impl<V: Projective> RationalBezierPatch<V> {
     /// [`Error::LengthMismatch`] unless `out` holds `(a+1)(b+1)` points;
     /// [`Error::VanishingDenominatorAt`] where `w(u, v) = 0`.
     pub fn partials(&self, u: f64, v: f64, a: usize, b: usize, out: &mut [V]) -> Result<()> {
-        let (rows, cols) = (a + 1, b + 1);
-        if out.len() != rows * cols {
-            return Err(Error::LengthMismatch {
-                what: "partial derivatives",
-                expected: rows * cols,
-                got: out.len(),
-            });
-        }
-        let hd = |k: usize, l: usize| self.h.deriv(u, v, k, l);
-        let w0 = V::weight(hd(0, 0));
-        if w0 == 0.0 || !w0.is_finite() {
-            return Err(Error::VanishingDenominatorAt { u, v });
-        }
-        for k in 0..rows {
-            for l in 0..cols {
-                let mut s = V::head(hd(k, l));
-                for i in 0..=k {
-                    for j in 0..=l {
-                        if i + j > 0 {
-                            let wij = V::weight(hd(i, j));
-                            s -= out[(k - i) * cols + (l - j)]
-                                * (binomial(k, i) * binomial(l, j) * wij);
-                        }
-                    }
-                }
-                out[k * cols + l] = s / w0;
-            }
-        }
-        crate::vector::check_result("rational partial derivatives", out)
+        rational_partials(&self.h, u, v, a, b, out)
     }
 
     /// `∂^{ku+kv} S / ∂u^{ku} ∂v^{kv}` at `(u, v)` by the quotient rule;

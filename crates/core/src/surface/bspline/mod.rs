@@ -1,0 +1,297 @@
+//! Tensor-product B-spline surfaces (lecture §7.4-7.5, Def. 7.2):
+//! `F(u, v) = Σ_i Σ_j N_i^{n,T}(u) N_j^{m,S}(v) d_ij` over
+//! `[t_n, t_N] × [s_m, s_M]`. Evaluation and derivatives use the kernel's
+//! basis functions on the span of each direction; knot insertion,
+//! refinement, removal, degree elevation and the conversion to Bézier
+//! patches are the curve operations applied to every row or column
+//! ([`ops`]); extrusion, ruled surfaces, surfaces of revolution and
+//! skinning are in [`construct`].
+
+pub mod construct;
+pub mod ops;
+
+use alloc::vec::Vec;
+
+use crate::curve::bspline::{BSplineCurve, KnotVector};
+use crate::error::{Error, Result};
+use crate::interval::Interval;
+use crate::kernel::{basis_derivs_on_span, basis_on_span};
+use crate::surface::traits::{ParamSurface, ParamSurfaceDeriv, check_grid};
+use crate::vector::{Vector, check_finite};
+
+/// A B-spline surface: knot vectors in `u` and `v` and the net `d_ij` of
+/// `N × M` points stored row by row (row `i` holds the points of `u`
+/// index `i`).
+///
+/// ```
+/// use casteljau::KnotVector;
+/// use casteljau::surface::{BSplineSurface, ParamSurface};
+/// // a biquadratic surface over a 4 × 3 net: the height is i·j
+/// let ku = KnotVector::clamped(4, 2, 0.0, 1.0)?;
+/// let kv = KnotVector::clamped(3, 2, 0.0, 1.0)?;
+/// let net = (0..4).flat_map(|i| (0..3).map(move |j| (i * j) as f64)).collect();
+/// let s = BSplineSurface::new(ku, kv, net)?;
+/// // clamped knots interpolate the corners (lecture Thm. 7.3(c))
+/// assert_eq!((s.eval(0.0, 0.0), s.eval(1.0, 1.0)), (0.0, 6.0));
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct BSplineSurface<V: Vector> {
+    ku: KnotVector,
+    kv: KnotVector,
+    net: Vec<V>,
+}
+
+/// The most basis values a direction keeps on the stack (degree 15).
+const STACK: usize = 16;
+
+impl<V: Vector> BSplineSurface<V> {
+    /// A surface from its knot vectors and its net, row by row
+    /// (`ku.control_count()` rows of `kv.control_count()` points).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless the net has that many points;
+    /// [`Error::NonFinite`] for a non-finite coordinate.
+    pub fn new(ku: KnotVector, kv: KnotVector, net: Vec<V>) -> Result<Self> {
+        let expected =
+            ku.control_count()
+                .checked_mul(kv.control_count())
+                .ok_or(Error::TooLarge {
+                    what: "control net",
+                    requested: usize::MAX,
+                })?;
+        if net.len() != expected {
+            return Err(Error::LengthMismatch {
+                what: "control net",
+                expected,
+                got: net.len(),
+            });
+        }
+        check_finite("control net", &net)?;
+        Ok(BSplineSurface { ku, kv, net })
+    }
+
+    /// The knot vector in `u`.
+    pub fn knots_u(&self) -> &KnotVector {
+        &self.ku
+    }
+
+    /// The knot vector in `v`.
+    pub fn knots_v(&self) -> &KnotVector {
+        &self.kv
+    }
+
+    /// The degrees `(n, m)`.
+    pub fn degree(&self) -> (usize, usize) {
+        (self.ku.degree(), self.kv.degree())
+    }
+
+    /// The net, row by row.
+    pub fn net(&self) -> &[V] {
+        &self.net
+    }
+
+    /// The shape `(N, M)` of the net.
+    pub fn shape(&self) -> (usize, usize) {
+        (self.ku.control_count(), self.kv.control_count())
+    }
+
+    /// Control point `d_ij`.
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`].
+    pub fn point(&self, i: usize, j: usize) -> Result<V> {
+        let (rows, cols) = self.shape();
+        if i >= rows || j >= cols {
+            return Err(Error::IndexOutOfRange {
+                what: "control net",
+                index: i.saturating_mul(cols).saturating_add(j),
+                len: self.net.len(),
+            });
+        }
+        Ok(self.net[i * cols + j])
+    }
+
+    /// Moves `d_ij` to `p`: the surface changes only over the support
+    /// `[t_i, t_{i+n+1}] × [s_j, s_{j+m+1}]` ([`BSplineSurface::support`]).
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`]; [`Error::NonFinite`].
+    pub fn set_point(&mut self, i: usize, j: usize, p: V) -> Result<()> {
+        self.point(i, j)?;
+        check_finite("control point", &[p])?;
+        let cols = self.shape().1;
+        self.net[i * cols + j] = p;
+        Ok(())
+    }
+
+    /// The parameter rectangle that control point `d_ij` influences (local
+    /// support, lecture Thm. 7.3).
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`].
+    pub fn support(&self, i: usize, j: usize) -> Result<(Interval, Interval)> {
+        self.point(i, j)?;
+        Ok((self.ku.support(i)?, self.kv.support(j)?))
+    }
+
+    /// The control points whose convex hull holds the surface over the span
+    /// pair of `(u, v)` (the local convex hull, lecture Thm. 7.3(a)): rows
+    /// `i..=i+n` and columns `j..=j+m`, returned as `(i, j)`.
+    pub fn local_hull(
+        &self,
+        u: f64,
+        v: f64,
+    ) -> (
+        core::ops::RangeInclusive<usize>,
+        core::ops::RangeInclusive<usize>,
+    ) {
+        (self.ku.active_controls(u), self.kv.active_controls(v))
+    }
+
+    /// `∂^{ku+kv} F / ∂u^{ku} ∂v^{kv}` at `(u, v)`: the non-zero basis
+    /// functions (and their derivatives) of both directions on the spans of
+    /// `u` and `v` (lecture eq. 4.3), then the `(n+1)(m+1)` points of the
+    /// span pair, summed along the cheaper direction first. Outside the
+    /// domain the end spans extrapolate. O(n² + m² + n m); no allocation
+    /// below degree 16.
+    pub fn deriv(&self, u: f64, v: f64, du: usize, dv: usize) -> V {
+        let (n, m) = self.degree();
+        if du > n || dv > m {
+            return V::zero();
+        }
+        let (ju, jv) = (self.ku.span_clamped(u), self.kv.span_clamped(v));
+        let (tu, tv) = (self.ku.knots(), self.kv.knots());
+        let cols = self.shape().1;
+        let sum = |bu: &[f64], bv: &[f64]| {
+            let mut acc = V::zero();
+            for (a, &nu) in bu.iter().enumerate() {
+                let row = (ju - n + a) * cols + jv - m;
+                let mut inner = V::zero();
+                for (b, &nv) in bv.iter().enumerate() {
+                    inner += self.net[row + b] * nv;
+                }
+                acc += inner * nu;
+            }
+            acc
+        };
+        if n < STACK && m < STACK && du < 8 && dv < 8 {
+            let (mut bu, mut bv) = ([0.0; 8 * STACK], [0.0; 8 * STACK]);
+            basis_values(tu, n, ju, u, du, &mut bu);
+            basis_values(tv, m, jv, v, dv, &mut bv);
+            sum(
+                &bu[du * (n + 1)..(du + 1) * (n + 1)],
+                &bv[dv * (m + 1)..(dv + 1) * (m + 1)],
+            )
+        } else {
+            let mut bu = alloc::vec![0.0; (du + 1) * (n + 1)];
+            let mut bv = alloc::vec![0.0; (dv + 1) * (m + 1)];
+            basis_values(tu, n, ju, u, du, &mut bu);
+            basis_values(tv, m, jv, v, dv, &mut bv);
+            sum(&bu[du * (n + 1)..], &bv[dv * (m + 1)..])
+        }
+    }
+
+    /// The point at `(u, v)` ([`BSplineSurface::deriv`] of order 0).
+    pub fn eval(&self, u: f64, v: f64) -> V {
+        self.deriv(u, v, 0, 0)
+    }
+
+    /// `F` on the grid `us × vs` into `out`, row by row: for each `u` the
+    /// columns are reduced once (the curve of the row `F(u, ·)` as a
+    /// B-spline in `v`), then evaluated at every `v`.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds `|us|·|vs|` points;
+    /// [`Error::NonFinite`] for a non-finite parameter.
+    pub fn eval_grid(&self, us: &[f64], vs: &[f64], out: &mut [V]) -> Result<()> {
+        check_grid(us, vs, out.len())?;
+        for (k, &u) in us.iter().enumerate() {
+            let c = self.iso_u(u)?;
+            c.eval_many(vs, &mut out[k * vs.len()..(k + 1) * vs.len()])?;
+        }
+        Ok(())
+    }
+
+    /// The isoparametric curve `v ↦ F(u0, v)`: a B-spline in `v` whose
+    /// points are the columns evaluated at `u0`.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite `u0`.
+    pub fn iso_u(&self, u0: f64) -> Result<BSplineCurve<V>> {
+        crate::vector::check_scalar("parameter u", u0)?;
+        let (rows, cols) = self.shape();
+        let pts = (0..cols)
+            .map(|j| {
+                let col = (0..rows).map(|i| self.net[i * cols + j]).collect();
+                BSplineCurve::from_parts(self.ku.clone(), col).eval(u0)
+            })
+            .collect();
+        BSplineCurve::new(self.kv.clone(), pts)
+    }
+
+    /// The isoparametric curve `u ↦ F(u, v0)`.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite `v0`.
+    pub fn iso_v(&self, v0: f64) -> Result<BSplineCurve<V>> {
+        crate::vector::check_scalar("parameter v", v0)?;
+        let (rows, cols) = self.shape();
+        let pts = (0..rows)
+            .map(|i| {
+                BSplineCurve::from_parts(
+                    self.kv.clone(),
+                    self.net[i * cols..(i + 1) * cols].to_vec(),
+                )
+                .eval(v0)
+            })
+            .collect();
+        BSplineCurve::new(self.ku.clone(), pts)
+    }
+}
+
+/// Rows `0..=d` of the basis derivatives on span `j` into `out`
+/// (`(d + 1) × (n + 1)` values).
+fn basis_values(t: &[f64], n: usize, j: usize, u: f64, d: usize, out: &mut [f64]) {
+    if d == 0 {
+        let (mut left, mut right) = ([0.0; STACK + 1], [0.0; STACK + 1]);
+        if n < STACK {
+            basis_on_span(
+                t,
+                n,
+                j,
+                u,
+                &mut out[..=n],
+                &mut left[..=n],
+                &mut right[..=n],
+            );
+        } else {
+            let (mut l, mut r) = (alloc::vec![0.0; n + 1], alloc::vec![0.0; n + 1]);
+            basis_on_span(t, n, j, u, &mut out[..=n], &mut l, &mut r);
+        }
+    } else {
+        basis_derivs_on_span(t, n, j, u, d, &mut out[..(d + 1) * (n + 1)]);
+    }
+}
+
+impl<V: Vector> ParamSurface for BSplineSurface<V> {
+    type Point = V;
+    fn domain(&self) -> (Interval, Interval) {
+        (self.ku.domain(), self.kv.domain())
+    }
+    fn eval(&self, u: f64, v: f64) -> V {
+        BSplineSurface::eval(self, u, v)
+    }
+    fn eval_grid(&self, us: &[f64], vs: &[f64], out: &mut [V]) -> Result<()> {
+        BSplineSurface::eval_grid(self, us, vs, out)
+    }
+}
+
+impl<V: Vector> ParamSurfaceDeriv for BSplineSurface<V> {
+    fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> V {
+        BSplineSurface::deriv(self, u, v, ku, kv)
+    }
+}
+
+#[cfg(test)]
+mod tests;

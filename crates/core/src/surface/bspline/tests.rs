@@ -1,0 +1,329 @@
+//! Tests of B-spline and NURBS surfaces: the lecture's properties (Thm.
+//! 7.3), the lane operations keep the surface, the Bézier patches, the
+//! constructions, and the refusals.
+
+use super::*;
+use crate::curve::nurbs::NurbsCurve;
+use crate::surface::{Direction, NurbsSurface, surface_normal};
+use glam::{DVec2, DVec3};
+use proptest::prelude::*;
+
+fn wave(rows: usize, cols: usize) -> Vec<DVec3> {
+    (0..rows)
+        .flat_map(|i| {
+            (0..cols).map(move |j| {
+                let (x, y) = (i as f64, j as f64);
+                DVec3::new(x, y, (0.7 * x).sin() * (0.5 * y).cos())
+            })
+        })
+        .collect()
+}
+
+/// A bicubic surface on clamped non-uniform knots, 6 × 5 net.
+fn surface() -> BSplineSurface<DVec3> {
+    let ku = KnotVector::new(vec![0.0, 0.0, 0.0, 0.0, 0.3, 0.5, 1.0, 1.0, 1.0, 1.0], 3).unwrap();
+    let kv = KnotVector::new(vec![0.0, 0.0, 0.0, 0.0, 0.6, 1.0, 1.0, 1.0, 1.0], 3).unwrap();
+    BSplineSurface::new(ku, kv, wave(6, 5)).unwrap()
+}
+
+fn close(a: DVec3, b: DVec3, tol: f64) -> bool {
+    (a - b).abs().max_element() <= tol
+}
+
+#[test]
+fn clamped_knots_interpolate_the_corners_and_the_corner_tangent_plane() {
+    let s = surface();
+    let (rows, cols) = s.shape();
+    let d = |i, j| s.point(i, j).unwrap();
+    assert_eq!(s.eval(0.0, 0.0), d(0, 0));
+    assert_eq!(s.eval(1.0, 0.0), d(rows - 1, 0));
+    assert_eq!(s.eval(0.0, 1.0), d(0, cols - 1));
+    assert_eq!(s.eval(1.0, 1.0), d(rows - 1, cols - 1));
+    // lecture Thm. 7.3(c): the tangent plane at d00 is spanned by d10 − d00, d01 − d00
+    let n = surface_normal(&s, 0.0, 0.0).unwrap();
+    let want = (d(1, 0) - d(0, 0)).cross(d(0, 1) - d(0, 0)).normalize();
+    assert!(close(n, want, 1e-14), "{n} {want}");
+}
+
+#[test]
+fn the_surface_is_the_tensor_product_of_its_curves() {
+    // F(u, v) = Σ_i N_i(u) (Σ_j N_j(v) d_ij): the iso curves agree with eval
+    let s = surface();
+    for (u, v) in [(0.1, 0.2), (0.45, 0.7), (0.99, 0.05)] {
+        assert!(close(s.iso_u(u).unwrap().eval(v), s.eval(u, v), 1e-14));
+        assert!(close(s.iso_v(v).unwrap().eval(u), s.eval(u, v), 1e-14));
+        // derivatives against the iso curves' derivatives
+        assert!(close(
+            s.iso_u(u).unwrap().deriv(v, 1),
+            s.deriv(u, v, 0, 1),
+            1e-12
+        ));
+        assert!(close(
+            s.iso_v(v).unwrap().deriv(u, 2),
+            s.deriv(u, v, 2, 0),
+            1e-10
+        ));
+    }
+    let mut g = vec![DVec3::ZERO; 6];
+    s.eval_grid(&[0.0, 0.5, 1.0], &[0.25, 0.75], &mut g)
+        .unwrap();
+    assert!(close(g[3], s.eval(0.5, 0.75), 1e-14));
+    assert!(s.eval_grid(&[0.0], &[0.0], &mut g).is_err());
+    assert_eq!(s.deriv(0.3, 0.3, 4, 0), DVec3::ZERO);
+}
+
+#[test]
+fn local_support_and_the_local_hull() {
+    let s = surface();
+    let (su, sv) = s.support(2, 1).unwrap();
+    assert_eq!(
+        (su.start(), su.end(), sv.start(), sv.end()),
+        (0.0, 1.0, 0.0, 1.0)
+    );
+    let mut moved = s.clone();
+    moved.set_point(0, 0, DVec3::new(0.0, 0.0, 9.0)).unwrap();
+    // d_00 has support [0, 0.3] × [0, 0.6]: outside it nothing moves
+    let (su, sv) = s.support(0, 0).unwrap();
+    assert_eq!((su.end(), sv.end()), (0.3, 0.6));
+    assert_eq!(moved.eval(0.5, 0.2), s.eval(0.5, 0.2));
+    assert_eq!(moved.eval(0.1, 0.8), s.eval(0.1, 0.8));
+    assert_ne!(moved.eval(0.1, 0.2), s.eval(0.1, 0.2));
+    // the local convex hull (lecture Thm. 7.3(a)): the box of the active points
+    let (ri, rj) = s.local_hull(0.4, 0.3);
+    let pts: Vec<DVec3> = ri
+        .flat_map(|i| rj.clone().map(move |j| (i, j)))
+        .map(|(i, j)| s.point(i, j).unwrap())
+        .collect();
+    let lo = pts.iter().fold(DVec3::splat(f64::MAX), |a, b| a.min(*b));
+    let hi = pts.iter().fold(DVec3::splat(f64::MIN), |a, b| a.max(*b));
+    let e = s.eval(0.4, 0.3);
+    assert!(e.cmpge(lo - 1e-14).all() && e.cmple(hi + 1e-14).all());
+}
+
+#[test]
+fn lane_operations_keep_the_surface() {
+    let s = surface();
+    let checks = [
+        s.insert_knot(Direction::U, 0.4).unwrap(),
+        s.insert_knot(Direction::V, 0.6).unwrap(),
+        s.refine(Direction::V, &[0.2, 0.2, 0.8]).unwrap(),
+        s.elevate(Direction::U).unwrap(),
+        s.elevate(Direction::V).unwrap(),
+    ];
+    for r in &checks {
+        for (u, v) in [(0.0, 0.0), (0.33, 0.71), (0.5, 0.5), (1.0, 0.9)] {
+            assert!(close(r.eval(u, v), s.eval(u, v), 1e-13), "{:?}", r.shape());
+        }
+    }
+    assert_eq!(checks[0].shape(), (7, 5));
+    assert_eq!(checks[3].degree(), (4, 3));
+    // an inserted knot comes out again within rounding
+    let back = checks[0].remove_knot(Direction::U, 0.4, 1e-12).unwrap();
+    assert!(back.error < 1e-12);
+    assert_eq!(back.curve.shape(), s.shape());
+    // a knot that shapes the surface does not
+    assert!(s.remove_knot(Direction::U, 0.3, 1e-9).is_err());
+    assert!(s.insert_knot(Direction::U, 2.0).is_err());
+}
+
+#[test]
+fn the_bezier_patches_reproduce_the_surface_span_by_span() {
+    let s = surface();
+    let patches = s.to_bezier_patches().unwrap();
+    // three spans in u (0.3, 0.5 interior), two in v (0.6 interior)
+    assert_eq!(patches.len(), 6);
+    let (bu, bv) = ([0.0, 0.3, 0.5, 1.0], [0.0, 0.6, 1.0]);
+    for (a, b, p) in &patches {
+        for (x, y) in [(0.0, 0.0), (0.25, 0.5), (1.0, 1.0)] {
+            let (u, v) = (
+                bu[*a] + x * (bu[a + 1] - bu[*a]),
+                bv[*b] + y * (bv[b + 1] - bv[*b]),
+            );
+            assert!(close(p.eval(x, y), s.eval(u, v), 1e-13), "{a} {b}");
+        }
+    }
+}
+
+#[test]
+fn extrusion_ruled_surfaces_and_skinning() {
+    let c = BSplineCurve::clamped_uniform(
+        vec![
+            DVec3::ZERO,
+            DVec3::X,
+            DVec3::new(2.0, 1.0, 0.0),
+            DVec3::new(3.0, 0.0, 1.0),
+        ],
+        2,
+    )
+    .unwrap();
+    let e = BSplineSurface::extrusion(&c, DVec3::Z * 2.0).unwrap();
+    assert!(close(e.eval(0.4, 0.5), c.eval(0.4) + DVec3::Z, 1e-15));
+    // a ruled surface between curves of different degrees and knots
+    let d = BSplineCurve::clamped_uniform(
+        vec![
+            DVec3::new(0.0, 3.0, 0.0),
+            DVec3::new(1.0, 4.0, 0.0),
+            DVec3::new(2.0, 3.0, 1.0),
+            DVec3::new(2.5, 3.0, 0.0),
+            DVec3::new(3.0, 3.0, 0.0),
+        ],
+        3,
+    )
+    .unwrap();
+    let r = BSplineSurface::ruled(&c, &d).unwrap();
+    for u in [0.0, 0.3, 0.8, 1.0] {
+        assert!(close(r.eval(u, 0.0), c.eval(u), 1e-13));
+        assert!(close(r.eval(u, 1.0), d.eval(u), 1e-13));
+        assert!(close(
+            r.eval(u, 0.25),
+            c.eval(u) * 0.75 + d.eval(u) * 0.25,
+            1e-13
+        ));
+    }
+    // skinning through four sections: each section is an iso curve
+    let sections: Vec<BSplineCurve<DVec3>> = (0..4)
+        .map(|k| {
+            let z = k as f64;
+            BSplineCurve::clamped_uniform(
+                (0..5)
+                    .map(|i| DVec3::new(i as f64, (i as f64 + z).sin(), z * (1.0 + 0.1 * i as f64)))
+                    .collect(),
+                3,
+            )
+            .unwrap()
+        })
+        .collect();
+    let s = BSplineSurface::skin(&sections, 2).unwrap();
+    assert_eq!(s.degree(), (3, 2));
+    // F(·, v_0) and F(·, v_3) are the end sections (v = 0 and 1)
+    for u in [0.0, 0.37, 1.0] {
+        assert!(close(s.eval(u, 0.0), sections[0].eval(u), 1e-13));
+        assert!(close(s.eval(u, 1.0), sections[3].eval(u), 1e-12));
+    }
+    assert!(BSplineSurface::skin(&sections[..2], 2).is_err());
+    assert!(
+        BSplineSurface::skin(
+            &[
+                sections[0].clone(),
+                sections[0].clone(),
+                sections[1].clone()
+            ],
+            2
+        )
+        .is_err()
+    );
+    let other = BSplineCurve::new(
+        KnotVector::clamped(4, 3, 0.0, 2.0).unwrap(),
+        sections[0].points()[..4].to_vec(),
+    )
+    .unwrap();
+    assert!(matches!(
+        BSplineSurface::ruled(&c, &other),
+        Err(Error::InvalidInterval { .. })
+    ));
+    assert!(BSplineSurface::extrusion(&c, DVec3::NAN).is_err());
+}
+
+#[test]
+fn nurbs_surfaces_of_revolution_lie_on_their_surfaces() {
+    let grid: Vec<(f64, f64)> = (0..=10)
+        .flat_map(|a| (0..=10).map(move |b| (a as f64 / 10.0, b as f64 / 10.0)))
+        .collect();
+    let sphere = NurbsSurface::sphere(2.0).unwrap();
+    let torus = NurbsSurface::torus(3.0, 1.0).unwrap();
+    let cyl = NurbsSurface::cylinder(1.5, 4.0).unwrap();
+    for &(u, v) in &grid {
+        assert!((sphere.eval(u, v).length() - 2.0).abs() < 1e-14);
+        let q = torus.eval(u, v);
+        let r = (q.x * q.x + q.y * q.y).sqrt();
+        assert!(((r - 3.0).powi(2) + q.z * q.z - 1.0).abs() < 1e-13);
+        let c = cyl.eval(u, v);
+        assert!(
+            ((c.x * c.x + c.y * c.y).sqrt() - 1.5).abs() < 1e-14 && (c.z - 4.0 * v).abs() < 1e-14
+        );
+        // the sphere's normal is radial, at the poles too
+        let n = surface_normal(&sphere, u, v).unwrap();
+        assert!(n.cross(sphere.eval(u, v)).length() < 1e-9, "({u}, {v})");
+    }
+    // its rational Bézier patches: 4 quarter turns × 2 quarter arcs
+    let patches = sphere.to_bezier_patches().unwrap();
+    assert_eq!(patches.len(), 8);
+    for (_, _, p) in &patches {
+        assert!((p.eval(0.3, 0.6).length() - 2.0).abs() < 1e-14);
+    }
+    // refinement keeps the surface
+    let r = torus.refine(Direction::U, &[0.1, 0.6]).unwrap();
+    assert!((r.eval(0.37, 0.42) - torus.eval(0.37, 0.42)).length() < 1e-13);
+    let e = sphere.elevate(Direction::V).unwrap();
+    assert!((e.eval(0.2, 0.8) - sphere.eval(0.2, 0.8)).length() < 1e-13);
+}
+
+#[test]
+fn the_nurbs_quotient_rule_matches_finite_differences() {
+    let t = NurbsSurface::torus(3.0, 1.0).unwrap();
+    let (u, v, h) = (0.31, 0.57, 1e-6);
+    let mut d = [DVec3::ZERO; 4];
+    t.partials(u, v, 1, 1, &mut d).unwrap();
+    let fu = (t.eval(u + h, v) - t.eval(u - h, v)) / (2.0 * h);
+    let fv = (t.eval(u, v + h) - t.eval(u, v - h)) / (2.0 * h);
+    let fuv = (t.deriv(u, v + h, 1, 0) - t.deriv(u, v - h, 1, 0)) / (2.0 * h);
+    assert!((d[2] - fu).length() < 1e-7 && (d[1] - fv).length() < 1e-7);
+    assert!((d[3] - fuv).length() < 1e-6);
+}
+
+#[test]
+fn bad_surfaces_are_refused() {
+    let k = KnotVector::clamped(4, 3, 0.0, 1.0).unwrap();
+    assert!(matches!(
+        BSplineSurface::new(k.clone(), k.clone(), vec![0.0; 15]),
+        Err(Error::LengthMismatch { .. })
+    ));
+    let mut net = vec![0.0; 16];
+    net[5] = f64::NAN;
+    assert!(matches!(
+        BSplineSurface::new(k.clone(), k.clone(), net),
+        Err(Error::NonFinite { index: Some(5), .. })
+    ));
+    let pts = vec![DVec3::ZERO; 16];
+    for w in [0.0, -1.0, f64::NAN] {
+        let mut ws = vec![1.0; 16];
+        ws[3] = w;
+        assert!(
+            NurbsSurface::new(k.clone(), k.clone(), pts.clone(), ws).is_err(),
+            "{w}"
+        );
+    }
+    assert!(NurbsSurface::new(k.clone(), k.clone(), pts, vec![1.0; 15]).is_err());
+    let s = surface();
+    assert!(s.point(6, 0).is_err() && s.support(0, 5).is_err());
+    assert!(NurbsSurface::sphere(0.0).is_err() && NurbsSurface::torus(1.0, 1.0).is_err());
+    assert!(NurbsSurface::cylinder(1.0, 0.0).is_err());
+    let left = NurbsCurve::new(
+        KnotVector::clamped(2, 1, 0.0, 1.0).unwrap(),
+        vec![DVec2::new(-1.0, 0.0), DVec2::new(1.0, 1.0)],
+        vec![1.0, 1.0],
+    )
+    .unwrap();
+    assert!(NurbsSurface::revolution(&left).is_err());
+}
+
+proptest! {
+    #[test]
+    fn derivatives_match_finite_differences(
+        z in proptest::collection::vec(-3.0f64..3.0, 30),
+        u in 0.05f64..0.95, v in 0.05f64..0.95,
+    ) {
+        let s0 = surface();
+        let net: Vec<DVec3> = s0.net().iter().zip(&z).map(|(p, z)| DVec3::new(p.x, p.y, *z)).collect();
+        let s = BSplineSurface::new(s0.knots_u().clone(), s0.knots_v().clone(), net).unwrap();
+        let h = 1e-6;
+        let fu = (s.eval(u + h, v) - s.eval(u - h, v)) / (2.0 * h);
+        let fv = (s.eval(u, v + h) - s.eval(u, v - h)) / (2.0 * h);
+        prop_assert!(close(s.deriv(u, v, 1, 0), fu, 1e-5));
+        prop_assert!(close(s.deriv(u, v, 0, 1), fv, 1e-5));
+        // partition of unity: translating the net translates the surface
+        let shift = DVec3::new(1.0, -2.0, 0.5);
+        let moved = BSplineSurface::new(s.knots_u().clone(), s.knots_v().clone(), s.net().iter().map(|p| *p + shift).collect()).unwrap();
+        prop_assert!(close(moved.eval(u, v), s.eval(u, v) + shift, 1e-12));
+    }
+}

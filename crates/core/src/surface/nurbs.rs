@@ -1,0 +1,189 @@
+//! NURBS surfaces (lecture §7.1, §7.4): the B-spline surface of the
+//! homogeneous points `(w_ij d_ij, w_ij)` projected, its net stored once
+//! in homogeneous form; every operation of [`BSplineSurface`] applies to
+//! it through that net. The weights are positive, so the denominator (a
+//! combination of non-negative basis functions summing to one) is.
+
+use alloc::vec::Vec;
+
+use super::bezier::ops::Direction;
+use super::bspline::BSplineSurface;
+use super::rational::{RationalBezierPatch, rational_partials};
+use super::traits::{ParamSurface, ParamSurfaceDeriv};
+use crate::curve::bspline::KnotVector;
+use crate::error::{Error, Result};
+use crate::interval::Interval;
+use crate::vector::{Projective, check_finite, check_scalars};
+
+/// A NURBS surface.
+///
+/// ```
+/// use casteljau::surface::{NurbsSurface, ParamSurface};
+/// // the unit sphere from the NURBS circle turned about the z-axis
+/// let s = NurbsSurface::sphere(1.0)?;
+/// let p = s.eval(0.3, 0.8);
+/// assert!((p.length() - 1.0).abs() < 1e-15);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct NurbsSurface<V: Projective> {
+    h: BSplineSurface<V::Homogeneous>,
+}
+
+impl<V: Projective> NurbsSurface<V> {
+    /// A surface from its knot vectors, its points and its weights (both
+    /// row by row).
+    ///
+    /// # Errors
+    /// As [`BSplineSurface::new`]; [`Error::LengthMismatch`] unless there
+    /// is one weight per point; [`Error::NonFinite`];
+    /// [`Error::ParameterOutOfRange`] for a weight that is not positive.
+    pub fn new(ku: KnotVector, kv: KnotVector, points: Vec<V>, weights: Vec<f64>) -> Result<Self> {
+        if weights.len() != points.len() {
+            return Err(Error::LengthMismatch {
+                what: "weights",
+                expected: points.len(),
+                got: weights.len(),
+            });
+        }
+        check_finite("control net", &points)?;
+        check_scalars("weights", &weights)?;
+        if let Some(&w) = weights.iter().find(|w| **w <= 0.0) {
+            return Err(Error::ParameterOutOfRange {
+                what: "NURBS weight (must be positive)",
+                value: w,
+            });
+        }
+        let h: Vec<V::Homogeneous> = points
+            .iter()
+            .zip(&weights)
+            .map(|(p, w)| p.lift(*w))
+            .collect();
+        crate::vector::check_result("homogeneous points", &h)?;
+        Ok(NurbsSurface {
+            h: BSplineSurface::new(ku, kv, h)?,
+        })
+    }
+
+    /// The surface of the homogeneous B-spline surface `h`.
+    ///
+    /// # Errors
+    /// [`Error::ParameterOutOfRange`] for a weight that is not positive.
+    pub fn from_homogeneous(h: BSplineSurface<V::Homogeneous>) -> Result<Self> {
+        if let Some(w) = h
+            .net()
+            .iter()
+            .map(|q| V::weight(*q))
+            .find(|w| w.is_nan() || *w <= 0.0)
+        {
+            return Err(Error::ParameterOutOfRange {
+                what: "NURBS weight (must be positive)",
+                value: w,
+            });
+        }
+        Ok(NurbsSurface { h })
+    }
+
+    /// The homogeneous B-spline surface.
+    pub fn homogeneous(&self) -> &BSplineSurface<V::Homogeneous> {
+        &self.h
+    }
+
+    /// The control points, row by row.
+    pub fn points(&self) -> Vec<V> {
+        self.h.net().iter().map(|q| V::project(*q)).collect()
+    }
+
+    /// The weights, row by row.
+    pub fn weights(&self) -> Vec<f64> {
+        self.h.net().iter().map(|q| V::weight(*q)).collect()
+    }
+
+    /// The degrees `(n, m)`.
+    pub fn degree(&self) -> (usize, usize) {
+        self.h.degree()
+    }
+
+    /// `F(u, v)`: the homogeneous point, projected.
+    pub fn eval(&self, u: f64, v: f64) -> V {
+        V::project(self.h.eval(u, v))
+    }
+
+    /// The partials `F^(k, l)` for `k ≤ a`, `l ≤ b` into `out`
+    /// (`out[k·(b+1) + l]`), by the quotient rule on the homogeneous
+    /// partials.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds `(a+1)(b+1)` points.
+    pub fn partials(&self, u: f64, v: f64, a: usize, b: usize, out: &mut [V]) -> Result<()> {
+        rational_partials(&self.h, u, v, a, b, out)
+    }
+
+    /// `∂^{ku+kv} F / ∂u^{ku} ∂v^{kv}` at `(u, v)`.
+    pub fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> V {
+        let n = (ku + 1) * (kv + 1);
+        let mut out = alloc::vec![V::zero(); n];
+        match self.partials(u, v, ku, kv, &mut out) {
+            Ok(()) => out[n - 1],
+            Err(_) => crate::vector::nan(),
+        }
+    }
+
+    /// `knot` inserted once in direction `d` (on the homogeneous net).
+    ///
+    /// # Errors
+    /// As [`BSplineSurface::insert_knot`].
+    pub fn insert_knot(&self, d: Direction, knot: f64) -> Result<Self> {
+        Ok(NurbsSurface {
+            h: self.h.insert_knot(d, knot)?,
+        })
+    }
+
+    /// The knots `new` inserted in direction `d`.
+    ///
+    /// # Errors
+    /// As [`BSplineSurface::refine`].
+    pub fn refine(&self, d: Direction, new: &[f64]) -> Result<Self> {
+        Ok(NurbsSurface {
+            h: self.h.refine(d, new)?,
+        })
+    }
+
+    /// The degree in direction `d` raised by one.
+    ///
+    /// # Errors
+    /// As [`BSplineSurface::elevate`].
+    pub fn elevate(&self, d: Direction) -> Result<Self> {
+        Ok(NurbsSurface {
+            h: self.h.elevate(d)?,
+        })
+    }
+
+    /// The rational Bézier patches, one per pair of non-empty spans.
+    ///
+    /// # Errors
+    /// As [`BSplineSurface::to_bezier_patches`].
+    pub fn to_bezier_patches(&self) -> Result<Vec<(usize, usize, RationalBezierPatch<V>)>> {
+        self.h
+            .to_bezier_patches()?
+            .into_iter()
+            .map(|(a, b, p)| Ok((a, b, RationalBezierPatch::from_homogeneous(p)?)))
+            .collect()
+    }
+}
+
+impl<V: Projective> ParamSurface for NurbsSurface<V> {
+    type Point = V;
+    fn domain(&self) -> (Interval, Interval) {
+        self.h.domain()
+    }
+    fn eval(&self, u: f64, v: f64) -> V {
+        NurbsSurface::eval(self, u, v)
+    }
+}
+
+impl<V: Projective> ParamSurfaceDeriv for NurbsSurface<V> {
+    fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> V {
+        NurbsSurface::deriv(self, u, v, ku, kv)
+    }
+}
