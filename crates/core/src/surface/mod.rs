@@ -11,9 +11,11 @@
 //! | [`RationalBezierPatch`] | Y | Y | Y |
 //! | [`BSplineSurface`] | Y | Y | Y |
 //! | [`NurbsSurface`] | Y | Y | Y |
+//! | [`GregoryPatch`] | Y | Y | Y |
 
 pub mod bezier;
 pub mod bspline;
+pub mod gregory;
 pub mod nurbs;
 pub mod rational;
 pub mod traits;
@@ -21,6 +23,7 @@ pub mod traits;
 pub use bezier::BezierPatch;
 pub use bezier::ops::Direction;
 pub use bspline::BSplineSurface;
+pub use gregory::GregoryPatch;
 pub use nurbs::NurbsSurface;
 pub use rational::RationalBezierPatch;
 pub use traits::{ParamSurface, ParamSurfaceDeriv, surface_normal};
