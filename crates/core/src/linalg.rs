@@ -4,6 +4,7 @@
 use alloc::vec::Vec;
 
 use crate::error::{Error, Result};
+use crate::math::sqrt;
 use crate::vector::Vector;
 
 /// A dense row-major matrix of `f64`.
@@ -542,4 +543,72 @@ impl Banded {
             Err(Error::NumericOverflow { what: "band solve" })
         }
     }
+}
+
+/// The least-squares solution `x` of `A x ≈ b` for the `rows × cols`
+/// matrix `a` (row by row, `rows ≥ cols`) by Householder QR, one column
+/// at a time; a column whose part orthogonal to the earlier ones is below
+/// `1e-10` of its norm (or zero) makes the system rank-deficient: the error
+/// [`Error::Singular`] with `what`. O(rows · cols²).
+pub(crate) fn least_squares<V: Vector>(
+    mut a: Vec<f64>,
+    rows: usize,
+    cols: usize,
+    mut b: Vec<V>,
+    what: &'static str,
+) -> Result<Vec<V>> {
+    if rows < cols || a.len() != rows * cols || b.len() != rows {
+        return Err(Error::Singular { what });
+    }
+    let at = |a: &[f64], i: usize, j: usize| a[i * cols + j];
+    for j in 0..cols {
+        let original = sqrt((0..rows).map(|i| at(&a, i, j) * at(&a, i, j)).sum::<f64>());
+        let norm = sqrt((j..rows).map(|i| at(&a, i, j) * at(&a, i, j)).sum::<f64>());
+        if norm.is_nan() || norm <= 1e-10 * original {
+            return Err(Error::Singular { what });
+        }
+        let ajj = at(&a, j, j);
+        let alpha = if ajj > 0.0 { -norm } else { norm };
+        let v0 = ajj - alpha;
+        let vtv = v0 * v0
+            + (j + 1..rows)
+                .map(|i| at(&a, i, j) * at(&a, i, j))
+                .sum::<f64>();
+        a[j * cols + j] = alpha;
+        if vtv == 0.0 {
+            continue;
+        }
+        for k in j + 1..cols {
+            let s = v0 * at(&a, j, k)
+                + (j + 1..rows)
+                    .map(|i| at(&a, i, j) * at(&a, i, k))
+                    .sum::<f64>();
+            let f = 2.0 * s / vtv;
+            a[j * cols + k] -= f * v0;
+            for i in j + 1..rows {
+                let aij = at(&a, i, j);
+                a[i * cols + k] -= f * aij;
+            }
+        }
+        let mut s = b[j] * v0;
+        for i in j + 1..rows {
+            s += b[i] * at(&a, i, j);
+        }
+        let f = 2.0 / vtv;
+        b[j] -= s * (f * v0);
+        for i in j + 1..rows {
+            let aij = at(&a, i, j);
+            b[i] -= s * (f * aij);
+        }
+    }
+    let mut x = alloc::vec![V::zero(); cols];
+    for j in (0..cols).rev() {
+        let mut r = b[j];
+        for k in j + 1..cols {
+            r -= x[k] * at(&a, j, k);
+        }
+        x[j] = r / at(&a, j, j);
+    }
+    crate::vector::check_result("least-squares solution", &x)?;
+    Ok(x)
 }

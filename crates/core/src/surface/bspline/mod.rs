@@ -8,6 +8,7 @@
 //! skinning are in [`construct`].
 
 pub mod construct;
+pub mod fit;
 pub mod ops;
 
 use alloc::vec::Vec;

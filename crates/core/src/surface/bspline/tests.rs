@@ -327,3 +327,104 @@ proptest! {
         prop_assert!(close(moved.eval(u, v), s.eval(u, v) + shift, 1e-12));
     }
 }
+
+mod fitting {
+    use super::*;
+    use crate::curve::bspline::Parametrization;
+
+    fn grid() -> Vec<Vec<DVec3>> {
+        (0..7)
+            .map(|k| {
+                (0..6)
+                    .map(|l| {
+                        let (x, y) = (k as f64 * 0.8 + 0.1 * (l as f64).powi(2), l as f64);
+                        DVec3::new(x, y, (x * 0.6).sin() + (y * 0.4).cos())
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn grid_interpolation_passes_through_every_point_with_every_parametrization() {
+        let data = grid();
+        for method in [
+            Parametrization::Uniform,
+            Parametrization::Chordal,
+            Parametrization::Centripetal,
+        ] {
+            let (s, us, vs) = BSplineSurface::interpolate_grid(&data, 3, 2, method).unwrap();
+            assert_eq!(s.degree(), (3, 2));
+            assert_eq!(s.shape(), (7, 6));
+            for (k, row) in data.iter().enumerate() {
+                for (l, d) in row.iter().enumerate() {
+                    assert!(close(s.eval(us[k], vs[l]), *d, 1e-12), "{method:?} {k} {l}");
+                }
+            }
+        }
+        // refusals: too few rows for the degree, ragged rows, NaN, equal points
+        assert!(
+            BSplineSurface::interpolate_grid(&data[..3], 3, 2, Parametrization::Uniform).is_err()
+        );
+        let mut ragged = data.clone();
+        ragged[2].pop();
+        assert!(matches!(
+            BSplineSurface::interpolate_grid(&ragged, 3, 2, Parametrization::Uniform),
+            Err(Error::LengthMismatch { .. })
+        ));
+        let mut nan = data.clone();
+        nan[1][1].z = f64::NAN;
+        assert!(BSplineSurface::interpolate_grid(&nan, 3, 2, Parametrization::Uniform).is_err());
+        let mut twin = data.clone();
+        twin[1] = twin[0].clone();
+        assert!(BSplineSurface::interpolate_grid(&twin, 3, 2, Parametrization::Chordal).is_err());
+    }
+
+    #[test]
+    fn scattered_least_squares_recovers_a_surface_and_detects_missing_data() {
+        let s = surface();
+        let mut seed = 7u64;
+        let mut rnd = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let data: Vec<(f64, f64, DVec3)> = (0..400)
+            .map(|_| {
+                let (u, v) = (rnd(), rnd());
+                (u, v, s.eval(u, v))
+            })
+            .collect();
+        let fit =
+            BSplineSurface::fit_scattered(&data, s.knots_u().clone(), s.knots_v().clone()).unwrap();
+        for (a, b) in fit.net().iter().zip(s.net()) {
+            assert!(close(*a, *b, 1e-10), "{a} vs {b}");
+        }
+        // no data where d_00 acts alone: u < 0.3 and v < 0.6 left empty
+        let holes: Vec<(f64, f64, DVec3)> = data
+            .iter()
+            .copied()
+            .filter(|(u, v, _)| *u > 0.3 || *v > 0.6)
+            .collect();
+        assert!(matches!(
+            BSplineSurface::fit_scattered(&holes, s.knots_u().clone(), s.knots_v().clone()),
+            Err(Error::Singular { .. })
+        ));
+        // fewer data than control points, a parameter outside, NaN
+        assert!(
+            BSplineSurface::fit_scattered(&data[..10], s.knots_u().clone(), s.knots_v().clone())
+                .is_err()
+        );
+        let mut out = data.clone();
+        out[3].0 = 1.5;
+        assert!(matches!(
+            BSplineSurface::fit_scattered(&out, s.knots_u().clone(), s.knots_v().clone()),
+            Err(Error::ParameterOutOfRange { .. })
+        ));
+        out[3] = (0.5, 0.5, DVec3::NAN);
+        assert!(
+            BSplineSurface::fit_scattered(&out, s.knots_u().clone(), s.knots_v().clone()).is_err()
+        );
+    }
+}
