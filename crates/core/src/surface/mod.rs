@@ -19,6 +19,7 @@ pub mod gregory;
 pub mod nurbs;
 pub mod rational;
 pub mod traits;
+pub mod trim;
 
 pub use bezier::BezierPatch;
 pub use bezier::ops::Direction;
@@ -27,3 +28,4 @@ pub use gregory::GregoryPatch;
 pub use nurbs::NurbsSurface;
 pub use rational::RationalBezierPatch;
 pub use traits::{ParamSurface, ParamSurfaceDeriv, surface_normal};
+pub use trim::{Contour, TrimmedSurface};
