@@ -4,8 +4,9 @@
 //! curves and splines, B-spline curves, rational curves, conics and NURBS,
 //! the differential geometry of curves, and tensor-product surfaces
 //! ([`surface`]: Bézier, rational Bézier, B-spline, NURBS and Gregory).
-//! Trimmed surfaces are there (contours in the parameter domain, the parity
-//! test); hierarchical surfaces and tessellation,
+//! Trimmed surfaces (contours in the parameter domain, the parity test) and
+//! tessellation (grids, a chordal tolerance, trimmed surfaces along their
+//! contours) are there; hierarchical surfaces, multi-patch models,
 //! triangular patches and meshes are not part of this release. Every
 //! algorithm names its source: the lecture course on
 //! geometric modelling (`lecture §n`) or the textbook chapter on Bézier

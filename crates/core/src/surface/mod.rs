@@ -18,6 +18,7 @@ pub mod bspline;
 pub mod gregory;
 pub mod nurbs;
 pub mod rational;
+pub mod tessellate;
 pub mod traits;
 pub mod trim;
 

@@ -87,10 +87,13 @@ pub trait ParamSurfaceDeriv: ParamSurface {
 
 /// The unit normal `S_u × S_v / |S_u × S_v|` of a surface in space at
 /// `(u, v)`. Where the first partials are parallel or one vanishes (a
-/// degenerate corner: two control points coincide, a pole), the normal is
-/// the limit along the surface: with `S_u = 0` it is along `S_uv × S_v`,
-/// with `S_v = 0` along `S_u × S_uv`, and with both zero along
-/// `S_uu × S_vv` (the leading terms of `S_u × S_v` near the point).
+/// degenerate corner or edge: coincident control points, a pole), the
+/// normal is the limit of `S_u × S_v` from inside the domain: along the
+/// diagonal `(u + σ_u h, v + σ_v h)`, `h → 0⁺` (`σ = −1` at the end of a
+/// direction's interval, `+1` elsewhere), the first non-vanishing term of
+/// `S_u × S_v = N₀ + h N₁ + h² N₂ + …`, with
+/// `N₁ = D_u × S_v + S_u × D_v`, `N₂ = D_u × D_v` and
+/// `D_u = σ_u S_uu + σ_v S_uv`, `D_v = σ_u S_uv + σ_v S_vv`.
 ///
 /// ```
 /// use casteljau::surface::{BezierPatch, surface_normal};
@@ -113,27 +116,27 @@ where
     S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
 {
     let (su, sv) = (s.deriv(u, v, 1, 0), s.deriv(u, v, 0, 1));
-    let scale = |a: DVec3, b: DVec3| a.length() * b.length();
-    let tiny = |a: DVec3, b: DVec3| {
-        let n = a.cross(b).length();
-        n.is_nan() || n <= 1e-12 * scale(a, b)
-    };
-    let candidates = [
-        (su, sv),
-        (s.deriv(u, v, 1, 1), sv),
-        (su, s.deriv(u, v, 1, 1)),
-        (s.deriv(u, v, 2, 0), s.deriv(u, v, 0, 2)),
-    ];
-    for (k, (a, b)) in candidates.into_iter().enumerate() {
-        // the fallbacks apply only where their first partial vanishes
-        let applies = match k {
-            0 => true,
-            1 => su.length() <= 1e-12 * sv.length().max(1.0),
-            2 => sv.length() <= 1e-12 * su.length().max(1.0),
-            _ => true,
-        };
-        if applies && !tiny(a, b) {
-            return Ok(a.cross(b).normalize());
+    let (du, dv) = s.domain();
+    let sign_u = if u >= du.end() { -1.0 } else { 1.0 };
+    let sign_v = if v >= dv.end() { -1.0 } else { 1.0 };
+    let (suu, suv, svv) = (
+        s.deriv(u, v, 2, 0),
+        s.deriv(u, v, 1, 1),
+        s.deriv(u, v, 0, 2),
+    );
+    let (d_u, d_v) = (suu * sign_u + suv * sign_v, suv * sign_u + svv * sign_v);
+    // the scale against which a term counts as zero
+    let scale = [su, sv, d_u, d_v]
+        .iter()
+        .map(|x| x.length())
+        .fold(0.0f64, f64::max);
+    let terms = [su.cross(sv), d_u.cross(sv) + su.cross(d_v), d_u.cross(d_v)];
+    for (k, t) in terms.into_iter().enumerate() {
+        let n = t.length();
+        // a term counts where it is not rounding noise of the products
+        let floor = 1e-12 * scale * scale * (k as f64 + 1.0);
+        if n.is_finite() && n > floor {
+            return Ok(t / n);
         }
     }
     Err(Error::Degenerate {

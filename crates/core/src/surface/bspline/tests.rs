@@ -244,6 +244,7 @@ fn nurbs_surfaces_of_revolution_lie_on_their_surfaces() {
         // the sphere's normal is radial, at the poles too
         let n = surface_normal(&sphere, u, v).unwrap();
         assert!(n.cross(sphere.eval(u, v)).length() < 1e-9, "({u}, {v})");
+        assert!(n.dot(sphere.eval(u, v)) > 0.0, "inward at ({u}, {v})");
     }
     // its rational Bézier patches: 4 quarter turns × 2 quarter arcs
     let patches = sphere.to_bezier_patches().unwrap();

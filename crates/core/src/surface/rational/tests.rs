@@ -57,11 +57,13 @@ fn the_normals_of_the_sphere_point_outward_even_at_the_poles() {
     let s = sphere().unwrap();
     for (n, u, v, q) in sample(&s, 6) {
         let nrm = surface_normal(&s[n], u, v).unwrap();
-        // outward or inward consistently: parallel to the position
+        // parallel to the position
         assert!(
             nrm.cross(q).length() < 1e-9,
             "patch {n} at ({u}, {v}): {nrm} vs {q}"
         );
+        // outward at the poles too: the limit is taken from inside the domain
+        assert!(nrm.dot(q) > 0.0, "patch {n} at ({u}, {v}) points inward");
     }
 }
 

@@ -188,22 +188,13 @@ impl Contour {
         }
     }
 
-    /// Whether `p` lies on the contour (within `1e-12` of the domain's
-    /// scale, on the contour flattened to `1e-9`).
-    fn on(&self, p: DVec2) -> Result<bool> {
-        let pts = self.polyline(1e-9)?;
-        Ok(pts
-            .windows(2)
-            .any(|w| distance_to_segment(p, w[0], w[1]) <= 1e-12 * (1.0 + p.length())))
-    }
-
     /// A point on the contour.
     fn some_point(&self) -> Result<DVec2> {
         Ok(self.polyline(1e-3)?[0])
     }
 }
 
-fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
+pub(crate) fn distance_to_segment(p: DVec2, a: DVec2, b: DVec2) -> f64 {
     let d = b - a;
     let t = if d.length_squared() > 0.0 {
         ((p - a).dot(d) / d.length_squared()).clamp(0.0, 1.0)
@@ -265,6 +256,9 @@ pub struct TrimmedSurface<S> {
     surface: S,
     outer: Contour,
     inner: Vec<Contour>,
+    /// Every contour (the outer first) flattened to `1e-9`, for the
+    /// boundary test.
+    fine: Vec<Vec<DVec2>>,
 }
 
 impl<S: ParamSurface> TrimmedSurface<S> {
@@ -335,11 +329,24 @@ impl<S: ParamSurface> TrimmedSurface<S> {
                 }
             })
             .collect::<Result<Vec<_>>>()?;
+        let fine = core::iter::once(&outer)
+            .chain(&inner)
+            .map(|c| c.polyline(1e-9))
+            .collect::<Result<Vec<_>>>()?;
         Ok(TrimmedSurface {
             surface,
             outer,
             inner,
+            fine,
         })
+    }
+
+    /// The distance from `p` to the nearest contour (flattened to `1e-9`).
+    pub fn distance_to_contours(&self, p: DVec2) -> f64 {
+        self.fine
+            .iter()
+            .flat_map(|pts| pts.windows(2).map(|w| distance_to_segment(p, w[0], w[1])))
+            .fold(f64::INFINITY, f64::min)
     }
 
     /// The untrimmed surface.
@@ -366,10 +373,8 @@ impl<S: ParamSurface> TrimmedSurface<S> {
     /// [`Error::NonFinite`] for a non-finite `p`.
     pub fn contains(&self, p: DVec2) -> Result<bool> {
         check_finite("parameter point", &[p])?;
-        for c in core::iter::once(&self.outer).chain(&self.inner) {
-            if c.on(p)? {
-                return Ok(true);
-            }
+        if self.distance_to_contours(p) <= 1e-12 * (1.0 + p.length()) {
+            return Ok(true);
         }
         if self.outer.crossings(p)? % 2 == 0 {
             return Ok(false);

@@ -1,0 +1,275 @@
+//! Triangle meshes of surfaces: positions, unit normals and parameters
+//! `(u, v)` per vertex, three vertex indices per triangle. Any surface in
+//! space tessellates on a uniform grid or on a tensor grid refined until
+//! every cell is within a chordal tolerance; a trimmed surface is
+//! triangulated along its contours by a constrained Delaunay triangulation
+//! of its parameter domain (spade, with the `std` feature).
+
+#[cfg(feature = "std")]
+mod trimmed;
+
+use alloc::vec::Vec;
+use glam::{DVec2, DVec3};
+
+use super::traits::{ParamSurfaceDeriv, surface_normal};
+use crate::error::{Error, Result};
+use crate::vector::check_tolerance;
+
+/// A triangle mesh with per-vertex normals and parameters.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SurfaceMesh {
+    /// The vertices.
+    pub positions: Vec<DVec3>,
+    /// The unit normal at each vertex (the limit normal where the surface
+    /// is degenerate; the normal of a neighbouring point where it has none).
+    pub normals: Vec<DVec3>,
+    /// The parameters of each vertex.
+    pub uvs: Vec<DVec2>,
+    /// Three vertex indices per triangle, counter-clockwise seen from the
+    /// side the normals point to.
+    pub triangles: Vec<[u32; 3]>,
+}
+
+/// The most vertices a tessellation makes (a tolerance that needs more is
+/// refused rather than exhausting memory).
+pub const MAX_VERTICES: usize = 1 << 24;
+
+impl SurfaceMesh {
+    /// Adds the vertex of `s` at `(u, v)` and returns its index.
+    pub(crate) fn vertex<S>(&mut self, s: &S, u: f64, v: f64) -> Result<u32>
+    where
+        S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
+    {
+        if self.positions.len() >= MAX_VERTICES {
+            return Err(Error::TooLarge {
+                what: "surface mesh vertices",
+                requested: self.positions.len() + 1,
+            });
+        }
+        let p = s.eval(u, v);
+        crate::vector::check_result("surface point", &[p])?;
+        self.positions.push(p);
+        self.normals.push(normal_near(s, u, v));
+        self.uvs.push(DVec2::new(u, v));
+        Ok((self.positions.len() - 1) as u32)
+    }
+
+    /// Writes the mesh as Wavefront OBJ text (`v`, `vn`, `vt` and `f`
+    /// lines, indices from 1).
+    pub fn to_obj(&self) -> alloc::string::String {
+        use core::fmt::Write;
+        let mut out = alloc::string::String::new();
+        for p in &self.positions {
+            let _ = writeln!(out, "v {} {} {}", p.x, p.y, p.z);
+        }
+        for n in &self.normals {
+            let _ = writeln!(out, "vn {} {} {}", n.x, n.y, n.z);
+        }
+        for t in &self.uvs {
+            let _ = writeln!(out, "vt {} {}", t.x, t.y);
+        }
+        for t in &self.triangles {
+            let [a, b, c] = t.map(|i| i + 1);
+            let _ = writeln!(out, "f {a}/{a}/{a} {b}/{b}/{b} {c}/{c}/{c}");
+        }
+        out
+    }
+}
+
+/// The normal at `(u, v)`, or where it is not defined the normal of a
+/// point a little inside the domain (a pole of a patch collapsed to a
+/// point), or `+z` if there is none near either.
+fn normal_near<S>(s: &S, u: f64, v: f64) -> DVec3
+where
+    S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
+{
+    if let Ok(n) = surface_normal(s, u, v) {
+        return n;
+    }
+    let (du, dv) = s.domain();
+    let (cu, cv) = (du.global(0.5), dv.global(0.5));
+    let (su, sv) = (1e-6 * du.len(), 1e-6 * dv.len());
+    let (uu, vv) = (u + (cu - u).signum() * su, v + (cv - v).signum() * sv);
+    surface_normal(s, uu, vv).unwrap_or(DVec3::Z)
+}
+
+/// The mesh of `s` on the tensor grid `us × vs` (increasing parameters):
+/// one vertex per grid point, two triangles per cell.
+///
+/// # Errors
+/// [`Error::TooShort`] for fewer than 2 parameters in a direction;
+/// [`Error::TooLarge`] beyond [`MAX_VERTICES`]; [`Error::NumericOverflow`]
+/// for a non-finite point.
+pub fn tessellate_on<S>(s: &S, us: &[f64], vs: &[f64]) -> Result<SurfaceMesh>
+where
+    S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
+{
+    if us.len() < 2 || vs.len() < 2 {
+        return Err(Error::TooShort {
+            what: "grid parameters",
+            needed: 2,
+            got: us.len().min(vs.len()),
+        });
+    }
+    let count = us.len().saturating_mul(vs.len());
+    if count > MAX_VERTICES {
+        return Err(Error::TooLarge {
+            what: "surface mesh vertices",
+            requested: count,
+        });
+    }
+    let mut m = SurfaceMesh::default();
+    for &u in us {
+        for &v in vs {
+            m.vertex(s, u, v)?;
+        }
+    }
+    let w = vs.len() as u32;
+    for i in 0..us.len() as u32 - 1 {
+        for j in 0..w - 1 {
+            let (a, b, c, d) = (
+                i * w + j,
+                (i + 1) * w + j,
+                (i + 1) * w + j + 1,
+                i * w + j + 1,
+            );
+            m.triangles.push([a, b, c]);
+            m.triangles.push([a, c, d]);
+        }
+    }
+    Ok(m)
+}
+
+/// The mesh of `s` on a uniform grid of `nu × nv` cells over its domain.
+///
+/// ```
+/// use casteljau::surface::{BezierPatch, tessellate::tessellate_grid};
+/// use glam::DVec3;
+/// let s = BezierPatch::new(vec![vec![DVec3::ZERO, DVec3::Y], vec![DVec3::X, DVec3::new(1.0, 1.0, 1.0)]])?;
+/// let m = tessellate_grid(&s, 4, 3)?;
+/// assert_eq!((m.positions.len(), m.triangles.len()), (5 * 4, 4 * 3 * 2));
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::TooShort`] for zero cells; as [`tessellate_on`].
+pub fn tessellate_grid<S>(s: &S, nu: usize, nv: usize) -> Result<SurfaceMesh>
+where
+    S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
+{
+    if nu == 0 || nv == 0 {
+        return Err(Error::TooShort {
+            what: "grid cells",
+            needed: 1,
+            got: 0,
+        });
+    }
+    let (du, dv) = s.domain();
+    let us: Vec<f64> = (0..=nu).map(|k| du.global(k as f64 / nu as f64)).collect();
+    let vs: Vec<f64> = (0..=nv).map(|k| dv.global(k as f64 / nv as f64)).collect();
+    tessellate_on(s, &us, &vs)
+}
+
+/// The parameter grid of [`tessellate_adaptive`]: starting from `start`
+/// cells per direction, every parameter interval whose cells deviate from
+/// the surface by more than `tol` (at the midpoints of their edges and at
+/// their centres, against the flat quadrilateral of their corners) is
+/// halved, until none does.
+///
+/// # Errors
+/// [`Error::InvalidTolerance`]; [`Error::TooLarge`] if the tolerance needs
+/// more than [`MAX_VERTICES`] grid points.
+pub fn adaptive_grid<S>(s: &S, tol: f64, start: usize) -> Result<(Vec<f64>, Vec<f64>)>
+where
+    S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
+{
+    check_tolerance(tol)?;
+    let (du, dv) = s.domain();
+    let n0 = start.max(1);
+    let mut us: Vec<f64> = (0..=n0).map(|k| du.global(k as f64 / n0 as f64)).collect();
+    let mut vs: Vec<f64> = (0..=n0).map(|k| dv.global(k as f64 / n0 as f64)).collect();
+    loop {
+        if us.len().saturating_mul(vs.len()) > MAX_VERTICES {
+            return Err(Error::TooLarge {
+                what: "surface mesh vertices (tolerance too small)",
+                requested: us.len().saturating_mul(vs.len()),
+            });
+        }
+        let (mut split_u, mut split_v) = (
+            alloc::vec![false; us.len() - 1],
+            alloc::vec![false; vs.len() - 1],
+        );
+        for i in 0..us.len() - 1 {
+            for j in 0..vs.len() - 1 {
+                let (u0, u1, v0, v1) = (us[i], us[i + 1], vs[j], vs[j + 1]);
+                let (um, vm) = (0.5 * (u0 + u1), 0.5 * (v0 + v1));
+                let c = [
+                    s.eval(u0, v0),
+                    s.eval(u1, v0),
+                    s.eval(u0, v1),
+                    s.eval(u1, v1),
+                ];
+                let dev = |p: DVec3, q: DVec3| p.distance(q);
+                // along u: the edges v0 and v1 at their midpoints; along v likewise
+                let eu = dev(s.eval(um, v0), (c[0] + c[1]) * 0.5)
+                    .max(dev(s.eval(um, v1), (c[2] + c[3]) * 0.5));
+                let ev = dev(s.eval(u0, vm), (c[0] + c[2]) * 0.5)
+                    .max(dev(s.eval(u1, vm), (c[1] + c[3]) * 0.5));
+                let ec = dev(s.eval(um, vm), (c[0] + c[1] + c[2] + c[3]) * 0.25);
+                if !(eu.is_finite() && ev.is_finite() && ec.is_finite()) {
+                    return Err(Error::NumericOverflow {
+                        what: "surface points of the tessellation",
+                    });
+                }
+                if eu > tol || (ec > tol && eu >= ev) {
+                    split_u[i] = true;
+                }
+                if ev > tol || (ec > tol && ev > eu) {
+                    split_v[j] = true;
+                }
+            }
+        }
+        if !split_u.contains(&true) && !split_v.contains(&true) {
+            return Ok((us, vs));
+        }
+        us = refine_list(&us, &split_u);
+        vs = refine_list(&vs, &split_v);
+    }
+}
+
+/// `t` with the marked intervals halved.
+fn refine_list(t: &[f64], split: &[bool]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(t.len() * 2);
+    for (k, w) in t.windows(2).enumerate() {
+        out.push(w[0]);
+        if split[k] {
+            out.push(0.5 * (w[0] + w[1]));
+        }
+    }
+    out.push(t[t.len() - 1]);
+    out
+}
+
+/// The mesh of `s` within the chordal tolerance `tol` on the grid of
+/// [`adaptive_grid`] (a tensor grid: no cracks inside the surface).
+///
+/// ```
+/// use casteljau::surface::{NurbsSurface, tessellate::tessellate_adaptive};
+/// let s = NurbsSurface::sphere(1.0)?;
+/// let m = tessellate_adaptive(&s, 1e-3)?;
+/// assert!(m.positions.iter().all(|p| (p.length() - 1.0).abs() < 1e-14));
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// As [`adaptive_grid`] and [`tessellate_on`].
+pub fn tessellate_adaptive<S>(s: &S, tol: f64) -> Result<SurfaceMesh>
+where
+    S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
+{
+    let (us, vs) = adaptive_grid(s, tol, 4)?;
+    tessellate_on(s, &us, &vs)
+}
+
+#[cfg(test)]
+mod tests;

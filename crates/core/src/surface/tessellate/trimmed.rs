@@ -1,0 +1,117 @@
+//! Trimmed surfaces triangulated along their contours: the grid points of
+//! the adaptive tessellation that lie inside, the contours flattened in the
+//! parameter domain as constraint edges of spade's constrained Delaunay
+//! triangulation, and the triangles inside kept.
+
+use alloc::vec::Vec;
+use glam::{DVec2, DVec3};
+use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation};
+
+use super::{SurfaceMesh, adaptive_grid};
+use crate::error::{Error, Result};
+use crate::surface::traits::ParamSurfaceDeriv;
+use crate::surface::trim::TrimmedSurface;
+
+impl<S: ParamSurfaceDeriv<Point = DVec3>> TrimmedSurface<S> {
+    /// The mesh of the trimmed surface within the chordal tolerance `tol`
+    /// inside, with its border along the contours (flattened in the
+    /// parameter domain to `tol` over the largest first partial on the
+    /// grid, so that the border is within about `tol` in space too).
+    ///
+    /// ```
+    /// use casteljau::surface::{BezierPatch, trim::{Contour, TrimmedSurface}};
+    /// use casteljau::curve::nurbs::NurbsCurve;
+    /// use glam::{DVec2, DVec3};
+    /// let plane = BezierPatch::new(vec![vec![DVec3::ZERO, DVec3::Y], vec![DVec3::X, DVec3::ONE - DVec3::Z]])?;
+    /// let square = Contour::Polyline(vec![DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y, DVec2::ZERO]);
+    /// let hole = Contour::Nurbs(NurbsCurve::circle(DVec2::splat(0.5), 0.25)?);
+    /// let t = TrimmedSurface::new(plane, square, vec![hole])?;
+    /// let m = t.tessellate(1e-3)?;
+    /// // the area of the mesh is the square less the hole
+    /// let area: f64 = m.triangles.iter().map(|t| {
+    ///     let [a, b, c] = t.map(|i| m.positions[i as usize]);
+    ///     0.5 * (b - a).cross(c - a).length()
+    /// }).sum();
+    /// assert!((area - (1.0 - std::f64::consts::PI / 16.0)).abs() < 2e-3);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`adaptive_grid`]; [`Error::Degenerate`] if the flattened contours
+    /// come too close to be triangulated.
+    pub fn tessellate(&self, tol: f64) -> Result<SurfaceMesh> {
+        let s = self.surface();
+        let (us, vs) = adaptive_grid(s, tol, 4)?;
+        // the largest first partial on the grid: parameter tolerance
+        let mut speed = 0.0f64;
+        for &u in &us {
+            for &v in &vs {
+                speed = speed
+                    .max(s.deriv(u, v, 1, 0).length())
+                    .max(s.deriv(u, v, 0, 1).length());
+            }
+        }
+        let ptol = if speed > 0.0 { tol / speed } else { tol };
+        let mut cdt: ConstrainedDelaunayTriangulation<Point2<f64>> =
+            ConstrainedDelaunayTriangulation::new();
+        let bad = |_| Error::Degenerate {
+            what: "trimmed tessellation: a point the triangulation cannot take",
+        };
+        // the contours first, as closed chains of constraint edges
+        for c in core::iter::once(self.outer()).chain(self.inner()) {
+            let pts = c.polyline(ptol)?;
+            let mut handles = Vec::with_capacity(pts.len());
+            for p in &pts[..pts.len() - 1] {
+                handles.push(cdt.insert(Point2::new(p.x, p.y)).map_err(bad)?);
+            }
+            for k in 0..handles.len() {
+                let (a, b) = (handles[k], handles[(k + 1) % handles.len()]);
+                if a != b {
+                    if !cdt.can_add_constraint(a, b) {
+                        return Err(Error::Degenerate {
+                            what: "trimmed tessellation: contours too close for their flattening",
+                        });
+                    }
+                    cdt.add_constraint(a, b);
+                }
+            }
+        }
+        // then the grid points strictly inside, away from the contours
+        let (hu, hv) = (min_step(&us), min_step(&vs));
+        for &u in &us {
+            for &v in &vs {
+                let p = DVec2::new(u, v);
+                if self.contains(p)? && self.distance_to_contours(p) >= 0.25 * hu.min(hv) {
+                    cdt.insert(Point2::new(u, v)).map_err(bad)?;
+                }
+            }
+        }
+        let mut m = SurfaceMesh::default();
+        let mut index = alloc::vec![u32::MAX; cdt.num_vertices()];
+        for f in cdt.inner_faces() {
+            let [a, b, c] = f.positions();
+            let centroid = DVec2::new((a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0);
+            if !self.contains(centroid)? {
+                continue;
+            }
+            let mut tri = [0u32; 3];
+            for (k, vh) in f.vertices().iter().enumerate() {
+                let i = vh.fix().index();
+                if index[i] == u32::MAX {
+                    let p = vh.position();
+                    index[i] = m.vertex(s, p.x, p.y)?;
+                }
+                tri[k] = index[i];
+            }
+            m.triangles.push(tri);
+        }
+        Ok(m)
+    }
+}
+
+/// The smallest step of an increasing list.
+fn min_step(t: &[f64]) -> f64 {
+    t.windows(2)
+        .map(|w| w[1] - w[0])
+        .fold(f64::INFINITY, f64::min)
+}
