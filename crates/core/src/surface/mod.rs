@@ -12,6 +12,7 @@
 //! | [`BSplineSurface`] | Y | Y | Y |
 //! | [`NurbsSurface`] | Y | Y | Y |
 //! | [`GregoryPatch`] | Y | Y | Y |
+//! | [`bspline::hierarchical::HierarchicalSurface`] | Y | Y | Y |
 
 pub mod bezier;
 pub mod bspline;

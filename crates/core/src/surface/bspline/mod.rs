@@ -9,6 +9,7 @@
 
 pub mod construct;
 pub mod fit;
+pub mod hierarchical;
 pub mod ops;
 
 use alloc::vec::Vec;

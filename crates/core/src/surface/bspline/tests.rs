@@ -429,3 +429,102 @@ mod fitting {
         );
     }
 }
+
+mod hierarchy {
+    use super::*;
+    use crate::surface::bspline::hierarchical::HierarchicalSurface;
+
+    fn h() -> HierarchicalSurface<DVec3> {
+        HierarchicalSurface::new(surface())
+    }
+
+    #[test]
+    fn levels_add_local_detail_and_flatten_to_one_surface() {
+        let mut s = h();
+        let before = s.clone();
+        let l1 = s
+            .refine(
+                Interval::new(0.2, 0.8).unwrap(),
+                Interval::new(0.1, 0.9).unwrap(),
+            )
+            .unwrap();
+        assert_eq!((l1, s.levels()), (1, 2));
+        // a new level changes nothing
+        for (u, v) in [(0.3, 0.4), (0.9, 0.9)] {
+            assert_eq!(s.eval(u, v), before.eval(u, v));
+        }
+        let free = s.editable(l1).unwrap();
+        assert!(!free.is_empty());
+        let (i, j) = free[free.len() / 2];
+        s.set_offset(l1, i, j, DVec3::Z).unwrap();
+        let (su, sv) = s.overlays()[0].detail.support(i, j).unwrap();
+        // the bump: inside the offset's support the surface moved, outside it did not
+        let (um, vm) = (su.global(0.5), sv.global(0.5));
+        assert!((s.eval(um, vm) - before.eval(um, vm)).z > 0.0);
+        for (u, v) in [(0.1, 0.5), (0.9, 0.5), (0.5, 0.05), (0.5, 0.95)] {
+            assert_eq!(s.eval(u, v), before.eval(u, v), "({u}, {v})");
+        }
+        // a second level inside the first, then the single equivalent surface
+        let l2 = s
+            .refine(
+                Interval::new(0.4, 0.6).unwrap(),
+                Interval::new(0.4, 0.6).unwrap(),
+            )
+            .unwrap();
+        let (a, b) = s.editable(l2).unwrap()[0];
+        s.set_offset(l2, a, b, DVec3::new(0.0, 0.1, -0.3)).unwrap();
+        let flat = s.flatten().unwrap();
+        for (u, v) in [
+            (0.0, 0.0),
+            (0.45, 0.52),
+            (0.5, 0.5),
+            (0.77, 0.31),
+            (1.0, 1.0),
+        ] {
+            assert!(close(flat.eval(u, v), s.eval(u, v), 1e-13));
+            assert!(close(flat.deriv(u, v, 1, 1), s.deriv(u, v, 1, 1), 1e-10));
+        }
+        // the editable offsets of a level lie in its region
+        for (i, j) in s.editable(l2).unwrap() {
+            let (a, b) = s.overlays()[1].detail.support(i, j).unwrap();
+            assert!(a.start() >= 0.4 && a.end() <= 0.6 && b.start() >= 0.4 && b.end() <= 0.6);
+        }
+    }
+
+    #[test]
+    fn hierarchical_refusals() {
+        let mut s = h();
+        assert!(
+            s.refine(
+                Interval::new(-0.5, 0.5).unwrap(),
+                Interval::new(0.0, 1.0).unwrap()
+            )
+            .is_err()
+        );
+        assert!(matches!(
+            s.refine(
+                Interval::new(0.4, 0.4 + 1e-6).unwrap(),
+                Interval::new(0.4, 0.41).unwrap()
+            ),
+            Err(Error::Degenerate { .. })
+        ));
+        assert_eq!(s.levels(), 1);
+        assert!(s.editable(0).is_err() && s.editable(1).is_err());
+        let l = s
+            .refine(
+                Interval::new(0.2, 0.8).unwrap(),
+                Interval::new(0.2, 0.8).unwrap(),
+            )
+            .unwrap();
+        // an offset whose support leaves the region is locked
+        assert!(matches!(
+            s.set_offset(l, 0, 0, DVec3::Z),
+            Err(Error::Degenerate { .. })
+        ));
+        assert!(s.set_offset(l, 999, 0, DVec3::Z).is_err());
+        let (i, j) = s.editable(l).unwrap()[0];
+        assert!(s.set_offset(l, i, j, DVec3::NAN).is_err());
+        s.set_base_point(0, 0, DVec3::new(0.0, 0.0, 5.0)).unwrap();
+        assert_eq!(s.eval(0.0, 0.0), DVec3::new(0.0, 0.0, 5.0));
+    }
+}
