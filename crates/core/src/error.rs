@@ -18,6 +18,7 @@ use core::fmt;
 /// [`Error::ToleranceNotMet`]) and what the data makes impossible
 /// ([`Error::Degenerate`], [`Error::SchoenbergWhitney`],
 /// [`Error::VanishingDenominator`], [`Error::VanishingDenominatorAt`],
+/// [`Error::Malformed`],
 /// [`Error::Singular`],
 /// [`Error::NumericOverflow`]).
 ///
@@ -169,6 +170,14 @@ pub enum Error {
         /// The parameter in `v`.
         v: f64,
     },
+    /// A text (a data file) is not in the format expected: line `line`
+    /// (from 1) is wrong in what `what` says.
+    Malformed {
+        /// What is wrong.
+        what: &'static str,
+        /// The line, from 1.
+        line: usize,
+    },
     /// A linear system has no unique solution.
     Singular {
         /// The system that failed.
@@ -317,6 +326,7 @@ impl fmt::Display for Error {
                 f,
                 "the rational surface's denominator vanishes at (u, v) = ({u}, {v})"
             ),
+            Error::Malformed { what, line } => write!(f, "line {line}: {what}"),
             Error::Singular { what } => write!(f, "{what}: the linear system is singular"),
             Error::NumericOverflow { what } => {
                 write!(f, "{what} overflowed f64 arithmetic")
@@ -345,7 +355,7 @@ mod tests {
     use alloc::string::ToString;
 
     /// Every variant with the extreme values a caller can build.
-    fn every_variant(index: usize, x: f64) -> [Error; 23] {
+    fn every_variant(index: usize, x: f64) -> [Error; 24] {
         let what = "items";
         [
             Error::TooShort {
@@ -396,6 +406,7 @@ mod tests {
             }),
             Error::Knots(KnotError::TooClose { index }),
             Error::VanishingDenominatorAt { u: x, v: x },
+            Error::Malformed { what, line: index },
         ]
     }
 
@@ -426,6 +437,7 @@ mod tests {
             Error::Knots(KnotError::MultiplicityTooHigh { .. }) => 20,
             Error::Knots(KnotError::TooClose { .. }) => 21,
             Error::VanishingDenominatorAt { .. } => 22,
+            Error::Malformed { .. } => 23,
         }
     }
 

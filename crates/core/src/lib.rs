@@ -6,8 +6,8 @@
 //! ([`surface`]: Bézier, rational Bézier, B-spline, NURBS and Gregory).
 //! Trimmed surfaces (contours in the parameter domain, the parity test) and
 //! tessellation (grids, a chordal tolerance, trimmed surfaces along their
-//! contours) are there, and hierarchical B-spline surfaces; multi-patch
-//! models,
+//! contours) are there, hierarchical B-spline surfaces, and models of many
+//! patches (the Utah teapot ships as data);
 //! triangular patches and meshes are not part of this release. Every
 //! algorithm names its source: the lecture course on
 //! geometric modelling (`lecture §n`) or the textbook chapter on Bézier

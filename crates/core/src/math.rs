@@ -36,6 +36,18 @@ pub(crate) fn ceil(x: f64) -> f64 {
     libm::ceil(x)
 }
 
+#[cfg(feature = "std")]
+#[inline]
+pub(crate) fn round(x: f64) -> f64 {
+    x.round()
+}
+
+#[cfg(all(not(feature = "std"), feature = "libm"))]
+#[inline]
+pub(crate) fn round(x: f64) -> f64 {
+    libm::round(x)
+}
+
 /// `x^k` by repeated squaring, with `0^0 = 1` (chapter §6.4, L436-L448).
 #[inline]
 pub(crate) fn powi(mut x: f64, mut k: usize) -> f64 {

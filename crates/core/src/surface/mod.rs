@@ -17,6 +17,7 @@
 pub mod bezier;
 pub mod bspline;
 pub mod gregory;
+pub mod model;
 pub mod nurbs;
 pub mod rational;
 pub mod tessellate;
