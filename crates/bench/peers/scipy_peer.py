@@ -14,11 +14,15 @@ installed, for example:
 REQUEST.json holds one object:
 
     {
-      "task":        "bspline_eval" | "interp_cubic",
+      "task":        "bspline_eval" | "interp_cubic" | "surface_grid",
       "degree":      k,                       # bspline_eval only
       "knots":       [t0, t1, ...],           # bspline_eval only; full knot vector
       "coeffs":      [[x0, y0, ...], ...],    # bspline_eval only; one row per control point
       "dim":         D,                       # interp_cubic only; coordinates per point
+      "degrees":     [p, q],                  # surface_grid only
+      "knots_u", "knots_v": [...],            # surface_grid only; full knot vectors
+      "net":         [[x, y, z], ...],        # surface_grid only; nu * nv points, row by row
+      "nu", "nv":    K, L,                    # surface_grid only; grid sizes
       "params_file": "/abs/path/params.f64",  # raw little-endian float64 values
       "count":       N,                       # number of parameters / data points
       "repeats":     R                        # number of timed runs
@@ -30,6 +34,11 @@ Tasks:
   built once, outside the timed region (coefficients as an (m, dim) array,
   len(knots) == m + degree + 1). Each run is one vectorised call
   ``spline(params)`` over the first N values of the params file.
+* ``surface_grid``: ``scipy.interpolate.NdBSpline((knots_u, knots_v), c,
+  (p, q))`` with ``c`` the net as an (nu, nv, 3) array, built once; the
+  params file holds the K values of u then the L values of v, and the
+  K * L points of the grid (u major) are formed outside the timed region.
+  Each run is one vectorised call over all of them; N = K * L.
 * ``interp_cubic``: the params file holds N strictly increasing abscissae
   followed by N * D ordinates (point by point: y[0][0..D], y[1][0..D], ...).
   Each run is one call ``make_interp_spline(x, y, k=3)`` with scipy's
@@ -59,15 +68,16 @@ import time
 
 import numpy as np
 import scipy
-from scipy.interpolate import BSpline, make_interp_spline
+from scipy.interpolate import BSpline, NdBSpline, make_interp_spline
 
-TASKS = ("bspline_eval", "interp_cubic")
+TASKS = ("bspline_eval", "interp_cubic", "surface_grid")
 
 # Request keys every task needs, and those specific to one task.
 COMMON_KEYS = ("task", "params_file", "count", "repeats")
 TASK_KEYS = {
     "bspline_eval": ("degree", "knots", "coeffs"),
     "interp_cubic": ("dim",),
+    "surface_grid": ("degrees", "knots_u", "knots_v", "net", "nu", "nv"),
 }
 
 
@@ -193,7 +203,31 @@ def bench_interp_cubic(req):
     return best, math.fsum(np.asarray(spline.c).ravel().tolist())
 
 
-BENCHES = {"bspline_eval": bench_bspline_eval, "interp_cubic": bench_interp_cubic}
+def bench_surface_grid(req):
+    """Vectorised evaluation of a tensor-product B-spline on a grid."""
+    p, q = (int(d) for d in req["degrees"])
+    ku = np.array(req["knots_u"], dtype=np.float64)
+    kv = np.array(req["knots_v"], dtype=np.float64)
+    net = np.array(req["net"], dtype=np.float64)
+    rows, cols = ku.size - p - 1, kv.size - q - 1
+    if net.shape != (rows * cols, 3):
+        raise RequestError(f"'net' must hold {rows} x {cols} points of 3 coordinates")
+    nu, nv = int_field(req, "nu", 1), int_field(req, "nv", 1)
+    if nu * nv != req["count"]:
+        raise RequestError("'count' must be nu * nv")
+    values = load_values(req["params_file"], nu + nv)
+    uu, vv = np.meshgrid(values[:nu], values[nu:], indexing="ij")
+    xi = np.ascontiguousarray(np.stack([uu.ravel(), vv.ravel()], axis=-1))
+    spline = NdBSpline((ku, kv), net.reshape(rows, cols, 3), (p, q))
+    best, points = best_of(req["repeats"], lambda: spline(xi))
+    return best, math.fsum(points.ravel().tolist())
+
+
+BENCHES = {
+    "bspline_eval": bench_bspline_eval,
+    "interp_cubic": bench_interp_cubic,
+    "surface_grid": bench_surface_grid,
+}
 
 
 def main(argv):

@@ -18,6 +18,7 @@ use casteljau::curve::bspline::{CubicEnds, interpolate_cubic};
 use casteljau::curve::intersect::intersect;
 use casteljau::curve::nurbs::NurbsCurve;
 use casteljau::glam::{DVec2, DVec3};
+use casteljau::surface::{BSplineSurface, NurbsSurface};
 use casteljau::{BSplineCurve, BezierCurve, KnotVector, Vector};
 use serde_json::{Value, json};
 
@@ -199,6 +200,34 @@ fn bspline_eval(
     finish(name, answer, params.len(), ours_s, checksum(&out))
 }
 
+/// Grid evaluation of a bicubic B-spline surface against scipy's
+/// `NdBSpline` on the same grid.
+fn surface_grid(
+    name: &'static str,
+    python: &std::path::Path,
+    s: &BSplineSurface<DVec3>,
+    us: &[f64],
+    vs: &[f64],
+) -> Result<Measure, String> {
+    let file = peer::write_params(name, &[us, vs].concat())?;
+    let repeats = 5;
+    let (p, q) = s.degree();
+    let count = us.len() * vs.len();
+    let answer = peer::call(
+        python,
+        "scipy_peer.py",
+        &json!({"task": "surface_grid", "degrees": [p, q], "knots_u": s.knots_u().knots(),
+                "knots_v": s.knots_v().knots(), "net": nodes_json(s.net()), "nu": us.len(),
+                "nv": vs.len(), "params_file": file, "count": count, "repeats": repeats}),
+    )?;
+    let mut out = vec![DVec3::ZERO; count];
+    let ours_s = best_of(repeats, || {
+        s.eval_grid(black_box(us), black_box(vs), &mut out).ok();
+        black_box(&out);
+    });
+    finish(name, answer, count, ours_s, checksum(&out))
+}
+
 /// Global cubic interpolation (not-a-knot) against `make_interp_spline`.
 fn interp_cubic(
     name: &'static str,
@@ -336,6 +365,19 @@ fn main() {
     let (wave_a, wave_b) = (cheb(3, 0.0, false), cheb(3, 0.013, true));
     let (cheb_a, cheb_b) = (cheb(7, 0.0, false), cheb(7, 0.011, true));
 
+    // a bicubic surface on a 20 × 20 net, and its NURBS twin with random weights
+    let k20 = KnotVector::clamped(20, 3, 0.0, 1.0).expect("valid knots");
+    let surf20 = BSplineSurface::new(
+        k20.clone(),
+        k20.clone(),
+        random_points::<DVec3>(&mut rng, 400),
+    )
+    .expect("finite data");
+    let weights: Vec<f64> = (0..400).map(|_| 0.5 + 2.0 * rng.next_f64()).collect();
+    let nurbs20 = NurbsSurface::new(k20.clone(), k20, surf20.net().to_vec(), weights)
+        .expect("positive weights");
+    let grid: Vec<f64> = (0..1000).map(|i| i as f64 / 999.0).collect();
+
     type Job<'a> = Box<dyn Fn(&std::path::Path) -> Result<Measure, String> + 'a>;
     let jobs: Vec<(&str, Job<'_>)> = vec![
         (
@@ -367,6 +409,18 @@ fn main() {
             Box::new(|py| intersect_pair("intersect_deg7_deg7", py, &cheb_a, &cheb_b, 50)),
         ),
         (
+            "bspline_surface_grid_20x20_1000x1000",
+            Box::new(|py| {
+                surface_grid(
+                    "bspline_surface_grid_20x20_1000x1000",
+                    py,
+                    &surf20,
+                    &grid,
+                    &grid,
+                )
+            }),
+        ),
+        (
             "bspline_interp_cubic_10000",
             Box::new(|py| interp_cubic("bspline_interp_cubic_10000", py, 10_000)),
         ),
@@ -389,6 +443,36 @@ fn main() {
     if "curvo_point_at".contains(&filter) || filter.contains("curvo") {
         lines.extend(rust_peers::spline_eval(&spline60, &many[..200_000]));
     }
+    let mut extra = false;
+    if "nurbs_surface_grid_20x20_1000x1000".contains(&filter) || filter.contains("nurbs_surface") {
+        extra = true;
+        let mut out = vec![DVec3::ZERO; grid.len() * grid.len()];
+        let s = best_of(5, || {
+            nurbs20
+                .eval_grid(black_box(&grid), black_box(&grid), &mut out)
+                .ok();
+            black_box(&out);
+        });
+        println!(
+            "nurbs_surface_grid_20x20_1000x1000 ours={:.4e}/s (no peer: OpenCASCADE's per-point D0 through Python is not in this harness)",
+            out.len() as f64 / s
+        );
+    }
+    if "teapot_tessellation".contains(&filter) || filter.contains("teapot") {
+        extra = true;
+        let teapot =
+            casteljau::surface::model::PatchModel::utah_teapot().expect("the shipped teapot");
+        for tol in [1e-3, 1e-4] {
+            let start = std::time::Instant::now();
+            let mesh = teapot.tessellate(tol).expect("a valid tolerance");
+            println!(
+                "teapot_tessellation tol={tol:e} {:.1} ms, {} triangles, {} vertices",
+                start.elapsed().as_secs_f64() * 1e3,
+                mesh.triangles.len(),
+                mesh.positions.len()
+            );
+        }
+    }
     let mut failed = false;
     for l in &lines {
         println!(
@@ -403,7 +487,7 @@ fn main() {
         failed |= !l.agree;
     }
     if selected.is_empty() && !single && !rational {
-        if !lines.is_empty() {
+        if !lines.is_empty() || extra {
             std::process::exit(i32::from(failed));
         }
         eprintln!("no measure matches {filter:?}");

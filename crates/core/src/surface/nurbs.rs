@@ -172,6 +172,18 @@ impl<V: Projective> NurbsSurface<V> {
     }
 }
 
+impl<V: Projective> NurbsSurface<V> {
+    /// `F` on the grid `us × vs` into `out`, row by row: the homogeneous
+    /// grid ([`BSplineSurface::eval_grid`]), each point projected as it is
+    /// made.
+    ///
+    /// # Errors
+    /// As [`BSplineSurface::eval_grid`].
+    pub fn eval_grid(&self, us: &[f64], vs: &[f64], out: &mut [V]) -> Result<()> {
+        self.h.eval_grid_map(us, vs, out, V::project)
+    }
+}
+
 impl<V: Projective> ParamSurface for NurbsSurface<V> {
     type Point = V;
     fn domain(&self) -> (Interval, Interval) {
@@ -179,6 +191,9 @@ impl<V: Projective> ParamSurface for NurbsSurface<V> {
     }
     fn eval(&self, u: f64, v: f64) -> V {
         NurbsSurface::eval(self, u, v)
+    }
+    fn eval_grid(&self, us: &[f64], vs: &[f64], out: &mut [V]) -> Result<()> {
+        NurbsSurface::eval_grid(self, us, vs, out)
     }
 }
 

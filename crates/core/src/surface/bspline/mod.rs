@@ -199,18 +199,73 @@ impl<V: Vector> BSplineSurface<V> {
         self.deriv(u, v, 0, 0)
     }
 
-    /// `F` on the grid `us × vs` into `out`, row by row: for each `u` the
-    /// columns are reduced once (the curve of the row `F(u, ·)` as a
-    /// B-spline in `v`), then evaluated at every `v`.
+    /// `F` on the grid `us × vs` into `out`, row by row: the spans and
+    /// basis functions of every `v` once, then for each `u` the curve of
+    /// the row `F(u, ·)` (its control points, the columns combined by the
+    /// basis of `u`), evaluated at every `v` from the stored basis.
+    /// O(|us| N n + |vs| m² + |us| |vs| m); no allocation per point.
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] unless `out` holds `|us|·|vs|` points;
     /// [`Error::NonFinite`] for a non-finite parameter.
     pub fn eval_grid(&self, us: &[f64], vs: &[f64], out: &mut [V]) -> Result<()> {
+        self.eval_grid_map(us, vs, out, |p| p)
+    }
+
+    /// [`BSplineSurface::eval_grid`] with every point passed through `map`
+    /// on its way out (the projection of a NURBS surface's homogeneous
+    /// points).
+    pub(crate) fn eval_grid_map<W>(
+        &self,
+        us: &[f64],
+        vs: &[f64],
+        out: &mut [W],
+        map: impl Fn(V) -> W,
+    ) -> Result<()> {
         check_grid(us, vs, out.len())?;
+        let (n, m) = self.degree();
+        let cols = self.shape().1;
+        let (tu, tv) = (self.ku.knots(), self.kv.knots());
+        let mut left = alloc::vec![0.0; n.max(m) + 1];
+        let mut right = left.clone();
+        // the v basis, once
+        let mut vspan = Vec::with_capacity(vs.len());
+        let mut vbasis = alloc::vec![0.0; vs.len() * (m + 1)];
+        for (l, &v) in vs.iter().enumerate() {
+            let jv = self.kv.span_clamped(v);
+            basis_on_span(
+                tv,
+                m,
+                jv,
+                v,
+                &mut vbasis[l * (m + 1)..(l + 1) * (m + 1)],
+                &mut left[..=m],
+                &mut right[..=m],
+            );
+            vspan.push(jv - m);
+        }
+        let mut bu = alloc::vec![0.0; n + 1];
+        let mut row = alloc::vec![V::zero(); cols];
         for (k, &u) in us.iter().enumerate() {
-            let c = self.iso_u(u)?;
-            c.eval_many(vs, &mut out[k * vs.len()..(k + 1) * vs.len()])?;
+            let ju = self.ku.span_clamped(u);
+            basis_on_span(tu, n, ju, u, &mut bu, &mut left[..=n], &mut right[..=n]);
+            // the row curve's control points: the columns combined along u
+            for (j, r) in row.iter_mut().enumerate() {
+                let mut acc = V::zero();
+                for (a, &w) in bu.iter().enumerate() {
+                    acc += self.net[(ju - n + a) * cols + j] * w;
+                }
+                *r = acc;
+            }
+            let line = &mut out[k * vs.len()..(k + 1) * vs.len()];
+            for (l, o) in line.iter_mut().enumerate() {
+                let (j0, b) = (vspan[l], &vbasis[l * (m + 1)..(l + 1) * (m + 1)]);
+                let mut acc = V::zero();
+                for (c, &w) in b.iter().enumerate() {
+                    acc += row[j0 + c] * w;
+                }
+                *o = map(acc);
+            }
         }
         Ok(())
     }
