@@ -285,6 +285,66 @@ impl<V: Vector> BezierPatch<V> {
     }
 }
 
+/// How two patches join across a shared boundary.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum JoinContinuity {
+    /// They share the boundary, their cross tangents differ in direction.
+    C0,
+    /// The cross tangents agree in direction with one factor `alpha > 0`
+    /// for the whole boundary (chapter §6.20).
+    G1 {
+        /// The factor of the cross-boundary legs.
+        alpha: f64,
+    },
+    /// The cross derivatives are equal: `G1` with `alpha = n'/n`.
+    C1,
+}
+
+impl<V: Vector> BezierPatch<V> {
+    /// The continuity of the join of `self` (its boundary `v = 1`) and
+    /// `other` (its boundary `v = 0`), within `tol`.
+    ///
+    /// ```
+    /// use casteljau::surface::{BezierPatch, bezier::ops::JoinContinuity};
+    /// let a = BezierPatch::new(vec![vec![0.0, 1.0, 2.0], vec![1.0, 2.0, 3.0]])?;
+    /// let b = a.joined_c1(&BezierPatch::new(vec![vec![0.0; 4], vec![0.0; 4]])?)?;
+    /// assert_eq!(a.join_continuity(&b, 1e-12)?, JoinContinuity::C1);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`BezierPatch::g1_factor`].
+    pub fn join_continuity(&self, other: &Self, tol: f64) -> Result<JoinContinuity> {
+        let (n, n2) = (self.degree().1 as f64, other.degree().1 as f64);
+        Ok(match self.g1_factor(other, tol)? {
+            None => JoinContinuity::C0,
+            Some(alpha) if n > 0.0 && (alpha - n2 / n).abs() <= tol * (1.0 + alpha) => {
+                JoinContinuity::C1
+            }
+            Some(alpha) => JoinContinuity::G1 { alpha },
+        })
+    }
+
+    /// `other` moved so that it joins `self` across `v = 1` / `v = 0` with
+    /// continuity C1: [`BezierPatch::joined_g1`] with `alpha = n'/n`, so that
+    /// `n (b_in − b_i,n−1) = n' (c_i1 − c_i0)` (the degrees across the
+    /// boundary may differ).
+    ///
+    /// # Errors
+    /// As [`BezierPatch::joined_g1`].
+    pub fn joined_c1(&self, other: &Self) -> Result<Self> {
+        let (n, n2) = (self.degree().1, other.degree().1);
+        if n == 0 || n2 == 0 {
+            return Err(Error::TooShort {
+                what: "columns across the boundary",
+                needed: 2,
+                got: 1,
+            });
+        }
+        self.joined_g1(other, n2 as f64 / n as f64)
+    }
+}
+
 impl BezierPatch<glam::DVec3> {
     /// The nonparametric patch `(u, v, s(u, v))` of the heights `h[i][j]`
     /// (chapter §6.19): control points `(i/m, j/n, h_ij)` on the regular

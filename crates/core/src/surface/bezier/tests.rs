@@ -287,6 +287,25 @@ fn a_g1_join_across_a_shared_boundary_with_unequal_degrees() {
         let (a, b) = (s.deriv(u, 1.0, 0, 1), joined.deriv(u, 0.0, 0, 1));
         assert!(close(a / 3.0, b, 1e-13), "{a} {b}");
     }
+    // C1 across unequal degrees (3 columns of degree 3 against degree 2):
+    // the cross derivatives are equal
+    let c1 = s.joined_c1(&other).unwrap();
+    assert_eq!(
+        s.join_continuity(&c1, 1e-12).unwrap(),
+        super::ops::JoinContinuity::C1
+    );
+    for k in 0..=4 {
+        let u = f64::from(k) / 4.0;
+        assert!(close(s.deriv(u, 1.0, 0, 1), c1.deriv(u, 0.0, 0, 1), 1e-13));
+    }
+    assert_eq!(
+        s.join_continuity(&joined, 1e-12).unwrap(),
+        super::ops::JoinContinuity::G1 { alpha: 2.0 }
+    );
+    assert_eq!(
+        s.join_continuity(&kinked, 1e-12).unwrap(),
+        super::ops::JoinContinuity::C0
+    );
     let short = BezierPatch::new(vec![vec![p(0., 0., 0.)], vec![p(0., 1., 0.)]]).unwrap();
     assert!(s.g1_factor(&short, 1e-12).is_err());
     assert!(s.joined_g1(&other, 0.0).is_err());
