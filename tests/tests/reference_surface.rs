@@ -1,15 +1,18 @@
 //! casteljau's B-spline and NURBS surfaces against geomdl (data:
 //! tests/data/surface_reference.json, made by
-//! tests/data/gen_surface_reference.py): points, the six partials of total
-//! order at most 2 and the unit normal at every parameter pair, at 1e-12
-//! relative to each case's size. Both take right limits at interior knots.
+//! tests/data/gen_surface_reference.py) and OpenCASCADE (the same cases
+//! evaluated by `Geom_BSplineSurface::D2`, tests/data/occ_surface_reference.json
+//! from tests/data/gen_occ_surface_reference.py): points, the six partials
+//! of total order at most 2 and the unit normal at every parameter pair, at
+//! 1e-12 relative to each case's size. All take right limits at interior
+//! knots.
 
 use casteljau::KnotVector;
 use casteljau::glam::DVec3;
 use casteljau::surface::{BSplineSurface, NurbsSurface, ParamSurfaceDeriv, surface_normal};
 use serde::Deserialize;
 
-#[derive(Deserialize)]
+#[derive(Clone, Deserialize)]
 struct Case {
     id: String,
     degree_u: usize,
@@ -126,5 +129,53 @@ fn nurbs_surfaces_match_geomdl() {
         )
         .unwrap();
         check(c, &s);
+    }
+}
+
+#[derive(Deserialize)]
+struct OccCase {
+    id: String,
+    partials: Vec<[[f64; 3]; 6]>,
+}
+
+#[derive(Deserialize)]
+struct OccReference {
+    generator: serde_json::Value,
+    bspline: Vec<OccCase>,
+    nurbs: Vec<OccCase>,
+}
+
+#[test]
+fn surfaces_match_opencascade() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/data/occ_surface_reference.json"
+    );
+    let occ: OccReference = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    assert!(occ.generator["ocp"].is_string());
+    let r = reference();
+    for (cases, occ_cases, rational) in [
+        (&r.bspline, &occ.bspline, false),
+        (&r.nurbs, &occ.nurbs, true),
+    ] {
+        assert_eq!(cases.len(), occ_cases.len());
+        for (c, o) in cases.iter().zip(occ_cases) {
+            assert_eq!(c.id, o.id);
+            // the case with OpenCASCADE's partials in place of geomdl's
+            let case = Case {
+                partials: o.partials.clone(),
+                ..c.clone()
+            };
+            let (ku, kv) = knots(c);
+            let pts: Vec<DVec3> = c.points.iter().map(|p| DVec3::from_array(*p)).collect();
+            if rational {
+                check(
+                    &case,
+                    &NurbsSurface::new(ku, kv, pts, c.weights.clone().unwrap()).unwrap(),
+                );
+            } else {
+                check(&case, &BSplineSurface::new(ku, kv, pts).unwrap());
+            }
+        }
     }
 }
