@@ -228,6 +228,49 @@ fn surface_grid(
     finish(name, answer, count, ours_s, checksum(&out))
 }
 
+/// NURBS surface grid evaluation, against OpenCASCADE's per-point `D0`
+/// called from Python on a 200 × 200 subgrid of the same parameters (the
+/// points of both agree; the rates are per point).
+fn nurbs_surface_grid(
+    python: &std::path::Path,
+    s: &NurbsSurface<DVec3>,
+    grid: &[f64],
+) -> Result<Measure, String> {
+    let sub: Vec<f64> = grid.iter().step_by(5).copied().collect();
+    let file = peer::write_params("nurbs_surface_grid", &[&sub[..], &sub[..]].concat())?;
+    let (p, q) = s.degree();
+    let h = s.homogeneous();
+    let answer = peer::call(
+        python,
+        "occ_peer.py",
+        &json!({"task": "nurbs_surface_d0", "degrees": [p, q], "knots_u": h.knots_u().knots(),
+                "knots_v": h.knots_v().knots(), "net": nodes_json(&s.points()), "weights": s.weights(),
+                "nu": sub.len(), "nv": sub.len(), "params_file": file, "count": sub.len() * sub.len(),
+                "repeats": 2}),
+    )?;
+    let peer_s = answer["best_seconds"].as_f64().ok_or("no best_seconds")?;
+    let peer_sum = answer["checksum"].as_f64().ok_or("no checksum")?;
+    let mut small = vec![DVec3::ZERO; sub.len() * sub.len()];
+    s.eval_grid(&sub, &sub, &mut small)
+        .map_err(|e| e.to_string())?;
+    let ours_sum = checksum(&small);
+    let mut out = vec![DVec3::ZERO; grid.len() * grid.len()];
+    let ours_s = best_of(5, || {
+        s.eval_grid(black_box(grid), black_box(grid), &mut out).ok();
+        black_box(&out);
+    });
+    Ok(Measure {
+        name: "nurbs_surface_grid_20x20_1000x1000",
+        ours_per_s: out.len() as f64 / ours_s,
+        peer_per_s: small.len() as f64 / peer_s,
+        peer: answer["version"]
+            .as_str()
+            .unwrap_or("OpenCASCADE")
+            .to_owned(),
+        agree: (ours_sum - peer_sum).abs() <= 1e-9 * ours_sum.abs().max(1.0),
+    })
+}
+
 /// Global cubic interpolation (not-a-knot) against `make_interp_spline`.
 fn interp_cubic(
     name: &'static str,
@@ -444,20 +487,8 @@ fn main() {
         lines.extend(rust_peers::spline_eval(&spline60, &many[..200_000]));
     }
     let mut extra = false;
-    if "nurbs_surface_grid_20x20_1000x1000".contains(&filter) || filter.contains("nurbs_surface") {
-        extra = true;
-        let mut out = vec![DVec3::ZERO; grid.len() * grid.len()];
-        let s = best_of(5, || {
-            nurbs20
-                .eval_grid(black_box(&grid), black_box(&grid), &mut out)
-                .ok();
-            black_box(&out);
-        });
-        println!(
-            "nurbs_surface_grid_20x20_1000x1000 ours={:.4e}/s (no peer: OpenCASCADE's per-point D0 through Python is not in this harness)",
-            out.len() as f64 / s
-        );
-    }
+    let nurbs_grid =
+        "nurbs_surface_grid_20x20_1000x1000".contains(&filter) || filter.contains("nurbs_surface");
     if "teapot_tessellation".contains(&filter) || filter.contains("teapot") {
         extra = true;
         let teapot =
@@ -486,7 +517,7 @@ fn main() {
         );
         failed |= !l.agree;
     }
-    if selected.is_empty() && !single && !rational {
+    if selected.is_empty() && !single && !rational && !nurbs_grid {
         if !lines.is_empty() || extra {
             std::process::exit(i32::from(failed));
         }
@@ -500,6 +531,19 @@ fn main() {
             std::process::exit(1);
         }
     };
+    if nurbs_grid {
+        match nurbs_surface_grid(&python, &nurbs20, &grid) {
+            Ok(m) => println!(
+                "nurbs_surface_grid_20x20_1000x1000 ours={:.4e}/s peer={:.4e}/s ratio={:.1} (peer: {}, per-point D0 from Python on a 200 x 200 subgrid){}",
+                m.ours_per_s,
+                m.peer_per_s,
+                m.ours_per_s / m.peer_per_s,
+                m.peer,
+                if m.agree { "" } else { " (RESULTS DIFFER)" }
+            ),
+            Err(e) => println!("nurbs_surface_grid_20x20_1000x1000 failed: {e}"),
+        }
+    }
     let mut peers = std::collections::BTreeSet::new();
     for (name, job) in selected {
         match job(&python) {

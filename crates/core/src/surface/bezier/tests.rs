@@ -487,14 +487,22 @@ fn the_half_patch_of_chapter_6_25_in_natural_row_order() {
     // Q0j = P0j, Q1j = (P0j + P1j)/2, Q2j = (P0j + 2P1j + P2j)/4,
     // Q3j = (P0j + 3P1j + 3P2j + P3j)/8 (the book's printed matrix is
     // garbled and its display order flips the half)
-    let net: Vec<DVec3> = (0..16).map(|k| p((k / 4) as f64, (k % 4) as f64, ((k * 5) % 7) as f64)).collect();
+    let net: Vec<DVec3> = (0..16)
+        .map(|k| p((k / 4) as f64, (k % 4) as f64, ((k * 5) % 7) as f64))
+        .collect();
     let s = BezierPatch::from_net(4, 4, net).unwrap();
     let q = s.restrict(0.0, 0.5, 0.0, 1.0).unwrap();
     let b = |i: usize, j: usize| s.point(i, j).unwrap();
     for j in 0..4 {
         assert_eq!(q.point(0, j).unwrap(), b(0, j));
         assert_eq!(q.point(1, j).unwrap(), (b(0, j) + b(1, j)) / 2.0);
-        assert_eq!(q.point(2, j).unwrap(), (b(0, j) + b(1, j) * 2.0 + b(2, j)) / 4.0);
-        assert_eq!(q.point(3, j).unwrap(), (b(0, j) + b(1, j) * 3.0 + b(2, j) * 3.0 + b(3, j)) / 8.0);
+        assert_eq!(
+            q.point(2, j).unwrap(),
+            (b(0, j) + b(1, j) * 2.0 + b(2, j)) / 4.0
+        );
+        assert_eq!(
+            q.point(3, j).unwrap(),
+            (b(0, j) + b(1, j) * 3.0 + b(2, j) * 3.0 + b(3, j)) / 8.0
+        );
     }
 }
