@@ -78,7 +78,7 @@ impl<V: Vector> TryFrom<PatchData<V>> for BezierPatch<V> {
 impl<V: Vector> From<BezierPatch<V>> for PatchData<V> {
     fn from(p: BezierPatch<V>) -> Self {
         PatchData {
-            rows: (0..p.rows).map(|i| p.row(i).to_vec()).collect(),
+            rows: (0..p.rows).map(|i| p.lane_row(i).to_vec()).collect(),
         }
     }
 }
@@ -213,10 +213,21 @@ impl<V: Vector> BezierPatch<V> {
     /// Row `i`: `b_i0 … b_in`, the control polygon of the `v`-curve of the
     /// `i`-th row.
     ///
-    /// # Panics
-    /// If `i` is not below the number of rows (use [`BezierPatch::point`]
-    /// for a checked access).
-    pub fn row(&self, i: usize) -> &[V] {
+    /// # Errors
+    /// [`Error::IndexOutOfRange`].
+    pub fn row(&self, i: usize) -> Result<&[V]> {
+        if i >= self.rows {
+            return Err(Error::IndexOutOfRange {
+                what: "rows of the control net",
+                index: i,
+                len: self.rows,
+            });
+        }
+        Ok(self.lane_row(i))
+    }
+
+    /// Row `i`, which must exist.
+    pub(crate) fn lane_row(&self, i: usize) -> &[V] {
         &self.net[i * self.cols..(i + 1) * self.cols]
     }
 
@@ -319,7 +330,7 @@ impl<V: Vector> BezierPatch<V> {
             .map(|i| {
                 with_lane(
                     self.cols,
-                    |j| self.row(i)[j],
+                    |j| self.lane_row(i)[j],
                     |w| deriv_in_place(w, 0, 1.0, v0),
                 )
             })
@@ -338,8 +349,8 @@ impl<V: Vector> BezierPatch<V> {
                 .collect()
         };
         [
-            BezierCurve::from_parts(self.row(0).to_vec(), Interval::UNIT),
-            BezierCurve::from_parts(self.row(m).to_vec(), Interval::UNIT),
+            BezierCurve::from_parts(self.lane_row(0).to_vec(), Interval::UNIT),
+            BezierCurve::from_parts(self.lane_row(m).to_vec(), Interval::UNIT),
             BezierCurve::from_parts(col(0), Interval::UNIT),
             BezierCurve::from_parts(col(n), Interval::UNIT),
         ]

@@ -32,7 +32,7 @@ impl<V: Vector> BezierPatch<V> {
             Direction::U => (0..cols)
                 .map(|j| (0..rows).map(|i| self.net()[i * cols + j]).collect())
                 .collect(),
-            Direction::V => (0..rows).map(|i| self.row(i).to_vec()).collect(),
+            Direction::V => (0..rows).map(|i| self.lane_row(i).to_vec()).collect(),
         }
     }
 

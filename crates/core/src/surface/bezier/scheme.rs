@@ -107,7 +107,8 @@ impl<V: Vector> BezierPatch<V> {
         } else {
             (0..rows)
                 .map(|i| {
-                    BezierCurve::from_parts(self.row(i).to_vec(), Interval::UNIT).de_casteljau(v)
+                    BezierCurve::from_parts(self.lane_row(i).to_vec(), Interval::UNIT)
+                        .de_casteljau(v)
                 })
                 .collect::<Result<_>>()?
         };

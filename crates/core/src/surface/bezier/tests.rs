@@ -395,7 +395,9 @@ fn bad_nets_and_indices_are_refused() {
     assert!(s.point(3, 0).is_err() && s.point(0, 4).is_err());
     assert!(s.set_point(0, 0, p(f64::NAN, 0., 0.)).is_err());
     assert!(s.set_point(5, 0, DVec3::ZERO).is_err());
-    assert!(s.column(4).is_err());
+    assert!(s.column(4).is_err() && s.row(3).is_err());
+    assert_eq!(s.row(1).unwrap()[3], p(3., 1., 0.));
+    assert_eq!(s.column(2).unwrap()[2], p(2., 2., 1.));
     assert_eq!(s, ex622());
     assert!(s.iso_u(f64::NAN).is_err() && s.iso_v(f64::INFINITY).is_err());
 }

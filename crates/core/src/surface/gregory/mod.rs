@@ -238,14 +238,12 @@ impl GregoryPatch<glam::DVec3> {
     /// The flat grid `P_ij = (i, j, 0)` with equal twins (the chapter's
     /// test grid, §6.26).
     pub fn flat_grid() -> Self {
-        let net: alloc::vec::Vec<glam::DVec3> = (0..16)
-            .map(|k| glam::DVec3::new((k / 4) as f64, (k % 4) as f64, 0.0))
-            .collect();
-        let p = BezierPatch::from_parts(4, 4, net);
-        // a bicubic net: the conversion cannot fail
-        match GregoryPatch::from_bicubic(&p) {
-            Ok(g) => g,
-            Err(_) => unreachable!("a 4 × 4 net is bicubic"),
+        let at = |k: usize| glam::DVec3::new((k / 4) as f64, (k % 4) as f64, 0.0);
+        let net: [glam::DVec3; 16] = core::array::from_fn(at);
+        let twin = |i: usize, j: usize| [at(i * 4 + j); 2];
+        GregoryPatch {
+            net,
+            twins: [twin(1, 1), twin(2, 1), twin(1, 2), twin(2, 2)],
         }
     }
 }
