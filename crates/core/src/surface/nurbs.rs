@@ -26,8 +26,49 @@ use crate::vector::{Projective, check_finite, check_scalars};
 /// # Ok::<(), casteljau::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(
+        try_from = "NurbsSurfaceData<V>",
+        into = "NurbsSurfaceData<V>",
+        bound = "V: Projective + serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
 pub struct NurbsSurface<V: Projective> {
     h: BSplineSurface<V::Homogeneous>,
+}
+
+/// The serialized form of a [`NurbsSurface`]: Cartesian points and
+/// weights, validated when read.
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(bound = "V: Projective + serde::Serialize + serde::de::DeserializeOwned")]
+struct NurbsSurfaceData<V: Projective> {
+    knots_u: KnotVector,
+    knots_v: KnotVector,
+    points: Vec<V>,
+    weights: Vec<f64>,
+}
+
+#[cfg(feature = "serde")]
+impl<V: Projective> TryFrom<NurbsSurfaceData<V>> for NurbsSurface<V> {
+    type Error = Error;
+    fn try_from(d: NurbsSurfaceData<V>) -> Result<Self> {
+        NurbsSurface::new(d.knots_u, d.knots_v, d.points, d.weights)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<V: Projective> From<NurbsSurface<V>> for NurbsSurfaceData<V> {
+    fn from(s: NurbsSurface<V>) -> Self {
+        NurbsSurfaceData {
+            knots_u: s.h.knots_u().clone(),
+            knots_v: s.h.knots_v().clone(),
+            points: s.points(),
+            weights: s.weights(),
+        }
+    }
 }
 
 impl<V: Projective> NurbsSurface<V> {

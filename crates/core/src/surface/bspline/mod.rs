@@ -38,10 +38,48 @@ use crate::vector::{Vector, check_finite};
 /// # Ok::<(), casteljau::Error>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(
+        try_from = "SurfaceData<V>",
+        into = "SurfaceData<V>",
+        bound = "V: Vector + serde::Serialize + serde::de::DeserializeOwned"
+    )
+)]
 pub struct BSplineSurface<V: Vector> {
     ku: KnotVector,
     kv: KnotVector,
     net: Vec<V>,
+}
+
+/// The serialized form of a [`BSplineSurface`]: validated when read.
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(bound = "V: Vector + serde::Serialize + serde::de::DeserializeOwned")]
+struct SurfaceData<V: Vector> {
+    knots_u: KnotVector,
+    knots_v: KnotVector,
+    net: Vec<V>,
+}
+
+#[cfg(feature = "serde")]
+impl<V: Vector> TryFrom<SurfaceData<V>> for BSplineSurface<V> {
+    type Error = Error;
+    fn try_from(d: SurfaceData<V>) -> Result<Self> {
+        BSplineSurface::new(d.knots_u, d.knots_v, d.net)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl<V: Vector> From<BSplineSurface<V>> for SurfaceData<V> {
+    fn from(s: BSplineSurface<V>) -> Self {
+        SurfaceData {
+            knots_u: s.ku,
+            knots_v: s.kv,
+            net: s.net,
+        }
+    }
 }
 
 /// The most basis values a direction keeps on the stack (degree 15).

@@ -272,6 +272,25 @@ fn the_nurbs_quotient_rule_matches_finite_differences() {
     assert!((d[3] - fuv).length() < 1e-6);
 }
 
+#[cfg(feature = "serde")]
+#[test]
+fn serde_round_trips_and_validates_surfaces() {
+    let s = surface();
+    let back: BSplineSurface<DVec3> =
+        serde_json::from_str(&serde_json::to_string(&s).unwrap()).unwrap();
+    assert_eq!(back, s);
+    let t = NurbsSurface::torus(3.0, 1.0).unwrap();
+    let text = serde_json::to_string(&t).unwrap();
+    let back: NurbsSurface<DVec3> = serde_json::from_str(&text).unwrap();
+    assert!((back.eval(0.3, 0.4) - t.eval(0.3, 0.4)).length() < 1e-14);
+    // a net of the wrong size and a weight of zero are refused when read
+    let bad = text.replacen("\"weights\":[1.0", "\"weights\":[0.0", 1);
+    assert!(serde_json::from_str::<NurbsSurface<DVec3>>(&bad).is_err());
+    let mut v: serde_json::Value = serde_json::to_value(&s).unwrap();
+    v["net"].as_array_mut().unwrap().pop();
+    assert!(serde_json::from_value::<BSplineSurface<DVec3>>(v).is_err());
+}
+
 #[test]
 fn bad_surfaces_are_refused() {
     let k = KnotVector::clamped(4, 3, 0.0, 1.0).unwrap();
