@@ -19,15 +19,16 @@ This writes ``tests/data/occ_surface_reference.json``:
 with the cases in the order of surface_reference.json and ``partials`` in
 its layout: per parameter pair, S, S_u, S_v, S_uu, S_uv, S_vv. OpenCASCADE
 takes knot vectors as distinct values with multiplicities; they are
-derived from the full vectors here. At an interior knot it may take the
-limit from the other side than geomdl; the test compares where the two
-sides agree (the self-check below counts the pairs where OpenCASCADE and
-geomdl differ).
+derived from the full vectors here. The script prints the number of
+parameter pairs where OpenCASCADE and geomdl differ by more than 1e-9 of
+the case's size (0 for the committed data: both take right limits at
+interior knots); the test compares every pair.
 """
 
 import json
 import math
 import platform
+from importlib.metadata import version
 from pathlib import Path
 
 from OCP.collections import Array1_double, Array1_int, Array2_double, Array2_gp_Pnt
@@ -89,7 +90,9 @@ def evaluate(case):
 
 def main():
     data = json.loads(INPUT.read_text())
-    result = {"generator": {"ocp": "cadquery-ocp-novtk 8.0.1.1", "python": platform.python_version()}}
+    result = {
+        "generator": {"ocp": f"cadquery-ocp-novtk {version('cadquery-ocp-novtk')}", "python": platform.python_version()}
+    }
     differ = 0
     for kind in ("bspline", "nurbs"):
         result[kind] = []

@@ -62,7 +62,7 @@ fn check(c: &Case, s: &dyn ParamSurfaceDeriv<Point = DVec3>) {
         let n = surface_normal(s, *u, *v).unwrap();
         let err = (n - DVec3::from_array(c.normals[k])).abs().max_element();
         assert!(
-            err <= 1e-10,
+            err <= 1e-12,
             "{} normal at ({u}, {v}): {n} vs {:?}",
             c.id,
             c.normals[k]

@@ -36,6 +36,7 @@ import json
 import math
 import sys
 import time
+from importlib.metadata import version
 
 import numpy as np
 from OCP.collections import Array1_double, Array1_int, Array2_double, Array2_gp_Pnt
@@ -102,7 +103,7 @@ def main(argv):
             total = math.fsum(coords)
     except (KeyError, TypeError, ValueError, OSError) as e:
         fail(f"{type(e).__name__}: {e}")
-    print(json.dumps({"peer": "OpenCASCADE", "version": "cadquery-ocp-novtk 8.0.1.1", "task": req["task"],
+    print(json.dumps({"peer": "OpenCASCADE", "version": f"cadquery-ocp-novtk {version('cadquery-ocp-novtk')}", "task": req["task"],
                       "count": nu * nv, "best_seconds": best, "checksum": total}))
 
 

@@ -531,17 +531,24 @@ fn main() {
             std::process::exit(1);
         }
     };
+    let mut nurbs_failed = false;
     if nurbs_grid {
         match nurbs_surface_grid(&python, &nurbs20, &grid) {
-            Ok(m) => println!(
-                "nurbs_surface_grid_20x20_1000x1000 ours={:.4e}/s peer={:.4e}/s ratio={:.1} (peer: {}, per-point D0 from Python on a 200 x 200 subgrid){}",
-                m.ours_per_s,
-                m.peer_per_s,
-                m.ours_per_s / m.peer_per_s,
-                m.peer,
-                if m.agree { "" } else { " (RESULTS DIFFER)" }
-            ),
-            Err(e) => println!("nurbs_surface_grid_20x20_1000x1000 failed: {e}"),
+            Ok(m) => {
+                nurbs_failed = !m.agree;
+                println!(
+                    "nurbs_surface_grid_20x20_1000x1000 ours={:.4e}/s peer={:.4e}/s ratio={:.1} (peer: {}, per-point D0 from Python on a 200 x 200 subgrid){}",
+                    m.ours_per_s,
+                    m.peer_per_s,
+                    m.ours_per_s / m.peer_per_s,
+                    m.peer,
+                    if m.agree { "" } else { " (RESULTS DIFFER)" }
+                )
+            }
+            Err(e) => {
+                nurbs_failed = true;
+                println!("nurbs_surface_grid_20x20_1000x1000 failed: {e}");
+            }
         }
     }
     let mut peers = std::collections::BTreeSet::new();
@@ -607,7 +614,7 @@ fn main() {
         println!("peer: {p}");
     }
     peer::cleanup();
-    if failed {
+    if failed || nurbs_failed {
         std::process::exit(1);
     }
 }

@@ -17,6 +17,10 @@
 //! ¹ A [`CubicBezier`](crate::CubicBezier) lives on `[0, 1]`; its
 //! `subdivide` and `reverse` give cubics on `[0, 1]` again.
 //!
+//! The surfaces have the same table with their traits
+//! ([`crate::surface::ParamSurface`], [`crate::surface::ParamSurfaceDeriv`],
+//! [`crate::surface::surface_normal`]) in the [`crate::surface`] docs.
+//!
 //! [`Curve`] gathers them all (every type but the fixed cubic); it is object safe, so `&dyn Curve<Point = DVec2>`
 //! holds a curve of any type, and every generic function of the crate
 //! accepts such unsized curves.

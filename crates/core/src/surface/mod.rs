@@ -13,6 +13,7 @@
 //! | [`NurbsSurface`] | Y | Y | Y |
 //! | [`GregoryPatch`] | Y | Y | Y |
 //! | [`bspline::hierarchical::HierarchicalSurface`] | Y | Y | Y |
+//! | [`TrimmedSurface`] (as its surface; [`TrimmedSurface::contains`] trims) | Y | Y | Y |
 
 pub mod bezier;
 pub mod bspline;

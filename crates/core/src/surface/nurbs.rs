@@ -1,8 +1,11 @@
 //! NURBS surfaces (lecture §7.1, §7.4): the B-spline surface of the
 //! homogeneous points `(w_ij d_ij, w_ij)` projected, its net stored once
-//! in homogeneous form; every operation of [`BSplineSurface`] applies to
-//! it through that net. The weights are positive, so the denominator (a
-//! combination of non-negative basis functions summing to one) is.
+//! in homogeneous form; knot insertion, refinement and removal, degree
+//! elevation, the Bézier patches and the support queries are those of
+//! [`BSplineSurface`] on that net (the constructors from curves are the
+//! B-spline surface's, and the surfaces of revolution here). The weights
+//! are positive, so the denominator (a combination of non-negative basis
+//! functions summing to one) is.
 
 use alloc::vec::Vec;
 
@@ -198,6 +201,47 @@ impl<V: Projective> NurbsSurface<V> {
         Ok(NurbsSurface {
             h: self.h.elevate(d)?,
         })
+    }
+
+    /// One copy of `knot` removed in direction `d` if the homogeneous net
+    /// moves by at most `tol`.
+    ///
+    /// # Errors
+    /// As [`BSplineSurface::remove_knot`]; [`Error::ParameterOutOfRange`]
+    /// if the new weights are not positive.
+    pub fn remove_knot(
+        &self,
+        d: Direction,
+        knot: f64,
+        tol: f64,
+    ) -> Result<crate::curve::bspline::KnotRemoval<Self>> {
+        let r = self.h.remove_knot(d, knot, tol)?;
+        Ok(crate::curve::bspline::KnotRemoval {
+            curve: NurbsSurface::from_homogeneous(r.curve)?,
+            error: r.error,
+        })
+    }
+
+    /// The parameter rectangle that control point `(i, j)` influences.
+    ///
+    /// # Errors
+    /// As [`BSplineSurface::support`].
+    pub fn support(&self, i: usize, j: usize) -> Result<(Interval, Interval)> {
+        self.h.support(i, j)
+    }
+
+    /// The rows and columns of the control points whose convex hull holds
+    /// the surface over the span pair of `(u, v)` (positive weights keep the
+    /// local convex hull property).
+    pub fn local_hull(
+        &self,
+        u: f64,
+        v: f64,
+    ) -> (
+        core::ops::RangeInclusive<usize>,
+        core::ops::RangeInclusive<usize>,
+    ) {
+        self.h.local_hull(u, v)
     }
 
     /// The rational Bézier patches, one per pair of non-empty spans.

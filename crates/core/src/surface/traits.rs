@@ -21,6 +21,20 @@ pub trait ParamSurface {
     /// extrapolate.
     fn eval(&self, u: f64, v: f64) -> Self::Point;
 
+    /// [`ParamSurface::eval`] that refuses non-finite parameters and
+    /// results (`eval` itself takes any value: a NaN parameter gives NaN).
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite parameter;
+    /// [`Error::NumericOverflow`] for a non-finite point (a zero of a
+    /// rational surface's denominator outside its domain, an overflow).
+    fn eval_checked(&self, u: f64, v: f64) -> Result<Self::Point> {
+        crate::vector::check_scalars("surface parameters", &[u, v])?;
+        let p = self.eval(u, v);
+        crate::vector::check_result("surface point", &[p])?;
+        Ok(p)
+    }
+
     /// `S(u_k, v_l)` on the grid of `us × vs`, row by row (`out[k·|vs| + l]`).
     ///
     /// # Errors

@@ -141,6 +141,39 @@ impl<V: Vector> BezierPatch<V> {
             .map_lanes(Direction::V, |l| lane(l, c, d))
     }
 
+    /// The same surface with `u` and `v` exchanged: `T(u, v) = S(v, u)`, the
+    /// net transposed (so that the joins across `v = 1` / `v = 0` serve the
+    /// boundaries in `u` too).
+    pub fn transposed(&self) -> Self {
+        let (rows, cols) = self.shape();
+        let net = (0..cols)
+            .flat_map(|j| (0..rows).map(move |i| (i, j)))
+            .map(|(i, j)| self.net()[i * cols + j])
+            .collect();
+        BezierPatch::from_parts(cols, rows, net)
+    }
+
+    /// [`BezierPatch::interpolate`] at the uniform parameters `k/K`, `l/L`.
+    ///
+    /// # Errors
+    /// As [`BezierPatch::interpolate`].
+    pub fn interpolate_uniform(q: Vec<Vec<V>>) -> Result<Self> {
+        let rows = q.len();
+        let cols = q.first().map_or(0, Vec::len);
+        let uniform = |n: usize| -> Vec<f64> {
+            (0..n)
+                .map(|k| {
+                    if n > 1 {
+                        k as f64 / (n - 1) as f64
+                    } else {
+                        0.0
+                    }
+                })
+                .collect()
+        };
+        Self::interpolate(q, &uniform(rows), &uniform(cols))
+    }
+
     /// The patch that interpolates the data `q[k][l]` at the parameters
     /// `(us[k], vs[l])` (chapter §6.21): `B_m(u_k) P B_n(v_l)ᵀ = Q_kl`,
     /// solved as two small systems, `P = M_u⁻¹ Q M_v⁻ᵀ`: the columns of

@@ -37,14 +37,24 @@ pub struct TensorScheme<V: Vector> {
 /// L2924).
 #[derive(Clone, Debug, PartialEq)]
 pub struct DirectScheme<V: Vector> {
-    /// The levels, each `(rows, cols, points row by row)`; level 0 is the net.
-    pub levels: Vec<(usize, usize, Vec<V>)>,
+    /// The levels, each `(rows, cols, points row by row)`; level 0 is the
+    /// net, the last holds the one point `S(u, v)`.
+    levels: Vec<(usize, usize, Vec<V>)>,
 }
 
 impl<V: Vector> DirectScheme<V> {
+    /// The levels, each `(rows, cols, points row by row)`.
+    pub fn levels(&self) -> &[(usize, usize, Vec<V>)] {
+        &self.levels
+    }
+
     /// `S(u, v)`: the one point of the last level.
     pub fn point(&self) -> V {
-        self.levels.last().map_or(V::zero(), |(_, _, p)| p[0])
+        self.levels
+            .last()
+            .and_then(|(_, _, p)| p.first())
+            .copied()
+            .unwrap_or(V::zero())
     }
 }
 
@@ -132,7 +142,7 @@ impl<V: Vector> BezierPatch<V> {
     /// use casteljau::surface::{BezierPatch, ParamSurface};
     /// let p = BezierPatch::new(vec![vec![0.0, 1.0, 4.0], vec![2.0, 3.0, 5.0]])?;
     /// let s = p.direct_scheme(0.3, 0.6)?;
-    /// assert_eq!(s.levels.len(), 3); // the net, one bilinear level, one step in v
+    /// assert_eq!(s.levels().len(), 3); // the net, one bilinear level, one step in v
     /// assert!((s.point() - p.eval(0.3, 0.6)).abs() < 1e-15);
     /// # Ok::<(), casteljau::Error>(())
     /// ```
@@ -205,7 +215,17 @@ impl<V: Vector> BezierPatch<V> {
 /// `Σ_k Σ_l a_kl u^k v^l` for power coefficients `a` of `rows × cols`
 /// (from [`BezierPatch::power_coefficients`]), by Horner's scheme in both
 /// directions.
-pub fn eval_power<V: Vector>(a: &[V], rows: usize, cols: usize, u: f64, v: f64) -> V {
+///
+/// # Errors
+/// [`crate::Error::LengthMismatch`] unless `a` holds `rows · cols` values.
+pub fn eval_power<V: Vector>(a: &[V], rows: usize, cols: usize, u: f64, v: f64) -> Result<V> {
+    if Some(a.len()) != rows.checked_mul(cols) {
+        return Err(crate::Error::LengthMismatch {
+            what: "power coefficients",
+            expected: rows.saturating_mul(cols),
+            got: a.len(),
+        });
+    }
     let mut acc = V::zero();
     for k in (0..rows).rev() {
         let mut row = V::zero();
@@ -214,5 +234,5 @@ pub fn eval_power<V: Vector>(a: &[V], rows: usize, cols: usize, u: f64, v: f64) 
         }
         acc = acc * u + row;
     }
-    acc
+    Ok(acc)
 }

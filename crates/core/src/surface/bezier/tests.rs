@@ -244,6 +244,29 @@ fn the_interpolating_patch_recovers_the_net_of_example_6_22() {
 }
 
 #[test]
+fn transposition_and_uniform_interpolation() {
+    let s = ex622();
+    let t = s.transposed();
+    assert_eq!(t.degree(), (3, 2));
+    assert_eq!(t.eval(0.3, 0.8), s.eval(0.8, 0.3));
+    assert_eq!(t.transposed(), s);
+    // joins across u through the transposes
+    let next = s.transposed().joined_c1(&t).unwrap().transposed();
+    assert!(close(s.eval(1.0, 0.4), next.eval(0.0, 0.4), 1e-14));
+    let q: Vec<Vec<DVec3>> = (0..3)
+        .map(|k| {
+            (0..4)
+                .map(|l| s.eval(k as f64 / 2.0, l as f64 / 3.0))
+                .collect()
+        })
+        .collect();
+    let back = BezierPatch::interpolate_uniform(q).unwrap();
+    for (a, b) in back.net().iter().zip(s.net()) {
+        assert!(close(*a, *b, 1e-14));
+    }
+}
+
+#[test]
 fn restriction_reparametrizes_and_extrapolates() {
     let s = ex622();
     let r = s.restrict(0.25, 0.75, 0.5, 1.0).unwrap();
@@ -323,11 +346,15 @@ fn schemes_power_form_and_grids_agree_with_eval() {
     assert!(s.tensor_scheme(u, v, None).unwrap().u_first); // degree 2 in u < 3 in v
     let d = s.direct_scheme(u, v).unwrap();
     // 3 × 4: two bilinear levels (2 × 3, 1 × 2), then one step in v
-    let shapes: Vec<(usize, usize)> = d.levels.iter().map(|(r, c, _)| (*r, *c)).collect();
+    let shapes: Vec<(usize, usize)> = d.levels().iter().map(|(r, c, _)| (*r, *c)).collect();
     assert_eq!(shapes, [(3, 4), (2, 3), (1, 2), (1, 1)]);
     assert!(close(d.point(), s.eval(u, v), 1e-15));
     let a = s.power_coefficients().unwrap();
-    assert!(close(eval_power(&a, 3, 4, u, v), s.eval(u, v), 1e-14));
+    assert!(close(
+        eval_power(&a, 3, 4, u, v).unwrap(),
+        s.eval(u, v),
+        1e-14
+    ));
     // S = (3v, 2u, 3v − 3v²) in the power basis
     assert_eq!(a[1], p(3., 0., 3.)); // v
     assert_eq!(a[4], p(0., 2., 0.)); // u
@@ -347,10 +374,34 @@ fn schemes_power_form_and_grids_agree_with_eval() {
     );
     assert!(s.tensor_scheme(f64::NAN, 0.5, None).is_err());
     assert!(s.direct_scheme(0.5, f64::INFINITY).is_err());
-    // the lecture's counts (L2926-L2930)
+    // the lecture's counts (L2926-L2930), against the combinations the
+    // schemes actually make
     assert_eq!(evaluation_cost(3, 3).tensor_cheaper, 4 * 6 + 6);
     assert_eq!(evaluation_cost(3, 3).direct, 14 * 3);
     assert_eq!(evaluation_cost(5, 5).direct, 55 * 3);
+    assert!(eval_power(&a, 3, 3, u, v).is_err());
+    for (m, n) in [(3, 3), (1, 3), (2, 5), (4, 1)] {
+        let net = BezierPatch::from_net(m + 1, n + 1, vec![DVec3::ONE; (m + 1) * (n + 1)]).unwrap();
+        let tri = |d: usize| d * (d + 1) / 2;
+        let t = net.tensor_scheme(0.3, 0.6, None).unwrap();
+        let made = t.lanes.iter().map(|l| tri(l.degree())).sum::<usize>() + tri(t.last.degree());
+        assert_eq!(made, evaluation_cost(m, n).tensor_cheaper, "{m} {n}");
+        let other = net.tensor_scheme(0.3, 0.6, Some(!t.u_first)).unwrap();
+        let made =
+            other.lanes.iter().map(|l| tri(l.degree())).sum::<usize>() + tri(other.last.degree());
+        assert_eq!(made, evaluation_cost(m, n).tensor_other, "{m} {n}");
+        // the direct scheme: three per bilinear point, one per univariate step
+        let d = net.direct_scheme(0.3, 0.6).unwrap();
+        let made: usize = d
+            .levels()
+            .windows(2)
+            .map(|w| {
+                let ((r0, c0, _), (r1, c1, p)) = (&w[0], &w[1]);
+                p.len() * if r1 < r0 && c1 < c0 { 3 } else { 1 }
+            })
+            .sum();
+        assert_eq!(made, evaluation_cost(m, n).direct, "{m} {n}");
+    }
 }
 
 #[test]
@@ -443,7 +494,7 @@ proptest! {
         }
         prop_assert!(close(s.direct_scheme(u, v).unwrap().point(), e, tol));
         let (r, c) = s.shape();
-        prop_assert!(close(eval_power(&s.power_coefficients().unwrap(), r, c, u, v), e, 1e-10));
+        prop_assert!(close(eval_power(&s.power_coefficients().unwrap(), r, c, u, v).unwrap(), e, 1e-10));
     }
 
     #[test]

@@ -123,7 +123,16 @@ impl<V: Vector> BSplineSurface<V> {
         })?;
         let (du, dv) = (ku.domain(), kv.domain());
         let (n, m) = (ku.degree(), kv.degree());
-        let mut a = alloc::vec![0.0; data.len() * cols];
+        // a dense system: refuse what would not fit in memory or finish
+        const MAX_ENTRIES: usize = 1 << 26;
+        let entries = data.len().saturating_mul(cols);
+        if entries > MAX_ENTRIES || cols > 1 << 12 {
+            return Err(Error::TooLarge {
+                what: "least-squares surface system (data times control points)",
+                requested: entries,
+            });
+        }
+        let mut a = alloc::vec![0.0; entries];
         let mut b = Vec::with_capacity(data.len());
         let mut bu = alloc::vec![0.0; n + 1];
         let mut bv = alloc::vec![0.0; m + 1];

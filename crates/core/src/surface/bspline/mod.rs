@@ -192,8 +192,9 @@ impl<V: Vector> BSplineSurface<V> {
     /// `∂^{ku+kv} F / ∂u^{ku} ∂v^{kv}` at `(u, v)`: the non-zero basis
     /// functions (and their derivatives) of both directions on the spans of
     /// `u` and `v` (lecture eq. 4.3), then the `(n+1)(m+1)` points of the
-    /// span pair, summed along the cheaper direction first. Outside the
-    /// domain the end spans extrapolate. O(n² + m² + n m); no allocation
+    /// span pair weighted by the products of the two (the tensor product of
+    /// two de Boor evaluations as one sum, whose cost does not depend on the
+    /// order). Outside the domain the end spans extrapolate. O(n² + m² + n m); no allocation
     /// below degree 16.
     pub fn deriv(&self, u: f64, v: f64, du: usize, dv: usize) -> V {
         let (n, m) = self.degree();

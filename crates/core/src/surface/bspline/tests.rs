@@ -124,6 +124,11 @@ fn lane_operations_keep_the_surface() {
     // a knot that shapes the surface does not
     assert!(s.remove_knot(Direction::U, 0.3, 1e-9).is_err());
     assert!(s.insert_knot(Direction::U, 2.0).is_err());
+    // and in v: outside the domain, decreasing new knots, a multiplicity above the degree
+    assert!(s.insert_knot(Direction::V, -0.5).is_err());
+    assert!(s.refine(Direction::V, &[0.5, 0.4]).is_err());
+    assert!(s.refine(Direction::V, &[0.6, 0.6, 0.6, 0.6]).is_err());
+    assert!(s.remove_knot(Direction::V, 0.7, 1.0).is_err());
 }
 
 #[test]
@@ -252,8 +257,19 @@ fn nurbs_surfaces_of_revolution_lie_on_their_surfaces() {
     for (_, _, p) in &patches {
         assert!((p.eval(0.3, 0.6).length() - 2.0).abs() < 1e-14);
     }
-    // refinement keeps the surface
+    // refinement keeps the surface, and the inserted knot comes out again
     let r = torus.refine(Direction::U, &[0.1, 0.6]).unwrap();
+    let back = r.remove_knot(Direction::U, 0.6, 1e-12).unwrap();
+    assert!(
+        back.error < 1e-12 && (back.curve.eval(0.7, 0.2) - torus.eval(0.7, 0.2)).length() < 1e-13
+    );
+    assert!(torus.remove_knot(Direction::U, 0.25, 1e-9).is_err());
+    let (su, _) = torus.support(0, 0).unwrap();
+    assert_eq!((su.start(), su.end()), (0.0, 0.25));
+    assert_eq!(torus.local_hull(0.1, 0.1).0, 0..=2);
+    use crate::surface::ParamSurface;
+    assert!(torus.eval_checked(f64::NAN, 0.5).is_err());
+    assert!(torus.eval_checked(0.5, 0.5).is_ok());
     assert!((r.eval(0.37, 0.42) - torus.eval(0.37, 0.42)).length() < 1e-13);
     let e = sphere.elevate(Direction::V).unwrap();
     assert!((e.eval(0.2, 0.8) - sphere.eval(0.2, 0.8)).length() < 1e-13);
@@ -441,6 +457,12 @@ mod fitting {
         assert!(matches!(
             BSplineSurface::fit_scattered(&out, s.knots_u().clone(), s.knots_v().clone()),
             Err(Error::ParameterOutOfRange { .. })
+        ));
+        // a system too large to solve densely is refused, not attempted
+        let big = KnotVector::clamped(100, 3, 0.0, 1.0).unwrap();
+        assert!(matches!(
+            BSplineSurface::fit_scattered(&data, big.clone(), big),
+            Err(Error::TooLarge { .. })
         ));
         out[3] = (0.5, 0.5, DVec3::NAN);
         assert!(

@@ -104,6 +104,22 @@ impl<V: Vector> GregoryPatch<V> {
         })
     }
 
+    /// A Gregory patch from its 20 points: the bicubic net `net` (16 points
+    /// row by row, whose inner four are ignored) and the twins
+    /// `[P_ij0, P_ij1]` of the inner points `(1,1), (2,1), (1,2), (2,2)`.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite point.
+    pub fn new(net: [V; 16], twins: [[V; 2]; 4]) -> Result<Self> {
+        check_finite("Gregory boundary points", &net)?;
+        check_finite("Gregory twin points", twins.as_flattened())?;
+        let mut g = GregoryPatch { net, twins };
+        for (k, (i, j)) in [(1, 1), (2, 1), (1, 2), (2, 2)].into_iter().enumerate() {
+            g.net[i * 4 + j] = (twins[k][0] + twins[k][1]) * 0.5;
+        }
+        Ok(g)
+    }
+
     /// Twin pair `[P_ij0, P_ij1]` of inner point `(i, j)`, `i, j ∈ {1, 2}`:
     /// `P_ij0` shapes the cross-derivative across the boundary `v = 0` or
     /// `v = 1` next to it, `P_ij1` the one across `u = 0` or `u = 1`.

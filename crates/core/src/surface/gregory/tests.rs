@@ -127,6 +127,24 @@ fn equal_twins_give_the_bicubic_and_the_corners_are_safe() {
 }
 
 #[test]
+fn a_gregory_patch_from_its_twenty_points() {
+    let t = tangent_grid();
+    let twins = [
+        t.twin(1, 1).unwrap(),
+        t.twin(2, 1).unwrap(),
+        t.twin(1, 2).unwrap(),
+        t.twin(2, 2).unwrap(),
+    ];
+    let mut net = *t.net();
+    net[5] = DVec3::splat(99.0); // an inner point of the net is ignored
+    let g = GregoryPatch::new(net, twins).unwrap();
+    assert_eq!(g, t);
+    let mut bad = twins;
+    bad[2][1].y = f64::NAN;
+    assert!(GregoryPatch::new(*t.net(), bad).is_err());
+}
+
+#[test]
 fn bad_indices_and_nets_are_refused() {
     let mut g = GregoryPatch::flat_grid();
     assert!(g.twin(0, 1).is_err() && g.twin(1, 3).is_err());

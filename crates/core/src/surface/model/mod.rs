@@ -66,7 +66,7 @@ impl PatchModel {
             next("the number of patches is missing")?,
             "the number of patches is not a number",
         )?;
-        let mut indices = Vec::with_capacity(np);
+        let mut indices = Vec::with_capacity(np.min(1 << 16));
         for _ in 0..np {
             let (line, l) = next("a patch line is missing")?;
             let idx: Vec<usize> = l
@@ -182,12 +182,33 @@ impl PatchModel {
             let m = tessellate_grid(p, n, n)?;
             let mut map = Vec::with_capacity(m.positions.len());
             for (k, &pos) in m.positions.iter().enumerate() {
-                let idx = *seen.entry(key(pos)).or_insert_with(|| {
-                    out.positions.push(pos);
-                    out.normals.push(m.normals[k]);
-                    out.uvs.push(m.uvs[k]);
-                    (out.positions.len() - 1) as u32
-                });
+                // a point within one quantum of a point seen: the same vertex
+                // (its neighbours' bins too, so that rounding cannot split them)
+                let (a, b, c) = key(pos);
+                let mut found = None;
+                'search: for da in -1..=1 {
+                    for db in -1..=1 {
+                        for dc in -1..=1 {
+                            if let Some(&i) = seen.get(&(a + da, b + db, c + dc))
+                                && out.positions[i as usize].distance(pos) <= quantum
+                            {
+                                found = Some(i);
+                                break 'search;
+                            }
+                        }
+                    }
+                }
+                let idx = match found {
+                    Some(i) => i,
+                    None => {
+                        out.positions.push(pos);
+                        out.normals.push(m.normals[k]);
+                        out.uvs.push(m.uvs[k]);
+                        let i = (out.positions.len() - 1) as u32;
+                        seen.insert((a, b, c), i);
+                        i
+                    }
+                };
                 map.push(idx);
             }
             for t in &m.triangles {

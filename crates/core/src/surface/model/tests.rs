@@ -47,8 +47,16 @@ fn the_tessellation_has_no_cracks_between_patches() {
     // each patch alone has 4n border edges; joined they lose the shared 2n
     assert_eq!(border_edges(&alone), 4 * cells);
     assert_eq!(border_edges(&m2), 6 * cells);
-    // every vertex of the teapot's mesh lies on a patch
-    assert!(m.positions.iter().all(|p| p.is_finite()));
+    // every vertex of a small mesh of the teapot lies on a patch at its (u, v)
+    let coarse = t.tessellate(5e-2).unwrap();
+    for (p, uv) in coarse.positions.iter().zip(&coarse.uvs) {
+        assert!(
+            t.patches()
+                .iter()
+                .any(|s| s.eval(uv.x, uv.y).distance(*p) < 1e-12),
+            "{p}"
+        );
+    }
     assert!(matches!(
         t.tessellate(0.0),
         Err(Error::InvalidTolerance { .. })
@@ -71,6 +79,8 @@ fn malformed_patch_texts_are_refused_with_their_line() {
     };
     assert!(PatchModel::parse(&one(16)).is_ok());
     assert_eq!(bad(""), 1);
+    // a huge patch count is not allocated up front
+    assert!(PatchModel::parse("4000000000\n1,2\n").is_err());
     assert_eq!(bad("x\n"), 1);
     assert_eq!(bad("1\n1,2,3\n16\n"), 2);
     assert_eq!(bad("1\n1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,x\n"), 2);

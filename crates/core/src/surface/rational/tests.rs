@@ -165,7 +165,11 @@ fn a_closed_patch_from_a_two_by_four_grid() {
     for u in [0.0, 0.4, 1.0] {
         assert!((s.eval(u, 0.0) - s.eval(u, 1.0)).length() < 1e-15);
     }
-    assert!((s.eval(0.5, 0.5).z - 0.5).abs() < 1e-15);
+    // each cross-section is the rational cubic of the ring with these weights
+    let section = crate::RationalBezierCurve::new(ring.to_vec(), vec![1.0, 0.5, 0.5, 1.0]).unwrap();
+    for v in [0.2, 0.5, 0.9] {
+        assert!((s.eval(0.5, v) - (section.eval(v) + DVec3::Z * 0.5)).length() < 1e-15);
+    }
 }
 
 proptest! {

@@ -69,7 +69,7 @@ impl SurfaceMesh {
             let _ = writeln!(out, "vt {} {}", t.x, t.y);
         }
         for t in &self.triangles {
-            let [a, b, c] = t.map(|i| i + 1);
+            let [a, b, c] = t.map(|i| u64::from(i) + 1);
             let _ = writeln!(out, "f {a}/{a}/{a} {b}/{b}/{b} {c}/{c}/{c}");
         }
         out
@@ -172,9 +172,12 @@ where
 
 /// The parameter grid of [`tessellate_adaptive`]: starting from `start`
 /// cells per direction, every parameter interval whose cells deviate from
-/// the surface by more than `tol` (at the midpoints of their edges and at
-/// their centres, against the flat quadrilateral of their corners) is
-/// halved, until none does.
+/// the surface by more than `tol` is halved, until none does. The deviation
+/// is measured at samples: the midpoints of the cells' edges against their
+/// chords, and their centres against the quad's mean and the midpoint of
+/// the diagonal the two triangles share. Between the samples the surface
+/// may stray further (a chordal tolerance checked at those points, not a
+/// proven bound).
 ///
 /// # Errors
 /// [`Error::InvalidTolerance`]; [`Error::TooLarge`] if the tolerance needs
@@ -215,7 +218,11 @@ where
                     .max(dev(s.eval(um, v1), (c[2] + c[3]) * 0.5));
                 let ev = dev(s.eval(u0, vm), (c[0] + c[2]) * 0.5)
                     .max(dev(s.eval(u1, vm), (c[1] + c[3]) * 0.5));
-                let ec = dev(s.eval(um, vm), (c[0] + c[1] + c[2] + c[3]) * 0.25);
+                // the centre against the quad's mean and against the midpoint of
+                // the diagonal the two triangles share
+                let centre = s.eval(um, vm);
+                let ec = dev(centre, (c[0] + c[1] + c[2] + c[3]) * 0.25)
+                    .max(dev(centre, (c[0] + c[3]) * 0.5));
                 if !(eu.is_finite() && ev.is_finite() && ec.is_finite()) {
                     return Err(Error::NumericOverflow {
                         what: "surface points of the tessellation",
@@ -250,8 +257,9 @@ fn refine_list(t: &[f64], split: &[bool]) -> Vec<f64> {
     out
 }
 
-/// The mesh of `s` within the chordal tolerance `tol` on the grid of
-/// [`adaptive_grid`] (a tensor grid: no cracks inside the surface).
+/// The mesh of `s` to the chordal tolerance `tol` (checked at the samples of
+/// [`adaptive_grid`]) on that grid (a tensor grid: no cracks inside the
+/// surface).
 ///
 /// ```
 /// use casteljau::surface::{NurbsSurface, tessellate::tessellate_adaptive};

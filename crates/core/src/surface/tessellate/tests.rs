@@ -117,8 +117,11 @@ fn a_trimmed_surface_is_triangulated_along_its_contours() {
     for uv in &m.uvs {
         assert!(uv.distance(DVec2::splat(0.5)) >= 0.25 - 1e-6);
     }
+    // every triangle lies in the square and outside the (flattened) hole:
+    // its centre is at least the flattening's sagitta from the circle
     for tri in &m.triangles {
         let c = tri.iter().map(|&i| m.uvs[i as usize]).sum::<DVec2>() / 3.0;
-        assert!(t.contains(c).unwrap());
+        assert!(c.cmpge(DVec2::ZERO).all() && c.cmple(DVec2::ONE).all());
+        assert!(c.distance(DVec2::splat(0.5)) > 0.25 - 1e-3, "{c}");
     }
 }

@@ -13,10 +13,12 @@ use crate::surface::traits::ParamSurfaceDeriv;
 use crate::surface::trim::TrimmedSurface;
 
 impl<S: ParamSurfaceDeriv<Point = DVec3>> TrimmedSurface<S> {
-    /// The mesh of the trimmed surface within the chordal tolerance `tol`
-    /// inside, with its border along the contours (flattened in the
-    /// parameter domain to `tol` over the largest first partial on the
-    /// grid, so that the border is within about `tol` in space too).
+    /// The mesh of the trimmed surface: inside, the grid points of
+    /// [`adaptive_grid`] for `tol`; along the contours, their points
+    /// flattened in the parameter domain to `tol` over the largest first
+    /// partial on the grid (so that the border lies within about `tol` of the
+    /// true border in space). The triangles next to the contours join the
+    /// two and are not refined further.
     ///
     /// ```
     /// use casteljau::surface::{BezierPatch, trim::{Contour, TrimmedSurface}};

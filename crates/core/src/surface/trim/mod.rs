@@ -96,6 +96,16 @@ impl Contour {
                     });
                 }
                 let n = p.len() - 1;
+                // two consecutive edges that double back on each other
+                for i in 0..n {
+                    let (a, b, c) = (p[i], p[i + 1], p[(i + 2) % n]);
+                    let (e, f) = (b - a, c - b);
+                    if e.perp_dot(f) == 0.0 && e.dot(f) < 0.0 {
+                        return Err(Error::Degenerate {
+                            what: "contour: crosses itself",
+                        });
+                    }
+                }
                 for i in 0..n {
                     for j in i + 1..n {
                         let adjacent = j == i + 1 || (i == 0 && j == n - 1);
@@ -385,6 +395,24 @@ impl<S: ParamSurface> TrimmedSurface<S> {
             }
         }
         Ok(true)
+    }
+}
+
+/// A trimmed surface evaluates as its surface (the contours decide which
+/// parameters belong to it: [`TrimmedSurface::contains`]).
+impl<S: ParamSurface> ParamSurface for TrimmedSurface<S> {
+    type Point = S::Point;
+    fn domain(&self) -> (crate::interval::Interval, crate::interval::Interval) {
+        self.surface.domain()
+    }
+    fn eval(&self, u: f64, v: f64) -> S::Point {
+        self.surface.eval(u, v)
+    }
+}
+
+impl<S: super::traits::ParamSurfaceDeriv> super::traits::ParamSurfaceDeriv for TrimmedSurface<S> {
+    fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> S::Point {
+        self.surface.deriv(u, v, ku, kv)
     }
 }
 

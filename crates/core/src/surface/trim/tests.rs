@@ -72,6 +72,9 @@ fn spline_outer_contours_and_normalized_orientation() {
     assert!(t.inner()[0].signed_area2().unwrap() < 0.0);
     assert!(at(&t, 0.3, 0.5) && !at(&t, 0.5, 0.5) && !at(&t, 0.02, 0.5));
     assert_eq!(t.surface().degree(), (1, 1));
+    // it evaluates as its surface
+    use crate::surface::ParamSurface;
+    assert_eq!(ParamSurface::eval(&t, 0.3, 0.5), t.surface().eval(0.3, 0.5));
 }
 
 #[test]
@@ -98,6 +101,10 @@ fn bad_contours_are_refused() {
         ),
         Error::NonFinite { .. }
     ));
+    let backtrack = poly(&[(0.1, 0.1), (0.9, 0.1), (0.5, 0.1), (0.5, 0.9), (0.1, 0.1)]);
+    assert!(
+        matches!(err(backtrack, vec![]), Error::Degenerate { what } if what.contains("crosses itself"))
+    );
     let bowtie = poly(&[(0.1, 0.1), (0.9, 0.9), (0.9, 0.1), (0.1, 0.9), (0.1, 0.1)]);
     assert!(
         matches!(err(bowtie, vec![]), Error::Degenerate { what } if what.contains("crosses itself"))
