@@ -15,6 +15,8 @@ pub enum Group {
     Curve,
     /// Canvas tools that create curves.
     Tools,
+    /// New surfaces.
+    Surface,
     /// What is shown.
     View,
     /// Help.
@@ -23,11 +25,12 @@ pub enum Group {
 
 impl Group {
     /// Every menu, in menu-bar order.
-    pub const ALL: [Group; 6] = [
+    pub const ALL: [Group; 7] = [
         Group::File,
         Group::Edit,
         Group::Curve,
         Group::Tools,
+        Group::Surface,
         Group::View,
         Group::Help,
     ];
@@ -39,6 +42,7 @@ impl Group {
             Group::Edit => "Edit",
             Group::Curve => "Curve",
             Group::Tools => "Tools",
+            Group::Surface => "Surface",
             Group::View => "View",
             Group::Help => "Help",
         }
@@ -49,6 +53,10 @@ impl Group {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[allow(missing_docs)]
 pub enum Action {
+    AddSurfacePatch,
+    AddSurfaceSphere,
+    AddSurfaceTorus,
+    AddSurfaceCylinder,
     NewGallery,
     NewEmpty,
     Save,
@@ -118,7 +126,7 @@ double-click to frame the curves.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 48] = [
+    pub const ALL: [Action; 52] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
@@ -167,6 +175,10 @@ impl Action {
         Action::Animate,
         Action::Palette,
         Action::Help,
+        Action::AddSurfacePatch,
+        Action::AddSurfaceSphere,
+        Action::AddSurfaceTorus,
+        Action::AddSurfaceCylinder,
     ];
 
     /// The menu it is listed in.
@@ -175,6 +187,9 @@ impl Action {
         match self {
             NewGallery | NewEmpty | Save | SaveAs | Open | ExportSvg | ExportPolyline => {
                 Group::File
+            }
+            AddSurfacePatch | AddSurfaceSphere | AddSurfaceTorus | AddSurfaceCylinder => {
+                Group::Surface
             }
             Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
             ElevateDegree | ReduceDegree | ReduceDegreeKeepEnds | DegreeUp | DegreeDown
@@ -231,6 +246,10 @@ impl Action {
     pub fn label(self) -> &'static str {
         use Action::*;
         match self {
+            AddSurfacePatch => "Add a bicubic patch",
+            AddSurfaceSphere => "Add a NURBS sphere",
+            AddSurfaceTorus => "Add a NURBS torus",
+            AddSurfaceCylinder => "Add a NURBS cylinder",
             NewGallery => "New (gallery)",
             NewEmpty => "New (empty)",
             Save => "Save",
@@ -286,6 +305,16 @@ impl Action {
     pub fn help(self) -> &'static str {
         use Action::*;
         match self {
+            AddSurfacePatch => {
+                "add a bicubic B-spline surface (4 × 4 points) to drag in the 3D view"
+            }
+            AddSurfaceSphere => {
+                "add the exact sphere, a NURBS surface of revolution, to the 3D view"
+            }
+            AddSurfaceTorus => "add the exact torus, a NURBS surface of revolution, to the 3D view",
+            AddSurfaceCylinder => {
+                "add the exact cylinder, a NURBS surface of revolution, to the 3D view"
+            }
             NewGallery => "replace the scene by the gallery (undoable)",
             NewEmpty => "start an empty scene (undoable)",
             Save if cfg!(target_arch = "wasm32") => {

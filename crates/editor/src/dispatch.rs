@@ -50,6 +50,15 @@ impl Session {
         let object = || sel.ok_or_else(|| "select an object first".to_owned());
         Ok(Some(match a {
             DeleteObject => Command::RemoveObject { object: object()? },
+            AddSurfacePatch | AddSurfaceSphere | AddSurfaceTorus | AddSurfaceCylinder => {
+                let made = match a {
+                    AddSurfacePatch => crate::document::gallery::surface_patch(),
+                    AddSurfaceSphere => crate::document::gallery::sphere(),
+                    AddSurfaceTorus => crate::document::gallery::torus(),
+                    _ => crate::document::gallery::cylinder(),
+                };
+                Command::AddObject(made.map_err(|e| e.to_string())?)
+            }
             DeletePoint => match (sel, app.selection.point) {
                 (Some(object), Some(index)) => Command::DeletePoint { object, index },
                 _ => return Err("select a control point first (click it)".into()),

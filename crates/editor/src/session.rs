@@ -339,6 +339,15 @@ impl Session {
                 if before.is_some() {
                     self.ghost = before;
                 }
+                // a new object is the one the user means to work on next
+                if let Command::AddObject(o) = &cmd {
+                    self.selection.object = self.doc.scene.objects.len().checked_sub(1);
+                    self.selection.point = None;
+                    // and in space it is brought into view
+                    if !o.points3().is_empty() {
+                        self.viewport.frame_scene(&self.doc.scene);
+                    }
+                }
             }
             Err(e) => {
                 self.status = format!("refused: {e}");
@@ -464,7 +473,7 @@ impl Session {
         let Some(o) = self.doc.scene.objects.get(object) else {
             return Vec::new();
         };
-        if o.curve3().is_some() {
+        if !o.points3().is_empty() {
             return self
                 .viewport
                 .handle_screen_positions(&self.doc.scene, object);

@@ -120,3 +120,33 @@ fn knot_rows(ui: &mut egui::Ui, object: usize, knots: &[f64], e: &mut Edits) {
         }
     });
 }
+
+/// A weight: a logarithmic slider (0.05 to 10) and a number field beside it,
+/// both labelled `label`; what changed, as one field change.
+pub(crate) fn weight_row(
+    ui: &mut egui::Ui,
+    label: &str,
+    v: &mut f64,
+    refusal: &RefCell<Option<String>>,
+) -> FieldChange {
+    ui.horizontal(|ui| {
+        let l = ui.label(label);
+        let s = ui
+            .add(
+                egui::Slider::new(v, 0.05..=10.0)
+                    .logarithmic(true)
+                    .show_value(false),
+            )
+            .labelled_by(l.id);
+        let slid = FieldChange {
+            changed: s.changed(),
+            drag_start: s.drag_started(),
+            dragging: s.dragged(),
+            drag_end: s.drag_stopped(),
+        };
+        let (r, typed) = number_field(ui, v, &fields::WEIGHT, refusal);
+        r.labelled_by(l.id);
+        slid.or(typed)
+    })
+    .inner
+}

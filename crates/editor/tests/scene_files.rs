@@ -15,6 +15,11 @@ fn finite_everywhere(s: &Scene) -> bool {
             let u = d.global(f64::from(k) / 16.0);
             match o {
                 SceneObject::SpaceCurve(BSplineObject { curve, .. }) => curve.eval(u).is_finite(),
+                SceneObject::Surface(s) => casteljau_editor::ObjectKind::shape3(s)
+                    .triangles
+                    .iter()
+                    .flatten()
+                    .all(|(p, n)| p.is_finite() && n.is_finite()),
                 _ => casteljau_editor::draw::eval2(o, u).is_finite(),
             }
         })
@@ -91,6 +96,7 @@ fn version_1_files_still_open() {
             SceneObject::BSpline(BSplineObject { .. }) => "b_spline",
             SceneObject::Nurbs(NurbsObject { .. }) => "nurbs",
             SceneObject::SpaceCurve(BSplineObject { .. }) => "space_curve",
+            SceneObject::Surface(_) => "surface",
         })
         .collect();
     assert_eq!(kinds, ["bezier", "b_spline", "nurbs", "space_curve"]);
@@ -135,4 +141,31 @@ fn newer_and_foreign_files_are_refused_with_a_reason() {
             .to_string()
             .contains("not a scene file")
     );
+}
+
+#[test]
+fn surfaces_save_and_open_in_version_2_files() {
+    use casteljau_editor::document::gallery;
+    let mut s = Scene::from_json(SCENE_V1).unwrap();
+    for o in [
+        gallery::sphere(),
+        gallery::torus(),
+        gallery::surface_patch(),
+    ] {
+        s.objects.push(o.unwrap());
+    }
+    let text = s.to_json();
+    assert!(text.contains("\"version\": 2") && text.contains("\"kind\": \"surface\""));
+    let back = Scene::from_json(&text).unwrap();
+    assert_eq!(back, s);
+    assert!(finite_everywhere(&back));
+    // a surface whose first weight was edited to zero in the file is refused
+    let at = text.find("\"weights\": [").unwrap();
+    let start = at + text[at..].find(|c: char| c.is_ascii_digit()).unwrap();
+    let end = start + text[start..].find([',', '\n']).unwrap();
+    let bad = format!("{}0.0{}", &text[..start], &text[end..]);
+    assert!(matches!(
+        Scene::from_json(&bad),
+        Err(casteljau_editor::SceneError::Format(_))
+    ));
 }

@@ -2,7 +2,8 @@
 //! machines without a GPU) with the 3D view's own pipeline installed: the
 //! gallery, the B-spline view with its knot ruler and basis plot, and the
 //! 3D view of the space curve with its Frenet frame and tube, a degree
-//! reduction with the old curve dashed, the hint of an empty scene, a
+//! reduction with the old curve dashed, a torus and a bicubic patch
+//! shaded with their nets and isoparametric lines, the hint of an empty scene, a
 //! hovered basis function with its control point marked, and the live
 //! preview of the circle pen after its first click. The PNGs are
 //! committed under `tests/snapshots/`; `UPDATE_SNAPSHOTS=1` rewrites them.
@@ -52,6 +53,19 @@ fn space_curve_in_3d() {
         app.viewport.tube = true;
     });
     h.snapshot("space_curve_3d");
+}
+
+#[test]
+fn surfaces_in_3d_shaded_with_their_nets() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddSurfaceTorus);
+        app.run(casteljau_editor::actions::Action::AddSurfacePatch);
+    });
+    // a second frame: the view is framed once its size is known
+    let scene = h.state().doc.scene.clone();
+    h.state_mut().viewport.frame_scene(&scene);
+    h.run();
+    h.snapshot("surfaces_3d");
 }
 
 #[test]

@@ -2,9 +2,10 @@
 //! Casteljau construction, a cubic B-spline, a NURBS circle and a space curve.
 
 use casteljau::glam::{DVec2, DVec3};
+use casteljau::surface::NurbsSurface;
 use casteljau::{BSplineCurve, BezierCurve, KnotVector, NurbsCurve};
 
-use crate::document::kinds::{BSplineObject, BezierObject, NurbsObject};
+use crate::document::kinds::{BSplineObject, BezierObject, NurbsObject, SurfaceObject};
 use crate::document::scene::{Scene, SceneObject};
 
 /// The gallery scene (every curve valid by construction).
@@ -69,4 +70,63 @@ pub fn benchmark(n: usize) -> Scene {
         })]
         .into(),
     }
+}
+
+/// `s` moved by `offset` (its control points; the weights stay).
+fn translated(s: NurbsSurface<DVec3>, offset: DVec3) -> casteljau::Result<NurbsSurface<DVec3>> {
+    let h = s.homogeneous();
+    let points = s.points().into_iter().map(|p| p + offset).collect();
+    NurbsSurface::new(
+        h.knots_u().clone(),
+        h.knots_v().clone(),
+        points,
+        s.weights(),
+    )
+}
+
+/// A bicubic B-spline patch of 4 × 4 points over a wave, beside the space
+/// curve in the 3D view.
+///
+/// # Errors
+/// None in practice (fixed data); the core's validation otherwise.
+pub fn surface_patch() -> casteljau::Result<SceneObject> {
+    let k = KnotVector::clamped(4, 3, 0.0, 1.0)?;
+    let points = (0..16)
+        .map(|n| {
+            let (i, j) = ((n / 4) as f64, (n % 4) as f64);
+            DVec3::new(-6.0 + 1.2 * i, -6.0 + 1.2 * j, 0.6 * ((i + j) * 1.3).sin())
+        })
+        .collect();
+    let s = NurbsSurface::new(k.clone(), k, points, vec![1.0; 16])?;
+    Ok(SurfaceObject::new("bicubic patch", s).into())
+}
+
+/// The exact unit sphere, above the patch.
+///
+/// # Errors
+/// As [`surface_patch`].
+pub fn sphere() -> casteljau::Result<SceneObject> {
+    let s = translated(NurbsSurface::sphere(1.5)?, DVec3::new(-4.0, 3.0, 1.5))?;
+    Ok(SurfaceObject::new("sphere", s).into())
+}
+
+/// The exact torus.
+///
+/// # Errors
+/// As [`surface_patch`].
+pub fn torus() -> casteljau::Result<SceneObject> {
+    let s = translated(NurbsSurface::torus(2.0, 0.6)?, DVec3::new(3.0, 4.0, 0.6))?;
+    Ok(SurfaceObject::new("torus", s).into())
+}
+
+/// The exact cylinder.
+///
+/// # Errors
+/// As [`surface_patch`].
+pub fn cylinder() -> casteljau::Result<SceneObject> {
+    let s = translated(
+        NurbsSurface::cylinder(1.0, 3.0)?,
+        DVec3::new(7.0, -1.0, 0.0),
+    )?;
+    Ok(SurfaceObject::new("cylinder", s).into())
 }

@@ -23,7 +23,9 @@ pub mod scene;
 pub use command::{Command, JoinKind, Refused, apply};
 pub use history::{History, HistoryLimits};
 pub use kind::ObjectKind;
-pub use kinds::{BSplineObject, BezierObject, NurbsObject, SceneObject, SplineObject};
+pub use kinds::{
+    BSplineObject, BezierObject, NurbsObject, SceneObject, SplineObject, SurfaceObject,
+};
 use objects::ObjectList;
 pub use scene::{Scene, SceneError};
 

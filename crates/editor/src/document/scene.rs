@@ -10,7 +10,7 @@ pub use crate::document::objects::ObjectList;
 /// The file format's identifier, written into every scene file.
 pub const FORMAT: &str = "casteljau-scene";
 /// The version of the file format.
-pub const VERSION: u32 = 1;
+pub const VERSION: u32 = 2;
 
 /// Writes `text` to `path` atomically: a temporary file beside it (the
 /// name with `.tmp` appended), then a rename, so a failed write never
@@ -65,10 +65,11 @@ struct SceneFile<'a> {
 pub const OLDEST_VERSION: u32 = 1;
 
 /// A file of version `from` brought to the current version, step by step
-/// (each format change adds its step; version 1 is the current one, so
-/// there is none yet).
+/// (each format change adds its step). Version 2 added surfaces: a version
+/// 1 scene is a version 2 scene without them.
 fn migrate(scene: serde_json::Value, from: u32) -> Result<serde_json::Value, SceneError> {
     match from {
+        1 => migrate(scene, 2),
         VERSION => Ok(scene),
         v => Err(SceneError::Format(format!("no migration from version {v}"))),
     }

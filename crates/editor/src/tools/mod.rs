@@ -9,6 +9,7 @@ pub mod bspline;
 pub mod nurbs;
 pub mod pens;
 pub mod select;
+pub mod surface;
 
 use egui::{Pos2, Rect};
 
@@ -52,6 +53,7 @@ pub(crate) fn ui_of(o: &SceneObject) -> &dyn KindUi {
         SceneObject::BSpline(o) => o,
         SceneObject::Nurbs(o) => o,
         SceneObject::SpaceCurve(o) => o,
+        SceneObject::Surface(o) => o,
     }
 }
 

@@ -10,9 +10,8 @@ use egui::Rect;
 use super::{KindUi, Layer};
 use crate::document::command::Command;
 use crate::document::kinds::NurbsObject;
-use crate::fields::{FieldChange, WEIGHT, number_field};
 use crate::session::Session;
-use crate::widgets::{Edits, knot_editors, long_list, point_editors};
+use crate::widgets::{Edits, knot_editors, long_list, point_editors, weight_row};
 
 impl Session {
     /// The inspector of a NURBS curve.
@@ -29,27 +28,7 @@ impl Session {
         long_list(ui, "Weights", curve.weights().len(), |ui| {
             for (k, w) in curve.weights().iter().enumerate() {
                 let mut v = *w;
-                let change = ui
-                    .horizontal(|ui| {
-                        let l = ui.label(format!("w{k}"));
-                        let s = ui
-                            .add(
-                                egui::Slider::new(&mut v, 0.05..=10.0)
-                                    .logarithmic(true)
-                                    .show_value(false),
-                            )
-                            .labelled_by(l.id);
-                        let slid = FieldChange {
-                            changed: s.changed(),
-                            drag_start: s.drag_started(),
-                            dragging: s.dragged(),
-                            drag_end: s.drag_stopped(),
-                        };
-                        let (r, typed) = number_field(ui, &mut v, &WEIGHT, &e.refusal);
-                        r.labelled_by(l.id);
-                        slid.or(typed)
-                    })
-                    .inner;
+                let change = weight_row(ui, &format!("w{k}"), &mut v, &e.refusal);
                 e.field(change, || Command::SetWeight {
                     object: i,
                     index: k,

@@ -274,7 +274,6 @@ impl PenTool {
                 let pts = std::mem::take(&mut self.points);
                 s.execute(Command::AddObject(b.object));
                 let object = s.doc.scene.objects.len() - 1;
-                s.selection.object = Some(object);
                 s.data_fit = b.params.map(|params| DataFit {
                     object,
                     points: pts,

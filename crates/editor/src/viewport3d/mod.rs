@@ -70,8 +70,9 @@ impl Viewport3d {
         self.rect
     }
 
-    /// The screen positions of every control point of space curve
-    /// `object` in the last frame (`None` behind the camera).
+    /// The screen positions of every control point of space object
+    /// `object` in the last frame (`None` behind the camera or outside the
+    /// view).
     pub fn handle_screen_positions(&self, scene: &Scene, object: usize) -> Vec<Option<Pos2>> {
         let to = self.camera.projector(self.rect);
         scene
@@ -79,8 +80,22 @@ impl Viewport3d {
             .get(object)
             .map_or(&[][..], |o| o.points3())
             .iter()
-            .map(|p| to(*p))
+            .map(|p| to(*p).filter(|s| self.rect.contains(*s)))
             .collect()
+    }
+
+    /// Turns the camera to show every object in space (what a double-click
+    /// does).
+    pub fn frame_scene(&mut self, scene: &Scene) {
+        if let Some((lo, hi)) = geometry::space_bounds(scene) {
+            let r = self.rect;
+            let aspect = if r.height() > 1.0 {
+                r.width() / r.height()
+            } else {
+                1.0
+            };
+            self.camera.frame_box(lo, hi, f64::from(aspect));
+        }
     }
 
     fn pick(&self, scene: &Scene, pos: Pos2) -> Option<(usize, usize)> {
@@ -123,11 +138,8 @@ impl Viewport3d {
                 self.camera.zoom((f64::from(scroll) / 300.0).exp());
             }
         }
-        if response.double_clicked()
-            && let Some((lo, hi)) = geometry::space_bounds(&doc.scene)
-        {
-            self.camera
-                .frame_box(lo, hi, f64::from(rect.width() / rect.height().max(1.0)));
+        if response.double_clicked() {
+            self.frame_scene(&doc.scene);
         }
         let origin = ui.input(|i| i.pointer.press_origin());
         if response.drag_started()

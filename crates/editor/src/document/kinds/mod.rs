@@ -10,6 +10,7 @@ pub mod bezier_spline;
 pub mod bspline;
 mod knots;
 pub mod nurbs;
+pub mod surface;
 
 use serde::{Deserialize, Serialize};
 
@@ -18,6 +19,7 @@ pub use bezier_spline::SplineObject;
 pub use bspline::BSplineObject;
 pub use knots::removal_tolerance_for;
 pub use nurbs::NurbsObject;
+pub use surface::SurfaceObject;
 
 use super::kind::ObjectKind;
 
@@ -35,6 +37,8 @@ pub enum SceneObject {
     Nurbs(NurbsObject),
     /// A B-spline space curve (the 3D view).
     SpaceCurve(BSplineObject<casteljau::glam::DVec3>),
+    /// A B-spline or NURBS surface (the 3D view).
+    Surface(SurfaceObject),
 }
 
 impl SceneObject {
@@ -46,6 +50,7 @@ impl SceneObject {
             SceneObject::BSpline(o) => o,
             SceneObject::Nurbs(o) => o,
             SceneObject::SpaceCurve(o) => o,
+            SceneObject::Surface(o) => o,
         }
     }
 
@@ -57,6 +62,7 @@ impl SceneObject {
             SceneObject::BSpline(o) => o,
             SceneObject::Nurbs(o) => o,
             SceneObject::SpaceCurve(o) => o,
+            SceneObject::Surface(o) => o,
         }
     }
 }
@@ -89,7 +95,8 @@ into_object!(
     SplineObject => BezierSpline,
     BSplineObject<casteljau::glam::DVec2> => BSpline,
     NurbsObject => Nurbs,
-    BSplineObject<casteljau::glam::DVec3> => SpaceCurve
+    BSplineObject<casteljau::glam::DVec3> => SpaceCurve,
+    SurfaceObject => Surface
 );
 
 /// A degree in words: `linear`, `quadratic`, `cubic`, `degree-5`.
