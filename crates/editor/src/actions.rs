@@ -57,6 +57,10 @@ pub enum Action {
     AddSurfaceSphere,
     AddSurfaceTorus,
     AddSurfaceCylinder,
+    AddSurfacePlane,
+    RevolveCurve,
+    ExtrudeCurve,
+    SplitSurface,
     NewGallery,
     NewEmpty,
     Save,
@@ -101,6 +105,15 @@ pub enum Action {
     ToggleSnap,
     ToggleFrenet3d,
     ToggleTube,
+    SurfaceShaded,
+    SurfaceWireframe,
+    SurfaceIso,
+    SurfaceNormals,
+    SurfaceNet,
+    ShadePlain,
+    ShadeGaussian,
+    ShadeMean,
+    ShadeZebra,
     ResetView,
     Animate,
     Palette,
@@ -122,11 +135,14 @@ Pen tools: click to place points, Enter finishes, Esc cancels.\n\
 Knot ruler: drag a knot, click an empty place to insert one, right-click a knot to remove it.\n\
 Basis plot: hover to highlight a basis function and its control point.\n\
 3D view: drag to orbit, Shift+drag to pan, scroll to zoom, drag a point to move it in the view plane, \
-double-click to frame the curves.";
+double-click to frame the scene, click a surface to select it.\n\
+A selected surface: the 3D view takes the centre, its parameter domain the right; click or drag in the \
+domain to pick (u, v) (its isoparametric curves and local convex hull show in 3D); hovering either view \
+marks the point in the other; the strip holds the knot rulers in u and in v.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 52] = [
+    pub const ALL: [Action; 65] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
@@ -171,6 +187,15 @@ impl Action {
         Action::ToggleSnap,
         Action::ToggleFrenet3d,
         Action::ToggleTube,
+        Action::SurfaceShaded,
+        Action::SurfaceWireframe,
+        Action::SurfaceIso,
+        Action::SurfaceNormals,
+        Action::SurfaceNet,
+        Action::ShadePlain,
+        Action::ShadeGaussian,
+        Action::ShadeMean,
+        Action::ShadeZebra,
         Action::ResetView,
         Action::Animate,
         Action::Palette,
@@ -179,6 +204,10 @@ impl Action {
         Action::AddSurfaceSphere,
         Action::AddSurfaceTorus,
         Action::AddSurfaceCylinder,
+        Action::AddSurfacePlane,
+        Action::RevolveCurve,
+        Action::ExtrudeCurve,
+        Action::SplitSurface,
     ];
 
     /// The menu it is listed in.
@@ -188,9 +217,8 @@ impl Action {
             NewGallery | NewEmpty | Save | SaveAs | Open | ExportSvg | ExportPolyline => {
                 Group::File
             }
-            AddSurfacePatch | AddSurfaceSphere | AddSurfaceTorus | AddSurfaceCylinder => {
-                Group::Surface
-            }
+            AddSurfacePatch | AddSurfaceSphere | AddSurfaceTorus | AddSurfaceCylinder
+            | AddSurfacePlane | RevolveCurve | ExtrudeCurve | SplitSurface => Group::Surface,
             Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
             ElevateDegree | ReduceDegree | ReduceDegreeKeepEnds | DegreeUp | DegreeDown
             | SplitAtT | InsertKnotAtT | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2
@@ -200,6 +228,8 @@ impl Action {
             ToggleConstruction | ToggleBlossom | ToggleHull | ToggleLocalHull
             | ToggleBezierPoints | ToggleComb | ToggleOsculating | ToggleSnap | ToggleFrenet3d
             | ToggleTube | ResetView | Animate => Group::View,
+            SurfaceShaded | SurfaceWireframe | SurfaceIso | SurfaceNormals | SurfaceNet
+            | ShadePlain | ShadeGaussian | ShadeMean | ShadeZebra => Group::View,
             Palette | Help => Group::Help,
         }
     }
@@ -250,6 +280,10 @@ impl Action {
             AddSurfaceSphere => "Add a NURBS sphere",
             AddSurfaceTorus => "Add a NURBS torus",
             AddSurfaceCylinder => "Add a NURBS cylinder",
+            AddSurfacePlane => "Add a plane (flat bicubic, 5 × 5 points)",
+            RevolveCurve => "Revolve the selected curve about the z-axis",
+            ExtrudeCurve => "Extrude the selected curve along z",
+            SplitSurface => "Split the surface at the picked (u, v)",
             NewGallery => "New (gallery)",
             NewEmpty => "New (empty)",
             Save => "Save",
@@ -294,6 +328,15 @@ impl Action {
             ToggleSnap => "Snap to grid",
             ToggleFrenet3d => "3D: Frenet frame",
             ToggleTube => "3D: tube",
+            SurfaceShaded => "Surfaces: shaded",
+            SurfaceWireframe => "Surfaces: wireframe",
+            SurfaceIso => "Surfaces: isoparametric lines at the knots",
+            SurfaceNormals => "Surfaces: normals",
+            SurfaceNet => "Surfaces: control net",
+            ShadePlain => "Surface colour: plain",
+            ShadeGaussian => "Surface colour: Gaussian curvature",
+            ShadeMean => "Surface colour: mean curvature",
+            ShadeZebra => "Surface colour: zebra stripes",
             ResetView => "Reset 2D view",
             Animate => "Animate t",
             Palette => "Command palette",
@@ -314,6 +357,18 @@ impl Action {
             AddSurfaceTorus => "add the exact torus, a NURBS surface of revolution, to the 3D view",
             AddSurfaceCylinder => {
                 "add the exact cylinder, a NURBS surface of revolution, to the 3D view"
+            }
+            AddSurfacePlane => {
+                "add a flat bicubic B-spline surface to pull into shape in the 3D view"
+            }
+            RevolveCurve => {
+                "the surface of revolution of the selected planar curve, its (x, y) read as (radius, height)"
+            }
+            ExtrudeCurve => {
+                "the selected planar curve swept 3 units along z: a NURBS surface of degree 1 in v"
+            }
+            SplitSurface => {
+                "split the selected surface at the (u, v) picked in the domain view into two or four patches"
             }
             NewGallery => "replace the scene by the gallery (undoable)",
             NewEmpty => "start an empty scene (undoable)",
@@ -384,6 +439,23 @@ impl Action {
             ToggleSnap => "dragged points snap to the grid (0.25)",
             ToggleFrenet3d => "Frenet frame, κ, τ and osculating circle in the 3D view",
             ToggleTube => "draw space curves as shaded tubes",
+            SurfaceShaded => "draw surfaces as lit triangles (off: lines only)",
+            SurfaceWireframe => "the edges of the surfaces' tessellation",
+            SurfaceIso => {
+                "the isoparametric lines at the knots: the boundaries of the Bézier patches"
+            }
+            SurfaceNormals => "unit normals on a grid of each surface",
+            SurfaceNet => "the control net of the selected surface, to drag its points",
+            ShadePlain => "one lit colour",
+            ShadeGaussian => {
+                "colour by the Gaussian curvature K = κ1 κ2 (blue < 0 < red), with a legend"
+            }
+            ShadeMean => {
+                "colour by the mean curvature H = (κ1 + κ2)/2 (blue < 0 < red), with a legend"
+            }
+            ShadeZebra => {
+                "reflected stripes: they stay continuous across a G1 join, and smooth across a G2 one"
+            }
             ResetView => "reset pan and zoom of the 2D canvas",
             Animate => "sweep t back and forth: the constructions move along the curve",
             Palette => "find and run any command by name",

@@ -4,7 +4,9 @@
 //! cursor; also picking the parameter of the point nearest to the pointer.
 
 use casteljau::curve::frame::{curvature_comb, planar_frame};
-use casteljau::glam::DVec2;
+use casteljau::glam::{DVec2, DVec3};
+use casteljau::surface::curvature::curvature;
+use casteljau::surface::{NurbsSurface, ParamSurface as _};
 use egui::{Align2, Color32, FontId, Rect, Shape, Stroke, Vec2};
 
 use crate::document::scene::SceneObject;
@@ -32,9 +34,41 @@ pub(crate) fn length_of(o: &SceneObject) -> Option<casteljau::Result<f64>> {
 }
 
 impl Session {
+    /// The measures of a surface at the picked `(u, v)`: the point, the
+    /// normal and the curvatures (Gaussian, mean, principal).
+    fn surface_rows(&self, ui: &mut egui::Ui, s: &NurbsSurface<DVec3>) {
+        let (du, dv) = s.domain();
+        let (u, v) = (du.global(self.surface_uv[0]), dv.global(self.surface_uv[1]));
+        let p = s.eval(u, v);
+        ui.label(format!(
+            "at (u, v) = ({u:.3}, {v:.3}): S = ({:.3}, {:.3}, {:.3})",
+            p.x, p.y, p.z
+        ));
+        match curvature(s, u, v) {
+            Ok(c) => {
+                ui.label(format!(
+                    "normal ({:.3}, {:.3}, {:.3})",
+                    c.normal.x, c.normal.y, c.normal.z
+                ));
+                ui.label(format!("K = {:.5}, H = {:.5}", c.gaussian, c.mean));
+                ui.label(format!(
+                    "κ1 = {:.5}, κ2 = {:.5}",
+                    c.principal[0], c.principal[1]
+                ));
+            }
+            Err(e) => {
+                ui.label(format!("no curvature there: {e}"));
+            }
+        }
+    }
+
     /// The rows of the measures of object `i` (`o`): arc length, frame,
     /// curvature at the marked parameter.
     pub(crate) fn analysis_rows(&mut self, ui: &mut egui::Ui, i: usize, o: &SceneObject) {
+        if let Some(s) = o.surface() {
+            self.surface_rows(ui, s);
+            return;
+        }
         let u = crate::draw::global_t(o, self.t);
         // the arc length is integrated once per revision of the object (a
         // revision is never reused), not once per frame, and not during a drag

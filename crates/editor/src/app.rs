@@ -127,6 +127,10 @@ impl EditorApp {
                 let rest = ui.available_width();
                 let width_3d = (rest * 0.36).max(200.0);
                 let centre = Vec2::new(rest - width_3d - 8.0, body.y);
+                // a selected surface takes the centre for the 3D view and
+                // shows its parameter domain on the right
+                let surface = self.session.selected_surface();
+                let mut hover_3d = None;
                 ui.allocate_ui_with_layout(
                     centre,
                     egui::Layout::top_down(egui::Align::Min),
@@ -135,7 +139,10 @@ impl EditorApp {
                         // its size whatever is selected
                         let strip = 190.0;
                         let canvas = Vec2::new(centre.x, body.y - strip);
-                        if let Some(t) = self.session.canvas_ui(ui, canvas, &mut *self.tool) {
+                        if surface.is_some() {
+                            hover_3d = self.view3d_ui(ui, canvas);
+                        } else if let Some(t) = self.session.canvas_ui(ui, canvas, &mut *self.tool)
+                        {
                             self.tool = t.start();
                         }
                         self.strip_ui(ui, Vec2::new(centre.x, strip - 8.0));
@@ -143,14 +150,14 @@ impl EditorApp {
                 );
                 ui.separator();
                 let size = Vec2::new(ui.available_width(), body.y);
-                let s = &mut self.session;
-                let out = s.viewport.ui(ui, size, &mut s.doc, s.selection.object, s.t);
-                if let Some(s) = out.select {
-                    self.selection.object = Some(s);
+                match surface {
+                    Some(i) => self.session.domain_ui(ui, size, i),
+                    None => {
+                        hover_3d = self.view3d_ui(ui, size);
+                        self.session.hover_uv_domain = None;
+                    }
                 }
-                if let Some(s) = out.status {
-                    self.status = s;
-                }
+                self.session.hover_uv = self.session.hover_uv_domain.or(hover_3d);
             });
             ui.separator();
             // one line whatever the message: the tool on the right, the
@@ -317,6 +324,25 @@ impl EditorApp {
         }
         #[cfg(target_arch = "wasm32")]
         let _ = ui;
+    }
+
+    /// The 3D view in a `size` area, with what it reports applied; returns
+    /// the parameters of the selected surface under the pointer.
+    fn view3d_ui(&mut self, ui: &mut egui::Ui, size: Vec2) -> Option<casteljau::glam::DVec2> {
+        let frame = self.session.frame3d();
+        let s = &mut self.session;
+        let out = s.viewport.ui(ui, size, &mut s.doc, &frame);
+        if let Some(o) = out.select {
+            if s.selection.object != Some(o) {
+                s.selection.knot = None;
+            }
+            s.selection.object = Some(o);
+            s.selection.point = out.select_point;
+        }
+        if let Some(msg) = out.status {
+            s.status = msg;
+        }
+        out.hover_uv
     }
 
     /// Runs a named action (menus, shortcuts and the palette all come here).

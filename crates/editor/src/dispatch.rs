@@ -3,12 +3,16 @@
 //! greyed-out menu entries), and running it on the session. The window's
 //! own actions (the palette, the help) are the application's.
 
+use casteljau::glam::{DVec2, DVec3};
+use casteljau::surface::Direction;
+
 use crate::actions::Action;
 use crate::document::command::{Command, JoinKind};
 use crate::document::gallery::gallery;
 use crate::document::scene::{Scene, SceneObject};
 use crate::session::Session;
 use crate::view::View;
+use crate::viewport3d::surface::Shading;
 
 fn toggle(b: &mut bool, app_status: &mut String, what: &str) {
     *b = !*b;
@@ -32,6 +36,15 @@ impl Session {
             ToggleSnap => Some(o.snap),
             ToggleFrenet3d => Some(app.viewport.frenet),
             ToggleTube => Some(app.viewport.tube),
+            SurfaceShaded => Some(app.viewport.surface.shaded),
+            SurfaceWireframe => Some(app.viewport.surface.wireframe),
+            SurfaceIso => Some(app.viewport.surface.iso),
+            SurfaceNormals => Some(app.viewport.surface.normals),
+            SurfaceNet => Some(app.viewport.surface.net),
+            ShadePlain => Some(app.viewport.surface.shading == Shading::Plain),
+            ShadeGaussian => Some(app.viewport.surface.shading == Shading::Gaussian),
+            ShadeMean => Some(app.viewport.surface.shading == Shading::Mean),
+            ShadeZebra => Some(app.viewport.surface.shading == Shading::Zebra),
             Animate => Some(app.animate),
             _ => None,
         }
@@ -58,6 +71,29 @@ impl Session {
                     _ => crate::document::gallery::cylinder(),
                 };
                 Command::AddObject(made.map_err(|e| e.to_string())?)
+            }
+            AddSurfacePlane => Command::AddObject(
+                crate::document::construct::plane(DVec3::new(0.0, -6.0, 0.0), 5.0)
+                    .map_err(|e| e.to_string())?,
+            ),
+            RevolveCurve | ExtrudeCurve => {
+                let o = &app.doc.scene.objects[object()?];
+                let made = match a {
+                    RevolveCurve => crate::document::construct::revolved(o),
+                    _ => crate::document::construct::extruded(o, 3.0),
+                };
+                Command::AddObject(made.map_err(|e| e.to_string())?)
+            }
+            SplitSurface => {
+                let object = app
+                    .selected_surface()
+                    .ok_or_else(|| "select a surface first".to_owned())?;
+                let s = app.doc.scene.objects[object]
+                    .surface()
+                    .ok_or("not a surface")?;
+                let (du, dv) = casteljau::surface::ParamSurface::domain(s);
+                let at = DVec2::new(du.global(app.surface_uv[0]), dv.global(app.surface_uv[1]));
+                Command::SplitSurface { object, at }
             }
             DeletePoint => match (sel, app.selection.point) {
                 (Some(object), Some(index)) => Command::DeletePoint { object, index },
@@ -91,18 +127,22 @@ impl Session {
             InsertKnotAtT => {
                 let object = object()?;
                 let knot = crate::draw::global_t(&app.doc.scene.objects[object], app.t);
-                Command::InsertKnot { object, knot }
+                Command::InsertKnot {
+                    object,
+                    dir: Direction::U,
+                    knot,
+                }
             }
             RemoveKnot => {
                 let object = object()?;
-                let knot = app.selection.knot.and_then(|k| {
-                    app.doc.scene.objects[object]
-                        .knots()
-                        .and_then(|kv| kv.knots().get(k).copied())
+                let knot = app.selection.knot.and_then(|(dir, k)| {
+                    let kv = app.doc.scene.objects[object].knots_in(dir)?;
+                    Some((dir, *kv.knots().get(k)?))
                 });
                 match knot {
-                    Some(knot) => Command::RemoveKnot {
+                    Some((dir, knot)) => Command::RemoveKnot {
                         object,
+                        dir,
                         knot,
                         tol: app.knot_tolerance,
                     },
@@ -195,6 +235,42 @@ impl Session {
             ToggleSnap => toggle(&mut app.overlays.snap, &mut app.status, "snapping"),
             ToggleFrenet3d => toggle(&mut app.viewport.frenet, &mut app.status, "3D Frenet frame"),
             ToggleTube => toggle(&mut app.viewport.tube, &mut app.status, "3D tube"),
+            SurfaceShaded => toggle(
+                &mut app.viewport.surface.shaded,
+                &mut app.status,
+                "shaded surfaces",
+            ),
+            SurfaceWireframe => toggle(
+                &mut app.viewport.surface.wireframe,
+                &mut app.status,
+                "surface wireframe",
+            ),
+            SurfaceIso => toggle(
+                &mut app.viewport.surface.iso,
+                &mut app.status,
+                "isoparametric lines",
+            ),
+            SurfaceNormals => toggle(
+                &mut app.viewport.surface.normals,
+                &mut app.status,
+                "surface normals",
+            ),
+            SurfaceNet => toggle(
+                &mut app.viewport.surface.net,
+                &mut app.status,
+                "control net",
+            ),
+            ShadePlain | ShadeGaussian | ShadeMean | ShadeZebra => {
+                let shading = match a {
+                    ShadeGaussian => Shading::Gaussian,
+                    ShadeMean => Shading::Mean,
+                    ShadeZebra => Shading::Zebra,
+                    _ => Shading::Plain,
+                };
+                app.viewport.surface.shading = shading;
+                app.viewport.surface.shaded = true;
+                app.status = format!("surfaces coloured: {}", shading.label());
+            }
             ResetView => app.view = View::default(),
             Animate => toggle(&mut app.animate, &mut app.status, "animation"),
             // the palette and the help belong to the window

@@ -1,25 +1,37 @@
-//! The knot ruler of a B-spline or NURBS curve: the knot vector on a
-//! line, multiplicities as stacked marks. Drag a knot to move it between
+//! The knot ruler of a B-spline or NURBS curve, or of one parameter of a
+//! surface: the knot vector on a line, multiplicities as stacked marks. Drag a knot to move it between
 //! its neighbours, click an empty place to insert a knot there (Boehm,
 //! lecture Alg. 4.2), right-click a knot to remove it (lecture §4.5.4),
 //! click a knot to select it; `+`/`−` in the strip change its multiplicity.
 
+use casteljau::surface::Direction;
 use egui::{Align2, Color32, FontId, Pos2, Sense, Stroke, Vec2};
 
+use crate::document::SceneObject;
 use crate::document::command::Command;
 use crate::draw::{pick_knot, range, ruler_pos, ruler_value};
 use crate::session::{Grab, Session};
 
 impl Session {
-    /// The knot ruler of the selected object (a `size` strip).
-    pub(crate) fn knot_ruler_ui(&mut self, ui: &mut egui::Ui, size: Vec2, object: usize) {
+    /// The knot ruler of parameter `dir` of the selected object (a `size`
+    /// strip; `U` for a curve), marking `at` (a local parameter in
+    /// `[0, 1]`: the slider's, or the picked point's on a surface).
+    pub(crate) fn knot_ruler_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        size: Vec2,
+        object: usize,
+        dir: Direction,
+        at: f64,
+    ) {
         // the ruler edits the scene while it reads these knots: a copy
-        let Some(kv) = self.doc.scene.objects[object].knots().cloned() else {
+        let Some(kv) = self.doc.scene.objects[object].knots_in(dir).cloned() else {
             return;
         };
+        let symbol = knot_symbol(&self.doc.scene.objects[object], dir);
         let (response, painter) = ui.allocate_painter(size, Sense::click_and_drag());
         let rect = response.rect;
-        self.ruler = rect;
+        self.rulers[dir as usize] = rect;
         painter.rect_filled(rect, 2.0, Color32::from_gray(32));
         let d = kv.domain();
         let (a, b) = (
@@ -33,7 +45,7 @@ impl Session {
         );
         painter.line_segment([full.0, full.1], Stroke::new(1.0, Color32::from_gray(90)));
         // the slider's parameter
-        let tp = ruler_pos(rect, &kv, d.global(self.t));
+        let tp = ruler_pos(rect, &kv, d.global(at));
         painter.line_segment(
             [
                 Pos2::new(tp.x, rect.top() + 2.0),
@@ -48,7 +60,7 @@ impl Session {
             let sel = self
                 .selection
                 .knot
-                .is_some_and(|s| kv.knots().get(s) == Some(&u));
+                .is_some_and(|(sd, s)| sd == dir && kv.knots().get(s) == Some(&u));
             let hot = hover.is_some_and(|h| kv.knots()[h] == u);
             let c = if sel {
                 crate::draw::SELECTED
@@ -73,7 +85,7 @@ impl Session {
                 painter.text(
                     Pos2::new(p.x, rect.bottom() - 1.0),
                     Align2::CENTER_BOTTOM,
-                    format!("t{first} = {u:.3}"),
+                    format!("{}{first} = {u:.3}", symbol),
                     FontId::proportional(10.0),
                     Color32::WHITE,
                 );
@@ -85,11 +97,11 @@ impl Session {
             && let Some(pos) = origin.or(response.interact_pointer_pos())
             && let Some(index) = pick_knot(rect, &kv, pos.x)
         {
-            self.selection.knot = Some(index);
-            self.begin(Grab::Knot { object, index });
+            self.selection.knot = Some((dir, index));
+            self.begin(Grab::Knot { object, dir, index });
         }
         if response.dragged()
-            && let Some(Grab::Knot { object, index }) =
+            && let Some(Grab::Knot { object, dir, index }) =
                 self.gesture.as_ref().map(|g| g.grab.clone())
             && let Some(pos) = response.interact_pointer_pos()
         {
@@ -103,11 +115,16 @@ impl Session {
                 t.iter().position(|x| *x == v).unwrap_or(index)
             };
             if let Some(g) = self.gesture.as_mut() {
-                g.grab = Grab::Knot { object, index: idx };
+                g.grab = Grab::Knot {
+                    object,
+                    dir,
+                    index: idx,
+                };
             }
-            self.selection.knot = Some(idx);
+            self.selection.knot = Some((dir, idx));
             self.preview(&Command::MoveKnot {
                 object,
+                dir,
                 index: idx,
                 to,
             });
@@ -120,16 +137,17 @@ impl Session {
         {
             match pick_knot(rect, &kv, pos.x) {
                 Some(i) => {
-                    self.selection.knot = Some(i);
+                    self.selection.knot = Some((dir, i));
                     self.status = format!(
-                        "knot t{i} = {:.4}, multiplicity {}",
+                        "knot {}{i} = {:.4}, multiplicity {}",
+                        symbol,
                         kv.knots()[i],
                         kv.multiplicity(kv.knots()[i])
                     );
                 }
                 None => {
                     let knot = ruler_value(rect, &kv, pos.x);
-                    self.execute(Command::InsertKnot { object, knot });
+                    self.execute(Command::InsertKnot { object, dir, knot });
                 }
             }
         }
@@ -139,20 +157,33 @@ impl Session {
         {
             self.execute(Command::RemoveKnot {
                 object,
+                dir,
                 knot: kv.knots()[i],
                 tol: self.knot_tolerance,
             });
         }
     }
 
-    /// `+` and `−` for the multiplicity of the selected knot.
-    pub(crate) fn multiplicity_ui(&mut self, ui: &mut egui::Ui, object: usize) {
-        let Some(kv) = self.doc.scene.objects[object].knots().cloned() else {
+    /// `+` and `−` for the multiplicity of the selected knot of parameter
+    /// `dir`, after `title`.
+    pub(crate) fn multiplicity_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        object: usize,
+        dir: Direction,
+        title: &str,
+    ) {
+        let Some(kv) = self.doc.scene.objects[object].knots_in(dir).cloned() else {
             return;
         };
         ui.horizontal(|ui| {
-            ui.label("Knot ruler: drag a knot, click to insert, right-click to remove.");
-            if let Some(u) = self.selection.knot.and_then(|i| kv.knots().get(i).copied()) {
+            ui.label(title);
+            let picked = self
+                .selection
+                .knot
+                .filter(|(d, _)| *d == dir)
+                .and_then(|(_, i)| kv.knots().get(i).copied());
+            if let Some(u) = picked {
                 ui.separator();
                 ui.label(format!("u = {u:.4}, multiplicity {}", kv.multiplicity(u)));
                 if ui
@@ -160,10 +191,15 @@ impl Session {
                     .on_hover_text("insert the knot once more")
                     .clicked()
                 {
-                    self.execute(Command::InsertKnot { object, knot: u });
+                    self.execute(Command::InsertKnot {
+                        object,
+                        dir,
+                        knot: u,
+                    });
                     self.selection.knot = self.doc.scene.objects[object]
-                        .knots()
-                        .and_then(|k| k.knots().iter().position(|x| *x == u));
+                        .knots_in(dir)
+                        .and_then(|k| k.knots().iter().position(|x| *x == u))
+                        .map(|i| (dir, i));
                 }
                 if ui
                     .small_button("−")
@@ -172,11 +208,22 @@ impl Session {
                 {
                     self.execute(Command::RemoveKnot {
                         object,
+                        dir,
                         knot: u,
                         tol: self.knot_tolerance,
                     });
                 }
             }
         });
+    }
+}
+
+/// The letter of the knots of parameter `dir` of `o` on the ruler: `t` for
+/// a curve's, `u` and `v` for a surface's.
+fn knot_symbol(o: &SceneObject, dir: Direction) -> &'static str {
+    match (o.knots_in(Direction::V).is_some(), dir) {
+        (false, _) => "t",
+        (true, Direction::U) => "u",
+        (true, Direction::V) => "v",
     }
 }

@@ -41,7 +41,7 @@
 //!
 //! let mut scene = gallery();
 //! let mut history = History::default();
-//! history.execute(&mut scene, &Command::InsertKnot { object: 1, knot: 2.5 })?;
+//! history.execute(&mut scene, &Command::InsertKnot { object: 1, dir: casteljau::surface::Direction::U, knot: 2.5 })?;
 //! // an impossible edit is refused with a message, and changes nothing
 //! let before = scene.clone();
 //! let refused = history.execute(&mut scene, &Command::SetWeight { object: 2, index: 0, weight: 0.0 });
@@ -60,6 +60,7 @@ pub mod camera;
 pub mod canvas;
 pub mod dispatch;
 pub mod document;
+pub mod domain_view;
 pub mod draw;
 pub(crate) mod fields;
 pub mod files;

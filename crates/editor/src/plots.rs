@@ -4,6 +4,7 @@
 //! §5.3) with the function under the cursor highlighted; for the other
 //! curves the curvature plot `κ(u)` (lecture Def. 6.3).
 
+use casteljau::surface::Direction;
 use egui::{Align2, Color32, FontId, Pos2, Sense, Shape, Stroke, Vec2};
 
 use crate::analysis::frame_of;
@@ -34,9 +35,32 @@ impl Session {
             });
             return;
         };
-        if self.doc.scene.objects[i].knots().is_some() {
-            self.multiplicity_ui(ui, i);
-            self.knot_ruler_ui(ui, Vec2::new(size.x, 34.0), i);
+        if self.doc.scene.objects[i].knots_in(Direction::V).is_some() {
+            // a surface: a ruler for u (the net's rows) and one for v
+            self.hover_basis = None;
+            let rows = [
+                (
+                    Direction::U,
+                    "Knots in u (a knot adds a row of the net): drag, click to insert, right-click to remove",
+                ),
+                (
+                    Direction::V,
+                    "Knots in v (a knot adds a column): drag, click to insert, right-click to remove",
+                ),
+            ];
+            for (dir, title) in rows {
+                self.multiplicity_ui(ui, i, dir, title);
+                let at = self.surface_uv[dir as usize];
+                self.knot_ruler_ui(ui, Vec2::new(size.x, 34.0), i, dir, at);
+            }
+        } else if self.doc.scene.objects[i].knots().is_some() {
+            self.multiplicity_ui(
+                ui,
+                i,
+                Direction::U,
+                "Knot ruler: drag a knot, click to insert, right-click to remove.",
+            );
+            self.knot_ruler_ui(ui, Vec2::new(size.x, 34.0), i, Direction::U, self.t);
             let rest = (size.y - 34.0 - 26.0).max(40.0);
             self.basis_plot_ui(ui, Vec2::new(size.x, rest), i);
         } else {

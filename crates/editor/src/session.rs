@@ -5,6 +5,7 @@
 
 use casteljau::curve::bspline::Parametrization;
 use casteljau::glam::DVec2;
+use casteljau::surface::Direction;
 use egui::{Pos2, Rect};
 
 use crate::document::gallery::gallery;
@@ -12,6 +13,20 @@ use crate::document::{Command, Document, Scene};
 use crate::files::{FileDialogs, Recent, Scripted};
 use crate::view::View;
 use crate::viewport3d::Viewport3d;
+
+/// A knot removal refused for its tolerance, offered again with the
+/// tolerance that removes the knot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct RemovalOffer {
+    /// The object.
+    pub object: crate::document::objects::ObjectId,
+    /// The parameter of the knot.
+    pub dir: casteljau::surface::Direction,
+    /// The knot.
+    pub knot: f64,
+    /// The tolerance that removes it.
+    pub tol: f64,
+}
 
 /// A file operation only the browser can do, left for the web shell.
 #[derive(Clone, Debug, PartialEq)]
@@ -35,7 +50,11 @@ pub(crate) enum Grab {
     /// Its weight (a NURBS point dragged with Alt held).
     Weight { object: usize, index: usize },
     /// Knot `index` of object `object` on the knot ruler.
-    Knot { object: usize, index: usize },
+    Knot {
+        object: usize,
+        dir: Direction,
+        index: usize,
+    },
 }
 
 /// An interactive edit in progress: what is grabbed (the edits coalesce
@@ -54,6 +73,8 @@ pub(crate) struct Ghost {
     pub(crate) object: usize,
     pub(crate) polygon: Vec<casteljau::glam::DVec2>,
     pub(crate) curve: Option<Vec<casteljau::glam::DVec2>>,
+    /// A surface's control net, as polylines.
+    pub(crate) net3: Vec<Vec<casteljau::glam::DVec3>>,
 }
 
 /// What the canvas shows besides the curves.
@@ -174,8 +195,9 @@ pub struct Selection {
     pub object: Option<usize>,
     /// The selected control point of the selected object.
     pub point: Option<usize>,
-    /// The selected knot (index into the knot vector) of the selected object.
-    pub knot: Option<usize>,
+    /// The selected knot of the selected object: its parameter (`U` for a
+    /// curve) and its index into that knot vector.
+    pub knot: Option<(Direction, usize)>,
     /// The join of a Bézier spline the join inspector works on.
     pub join: usize,
 }
@@ -194,10 +216,22 @@ pub struct Session {
     pub selection: Selection,
     pub(crate) view: View,
     pub(crate) canvas: Rect,
-    pub(crate) ruler: Rect,
+    pub(crate) rulers: [Rect; 2],
     pub(crate) gesture: Option<Gesture>,
     /// The construction parameter (de Casteljau, de Boor), local in `[0, 1]`.
     pub t: f64,
+    /// The picked point `(u, v)` of a surface, local in `[0, 1]²` (its
+    /// scaffolding, isoparametric lines and local hull are drawn there).
+    pub surface_uv: [f64; 2],
+    /// The surface point under the pointer in the last frame, in the
+    /// selected surface's parameters (from the domain view or the 3D view).
+    pub hover_uv: Option<DVec2>,
+    /// What dragging a point of a surface's net moves.
+    pub net_drag: crate::viewport3d::NetDrag,
+    /// The point under the pointer in the domain view in the last frame.
+    pub(crate) hover_uv_domain: Option<DVec2>,
+    /// The domain view's rectangle in the last frame.
+    pub(crate) domain_rect: Rect,
     /// The blossom arguments, local in `[0, 1]`, one per level (blossom mode).
     pub blossom_args: Vec<f64>,
     /// What the canvas shows.
@@ -219,7 +253,7 @@ pub struct Session {
     pub knot_tolerance: f64,
     /// A knot removal refused for its tolerance: the object, the knot and
     /// the tolerance that removes it (offered in the inspector).
-    pub(crate) removal_offer: Option<(crate::document::objects::ObjectId, f64, f64)>,
+    pub(crate) removal_offer: Option<RemovalOffer>,
     /// Show Boehm's insertion of a knot at `t` on the canvas.
     pub boehm_preview: bool,
     /// The step of Boehm's insertion shown (0: all of them).
@@ -260,9 +294,14 @@ impl Session {
             },
             view: View::default(),
             canvas: Rect::NOTHING,
-            ruler: Rect::NOTHING,
+            rulers: [Rect::NOTHING; 2],
             gesture: None,
             t: 0.4,
+            surface_uv: [0.4, 0.6],
+            hover_uv: None,
+            net_drag: crate::viewport3d::NetDrag::Point,
+            hover_uv_domain: None,
+            domain_rect: Rect::NOTHING,
             blossom_args: vec![0.2, 0.5, 0.8],
             overlays: Overlays::default(),
             viewport: Viewport3d::default(),
@@ -323,6 +362,10 @@ impl Session {
                     let b = c.control_box();
                     c.flatten(1e-3 * (1.0 + (b.max - b.min).length())).ok()
                 }),
+                net3: match x.surface() {
+                    Some(_) => x.shape3().net,
+                    None => Vec::new(),
+                },
             })
         });
         match self.doc.execute(&cmd) {
@@ -352,12 +395,26 @@ impl Session {
             Err(e) => {
                 self.status = format!("refused: {e}");
                 // a knot that a larger tolerance removes: offer it
-                if let Command::RemoveKnot { object, knot, tol } = cmd
-                    && let Some(needed) =
-                        crate::document::command::tolerance_to_remove(&self.doc.scene, object, knot)
+                if let Command::RemoveKnot {
+                    object,
+                    dir,
+                    knot,
+                    tol,
+                } = cmd
+                    && let Some(needed) = crate::document::command::tolerance_to_remove(
+                        &self.doc.scene,
+                        object,
+                        dir,
+                        knot,
+                    )
                     && needed > tol
                 {
-                    self.removal_offer = Some((self.doc.scene.objects.id(object), knot, needed));
+                    self.removal_offer = Some(RemovalOffer {
+                        object: self.doc.scene.objects.id(object),
+                        dir,
+                        knot,
+                        tol: needed,
+                    });
                 }
             }
         }
@@ -490,16 +547,70 @@ impl Session {
         self.hover_basis
     }
 
+    /// The domain view's rectangle on the screen in the last frame.
+    pub fn domain_screen_rect(&self) -> Rect {
+        self.domain_rect
+    }
+
+    /// The selected object, if it is a surface.
+    pub fn selected_surface(&self) -> Option<usize> {
+        self.selection.object.filter(|i| {
+            self.doc
+                .scene
+                .objects
+                .get(*i)
+                .is_some_and(|o| o.surface().is_some())
+        })
+    }
+
+    /// What the 3D view shows of the session: the selection, the slider's
+    /// parameter, the probe on the selected surface (the point under the
+    /// pointer, else the picked one) and the net before the last
+    /// refinement.
+    pub fn frame3d(&self) -> crate::viewport3d::Frame3d {
+        let surface = self
+            .selected_surface()
+            .and_then(|i| self.doc.scene.objects[i].surface());
+        let probe = surface.map(|s| {
+            use casteljau::surface::ParamSurface as _;
+            let (du, dv) = s.domain();
+            self.hover_uv.unwrap_or(DVec2::new(
+                du.global(self.surface_uv[0]),
+                dv.global(self.surface_uv[1]),
+            ))
+        });
+        let ghost_net = self
+            .ghost
+            .as_ref()
+            .filter(|g| self.selection.object == Some(g.object))
+            .map(|g| g.net3.clone())
+            .unwrap_or_default();
+        crate::viewport3d::Frame3d {
+            selected: self.selection.object,
+            t: self.t,
+            probe,
+            ghost_net,
+            net_drag: self.net_drag,
+        }
+    }
+
     /// The screen position of knot value `u` on the knot ruler of the
-    /// selected object in the last frame.
+    /// selected curve in the last frame.
     pub fn ruler_screen_pos(&self, u: f64) -> Option<Pos2> {
+        self.ruler_screen_pos_in(Direction::U, u)
+    }
+
+    /// The screen position of knot value `u` on the ruler of parameter
+    /// `dir` of the selected object in the last frame (a surface has one
+    /// for `u` and one for `v`).
+    pub fn ruler_screen_pos_in(&self, dir: Direction, u: f64) -> Option<Pos2> {
         let k = self
             .doc
             .scene
             .objects
             .get(self.selection.object?)?
-            .knots()?;
-        Some(crate::draw::ruler_pos(self.ruler, k, u))
+            .knots_in(dir)?;
+        Some(crate::draw::ruler_pos(self.rulers[dir as usize], k, u))
     }
 
     /// The handle under screen point `pos` on the canvas (within 10
@@ -529,6 +640,14 @@ pub(crate) fn describe(cmd: &Command) -> String {
         Command::MovePoint { index, .. } | Command::MovePoint3 { index, .. } => {
             format!("moved point {index}")
         }
+        Command::TranslatePoints3 { indices, .. } => match indices.len() {
+            1 => "moved 1 point".into(),
+            n => format!("moved {n} points"),
+        },
+        Command::SplitSurface { at, .. } => format!(
+            "split the surface at (u, v) = ({:.3}, {:.3}) into patches that meet along the isoparametric curves there",
+            at.x, at.y
+        ),
         Command::InsertPoint { index, .. } => format!("inserted point {index}"),
         Command::DeletePoint { index, .. } => format!("deleted point {index}"),
         Command::SetWeight { index, weight, .. } => format!("weight {index} = {weight}"),

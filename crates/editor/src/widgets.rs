@@ -1,6 +1,7 @@
 //! The widgets the panels are built of: the edits a panel asks for in a
 //! frame ([`Edits`]), action buttons, and the rows of coordinates and knots.
 
+use casteljau::surface::Direction;
 use std::cell::RefCell;
 
 use casteljau::glam::DVec2;
@@ -114,6 +115,7 @@ fn knot_rows(ui: &mut egui::Ui, object: usize, knots: &[f64], e: &mut Edits) {
             r.labelled_by(l.id);
             e.field(change, || Command::MoveKnot {
                 object,
+                dir: Direction::U,
                 index: k,
                 to: v,
             });

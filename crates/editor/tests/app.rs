@@ -3,6 +3,7 @@
 //! clicking the ruler, change a weight, save and load, the palette and a
 //! pen; refused edits and bad files keep the scene.
 
+use casteljau::surface::Direction;
 use casteljau_editor::actions::{Action, Group};
 use casteljau_editor::app::MenuItem;
 #[allow(unused_imports)]
@@ -312,6 +313,7 @@ fn refused_edits_keep_the_scene_and_say_why() {
         (
             Command::MoveKnot {
                 object: 1,
+                dir: Direction::U,
                 index: 4,
                 to: 9.0,
             },
@@ -336,12 +338,14 @@ fn refused_edits_keep_the_scene_and_say_why() {
     for _ in 0..3 {
         h.state_mut().execute(Command::InsertKnot {
             object: 1,
+            dir: Direction::U,
             knot: 2.0,
         });
     }
     let full = h.state().doc.scene.clone();
     h.state_mut().execute(Command::InsertKnot {
         object: 1,
+        dir: Direction::U,
         knot: 2.0,
     });
     assert_eq!(h.state().doc.scene, full);
@@ -907,6 +911,7 @@ fn a_refused_knot_removal_says_which_tolerance_removes_it_and_offers_it() {
     h.state_mut().knot_tolerance = 1e-9;
     h.state_mut().execute(Command::RemoveKnot {
         object: i,
+        dir: Direction::U,
         knot: 2.0,
         tol: 1e-9,
     });

@@ -2,6 +2,7 @@
 //! object it changes, and undo stays within its limits however long the
 //! session.
 
+use casteljau::surface::Direction;
 use std::sync::Arc;
 
 use casteljau::glam::DVec2;
@@ -167,8 +168,12 @@ mod random_sessions {
         ]
     }
 
+    fn dir() -> impl Strategy<Value = Direction> {
+        prop_oneof![Just(Direction::U), Just(Direction::V)]
+    }
+
     fn command() -> impl Strategy<Value = Command> {
-        let o = 0usize..5;
+        let o = 0usize..6;
         let i = 0usize..14;
         prop_oneof![
             (o.clone(), i.clone(), number(), number()).prop_map(|(object, index, x, y)| {
@@ -203,16 +208,41 @@ mod random_sessions {
                     weight,
                 }
             }),
-            (o.clone(), number()).prop_map(|(object, knot)| Command::InsertKnot { object, knot }),
-            (o.clone(), number(), number()).prop_map(|(object, knot, tol)| Command::RemoveKnot {
+            (o.clone(), dir(), number()).prop_map(|(object, dir, knot)| Command::InsertKnot {
                 object,
-                knot,
-                tol
+                dir,
+                knot
             }),
-            (o.clone(), i.clone(), number()).prop_map(|(object, index, to)| Command::MoveKnot {
+            (o.clone(), dir(), number(), number()).prop_map(|(object, dir, knot, tol)| {
+                Command::RemoveKnot {
+                    object,
+                    dir,
+                    knot,
+                    tol,
+                }
+            }),
+            (o.clone(), dir(), i.clone(), number()).prop_map(|(object, dir, index, to)| {
+                Command::MoveKnot {
+                    object,
+                    dir,
+                    index,
+                    to,
+                }
+            }),
+            (
+                o.clone(),
+                prop::collection::vec(0usize..20, 0..5),
+                number(),
+                number()
+            )
+                .prop_map(|(object, indices, x, y)| Command::TranslatePoints3 {
+                    object,
+                    indices,
+                    by: DVec3::new(x, y, 0.5),
+                }),
+            (o.clone(), number(), number()).prop_map(|(object, u, v)| Command::SplitSurface {
                 object,
-                index,
-                to
+                at: DVec2::new(u, v),
             }),
             o.clone()
                 .prop_map(|object| Command::ElevateDegree { object }),
@@ -241,9 +271,20 @@ mod random_sessions {
         ]
     }
 
-    /// Every curve of the scene evaluates to finite points over its domain.
+    /// Every curve and surface of the scene evaluates to finite points over
+    /// its domain.
     fn finite(s: &Scene) -> bool {
         s.objects.iter().all(|o| {
+            if let Some(s) = o.surface() {
+                use casteljau::surface::ParamSurface as _;
+                let (du, dv) = s.domain();
+                return (0..=4).all(|a| {
+                    (0..=4).all(|b| {
+                        let (x, y) = (f64::from(a) / 4.0, f64::from(b) / 4.0);
+                        s.eval(du.global(x), dv.global(y)).is_finite()
+                    })
+                });
+            }
             let d = o.domain();
             (0..=8).all(|k| {
                 let u = d.global(f64::from(k) / 8.0);
@@ -263,7 +304,8 @@ mod random_sessions {
         #[test]
         fn random_edits_and_undos_keep_the_document_whole(steps in prop::collection::vec(step(), 1..40)) {
             let mut history = History::default();
-            let first = gallery();
+            let mut first = gallery();
+            first.objects.push(casteljau_editor::document::gallery::surface_patch().unwrap());
             let mut scene = first.clone();
             for s in &steps {
                 match s {

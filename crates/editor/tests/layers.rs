@@ -87,6 +87,7 @@ fn the_layers_point_down() {
         "inspector",
         "tools",
         "plots",
+        "domain_view",
         "knots_ui",
         "dispatch",
     ] {

@@ -3,7 +3,8 @@
 //! gallery, the B-spline view with its knot ruler and basis plot, and the
 //! 3D view of the space curve with its Frenet frame and tube, a degree
 //! reduction with the old curve dashed, a torus and a bicubic patch
-//! shaded with their nets and isoparametric lines, the hint of an empty scene, a
+//! shaded with their nets and isoparametric lines, a torus coloured by
+//! its Gaussian curvature, zebra stripes on a bump, the hint of an empty scene, a
 //! hovered basis function with its control point marked, and the live
 //! preview of the circle pen after its first click. The PNGs are
 //! committed under `tests/snapshots/`; `UPDATE_SNAPSHOTS=1` rewrites them.
@@ -66,6 +67,46 @@ fn surfaces_in_3d_shaded_with_their_nets() {
     h.state_mut().viewport.frame_scene(&scene);
     h.run();
     h.snapshot("surfaces_3d");
+}
+
+#[test]
+fn a_torus_coloured_by_its_gaussian_curvature_with_the_legend() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddSurfaceTorus);
+        app.run(casteljau_editor::actions::Action::ShadeGaussian);
+        app.surface_uv = [0.3, 0.1];
+    });
+    let scene = h.state().doc.scene.clone();
+    h.state_mut().viewport.frame_scene(&scene);
+    h.run();
+    h.snapshot("surface_gaussian");
+}
+
+#[test]
+fn zebra_stripes_on_a_bicubic_patch() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddSurfacePlane);
+        app.run(casteljau_editor::actions::Action::ShadeZebra);
+        app.run(casteljau_editor::actions::Action::SurfaceNet);
+    });
+    // pull the middle of the plane up: a smooth bump to read the stripes on
+    let object = h.state().selection.object.unwrap();
+    h.state_mut()
+        .execute(casteljau_editor::Command::TranslatePoints3 {
+            object,
+            indices: vec![6, 7, 8, 11, 12, 13, 16, 17, 18],
+            by: casteljau::glam::DVec3::new(0.0, 0.0, 1.2),
+        });
+    h.state_mut()
+        .execute(casteljau_editor::Command::TranslatePoints3 {
+            object,
+            indices: vec![12],
+            by: casteljau::glam::DVec3::new(0.0, 0.0, 1.0),
+        });
+    let scene = h.state().doc.scene.clone();
+    h.state_mut().viewport.frame_scene(&scene);
+    h.run();
+    h.snapshot("surface_zebra");
 }
 
 #[test]

@@ -1,10 +1,15 @@
 //! Surfaces in the real application, driven through egui_kittest: added
-//! from the Surface menu, a net point dragged in the 3D view and undone,
-//! a weight typed in the inspector, and a weight that is not positive
-//! refused with the document unchanged.
+//! from the Surface menu, a net point dragged in the 3D view and undone, a
+//! whole row dragged, a weight set and a weight that is not positive
+//! refused, a knot row inserted from the u ruler and a knot dragged past
+//! its neighbour refused, a split at the (u, v) picked in the domain view,
+//! revolution and extrusion of a curve, and the linked hover of the domain
+//! and 3D views.
 
+use casteljau::surface::{Direction, ParamSurface as _};
 use casteljau_editor::actions::Action;
 use casteljau_editor::document::SurfaceObject;
+use casteljau_editor::viewport3d::NetDrag;
 use casteljau_editor::{EditorApp, SceneObject};
 use egui::{Key, Modifiers, Pos2, Vec2};
 use egui_kittest::Harness;
@@ -121,4 +126,233 @@ fn a_weight_set_in_the_inspector_changes_the_surface_and_zero_is_refused() {
         "{}",
         h.state().status
     );
+}
+
+/// A harness with the bicubic patch added and selected.
+fn patch_harness() -> (Harness<'static, EditorApp>, usize) {
+    let mut h = harness();
+    h.run();
+    h.state_mut().run(Action::AddSurfacePatch);
+    h.run();
+    h.run();
+    let object = h
+        .state()
+        .selection
+        .object
+        .expect("the new patch is selected");
+    (h, object)
+}
+
+fn click(h: &mut Harness<'static, EditorApp>, p: Pos2, button: egui::PointerButton) {
+    h.hover_at(p);
+    h.run();
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos: p,
+            button,
+            pressed,
+            modifiers: Modifiers::NONE,
+        });
+    }
+    h.run();
+}
+
+#[test]
+fn clicking_the_u_ruler_inserts_a_row_and_the_surface_stays() {
+    let (mut h, object) = patch_harness();
+    let old = surface(h.state(), object).surface.clone();
+    let at = h
+        .state()
+        .ruler_screen_pos_in(Direction::U, 0.5)
+        .expect("the u ruler is shown for a surface");
+    click(&mut h, at, egui::PointerButton::Primary);
+    let new = &surface(h.state(), object).surface;
+    assert_eq!(new.homogeneous().shape(), (5, 4), "{}", h.state().status);
+    let k = new.homogeneous().knots_u().knots().to_vec();
+    assert!(k.iter().any(|t| (t - 0.5).abs() < 0.02), "{k:?}");
+    for a in 0..=6 {
+        for b in 0..=6 {
+            let (u, v) = (f64::from(a) / 6.0, f64::from(b) / 6.0);
+            assert!((new.eval(u, v) - old.eval(u, v)).length() < 1e-12);
+        }
+    }
+    // the v ruler: insert a column, then right-click removes it again
+    let at = h.state().ruler_screen_pos_in(Direction::V, 0.3).unwrap();
+    click(&mut h, at, egui::PointerButton::Primary);
+    assert_eq!(surface(h.state(), object).shape(), (5, 5));
+    let knot = surface(h.state(), object)
+        .surface
+        .homogeneous()
+        .knots_v()
+        .knots()[4];
+    let at = h.state().ruler_screen_pos_in(Direction::V, knot).unwrap();
+    click(&mut h, at, egui::PointerButton::Secondary);
+    assert_eq!(
+        surface(h.state(), object).shape(),
+        (5, 4),
+        "{}",
+        h.state().status
+    );
+}
+
+#[test]
+fn a_knot_dragged_past_its_neighbour_is_refused_and_the_surface_kept() {
+    let (mut h, object) = patch_harness();
+    h.state_mut()
+        .execute(casteljau_editor::Command::InsertKnot {
+            object,
+            dir: Direction::V,
+            knot: 0.5,
+        });
+    h.run();
+    let before = h.state().doc.scene.clone();
+    h.state_mut().execute(casteljau_editor::Command::MoveKnot {
+        object,
+        dir: Direction::V,
+        index: 4,
+        to: 1.5,
+    });
+    h.run();
+    assert_eq!(h.state().doc.scene, before);
+    assert!(
+        h.state().status.contains("neighbour"),
+        "{}",
+        h.state().status
+    );
+}
+
+#[test]
+fn dragging_with_the_row_mode_moves_the_whole_row() {
+    let (mut h, object) = patch_harness();
+    h.state_mut().net_drag = NetDrag::Row;
+    use casteljau_editor::document::ObjectKind as _;
+    let before = surface(h.state(), object).points3().to_vec();
+    let p0 = h
+        .state()
+        .handle_screen_pos(object, 6)
+        .expect("in the 3D view");
+    drag(&mut h, p0, p0 + Vec2::new(0.0, -30.0));
+    let after = surface(h.state(), object).points3().to_vec();
+    let by = after[6] - before[6];
+    assert!(by.length() > 0.1, "the point moved: {by}");
+    for k in 0..16 {
+        let moved = after[k] - before[k];
+        if k / 4 == 1 {
+            assert!((moved - by).length() < 1e-12, "row point {k}");
+        } else {
+            assert_eq!(moved.length(), 0.0, "point {k} of another row");
+        }
+    }
+}
+
+#[test]
+fn the_patch_splits_at_the_picked_point_into_four() {
+    let (mut h, object) = patch_harness();
+    let old = surface(h.state(), object).surface.clone();
+    let n = h.state().doc.scene.objects.len();
+    // pick (u, v) in the domain view by a click
+    let r = h.state().domain_screen_rect();
+    let sq = casteljau_editor::domain_view::domain_square(r);
+    let at = casteljau_editor::domain_view::to_screen(sq, casteljau::glam::DVec2::new(0.25, 0.75));
+    click(&mut h, at, egui::PointerButton::Primary);
+    let [u, v] = h.state().surface_uv;
+    assert!(
+        (u - 0.25).abs() < 0.01 && (v - 0.75).abs() < 0.01,
+        "{u} {v}"
+    );
+    h.state_mut().run(Action::SplitSurface);
+    h.run();
+    assert_eq!(
+        h.state().doc.scene.objects.len(),
+        n + 3,
+        "{}",
+        h.state().status
+    );
+    // each piece is the old surface over its part of the domain
+    for k in 0..4 {
+        let s = &surface(h.state(), object + k).surface;
+        let (du, dv) = s.domain();
+        for (a, b) in [(0.2, 0.3), (0.7, 0.9), (0.5, 0.5)] {
+            let (x, y) = (du.global(a), dv.global(b));
+            assert!(
+                (s.eval(x, y) - old.eval(x, y)).length() < 1e-12,
+                "piece {k}"
+            );
+        }
+    }
+    // a point on the boundary splits in the other direction only
+    h.state_mut().surface_uv = [0.0, 0.5];
+    h.state_mut().run(Action::SplitSurface);
+    h.run();
+    assert_eq!(h.state().doc.scene.objects.len(), n + 4);
+    h.state_mut().surface_uv = [1.0, 0.0];
+    let before = h.state().doc.scene.clone();
+    h.state_mut().run(Action::SplitSurface);
+    h.run();
+    assert_eq!(h.state().doc.scene, before, "a corner does not split");
+    assert!(h.state().status.contains("inside"), "{}", h.state().status);
+}
+
+#[test]
+fn a_curve_revolves_and_extrudes_into_surfaces_and_a_bad_profile_is_refused() {
+    let mut h = harness();
+    h.run();
+    // the NURBS circle crosses the axis: refused, with the reason
+    h.state_mut().selection.object = Some(2);
+    let before = h.state().doc.scene.clone();
+    h.state_mut().run(Action::RevolveCurve);
+    assert_eq!(h.state().doc.scene, before);
+    assert!(
+        h.state().status.contains("right of the axis"),
+        "{}",
+        h.state().status
+    );
+    // the extrusion of the B-spline
+    h.state_mut().selection.object = Some(1);
+    h.state_mut().run(Action::ExtrudeCurve);
+    h.run();
+    let n = h.state().doc.scene.objects.len();
+    assert_eq!(n, before.objects.len() + 1);
+    assert_eq!(h.state().selection.object, Some(n - 1));
+    let s = surface(h.state(), n - 1);
+    assert_eq!(s.surface.degree(), (3, 1));
+    // with nothing selected, the commands say what they need
+    h.state_mut().selection.object = None;
+    h.state_mut().run(Action::ExtrudeCurve);
+    assert!(h.state().status.contains("select"), "{}", h.state().status);
+}
+
+#[test]
+fn hovering_the_domain_shows_the_point_in_3d_and_the_surface_shows_it_in_the_domain() {
+    let (mut h, object) = patch_harness();
+    let r = h.state().domain_screen_rect();
+    let sq = casteljau_editor::domain_view::domain_square(r);
+    let at = casteljau_editor::domain_view::to_screen(sq, casteljau::glam::DVec2::new(0.6, 0.3));
+    h.hover_at(at);
+    h.run();
+    h.run();
+    let uv = h.state().hover_uv.expect("the domain's point");
+    assert!(
+        (uv.x - 0.6).abs() < 0.01 && (uv.y - 0.3).abs() < 0.01,
+        "{uv}"
+    );
+    assert_eq!(h.state().frame3d().probe, Some(uv));
+    // the pointer over the surface in 3D: its (u, v) there
+    let s = surface(h.state(), object).surface.clone();
+    let p = s.eval(0.5, 0.5);
+    let screen = h
+        .state()
+        .viewport
+        .camera
+        .to_screen(h.state().viewport.screen_rect(), p)
+        .unwrap();
+    h.hover_at(screen);
+    h.run();
+    h.run();
+    let uv = h.state().hover_uv.expect("over the surface");
+    assert!(
+        (uv.x - 0.5).abs() < 0.03 && (uv.y - 0.5).abs() < 0.03,
+        "{uv}"
+    );
+    let _ = object;
 }

@@ -3,7 +3,9 @@
 //! tensor-product Bézier patch ([`BezierPatch`]), whose algorithms are the
 //! curve kernel applied along `u` and along `v`, and the rational patch
 //! ([`RationalBezierPatch`]: the same on homogeneous points, with the exact
-//! surfaces of revolution).
+//! surfaces of revolution); the curvature of a surface in space
+//! ([`curvature()`]: Gaussian, mean and principal curvatures from the
+//! fundamental forms).
 //!
 //! | type | [`ParamSurface`] (domain, point, grid) | [`ParamSurfaceDeriv`] (partials of every order) | [`surface_normal`] (3D) |
 //! |---|---|---|---|
@@ -17,6 +19,7 @@
 
 pub mod bezier;
 pub mod bspline;
+pub mod curvature;
 pub mod gregory;
 pub mod model;
 pub mod nurbs;
@@ -28,6 +31,7 @@ pub mod trim;
 pub use bezier::BezierPatch;
 pub use bezier::ops::Direction;
 pub use bspline::BSplineSurface;
+pub use curvature::{FundamentalForms, SurfaceCurvature, curvature, fundamental_forms};
 pub use gregory::GregoryPatch;
 pub use nurbs::NurbsSurface;
 pub use rational::RationalBezierPatch;

@@ -203,6 +203,30 @@ impl<V: Projective> NurbsSurface<V> {
         })
     }
 
+    /// The two surfaces before and after `t` in direction `d` (the split of
+    /// the homogeneous surface, [`BSplineSurface::split`]).
+    ///
+    /// ```
+    /// use casteljau::surface::{Direction, NurbsSurface, ParamSurface};
+    /// let s = NurbsSurface::sphere(1.0)?;
+    /// let (du, dv) = s.domain();
+    /// let (a, b) = s.split(Direction::U, du.global(0.4))?;
+    /// let (u, v) = (du.global(0.2), dv.global(0.7));
+    /// assert!((a.eval(u, v) - s.eval(u, v)).length() < 1e-14);
+    /// assert!((b.eval(du.global(0.9), v) - s.eval(du.global(0.9), v)).length() < 1e-14);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`BSplineSurface::split`].
+    pub fn split(&self, d: Direction, t: f64) -> Result<(Self, Self)> {
+        let (l, r) = self.h.split(d, t)?;
+        Ok((
+            NurbsSurface::from_homogeneous(l)?,
+            NurbsSurface::from_homogeneous(r)?,
+        ))
+    }
+
     /// One copy of `knot` removed in direction `d` if the homogeneous net
     /// moves by at most `tol`.
     ///

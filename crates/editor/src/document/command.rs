@@ -3,6 +3,7 @@
 //! and undoes and redoes them.
 
 use casteljau::glam::{DVec2, DVec3};
+pub use casteljau::surface::Direction;
 
 use crate::document::kind::refuse;
 pub use crate::document::kind::{JoinKind, Refused};
@@ -45,6 +46,24 @@ pub enum Command {
         /// Its new position.
         to: DVec3,
     },
+    /// Moves control points `indices` of an object in space by `by` (a row
+    /// or a column of a surface's net).
+    TranslatePoints3 {
+        /// The object index.
+        object: usize,
+        /// The control points.
+        indices: Vec<usize>,
+        /// The displacement.
+        by: DVec3,
+    },
+    /// Splits a surface at `at = (u, v)` into the patches before and after
+    /// `u` and `v` (those strictly inside the domain), which replace it.
+    SplitSurface {
+        /// The object index.
+        object: usize,
+        /// The split parameters.
+        at: DVec2,
+    },
     /// Inserts a control point of a Bézier curve before `index`.
     InsertPoint {
         /// The object index.
@@ -74,6 +93,8 @@ pub enum Command {
     InsertKnot {
         /// The object index.
         object: usize,
+        /// The parameter whose knots change (`U` for a curve).
+        dir: Direction,
         /// The knot value.
         knot: f64,
     },
@@ -81,6 +102,8 @@ pub enum Command {
     RemoveKnot {
         /// The object index.
         object: usize,
+        /// The parameter whose knots change (`U` for a curve).
+        dir: Direction,
         /// The knot value.
         knot: f64,
         /// The largest allowed change of the control points.
@@ -90,6 +113,8 @@ pub enum Command {
     MoveKnot {
         /// The object index.
         object: usize,
+        /// The parameter whose knots change (`U` for a curve).
+        dir: Direction,
         /// The knot index.
         index: usize,
         /// The new value.
@@ -149,11 +174,11 @@ pub enum Command {
     },
 }
 
-/// The tolerance that removes `knot` from object `i` of `scene`, if the
+/// The tolerance that removes `knot` of parameter `dir` from object `i` of `scene`, if the
 /// object has that knot and only the tolerance stands in the way.
-pub fn tolerance_to_remove(scene: &Scene, i: usize, knot: f64) -> Option<f64> {
+pub fn tolerance_to_remove(scene: &Scene, i: usize, dir: Direction, knot: f64) -> Option<f64> {
     Some(removal_tolerance_for(
-        scene.objects.get(i)?.removal_bound(knot)?,
+        scene.objects.get(i)?.removal_bound(dir, knot)?,
     ))
 }
 
@@ -201,6 +226,19 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
             index,
             to,
         } => next.objects[object(i)?].move_point3(index, to)?,
+        Command::TranslatePoints3 {
+            object: i,
+            indices,
+            by,
+        } => next.objects[object(*i)?].translate_points3(indices, *by)?,
+        &Command::SplitSurface { object: i, at } => {
+            let idx = object(i)?;
+            let parts = scene.objects[idx].split_surface(at)?;
+            next.objects.remove(idx);
+            for (k, p) in parts.into_iter().enumerate() {
+                next.objects.insert(idx + k, p);
+            }
+        }
         &Command::InsertPoint {
             object: i,
             index,
@@ -214,17 +252,23 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
             index,
             weight,
         } => next.objects[object(i)?].set_weight(index, weight)?,
-        &Command::InsertKnot { object: i, knot } => next.objects[object(i)?].insert_knot(knot)?,
+        &Command::InsertKnot {
+            object: i,
+            dir,
+            knot,
+        } => next.objects[object(i)?].insert_knot(dir, knot)?,
         &Command::RemoveKnot {
             object: i,
+            dir,
             knot,
             tol,
-        } => next.objects[object(i)?].remove_knot(knot, tol)?,
+        } => next.objects[object(i)?].remove_knot(dir, knot, tol)?,
         &Command::MoveKnot {
             object: i,
+            dir,
             index,
             to,
-        } => next.objects[object(i)?].move_knot(index, to)?,
+        } => next.objects[object(i)?].move_knot(dir, index, to)?,
         &Command::ElevateDegree { object: i } => next.objects[object(i)?].elevate()?,
         &Command::ReduceDegree {
             object: i,
@@ -316,6 +360,7 @@ mod tests {
             &mut s,
             &Command::InsertKnot {
                 object: 1,
+                dir: Direction::U,
                 knot: 1.5,
             },
         )
@@ -343,6 +388,7 @@ mod tests {
             &mut s,
             &Command::MoveKnot {
                 object: 1,
+                dir: Direction::U,
                 index: 5,
                 to: 1.6,
             },
@@ -382,11 +428,13 @@ mod tests {
         let refused = [
             Command::MoveKnot {
                 object: 1,
+                dir: Direction::U,
                 index: 4,
                 to: 2.5,
             }, // past its neighbour (knot 2)
             Command::InsertKnot {
                 object: 1,
+                dir: Direction::U,
                 knot: 0.0,
             }, // multiplicity above the degree
             Command::SetWeight {
@@ -421,6 +469,7 @@ mod tests {
             },
             Command::RemoveKnot {
                 object: 1,
+                dir: Direction::U,
                 knot: 1.0,
                 tol: 1e-12,
             },

@@ -12,6 +12,7 @@
 use std::borrow::Cow;
 
 use casteljau::glam::{DVec2, DVec3};
+use casteljau::surface::{Direction, NurbsSurface};
 use casteljau::{Curve, Interval, KnotVector, Vector as _};
 
 use casteljau::Error;
@@ -95,7 +96,8 @@ pub fn fine_polyline<C: Curve + ?Sized>(c: &C) -> Vec<(f64, C::Point)> {
 
 /// The shape of an object in space, as plain data for the 3D view: its
 /// curves as polylines, its control net, its handles and its lit
-/// triangles (surfaces).
+/// triangles (a kind with a fixed mesh; a surface's look depends on the
+/// view's display and is built by the 3D view).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Shape3 {
     /// The curves, each within 1/2000 of the object's size.
@@ -109,6 +111,14 @@ pub struct Shape3 {
     /// A planar object shown in the plane z = 0 (its handles are edited
     /// on the 2D canvas, not in space).
     pub planar: bool,
+}
+
+/// Refuses the parameter `V` of a curve (its knots are those of `U`).
+pub(crate) fn curve_parameter(dir: Direction) -> Result<(), Refused> {
+    match dir {
+        Direction::U => Ok(()),
+        Direction::V => refuse("a curve has knots in one parameter only"),
+    }
 }
 
 /// A refusal with `msg`.
@@ -149,6 +159,12 @@ pub trait ObjectKind {
         None
     }
 
+    /// The object as a surface in space (a B-spline or NURBS surface: the
+    /// unit weights of the former are those of the latter).
+    fn surface(&self) -> Option<&NurbsSurface<DVec3>> {
+        None
+    }
+
     /// The parameter domain (of the curve; the unit interval otherwise).
     fn domain(&self) -> Interval {
         match (self.curve2(), self.curve3()) {
@@ -172,7 +188,7 @@ pub trait ObjectKind {
 
     /// The object's shape in space for the 3D view. By default: a space
     /// curve with its control polygon and handles, or a planar curve in the
-    /// plane z = 0; a surface kind adds its triangles.
+    /// plane z = 0; a surface gives its net and handles.
     fn shape3(&self) -> Shape3 {
         if let Some(c) = self.curve3() {
             let handles = self.points3().to_vec();
@@ -208,13 +224,22 @@ pub trait ObjectKind {
         None
     }
 
+    /// The knot vector of parameter `dir`: a curve's knots are its only
+    /// ones (`U`); a surface has knots in `u` (its rows) and in `v`.
+    fn knots_in(&self, dir: Direction) -> Option<&KnotVector> {
+        match dir {
+            Direction::U => self.knots(),
+            Direction::V => None,
+        }
+    }
+
     /// The polynomial degree (of every segment, for a spline).
     fn degree(&self) -> usize;
 
     /// The tight bound on how far removing one copy of `knot` moves the
     /// curve (`None` without that knot, or without knots).
-    fn removal_bound(&self, knot: f64) -> Option<f64> {
-        let _ = knot;
+    fn removal_bound(&self, dir: Direction, knot: f64) -> Option<f64> {
+        let _ = (dir, knot);
         None
     }
 
@@ -276,8 +301,8 @@ pub trait ObjectKind {
     /// # Errors
     /// [`Refused`]: outside the domain, a multiplicity above the degree,
     /// no knots.
-    fn insert_knot(&mut self, knot: f64) -> Result<(), Refused> {
-        let _ = knot;
+    fn insert_knot(&mut self, dir: Direction, knot: f64) -> Result<(), Refused> {
+        let _ = (dir, knot);
         refuse("only B-splines and NURBS have knots")
     }
 
@@ -286,8 +311,8 @@ pub trait ObjectKind {
     /// # Errors
     /// [`Refused`]: no such knot, the tolerance not met (the message says
     /// which tolerance would do), no knots.
-    fn remove_knot(&mut self, knot: f64, tol: f64) -> Result<(), Refused> {
-        let _ = (knot, tol);
+    fn remove_knot(&mut self, dir: Direction, knot: f64, tol: f64) -> Result<(), Refused> {
+        let _ = (dir, knot, tol);
         refuse("only B-splines and NURBS have knots")
     }
 
@@ -295,8 +320,8 @@ pub trait ObjectKind {
     ///
     /// # Errors
     /// [`Refused`]: past a neighbour, a multiplicity too high, no knots.
-    fn move_knot(&mut self, index: usize, to: f64) -> Result<(), Refused> {
-        let _ = (index, to);
+    fn move_knot(&mut self, dir: Direction, index: usize, to: f64) -> Result<(), Refused> {
+        let _ = (dir, index, to);
         refuse("only B-splines and NURBS have knots")
     }
 
@@ -356,5 +381,38 @@ pub trait ObjectKind {
     fn subdivided(&self, at: f64) -> Result<SceneObject, Refused> {
         let _ = at;
         refuse("subdivision at a parameter applies to Bézier curves")
+    }
+
+    /// Moves 3D handles `indices` by `by`.
+    ///
+    /// # Errors
+    /// [`Refused`]: a handle out of range, a non-finite displacement or
+    /// result, no 3D handles.
+    fn translate_points3(&mut self, indices: &[usize], by: DVec3) -> Result<(), Refused> {
+        if !by.is_finite() {
+            return refuse("the displacement must be finite");
+        }
+        let mut next = self.points3().to_vec();
+        for &k in indices {
+            let Some(p) = next.get_mut(k) else {
+                return refuse(&format!("there is no control point {k}"));
+            };
+            *p += by;
+        }
+        for &k in indices {
+            self.move_point3(k, next[k])?;
+        }
+        Ok(())
+    }
+
+    /// The patches of a surface split at `at = (u, v)`: before and after
+    /// `u`, and before and after `v`, for those strictly inside the domain
+    /// (lecture §4.5.2 on every row and column).
+    ///
+    /// # Errors
+    /// [`Refused`]: neither parameter strictly inside, not a surface.
+    fn split_surface(&self, at: DVec2) -> Result<Vec<SceneObject>, Refused> {
+        let _ = at;
+        refuse("only surfaces split at (u, v)")
     }
 }

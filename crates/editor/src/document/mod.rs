@@ -13,6 +13,7 @@
 //! - [`gallery`]: the scenes the editor opens with.
 
 pub mod command;
+pub mod construct;
 pub mod gallery;
 pub mod history;
 pub mod kind;

@@ -96,6 +96,15 @@ impl ObjectList {
         self.entries.push(Entry::new(object));
     }
 
+    /// Inserts an object at position `i` (with a fresh id), the later ones
+    /// moving up.
+    ///
+    /// # Panics
+    /// If `i > len`, like [`Vec::insert`].
+    pub fn insert(&mut self, i: usize, object: SceneObject) {
+        self.entries.insert(i, Entry::new(object));
+    }
+
     /// Removes object `i` and returns it.
     ///
     /// # Panics

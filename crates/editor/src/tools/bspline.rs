@@ -99,7 +99,12 @@ impl Session {
             )
             .labelled_by(l.id);
         });
-        if let Some((id, knot, needed)) = self.removal_offer
+        if let Some(crate::session::RemovalOffer {
+            object: id,
+            dir,
+            knot,
+            tol: needed,
+        }) = self.removal_offer
             && self.selection.object.is_some_and(|s| {
                 s < self.doc.scene.objects.len() && self.doc.scene.objects.id(s) == id
             })
@@ -115,6 +120,7 @@ impl Session {
                 if let Some(object) = self.selection.object {
                     e.cmds.push(Command::RemoveKnot {
                         object,
+                        dir,
                         knot,
                         tol: needed,
                     });

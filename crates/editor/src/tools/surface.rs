@@ -8,17 +8,42 @@ use crate::document::command::Command;
 use crate::document::kinds::SurfaceObject;
 use crate::session::Session;
 use crate::tools::KindUi;
+use crate::viewport3d::NetDrag;
 use crate::widgets::{Edits, action_button, coordinate_row, long_list, weight_row};
 
 impl KindUi for SurfaceObject {
     fn inspector(&self, s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
         let (rows, cols) = self.shape();
         ui.label(format!(
-            "control net of {rows} × {cols} points; drag them in the 3D view"
+            "control net of {rows} × {cols} points (rows along u, columns along v); drag them in the 3D view"
         ));
+        ui.label("A drag in 3D moves");
         ui.horizontal(|ui| {
+            for (mode, label, tip) in [
+                (
+                    NetDrag::Point,
+                    "the point",
+                    "only the dragged control point",
+                ),
+                (
+                    NetDrag::Row,
+                    "its row",
+                    "every point of the dragged point's row (the same u index)",
+                ),
+                (
+                    NetDrag::Column,
+                    "its column",
+                    "every point of the dragged point's column (the same v index)",
+                ),
+            ] {
+                ui.radio_value(&mut s.net_drag, mode, label)
+                    .on_hover_text(tip);
+            }
+        });
+        ui.horizontal_wrapped(|ui| {
             action_button(ui, Action::ElevateDegree, e);
             action_button(ui, Action::RefineMidpoints, e);
+            action_button(ui, Action::SplitSurface, e);
         });
         let weights = casteljau::surface::NurbsSurface::weights(&self.surface);
         long_list(ui, "Control points and weights", rows * cols, |ui| {
@@ -43,6 +68,5 @@ impl KindUi for SurfaceObject {
                 });
             }
         });
-        let _ = s;
     }
 }

@@ -123,6 +123,13 @@ impl Geometry {
         }
     }
 
+    /// Adds everything of `other`.
+    pub fn extend(&mut self, other: &Geometry) {
+        self.segments.extend_from_slice(&other.segments);
+        self.dots.extend_from_slice(&other.dots);
+        self.triangles.extend_from_slice(&other.triangles);
+    }
+
     /// Adds a triangle with one normal.
     pub fn triangle(&mut self, p: [DVec3; 3], n: [DVec3; 3], color: [f32; 4]) {
         if p.iter().chain(&n).all(|v| v.is_finite()) {
@@ -186,6 +193,10 @@ pub fn build(scene: &Scene, opts: &Options) -> Geometry {
         g.line(DVec3::ZERO, axis, 2.0, FRAME[k]);
     }
     for (i, o) in scene.objects.iter().enumerate() {
+        // surfaces have their own look (see `super::surface`)
+        if o.surface().is_some() {
+            continue;
+        }
         let selected = opts.selected == Some(i);
         let shape = o.shape3();
         if shape.planar {
@@ -230,6 +241,12 @@ fn add_shape(g: &mut Geometry, shape: &Shape3, selected: bool) {
     for t in &shape.triangles {
         g.triangle(t.map(|(p, _)| p), t.map(|(_, n)| n), SURFACE);
     }
+    add_net(g, shape, selected);
+}
+
+/// An object's control polygon or net and its handles (highlighted when
+/// `selected`).
+pub fn add_net(g: &mut Geometry, shape: &Shape3, selected: bool) {
     for n in &shape.net {
         g.polyline(n, 1.0, POLYGON);
     }

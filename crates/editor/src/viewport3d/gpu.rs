@@ -23,6 +23,7 @@ struct Uniforms {
     view_proj: [[f32; 4]; 4],
     viewport: [f32; 4],
     light: [f32; 4],
+    eye: [f32; 4],
 }
 
 /// The offscreen targets for one view size.
@@ -348,6 +349,8 @@ pub struct ViewCallback {
     pub clear: [f64; 4],
     /// Direction towards the light.
     pub light: [f32; 3],
+    /// The camera's position (the zebra stripes reflect the view ray).
+    pub eye: [f32; 3],
 }
 
 impl CallbackTrait for ViewCallback {
@@ -369,6 +372,7 @@ impl CallbackTrait for ViewCallback {
             view_proj: self.view_proj,
             viewport: [self.size[0] as f32, self.size[1] as f32, 0.0, 0.0],
             light: [self.light[0], self.light[1], self.light[2], 0.0],
+            eye: [self.eye[0], self.eye[1], self.eye[2], 1.0],
         };
         queue.write_buffer(&gpu.uniforms, 0, bytemuck::bytes_of(&u));
         let g = &self.geometry;

@@ -1,21 +1,27 @@
-//! The 3D view of space curves: an orbit camera, picking and dragging a
-//! control point in the view plane, the Frenet frame and osculating circle
-//! at the parameter slider, and a shaded tube. Drawn by its own wgpu
+//! The 3D view of space curves and surfaces: an orbit camera, picking and
+//! dragging a control point in the view plane, the Frenet frame and
+//! osculating circle at the parameter slider, a shaded tube; surfaces
+//! shaded, colour-mapped or striped ([`surface`]), with the probe at the
+//! picked `(u, v)` and the point under the pointer. Drawn by its own wgpu
 //! pipeline ([`gpu`]) when the editor runs on wgpu; otherwise projected
 //! onto egui's painter without depth, so the view works on any backend.
 
 pub mod geometry;
 pub mod gpu;
+pub mod surface;
 
+use std::collections::HashMap;
 use std::sync::Arc;
 
 use casteljau::curve::frame::space_frame;
-use casteljau::glam::DVec3;
+use casteljau::glam::{DVec2, DVec3};
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
 
 use crate::camera::OrbitCamera;
+use crate::document::objects::{ObjectId, Revision};
 use crate::document::scene::Scene;
 use crate::document::{Command, Document};
+use surface::{SurfaceDisplay, SurfaceLook};
 
 const BACKGROUND: Color32 = Color32::from_rgb(20, 22, 26);
 
@@ -35,10 +41,56 @@ pub struct Viewport3d {
     pub tube: bool,
     /// Show the planar curves in the plane z = 0.
     pub planar: bool,
+    /// What surfaces show.
+    pub surface: SurfaceDisplay,
     /// Whether the wgpu pipeline is installed.
     pub gpu: bool,
     drag: Option<Drag3>,
     rect: Rect,
+    /// The looks of the surfaces, by object, with the revision and display
+    /// they were built for.
+    looks: HashMap<ObjectId, (Revision, SurfaceDisplay, Arc<SurfaceLook>)>,
+}
+
+/// What the 3D view shows of the session besides the scene.
+#[derive(Clone, Debug, Default)]
+pub struct Frame3d {
+    /// The selected object.
+    pub selected: Option<usize>,
+    /// The slider's parameter, local in `[0, 1]` (the Frenet frame).
+    pub t: f64,
+    /// The probe on the selected surface, in its parameters.
+    pub probe: Option<DVec2>,
+    /// The control net of the selected object before its last refinement
+    /// (drawn dim, so that the new rows and columns stand out).
+    pub ghost_net: Vec<Vec<DVec3>>,
+    /// What dragging a point of a surface's net moves.
+    pub net_drag: NetDrag,
+}
+
+/// What dragging a point of a surface's net moves.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum NetDrag {
+    /// The point.
+    #[default]
+    Point,
+    /// Its row: every point with the same `u` index.
+    Row,
+    /// Its column: every point with the same `v` index.
+    Column,
+}
+
+impl NetDrag {
+    /// The points that move with point `index` of a net of `(rows,
+    /// columns)` (`None`: the point alone).
+    pub fn lane(self, (rows, cols): (usize, usize), index: usize) -> Option<Vec<usize>> {
+        let (i, j) = (index / cols.max(1), index % cols.max(1));
+        match self {
+            NetDrag::Point => None,
+            NetDrag::Row => Some((0..cols).map(|c| i * cols + c).collect()),
+            NetDrag::Column => Some((0..rows).map(|r| r * cols + j).collect()),
+        }
+    }
 }
 
 impl Default for Viewport3d {
@@ -48,9 +100,11 @@ impl Default for Viewport3d {
             frenet: true,
             tube: false,
             planar: true,
+            surface: SurfaceDisplay::default(),
             gpu: false,
             drag: None,
             rect: Rect::NOTHING,
+            looks: HashMap::new(),
         }
     }
 }
@@ -60,6 +114,10 @@ impl Default for Viewport3d {
 pub struct Outcome {
     /// An object was picked.
     pub select: Option<usize>,
+    /// A control point of it was picked.
+    pub select_point: Option<usize>,
+    /// The parameters of the selected surface under the pointer.
+    pub hover_uv: Option<DVec2>,
     /// A message for the status bar.
     pub status: Option<String>,
 }
@@ -98,11 +156,23 @@ impl Viewport3d {
         }
     }
 
-    fn pick(&self, scene: &Scene, pos: Pos2) -> Option<(usize, usize)> {
+    /// Whether the handles of object `i` can be picked: those of a surface
+    /// only while it is selected and its net shown.
+    fn pickable(&self, scene: &Scene, i: usize, selected: Option<usize>) -> bool {
+        scene
+            .objects
+            .get(i)
+            .is_some_and(|o| o.surface().is_none() || (selected == Some(i) && self.surface.net))
+    }
+
+    fn pick(&self, scene: &Scene, pos: Pos2, selected: Option<usize>) -> Option<(usize, usize)> {
         let to = self.camera.projector(self.rect);
         let mut best = None;
         let mut best_d = 10.0f32;
         for (i, o) in scene.objects.iter().enumerate() {
+            if !self.pickable(scene, i, selected) {
+                continue;
+            }
             for (k, p) in o.points3().iter().enumerate() {
                 if let Some(s) = to(*p) {
                     let d = s.distance(pos);
@@ -116,22 +186,68 @@ impl Viewport3d {
         best
     }
 
+    /// The look of surface object `i` (built when its revision or the
+    /// display changed since the last frame).
+    fn look(&mut self, scene: &Scene, i: usize) -> Option<Arc<SurfaceLook>> {
+        let s = scene.objects.get(i)?.surface()?;
+        let (id, rev) = (scene.objects.id(i), scene.objects.revision(i));
+        if let Some((r, d, look)) = self.looks.get(&id)
+            && *r == rev
+            && *d == self.surface
+        {
+            return Some(Arc::clone(look));
+        }
+        let look = Arc::new(surface::build(s, &self.surface));
+        self.looks
+            .insert(id, (rev, self.surface, Arc::clone(&look)));
+        Some(look)
+    }
+
+    /// The surface under `pos` nearest to the camera: its object and the
+    /// parameters there.
+    fn pick_surface(&mut self, scene: &Scene, pos: Pos2) -> Option<(usize, DVec2)> {
+        let to = self.camera.projector(self.rect);
+        let eye = self.camera.eye();
+        let mut best: Option<(f64, usize, DVec2)> = None;
+        for i in 0..scene.objects.len() {
+            let Some(look) = self.look(scene, i) else {
+                continue;
+            };
+            if let Some(uv) = surface::pick_uv(&look.mesh, &to, eye, pos) {
+                let s = scene.objects.get(i).and_then(|o| o.surface())?;
+                let d = (s.eval(uv.x, uv.y) - eye).length();
+                if best.is_none_or(|(b, ..)| d < b) {
+                    best = Some((d, i, uv));
+                }
+            }
+        }
+        best.map(|(_, i, uv)| (i, uv))
+    }
+
     /// Draws the view into `ui` (a `size` area) and handles its input:
     /// drag a control point to move it in the view plane (one undo step),
     /// drag elsewhere to orbit, Shift+drag or the middle button to pan,
-    /// scroll to zoom, double-click to frame the curves.
+    /// scroll to zoom, double-click to frame the scene, click a surface to
+    /// select it; hovering a surface reports its `(u, v)` there.
     pub fn ui(
         &mut self,
         ui: &mut egui::Ui,
         size: Vec2,
         doc: &mut Document,
-        selected: Option<usize>,
-        t: f64,
+        frame: &Frame3d,
     ) -> Outcome {
+        let selected = frame.selected;
         let mut out = Outcome::default();
         let (response, painter) = ui.allocate_painter(size, Sense::click_and_drag());
         let rect = response.rect;
         self.rect = rect;
+        // forget the looks of deleted objects
+        if self.looks.len() > doc.scene.objects.len() {
+            let live: std::collections::HashSet<ObjectId> = (0..doc.scene.objects.len())
+                .map(|i| doc.scene.objects.id(i))
+                .collect();
+            self.looks.retain(|id, _| live.contains(id));
+        }
         if response.hovered() {
             let scroll = ui.input(|i| i.smooth_scroll_delta.y + i.zoom_delta().ln() * 200.0);
             if scroll != 0.0 {
@@ -146,10 +262,11 @@ impl Viewport3d {
             && let Some(pos) = origin.or(response.interact_pointer_pos())
         {
             self.drag = self
-                .pick(&doc.scene, pos)
+                .pick(&doc.scene, pos, selected)
                 .map(|(object, index)| Drag3 { object, index });
             if let Some(d) = &self.drag {
                 out.select = Some(d.object);
+                out.select_point = Some(d.index);
                 doc.begin_gesture();
             }
         }
@@ -163,10 +280,22 @@ impl Viewport3d {
                     if let Some(pos) = response.interact_pointer_pos()
                         && let Some(to) = self.camera.drag_in_view_plane(rect, from, pos)
                     {
-                        let cmd = Command::MovePoint3 {
-                            object: d.object,
-                            index: d.index,
-                            to,
+                        let o = &doc.scene.objects[d.object];
+                        let lane = o
+                            .surface()
+                            .map(|s| s.homogeneous().shape())
+                            .and_then(|shape| frame.net_drag.lane(shape, d.index));
+                        let cmd = match lane {
+                            Some(indices) => Command::TranslatePoints3 {
+                                object: d.object,
+                                indices,
+                                by: to - from,
+                            },
+                            None => Command::MovePoint3 {
+                                object: d.object,
+                                index: d.index,
+                                to,
+                            },
                         };
                         if let Err(e) = doc.gesture_step(&cmd) {
                             out.status = Some(format!("refused: {e}"));
@@ -187,15 +316,56 @@ impl Viewport3d {
                 doc.scene.objects[d.object].name()
             ));
         }
+        // a click on a handle selects it, elsewhere on a surface selects
+        // the surface
+        if response.clicked()
+            && let Some(pos) = response.interact_pointer_pos()
+        {
+            if let Some((object, index)) = self.pick(&doc.scene, pos, selected) {
+                out.select = Some(object);
+                out.select_point = Some(index);
+            } else if let Some((object, _)) = self.pick_surface(&doc.scene, pos) {
+                out.select = Some(object);
+            }
+        }
+        // the point under the pointer on the selected surface
+        if self.drag.is_none()
+            && let Some(pos) = response.hover_pos()
+            && let Some(i) = selected
+            && let Some(look) = self.look(&doc.scene, i)
+        {
+            let to = self.camera.projector(rect);
+            out.hover_uv = surface::pick_uv(&look.mesh, &to, self.camera.eye(), pos);
+        }
 
         let opts = geometry::Options {
             selected,
-            t,
+            t: frame.t,
             frenet: self.frenet,
             tube: self.tube && self.gpu,
             planar: self.planar,
         };
-        let geo = geometry::build(&doc.scene, &opts);
+        let mut geo = geometry::build(&doc.scene, &opts);
+        let mut legend = None;
+        for i in 0..doc.scene.objects.len() {
+            let Some(look) = self.look(&doc.scene, i) else {
+                continue;
+            };
+            geo.extend(&look.geometry);
+            let o = &doc.scene.objects[i];
+            if selected == Some(i) {
+                legend = look.legend;
+                if self.surface.net {
+                    for n in &frame.ghost_net {
+                        geo.polyline(n, 1.0, geometry::rgba(110, 110, 110, 160));
+                    }
+                    geometry::add_net(&mut geo, &o.shape3(), true);
+                }
+                if let (Some(s), Some(uv)) = (o.surface(), frame.probe) {
+                    surface::probe(&mut geo, s, uv);
+                }
+            }
+        }
         if self.gpu {
             let ppp = ui.ctx().pixels_per_point();
             let size_px = [
@@ -218,13 +388,17 @@ impl Viewport3d {
                         .normalize()
                         .as_vec3()
                         .to_array(),
+                    eye: self.camera.eye().as_vec3().to_array(),
                 },
             ));
         } else {
             painter.rect_filled(rect, 0.0, BACKGROUND);
             self.paint_flat(&painter, rect, &geo);
         }
-        self.overlay(&painter, rect, &doc.scene, selected, t);
+        self.overlay(&painter, rect, &doc.scene, selected, frame.t);
+        if let Some(l) = legend {
+            surface_legend(&painter, rect, &l);
+        }
         out
     }
 
@@ -292,4 +466,62 @@ impl Viewport3d {
             );
         }
     }
+}
+
+/// The colour map's legend: a bar from `−limit` to `+limit` with its ends
+/// and the range on the surface.
+fn surface_legend(painter: &egui::Painter, rect: Rect, l: &surface::Legend) {
+    let bar = Rect::from_min_size(
+        Pos2::new(rect.right() - 150.0, rect.bottom() - 48.0),
+        Vec2::new(130.0, 10.0),
+    );
+    let steps = 32;
+    for k in 0..steps {
+        let x0 = bar.left() + bar.width() * k as f32 / steps as f32;
+        let x1 = bar.left() + bar.width() * (k + 1) as f32 / steps as f32;
+        let c = surface::diverging(2.0 * (f64::from(k) + 0.5) / f64::from(steps) - 1.0);
+        painter.rect_filled(
+            Rect::from_min_max(Pos2::new(x0, bar.top()), Pos2::new(x1, bar.bottom())),
+            0.0,
+            Color32::from_rgb(
+                (c[0] * 255.0) as u8,
+                (c[1] * 255.0) as u8,
+                (c[2] * 255.0) as u8,
+            ),
+        );
+    }
+    let font = FontId::proportional(10.0);
+    let text = Color32::from_gray(210);
+    let name = match l.shading {
+        surface::Shading::Gaussian => "Gaussian curvature K",
+        _ => "mean curvature H",
+    };
+    painter.text(
+        bar.left_top() - Vec2::new(0.0, 3.0),
+        Align2::LEFT_BOTTOM,
+        name,
+        font.clone(),
+        text,
+    );
+    painter.text(
+        bar.left_bottom() + Vec2::new(0.0, 2.0),
+        Align2::LEFT_TOP,
+        format!("{:.3}", -l.limit),
+        font.clone(),
+        text,
+    );
+    painter.text(
+        bar.right_bottom() + Vec2::new(0.0, 2.0),
+        Align2::RIGHT_TOP,
+        format!("{:.3}", l.limit),
+        font.clone(),
+        text,
+    );
+    painter.text(
+        bar.center_bottom() + Vec2::new(0.0, 14.0),
+        Align2::CENTER_TOP,
+        format!("on the surface: {:.3} to {:.3}", l.min, l.max),
+        font,
+        text,
+    );
 }

@@ -8,6 +8,8 @@ struct Uniforms {
     viewport: vec4<f32>,
     // direction towards the light (xyz)
     light: vec4<f32>,
+    // the camera's position (xyz)
+    eye: vec4<f32>,
 };
 
 @group(0) @binding(0) var<uniform> u: Uniforms;
@@ -99,7 +101,9 @@ fn dot_fs(in: ColorOut) -> @location(0) vec4<f32> {
 struct MeshOut {
     @builtin(position) pos: vec4<f32>,
     @location(0) color: vec4<f32>,
-    @location(1) normal: vec3<f32>,
+    // the normal (xyz) and the zebra flag (w: 1 for stripes)
+    @location(1) normal: vec4<f32>,
+    @location(2) world: vec3<f32>,
 };
 
 @vertex
@@ -111,13 +115,29 @@ fn mesh_vs(
     var out: MeshOut;
     out.pos = u.view_proj * vec4<f32>(pos.xyz, 1.0);
     out.color = color;
-    out.normal = normal.xyz;
+    out.normal = normal;
+    out.world = pos.xyz;
     return out;
 }
 
 @fragment
 fn mesh_fs(in: MeshOut) -> @location(0) vec4<f32> {
-    let n = normalize(in.normal);
+    var n = normalize(in.normal.xyz);
+    if (in.normal.w > 0.5) {
+        // zebra stripes: the view ray reflected in the surface, against
+        // light tubes parallel to the z axis all around; the stripes
+        // follow the reflected ray's angle about the axis, so that they
+        // run across a join as its normals (G1) and curvature (G2) do
+        let view = normalize(in.world - u.eye.xyz);
+        if (dot(n, view) > 0.0) {
+            n = -n;
+        }
+        let r = reflect(view, n);
+        let angle = atan2(r.y, r.x) / 3.14159265;
+        let stripe = step(0.5, fract(angle * 8.0));
+        let shade = mix(0.08, 0.95, stripe);
+        return vec4<f32>(vec3<f32>(shade), 1.0);
+    }
     // two-sided diffuse lighting with an ambient term
     let diffuse = abs(dot(n, normalize(u.light.xyz)));
     return vec4<f32>(in.color.rgb * (0.3 + 0.7 * diffuse), in.color.a);

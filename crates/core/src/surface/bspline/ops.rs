@@ -79,6 +79,39 @@ impl<V: Vector> BSplineSurface<V> {
         self.with_lane_curves(d, curves)
     }
 
+    /// The two surfaces before and after `t` in direction `d`, strictly
+    /// inside that direction's domain: every lane is split as a curve
+    /// ([`BSplineCurve::split`], `t` inserted to full multiplicity, lecture
+    /// §4.5.2), so the two parts share the isoparametric curve at `t`.
+    ///
+    /// ```
+    /// use casteljau::KnotVector;
+    /// use casteljau::surface::{BSplineSurface, Direction, ParamSurface};
+    /// let k = KnotVector::clamped(5, 3, 0.0, 1.0)?;
+    /// let s = BSplineSurface::new(k.clone(), k, (0..25).map(|x| ((x * 7) % 11) as f64).collect())?;
+    /// let (a, b) = s.split(Direction::V, 0.3)?;
+    /// assert_eq!((a.domain().1.end(), b.domain().1.start()), (0.3, 0.3));
+    /// assert!((a.eval(0.6, 0.1) - s.eval(0.6, 0.1)).abs() < 1e-13);
+    /// assert!((b.eval(0.6, 0.8) - s.eval(0.6, 0.8)).abs() < 1e-13);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`BSplineCurve::split`]: `t` not strictly inside the domain, not
+    /// finite.
+    pub fn split(&self, d: Direction, t: f64) -> Result<(Self, Self)> {
+        let (mut left, mut right) = (Vec::new(), Vec::new());
+        for c in self.lane_curves(d) {
+            let (l, r) = c.split(t)?;
+            left.push(l);
+            right.push(r);
+        }
+        Ok((
+            self.with_lane_curves(d, left)?,
+            self.with_lane_curves(d, right)?,
+        ))
+    }
+
     /// The same surface with `knot` inserted once in direction `d` (Boehm's
     /// algorithm on every lane, lecture Alg. 4.2).
     ///

@@ -2,6 +2,7 @@
 //! knots to insert (Boehm), remove, move and refine, degree elevation, and
 //! a new degree on the same points.
 
+use casteljau::surface::Direction;
 use std::borrow::Cow;
 
 use casteljau::glam::{DVec2, DVec3};
@@ -86,7 +87,8 @@ impl ObjectKind for BSplineObject<DVec2> {
         Ok(self.curve.set_point(index, to)?)
     }
 
-    fn move_knot(&mut self, index: usize, to: f64) -> Result<(), Refused> {
+    fn move_knot(&mut self, dir: Direction, index: usize, to: f64) -> Result<(), Refused> {
+        crate::document::kind::curve_parameter(dir)?;
         self.knot_moved(index, to)
     }
 
@@ -131,7 +133,8 @@ impl ObjectKind for BSplineObject<DVec3> {
         Ok(self.curve.set_point(index, to)?)
     }
 
-    fn move_knot(&mut self, index: usize, to: f64) -> Result<(), Refused> {
+    fn move_knot(&mut self, dir: Direction, index: usize, to: f64) -> Result<(), Refused> {
+        crate::document::kind::curve_parameter(dir)?;
         self.knot_moved(index, to)
     }
 

@@ -85,16 +85,28 @@ macro_rules! knot_edits {
             self.$curve.degree()
         }
 
-        fn removal_bound(&self, knot: f64) -> Option<f64> {
+        fn removal_bound(&self, dir: casteljau::surface::Direction, knot: f64) -> Option<f64> {
+            crate::document::kind::curve_parameter(dir).ok()?;
             Some(self.$curve.remove_knot(knot, f64::MAX).ok()?.error)
         }
 
-        fn insert_knot(&mut self, knot: f64) -> Result<(), Refused> {
+        fn insert_knot(
+            &mut self,
+            dir: casteljau::surface::Direction,
+            knot: f64,
+        ) -> Result<(), Refused> {
+            crate::document::kind::curve_parameter(dir)?;
             self.$curve = self.$curve.insert_knot(knot)?;
             Ok(())
         }
 
-        fn remove_knot(&mut self, knot: f64, tol: f64) -> Result<(), Refused> {
+        fn remove_knot(
+            &mut self,
+            dir: casteljau::surface::Direction,
+            knot: f64,
+            tol: f64,
+        ) -> Result<(), Refused> {
+            crate::document::kind::curve_parameter(dir)?;
             let removed = self
                 .$curve
                 .remove_knot(knot, tol)

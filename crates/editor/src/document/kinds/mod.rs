@@ -115,10 +115,12 @@ mod tests {
     use super::*;
     use crate::document::gallery::gallery;
     use casteljau::glam::DVec2;
+    use casteljau::surface::Direction;
 
     fn every_kind() -> Vec<SceneObject> {
         let mut all: Vec<SceneObject> = gallery().objects.iter().cloned().collect();
         all.push(all[0].subdivided(0.5).unwrap());
+        all.push(crate::document::gallery::surface_patch().unwrap());
         all
     }
 
@@ -141,17 +143,33 @@ mod tests {
                 "b_spline",
                 "nurbs",
                 "space_curve",
-                "bezier_spline"
+                "bezier_spline",
+                "surface"
             ]
         );
         for o in &all {
             assert!(!o.kind_label().is_empty() && o.heap_bytes() > o.name().len());
+            let back: SceneObject =
+                serde_json::from_value(serde_json::to_value(o).unwrap()).unwrap();
+            assert_eq!(&back, o);
+            assert!(o.degree() >= 1);
+            if let Some(s) = o.surface() {
+                // a surface: its net in space, weights, knots in u and v
+                assert!(o.curve2().is_none() && o.curve3().is_none());
+                assert_eq!(o.points3().len(), s.points().len());
+                assert_eq!(o.weights().map(<[f64]>::len), Some(s.points().len()));
+                assert!(o.knots_in(casteljau::surface::Direction::V).is_some());
+                let shape = o.shape3();
+                assert_eq!(shape.handles, o.points3());
+                let (rows, cols) = s.homogeneous().shape();
+                assert_eq!(shape.net.len(), rows + cols);
+                continue;
+            }
             // a curve in the plane or in space, never both
             assert!(o.curve2().is_some() != o.curve3().is_some(), "{}", o.name());
             assert_eq!(o.points2().is_empty(), o.curve2().is_none());
             assert_eq!(o.points3().is_empty(), o.curve3().is_none());
             assert_eq!(o.weights().is_some(), matches!(o, SceneObject::Nurbs(_)));
-            assert!(o.degree() >= 1);
             // the 3D view's shape: a fine polyline, flat for a planar curve
             let shape = o.shape3();
             assert_eq!(shape.planar, o.curve2().is_some());
@@ -172,8 +190,21 @@ mod tests {
             let planar = o.curve2().is_some();
             let knots = o.knots().is_some();
             let bezier = matches!(o, SceneObject::Bezier(_));
+            let surface = o.knots_in(Direction::V).is_some();
             let u = o.domain().global(0.3);
-            assert_eq!(o.insert_knot(u).is_ok(), knots, "{}", o.name());
+            assert_eq!(
+                o.insert_knot(Direction::U, u).is_ok(),
+                knots,
+                "{}",
+                o.name()
+            );
+            o = before.clone();
+            assert_eq!(
+                o.insert_knot(Direction::V, 0.3).is_ok(),
+                surface,
+                "{}",
+                o.name()
+            );
             o = before.clone();
             assert_eq!(o.set_weight(0, 2.0).is_ok(), o.weights().is_some());
             o = before.clone();
@@ -186,7 +217,8 @@ mod tests {
             // refusals leave the object as it was
             for refused in [
                 o.move_point(999, DVec2::ZERO),
-                o.move_knot(999, 0.0),
+                o.move_knot(Direction::U, 999, 0.0),
+                o.move_knot(Direction::V, 999, 0.0),
                 o.set_degree(0),
                 o.make_join(99, crate::document::JoinKind::C1),
             ] {

@@ -2,6 +2,7 @@
 //! weights, the knot edits of B-splines, and the conic a single rational
 //! quadratic arc is (lecture Thm. 5.2).
 
+use casteljau::surface::Direction;
 use std::borrow::Cow;
 
 use casteljau::curve::rational::ConicType;
@@ -105,7 +106,8 @@ impl ObjectKind for NurbsObject {
         Ok(self.curve.set_weight(index, weight)?)
     }
 
-    fn move_knot(&mut self, index: usize, to: f64) -> Result<(), Refused> {
+    fn move_knot(&mut self, dir: Direction, index: usize, to: f64) -> Result<(), Refused> {
+        crate::document::kind::curve_parameter(dir)?;
         let c = &self.curve;
         let knots = moved(c.knots(), index, to)?;
         self.curve = NurbsCurve::new(knots, c.points().to_vec(), c.weights().to_vec())?;

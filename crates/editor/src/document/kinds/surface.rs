@@ -4,18 +4,15 @@
 //! without interior values). Its handles are the net's points in space; the
 //! 3D view draws it shaded, with its isoparametric lines and its net.
 
-use casteljau::glam::DVec3;
-use casteljau::surface::tessellate::tessellate_grid;
-use casteljau::surface::{Direction, NurbsSurface, ParamSurface};
+use casteljau::KnotVector;
+use casteljau::glam::{DVec2, DVec3};
+use casteljau::surface::ParamSurface as _;
+use casteljau::surface::{Direction, NurbsSurface};
 use serde::{Deserialize, Serialize};
 
+use super::SceneObject;
 use super::degree_word;
 use crate::document::kind::{F64, ObjectKind, Refused, Shape3, refuse};
-
-/// The cells per direction of the surface's mesh in the 3D view.
-const MESH_CELLS: usize = 24;
-/// The isoparametric lines drawn per direction.
-const ISO_LINES: usize = 8;
 
 /// A named NURBS surface.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -74,8 +71,13 @@ impl SurfaceObject {
     fn rebuild(&mut self, points: Vec<DVec3>, weights: Vec<f64>) -> Result<(), Refused> {
         let h = self.surface.homogeneous();
         let s = NurbsSurface::new(h.knots_u().clone(), h.knots_v().clone(), points, weights)?;
-        *self = SurfaceObject::new(std::mem::take(&mut self.name), s);
+        self.replace(s);
         Ok(())
+    }
+
+    /// Replaces the surface, keeping the name.
+    fn replace(&mut self, s: NurbsSurface<DVec3>) {
+        *self = SurfaceObject::new(std::mem::take(&mut self.name), s);
     }
 }
 
@@ -110,6 +112,10 @@ impl ObjectKind for SurfaceObject {
         self.name.len() + (h.net().len() * 4 + self.points.len() * 4 + knots) * F64
     }
 
+    fn surface(&self) -> Option<&NurbsSurface<DVec3>> {
+        Some(&self.surface)
+    }
+
     fn points3(&self) -> &[DVec3] {
         &self.points
     }
@@ -123,26 +129,10 @@ impl ObjectKind for SurfaceObject {
         n.max(m)
     }
 
+    /// The net and its handles; the 3D view draws the surface itself with
+    /// the display the user chose (shaded, colour-mapped, striped, ...).
     fn shape3(&self) -> Shape3 {
         let mut shape = Shape3::default();
-        if let Ok(mesh) = tessellate_grid(&self.surface, MESH_CELLS, MESH_CELLS) {
-            for t in &mesh.triangles {
-                let [a, b, c] = t.map(|i| (mesh.positions[i as usize], mesh.normals[i as usize]));
-                shape.triangles.push([a, b, c]);
-            }
-        }
-        let (du, dv) = self.surface.domain();
-        let line =
-            |f: &dyn Fn(f64) -> DVec3| (0..=48).map(|k| f(k as f64 / 48.0)).collect::<Vec<DVec3>>();
-        for k in 0..=ISO_LINES {
-            let t = k as f64 / ISO_LINES as f64;
-            shape
-                .curves
-                .push(line(&|x| self.surface.eval(du.global(t), dv.global(x))));
-            shape
-                .curves
-                .push(line(&|x| self.surface.eval(du.global(x), dv.global(t))));
-        }
         let (rows, cols) = self.shape();
         for i in 0..rows {
             shape
@@ -172,6 +162,54 @@ impl ObjectKind for SurfaceObject {
         self.rebuild(pts, self.weights.clone())
     }
 
+    fn translate_points3(&mut self, indices: &[usize], by: DVec3) -> Result<(), Refused> {
+        if !by.is_finite() {
+            return refuse("the displacement must be finite");
+        }
+        let mut pts = self.points.clone();
+        for &k in indices {
+            let Some(p) = pts.get_mut(k) else {
+                return refuse(&format!("there is no control point {k}"));
+            };
+            *p += by;
+        }
+        self.rebuild(pts, self.weights.clone())
+    }
+
+    fn split_surface(&self, at: DVec2) -> Result<Vec<SceneObject>, Refused> {
+        let (du, dv) = self.surface.domain();
+        let inside = |i: casteljau::Interval, t: f64| t > i.start() && t < i.end();
+        let (su, sv) = (inside(du, at.x), inside(dv, at.y));
+        if !su && !sv {
+            return refuse("pick (u, v) inside the domain to split there");
+        }
+        let mut parts = vec![self.surface.clone()];
+        if su {
+            parts = parts
+                .iter()
+                .map(|s| s.split(Direction::U, at.x))
+                .collect::<Result<Vec<_>, _>>()?
+                .into_iter()
+                .flat_map(|(a, b)| [a, b])
+                .collect();
+        }
+        if sv {
+            parts = parts
+                .iter()
+                .map(|s| s.split(Direction::V, at.y))
+                .collect::<Result<Vec<_>, _>>()?
+                .into_iter()
+                .flat_map(|(a, b)| [a, b])
+                .collect();
+        }
+        let n = parts.len();
+        Ok(parts
+            .into_iter()
+            .enumerate()
+            .map(|(k, s)| SurfaceObject::new(format!("{} ({}/{n})", self.name, k + 1), s).into())
+            .collect())
+    }
+
     fn set_weight(&mut self, index: usize, weight: f64) -> Result<(), Refused> {
         if !(weight > 0.0 && weight.is_finite()) {
             return refuse("weights must be positive");
@@ -184,9 +222,52 @@ impl ObjectKind for SurfaceObject {
         self.rebuild(self.points.clone(), w)
     }
 
+    fn knots(&self) -> Option<&KnotVector> {
+        Some(self.surface.homogeneous().knots_u())
+    }
+
+    fn knots_in(&self, dir: Direction) -> Option<&KnotVector> {
+        let h = self.surface.homogeneous();
+        Some(match dir {
+            Direction::U => h.knots_u(),
+            Direction::V => h.knots_v(),
+        })
+    }
+
+    fn removal_bound(&self, dir: Direction, knot: f64) -> Option<f64> {
+        Some(self.surface.remove_knot(dir, knot, f64::MAX).ok()?.error)
+    }
+
+    fn insert_knot(&mut self, dir: Direction, knot: f64) -> Result<(), Refused> {
+        let s = self.surface.insert_knot(dir, knot)?;
+        self.replace(s);
+        Ok(())
+    }
+
+    fn remove_knot(&mut self, dir: Direction, knot: f64, tol: f64) -> Result<(), Refused> {
+        let removed = self
+            .surface
+            .remove_knot(dir, knot, tol)
+            .map_err(|e| super::knots::removal_refused(e, knot, tol))?;
+        self.replace(removed.curve);
+        Ok(())
+    }
+
+    fn move_knot(&mut self, dir: Direction, index: usize, to: f64) -> Result<(), Refused> {
+        let h = self.surface.homogeneous();
+        let (mut ku, mut kv) = (h.knots_u().clone(), h.knots_v().clone());
+        match dir {
+            Direction::U => ku = super::knots::moved(&ku, index, to)?,
+            Direction::V => kv = super::knots::moved(&kv, index, to)?,
+        }
+        let s = NurbsSurface::new(ku, kv, self.points.clone(), self.weights.clone())?;
+        self.replace(s);
+        Ok(())
+    }
+
     fn elevate(&mut self) -> Result<(), Refused> {
         let s = self.surface.elevate(Direction::U)?.elevate(Direction::V)?;
-        *self = SurfaceObject::new(std::mem::take(&mut self.name), s);
+        self.replace(s);
         Ok(())
     }
 
@@ -200,7 +281,7 @@ impl ObjectKind for SurfaceObject {
             .surface
             .refine(Direction::U, &mu)?
             .refine(Direction::V, &mv)?;
-        *self = SurfaceObject::new(std::mem::take(&mut self.name), s);
+        self.replace(s);
         Ok(())
     }
 }

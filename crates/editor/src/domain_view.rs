@@ -1,0 +1,194 @@
+//! The parameter domain of the selected surface, linked to the 3D view
+//! (lecture Fig. 7.2: the map from the rectangle of parameters to the
+//! surface): the rectangle `[u0, u1] × [v0, v1]` with the knot lines of
+//! both parameters, the span pair under the picked point (whose local
+//! convex hull the 3D view shows), the support of the selected control
+//! point, and the point under the pointer in either view. Click or drag
+//! to pick `(u, v)`.
+
+use casteljau::glam::DVec2;
+use casteljau::surface::{Direction, ParamSurface};
+use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
+
+use crate::session::Session;
+
+const KNOT_LINE: Color32 = Color32::from_rgb(70, 95, 140);
+const SPAN: Color32 = Color32::from_rgba_premultiplied(55, 18, 50, 60);
+const SUPPORT: Color32 = Color32::from_rgba_premultiplied(30, 60, 30, 60);
+const PICK: Color32 = Color32::from_rgb(235, 90, 210);
+
+/// The square on the screen that shows the unit square of local
+/// parameters (`u` to the right, `v` up) inside `rect`.
+pub fn domain_square(rect: Rect) -> Rect {
+    let side = (rect.width().min(rect.height()) - 56.0).max(40.0);
+    Rect::from_center_size(rect.center() + Vec2::new(0.0, -8.0), Vec2::splat(side))
+}
+
+/// The screen point of local parameters `l` in `sq`.
+pub fn to_screen(sq: Rect, l: DVec2) -> Pos2 {
+    Pos2::new(
+        sq.left() + l.x as f32 * sq.width(),
+        sq.bottom() - l.y as f32 * sq.height(),
+    )
+}
+
+/// The local parameters of screen point `p` in `sq` (clamped to the unit
+/// square).
+pub fn to_local(sq: Rect, p: Pos2) -> DVec2 {
+    DVec2::new(
+        f64::from((p.x - sq.left()) / sq.width()),
+        f64::from((sq.bottom() - p.y) / sq.height()),
+    )
+    .clamp(DVec2::ZERO, DVec2::ONE)
+}
+
+impl Session {
+    /// The domain view of surface `object` in a `size` area.
+    pub(crate) fn domain_ui(&mut self, ui: &mut egui::Ui, size: Vec2, object: usize) {
+        let Some(s) = self.doc.scene.objects[object].surface().cloned() else {
+            return;
+        };
+        let (du, dv) = s.domain();
+        let local = |g: DVec2| DVec2::new(du.local(g.x), dv.local(g.y));
+        let global = |l: DVec2| DVec2::new(du.global(l.x), dv.global(l.y));
+        let (response, painter) = ui.allocate_painter(size, Sense::click_and_drag());
+        let rect = response.rect;
+        self.domain_rect = rect;
+        painter.rect_filled(rect, 0.0, Color32::from_gray(24));
+        let sq = domain_square(rect);
+        painter.rect_filled(sq, 0.0, Color32::from_gray(34));
+
+        // the picked point: click or drag
+        if (response.clicked() || response.dragged())
+            && let Some(p) = response.interact_pointer_pos()
+        {
+            let l = to_local(sq, p);
+            self.surface_uv = [l.x, l.y];
+        }
+        let picked = global(DVec2::from(self.surface_uv));
+
+        // the span pair under the picked point and the support of the
+        // selected control point
+        let h = s.homogeneous();
+        let (ku, kv) = (h.knots_u(), h.knots_v());
+        let span_rect = |a: (f64, f64), b: (f64, f64)| {
+            Rect::from_two_pos(
+                to_screen(sq, local(DVec2::new(a.0, b.0))),
+                to_screen(sq, local(DVec2::new(a.1, b.1))),
+            )
+        };
+        let (iu, iv) = (ku.span(picked.x), kv.span(picked.y));
+        if let (Ok(iu), Ok(iv)) = (iu, iv) {
+            let (tu, tv) = (ku.knots(), kv.knots());
+            painter.rect_filled(
+                span_rect((tu[iu], tu[iu + 1]), (tv[iv], tv[iv + 1])),
+                0.0,
+                SPAN,
+            );
+        }
+        let (_, cols) = h.shape();
+        if let Some(k) = self.selection.point
+            && let Ok((su, sv)) = s.support(k / cols, k % cols)
+        {
+            painter.rect_filled(
+                span_rect((su.start(), su.end()), (sv.start(), sv.end())),
+                0.0,
+                SUPPORT,
+            );
+        }
+
+        // the knot lines of both parameters, the boundary brighter
+        let font = FontId::proportional(10.0);
+        for (dir, k) in [(Direction::U, ku), (Direction::V, kv)] {
+            for (t, m) in k.distinct() {
+                let l = match dir {
+                    Direction::U => du.local(t),
+                    Direction::V => dv.local(t),
+                };
+                if !(0.0..=1.0).contains(&l) {
+                    continue;
+                }
+                let edge = l == 0.0 || l == 1.0;
+                let stroke = Stroke::new(
+                    if m > 1 && !edge { 2.0 } else { 1.0 },
+                    if edge {
+                        Color32::from_gray(150)
+                    } else {
+                        KNOT_LINE
+                    },
+                );
+                let (a, b, label, align) = match dir {
+                    Direction::U => (
+                        to_screen(sq, DVec2::new(l, 0.0)),
+                        to_screen(sq, DVec2::new(l, 1.0)),
+                        to_screen(sq, DVec2::new(l, 0.0)) + Vec2::new(0.0, 3.0),
+                        Align2::CENTER_TOP,
+                    ),
+                    Direction::V => (
+                        to_screen(sq, DVec2::new(0.0, l)),
+                        to_screen(sq, DVec2::new(1.0, l)),
+                        to_screen(sq, DVec2::new(0.0, l)) - Vec2::new(3.0, 0.0),
+                        Align2::RIGHT_CENTER,
+                    ),
+                };
+                painter.line_segment([a, b], stroke);
+                painter.text(
+                    label,
+                    align,
+                    format!("{t:.2}"),
+                    font.clone(),
+                    Color32::from_gray(150),
+                );
+            }
+        }
+        painter.text(
+            sq.right_bottom() + Vec2::new(4.0, 14.0),
+            Align2::RIGHT_TOP,
+            "u",
+            font.clone(),
+            Color32::from_gray(180),
+        );
+        painter.text(
+            sq.left_top() + Vec2::new(-4.0, -4.0),
+            Align2::RIGHT_BOTTOM,
+            "v",
+            font.clone(),
+            Color32::from_gray(180),
+        );
+
+        // the picked point and its isoparametric lines
+        let pp = to_screen(sq, local(picked));
+        let iso = Stroke::new(1.0, PICK.gamma_multiply(0.6));
+        painter.line_segment(
+            [Pos2::new(pp.x, sq.top()), Pos2::new(pp.x, sq.bottom())],
+            iso,
+        );
+        painter.line_segment(
+            [Pos2::new(sq.left(), pp.y), Pos2::new(sq.right(), pp.y)],
+            iso,
+        );
+        painter.circle_filled(pp, 4.5, PICK);
+
+        // the point under the pointer, here or on the surface in 3D
+        let here = response
+            .hover_pos()
+            .filter(|p| sq.expand(4.0).contains(*p))
+            .map(|p| global(to_local(sq, p)));
+        if let Some(g) = here.or(self.hover_uv) {
+            let p = to_screen(sq, local(g));
+            painter.circle_stroke(p, 6.0, Stroke::new(1.5, Color32::WHITE));
+        }
+        self.hover_uv_domain = here;
+        let caption = match here.or(self.hover_uv) {
+            Some(g) => format!("(u, v) = ({:.3}, {:.3})", g.x, g.y),
+            None => format!("picked ({:.3}, {:.3})", picked.x, picked.y),
+        };
+        painter.text(
+            Pos2::new(rect.left() + 8.0, rect.top() + 6.0),
+            Align2::LEFT_TOP,
+            format!("parameter domain · {caption}\nclick or drag to pick (u, v)"),
+            FontId::proportional(12.0),
+            Color32::from_gray(200),
+        );
+    }
+}

@@ -1,0 +1,479 @@
+//! How the 3D view shows a surface: shaded (plain, or coloured by its
+//! Gaussian or mean curvature with a legend, or with zebra stripes, the
+//! reflection lines designers judge G¹ and G² joins by), as a wireframe of
+//! its tessellation, with isoparametric lines, normals and its control net;
+//! the probe at a picked `(u, v)` (the point, its two isoparametric curves
+//! and the local convex hull of the span pair, lecture §7.2); and picking
+//! `(u, v)` under the pointer. A look is built once per revision of the
+//! surface and display, then reused every frame.
+
+use casteljau::glam::{DVec2, DVec3};
+use casteljau::surface::curvature::curvature;
+use casteljau::surface::tessellate::{SurfaceMesh, tessellate_on};
+use casteljau::surface::{NurbsSurface, ParamSurface};
+use egui::Pos2;
+
+use super::geometry::{Geometry, MeshVertex, rgba};
+
+/// What colours a shaded surface.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Shading {
+    /// One colour, lit.
+    #[default]
+    Plain,
+    /// The Gaussian curvature `K` as a diverging colour map.
+    Gaussian,
+    /// The mean curvature `H` as a diverging colour map.
+    Mean,
+    /// Zebra stripes: the reflection of parallel light tubes.
+    Zebra,
+}
+
+impl Shading {
+    /// Every shading, in menu order.
+    pub const ALL: [Shading; 4] = [
+        Shading::Plain,
+        Shading::Gaussian,
+        Shading::Mean,
+        Shading::Zebra,
+    ];
+
+    /// The name in the View menu.
+    pub fn label(self) -> &'static str {
+        match self {
+            Shading::Plain => "plain",
+            Shading::Gaussian => "Gaussian curvature",
+            Shading::Mean => "mean curvature",
+            Shading::Zebra => "zebra stripes",
+        }
+    }
+}
+
+/// What the 3D view shows of a surface.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SurfaceDisplay {
+    /// Draw the lit triangles.
+    pub shaded: bool,
+    /// Their colouring.
+    pub shading: Shading,
+    /// The edges of the tessellation.
+    pub wireframe: bool,
+    /// Isoparametric lines at the knots and between them.
+    pub iso: bool,
+    /// Unit normals at the vertices of a coarse grid.
+    pub normals: bool,
+    /// The control net and its points (of the selected surface).
+    pub net: bool,
+}
+
+impl Default for SurfaceDisplay {
+    fn default() -> Self {
+        SurfaceDisplay {
+            shaded: true,
+            shading: Shading::Plain,
+            wireframe: false,
+            iso: true,
+            normals: false,
+            net: true,
+        }
+    }
+}
+
+const BASE: [f32; 4] = rgba(110, 150, 220, 255);
+const WIRE: [f32; 4] = rgba(30, 40, 60, 255);
+const ISO: [f32; 4] = rgba(66, 135, 245, 255);
+const NORMAL: [f32; 4] = rgba(120, 220, 160, 255);
+
+/// A colour-mapped quantity's range for the legend: the map runs from
+/// `-limit` (blue) through 0 (white) to `+limit` (red).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Legend {
+    /// What is mapped.
+    pub shading: Shading,
+    /// The value at both ends of the map.
+    pub limit: f64,
+    /// The smallest and largest value on the surface.
+    pub min: f64,
+    /// See `min`.
+    pub max: f64,
+}
+
+/// A surface as the 3D view draws it.
+#[derive(Clone, Debug, Default)]
+pub struct SurfaceLook {
+    /// Its lines and triangles (the net and the probe are added per frame).
+    pub geometry: Geometry,
+    /// The tessellation, for picking.
+    pub mesh: SurfaceMesh,
+    /// The colour map's range, when one is shown.
+    pub legend: Option<Legend>,
+}
+
+/// The parameters of a grid over `[a, b]` that holds every distinct knot
+/// of `k` in range and `per_span` cells per span.
+fn params(k: &casteljau::KnotVector, per_span: usize) -> Vec<f64> {
+    let d = k.domain();
+    let knots: Vec<f64> = k
+        .distinct()
+        .into_iter()
+        .map(|(t, _)| t)
+        .filter(|t| *t >= d.start() && *t <= d.end())
+        .collect();
+    let mut out = Vec::new();
+    for w in knots.windows(2) {
+        for s in 0..per_span {
+            out.push(w[0] + (w[1] - w[0]) * s as f64 / per_span as f64);
+        }
+    }
+    out.push(d.end());
+    out
+}
+
+/// The cells per span: fine enough for a smooth picture, at most about
+/// 96 cells per direction.
+fn per_span(spans: usize) -> usize {
+    (96 / spans.max(1)).clamp(1, 12)
+}
+
+/// A diverging colour map: blue for `-1`, white for `0`, red for `+1`.
+pub fn diverging(x: f64) -> [f32; 4] {
+    let x = x.clamp(-1.0, 1.0) as f32;
+    let (cold, hot, white) = ([0.16, 0.35, 0.85], [0.85, 0.2, 0.15], [0.95, 0.95, 0.95]);
+    let (from, t) = if x < 0.0 { (cold, -x) } else { (hot, x) };
+    [
+        white[0] + (from[0] - white[0]) * t,
+        white[1] + (from[1] - white[1]) * t,
+        white[2] + (from[2] - white[2]) * t,
+        1.0,
+    ]
+}
+
+/// The look of `s` under `display`.
+pub fn build(s: &NurbsSurface<DVec3>, display: &SurfaceDisplay) -> SurfaceLook {
+    let h = s.homogeneous();
+    let spans = |k: &casteljau::KnotVector| k.distinct().len().saturating_sub(1);
+    let (ku, kv) = (h.knots_u(), h.knots_v());
+    let us = params(ku, per_span(spans(ku)));
+    let vs = params(kv, per_span(spans(kv)));
+    let mut look = SurfaceLook::default();
+    let Ok(mesh) = tessellate_on(s, &us, &vs) else {
+        return look;
+    };
+    let g = &mut look.geometry;
+    if display.shaded {
+        let values: Option<Vec<f64>> = match display.shading {
+            Shading::Gaussian | Shading::Mean => Some(
+                mesh.uvs
+                    .iter()
+                    .map(|uv| match curvature(s, uv.x, uv.y) {
+                        Ok(c) if display.shading == Shading::Gaussian => c.gaussian,
+                        Ok(c) => c.mean,
+                        Err(_) => f64::NAN,
+                    })
+                    .collect(),
+            ),
+            _ => None,
+        };
+        let colors: Vec<[f32; 4]> = match &values {
+            Some(vals) => {
+                let finite: Vec<f64> = vals.iter().copied().filter(|v| v.is_finite()).collect();
+                let (min, max) = finite
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+                        (a.min(*v), b.max(*v))
+                    });
+                // the map's end at the 95th percentile of |value|, so that a
+                // pole or a sharp corner does not wash out the rest
+                let mut mags: Vec<f64> = finite.iter().map(|v| v.abs()).collect();
+                mags.sort_by(f64::total_cmp);
+                let limit = mags
+                    .get(((mags.len() as f64) * 0.95) as usize)
+                    .or(mags.last())
+                    .copied()
+                    .filter(|l| *l > 1e-12)
+                    .unwrap_or(1.0);
+                if min <= max {
+                    look.legend = Some(Legend {
+                        shading: display.shading,
+                        limit,
+                        min,
+                        max,
+                    });
+                }
+                vals.iter()
+                    .map(|v| {
+                        if v.is_finite() {
+                            diverging(v / limit)
+                        } else {
+                            rgba(128, 128, 128, 255)
+                        }
+                    })
+                    .collect()
+            }
+            None => vec![BASE; mesh.positions.len()],
+        };
+        // the zebra stripes are made per fragment; the flag rides in the
+        // normal's unused w
+        let zebra = if display.shading == Shading::Zebra {
+            1.0
+        } else {
+            0.0
+        };
+        for t in &mesh.triangles {
+            for &i in t {
+                let (p, n) = (
+                    mesh.positions[i as usize].as_vec3(),
+                    mesh.normals[i as usize].as_vec3(),
+                );
+                g.triangles.push(MeshVertex {
+                    pos: [p.x, p.y, p.z, 1.0],
+                    normal: [n.x, n.y, n.z, zebra],
+                    color: colors[i as usize],
+                });
+            }
+        }
+    }
+    let nv = vs.len();
+    if display.wireframe {
+        for (i, _) in us.iter().enumerate() {
+            let row: Vec<DVec3> = (0..nv).map(|j| mesh.positions[i * nv + j]).collect();
+            g.polyline(&row, 1.0, WIRE);
+        }
+        for j in 0..nv {
+            let col: Vec<DVec3> = (0..us.len()).map(|i| mesh.positions[i * nv + j]).collect();
+            g.polyline(&col, 1.0, WIRE);
+        }
+        for i in 0..us.len().saturating_sub(1) {
+            for j in 0..nv.saturating_sub(1) {
+                g.line(
+                    mesh.positions[i * nv + j],
+                    mesh.positions[(i + 1) * nv + j + 1],
+                    1.0,
+                    WIRE,
+                );
+            }
+        }
+    }
+    if display.iso {
+        // the lines at the knots: the boundaries of the Bézier patches
+        let (du, dv) = s.domain();
+        let knots_in = |k: &casteljau::KnotVector, d: casteljau::Interval| -> Vec<f64> {
+            k.distinct()
+                .into_iter()
+                .map(|(t, _)| t)
+                .filter(|t| *t >= d.start() && *t <= d.end())
+                .collect()
+        };
+        for u in knots_in(ku, du) {
+            g.polyline(&iso_line(s, IsoLine::U(u)), 1.6, ISO);
+        }
+        for v in knots_in(kv, dv) {
+            g.polyline(&iso_line(s, IsoLine::V(v)), 1.6, ISO);
+        }
+    }
+    if display.normals {
+        let step = |n: usize| (n / 12).max(1);
+        let len = normal_length(&mesh);
+        for i in (0..us.len()).step_by(step(us.len())) {
+            for j in (0..nv).step_by(step(nv)) {
+                let k = i * nv + j;
+                g.line(
+                    mesh.positions[k],
+                    mesh.positions[k] + mesh.normals[k] * len,
+                    1.2,
+                    NORMAL,
+                );
+            }
+        }
+    }
+    look.mesh = mesh;
+    look
+}
+
+/// A twentieth of the mesh's bounding box diagonal.
+fn normal_length(mesh: &SurfaceMesh) -> f64 {
+    let Some(first) = mesh.positions.first() else {
+        return 1.0;
+    };
+    let (lo, hi) = mesh
+        .positions
+        .iter()
+        .fold((*first, *first), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+    ((hi - lo).length() / 20.0).max(1e-6)
+}
+
+/// An isoparametric curve: `u` fixed or `v` fixed.
+#[derive(Clone, Copy, Debug)]
+pub enum IsoLine {
+    /// The curve `v ↦ S(u, v)`.
+    U(f64),
+    /// The curve `u ↦ S(u, v)`.
+    V(f64),
+}
+
+/// The isoparametric curve `line` of `s` as a polyline of 97 points.
+pub fn iso_line(s: &NurbsSurface<DVec3>, line: IsoLine) -> Vec<DVec3> {
+    let (du, dv) = s.domain();
+    (0..=96)
+        .map(|k| {
+            let x = k as f64 / 96.0;
+            match line {
+                IsoLine::U(u) => s.eval(u, dv.global(x)),
+                IsoLine::V(v) => s.eval(du.global(x), v),
+            }
+        })
+        .collect()
+}
+
+/// The colour of the probe: the picked point, its lines and local hull.
+pub const PROBE: [f32; 4] = rgba(235, 90, 210, 255);
+
+/// The probe at `(u, v)` (global parameters): the point, its two
+/// isoparametric curves, and the control points whose convex hull holds
+/// the surface over the span pair there (with their sub-net).
+pub fn probe(g: &mut Geometry, s: &NurbsSurface<DVec3>, uv: DVec2) {
+    let (u, v) = (uv.x, uv.y);
+    g.polyline(&iso_line(s, IsoLine::U(u)), 3.0, PROBE);
+    g.polyline(&iso_line(s, IsoLine::V(v)), 3.0, PROBE);
+    let (rows, cols) = s.local_hull(u, v);
+    let pts = s.points();
+    let (_, n) = s.homogeneous().shape();
+    for i in rows.clone() {
+        let row: Vec<DVec3> = cols.clone().map(|j| pts[i * n + j]).collect();
+        g.polyline(&row, 2.0, PROBE);
+    }
+    for j in cols.clone() {
+        let col: Vec<DVec3> = rows.clone().map(|i| pts[i * n + j]).collect();
+        g.polyline(&col, 2.0, PROBE);
+    }
+    for i in rows {
+        for j in cols.clone() {
+            g.dot(pts[i * n + j], 11.0, PROBE);
+        }
+    }
+    g.dot(s.eval(u, v), 13.0, rgba(255, 255, 255, 255));
+}
+
+/// The parameters of the surface point under `pos`: the nearest triangle
+/// of `mesh` (projected by `to`, its depth measured from `eye`) that holds
+/// `pos`, interpolated there.
+pub fn pick_uv(
+    mesh: &SurfaceMesh,
+    to: &dyn Fn(DVec3) -> Option<Pos2>,
+    eye: DVec3,
+    pos: Pos2,
+) -> Option<DVec2> {
+    let screen: Vec<Option<Pos2>> = mesh.positions.iter().map(|p| to(*p)).collect();
+    let mut best: Option<(f64, DVec2)> = None;
+    for t in &mesh.triangles {
+        let [a, b, c] = t.map(|i| i as usize);
+        let (Some(pa), Some(pb), Some(pc)) = (screen[a], screen[b], screen[c]) else {
+            continue;
+        };
+        let Some([wa, wb, wc]) = barycentric(pa, pb, pc, pos) else {
+            continue;
+        };
+        let depth = (mesh.positions[a] * wa + mesh.positions[b] * wb + mesh.positions[c] * wc
+            - eye)
+            .length();
+        if best.is_none_or(|(d, _)| depth < d) {
+            let uv = mesh.uvs[a] * wa + mesh.uvs[b] * wb + mesh.uvs[c] * wc;
+            best = Some((depth, uv));
+        }
+    }
+    best.map(|(_, uv)| uv)
+}
+
+/// The barycentric coordinates of `p` in the screen triangle `a b c`, if it
+/// holds `p` (and is not degenerate).
+fn barycentric(a: Pos2, b: Pos2, c: Pos2, p: Pos2) -> Option<[f64; 3]> {
+    let (ax, ay) = (f64::from(a.x), f64::from(a.y));
+    let (bx, by) = (f64::from(b.x) - ax, f64::from(b.y) - ay);
+    let (cx, cy) = (f64::from(c.x) - ax, f64::from(c.y) - ay);
+    let (px, py) = (f64::from(p.x) - ax, f64::from(p.y) - ay);
+    let det = bx * cy - by * cx;
+    if det.abs() < 1e-9 {
+        return None;
+    }
+    let wb = (px * cy - py * cx) / det;
+    let wc = (bx * py - by * px) / det;
+    let wa = 1.0 - wb - wc;
+    let eps = -1e-9;
+    (wa >= eps && wb >= eps && wc >= eps).then_some([wa, wb, wc])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_colour_map_runs_blue_white_red() {
+        assert_eq!(diverging(0.0), [0.95, 0.95, 0.95, 1.0]);
+        assert!(diverging(-1.0)[2] > 0.8 && diverging(-1.0)[0] < 0.2);
+        assert!(diverging(1.0)[0] > 0.8 && diverging(1.0)[2] < 0.2);
+        assert_eq!(diverging(7.0), diverging(1.0));
+    }
+
+    #[test]
+    fn a_sphere_maps_its_constant_curvature_and_picks_its_parameters() {
+        let s = NurbsSurface::sphere(2.0).unwrap();
+        let display = SurfaceDisplay {
+            shading: Shading::Gaussian,
+            ..SurfaceDisplay::default()
+        };
+        let look = build(&s, &display);
+        let legend = look.legend.expect("a colour map has a legend");
+        assert!((legend.limit - 0.25).abs() < 1e-9, "{legend:?}");
+        assert!((legend.max - 0.25).abs() < 1e-9, "{legend:?}");
+        assert_eq!(look.geometry.triangles.len(), look.mesh.triangles.len() * 3);
+        // looking down the z axis from above, the pointer at the centre is
+        // over the north pole's cap: its picked point lies on top
+        let to = |p: DVec3| {
+            Some(Pos2::new(
+                (100.0 + p.x * 10.0) as f32,
+                (100.0 - p.y * 10.0) as f32,
+            ))
+        };
+        let eye = DVec3::new(0.0, 0.0, 50.0);
+        let uv = pick_uv(&look.mesh, &to, eye, Pos2::new(103.0, 101.0)).expect("over the sphere");
+        let p = s.eval(uv.x, uv.y);
+        assert!(p.z > 1.8, "{p} at {uv}");
+        assert!((p.x - 0.3).abs() < 0.05 && (p.y + 0.1).abs() < 0.05, "{p}");
+        assert!(pick_uv(&look.mesh, &to, eye, Pos2::new(0.0, 0.0)).is_none());
+    }
+
+    #[test]
+    fn zebra_flags_its_vertices_and_plain_does_not() {
+        let s = NurbsSurface::cylinder(1.0, 2.0).unwrap();
+        let zebra = build(
+            &s,
+            &SurfaceDisplay {
+                shading: Shading::Zebra,
+                ..SurfaceDisplay::default()
+            },
+        );
+        assert!(zebra.geometry.triangles.iter().all(|v| v.normal[3] == 1.0));
+        let plain = build(&s, &SurfaceDisplay::default());
+        assert!(plain.geometry.triangles.iter().all(|v| v.normal[3] == 0.0));
+        assert!(plain.legend.is_none());
+        let bare = build(
+            &s,
+            &SurfaceDisplay {
+                shaded: false,
+                iso: false,
+                ..SurfaceDisplay::default()
+            },
+        );
+        assert!(bare.geometry.triangles.is_empty() && bare.geometry.segments.is_empty());
+        let wire = build(
+            &s,
+            &SurfaceDisplay {
+                shaded: false,
+                iso: false,
+                wireframe: true,
+                ..SurfaceDisplay::default()
+            },
+        );
+        assert!(!wire.geometry.segments.is_empty());
+    }
+}
