@@ -14,6 +14,27 @@ use crate::files::{FileDialogs, Recent, Scripted};
 use crate::view::View;
 use crate::viewport3d::Viewport3d;
 
+/// The de Casteljau scaffolding of a surface at the picked `(u, v)`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ScaffoldOptions {
+    /// Whether it is shown.
+    pub on: bool,
+    /// Which scheme.
+    pub scheme: crate::viewport3d::scaffold::Scheme,
+    /// How many of its steps are shown.
+    pub steps: usize,
+}
+
+impl Default for ScaffoldOptions {
+    fn default() -> Self {
+        ScaffoldOptions {
+            on: false,
+            scheme: crate::viewport3d::scaffold::Scheme::TensorU,
+            steps: usize::MAX,
+        }
+    }
+}
+
 /// A knot removal refused for its tolerance, offered again with the
 /// tolerance that removes the knot.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -228,6 +249,10 @@ pub struct Session {
     pub hover_uv: Option<DVec2>,
     /// What dragging a point of a surface's net moves.
     pub net_drag: crate::viewport3d::NetDrag,
+    /// The de Casteljau scaffolding of the selected surface.
+    pub scaffold: ScaffoldOptions,
+    /// The surface the join inspector compares the selected one with.
+    pub join_surface: Option<crate::document::objects::ObjectId>,
     /// The point under the pointer in the domain view in the last frame.
     pub(crate) hover_uv_domain: Option<DVec2>,
     /// The domain view's rectangle in the last frame.
@@ -300,6 +325,8 @@ impl Session {
             surface_uv: [0.4, 0.6],
             hover_uv: None,
             net_drag: crate::viewport3d::NetDrag::Point,
+            scaffold: ScaffoldOptions::default(),
+            join_surface: None,
             hover_uv_domain: None,
             domain_rect: Rect::NOTHING,
             blossom_args: vec![0.2, 0.5, 0.8],
@@ -591,6 +618,12 @@ impl Session {
             probe,
             ghost_net,
             net_drag: self.net_drag,
+            scaffold: surface.filter(|_| self.scaffold.on).map(|s| {
+                use casteljau::surface::ParamSurface as _;
+                let (du, dv) = s.domain();
+                let at = DVec2::new(du.global(self.surface_uv[0]), dv.global(self.surface_uv[1]));
+                (self.scaffold.scheme, self.scaffold.steps, at)
+            }),
         }
     }
 
@@ -644,6 +677,9 @@ pub(crate) fn describe(cmd: &Command) -> String {
             1 => "moved 1 point".into(),
             n => format!("moved {n} points"),
         },
+        Command::SetPoints3 { object, .. } => {
+            format!("moved the control points of object {object}")
+        }
         Command::SplitSurface { at, .. } => format!(
             "split the surface at (u, v) = ({:.3}, {:.3}) into patches that meet along the isoparametric curves there",
             at.x, at.y

@@ -240,6 +240,17 @@ mod random_sessions {
                     indices,
                     by: DVec3::new(x, y, 0.5),
                 }),
+            (
+                o.clone(),
+                prop::collection::vec((number(), number()), 0..20)
+            )
+                .prop_map(|(object, pts)| Command::SetPoints3 {
+                    object,
+                    points: pts
+                        .into_iter()
+                        .map(|(x, y)| DVec3::new(x, y, 1.0))
+                        .collect(),
+                }),
             (o.clone(), number(), number()).prop_map(|(object, u, v)| Command::SplitSurface {
                 object,
                 at: DVec2::new(u, v),

@@ -4,7 +4,8 @@
 //! 3D view of the space curve with its Frenet frame and tube, a degree
 //! reduction with the old curve dashed, a torus and a bicubic patch
 //! shaded with their nets and isoparametric lines, a torus coloured by
-//! its Gaussian curvature, zebra stripes on a bump, the hint of an empty scene, a
+//! its Gaussian curvature, zebra stripes on a bump, two steps of the
+//! direct de Casteljau scheme on a bicubic patch, the hint of an empty scene, a
 //! hovered basis function with its control point marked, and the live
 //! preview of the circle pen after its first click. The PNGs are
 //! committed under `tests/snapshots/`; `UPDATE_SNAPSHOTS=1` rewrites them.
@@ -80,6 +81,26 @@ fn a_torus_coloured_by_its_gaussian_curvature_with_the_legend() {
     h.state_mut().viewport.frame_scene(&scene);
     h.run();
     h.snapshot("surface_gaussian");
+}
+
+#[test]
+fn the_direct_de_casteljau_scheme_on_a_bicubic_patch() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddSurfacePatch);
+        app.scaffold.on = true;
+        app.scaffold.scheme = casteljau_editor::viewport3d::scaffold::Scheme::Direct;
+        app.scaffold.steps = 2;
+        app.surface_uv = [0.35, 0.55];
+        app.viewport.surface.shaded = false;
+    });
+    let scene = h.state().doc.scene.clone();
+    let object = h.state().selection.object.unwrap();
+    // the patch alone fills the view
+    let mut only = scene.clone();
+    only.objects = vec![scene.objects.get(object).unwrap().clone()].into();
+    h.state_mut().viewport.frame_scene(&only);
+    h.run();
+    h.snapshot("surface_direct_scheme");
 }
 
 #[test]

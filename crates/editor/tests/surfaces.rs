@@ -356,3 +356,78 @@ fn hovering_the_domain_shows_the_point_in_3d_and_the_surface_shows_it_in_the_dom
     );
     let _ = object;
 }
+
+#[test]
+fn the_join_inspector_reads_the_split_patches_and_makes_a_kinked_join_c1() {
+    use casteljau::surface::bezier::ops::JoinContinuity;
+    use casteljau_editor::document::surface_join::find_join;
+    let (mut h, object) = patch_harness();
+    h.state_mut().surface_uv = [0.5, 0.5];
+    h.state_mut().run(Action::SplitSurface);
+    h.run();
+    // pieces: (u < 0.5, v < 0.5), (u < 0.5, v > 0.5), (u > 0.5, ...), ...
+    let (a, b) = (object, object + 1);
+    let join = |app: &EditorApp| {
+        find_join(&surface(app, a).surface, &surface(app, b).surface).map(|j| j.continuity)
+    };
+    assert_eq!(join(h.state()), Ok(JoinContinuity::C1));
+    // kink the second piece's row next to the shared boundary
+    use casteljau_editor::document::ObjectKind as _;
+    let n = surface(h.state(), b).points3().len();
+    let (_, cols) = surface(h.state(), b).shape();
+    let column: Vec<usize> = (0..n).filter(|k| k % cols == 1).collect();
+    h.state_mut()
+        .execute(casteljau_editor::Command::TranslatePoints3 {
+            object: b,
+            indices: column,
+            by: casteljau::glam::DVec3::new(0.0, 0.0, 0.8),
+        });
+    h.state_mut().selection.object = Some(a);
+    let id = h.state().doc.scene.objects.id(b);
+    h.state_mut().join_surface = Some(id);
+    h.run();
+    assert_eq!(join(h.state()), Ok(JoinContinuity::C0));
+    assert!(
+        h.query_by_label_contains("C0 only").is_some(),
+        "the inspector says how the patches join"
+    );
+    h.get_by_label("Make C1").click();
+    h.run();
+    h.run();
+    assert_eq!(
+        join(h.state()),
+        Ok(JoinContinuity::C1),
+        "{}",
+        h.state().status
+    );
+    assert!(
+        h.query_by_label_contains("C1 (the cross derivatives agree)")
+            .is_some()
+    );
+    // one undo step takes it back
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    assert_eq!(join(h.state()), Ok(JoinContinuity::C0));
+}
+
+#[test]
+fn the_scaffolding_steps_through_the_scheme_at_the_picked_point() {
+    let (mut h, _) = patch_harness();
+    h.state_mut().scaffold.on = true;
+    h.state_mut().scaffold.steps = 2;
+    h.run();
+    assert!(
+        h.query_by_label_contains("de Casteljau scaffolding")
+            .is_some(),
+        "the switch is in the inspector"
+    );
+    let frame = h.state().frame3d();
+    let (scheme, steps, at) = frame.scaffold.expect("shown for the selected surface");
+    assert_eq!(
+        (scheme, steps),
+        (casteljau_editor::viewport3d::scaffold::Scheme::TensorU, 2)
+    );
+    assert!((at.x - 0.4).abs() < 1e-12 && (at.y - 0.6).abs() < 1e-12);
+    h.state_mut().scaffold.on = false;
+    assert!(h.state().frame3d().scaffold.is_none());
+}

@@ -127,7 +127,7 @@ where
     let c = (m * e - l * f) / det;
     let dd = (nn * e - m * f) / det;
     let half = 0.5 * (a - dd);
-    let disc = (half * half + b * c).max(0.0).sqrt();
+    let disc = crate::math::sqrt((half * half + b * c).max(0.0));
     let principal = [mean + disc, mean - disc];
     // eigenvectors of W = [[a, b], [c, dd]] in the (S_u, S_v) basis
     let tangent = |k: f64| -> Option<DVec3> {

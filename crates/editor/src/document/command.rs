@@ -56,6 +56,14 @@ pub enum Command {
         /// The displacement.
         by: DVec3,
     },
+    /// Sets every control point of an object in space (a surface moved to
+    /// join another).
+    SetPoints3 {
+        /// The object index.
+        object: usize,
+        /// The new points, as many as it has.
+        points: Vec<DVec3>,
+    },
     /// Splits a surface at `at = (u, v)` into the patches before and after
     /// `u` and `v` (those strictly inside the domain), which replace it.
     SplitSurface {
@@ -231,6 +239,9 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
             indices,
             by,
         } => next.objects[object(*i)?].translate_points3(indices, *by)?,
+        Command::SetPoints3 { object: i, points } => {
+            next.objects[object(*i)?].set_points3(points)?
+        }
         &Command::SplitSurface { object: i, at } => {
             let idx = object(i)?;
             let parts = scene.objects[idx].split_surface(at)?;

@@ -72,6 +72,31 @@ pub fn benchmark(n: usize) -> Scene {
     }
 }
 
+/// A scene of one bicubic NURBS surface of `n × n ≥ 4 × 4` control points
+/// over a wave, with weights between 0.5 and 1.5 (for measuring the frame
+/// time of a surface drag).
+pub fn surface_benchmark(n: usize) -> Scene {
+    let n = n.max(4);
+    let k = KnotVector::clamped(n, 3, 0.0, 1.0).expect("n >= 4");
+    let (mut points, mut weights) = (Vec::with_capacity(n * n), Vec::with_capacity(n * n));
+    for i in 0..n {
+        for j in 0..n {
+            let (x, y) = (
+                -5.0 + 10.0 * i as f64 / (n - 1) as f64,
+                -5.0 + 10.0 * j as f64 / (n - 1) as f64,
+            );
+            points.push(DVec3::new(x, y, (0.7 * x).sin() * (0.5 * y).cos()));
+            weights.push(1.0 + 0.5 * ((i * 7 + j * 3) % 5) as f64 / 4.0 - 0.25);
+        }
+    }
+    let s =
+        NurbsSurface::new(k.clone(), k, points, weights).expect("finite points, positive weights");
+    Scene {
+        objects: vec![SurfaceObject::new(format!("NURBS surface of {n} × {n} points"), s).into()]
+            .into(),
+    }
+}
+
 /// `s` moved by `offset` (its control points; the weights stay).
 fn translated(s: NurbsSurface<DVec3>, offset: DVec3) -> casteljau::Result<NurbsSurface<DVec3>> {
     let h = s.homogeneous();

@@ -405,6 +405,25 @@ pub trait ObjectKind {
         Ok(())
     }
 
+    /// Sets every 3D handle.
+    ///
+    /// # Errors
+    /// [`Refused`]: another number of points, a non-finite one, no 3D
+    /// handles.
+    fn set_points3(&mut self, points: &[DVec3]) -> Result<(), Refused> {
+        if points.len() != self.points3().len() {
+            return refuse(&format!(
+                "{} points given for {} control points",
+                points.len(),
+                self.points3().len()
+            ));
+        }
+        for (k, p) in points.iter().enumerate() {
+            self.move_point3(k, *p)?;
+        }
+        Ok(())
+    }
+
     /// The patches of a surface split at `at = (u, v)`: before and after
     /// `u`, and before and after `v`, for those strictly inside the domain
     /// (lecture §4.5.2 on every row and column).

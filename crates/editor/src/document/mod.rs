@@ -20,6 +20,7 @@ pub mod kind;
 pub mod kinds;
 pub mod objects;
 pub mod scene;
+pub mod surface_join;
 
 pub use command::{Command, JoinKind, Refused, apply};
 pub use history::{History, HistoryLimits};

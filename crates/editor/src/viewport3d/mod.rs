@@ -8,6 +8,7 @@
 
 pub mod geometry;
 pub mod gpu;
+pub mod scaffold;
 pub mod surface;
 
 use std::collections::HashMap;
@@ -29,6 +30,8 @@ const BACKGROUND: Color32 = Color32::from_rgb(20, 22, 26);
 struct Drag3 {
     object: usize,
     index: usize,
+    /// Alt held at the start: the drag changes the point's weight.
+    weight: bool,
 }
 
 /// The state of the 3D view.
@@ -66,6 +69,9 @@ pub struct Frame3d {
     pub ghost_net: Vec<Vec<DVec3>>,
     /// What dragging a point of a surface's net moves.
     pub net_drag: NetDrag,
+    /// The de Casteljau scaffolding of the selected surface: the scheme,
+    /// the steps shown and the picked `(u, v)` it is built at.
+    pub scaffold: Option<(scaffold::Scheme, usize, DVec2)>,
 }
 
 /// What dragging a point of a surface's net moves.
@@ -261,9 +267,14 @@ impl Viewport3d {
         if response.drag_started()
             && let Some(pos) = origin.or(response.interact_pointer_pos())
         {
+            let alt = ui.input(|i| i.modifiers.alt);
             self.drag = self
                 .pick(&doc.scene, pos, selected)
-                .map(|(object, index)| Drag3 { object, index });
+                .map(|(object, index)| Drag3 {
+                    object,
+                    index,
+                    weight: alt && doc.scene.objects[object].weights().is_some(),
+                });
             if let Some(d) = &self.drag {
                 out.select = Some(d.object);
                 out.select_point = Some(d.index);
@@ -275,6 +286,21 @@ impl Viewport3d {
                 || response.dragged_by(egui::PointerButton::Middle)
                 || response.dragged_by(egui::PointerButton::Secondary);
             match &self.drag {
+                // up raises the weight, down lowers it, as on the canvas
+                Some(d) if d.weight => {
+                    if let Some(w) = doc.scene.objects[d.object].weights() {
+                        let w = w[d.index] * f64::from(-response.drag_delta().y / 80.0).exp();
+                        let cmd = Command::SetWeight {
+                            object: d.object,
+                            index: d.index,
+                            weight: w,
+                        };
+                        out.status = Some(match doc.gesture_step(&cmd) {
+                            Ok(()) => format!("weight {} = {w:.4}", d.index),
+                            Err(e) => format!("refused: {e}"),
+                        });
+                    }
+                }
                 Some(d) => {
                     let from = doc.scene.objects[d.object].points3()[d.index];
                     if let Some(pos) = response.interact_pointer_pos()
@@ -310,11 +336,19 @@ impl Viewport3d {
             && let Some(d) = self.drag.take()
             && doc.end_gesture()
         {
-            out.status = Some(format!(
-                "moved control point {} of {} in 3D",
-                d.index,
-                doc.scene.objects[d.object].name()
-            ));
+            out.status = Some(if d.weight {
+                format!(
+                    "changed weight {} of {}",
+                    d.index,
+                    doc.scene.objects[d.object].name()
+                )
+            } else {
+                format!(
+                    "moved control point {} of {} in 3D",
+                    d.index,
+                    doc.scene.objects[d.object].name()
+                )
+            });
         }
         // a click on a handle selects it, elsewhere on a surface selects
         // the surface
@@ -347,6 +381,7 @@ impl Viewport3d {
         };
         let mut geo = geometry::build(&doc.scene, &opts);
         let mut legend = None;
+        let mut caption = None;
         for i in 0..doc.scene.objects.len() {
             let Some(look) = self.look(&doc.scene, i) else {
                 continue;
@@ -361,8 +396,15 @@ impl Viewport3d {
                     }
                     geometry::add_net(&mut geo, &o.shape3(), true);
                 }
+                // the scaffolding replaces the local hull (it starts from it)
                 if let (Some(s), Some(uv)) = (o.surface(), frame.probe) {
-                    surface::probe(&mut geo, s, uv);
+                    surface::probe(&mut geo, s, uv, frame.scaffold.is_none());
+                }
+                if let (Some(s), Some((scheme, steps, at))) = (o.surface(), frame.scaffold) {
+                    caption = Some(match scaffold::scaffold(&mut geo, s, at, scheme, steps) {
+                        Ok(info) => info.caption,
+                        Err(e) => format!("no scaffolding: {e}"),
+                    });
                 }
             }
         }
@@ -398,6 +440,15 @@ impl Viewport3d {
         self.overlay(&painter, rect, &doc.scene, selected, frame.t);
         if let Some(l) = legend {
             surface_legend(&painter, rect, &l);
+        }
+        if let Some(c) = caption {
+            painter.text(
+                rect.left_bottom() + Vec2::new(8.0, -6.0),
+                Align2::LEFT_BOTTOM,
+                c,
+                FontId::proportional(12.0),
+                Color32::from_gray(210),
+            );
         }
         out
     }
@@ -442,7 +493,7 @@ impl Viewport3d {
             rect.left_top() + Vec2::new(8.0, 6.0),
             Align2::LEFT_TOP,
             "3D view · drag: orbit · Shift+drag: pan · scroll: zoom\n\
-             drag a point: move it in the view plane · double-click: frame",
+             drag a point: move it in the view plane · Alt+drag: its weight · double-click: frame",
             font.clone(),
             Color32::from_gray(150),
         );

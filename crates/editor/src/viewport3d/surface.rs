@@ -329,12 +329,16 @@ pub fn iso_line(s: &NurbsSurface<DVec3>, line: IsoLine) -> Vec<DVec3> {
 pub const PROBE: [f32; 4] = rgba(235, 90, 210, 255);
 
 /// The probe at `(u, v)` (global parameters): the point, its two
-/// isoparametric curves, and the control points whose convex hull holds
-/// the surface over the span pair there (with their sub-net).
-pub fn probe(g: &mut Geometry, s: &NurbsSurface<DVec3>, uv: DVec2) {
+/// isoparametric curves, and with `hull` the control points whose convex
+/// hull holds the surface over the span pair there (with their sub-net).
+pub fn probe(g: &mut Geometry, s: &NurbsSurface<DVec3>, uv: DVec2, hull: bool) {
     let (u, v) = (uv.x, uv.y);
     g.polyline(&iso_line(s, IsoLine::U(u)), 3.0, PROBE);
     g.polyline(&iso_line(s, IsoLine::V(v)), 3.0, PROBE);
+    if !hull {
+        g.dot(s.eval(u, v), 13.0, rgba(255, 255, 255, 255));
+        return;
+    }
     let (rows, cols) = s.local_hull(u, v);
     let pts = s.points();
     let (_, n) = s.homogeneous().shape();

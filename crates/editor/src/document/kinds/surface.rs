@@ -176,6 +176,17 @@ impl ObjectKind for SurfaceObject {
         self.rebuild(pts, self.weights.clone())
     }
 
+    fn set_points3(&mut self, points: &[DVec3]) -> Result<(), Refused> {
+        if points.len() != self.points.len() {
+            return refuse(&format!(
+                "{} points given for {} control points",
+                points.len(),
+                self.points.len()
+            ));
+        }
+        self.rebuild(points.to_vec(), self.weights.clone())
+    }
+
     fn split_surface(&self, at: DVec2) -> Result<Vec<SceneObject>, Refused> {
         let (du, dv) = self.surface.domain();
         let inside = |i: casteljau::Interval, t: f64| t > i.start() && t < i.end();
