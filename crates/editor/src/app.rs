@@ -151,7 +151,13 @@ impl EditorApp {
                 ui.separator();
                 let size = Vec2::new(ui.available_width(), body.y);
                 match surface {
-                    Some(i) => self.session.domain_ui(ui, size, i),
+                    Some(i) => {
+                        ui.allocate_ui_with_layout(
+                            size,
+                            egui::Layout::top_down(egui::Align::Min),
+                            |ui| self.session.domain_ui(ui, size, i),
+                        );
+                    }
                     None => {
                         hover_3d = self.view3d_ui(ui, size);
                         self.session.hover_uv_domain = None;

@@ -51,15 +51,27 @@ impl Session {
         let (du, dv) = s.domain();
         let local = |g: DVec2| DVec2::new(du.local(g.x), dv.local(g.y));
         let global = |l: DVec2| DVec2::new(du.global(l.x), dv.global(l.y));
-        let (response, painter) = ui.allocate_painter(size, Sense::click_and_drag());
+        let bar = ui.allocate_ui(Vec2::new(size.x, 48.0), |ui| {
+            ui.set_min_size(Vec2::new(size.x, 48.0));
+            self.trim_toolbar(ui, object);
+        });
+        // below the square: the ray-parity test in words
+        let words = 64.0;
+        let rest = Vec2::new(
+            size.x,
+            (size.y - bar.response.rect.height() - 4.0 - words).max(60.0),
+        );
+        let (response, painter) = ui.allocate_painter(rest, Sense::click_and_drag());
         let rect = response.rect;
         self.domain_rect = rect;
         painter.rect_filled(rect, 0.0, Color32::from_gray(24));
         let sq = domain_square(rect);
         painter.rect_filled(sq, 0.0, Color32::from_gray(34));
 
-        // the picked point: click or drag
-        if (response.clicked() || response.dragged())
+        // the trim's clicks and drags, else the picked point: click or drag
+        let trimming = self.trim_input(ui, &response, sq, object);
+        if !trimming
+            && (response.clicked() || response.dragged())
             && let Some(p) = response.interact_pointer_pos()
         {
             let l = to_local(sq, p);
@@ -156,6 +168,8 @@ impl Session {
             Color32::from_gray(180),
         );
 
+        let parity = self.trim_paint(&painter, sq, object, picked, response.hover_pos());
+
         // the picked point and its isoparametric lines
         let pp = to_screen(sq, local(picked));
         let iso = Stroke::new(1.0, PICK.gamma_multiply(0.6));
@@ -190,5 +204,11 @@ impl Session {
             FontId::proportional(12.0),
             Color32::from_gray(200),
         );
+        ui.allocate_ui(Vec2::new(size.x, words), |ui| {
+            ui.set_min_size(Vec2::new(size.x, words));
+            if let Some(text) = parity {
+                ui.label(text);
+            }
+        });
     }
 }

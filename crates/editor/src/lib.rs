@@ -70,6 +70,7 @@ pub mod knots_ui;
 pub mod plots;
 pub mod session;
 pub mod tools;
+pub mod trim_ui;
 pub mod view;
 pub mod viewport3d;
 pub(crate) mod widgets;

@@ -14,6 +14,31 @@ use crate::files::{FileDialogs, Recent, Scripted};
 use crate::view::View;
 use crate::viewport3d::Viewport3d;
 
+/// What a click in the domain view does.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum DomainTool {
+    /// Pick `(u, v)`; drag a trim loop's point.
+    #[default]
+    Pick,
+    /// Add a point to the outer trim loop being drawn.
+    Outer,
+    /// Add a point to the hole being drawn.
+    Hole,
+}
+
+/// The trim loop being drawn in the domain view and the trim switches.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TrimDraft {
+    /// What a click does.
+    pub tool: DomainTool,
+    /// Whether the new loop is a closed spline.
+    pub spline: bool,
+    /// Its points so far.
+    pub points: Vec<DVec2>,
+    /// Show the ray-parity test of the picked point.
+    pub parity: bool,
+}
+
 /// The de Casteljau scaffolding of a surface at the picked `(u, v)`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ScaffoldOptions {
@@ -253,6 +278,10 @@ pub struct Session {
     pub scaffold: ScaffoldOptions,
     /// The surface the join inspector compares the selected one with.
     pub join_surface: Option<crate::document::objects::ObjectId>,
+    /// The trim loop being drawn and the trim switches.
+    pub trim_draft: TrimDraft,
+    /// The trim point being dragged: its loop and index.
+    pub(crate) trim_drag: Option<(usize, usize)>,
     /// The point under the pointer in the domain view in the last frame.
     pub(crate) hover_uv_domain: Option<DVec2>,
     /// The domain view's rectangle in the last frame.
@@ -327,6 +356,8 @@ impl Session {
             net_drag: crate::viewport3d::NetDrag::Point,
             scaffold: ScaffoldOptions::default(),
             join_surface: None,
+            trim_draft: TrimDraft::default(),
+            trim_drag: None,
             hover_uv_domain: None,
             domain_rect: Rect::NOTHING,
             blossom_args: vec![0.2, 0.5, 0.8],
@@ -680,6 +711,12 @@ pub(crate) fn describe(cmd: &Command) -> String {
         Command::SetPoints3 { object, .. } => {
             format!("moved the control points of object {object}")
         }
+        Command::SetTrim { loops, .. } => match loops.len() {
+            0 => "trim removed".into(),
+            1 => "trimmed by an outer loop".into(),
+            2 => "trimmed by an outer loop and a hole".into(),
+            n => format!("trimmed by an outer loop and {} holes", n - 1),
+        },
         Command::SplitSurface { at, .. } => format!(
             "split the surface at (u, v) = ({:.3}, {:.3}) into patches that meet along the isoparametric curves there",
             at.x, at.y

@@ -88,6 +88,7 @@ fn the_layers_point_down() {
         "tools",
         "plots",
         "domain_view",
+        "trim_ui",
         "knots_ui",
         "dispatch",
     ] {

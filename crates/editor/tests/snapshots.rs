@@ -5,7 +5,8 @@
 //! reduction with the old curve dashed, a torus and a bicubic patch
 //! shaded with their nets and isoparametric lines, a torus coloured by
 //! its Gaussian curvature, zebra stripes on a bump, two steps of the
-//! direct de Casteljau scheme on a bicubic patch, the hint of an empty scene, a
+//! direct de Casteljau scheme on a bicubic patch, the trim editor with
+//! its ray-parity test, the hint of an empty scene, a
 //! hovered basis function with its control point marked, and the live
 //! preview of the circle pen after its first click. The PNGs are
 //! committed under `tests/snapshots/`; `UPDATE_SNAPSHOTS=1` rewrites them.
@@ -101,6 +102,47 @@ fn the_direct_de_casteljau_scheme_on_a_bicubic_patch() {
     h.state_mut().viewport.frame_scene(&only);
     h.run();
     h.snapshot("surface_direct_scheme");
+}
+
+#[test]
+fn the_trim_editor_with_a_spline_outer_loop_a_hole_and_the_ray_parity_test() {
+    use casteljau::glam::DVec2;
+    use casteljau_editor::document::TrimLoop;
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddSurfacePatch);
+        let object = app.selection.object.unwrap();
+        let outer = TrimLoop {
+            points: [
+                (0.1, 0.15),
+                (0.9, 0.1),
+                (0.95, 0.85),
+                (0.5, 0.95),
+                (0.08, 0.8),
+            ]
+            .map(|(u, v)| DVec2::new(u, v))
+            .to_vec(),
+            spline: true,
+        };
+        let hole = TrimLoop {
+            points: [(0.35, 0.35), (0.65, 0.4), (0.55, 0.65)]
+                .map(|(u, v)| DVec2::new(u, v))
+                .to_vec(),
+            spline: false,
+        };
+        app.execute(casteljau_editor::Command::SetTrim {
+            object,
+            loops: vec![outer, hole],
+        });
+        app.surface_uv = [0.5, 0.48];
+        app.trim_draft.parity = true;
+    });
+    let scene = h.state().doc.scene.clone();
+    let object = h.state().selection.object.unwrap();
+    let mut only = scene.clone();
+    only.objects = vec![scene.objects.get(object).unwrap().clone()].into();
+    h.state_mut().viewport.frame_scene(&only);
+    h.run();
+    h.snapshot("surface_trim");
 }
 
 #[test]

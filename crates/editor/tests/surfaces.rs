@@ -431,3 +431,145 @@ fn the_scaffolding_steps_through_the_scheme_at_the_picked_point() {
     h.state_mut().scaffold.on = false;
     assert!(h.state().frame3d().scaffold.is_none());
 }
+
+/// The screen point of global `(u, v)` in the domain view of the last
+/// frame (the patch's domain is the unit square).
+fn domain_point(h: &Harness<'static, EditorApp>, u: f64, v: f64) -> Pos2 {
+    let sq = casteljau_editor::domain_view::domain_square(h.state().domain_screen_rect());
+    casteljau_editor::domain_view::to_screen(sq, casteljau::glam::DVec2::new(u, v))
+}
+
+/// The area of the surface's tessellation (trimmed if trimmed).
+fn mesh_area(app: &EditorApp, object: usize) -> f64 {
+    use casteljau_editor::document::ObjectKind as _;
+    let o = surface(app, object);
+    let mesh = match o.to_trimmed() {
+        Some(t) => t.tessellate(1e-3).unwrap(),
+        None => casteljau::surface::tessellate::tessellate_grid(&o.surface, 32, 32).unwrap(),
+    };
+    mesh.triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+            0.5 * (b - a).cross(c - a).length()
+        })
+        .sum()
+}
+
+#[test]
+fn drawing_a_hole_trims_the_surface_and_a_crossing_loop_is_refused() {
+    let (mut h, object) = patch_harness();
+    let whole = mesh_area(h.state(), object);
+    h.state_mut().trim_draft.tool = casteljau_editor::session::DomainTool::Hole;
+    h.run();
+    for (u, v) in [(0.3, 0.3), (0.7, 0.3), (0.7, 0.7), (0.3, 0.7)] {
+        let p = domain_point(&h, u, v);
+        click(&mut h, p, egui::PointerButton::Primary);
+    }
+    // click the first point again: the hole closes
+    let p = domain_point(&h, 0.3, 0.3);
+    click(&mut h, p, egui::PointerButton::Primary);
+    let trim = surface(h.state(), object).trim().to_vec();
+    assert_eq!(
+        trim.len(),
+        2,
+        "the domain as the outer loop and the hole: {}",
+        h.state().status
+    );
+    assert!((trim[1].points[2] - casteljau::glam::DVec2::new(0.7, 0.7)).length() < 0.01);
+    let trimmed = mesh_area(h.state(), object);
+    assert!(
+        trimmed < 0.95 * whole,
+        "the hole removes area: {trimmed} of {whole}"
+    );
+    // the picked point (0.4, 0.6) lies in the hole: the ray-parity view says so
+    h.state_mut().trim_draft.parity = true;
+    h.run();
+    assert!(h.query_by_label_contains("trimmed away").is_some());
+    // drag a hole's corner over the opposite edge: where the loop would
+    // cross itself the drag is refused, the corner stays where it was last
+    // valid, and one undo step takes the drag back
+    let before = h.state().doc.scene.clone();
+    let from = h.state().trim_screen_positions(object)[1][0];
+    let to = domain_point(&h, 0.9, 0.5);
+    drag(&mut h, from, to);
+    assert!(
+        h.state().status.contains("crosses itself"),
+        "{}",
+        h.state().status
+    );
+    let corner = surface(h.state(), object).trim()[1].points[0];
+    assert!(corner.x < 0.7, "stopped before the crossing: {corner}");
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    assert_eq!(h.state().doc.scene, before);
+    // a loop outside the domain, by command: refused
+    h.state_mut().execute(casteljau_editor::Command::SetTrim {
+        object,
+        loops: vec![casteljau_editor::document::TrimLoop {
+            points: vec![
+                casteljau::glam::DVec2::new(0.2, 0.2),
+                casteljau::glam::DVec2::new(1.4, 0.2),
+                casteljau::glam::DVec2::new(0.2, 0.8),
+            ],
+            spline: false,
+        }],
+    });
+    assert_eq!(h.state().doc.scene, before);
+    assert!(h.state().status.contains("outside"), "{}", h.state().status);
+    // remove the trim from the toolbar: the whole surface again, one undo
+    h.get_by_label("Remove the trim").click();
+    h.run();
+    assert!(surface(h.state(), object).trim().is_empty());
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    assert_eq!(surface(h.state(), object).trim().len(), 2);
+}
+
+#[test]
+fn a_spline_outer_loop_drawn_with_enter_is_saved_and_opened_again() {
+    let (mut h, object) = patch_harness();
+    h.state_mut().trim_draft.tool = casteljau_editor::session::DomainTool::Outer;
+    h.state_mut().trim_draft.spline = true;
+    h.run();
+    for (u, v) in [
+        (0.2, 0.2),
+        (0.8, 0.25),
+        (0.75, 0.8),
+        (0.3, 0.7),
+        (0.15, 0.5),
+    ] {
+        let p = domain_point(&h, u, v);
+        click(&mut h, p, egui::PointerButton::Primary);
+    }
+    h.key_press(Key::Enter);
+    h.run();
+    let o = surface(h.state(), object);
+    assert_eq!(o.trim().len(), 1, "{}", h.state().status);
+    assert!(o.trim()[0].spline);
+    let text = h.state().doc.scene.to_json();
+    let back = casteljau_editor::Scene::from_json(&text).unwrap();
+    assert_eq!(back, h.state().doc.scene);
+    // a file whose loop crosses itself is refused as a whole
+    let mut value: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let objects = value["scene"]["objects"].as_array_mut().unwrap();
+    // a bow tie: the loop's second edge crosses its fourth
+    objects.last_mut().unwrap()["trim"] = serde_json::json!([{
+        "points": [[0.2, 0.2], [0.8, 0.8], [0.8, 0.2], [0.2, 0.8]],
+        "spline": false
+    }]);
+    let bad = serde_json::to_string(&value).unwrap();
+    let e = casteljau_editor::Scene::from_json(&bad).unwrap_err();
+    assert!(e.to_string().contains("crosses itself"), "{e}");
+    // too few points: refused with the reason
+    h.state_mut().trim_draft.tool = casteljau_editor::session::DomainTool::Hole;
+    let p = domain_point(&h, 0.5, 0.5);
+    click(&mut h, p, egui::PointerButton::Primary);
+    h.key_press(Key::Enter);
+    h.run();
+    assert!(
+        h.state().status.contains("at least 3"),
+        "{}",
+        h.state().status
+    );
+}

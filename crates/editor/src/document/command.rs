@@ -64,6 +64,14 @@ pub enum Command {
         /// The new points, as many as it has.
         points: Vec<DVec3>,
     },
+    /// Trims a surface by closed loops in its domain, the outer one first
+    /// (none: untrimmed).
+    SetTrim {
+        /// The object index.
+        object: usize,
+        /// The loops.
+        loops: Vec<crate::document::kinds::surface::TrimLoop>,
+    },
     /// Splits a surface at `at = (u, v)` into the patches before and after
     /// `u` and `v` (those strictly inside the domain), which replace it.
     SplitSurface {
@@ -241,6 +249,9 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
         } => next.objects[object(*i)?].translate_points3(indices, *by)?,
         Command::SetPoints3 { object: i, points } => {
             next.objects[object(*i)?].set_points3(points)?
+        }
+        Command::SetTrim { object: i, loops } => {
+            next.objects[object(*i)?].set_trim(loops.clone())?
         }
         &Command::SplitSurface { object: i, at } => {
             let idx = object(i)?;

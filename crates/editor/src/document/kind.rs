@@ -12,12 +12,14 @@
 use std::borrow::Cow;
 
 use casteljau::glam::{DVec2, DVec3};
+use casteljau::surface::trim::TrimmedSurface;
 use casteljau::surface::{Direction, NurbsSurface};
 use casteljau::{Curve, Interval, KnotVector, Vector as _};
 
 use casteljau::Error;
 
 use super::kinds::SceneObject;
+use super::kinds::surface::TrimLoop;
 
 /// The continuity a join is made to have.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -422,6 +424,28 @@ pub trait ObjectKind {
             self.move_point3(k, *p)?;
         }
         Ok(())
+    }
+
+    /// The trim loops of a surface, the outer one first (empty: untrimmed;
+    /// `None`: not a surface).
+    fn trim_loops(&self) -> Option<&[TrimLoop]> {
+        None
+    }
+
+    /// The surface with its trim, if trimmed (built anew: it holds the
+    /// loops flattened finely, which the object does not keep).
+    fn to_trimmed(&self) -> Option<TrimmedSurface<NurbsSurface<DVec3>>> {
+        None
+    }
+
+    /// Trims a surface by `loops`, the outer one first (none: untrimmed).
+    ///
+    /// # Errors
+    /// [`Refused`]: not a surface; a loop crossing itself or leaving the
+    /// domain; holes outside the outer loop or meeting.
+    fn set_trim(&mut self, loops: Vec<TrimLoop>) -> Result<(), Refused> {
+        let _ = loops;
+        refuse("only surfaces are trimmed")
     }
 
     /// The patches of a surface split at `at = (u, v)`: before and after

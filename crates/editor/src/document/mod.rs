@@ -25,6 +25,7 @@ pub mod surface_join;
 pub use command::{Command, JoinKind, Refused, apply};
 pub use history::{History, HistoryLimits};
 pub use kind::ObjectKind;
+pub use kinds::surface::TrimLoop;
 pub use kinds::{
     BSplineObject, BezierObject, NurbsObject, SceneObject, SplineObject, SurfaceObject,
 };

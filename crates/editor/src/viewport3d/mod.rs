@@ -203,7 +203,8 @@ impl Viewport3d {
         {
             return Some(Arc::clone(look));
         }
-        let look = Arc::new(surface::build(s, &self.surface));
+        let trimmed = scene.objects.get(i)?.to_trimmed();
+        let look = Arc::new(surface::build(s, trimmed.as_ref(), &self.surface));
         self.looks
             .insert(id, (rev, self.surface, Arc::clone(&look)));
         Some(look)

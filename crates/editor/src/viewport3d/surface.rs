@@ -10,6 +10,7 @@
 use casteljau::glam::{DVec2, DVec3};
 use casteljau::surface::curvature::curvature;
 use casteljau::surface::tessellate::{SurfaceMesh, tessellate_on};
+use casteljau::surface::trim::TrimmedSurface;
 use casteljau::surface::{NurbsSurface, ParamSurface};
 use egui::Pos2;
 
@@ -83,6 +84,7 @@ const BASE: [f32; 4] = rgba(110, 150, 220, 255);
 const WIRE: [f32; 4] = rgba(30, 40, 60, 255);
 const ISO: [f32; 4] = rgba(66, 135, 245, 255);
 const NORMAL: [f32; 4] = rgba(120, 220, 160, 255);
+const TRIM: [f32; 4] = rgba(250, 140, 60, 255);
 
 /// A colour-mapped quantity's range for the legend: the map runs from
 /// `-limit` (blue) through 0 (white) to `+limit` (red).
@@ -148,15 +150,28 @@ pub fn diverging(x: f64) -> [f32; 4] {
     ]
 }
 
-/// The look of `s` under `display`.
-pub fn build(s: &NurbsSurface<DVec3>, display: &SurfaceDisplay) -> SurfaceLook {
+/// The look of `s`, trimmed by `trimmed` if given, under `display`.
+pub fn build(
+    s: &NurbsSurface<DVec3>,
+    trimmed: Option<&TrimmedSurface<NurbsSurface<DVec3>>>,
+    display: &SurfaceDisplay,
+) -> SurfaceLook {
     let h = s.homogeneous();
     let spans = |k: &casteljau::KnotVector| k.distinct().len().saturating_sub(1);
     let (ku, kv) = (h.knots_u(), h.knots_v());
     let us = params(ku, per_span(spans(ku)));
     let vs = params(kv, per_span(spans(kv)));
     let mut look = SurfaceLook::default();
-    let Ok(mesh) = tessellate_on(s, &us, &vs) else {
+    let mesh = match trimmed {
+        // the trimmed mesh follows the loops (a constrained Delaunay
+        // triangulation of the adaptive grid's samples and the loops)
+        Some(t) => {
+            let size = control_size(s);
+            t.tessellate(2e-3 * size)
+        }
+        None => tessellate_on(s, &us, &vs),
+    };
+    let Ok(mesh) = mesh else {
         return look;
     };
     let g = &mut look.geometry;
@@ -234,7 +249,12 @@ pub fn build(s: &NurbsSurface<DVec3>, display: &SurfaceDisplay) -> SurfaceLook {
         }
     }
     let nv = vs.len();
-    if display.wireframe {
+    if display.wireframe && trimmed.is_some() {
+        for t in &mesh.triangles {
+            let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+            g.polyline(&[a, b, c, a], 1.0, WIRE);
+        }
+    } else if display.wireframe {
         for (i, _) in us.iter().enumerate() {
             let row: Vec<DVec3> = (0..nv).map(|j| mesh.positions[i * nv + j]).collect();
             g.polyline(&row, 1.0, WIRE);
@@ -264,11 +284,26 @@ pub fn build(s: &NurbsSurface<DVec3>, display: &SurfaceDisplay) -> SurfaceLook {
                 .filter(|t| *t >= d.start() && *t <= d.end())
                 .collect()
         };
+        let inside =
+            |u: f64, v: f64| trimmed.is_none_or(|t| t.contains(DVec2::new(u, v)).unwrap_or(false));
         for u in knots_in(ku, du) {
-            g.polyline(&iso_line(s, IsoLine::U(u)), 1.6, ISO);
+            for piece in clipped(&iso_params(s, IsoLine::U(u)), &inside) {
+                g.polyline(&piece, 1.6, ISO);
+            }
         }
         for v in knots_in(kv, dv) {
-            g.polyline(&iso_line(s, IsoLine::V(v)), 1.6, ISO);
+            for piece in clipped(&iso_params(s, IsoLine::V(v)), &inside) {
+                g.polyline(&piece, 1.6, ISO);
+            }
+        }
+    }
+    // the trim loops on the surface
+    if let Some(t) = trimmed {
+        for c in std::iter::once(t.outer()).chain(t.inner()) {
+            if let Ok(pts) = c.polyline(1e-4) {
+                let on: Vec<DVec3> = pts.iter().map(|p| s.eval(p.x, p.y)).collect();
+                g.polyline(&on, 2.4, TRIM);
+            }
         }
     }
     if display.normals {
@@ -288,6 +323,47 @@ pub fn build(s: &NurbsSurface<DVec3>, display: &SurfaceDisplay) -> SurfaceLook {
     }
     look.mesh = mesh;
     look
+}
+
+/// The diagonal of the box of `s`'s control points.
+fn control_size(s: &NurbsSurface<DVec3>) -> f64 {
+    let pts = s.points();
+    let Some(first) = pts.first() else {
+        return 1.0;
+    };
+    let (lo, hi) = pts
+        .iter()
+        .fold((*first, *first), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+    (hi - lo).length().max(1e-9)
+}
+
+/// The parameters and points of an isoparametric curve (97 samples).
+fn iso_params(s: &NurbsSurface<DVec3>, line: IsoLine) -> Vec<(DVec2, DVec3)> {
+    let (du, dv) = s.domain();
+    (0..=96)
+        .map(|k| {
+            let x = k as f64 / 96.0;
+            let uv = match line {
+                IsoLine::U(u) => DVec2::new(u, dv.global(x)),
+                IsoLine::V(v) => DVec2::new(du.global(x), v),
+            };
+            (uv, s.eval(uv.x, uv.y))
+        })
+        .collect()
+}
+
+/// The runs of `samples` whose parameters `inside` accepts.
+fn clipped(samples: &[(DVec2, DVec3)], inside: &dyn Fn(f64, f64) -> bool) -> Vec<Vec<DVec3>> {
+    let mut runs: Vec<Vec<DVec3>> = vec![Vec::new()];
+    for (uv, p) in samples {
+        if inside(uv.x, uv.y) {
+            runs.last_mut().expect("one run at least").push(*p);
+        } else if runs.last().is_some_and(|r| !r.is_empty()) {
+            runs.push(Vec::new());
+        }
+    }
+    runs.retain(|r| r.len() > 1);
+    runs
 }
 
 /// A twentieth of the mesh's bounding box diagonal.
@@ -425,7 +501,7 @@ mod tests {
             shading: Shading::Gaussian,
             ..SurfaceDisplay::default()
         };
-        let look = build(&s, &display);
+        let look = build(&s, None, &display);
         let legend = look.legend.expect("a colour map has a legend");
         assert!((legend.limit - 0.25).abs() < 1e-9, "{legend:?}");
         assert!((legend.max - 0.25).abs() < 1e-9, "{legend:?}");
@@ -451,17 +527,19 @@ mod tests {
         let s = NurbsSurface::cylinder(1.0, 2.0).unwrap();
         let zebra = build(
             &s,
+            None,
             &SurfaceDisplay {
                 shading: Shading::Zebra,
                 ..SurfaceDisplay::default()
             },
         );
         assert!(zebra.geometry.triangles.iter().all(|v| v.normal[3] == 1.0));
-        let plain = build(&s, &SurfaceDisplay::default());
+        let plain = build(&s, None, &SurfaceDisplay::default());
         assert!(plain.geometry.triangles.iter().all(|v| v.normal[3] == 0.0));
         assert!(plain.legend.is_none());
         let bare = build(
             &s,
+            None,
             &SurfaceDisplay {
                 shaded: false,
                 iso: false,
@@ -471,6 +549,7 @@ mod tests {
         assert!(bare.geometry.triangles.is_empty() && bare.geometry.segments.is_empty());
         let wire = build(
             &s,
+            None,
             &SurfaceDisplay {
                 shaded: false,
                 iso: false,

@@ -125,3 +125,50 @@ fn a_trimmed_surface_is_triangulated_along_its_contours() {
         assert!(c.distance(DVec2::splat(0.5)) > 0.25 - 1e-3, "{c}");
     }
 }
+
+#[test]
+fn a_curved_patch_trimmed_by_its_whole_domain_is_meshed_as_closely_as_the_grid() {
+    use crate::curve::bspline::KnotVector;
+    use crate::surface::trim::{Contour, TrimmedSurface};
+    // a wavy bicubic: straight contour edges are curved on the surface
+    let k = KnotVector::clamped(4, 3, 0.0, 1.0).unwrap();
+    let net = (0..16)
+        .map(|n| {
+            let (i, j) = ((n / 4) as f64, (n % 4) as f64);
+            DVec3::new(1.2 * i, 1.2 * j, 0.6 * ((i + j) * 1.3).sin())
+        })
+        .collect();
+    let s = crate::surface::BSplineSurface::new(k.clone(), k, net).unwrap();
+    let area = |m: &SurfaceMesh| -> f64 {
+        m.triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| m.positions[i as usize]);
+                0.5 * (b - a).cross(c - a).length()
+            })
+            .sum()
+    };
+    let reference = area(&tessellate_grid(&s, 200, 200).unwrap());
+    let square = Contour::Polyline(vec![
+        DVec2::ZERO,
+        DVec2::X,
+        DVec2::ONE,
+        DVec2::Y,
+        DVec2::ZERO,
+    ]);
+    let t = TrimmedSurface::new(s.clone(), square, Vec::new()).unwrap();
+    for tol in [1e-2, 1e-3] {
+        let m = t.tessellate(tol).unwrap();
+        let a = area(&m);
+        // well-shaped triangles have about the surface's area; slivers
+        // fanning from long contour edges add much more (Schwarz's lantern)
+        assert!(
+            (a / reference - 1.0).abs() <= tol,
+            "{tol}: {a} vs {reference}"
+        );
+        // every boundary vertex lies on the boundary of the square
+        for uv in &m.uvs {
+            assert!(uv.cmpge(DVec2::ZERO).all() && uv.cmple(DVec2::ONE).all());
+        }
+    }
+}

@@ -17,8 +17,11 @@ impl<S: ParamSurfaceDeriv<Point = DVec3>> TrimmedSurface<S> {
     /// [`adaptive_grid`] for `tol`; along the contours, their points
     /// flattened in the parameter domain to `tol` over the largest first
     /// partial on the grid (so that the border lies within about `tol` of the
-    /// true border in space). The triangles next to the contours join the
-    /// two and are not refined further.
+    /// true border in space), and cut into pieces no longer than the grid's
+    /// smallest step (so that a long straight stretch of a contour, which is
+    /// curved on the surface, is followed as closely as the grid follows the
+    /// surface). The triangles next to the contours join the two and are
+    /// not refined further.
     ///
     /// ```
     /// use casteljau::surface::{BezierPatch, trim::{Contour, TrimmedSurface}};
@@ -59,9 +62,11 @@ impl<S: ParamSurfaceDeriv<Point = DVec3>> TrimmedSurface<S> {
         let bad = |_| Error::Degenerate {
             what: "trimmed tessellation: a point the triangulation cannot take",
         };
+        let (hu, hv) = (min_step(&us), min_step(&vs));
+        let step = hu.min(hv);
         // the contours first, as closed chains of constraint edges
         for c in core::iter::once(self.outer()).chain(self.inner()) {
-            let pts = c.polyline(ptol)?;
+            let pts = densified(&c.polyline(ptol)?, step);
             let mut handles = Vec::with_capacity(pts.len());
             for p in &pts[..pts.len() - 1] {
                 handles.push(cdt.insert(Point2::new(p.x, p.y)).map_err(bad)?);
@@ -79,11 +84,10 @@ impl<S: ParamSurfaceDeriv<Point = DVec3>> TrimmedSurface<S> {
             }
         }
         // then the grid points strictly inside, away from the contours
-        let (hu, hv) = (min_step(&us), min_step(&vs));
         for &u in &us {
             for &v in &vs {
                 let p = DVec2::new(u, v);
-                if self.contains(p)? && self.distance_to_contours(p) >= 0.25 * hu.min(hv) {
+                if self.contains(p)? && self.distance_to_contours(p) >= 0.25 * step {
                     cdt.insert(Point2::new(u, v)).map_err(bad)?;
                 }
             }
@@ -109,6 +113,24 @@ impl<S: ParamSurfaceDeriv<Point = DVec3>> TrimmedSurface<S> {
         }
         Ok(m)
     }
+}
+
+/// The closed polyline `pts` with every segment cut into equal pieces no
+/// longer than `step` (its last point, the first repeated, kept).
+fn densified(pts: &[DVec2], step: f64) -> Vec<DVec2> {
+    let mut out = Vec::with_capacity(pts.len());
+    for w in pts.windows(2) {
+        let n = ((w[1] - w[0]).length() / step).ceil().max(1.0);
+        // a contour is at most a few times the domain's size: n stays small
+        let n = if n.is_finite() { n as usize } else { 1 };
+        for k in 0..n {
+            out.push(w[0].lerp(w[1], k as f64 / n as f64));
+        }
+    }
+    if let Some(last) = pts.last() {
+        out.push(*last);
+    }
+    out
 }
 
 /// The smallest step of an increasing list.

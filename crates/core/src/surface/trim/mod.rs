@@ -140,19 +140,44 @@ impl Contour {
     /// The number of times the contour passes from one side of the ray
     /// `{p + t (1, 0), t > 0}` to the other.
     fn crossings(&self, p: DVec2) -> Result<usize> {
+        Ok(self.ray_crossings(p)?.len())
+    }
+
+    /// Where the contour passes from one side of the ray
+    /// `{p + t (1, 0), t > 0}` to the other (lecture Thm. 7.4, Fig. 7.10):
+    /// `p` lies inside the contour if their number is odd. A vertex on the
+    /// ray belongs to the edge that leaves it upwards, a stretch along the
+    /// ray or a touching point counts only if the contour changes sides
+    /// there (the crossing is reported at the stretch's start).
+    ///
+    /// ```
+    /// use casteljau::surface::trim::Contour;
+    /// use glam::DVec2;
+    /// let square = Contour::Polyline(vec![DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y, DVec2::ZERO]);
+    /// assert_eq!(square.ray_crossings(DVec2::new(0.5, 0.5))?, vec![DVec2::new(1.0, 0.5)]);
+    /// assert!(square.ray_crossings(DVec2::new(1.5, 0.5))?.is_empty());
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a non-finite `p`; as
+    /// [`crate::curve::intersect::intersect_line`] for a curve.
+    pub fn ray_crossings(&self, p: DVec2) -> Result<Vec<DVec2>> {
+        check_finite("ray origin", &[p])?;
         match (self, self.curve()) {
             (Contour::Polyline(pts), _) => Ok(pts
                 .windows(2)
-                .filter(|w| {
+                .filter_map(|w| {
                     // the half-open rule: a vertex on the ray belongs to the
                     // edge that leaves the ray upwards
                     let (a, b) = (w[0], w[1]);
-                    (a.y > p.y) != (b.y > p.y) && {
-                        let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
-                        x > p.x
+                    if (a.y > p.y) == (b.y > p.y) {
+                        return None;
                     }
+                    let x = a.x + (p.y - a.y) / (b.y - a.y) * (b.x - a.x);
+                    (x > p.x).then_some(DVec2::new(x, p.y))
                 })
-                .count()),
+                .collect()),
             (_, Some(c)) => {
                 let hit = intersect_line(c, p, p + DVec2::X, ACCURACY)?;
                 let d = c.domain();
@@ -192,9 +217,10 @@ impl Contour {
                 Ok(events
                     .iter()
                     .filter(|(s0, s1)| side(s0 - h) != side(s1 + h))
-                    .count())
+                    .map(|(s0, _)| c.eval(*s0))
+                    .collect())
             }
-            _ => Ok(0),
+            _ => Ok(Vec::new()),
         }
     }
 
