@@ -1,9 +1,11 @@
 // Headless Chromium test of the web editor (playwright-core, Debian's chromium).
 // Usage: node smoke.mjs URL [OUT_DIR]
 // Checks: the page loads without console errors, the canvas is not blank,
-// a drag on a control point changes the document and the picture. Then it
-// logs the CPU time of a frame while dragging a point of a 1,000-point
-// B-spline. Screenshots go to OUT_DIR.
+// a drag on a control point changes the document and the picture, Save,
+// reload and Open work. Then it logs the CPU time of a frame while dragging
+// a point of a 1,000-point B-spline, and drags a point of a 32 × 32 NURBS
+// surface in the 3D view: the document and the picture change, and the
+// frame time is logged. Screenshots go to OUT_DIR.
 import { chromium } from 'playwright-core';
 import { writeFileSync } from 'node:fs';
 
@@ -165,6 +167,42 @@ for (let k = 1; k <= 60; k++) {
 await page.mouse.up();
 samples.sort((a, b) => a - b);
 console.log(`browser frame CPU time while dragging a point of a 1,000-point B-spline: median ${samples[30].toFixed(2)} ms (smoothed), max ${samples[59].toFixed(2)} ms`);
+
+// A surface: drag a point of a 32 × 32 bicubic NURBS surface in the 3D
+// view (its tessellation rebuilt every frame); the picture must change,
+// and the frame time is logged.
+await page.evaluate(() => window.casteljau.open_surface_benchmark_scene(32));
+await page.waitForTimeout(800);
+// a second frame frames the view at its place in the centre
+await page.mouse.move(20, 700);
+await page.waitForTimeout(300);
+const middle = 16 * 32 + 16;
+const sp = await page.evaluate((k) => window.casteljau.handle_screen_pos(0, k), middle);
+if (!sp) await fail('the surface point is not in view');
+const [sx, sy] = Array.from(sp);
+const surfaceBefore = await page.screenshot();
+const surfaceScene = await page.evaluate(() => window.casteljau.scene_json());
+await page.mouse.move(sx, sy);
+await page.mouse.down();
+const surfaceSamples = [];
+for (let k = 1; k <= 60; k++) {
+  await page.mouse.move(sx + (k % 20), sy - (k % 30));
+  await page.waitForTimeout(16);
+  surfaceSamples.push(await page.evaluate(() => window.casteljau.frame_ms()));
+}
+await page.mouse.up();
+await page.waitForTimeout(300);
+const surfaceAfter = await page.screenshot();
+writeFileSync(`${out}/web-surface-after-drag.png`, surfaceAfter);
+const s2 = await stats(surfaceAfter, surfaceBefore);
+console.log(`pixels changed by the surface drag: ${s2.changed}`);
+if (s2.changed < 200) await fail('the surface drag did not change the picture');
+const movedText = await page.evaluate(() => window.casteljau.scene_json());
+const moved = JSON.parse(movedText);
+if (!moved.scene.objects[0] || moved.scene.objects[0].kind !== 'surface') await fail('the surface is not in the scene');
+if (movedText === surfaceScene) await fail('the surface drag did not change the document');
+surfaceSamples.sort((a, b) => a - b);
+console.log(`browser frame CPU time while dragging a point of a 32 × 32 NURBS surface: median ${surfaceSamples[30].toFixed(2)} ms (smoothed), max ${surfaceSamples[59].toFixed(2)} ms`);
 
 if (errors.length) await fail('console errors:\n' + errors.join('\n'));
 console.log('web test passed');

@@ -58,6 +58,7 @@ pub enum Action {
     AddSurfaceTorus,
     AddSurfaceCylinder,
     AddSurfacePlane,
+    AddTeapot,
     RevolveCurve,
     ExtrudeCurve,
     SplitSurface,
@@ -142,7 +143,7 @@ marks the point in the other; the strip holds the knot rulers in u and in v.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 65] = [
+    pub const ALL: [Action; 66] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
@@ -205,6 +206,7 @@ impl Action {
         Action::AddSurfaceTorus,
         Action::AddSurfaceCylinder,
         Action::AddSurfacePlane,
+        Action::AddTeapot,
         Action::RevolveCurve,
         Action::ExtrudeCurve,
         Action::SplitSurface,
@@ -218,7 +220,9 @@ impl Action {
                 Group::File
             }
             AddSurfacePatch | AddSurfaceSphere | AddSurfaceTorus | AddSurfaceCylinder
-            | AddSurfacePlane | RevolveCurve | ExtrudeCurve | SplitSurface => Group::Surface,
+            | AddSurfacePlane | AddTeapot | RevolveCurve | ExtrudeCurve | SplitSurface => {
+                Group::Surface
+            }
             Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
             ElevateDegree | ReduceDegree | ReduceDegreeKeepEnds | DegreeUp | DegreeDown
             | SplitAtT | InsertKnotAtT | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2
@@ -281,6 +285,7 @@ impl Action {
             AddSurfaceTorus => "Add a NURBS torus",
             AddSurfaceCylinder => "Add a NURBS cylinder",
             AddSurfacePlane => "Add a plane (flat bicubic, 5 × 5 points)",
+            AddTeapot => "Add the Utah teapot (32 bicubic patches)",
             RevolveCurve => "Revolve the selected curve about the z-axis",
             ExtrudeCurve => "Extrude the selected curve along z",
             SplitSurface => "Split the surface at the picked (u, v)",
@@ -357,6 +362,9 @@ impl Action {
             AddSurfaceTorus => "add the exact torus, a NURBS surface of revolution, to the 3D view",
             AddSurfaceCylinder => {
                 "add the exact cylinder, a NURBS surface of revolution, to the 3D view"
+            }
+            AddTeapot => {
+                "add Newell's teapot: 32 bicubic Bézier patches, each a surface to select and edit"
             }
             AddSurfacePlane => {
                 "add a flat bicubic B-spline surface to pull into shape in the 3D view"

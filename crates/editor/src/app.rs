@@ -341,6 +341,7 @@ impl EditorApp {
         if let Some(o) = out.select {
             if s.selection.object != Some(o) {
                 s.selection.knot = None;
+                s.scroll_to_selection = true;
             }
             s.selection.object = Some(o);
             s.selection.point = out.select_point;

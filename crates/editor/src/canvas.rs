@@ -32,6 +32,7 @@ impl Session {
                 rect.center(),
                 Align2::CENTER_CENTER,
                 "The scene is empty: pick a pen in Tools and click to place points,\n\
+                 add a surface from the Surface menu,\n\
                  or File > New (gallery) for the example curves.",
                 FontId::proportional(15.0),
                 Color32::from_gray(150),

@@ -72,6 +72,9 @@ impl Session {
                 };
                 Command::AddObject(made.map_err(|e| e.to_string())?)
             }
+            AddTeapot => {
+                Command::AddObjects(crate::document::gallery::teapot().map_err(|e| e.to_string())?)
+            }
             AddSurfacePlane => Command::AddObject(
                 crate::document::construct::plane(DVec3::new(0.0, -6.0, 0.0), 5.0)
                     .map_err(|e| e.to_string())?,

@@ -20,15 +20,27 @@ impl Session {
     ) -> Option<Tool> {
         ui.heading("Objects");
         let mut pick = None;
-        for (i, o) in self.doc.scene.objects.iter().enumerate() {
-            if ui
-                .selectable_label(self.selection.object == Some(i), o.name())
-                .on_hover_text(o.kind_label())
-                .clicked()
-            {
-                pick = Some(i);
-            }
-        }
+        // a long list (a model of many patches) scrolls on its own, so that
+        // the inspector stays in view
+        egui::ScrollArea::vertical()
+            .id_salt("objects")
+            .max_height(180.0)
+            .auto_shrink([false, true])
+            .show(ui, |ui| {
+                for (i, o) in self.doc.scene.objects.iter().enumerate() {
+                    let selected = self.selection.object == Some(i);
+                    let r = ui
+                        .selectable_label(selected, o.name())
+                        .on_hover_text(o.kind_label());
+                    if selected && self.scroll_to_selection {
+                        r.scroll_to_me(Some(egui::Align::Center));
+                    }
+                    if r.clicked() {
+                        pick = Some(i);
+                    }
+                }
+            });
+        self.scroll_to_selection = false;
         if let Some(i) = pick {
             self.selection.object = Some(i);
             self.selection.point = None;

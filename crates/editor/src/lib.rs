@@ -23,10 +23,12 @@
 //! - [`tools`]: the canvas tools as types ([`tools::CanvasTool`]: the Select
 //!   tool and the pens) and one module per kind of object with its
 //!   inspector panel and canvas overlays.
-//! - the views: the 2D [`canvas`], the knot ruler ([`knots_ui`]), the
-//!   [`plots`], the [`inspector`] and the [`viewport3d`] with its own wgpu
-//!   pipeline; [`dispatch`]: what the named actions of the [`actions`]
-//!   table do.
+//! - the views: the 2D [`canvas`], the knot rulers ([`knots_ui`]), the
+//!   [`plots`], the [`inspector`], the [`viewport3d`] with its own wgpu
+//!   pipeline (curves, and surfaces shaded, colour-mapped or striped with
+//!   their scaffolding), and a surface's parameter domain
+//!   ([`domain_view`], with the trim editor of [`trim_ui`]) linked to it;
+//!   [`dispatch`]: what the named actions of the [`actions`] table do.
 //! - [`EditorApp`], the egui application over them (`cargo run --release
 //!   -p casteljau-editor`): the layout, menus, shortcuts, command palette,
 //!   status bar and the active tool.

@@ -29,7 +29,7 @@ impl Session {
                 ui.set_min_size(size);
                 ui.centered_and_justified(|ui| {
                     ui.weak(
-                        "select a curve to see its knot ruler and basis functions, or its curvature",
+                        "select a curve for its knot ruler and basis functions or its curvature, a surface for its knot rulers",
                     );
                 });
             });

@@ -9,7 +9,7 @@ use casteljau::surface::Direction;
 use egui::{Pos2, Rect};
 
 use crate::document::gallery::gallery;
-use crate::document::{Command, Document, Scene};
+use crate::document::{Command, Document, Scene, SceneObject};
 use crate::files::{FileDialogs, Recent, Scripted};
 use crate::view::View;
 use crate::viewport3d::Viewport3d;
@@ -282,6 +282,9 @@ pub struct Session {
     pub trim_draft: TrimDraft,
     /// The trim point being dragged: its loop and index.
     pub(crate) trim_drag: Option<(usize, usize)>,
+    /// Scroll the object list to the selected object at the next frame
+    /// (it was selected elsewhere: in 3D, by a new object).
+    pub(crate) scroll_to_selection: bool,
     /// The point under the pointer in the domain view in the last frame.
     pub(crate) hover_uv_domain: Option<DVec2>,
     /// The domain view's rectangle in the last frame.
@@ -358,6 +361,7 @@ impl Session {
             join_surface: None,
             trim_draft: TrimDraft::default(),
             trim_drag: None,
+            scroll_to_selection: false,
             hover_uv_domain: None,
             domain_rect: Rect::NOTHING,
             blossom_args: vec![0.2, 0.5, 0.8],
@@ -441,11 +445,18 @@ impl Session {
                     self.ghost = before;
                 }
                 // a new object is the one the user means to work on next
-                if let Command::AddObject(o) = &cmd {
-                    self.selection.object = self.doc.scene.objects.len().checked_sub(1);
+                let added: &[SceneObject] = match &cmd {
+                    Command::AddObject(o) => std::slice::from_ref(o),
+                    Command::AddObjects(all) => all,
+                    _ => &[],
+                };
+                if !added.is_empty() {
+                    let n = self.doc.scene.objects.len();
+                    self.selection.object = n.checked_sub(added.len());
                     self.selection.point = None;
+                    self.scroll_to_selection = true;
                     // and in space it is brought into view
-                    if !o.points3().is_empty() {
+                    if added.iter().any(|o| !o.points3().is_empty()) {
                         self.viewport.frame_scene(&self.doc.scene);
                     }
                 }
@@ -699,6 +710,7 @@ impl Session {
 pub(crate) fn describe(cmd: &Command) -> String {
     match cmd {
         Command::AddObject(o) => format!("added {}", o.name()),
+        Command::AddObjects(all) => format!("added {} objects", all.len()),
         Command::RemoveObject { object } => format!("removed object {object}"),
         Command::Rename { name, .. } => format!("renamed to {name}"),
         Command::MovePoint { index, .. } | Command::MovePoint3 { index, .. } => {

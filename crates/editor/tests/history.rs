@@ -73,6 +73,40 @@ fn a_long_session_stays_within_the_undo_limits() {
 }
 
 #[test]
+fn surface_drags_stay_within_the_undo_memory_limit() {
+    use casteljau_editor::document::gallery::surface_benchmark;
+    let limits = HistoryLimits {
+        steps: 500,
+        bytes: 1 << 20,
+    };
+    let mut history = History::with_limits(limits);
+    // a 32 × 32 NURBS surface holds about 100 KB: the bytes bind first
+    let mut scene = surface_benchmark(32);
+    let mut states = vec![scene.clone()];
+    for k in 0..200 {
+        let cmd = Command::MovePoint3 {
+            object: 0,
+            index: (k * 37) % 1024,
+            to: casteljau::glam::DVec3::new(0.0, 0.0, k as f64 * 0.01),
+        };
+        history.execute(&mut scene, &cmd).unwrap();
+        states.push(scene.clone());
+        assert!(
+            history.memory_bytes() <= limits.bytes,
+            "{}",
+            history.memory_bytes()
+        );
+    }
+    let kept = history.undo_steps();
+    assert!(kept > 2 && kept < 200, "{kept} steps kept");
+    for back in 1..=kept {
+        assert!(history.undo(&mut scene));
+        assert_eq!(scene, states[states.len() - 1 - back]);
+    }
+    assert!(!history.undo(&mut scene));
+}
+
+#[test]
 fn the_default_limits_keep_a_thousand_steps() {
     let mut history = History::default();
     let mut scene = benchmark(100);

@@ -6,7 +6,8 @@
 //! shaded with their nets and isoparametric lines, a torus coloured by
 //! its Gaussian curvature, zebra stripes on a bump, two steps of the
 //! direct de Casteljau scheme on a bicubic patch, the trim editor with
-//! its ray-parity test, the hint of an empty scene, a
+//! its ray-parity test, the Utah teapot shaded and with a patch's net, the
+//! hint of an empty scene, a
 //! hovered basis function with its control point marked, and the live
 //! preview of the circle pen after its first click. The PNGs are
 //! committed under `tests/snapshots/`; `UPDATE_SNAPSHOTS=1` rewrites them.
@@ -143,6 +144,43 @@ fn the_trim_editor_with_a_spline_outer_loop_a_hole_and_the_ray_parity_test() {
     h.state_mut().viewport.frame_scene(&only);
     h.run();
     h.snapshot("surface_trim");
+}
+
+/// The editor with the Utah teapot added, framed, and `setup` applied.
+fn teapot_harness(setup: impl FnOnce(&mut EditorApp)) -> Harness<'static, EditorApp> {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddTeapot);
+        setup(app);
+    });
+    let scene = h.state().doc.scene.clone();
+    let mut only = scene.clone();
+    only.objects = scene
+        .objects
+        .iter()
+        .filter(|o| o.surface().is_some())
+        .cloned()
+        .collect::<Vec<_>>()
+        .into();
+    h.state_mut().viewport.frame_scene(&only);
+    h.run();
+    h
+}
+
+#[test]
+fn the_utah_teapot_shaded() {
+    let mut h = teapot_harness(|app| {
+        app.run(casteljau_editor::actions::Action::SurfaceNet);
+    });
+    h.snapshot("teapot_shaded");
+}
+
+#[test]
+fn the_utah_teapot_with_the_net_of_a_patch() {
+    let mut h = teapot_harness(|app| {
+        // a patch of the lid, its net and probe
+        app.selection.object = Some(app.doc.scene.objects.len() - 32 + 20);
+    });
+    h.snapshot("teapot_net");
 }
 
 #[test]

@@ -141,6 +141,11 @@ impl eframe::App for WebApp {
         let incoming = bridge().borrow_mut().incoming.take();
         if let Some((name, text)) = incoming {
             casteljau_editor::io::open_text(&mut self.app, &name, &text);
+            if name == SURFACE_BENCHMARK {
+                self.app.selection.object = Some(0);
+                let scene = self.app.doc.scene.clone();
+                self.app.viewport.frame_scene(&scene);
+            }
         }
         eframe::App::ui(&mut self.app, ui, frame);
         match self.app.web_request.take() {
@@ -275,6 +280,17 @@ pub fn open_benchmark_scene(n: usize) {
     let scene = casteljau_editor::document::gallery::benchmark(n);
     send(("benchmark".into(), scene.to_json()));
 }
+
+/// Opens the surface benchmark scene: one bicubic NURBS surface of
+/// `n × n` control points, selected and framed in the 3D view.
+#[wasm_bindgen]
+pub fn open_surface_benchmark_scene(n: usize) {
+    let scene = casteljau_editor::document::gallery::surface_benchmark(n);
+    send((SURFACE_BENCHMARK.into(), scene.to_json()));
+}
+
+/// The name under which the surface benchmark arrives.
+const SURFACE_BENCHMARK: &str = "surface benchmark";
 
 /// The centre (CSS pixels) of the menu or open menu entry labelled
 /// `label` after the last frame, as `[x, y]`, or nothing.

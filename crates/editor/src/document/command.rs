@@ -15,6 +15,9 @@ use crate::document::scene::{Scene, SceneObject};
 pub enum Command {
     /// Appends an object.
     AddObject(SceneObject),
+    /// Adds several objects at the end in one step (a model of many
+    /// patches).
+    AddObjects(Vec<SceneObject>),
     /// Removes object `object`.
     RemoveObject {
         /// The object index.
@@ -218,6 +221,14 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
     };
     match cmd {
         Command::AddObject(o) => next.objects.push(o.clone()),
+        Command::AddObjects(objects) => {
+            if objects.is_empty() {
+                return refuse("nothing to add");
+            }
+            for o in objects {
+                next.objects.push(o.clone());
+            }
+        }
         Command::RemoveObject { object: i } => {
             next.objects.remove(object(*i)?);
         }

@@ -97,6 +97,32 @@ pub fn surface_benchmark(n: usize) -> Scene {
     }
 }
 
+/// The Utah teapot: its 32 bicubic Bézier patches (the classic data that
+/// ships with the core), each a surface object, standing on the plane
+/// z = 0 beside the gallery.
+///
+/// # Errors
+/// None in practice (fixed data); the core's validation otherwise.
+pub fn teapot() -> casteljau::Result<Vec<SceneObject>> {
+    let model = casteljau::surface::model::PatchModel::utah_teapot()?;
+    let k = KnotVector::clamped(4, 3, 0.0, 1.0)?;
+    model
+        .patches()
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let points: Vec<DVec3> = p
+                .net()
+                .iter()
+                .map(|q| *q + DVec3::new(0.0, 9.0, 0.0))
+                .collect();
+            let n = points.len();
+            let s = NurbsSurface::new(k.clone(), k.clone(), points, vec![1.0; n])?;
+            Ok(SurfaceObject::new(format!("teapot patch {}", i + 1), s).into())
+        })
+        .collect()
+}
+
 /// `s` moved by `offset` (its control points; the weights stay).
 fn translated(s: NurbsSurface<DVec3>, offset: DVec3) -> casteljau::Result<NurbsSurface<DVec3>> {
     let h = s.homogeneous();

@@ -493,8 +493,8 @@ impl Viewport3d {
         painter.text(
             rect.left_top() + Vec2::new(8.0, 6.0),
             Align2::LEFT_TOP,
-            "3D view · drag: orbit · Shift+drag: pan · scroll: zoom\n\
-             drag a point: move it in the view plane · Alt+drag: its weight · double-click: frame",
+            "3D view · drag: orbit · Shift+drag: pan · scroll: zoom · double-click: frame\n\
+             drag a point: move it in the view plane · Alt+drag: its weight",
             font.clone(),
             Color32::from_gray(150),
         );
