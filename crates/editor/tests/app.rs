@@ -993,7 +993,7 @@ fn the_canvas_keeps_its_size_whatever_is_selected() {
     assert_eq!(at(&mut h, Some(2)), bspline);
     assert_eq!(at(&mut h, None), bspline);
     // with nothing selected the strip says what it would show
-    h.get_by_label_contains("select a curve to see");
+    h.get_by_label_contains("select a curve for its knot ruler");
 }
 
 #[test]

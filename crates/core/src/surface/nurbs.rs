@@ -293,6 +293,45 @@ impl<V: Projective> NurbsSurface<V> {
     }
 }
 
+impl<V: Projective> NurbsSurface<V> {
+    /// `[S, S_u, S_v]` on the grid `us × vs` into `out`, row by row: the
+    /// homogeneous grid of [`BSplineSurface::eval_grid_partials`], then the
+    /// quotient rule `S_u = (A_u − w_u S) / w` at every point.
+    ///
+    /// ```
+    /// use casteljau::surface::{NurbsSurface, ParamSurface};
+    /// let s = NurbsSurface::sphere(1.0)?;
+    /// let (du, dv) = s.domain();
+    /// let (us, vs) = ([du.global(0.3)], [dv.global(0.6)]);
+    /// let mut out = [[glam::DVec3::ZERO; 3]; 1];
+    /// s.eval_grid_partials(&us, &vs, &mut out)?;
+    /// assert!((out[0][0] - s.eval(us[0], vs[0])).length() < 1e-14);
+    /// assert!((out[0][1] - s.deriv(us[0], vs[0], 1, 0)).length() < 1e-12);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`BSplineSurface::eval_grid`]; [`Error::NumericOverflow`] where a
+    /// weight sum vanishes.
+    pub fn eval_grid_partials(&self, us: &[f64], vs: &[f64], out: &mut [[V; 3]]) -> Result<()> {
+        let mut h = alloc::vec![[<V::Homogeneous as crate::vector::Vector>::zero(); 3]; out.len()];
+        self.h.eval_grid_partials(us, vs, &mut h)?;
+        for (o, [a, au, av]) in out.iter_mut().zip(&h) {
+            let (p, w) = (V::head(*a), V::weight(*a));
+            let (pu, wu) = (V::head(*au), V::weight(*au));
+            let (pv, wv) = (V::head(*av), V::weight(*av));
+            if w == 0.0 {
+                return Err(Error::NumericOverflow {
+                    what: "NURBS surface: a vanishing weight sum",
+                });
+            }
+            let s = p * (1.0 / w);
+            *o = [s, (pu - s * wu) * (1.0 / w), (pv - s * wv) * (1.0 / w)];
+        }
+        Ok(())
+    }
+}
+
 impl<V: Projective> ParamSurface for NurbsSurface<V> {
     type Point = V;
     fn domain(&self) -> (Interval, Interval) {
@@ -309,5 +348,9 @@ impl<V: Projective> ParamSurface for NurbsSurface<V> {
 impl<V: Projective> ParamSurfaceDeriv for NurbsSurface<V> {
     fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> V {
         NurbsSurface::deriv(self, u, v, ku, kv)
+    }
+
+    fn eval_grid_partials(&self, us: &[f64], vs: &[f64], out: &mut [[V; 3]]) -> Result<()> {
+        NurbsSurface::eval_grid_partials(self, us, vs, out)
     }
 }

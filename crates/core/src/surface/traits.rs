@@ -97,6 +97,30 @@ pub trait ParamSurfaceDeriv: ParamSurface {
         }
         Ok(())
     }
+
+    /// `[S, S_u, S_v]` on the grid `us × vs`, row by row
+    /// (`out[k·|vs| + l]`): by default point by point; B-spline and NURBS
+    /// surfaces compute the basis of every parameter once for the grid.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds `|us|·|vs|` entries;
+    /// [`Error::NonFinite`] for a non-finite parameter.
+    fn eval_grid_partials(
+        &self,
+        us: &[f64],
+        vs: &[f64],
+        out: &mut [[Self::Point; 3]],
+    ) -> Result<()> {
+        check_grid(us, vs, out.len())?;
+        let mut d = [Self::Point::zero(); 3];
+        for (k, &u) in us.iter().enumerate() {
+            for (l, &v) in vs.iter().enumerate() {
+                self.derivs(u, v, 1, &mut d)?;
+                out[k * vs.len() + l] = d;
+            }
+        }
+        Ok(())
+    }
 }
 
 /// The unit normal `S_u × S_v / |S_u × S_v|` of a surface in space at

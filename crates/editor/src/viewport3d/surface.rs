@@ -286,14 +286,31 @@ pub fn build(
         };
         let inside =
             |u: f64, v: f64| trimmed.is_none_or(|t| t.contains(DVec2::new(u, v)).unwrap_or(false));
-        for u in knots_in(ku, du) {
-            for piece in clipped(&iso_params(s, IsoLine::U(u)), &inside) {
-                g.polyline(&piece, 1.6, ISO);
+        // two grid evaluations: the knots of u against fine v, and fine u
+        // against the knots of v
+        let fine = |d: casteljau::Interval| -> Vec<f64> {
+            (0..=96).map(|k| d.global(k as f64 / 96.0)).collect()
+        };
+        let (ux, vx) = (knots_in(ku, du), knots_in(kv, dv));
+        let (uf, vf) = (fine(du), fine(dv));
+        let mut a = vec![DVec3::ZERO; ux.len() * vf.len()];
+        let mut b = vec![DVec3::ZERO; uf.len() * vx.len()];
+        if s.eval_grid(&ux, &vf, &mut a).is_ok() && s.eval_grid(&uf, &vx, &mut b).is_ok() {
+            for (i, u) in ux.iter().enumerate() {
+                let line: Vec<(DVec2, DVec3)> = (0..vf.len())
+                    .map(|l| (DVec2::new(*u, vf[l]), a[i * vf.len() + l]))
+                    .collect();
+                for piece in clipped(&line, &inside) {
+                    g.polyline(&piece, 1.6, ISO);
+                }
             }
-        }
-        for v in knots_in(kv, dv) {
-            for piece in clipped(&iso_params(s, IsoLine::V(v)), &inside) {
-                g.polyline(&piece, 1.6, ISO);
+            for (j, v) in vx.iter().enumerate() {
+                let line: Vec<(DVec2, DVec3)> = (0..uf.len())
+                    .map(|k| (DVec2::new(uf[k], *v), b[k * vx.len() + j]))
+                    .collect();
+                for piece in clipped(&line, &inside) {
+                    g.polyline(&piece, 1.6, ISO);
+                }
             }
         }
     }
@@ -337,19 +354,28 @@ fn control_size(s: &NurbsSurface<DVec3>) -> f64 {
     (hi - lo).length().max(1e-9)
 }
 
-/// The parameters and points of an isoparametric curve (97 samples).
+/// The parameters and points of an isoparametric curve (97 samples, one
+/// grid evaluation).
 fn iso_params(s: &NurbsSurface<DVec3>, line: IsoLine) -> Vec<(DVec2, DVec3)> {
     let (du, dv) = s.domain();
-    (0..=96)
-        .map(|k| {
-            let x = k as f64 / 96.0;
-            let uv = match line {
-                IsoLine::U(u) => DVec2::new(u, dv.global(x)),
-                IsoLine::V(v) => DVec2::new(du.global(x), v),
-            };
-            (uv, s.eval(uv.x, uv.y))
-        })
-        .collect()
+    let (us, vs): (Vec<f64>, Vec<f64>) = match line {
+        IsoLine::U(u) => (
+            vec![u],
+            (0..=96).map(|k| dv.global(k as f64 / 96.0)).collect(),
+        ),
+        IsoLine::V(v) => (
+            (0..=96).map(|k| du.global(k as f64 / 96.0)).collect(),
+            vec![v],
+        ),
+    };
+    let mut pts = vec![DVec3::ZERO; us.len() * vs.len()];
+    if s.eval_grid(&us, &vs, &mut pts).is_err() {
+        return Vec::new();
+    }
+    let uvs = us
+        .iter()
+        .flat_map(|u| vs.iter().map(move |v| DVec2::new(*u, *v)));
+    uvs.zip(pts).collect()
 }
 
 /// The runs of `samples` whose parameters `inside` accepts.
@@ -389,16 +415,7 @@ pub enum IsoLine {
 
 /// The isoparametric curve `line` of `s` as a polyline of 97 points.
 pub fn iso_line(s: &NurbsSurface<DVec3>, line: IsoLine) -> Vec<DVec3> {
-    let (du, dv) = s.domain();
-    (0..=96)
-        .map(|k| {
-            let x = k as f64 / 96.0;
-            match line {
-                IsoLine::U(u) => s.eval(u, dv.global(x)),
-                IsoLine::V(v) => s.eval(du.global(x), v),
-            }
-        })
-        .collect()
+    iso_params(s, line).into_iter().map(|(_, p)| p).collect()
 }
 
 /// The colour of the probe: the picked point, its lines and local hull.

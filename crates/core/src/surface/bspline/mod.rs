@@ -309,6 +309,77 @@ impl<V: Vector> BSplineSurface<V> {
         Ok(())
     }
 
+    /// `[F, F_u, F_v]` on the grid `us × vs` into `out`, row by row: the
+    /// spans and the basis functions with their first derivatives of every
+    /// `v` once, then for each `u` the two row curves `F(u, ·)` and
+    /// `F_u(u, ·)` (the columns combined by the basis of `u` and by its
+    /// derivative), each evaluated at every `v` from the stored basis and
+    /// its derivative (lecture eq. 4.3 along both directions). What a
+    /// tessellation with normals needs, at a few multiply-adds per point.
+    ///
+    /// ```
+    /// use casteljau::KnotVector;
+    /// use casteljau::surface::{BSplineSurface, ParamSurfaceDeriv};
+    /// let k = KnotVector::clamped(5, 3, 0.0, 1.0)?;
+    /// let s = BSplineSurface::new(k.clone(), k, (0..25).map(|x| ((x * 7) % 11) as f64).collect())?;
+    /// let (us, vs) = ([0.0, 0.3, 1.0], [0.2, 0.5]);
+    /// let mut out = vec![[0.0; 3]; 6];
+    /// s.eval_grid_partials(&us, &vs, &mut out)?;
+    /// let [f, fu, fv] = out[1 * 2 + 1]; // (0.3, 0.5)
+    /// assert!((f - s.deriv(0.3, 0.5, 0, 0)).abs() < 1e-12);
+    /// assert!((fu - s.deriv(0.3, 0.5, 1, 0)).abs() < 1e-11);
+    /// assert!((fv - s.deriv(0.3, 0.5, 0, 1)).abs() < 1e-11);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`BSplineSurface::eval_grid`].
+    pub fn eval_grid_partials(&self, us: &[f64], vs: &[f64], out: &mut [[V; 3]]) -> Result<()> {
+        check_grid(us, vs, out.len())?;
+        let (n, m) = self.degree();
+        let cols = self.shape().1;
+        let (tu, tv) = (self.ku.knots(), self.kv.knots());
+        // the v basis and its derivative, once: rows 0 and 1 of m + 1
+        let w = m + 1;
+        let mut vspan = Vec::with_capacity(vs.len());
+        let mut vbasis = alloc::vec![0.0; vs.len() * 2 * w];
+        for (l, &v) in vs.iter().enumerate() {
+            let jv = self.kv.span_clamped(v);
+            basis_derivs_on_span(tv, m, jv, v, 1, &mut vbasis[l * 2 * w..(l + 1) * 2 * w]);
+            vspan.push(jv - m);
+        }
+        let mut bu = alloc::vec![0.0; 2 * (n + 1)];
+        let (mut row, mut row_u) = (alloc::vec![V::zero(); cols], alloc::vec![V::zero(); cols]);
+        for (k, &u) in us.iter().enumerate() {
+            let ju = self.ku.span_clamped(u);
+            basis_derivs_on_span(tu, n, ju, u, 1, &mut bu);
+            let (b0, b1) = bu.split_at(n + 1);
+            for j in 0..cols {
+                let (mut acc, mut acc_u) = (V::zero(), V::zero());
+                for a in 0..=n {
+                    let p = self.net[(ju - n + a) * cols + j];
+                    acc += p * b0[a];
+                    acc_u += p * b1[a];
+                }
+                row[j] = acc;
+                row_u[j] = acc_u;
+            }
+            let line = &mut out[k * vs.len()..(k + 1) * vs.len()];
+            for (l, o) in line.iter_mut().enumerate() {
+                let j0 = vspan[l];
+                let (c0, c1) = vbasis[l * 2 * w..(l + 1) * 2 * w].split_at(w);
+                let (mut f, mut fu, mut fv) = (V::zero(), V::zero(), V::zero());
+                for c in 0..w {
+                    f += row[j0 + c] * c0[c];
+                    fu += row_u[j0 + c] * c0[c];
+                    fv += row[j0 + c] * c1[c];
+                }
+                *o = [f, fu, fv];
+            }
+        }
+        Ok(())
+    }
+
     /// The isoparametric curve `v ↦ F(u0, v)`: a B-spline in `v` whose
     /// points are the columns evaluated at `u0`.
     ///
@@ -386,6 +457,10 @@ impl<V: Vector> ParamSurface for BSplineSurface<V> {
 impl<V: Vector> ParamSurfaceDeriv for BSplineSurface<V> {
     fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> V {
         BSplineSurface::deriv(self, u, v, ku, kv)
+    }
+
+    fn eval_grid_partials(&self, us: &[f64], vs: &[f64], out: &mut [[V; 3]]) -> Result<()> {
+        BSplineSurface::eval_grid_partials(self, us, vs, out)
     }
 }
 

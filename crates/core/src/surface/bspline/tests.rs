@@ -569,3 +569,59 @@ mod hierarchy {
         assert_eq!(s.eval(0.0, 0.0), DVec3::new(0.0, 0.0, 5.0));
     }
 }
+
+#[test]
+fn grid_partials_agree_with_the_pointwise_partials_at_knots_and_ends() {
+    // multiple interior knots, unequal degrees, the domain's ends
+    let ku = KnotVector::new(vec![0.0, 0.0, 0.0, 0.3, 0.3, 0.7, 1.0, 1.0, 1.0], 2).unwrap();
+    let kv = KnotVector::clamped(5, 3, -1.0, 2.0).unwrap();
+    let (rows, cols) = (6, 5);
+    let net: Vec<DVec3> = (0..rows * cols)
+        .map(|k| DVec3::new(k as f64, ((k * 7) % 5) as f64, ((k * 3) % 4) as f64 * 0.5))
+        .collect();
+    let b = BSplineSurface::new(ku.clone(), kv.clone(), net.clone()).unwrap();
+    let w: Vec<f64> = (0..rows * cols)
+        .map(|k| 0.5 + ((k * 5) % 7) as f64 * 0.2)
+        .collect();
+    let r = crate::surface::NurbsSurface::new(ku, kv, net, w).unwrap();
+    let us = [0.0, 0.1, 0.3, 0.5, 0.7, 0.99, 1.0];
+    let vs = [-1.0, -0.2, 0.5, 1.7, 2.0];
+    let close = |a: DVec3, b: DVec3| (a - b).length() <= 1e-11 * (1.0 + b.length());
+    let mut out = vec![[DVec3::ZERO; 3]; us.len() * vs.len()];
+    for s in [&b as &dyn ParamSurfaceDerivDyn, &r] {
+        s.grid(&us, &vs, &mut out);
+        for (k, &u) in us.iter().enumerate() {
+            for (l, &v) in vs.iter().enumerate() {
+                let [f, fu, fv] = out[k * vs.len() + l];
+                assert!(close(f, s.d(u, v, 0, 0)), "{u} {v}");
+                assert!(
+                    close(fu, s.d(u, v, 1, 0)),
+                    "{u} {v}: {fu} vs {}",
+                    s.d(u, v, 1, 0)
+                );
+                assert!(close(fv, s.d(u, v, 0, 1)), "{u} {v}");
+            }
+        }
+    }
+    let mut short = vec![[DVec3::ZERO; 3]; 3];
+    assert!(b.eval_grid_partials(&us, &vs, &mut short).is_err());
+    assert!(
+        r.eval_grid_partials(&[f64::NAN], &[0.0], &mut short[..1])
+            .is_err()
+    );
+}
+
+/// The two surface types behind one object, for the test above.
+trait ParamSurfaceDerivDyn {
+    fn grid(&self, us: &[f64], vs: &[f64], out: &mut [[DVec3; 3]]);
+    fn d(&self, u: f64, v: f64, a: usize, b: usize) -> DVec3;
+}
+
+impl<S: crate::surface::ParamSurfaceDeriv<Point = DVec3>> ParamSurfaceDerivDyn for S {
+    fn grid(&self, us: &[f64], vs: &[f64], out: &mut [[DVec3; 3]]) {
+        self.eval_grid_partials(us, vs, out).unwrap();
+    }
+    fn d(&self, u: f64, v: f64, a: usize, b: usize) -> DVec3 {
+        self.deriv(u, v, a, b)
+    }
+}

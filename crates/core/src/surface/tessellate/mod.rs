@@ -118,10 +118,31 @@ where
             requested: count,
         });
     }
-    let mut m = SurfaceMesh::default();
-    for &u in us {
-        for &v in vs {
-            m.vertex(s, u, v)?;
+    // the points and first partials of the whole grid at once (the basis
+    // of every parameter shared by its row or column)
+    let mut grid = alloc::vec![[DVec3::ZERO; 3]; count];
+    s.eval_grid_partials(us, vs, &mut grid)?;
+    let mut m = SurfaceMesh {
+        positions: Vec::with_capacity(count),
+        normals: Vec::with_capacity(count),
+        uvs: Vec::with_capacity(count),
+        triangles: Vec::new(),
+    };
+    for (k, &u) in us.iter().enumerate() {
+        for (l, &v) in vs.iter().enumerate() {
+            let [p, su, sv] = grid[k * vs.len() + l];
+            crate::vector::check_result("surface point", &[p])?;
+            let cross = su.cross(sv);
+            let len = cross.length();
+            // where the partials do not span a plane: the limit normal
+            let n = if len > 1e-12 * su.length() * sv.length() && len.is_finite() && len > 0.0 {
+                cross / len
+            } else {
+                normal_near(s, u, v)
+            };
+            m.positions.push(p);
+            m.normals.push(n);
+            m.uvs.push(DVec2::new(u, v));
         }
     }
     let w = vs.len() as u32;
