@@ -112,7 +112,12 @@ impl Session {
         // the knot lines of both parameters, the boundary brighter
         let font = FontId::proportional(10.0);
         for (dir, k) in [(Direction::U, ku), (Direction::V, kv)] {
-            for (t, m) in k.distinct() {
+            // labels at least 30 points apart (a dense knot vector labels
+            // some of its knots; the ends always)
+            let mut last_label: Option<f32> = None;
+            let distinct = k.distinct();
+            let count = distinct.len();
+            for (n, (t, m)) in distinct.into_iter().enumerate() {
                 let l = match dir {
                     Direction::U => du.local(t),
                     Direction::V => dv.local(t),
@@ -144,13 +149,21 @@ impl Session {
                     ),
                 };
                 painter.line_segment([a, b], stroke);
-                painter.text(
-                    label,
-                    align,
-                    format!("{t:.2}"),
-                    font.clone(),
-                    Color32::from_gray(150),
-                );
+                let along = match dir {
+                    Direction::U => label.x,
+                    Direction::V => label.y,
+                };
+                let end = n == 0 || n + 1 == count;
+                if end || last_label.is_none_or(|x| (x - along).abs() >= 30.0) {
+                    painter.text(
+                        label,
+                        align,
+                        format!("{t:.2}"),
+                        font.clone(),
+                        Color32::from_gray(150),
+                    );
+                    last_label = Some(along);
+                }
             }
         }
         painter.text(

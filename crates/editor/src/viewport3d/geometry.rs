@@ -250,8 +250,10 @@ pub fn add_net(g: &mut Geometry, shape: &Shape3, selected: bool) {
     for n in &shape.net {
         g.polyline(n, 1.0, POLYGON);
     }
+    // a dense net gets smaller points, so that the surface stays visible
+    let size = (9.0 * (64.0 / shape.handles.len().max(1) as f32).sqrt()).clamp(4.0, 9.0);
     for p in &shape.handles {
-        g.dot(*p, 9.0, if selected { SELECTED } else { HANDLE });
+        g.dot(*p, size, if selected { SELECTED } else { HANDLE });
     }
 }
 
