@@ -58,6 +58,7 @@ pub enum Action {
     AddSurfaceTorus,
     AddSurfaceCylinder,
     AddSurfacePlane,
+    AddInterpolating,
     AddTeapot,
     RevolveCurve,
     ExtrudeCurve,
@@ -143,7 +144,7 @@ marks the point in the other; the strip holds the knot rulers in u and in v.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 66] = [
+    pub const ALL: [Action; 67] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
@@ -206,6 +207,7 @@ impl Action {
         Action::AddSurfaceTorus,
         Action::AddSurfaceCylinder,
         Action::AddSurfacePlane,
+        Action::AddInterpolating,
         Action::AddTeapot,
         Action::RevolveCurve,
         Action::ExtrudeCurve,
@@ -220,9 +222,8 @@ impl Action {
                 Group::File
             }
             AddSurfacePatch | AddSurfaceSphere | AddSurfaceTorus | AddSurfaceCylinder
-            | AddSurfacePlane | AddTeapot | RevolveCurve | ExtrudeCurve | SplitSurface => {
-                Group::Surface
-            }
+            | AddSurfacePlane | AddInterpolating | AddTeapot | RevolveCurve | ExtrudeCurve
+            | SplitSurface => Group::Surface,
             Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
             ElevateDegree | ReduceDegree | ReduceDegreeKeepEnds | DegreeUp | DegreeDown
             | SplitAtT | InsertKnotAtT | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2
@@ -286,6 +287,7 @@ impl Action {
             AddSurfaceCylinder => "Add a NURBS cylinder",
             AddSurfacePlane => "Add a plane (flat bicubic, 5 × 5 points)",
             AddTeapot => "Add the Utah teapot (32 bicubic patches)",
+            AddInterpolating => "Add an interpolating surface (5 × 5 data points)",
             RevolveCurve => "Revolve the selected curve about the z-axis",
             ExtrudeCurve => "Extrude the selected curve along z",
             SplitSurface => "Split the surface at the picked (u, v)",
@@ -362,6 +364,9 @@ impl Action {
             AddSurfaceTorus => "add the exact torus, a NURBS surface of revolution, to the 3D view",
             AddSurfaceCylinder => {
                 "add the exact cylinder, a NURBS surface of revolution, to the 3D view"
+            }
+            AddInterpolating => {
+                "a bicubic surface through 5 × 5 data points: drag them and the surface is solved again"
             }
             AddTeapot => {
                 "add Newell's teapot: 32 bicubic Bézier patches, each a surface to select and edit"

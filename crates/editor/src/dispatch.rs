@@ -75,6 +75,9 @@ impl Session {
             AddTeapot => {
                 Command::AddObjects(crate::document::gallery::teapot().map_err(|e| e.to_string())?)
             }
+            AddInterpolating => Command::AddObject(
+                crate::document::gallery::interpolating_patch().map_err(|e| e.to_string())?,
+            ),
             AddSurfacePlane => Command::AddObject(
                 crate::document::construct::plane(DVec3::new(0.0, -6.0, 0.0), 5.0)
                     .map_err(|e| e.to_string())?,

@@ -729,6 +729,16 @@ pub(crate) fn describe(cmd: &Command) -> String {
             2 => "trimmed by an outer loop and a hole".into(),
             n => format!("trimmed by an outer loop and {} holes", n - 1),
         },
+        Command::SetInterpolation {
+            degree,
+            parametrization,
+            ..
+        } => format!(
+            "solved again: degrees {} × {}, {} parameters",
+            degree.0,
+            degree.1,
+            parametrization.label()
+        ),
         Command::SplitSurface { at, .. } => format!(
             "split the surface at (u, v) = ({:.3}, {:.3}) into patches that meet along the isoparametric curves there",
             at.x, at.y

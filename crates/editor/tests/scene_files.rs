@@ -10,16 +10,25 @@ use proptest::prelude::*;
 
 fn finite_everywhere(s: &Scene) -> bool {
     s.objects.iter().all(|o| {
+        // a surface: its points on a grid over its domain
+        if let Some(s) = o.surface() {
+            use casteljau::surface::ParamSurface as _;
+            let (du, dv) = s.domain();
+            return (0..=16).all(|a| {
+                (0..=16).all(|b| {
+                    let (u, v) = (
+                        du.global(f64::from(a) / 16.0),
+                        dv.global(f64::from(b) / 16.0),
+                    );
+                    s.eval(u, v).is_finite()
+                })
+            });
+        }
         let d = o.domain();
         (0..=16).all(|k| {
             let u = d.global(f64::from(k) / 16.0);
             match o {
                 SceneObject::SpaceCurve(BSplineObject { curve, .. }) => curve.eval(u).is_finite(),
-                SceneObject::Surface(s) => casteljau_editor::ObjectKind::shape3(s)
-                    .triangles
-                    .iter()
-                    .flatten()
-                    .all(|(p, n)| p.is_finite() && n.is_finite()),
                 _ => casteljau_editor::draw::eval2(o, u).is_finite(),
             }
         })
@@ -97,6 +106,7 @@ fn version_1_files_still_open() {
             SceneObject::Nurbs(NurbsObject { .. }) => "nurbs",
             SceneObject::SpaceCurve(BSplineObject { .. }) => "space_curve",
             SceneObject::Surface(_) => "surface",
+            SceneObject::Interpolating(_) => "interpolating_surface",
         })
         .collect();
     assert_eq!(kinds, ["bezier", "b_spline", "nurbs", "space_curve"]);
@@ -154,8 +164,10 @@ fn surfaces_save_and_open_in_version_2_files() {
     ] {
         s.objects.push(o.unwrap());
     }
+    s.objects.push(gallery::interpolating_patch().unwrap());
     let text = s.to_json();
     assert!(text.contains("\"version\": 2") && text.contains("\"kind\": \"surface\""));
+    assert!(text.contains("\"kind\": \"interpolating_surface\""));
     let back = Scene::from_json(&text).unwrap();
     assert_eq!(back, s);
     assert!(finite_everywhere(&back));

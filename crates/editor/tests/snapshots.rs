@@ -6,7 +6,8 @@
 //! shaded with their nets and isoparametric lines, a torus coloured by
 //! its Gaussian curvature, zebra stripes on a bump, two steps of the
 //! direct de Casteljau scheme on a bicubic patch, the trim editor with
-//! its ray-parity test, the Utah teapot shaded and with a patch's net, the
+//! its ray-parity test, an interpolating surface with its data grid, the
+//! Utah teapot shaded and with a patch's net, the
 //! hint of an empty scene, a
 //! hovered basis function with its control point marked, and the live
 //! preview of the circle pen after its first click. The PNGs are
@@ -181,6 +182,21 @@ fn the_utah_teapot_with_the_net_of_a_patch() {
         app.selection.object = Some(app.doc.scene.objects.len() - 32 + 20);
     });
     h.snapshot("teapot_net");
+}
+
+#[test]
+fn an_interpolating_surface_through_its_data_points() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddInterpolating);
+        app.run(casteljau_editor::actions::Action::SurfaceWireframe);
+    });
+    let scene = h.state().doc.scene.clone();
+    let object = h.state().selection.object.unwrap();
+    let mut only = scene.clone();
+    only.objects = vec![scene.objects.get(object).unwrap().clone()].into();
+    h.state_mut().viewport.frame_scene(&only);
+    h.run();
+    h.snapshot("surface_interpolating");
 }
 
 #[test]

@@ -573,3 +573,54 @@ fn a_spline_outer_loop_drawn_with_enter_is_saved_and_opened_again() {
         h.state().status
     );
 }
+
+#[test]
+fn an_interpolating_surface_follows_its_dragged_data_point() {
+    use casteljau_editor::document::InterpolatingObject;
+    let mut h = harness();
+    h.run();
+    h.state_mut().run(Action::AddInterpolating);
+    h.run();
+    h.run();
+    let object = h.state().selection.object.unwrap();
+    let get = |app: &EditorApp| -> InterpolatingObject {
+        match &app.doc.scene.objects[object] {
+            SceneObject::Interpolating(o) => (**o).clone(),
+            other => panic!("not an interpolating surface: {other:?}"),
+        }
+    };
+    let before = h.state().doc.scene.clone();
+    let p0 = h
+        .state()
+        .handle_screen_pos(object, 12)
+        .expect("the middle data point is in view");
+    drag(&mut h, p0, p0 + Vec2::new(0.0, -30.0));
+    let o = get(h.state());
+    use casteljau_editor::document::ObjectKind as _;
+    let moved = o.points3()[12];
+    let (us, vs) = o.params();
+    // the surface was solved again through the moved point
+    let s = o.surface().unwrap();
+    assert!((s.eval(us[2], vs[2]) - moved).length() < 1e-12);
+    assert_ne!(h.state().doc.scene, before);
+    // the knots follow from the data: the ruler refuses, with the reason
+    let at = h.state().ruler_screen_pos_in(Direction::U, 0.2).unwrap();
+    click(&mut h, at, egui::PointerButton::Primary);
+    assert!(
+        h.state().status.contains("follow from its data"),
+        "{}",
+        h.state().status
+    );
+    // another parametrization, from the inspector; then undo both steps
+    h.get_by_label("uniform").click();
+    h.run();
+    assert_eq!(
+        get(h.state()).parametrization(),
+        casteljau_editor::document::kinds::interpolating::GridParametrization::Uniform
+    );
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    assert_eq!(h.state().doc.scene, before);
+}

@@ -75,6 +75,16 @@ pub enum Command {
         /// The loops.
         loops: Vec<crate::document::kinds::surface::TrimLoop>,
     },
+    /// Solves an interpolating surface again with other degrees or another
+    /// parametrization of its data.
+    SetInterpolation {
+        /// The object index.
+        object: usize,
+        /// The degrees `(p, q)`.
+        degree: (usize, usize),
+        /// How the data get their parameters.
+        parametrization: crate::document::kinds::interpolating::GridParametrization,
+    },
     /// Splits a surface at `at = (u, v)` into the patches before and after
     /// `u` and `v` (those strictly inside the domain), which replace it.
     SplitSurface {
@@ -264,6 +274,11 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
         Command::SetTrim { object: i, loops } => {
             next.objects[object(*i)?].set_trim(loops.clone())?
         }
+        &Command::SetInterpolation {
+            object: i,
+            degree,
+            parametrization,
+        } => next.objects[object(i)?].set_interpolation(degree, parametrization)?,
         &Command::SplitSurface { object: i, at } => {
             let idx = object(i)?;
             let parts = scene.objects[idx].split_surface(at)?;

@@ -97,6 +97,32 @@ pub fn surface_benchmark(n: usize) -> Scene {
     }
 }
 
+/// A bicubic surface through 5 × 5 data points over a wave, beside the
+/// bicubic patch (chordal parameters).
+///
+/// # Errors
+/// None in practice (fixed data); the core's validation otherwise.
+pub fn interpolating_patch() -> Result<SceneObject, crate::document::Refused> {
+    let points = (0..25)
+        .map(|n| {
+            let (i, j) = ((n / 5) as f64, (n % 5) as f64);
+            DVec3::new(
+                1.0 + 1.1 * i,
+                -7.0 + 1.1 * j,
+                0.8 * (0.9 * i).sin() * (0.7 * j).cos(),
+            )
+        })
+        .collect();
+    Ok(crate::document::kinds::InterpolatingObject::new(
+        "interpolating surface",
+        (5, 5),
+        points,
+        (3, 3),
+        crate::document::kinds::interpolating::GridParametrization::Chordal,
+    )?
+    .into())
+}
+
 /// The Utah teapot: its 32 bicubic Bézier patches (the classic data that
 /// ships with the core), each a surface object, standing on the plane
 /// z = 0 beside the gallery.

@@ -19,6 +19,7 @@ use casteljau::{Curve, Interval, KnotVector, Vector as _};
 use casteljau::Error;
 
 use super::kinds::SceneObject;
+use super::kinds::interpolating::GridParametrization;
 use super::kinds::surface::TrimLoop;
 
 /// The continuity a join is made to have.
@@ -430,6 +431,21 @@ pub trait ObjectKind {
     /// `None`: not a surface).
     fn trim_loops(&self) -> Option<&[TrimLoop]> {
         None
+    }
+
+    /// Solves an interpolating surface again with degrees `degree` and
+    /// `parametrization`.
+    ///
+    /// # Errors
+    /// [`Refused`]: not an interpolating surface; too high a degree for
+    /// the data; coincident neighbours under a chordal parametrization.
+    fn set_interpolation(
+        &mut self,
+        degree: (usize, usize),
+        parametrization: GridParametrization,
+    ) -> Result<(), Refused> {
+        let _ = (degree, parametrization);
+        refuse("only interpolating surfaces have a parametrization of their data")
     }
 
     /// The surface with its trim, if trimmed (built anew: it holds the

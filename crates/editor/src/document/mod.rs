@@ -27,7 +27,8 @@ pub use history::{History, HistoryLimits};
 pub use kind::ObjectKind;
 pub use kinds::surface::TrimLoop;
 pub use kinds::{
-    BSplineObject, BezierObject, NurbsObject, SceneObject, SplineObject, SurfaceObject,
+    BSplineObject, BezierObject, InterpolatingObject, NurbsObject, SceneObject, SplineObject,
+    SurfaceObject,
 };
 use objects::ObjectList;
 pub use scene::{Scene, SceneError};

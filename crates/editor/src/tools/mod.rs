@@ -6,6 +6,7 @@
 
 pub mod bezier;
 pub mod bspline;
+pub mod interpolating;
 pub mod nurbs;
 pub mod pens;
 pub mod select;
@@ -54,6 +55,7 @@ pub(crate) fn ui_of(o: &SceneObject) -> &dyn KindUi {
         SceneObject::Nurbs(o) => o,
         SceneObject::SpaceCurve(o) => o,
         SceneObject::Surface(o) => o,
+        SceneObject::Interpolating(o) => o.as_ref(),
     }
 }
 

@@ -19,29 +19,7 @@ impl KindUi for SurfaceObject {
         ui.label(format!(
             "control net of {rows} × {cols} points (rows along u, columns along v); drag them in the 3D view"
         ));
-        ui.label("A drag in 3D moves");
-        ui.horizontal(|ui| {
-            for (mode, label, tip) in [
-                (
-                    NetDrag::Point,
-                    "the point",
-                    "only the dragged control point",
-                ),
-                (
-                    NetDrag::Row,
-                    "its row",
-                    "every point of the dragged point's row (the same u index)",
-                ),
-                (
-                    NetDrag::Column,
-                    "its column",
-                    "every point of the dragged point's column (the same v index)",
-                ),
-            ] {
-                ui.radio_value(&mut s.net_drag, mode, label)
-                    .on_hover_text(tip);
-            }
-        });
+        net_drag_ui(s, ui);
         ui.horizontal_wrapped(|ui| {
             action_button(ui, Action::ElevateDegree, e);
             action_button(ui, Action::RefineMidpoints, e);
@@ -167,4 +145,31 @@ fn join_ui(s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
             ui.weak(why.to_string());
         }
     }
+}
+
+/// The choice of what a drag in 3D moves: a point, its row or its column.
+pub(crate) fn net_drag_ui(s: &mut Session, ui: &mut egui::Ui) {
+    ui.label("A drag in 3D moves");
+    ui.horizontal(|ui| {
+        for (mode, label, tip) in [
+            (
+                NetDrag::Point,
+                "the point",
+                "only the dragged control point",
+            ),
+            (
+                NetDrag::Row,
+                "its row",
+                "every point of the dragged point's row (the same u index)",
+            ),
+            (
+                NetDrag::Column,
+                "its column",
+                "every point of the dragged point's column (the same v index)",
+            ),
+        ] {
+            ui.radio_value(&mut s.net_drag, mode, label)
+                .on_hover_text(tip);
+        }
+    });
 }

@@ -8,6 +8,7 @@
 pub mod bezier;
 pub mod bezier_spline;
 pub mod bspline;
+pub mod interpolating;
 mod knots;
 pub mod nurbs;
 pub mod surface;
@@ -17,6 +18,7 @@ use serde::{Deserialize, Serialize};
 pub use bezier::BezierObject;
 pub use bezier_spline::SplineObject;
 pub use bspline::BSplineObject;
+pub use interpolating::InterpolatingObject;
 pub use knots::removal_tolerance_for;
 pub use nurbs::NurbsObject;
 pub use surface::SurfaceObject;
@@ -39,6 +41,9 @@ pub enum SceneObject {
     SpaceCurve(BSplineObject<casteljau::glam::DVec3>),
     /// A B-spline or NURBS surface (the 3D view).
     Surface(SurfaceObject),
+    /// A surface through a grid of data points (the 3D view).
+    #[serde(rename = "interpolating_surface")]
+    Interpolating(Box<InterpolatingObject>),
 }
 
 impl SceneObject {
@@ -51,6 +56,7 @@ impl SceneObject {
             SceneObject::Nurbs(o) => o,
             SceneObject::SpaceCurve(o) => o,
             SceneObject::Surface(o) => o,
+            SceneObject::Interpolating(o) => o.as_ref(),
         }
     }
 
@@ -63,6 +69,7 @@ impl SceneObject {
             SceneObject::Nurbs(o) => o,
             SceneObject::SpaceCurve(o) => o,
             SceneObject::Surface(o) => o,
+            SceneObject::Interpolating(o) => o.as_mut(),
         }
     }
 }
@@ -99,6 +106,12 @@ into_object!(
     SurfaceObject => Surface
 );
 
+impl From<InterpolatingObject> for SceneObject {
+    fn from(o: InterpolatingObject) -> Self {
+        SceneObject::Interpolating(Box::new(o))
+    }
+}
+
 /// A degree in words: `linear`, `quadratic`, `cubic`, `degree-5`.
 pub(crate) fn degree_word(n: usize) -> String {
     match n {
@@ -121,6 +134,7 @@ mod tests {
         let mut all: Vec<SceneObject> = gallery().objects.iter().cloned().collect();
         all.push(all[0].subdivided(0.5).unwrap());
         all.push(crate::document::gallery::surface_patch().unwrap());
+        all.push(crate::document::gallery::interpolating_patch().unwrap());
         all
     }
 
@@ -144,7 +158,8 @@ mod tests {
                 "nurbs",
                 "space_curve",
                 "bezier_spline",
-                "surface"
+                "surface",
+                "interpolating_surface"
             ]
         );
         for o in &all {
@@ -157,7 +172,11 @@ mod tests {
                 // a surface: its net in space, weights, knots in u and v
                 assert!(o.curve2().is_none() && o.curve3().is_none());
                 assert_eq!(o.points3().len(), s.points().len());
-                assert_eq!(o.weights().map(<[f64]>::len), Some(s.points().len()));
+                // weights are edited on a NURBS surface, not on one that
+                // interpolates data
+                let interpolating = matches!(o, SceneObject::Interpolating(_));
+                let weights = o.weights().map(<[f64]>::len);
+                assert_eq!(weights, (!interpolating).then(|| s.points().len()));
                 assert!(o.knots_in(casteljau::surface::Direction::V).is_some());
                 let shape = o.shape3();
                 assert_eq!(shape.handles, o.points3());
@@ -188,9 +207,11 @@ mod tests {
         for mut o in every_kind() {
             let before = o.clone();
             let planar = o.curve2().is_some();
-            let knots = o.knots().is_some();
+            // an interpolating surface shows knots but takes no knot edits
+            let interpolating = matches!(o, SceneObject::Interpolating(_));
+            let knots = o.knots().is_some() && !interpolating;
             let bezier = matches!(o, SceneObject::Bezier(_));
-            let surface = o.knots_in(Direction::V).is_some();
+            let surface = o.knots_in(Direction::V).is_some() && !interpolating;
             let u = o.domain().global(0.3);
             assert_eq!(
                 o.insert_knot(Direction::U, u).is_ok(),
