@@ -48,12 +48,30 @@ impl Session {
         let Some(s) = self.doc.scene.objects[object].surface().cloned() else {
             return;
         };
+        // another surface than the last frame's: the loop being drawn, a
+        // trim drag and the hovered point belonged to that one
+        let id = self.doc.scene.objects.id(object);
+        if self.trim_draft.object != Some(id) {
+            self.trim_draft.points.clear();
+            self.trim_draft.tool = crate::session::DomainTool::Pick;
+            self.trim_draft.object = Some(id);
+            if self.trim_drag.take().is_some() {
+                self.doc.end_gesture();
+            }
+            self.hover_uv = None;
+        }
         let (du, dv) = s.domain();
         let local = |g: DVec2| DVec2::new(du.local(g.x), dv.local(g.y));
         let global = |l: DVec2| DVec2::new(du.global(l.x), dv.global(l.y));
+        // the trim tools, for a surface that can be trimmed
+        let trims = self.doc.scene.objects[object].trim_loops().is_some();
         let bar = ui.allocate_ui(Vec2::new(size.x, 48.0), |ui| {
             ui.set_min_size(Vec2::new(size.x, 48.0));
-            self.trim_toolbar(ui, object);
+            if trims {
+                self.trim_toolbar(ui, object);
+            } else {
+                ui.weak("this surface follows its data points: it is not trimmed");
+            }
         });
         // below the square: the ray-parity test in words
         let words = 64.0;

@@ -185,7 +185,14 @@ impl Session {
                 .and_then(|(_, i)| kv.knots().get(i).copied());
             if let Some(u) = picked {
                 ui.separator();
-                ui.label(format!("u = {u:.4}, multiplicity {}", kv.multiplicity(u)));
+                let name = match dir {
+                    Direction::U => "u",
+                    Direction::V => "v",
+                };
+                ui.label(format!(
+                    "{name} = {u:.4}, multiplicity {}",
+                    kv.multiplicity(u)
+                ));
                 if ui
                     .small_button("+")
                     .on_hover_text("insert the knot once more")

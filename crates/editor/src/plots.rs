@@ -38,16 +38,27 @@ impl Session {
         if self.doc.scene.objects[i].knots_in(Direction::V).is_some() {
             // a surface: a ruler for u (the net's rows) and one for v
             self.hover_basis = None;
-            let rows = [
-                (
-                    Direction::U,
-                    "Knots in u (a knot adds a row of the net): drag, click to insert, right-click to remove",
-                ),
-                (
-                    Direction::V,
-                    "Knots in v (a knot adds a column): drag, click to insert, right-click to remove",
-                ),
-            ];
+            let follows = matches!(
+                self.doc.scene.objects[i],
+                crate::document::SceneObject::Interpolating(_)
+            );
+            let rows = if follows {
+                [
+                    (Direction::U, "Knots in u: they follow from the data points"),
+                    (Direction::V, "Knots in v: they follow from the data points"),
+                ]
+            } else {
+                [
+                    (
+                        Direction::U,
+                        "Knots in u (a knot adds a row of the net): drag, click to insert, right-click to remove",
+                    ),
+                    (
+                        Direction::V,
+                        "Knots in v (a knot adds a column): drag, click to insert, right-click to remove",
+                    ),
+                ]
+            };
             for (dir, title) in rows {
                 self.multiplicity_ui(ui, i, dir, title);
                 let at = self.surface_uv[dir as usize];

@@ -37,6 +37,8 @@ pub struct TrimDraft {
     pub points: Vec<DVec2>,
     /// Show the ray-parity test of the picked point.
     pub parity: bool,
+    /// The surface the points were drawn on (another one starts afresh).
+    pub object: Option<crate::document::objects::ObjectId>,
 }
 
 /// The de Casteljau scaffolding of a surface at the picked `(u, v)`.

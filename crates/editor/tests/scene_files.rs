@@ -172,7 +172,9 @@ fn surfaces_save_and_open_in_version_2_files() {
     assert_eq!(back, s);
     assert!(finite_everywhere(&back));
     // a surface whose first weight was edited to zero in the file is refused
-    let at = text.find("\"weights\": [").unwrap();
+    // the weights of the first surface (the NURBS circle's come before it)
+    let surface = text.find("\"kind\": \"surface\"").unwrap();
+    let at = surface + text[surface..].find("\"weights\": [").unwrap();
     let start = at + text[at..].find(|c: char| c.is_ascii_digit()).unwrap();
     let end = start + text[start..].find([',', '\n']).unwrap();
     let bad = format!("{}0.0{}", &text[..start], &text[end..]);

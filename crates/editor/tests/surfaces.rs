@@ -243,6 +243,22 @@ fn dragging_with_the_row_mode_moves_the_whole_row() {
             assert_eq!(moved.length(), 0.0, "point {k} of another row");
         }
     }
+    // and the column mode moves the column of the dragged point
+    h.state_mut().net_drag = NetDrag::Column;
+    let before = after;
+    let p0 = h.state().handle_screen_pos(object, 6).unwrap();
+    drag(&mut h, p0, p0 + Vec2::new(25.0, 0.0));
+    let after = surface(h.state(), object).points3().to_vec();
+    let by = after[6] - before[6];
+    assert!(by.length() > 0.1, "the point moved: {by}");
+    for k in 0..16 {
+        let moved = after[k] - before[k];
+        if k % 4 == 2 {
+            assert!((moved - by).length() < 1e-12, "column point {k}");
+        } else {
+            assert_eq!(moved.length(), 0.0, "point {k} of another column");
+        }
+    }
 }
 
 #[test]

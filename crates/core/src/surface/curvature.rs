@@ -259,16 +259,16 @@ mod tests {
         let s = NurbsSurface::sphere(1.0).unwrap();
         let (du, dv) = crate::surface::ParamSurface::domain(&s);
         // one parameter end of the sphere is a pole
-        let poles = [
-            (du.start(), dv.global(0.3)),
-            (du.end(), dv.global(0.3)),
-            (du.global(0.3), dv.start()),
-            (du.global(0.3), dv.end()),
-        ];
+        // the sphere's two poles: both ends of one parameter
+        let degenerate =
+            |u: f64, v: f64| matches!(curvature(&s, u, v), Err(Error::Degenerate { .. }));
+        let across_u =
+            degenerate(du.start(), dv.global(0.3)) && degenerate(du.end(), dv.global(0.3));
+        let across_v =
+            degenerate(du.global(0.3), dv.start()) && degenerate(du.global(0.3), dv.end());
         assert!(
-            poles
-                .iter()
-                .any(|(u, v)| matches!(curvature(&s, *u, *v), Err(Error::Degenerate { .. })))
+            across_u != across_v,
+            "both poles, in one parameter: {across_u} {across_v}"
         );
         assert!(matches!(
             curvature(&s, f64::NAN, 0.5),

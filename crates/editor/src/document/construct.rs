@@ -1,7 +1,8 @@
 //! Surfaces made from a planar curve of the scene (lecture §7.1): the
 //! surface of revolution of the curve as a profile `(r, z) = (x, y)` about
 //! the z-axis, and the extrusion of the curve, lying in the plane z = 0,
-//! along z. Both keep the curve's degree, knots and weights in `u`.
+//! along z. The extrusion keeps the curve's degree, knots and weights in
+//! `u`; the revolution has them in `v`, the circle in `u`.
 
 use casteljau::glam::{DVec2, DVec3};
 use casteljau::surface::NurbsSurface;

@@ -73,7 +73,7 @@ pub fn benchmark(n: usize) -> Scene {
 }
 
 /// A scene of one bicubic NURBS surface of `n × n ≥ 4 × 4` control points
-/// over a wave, with weights between 0.5 and 1.5 (for measuring the frame
+/// over a wave, with weights between 0.75 and 1.25 (for measuring the frame
 /// time of a surface drag).
 pub fn surface_benchmark(n: usize) -> Scene {
     let n = n.max(4);
@@ -178,7 +178,7 @@ pub fn surface_patch() -> casteljau::Result<SceneObject> {
     Ok(SurfaceObject::new("bicubic patch", s).into())
 }
 
-/// The exact unit sphere, above the patch.
+/// The exact sphere of radius 1.5, above the patch.
 ///
 /// # Errors
 /// As [`surface_patch`].

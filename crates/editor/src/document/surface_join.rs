@@ -33,13 +33,15 @@ pub enum Edge {
 impl Edge {
     const ALL: [Edge; 4] = [Edge::U0, Edge::U1, Edge::V0, Edge::V1];
 
-    /// The edge in words: `u = 0`, ….
-    pub fn label(self) -> &'static str {
+    /// The edge of `s` in words, with its parameter: `u = 0.4`, ….
+    pub fn label(self, s: &NurbsSurface<DVec3>) -> String {
+        use casteljau::surface::ParamSurface as _;
+        let (du, dv) = s.domain();
         match self {
-            Edge::U0 => "u = 0",
-            Edge::U1 => "u = 1",
-            Edge::V0 => "v = 0",
-            Edge::V1 => "v = 1",
+            Edge::U0 => format!("u = {}", du.start()),
+            Edge::U1 => format!("u = {}", du.end()),
+            Edge::V0 => format!("v = {}", dv.start()),
+            Edge::V1 => format!("v = {}", dv.end()),
         }
     }
 }
@@ -139,8 +141,8 @@ pub enum Smooth {
 }
 
 impl SurfaceJoin {
-    /// The join in words: where, and how smooth.
-    pub fn describe(&self) -> String {
+    /// The join of `a` and `b` in words: where, and how smooth.
+    pub fn describe(&self, a: &NurbsSurface<DVec3>, b: &NurbsSurface<DVec3>) -> String {
         let how = match self.continuity {
             JoinContinuity::C0 => "C0 only: the cross tangents differ in direction".to_owned(),
             JoinContinuity::G1 { alpha } => {
@@ -150,8 +152,8 @@ impl SurfaceJoin {
         };
         format!(
             "along {} of this and {} of the other{}: {how}",
-            self.edge_a.label(),
-            self.edge_b.label(),
+            self.edge_a.label(a),
+            self.edge_b.label(b),
             if self.reversed {
                 " (opposite directions)"
             } else {
@@ -180,7 +182,8 @@ pub fn find_join(a: &NurbsSurface<DVec3>, b: &NurbsSurface<DVec3>) -> Result<Sur
         for edge_b in Edge::ALL {
             for reversed in [false, true] {
                 let ob = orient(rb, cb, edge_b, false, reversed);
-                if ob.rows != oa.rows {
+                // a join needs a row off the boundary on both sides
+                if ob.rows != oa.rows || oa.cols < 2 || ob.cols < 2 {
                     continue;
                 }
                 let pb = patch(&ob, &nb)?;
@@ -284,14 +287,57 @@ mod tests {
             let j = find_join(&a, &b).unwrap();
             assert_eq!(j.continuity, JoinContinuity::C1, "{j:?}");
             assert_eq!((j.edge_a, j.edge_b, j.reversed), (edges.0, edges.1, false));
-            // and the other way round
+            // and the other way round: C1 is symmetric
             let j = find_join(&b, &a).unwrap();
             assert_eq!((j.edge_a, j.edge_b), (edges.1, edges.0));
-            assert!(matches!(
-                j.continuity,
-                JoinContinuity::C1 | JoinContinuity::G1 { .. }
-            ));
+            assert_eq!(j.continuity, JoinContinuity::C1, "{j:?}");
         }
+        // the second half with its rows reversed: the edges run against
+        // each other; and transposed: a u edge meets a v edge
+        let (a, b) = s.split(Direction::V, 0.4).unwrap();
+        let (rows, cols) = b.homogeneous().shape();
+        let h = b.homogeneous();
+        let reversed_net: Vec<DVec3> = (0..rows)
+            .flat_map(|i| (0..cols).map(move |j| (rows - 1 - i, j)))
+            .map(|(i, j)| b.points()[i * cols + j])
+            .collect();
+        let flip = |k: &casteljau::KnotVector| {
+            let d = k.domain();
+            let t: Vec<f64> = k
+                .knots()
+                .iter()
+                .rev()
+                .map(|x| d.start() + d.end() - x)
+                .collect();
+            casteljau::KnotVector::new(t, k.degree()).unwrap()
+        };
+        let rb = NurbsSurface::new(
+            flip(h.knots_u()),
+            h.knots_v().clone(),
+            reversed_net,
+            vec![1.0; rows * cols],
+        )
+        .unwrap();
+        let j = find_join(&a, &rb).unwrap();
+        assert_eq!((j.edge_a, j.edge_b, j.reversed), (Edge::V1, Edge::V0, true));
+        assert_eq!(j.continuity, JoinContinuity::C1, "{j:?}");
+        let transposed: Vec<DVec3> = (0..cols)
+            .flat_map(|j| (0..rows).map(move |i| (i, j)))
+            .map(|(i, j)| b.points()[i * cols + j])
+            .collect();
+        let tb = NurbsSurface::new(
+            h.knots_v().clone(),
+            h.knots_u().clone(),
+            transposed,
+            vec![1.0; rows * cols],
+        )
+        .unwrap();
+        let j = find_join(&a, &tb).unwrap();
+        assert_eq!(
+            (j.edge_a, j.edge_b, j.reversed),
+            (Edge::V1, Edge::U0, false)
+        );
+        assert_eq!(j.continuity, JoinContinuity::C1, "{j:?}");
     }
 
     #[test]
@@ -309,7 +355,8 @@ mod tests {
                 .unwrap();
         let j = find_join(&a, &kinked).unwrap();
         assert_eq!(j.continuity, JoinContinuity::C0);
-        assert!(j.describe().contains("C0"), "{}", j.describe());
+        let words = j.describe(&a, &kinked);
+        assert!(words.contains("C0") && words.contains("v = 0.5"), "{words}");
         for (smooth, want_c1) in [(Smooth::G1, false), (Smooth::C1, true)] {
             let fixed_pts = made_join(&a, &kinked, smooth).unwrap();
             let fixed = NurbsSurface::new(
@@ -376,9 +423,25 @@ mod tests {
                         Edge::V0 => vec![0, 5, 10],
                         Edge::V1 => vec![4, 9, 14],
                     };
-                    let mut got = on_edge.clone();
-                    got.sort_unstable();
-                    assert_eq!(got, want, "{edge:?} {last} {flip}");
+                    // in order along the edge (reversed with `flip`), and
+                    // the column next to it is the row next to the edge
+                    let mut want = want;
+                    if flip {
+                        want.reverse();
+                    }
+                    assert_eq!(on_edge, want, "{edge:?} {last} {flip}");
+                    let next = if last { o.cols - 2 } else { 1 };
+                    let inner: Vec<usize> =
+                        (0..o.rows).map(|i| o.from[i * o.cols + next]).collect();
+                    let step: isize = match edge {
+                        Edge::U0 => 5,
+                        Edge::U1 => -5,
+                        Edge::V0 => 1,
+                        Edge::V1 => -1,
+                    };
+                    for (e, n) in on_edge.iter().zip(&inner) {
+                        assert_eq!(*n as isize - *e as isize, step, "{edge:?} {last} {flip}");
+                    }
                 }
             }
         }

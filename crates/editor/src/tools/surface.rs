@@ -5,7 +5,7 @@
 
 use crate::actions::Action;
 use crate::document::command::Command;
-use crate::document::kinds::SurfaceObject;
+use crate::document::kinds::{SceneObject, SurfaceObject};
 use crate::document::surface_join::{Smooth, find_join, made_join};
 use crate::session::Session;
 use crate::tools::KindUi;
@@ -84,7 +84,9 @@ fn scaffold_ui(s: &mut Session, ui: &mut egui::Ui, (m, n): (usize, usize)) {
 fn join_ui(s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
     let objects = &s.doc.scene.objects;
     let others: Vec<usize> = (0..objects.len())
-        .filter(|k| *k != i && objects.get(*k).is_some_and(|o| o.surface().is_some()))
+        // the surfaces whose control points are their own (an interpolating
+        // surface's handles are its data)
+        .filter(|k| *k != i && matches!(objects.get(*k), Some(SceneObject::Surface(_))))
         .collect();
     ui.separator();
     let title = ui.label("Join with another surface");
@@ -126,7 +128,7 @@ fn join_ui(s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
     };
     match find_join(a, b) {
         Ok(join) => {
-            ui.label(join.describe());
+            ui.label(join.describe(a, b));
             ui.horizontal_wrapped(|ui| {
                 for (smooth, label, tip) in [
                     (Smooth::G1, "Make G1", "move the other surface's row next to the boundary so that the tangent planes agree (its legs keep their mean length)"),

@@ -391,6 +391,9 @@ impl Viewport3d {
             let o = &doc.scene.objects[i];
             if selected == Some(i) {
                 legend = look.legend;
+                if let Some(e) = &look.error {
+                    caption = Some(e.clone());
+                }
                 if self.surface.net {
                     for n in &frame.ghost_net {
                         geo.polyline(n, 1.0, geometry::rgba(110, 110, 110, 160));

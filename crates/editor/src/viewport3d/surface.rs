@@ -26,7 +26,8 @@ pub enum Shading {
     Gaussian,
     /// The mean curvature `H` as a diverging colour map.
     Mean,
-    /// Zebra stripes: the reflection of parallel light tubes.
+    /// Zebra stripes: the reflection of parallel light tubes (drawn by
+    /// the wgpu pipeline; the painter without it shows plain colour).
     Zebra,
 }
 
@@ -109,6 +110,8 @@ pub struct SurfaceLook {
     pub mesh: SurfaceMesh,
     /// The colour map's range, when one is shown.
     pub legend: Option<Legend>,
+    /// Why there is no mesh, if there is none.
+    pub error: Option<String>,
 }
 
 /// The parameters of a grid over `[a, b]` that holds every distinct knot
@@ -171,8 +174,12 @@ pub fn build(
         }
         None => tessellate_on(s, &us, &vs),
     };
-    let Ok(mesh) = mesh else {
-        return look;
+    let mesh = match mesh {
+        Ok(m) => m,
+        Err(e) => {
+            look.error = Some(format!("the surface cannot be tessellated: {e}"));
+            return look;
+        }
     };
     let g = &mut look.geometry;
     if display.shaded {
@@ -324,17 +331,27 @@ pub fn build(
         }
     }
     if display.normals {
-        let step = |n: usize| (n / 12).max(1);
         let len = normal_length(&mesh);
-        for i in (0..us.len()).step_by(step(us.len())) {
-            for j in (0..nv).step_by(step(nv)) {
-                let k = i * nv + j;
-                g.line(
-                    mesh.positions[k],
-                    mesh.positions[k] + mesh.normals[k] * len,
-                    1.2,
-                    NORMAL,
-                );
+        let mut at = |k: usize| {
+            g.line(
+                mesh.positions[k],
+                mesh.positions[k] + mesh.normals[k] * len,
+                1.2,
+                NORMAL,
+            );
+        };
+        if trimmed.is_some() {
+            // the triangulation's vertices are not a grid: about 150 of them
+            let n = mesh.positions.len();
+            for k in (0..n).step_by((n / 150).max(1)) {
+                at(k);
+            }
+        } else {
+            let step = |n: usize| (n / 12).max(1);
+            for i in (0..us.len()).step_by(step(us.len())) {
+                for j in (0..nv).step_by(step(nv)) {
+                    at(i * nv + j);
+                }
             }
         }
     }

@@ -17,10 +17,10 @@ impl<S: ParamSurfaceDeriv<Point = DVec3>> TrimmedSurface<S> {
     /// [`adaptive_grid`] for `tol`; along the contours, their points
     /// flattened in the parameter domain to `tol` over the largest first
     /// partial on the grid (so that the border lies within about `tol` of the
-    /// true border in space), and cut into pieces no longer than the grid's
-    /// smallest step (so that a long straight stretch of a contour, which is
-    /// curved on the surface, is followed as closely as the grid follows the
-    /// surface). The triangles next to the contours join the two and are
+    /// true border in space), and cut into pieces that span at most the
+    /// grid's smallest step in `u` and in `v` (so that a long straight
+    /// stretch of a contour, which is curved on the surface, is followed as
+    /// closely as the grid follows the surface). The triangles next to the contours join the two and are
     /// not refined further.
     ///
     /// ```
@@ -43,7 +43,8 @@ impl<S: ParamSurfaceDeriv<Point = DVec3>> TrimmedSurface<S> {
     ///
     /// # Errors
     /// As [`adaptive_grid`]; [`Error::Degenerate`] if the flattened contours
-    /// come too close to be triangulated.
+    /// come too close to be triangulated; [`Error::TooLarge`] for contours
+    /// that need more than [`super::MAX_VERTICES`] points.
     pub fn tessellate(&self, tol: f64) -> Result<SurfaceMesh> {
         let s = self.surface();
         let (us, vs) = adaptive_grid(s, tol, 4)?;
@@ -64,9 +65,10 @@ impl<S: ParamSurfaceDeriv<Point = DVec3>> TrimmedSurface<S> {
         };
         let (hu, hv) = (min_step(&us), min_step(&vs));
         let step = hu.min(hv);
+        let mut budget = super::MAX_VERTICES;
         // the contours first, as closed chains of constraint edges
         for c in core::iter::once(self.outer()).chain(self.inner()) {
-            let pts = densified(&c.polyline(ptol)?, step);
+            let pts = densified(&c.polyline(ptol)?, hu, hv, &mut budget)?;
             let mut handles = Vec::with_capacity(pts.len());
             for p in &pts[..pts.len() - 1] {
                 handles.push(cdt.insert(Point2::new(p.x, p.y)).map_err(bad)?);
@@ -115,14 +117,29 @@ impl<S: ParamSurfaceDeriv<Point = DVec3>> TrimmedSurface<S> {
     }
 }
 
-/// The closed polyline `pts` with every segment cut into equal pieces no
-/// longer than `step` (its last point, the first repeated, kept).
-fn densified(pts: &[DVec2], step: f64) -> Vec<DVec2> {
+/// The closed polyline `pts` with every segment cut into equal pieces that
+/// span at most `hu` in `u` and `hv` in `v` (its last point, the first
+/// repeated, kept), spending at most `budget` points.
+///
+/// # Errors
+/// [`Error::TooLarge`] beyond the budget.
+fn densified(pts: &[DVec2], hu: f64, hv: f64, budget: &mut usize) -> Result<Vec<DVec2>> {
     let mut out = Vec::with_capacity(pts.len());
     for w in pts.windows(2) {
-        let n = ((w[1] - w[0]).length() / step).ceil().max(1.0);
-        // a contour is at most a few times the domain's size: n stays small
-        let n = if n.is_finite() { n as usize } else { 1 };
+        let d = (w[1] - w[0]).abs();
+        let n = (d.x / hu).max(d.y / hv).ceil().max(1.0);
+        let n = if n.is_finite() && n < *budget as f64 {
+            n as usize
+        } else {
+            usize::MAX
+        };
+        if n > *budget {
+            return Err(Error::TooLarge {
+                what: "trimmed tessellation: contour points",
+                requested: n,
+            });
+        }
+        *budget -= n;
         for k in 0..n {
             out.push(w[0].lerp(w[1], k as f64 / n as f64));
         }
@@ -130,7 +147,7 @@ fn densified(pts: &[DVec2], step: f64) -> Vec<DVec2> {
     if let Some(last) = pts.last() {
         out.push(*last);
     }
-    out
+    Ok(out)
 }
 
 /// The smallest step of an increasing list.

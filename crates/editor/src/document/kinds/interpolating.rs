@@ -90,12 +90,14 @@ impl TryFrom<InterpolatingData> for InterpolatingObject {
                 d.cols
             ));
         }
-        let grid: Vec<Vec<DVec3>> = d
-            .points
-            .chunks(d.cols.max(1))
-            .map(<[DVec3]>::to_vec)
-            .collect();
         let (p, q) = d.degree;
+        if !(1..d.rows).contains(&p) || !(1..d.cols).contains(&q) {
+            return refuse(&format!(
+                "degrees {p} × {q} need more than {p} rows and {q} columns of data ({} × {} given)",
+                d.rows, d.cols
+            ));
+        }
+        let grid: Vec<Vec<DVec3>> = d.points.chunks(d.cols).map(<[DVec3]>::to_vec).collect();
         let (s, us, vs) = BSplineSurface::interpolate_grid(&grid, p, q, d.parametrization.core())?;
         let net = s.net().to_vec();
         let n = net.len();
@@ -331,6 +333,19 @@ impl ObjectKind for InterpolatingObject {
     ) -> Result<(), Refused> {
         *self = self.with_method(degree, parametrization)?;
         Ok(())
+    }
+
+    fn set_trim(&mut self, loops: Vec<crate::document::TrimLoop>) -> Result<(), Refused> {
+        let _ = loops;
+        refuse("an interpolating surface is not trimmed (it follows its data points)")
+    }
+
+    fn split_surface(
+        &self,
+        at: casteljau::glam::DVec2,
+    ) -> Result<Vec<super::SceneObject>, Refused> {
+        let _ = at;
+        refuse("an interpolating surface is not split (it follows its data points)")
     }
 
     fn elevate(&mut self) -> Result<(), Refused> {
