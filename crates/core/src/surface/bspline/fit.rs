@@ -65,11 +65,15 @@ impl<V: Vector> BSplineSurface<V> {
     ) -> Result<(Self, Vec<f64>, Vec<f64>)> {
         let rows = data.len();
         let cols = data.first().map_or(0, Vec::len);
-        if rows < p + 1 || cols < q + 1 || p == 0 || q == 0 {
+        // `rows <= p` rather than `rows < p + 1`: a huge degree must not overflow
+        if rows <= p || cols <= q || p == 0 || q == 0 {
             return Err(Error::TooShort {
                 what: "data grid for the degrees",
-                needed: (p.max(1) + 1) * (q.max(1) + 1),
-                got: rows * cols,
+                needed: p
+                    .max(1)
+                    .saturating_add(1)
+                    .saturating_mul(q.max(1).saturating_add(1)),
+                got: rows.saturating_mul(cols),
             });
         }
         if let Some(r) = data.iter().find(|r| r.len() != cols) {

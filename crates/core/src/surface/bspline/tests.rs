@@ -411,6 +411,13 @@ mod fitting {
         let mut nan = data.clone();
         nan[1][1].z = f64::NAN;
         assert!(BSplineSurface::interpolate_grid(&nan, 3, 2, Parametrization::Uniform).is_err());
+        // degrees far beyond the data are refused without overflowing
+        for (p, q) in [(usize::MAX, 2), (3, usize::MAX), (usize::MAX, usize::MAX)] {
+            assert!(matches!(
+                BSplineSurface::interpolate_grid(&data, p, q, Parametrization::Uniform),
+                Err(Error::TooShort { .. })
+            ));
+        }
         let mut twin = data.clone();
         twin[1] = twin[0].clone();
         assert!(BSplineSurface::interpolate_grid(&twin, 3, 2, Parametrization::Chordal).is_err());
