@@ -59,6 +59,7 @@ pub enum Action {
     AddSurfaceCylinder,
     AddSurfacePlane,
     AddInterpolating,
+    AddGregory,
     AddTeapot,
     RevolveCurve,
     ExtrudeCurve,
@@ -144,7 +145,7 @@ marks the point in the other; the strip holds the knot rulers in u and in v.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 67] = [
+    pub const ALL: [Action; 68] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
@@ -208,6 +209,7 @@ impl Action {
         Action::AddSurfaceCylinder,
         Action::AddSurfacePlane,
         Action::AddInterpolating,
+        Action::AddGregory,
         Action::AddTeapot,
         Action::RevolveCurve,
         Action::ExtrudeCurve,
@@ -222,8 +224,8 @@ impl Action {
                 Group::File
             }
             AddSurfacePatch | AddSurfaceSphere | AddSurfaceTorus | AddSurfaceCylinder
-            | AddSurfacePlane | AddInterpolating | AddTeapot | RevolveCurve | ExtrudeCurve
-            | SplitSurface => Group::Surface,
+            | AddSurfacePlane | AddInterpolating | AddGregory | AddTeapot | RevolveCurve
+            | ExtrudeCurve | SplitSurface => Group::Surface,
             Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
             ElevateDegree | ReduceDegree | ReduceDegreeKeepEnds | DegreeUp | DegreeDown
             | SplitAtT | InsertKnotAtT | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2
@@ -288,6 +290,7 @@ impl Action {
             AddSurfacePlane => "Add a plane (flat bicubic, 5 × 5 points)",
             AddTeapot => "Add the Utah teapot (32 bicubic patches)",
             AddInterpolating => "Add an interpolating surface (5 × 5 data points)",
+            AddGregory => "Add a Gregory patch (twin inner points)",
             RevolveCurve => "Revolve the selected curve about the z-axis",
             ExtrudeCurve => "Extrude the selected curve along z",
             SplitSurface => "Split the surface at the picked (u, v)",
@@ -364,6 +367,9 @@ impl Action {
             AddSurfaceTorus => "add the exact torus, a NURBS surface of revolution, to the 3D view",
             AddSurfaceCylinder => {
                 "add the exact cylinder, a NURBS surface of revolution, to the 3D view"
+            }
+            AddGregory => {
+                "a bicubic whose inner points are split into twins, each shaping one boundary's tangent plane"
             }
             AddInterpolating => {
                 "a bicubic surface through 5 × 5 data points: drag them and the surface is solved again"

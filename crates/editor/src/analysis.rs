@@ -5,8 +5,8 @@
 
 use casteljau::curve::frame::{curvature_comb, planar_frame};
 use casteljau::glam::{DVec2, DVec3};
+use casteljau::surface::ParamSurfaceDeriv;
 use casteljau::surface::curvature::curvature;
-use casteljau::surface::{NurbsSurface, ParamSurface as _};
 use egui::{Align2, Color32, FontId, Rect, Shape, Stroke, Vec2};
 
 use crate::document::scene::SceneObject;
@@ -36,7 +36,7 @@ pub(crate) fn length_of(o: &SceneObject) -> Option<casteljau::Result<f64>> {
 impl Session {
     /// The measures of a surface at the picked `(u, v)`: the point, the
     /// normal and the curvatures (Gaussian, mean, principal).
-    fn surface_rows(&self, ui: &mut egui::Ui, s: &NurbsSurface<DVec3>) {
+    fn surface_rows(&self, ui: &mut egui::Ui, s: &dyn ParamSurfaceDeriv<Point = DVec3>) {
         let (du, dv) = s.domain();
         let (u, v) = (du.global(self.surface_uv[0]), dv.global(self.surface_uv[1]));
         let p = s.eval(u, v);
@@ -65,7 +65,7 @@ impl Session {
     /// The rows of the measures of object `i` (`o`): arc length, frame,
     /// curvature at the marked parameter.
     pub(crate) fn analysis_rows(&mut self, ui: &mut egui::Ui, i: usize, o: &SceneObject) {
-        if let Some(s) = o.surface() {
+        if let Some(s) = o.param_surface() {
             self.surface_rows(ui, s);
             return;
         }

@@ -78,6 +78,9 @@ impl Session {
             AddInterpolating => Command::AddObject(
                 crate::document::gallery::interpolating_patch().map_err(|e| e.to_string())?,
             ),
+            AddGregory => Command::AddObject(
+                crate::document::gallery::gregory_patch().map_err(|e| e.to_string())?,
+            ),
             AddSurfacePlane => Command::AddObject(
                 crate::document::construct::plane(DVec3::new(0.0, -6.0, 0.0), 5.0)
                     .map_err(|e| e.to_string())?,
@@ -96,7 +99,7 @@ impl Session {
                     .ok_or_else(|| "select a surface first".to_owned())?;
                 let s = app.doc.scene.objects[object]
                     .surface()
-                    .ok_or("not a surface")?;
+                    .ok_or("only B-spline and NURBS surfaces split at (u, v)")?;
                 let (du, dv) = casteljau::surface::ParamSurface::domain(s);
                 let at = DVec2::new(du.global(app.surface_uv[0]), dv.global(app.surface_uv[1]));
                 Command::SplitSurface { object, at }

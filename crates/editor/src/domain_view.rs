@@ -1,13 +1,14 @@
 //! The parameter domain of the selected surface, linked to the 3D view
 //! (lecture Fig. 7.2: the map from the rectangle of parameters to the
-//! surface): the rectangle `[u0, u1] × [v0, v1]` with the knot lines of
-//! both parameters, the span pair under the picked point (whose local
-//! convex hull the 3D view shows), the support of the selected control
-//! point, and the point under the pointer in either view. Click or drag
+//! surface): the rectangle `[u0, u1] × [v0, v1]` with, for a spline
+//! surface, the knot lines of both parameters, the span pair under the
+//! picked point (whose local convex hull the 3D view shows) and the
+//! support of the selected control point; for every surface, the picked
+//! point and the point under the pointer in either view. Click or drag
 //! to pick `(u, v)`.
 
 use casteljau::glam::DVec2;
-use casteljau::surface::{Direction, ParamSurface};
+use casteljau::surface::Direction;
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
 
 use crate::session::Session;
@@ -45,9 +46,15 @@ pub fn to_local(sq: Rect, p: Pos2) -> DVec2 {
 impl Session {
     /// The domain view of surface `object` in a `size` area.
     pub(crate) fn domain_ui(&mut self, ui: &mut egui::Ui, size: Vec2, object: usize) {
-        let Some(s) = self.doc.scene.objects[object].surface().cloned() else {
+        let Some(domain) = self.doc.scene.objects[object]
+            .param_surface()
+            .map(|s| s.domain())
+        else {
             return;
         };
+        // the knots, spans and supports of a spline surface (a single
+        // patch that is not one has none)
+        let spline = self.doc.scene.objects[object].surface().cloned();
         // another surface than the last frame's: the loop being drawn, a
         // trim drag and the hovered point belonged to that one
         let id = self.doc.scene.objects.id(object);
@@ -60,7 +67,7 @@ impl Session {
             }
             self.hover_uv = None;
         }
-        let (du, dv) = s.domain();
+        let (du, dv) = domain;
         let local = |g: DVec2| DVec2::new(du.local(g.x), dv.local(g.y));
         let global = |l: DVec2| DVec2::new(du.global(l.x), dv.global(l.y));
         // the trim tools, for a surface that can be trimmed
@@ -69,8 +76,10 @@ impl Session {
             ui.set_min_size(Vec2::new(size.x, 48.0));
             if trims {
                 self.trim_toolbar(ui, object);
-            } else {
+            } else if spline.is_some() {
                 ui.weak("this surface follows its data points: it is not trimmed");
+            } else {
+                ui.weak("a single patch without knots: pick (u, v) to see its construction there");
             }
         });
         // below the square: the ray-parity test in words
@@ -99,16 +108,20 @@ impl Session {
 
         // the span pair under the picked point and the support of the
         // selected control point
-        let h = s.homogeneous();
-        let (ku, kv) = (h.knots_u(), h.knots_v());
         let span_rect = |a: (f64, f64), b: (f64, f64)| {
             Rect::from_two_pos(
                 to_screen(sq, local(DVec2::new(a.0, b.0))),
                 to_screen(sq, local(DVec2::new(a.1, b.1))),
             )
         };
-        let (iu, iv) = (ku.span(picked.x), kv.span(picked.y));
-        if let (Ok(iu), Ok(iv)) = (iu, iv) {
+        let knots = spline.as_ref().map(|s| {
+            let h = s.homogeneous();
+            (h.knots_u().clone(), h.knots_v().clone(), h.shape().1)
+        });
+        let spans = knots
+            .as_ref()
+            .map(|(ku, kv, _)| (ku.span(picked.x), kv.span(picked.y)));
+        if let (Some((ku, kv, _)), Some((Ok(iu), Ok(iv)))) = (&knots, spans) {
             let (tu, tv) = (ku.knots(), kv.knots());
             painter.rect_filled(
                 span_rect((tu[iu], tu[iu + 1]), (tv[iv], tv[iv + 1])),
@@ -116,8 +129,8 @@ impl Session {
                 SPAN,
             );
         }
-        let (_, cols) = h.shape();
-        if let Some(k) = self.selection.point
+        if let (Some(s), Some((_, _, cols))) = (&spline, &knots)
+            && let Some(k) = self.selection.point
             && let Ok((su, sv)) = s.support(k / cols, k % cols)
         {
             painter.rect_filled(
@@ -129,11 +142,17 @@ impl Session {
 
         // the knot lines of both parameters, the boundary brighter
         let font = FontId::proportional(10.0);
-        for (dir, k) in [(Direction::U, ku), (Direction::V, kv)] {
+        let lines = match &knots {
+            Some((ku, kv, _)) => vec![(Direction::U, ku.distinct()), (Direction::V, kv.distinct())],
+            None => vec![
+                (Direction::U, vec![(du.start(), 1), (du.end(), 1)]),
+                (Direction::V, vec![(dv.start(), 1), (dv.end(), 1)]),
+            ],
+        };
+        for (dir, distinct) in lines {
             // labels at least 30 points apart (a dense knot vector labels
             // some of its knots; the ends always)
             let mut last_label: Option<f32> = None;
-            let distinct = k.distinct();
             let count = distinct.len();
             for (n, (t, m)) in distinct.into_iter().enumerate() {
                 let l = match dir {

@@ -16,8 +16,9 @@ const SAMPLES: usize = 240;
 impl Session {
     /// Whether the selected object has a strip.
     /// The strip under the canvas: the knot ruler and basis plot of a
-    /// B-spline or NURBS, the curvature plot of another curve, a hint when
-    /// nothing is selected (the strip keeps its place either way).
+    /// B-spline or NURBS, the knot rulers of a spline surface, the
+    /// curvature plot of another curve, a hint for a patch without knots
+    /// or when nothing is selected (the strip keeps its place either way).
     pub(crate) fn strip_ui(&mut self, ui: &mut egui::Ui, size: Vec2) {
         let Some(i) = self
             .selection
@@ -74,6 +75,17 @@ impl Session {
             self.knot_ruler_ui(ui, Vec2::new(size.x, 34.0), i, Direction::U, self.t);
             let rest = (size.y - 34.0 - 26.0).max(40.0);
             self.basis_plot_ui(ui, Vec2::new(size.x, rest), i);
+        } else if self.doc.scene.objects[i].param_surface().is_some() {
+            // a single patch without knots (a Gregory patch)
+            self.hover_basis = None;
+            ui.allocate_ui(size, |ui| {
+                ui.set_min_size(size);
+                ui.centered_and_justified(|ui| {
+                    ui.weak(
+                        "a single patch has no knots: pick (u, v) in the parameter domain to see its construction there",
+                    );
+                });
+            });
         } else {
             self.hover_basis = None;
             self.curvature_plot_ui(ui, size, i);

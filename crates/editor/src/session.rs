@@ -630,7 +630,7 @@ impl Session {
                 .scene
                 .objects
                 .get(*i)
-                .is_some_and(|o| o.surface().is_some())
+                .is_some_and(|o| o.param_surface().is_some())
         })
     }
 
@@ -641,9 +641,8 @@ impl Session {
     pub fn frame3d(&self) -> crate::viewport3d::Frame3d {
         let surface = self
             .selected_surface()
-            .and_then(|i| self.doc.scene.objects[i].surface());
+            .and_then(|i| self.doc.scene.objects[i].param_surface());
         let probe = surface.map(|s| {
-            use casteljau::surface::ParamSurface as _;
             let (du, dv) = s.domain();
             self.hover_uv.unwrap_or(DVec2::new(
                 du.global(self.surface_uv[0]),
@@ -663,7 +662,6 @@ impl Session {
             ghost_net,
             net_drag: self.net_drag,
             scaffold: surface.filter(|_| self.scaffold.on).map(|s| {
-                use casteljau::surface::ParamSurface as _;
                 let (du, dv) = s.domain();
                 let at = DVec2::new(du.global(self.surface_uv[0]), dv.global(self.surface_uv[1]));
                 (self.scaffold.scheme, self.scaffold.steps, at)

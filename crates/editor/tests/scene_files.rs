@@ -107,6 +107,7 @@ fn version_1_files_still_open() {
             SceneObject::SpaceCurve(BSplineObject { .. }) => "space_curve",
             SceneObject::Surface(_) => "surface",
             SceneObject::Interpolating(_) => "interpolating_surface",
+            SceneObject::Gregory(_) => "gregory_patch",
         })
         .collect();
     assert_eq!(kinds, ["bezier", "b_spline", "nurbs", "space_curve"]);
@@ -182,4 +183,20 @@ fn surfaces_save_and_open_in_version_2_files() {
         Scene::from_json(&bad),
         Err(casteljau_editor::SceneError::Format(_))
     ));
+}
+
+#[test]
+fn a_gregory_patch_is_saved_and_opened_and_a_damaged_one_refused() {
+    let mut scene = Scene::default();
+    scene
+        .objects
+        .push(casteljau_editor::document::gallery::gregory_patch().unwrap());
+    let text = scene.to_json();
+    assert_eq!(Scene::from_json(&text).unwrap(), scene);
+    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let patch = &mut v["scene"]["objects"][0];
+    assert_eq!(patch["kind"], "gregory_patch");
+    patch["points"].as_array_mut().unwrap().pop();
+    let e = Scene::from_json(&v.to_string()).unwrap_err().to_string();
+    assert!(e.contains("20 points"), "{e}");
 }

@@ -6,7 +6,8 @@
 //! shaded with their nets and isoparametric lines, a torus coloured by
 //! its Gaussian curvature, zebra stripes on a bump, two steps of the
 //! direct de Casteljau scheme on a bicubic patch, the trim editor with
-//! its ray-parity test, an interpolating surface with its data grid, the
+//! its ray-parity test, an interpolating surface with its data grid, a
+//! Gregory patch with its twins and the blends at the picked point, the
 //! Utah teapot shaded and with a patch's net, the
 //! hint of an empty scene, a
 //! hovered basis function with its control point marked, and the live
@@ -197,6 +198,21 @@ fn an_interpolating_surface_through_its_data_points() {
     h.state_mut().viewport.frame_scene(&only);
     h.run();
     h.snapshot("surface_interpolating");
+}
+
+#[test]
+fn a_gregory_patch_with_its_twins_and_blends() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddGregory);
+        app.surface_uv = [0.3, 0.6];
+    });
+    let scene = h.state().doc.scene.clone();
+    let object = h.state().selection.object.unwrap();
+    let mut only = scene.clone();
+    only.objects = vec![scene.objects.get(object).unwrap().clone()].into();
+    h.state_mut().viewport.frame_scene(&only);
+    h.run();
+    h.snapshot("surface_gregory");
 }
 
 #[test]

@@ -640,3 +640,75 @@ fn an_interpolating_surface_follows_its_dragged_data_point() {
     h.run();
     assert_eq!(h.state().doc.scene, before);
 }
+
+#[test]
+fn a_gregory_twin_dragged_in_3d_shapes_one_boundary_and_the_twins_join_again() {
+    use casteljau_editor::document::GregoryObject;
+    let mut h = harness();
+    h.run();
+    h.get_by_label("Surface").click();
+    h.run();
+    h.get_by_label("Add a Gregory patch (twin inner points)")
+        .click();
+    h.run();
+    h.run();
+    let object = h.state().selection.object.unwrap();
+    let get = |app: &EditorApp| -> GregoryObject {
+        match &app.doc.scene.objects[object] {
+            SceneObject::Gregory(o) => (**o).clone(),
+            other => panic!("not a Gregory patch: {other:?}"),
+        }
+    };
+    let before = h.state().doc.scene.clone();
+    let g0 = get(h.state());
+    assert!(!g0.is_bicubic());
+    // the inspector names the blends at the picked (u, v) and the twins
+    assert!(h.query_by_label_contains("Q11 = ").is_some());
+    assert!(h.query_all_by_label("P111").next().is_some());
+    // the twin P_111 (handle 16) shapes the derivative across u = 0 only
+    let p0 = h
+        .state()
+        .handle_screen_pos(object, 16)
+        .expect("the twin is in view");
+    drag(&mut h, p0, p0 + Vec2::new(0.0, -30.0));
+    let g = get(h.state());
+    use casteljau_editor::document::ObjectKind as _;
+    assert_ne!(g.points3()[16], g0.points3()[16]);
+    for k in (0..20).filter(|k| *k != 16) {
+        assert_eq!(g.points3()[k], g0.points3()[k], "point {k}");
+    }
+    let d = |o: &GregoryObject, u, v, a, b| o.patch().deriv(u, v, a, b);
+    let third = 1.0 / 3.0;
+    assert!((d(&g, third, 0.0, 0, 1) - d(&g0, third, 0.0, 0, 1)).length() < 1e-12);
+    assert!((d(&g, 0.0, third, 1, 0) - d(&g0, 0.0, third, 1, 0)).length() > 1e-3);
+    // the patch is picked in the domain view and its inspector follows
+    let at = domain_point(&h, 0.25, 0.75);
+    click(&mut h, at, egui::PointerButton::Primary);
+    assert!((h.state().surface_uv[0] - 0.25).abs() < 0.01);
+    assert!(
+        h.query_by_label_contains("Q11 = 0.25").is_some(),
+        "the blend u/(u + v) at (0.25, 0.75)"
+    );
+    // join the twins: a bicubic through the means, one undo step
+    h.get_by_label("Join the twins (a bicubic)").click();
+    h.run();
+    assert!(get(h.state()).is_bicubic());
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    assert_eq!(get(h.state()), g);
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    assert_eq!(h.state().doc.scene, before);
+    // knots and splits are refused in words, the patch kept
+    h.state_mut()
+        .execute(casteljau_editor::Command::InsertKnot {
+            object,
+            dir: Direction::U,
+            knot: 0.5,
+        });
+    h.run();
+    assert!(h.state().status.contains("refused"), "{}", h.state().status);
+    h.state_mut().run(Action::SplitSurface);
+    h.run();
+    assert_eq!(h.state().doc.scene, before);
+}

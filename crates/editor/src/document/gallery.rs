@@ -123,6 +123,26 @@ pub fn interpolating_patch() -> Result<SceneObject, crate::document::Refused> {
     .into())
 }
 
+/// A Gregory patch over a dome, its twins pulled apart: `P_ij0` (tied to
+/// the boundaries `v = 0` and `v = 1`) lifted and `P_ij1` (tied to `u = 0`
+/// and `u = 1`) lowered, so that the patch leans up along one pair of
+/// sides and down along the other (chapter §6.26).
+///
+/// # Errors
+/// None in practice (fixed data); the core's validation otherwise.
+pub fn gregory_patch() -> Result<SceneObject, crate::document::Refused> {
+    use crate::document::kinds::gregory::{INNER, twin_handle};
+    let at =
+        |i: usize, j: usize, z: f64| DVec3::new(6.0 + 1.2 * i as f64, -7.0 + 1.2 * j as f64, z);
+    let mut points: Vec<DVec3> = (0..16).map(|n| at(n / 4, n % 4, 0.0)).collect();
+    points.resize(20, DVec3::ZERO);
+    for (k, (i, j)) in INNER.into_iter().enumerate() {
+        points[twin_handle(k, 0)] = at(i, j, 2.0);
+        points[twin_handle(k, 1)] = at(i, j, 0.2);
+    }
+    Ok(crate::document::GregoryObject::from_handles("Gregory patch", &points)?.into())
+}
+
 /// The Utah teapot: its 32 bicubic Bézier patches (the classic data that
 /// ships with the core), each a surface object, standing on the plane
 /// z = 0 beside the gallery.

@@ -13,7 +13,7 @@ use std::borrow::Cow;
 
 use casteljau::glam::{DVec2, DVec3};
 use casteljau::surface::trim::TrimmedSurface;
-use casteljau::surface::{Direction, NurbsSurface};
+use casteljau::surface::{Direction, NurbsSurface, ParamSurfaceDeriv};
 use casteljau::{Curve, Interval, KnotVector, Vector as _};
 
 use casteljau::Error;
@@ -168,6 +168,15 @@ pub trait ObjectKind {
         None
     }
 
+    /// The object as a parametric surface in space, for what needs only
+    /// points and partials (shading, curvature, picking, the probe, the
+    /// domain view): every kind with a [`ObjectKind::surface`], and a
+    /// Gregory patch, which is not a NURBS surface.
+    fn param_surface(&self) -> Option<&dyn ParamSurfaceDeriv<Point = DVec3>> {
+        self.surface()
+            .map(|s| s as &dyn ParamSurfaceDeriv<Point = DVec3>)
+    }
+
     /// The parameter domain (of the curve; the unit interval otherwise).
     fn domain(&self) -> Interval {
         match (self.curve2(), self.curve3()) {
@@ -215,6 +224,14 @@ pub trait ObjectKind {
         } else {
             Shape3::default()
         }
+    }
+
+    /// What the 3D view draws of the construction of the surface point at
+    /// `uv`, as polylines (`net`) and points (`handles`): a Gregory patch's
+    /// blended inner points there. Nothing by default.
+    fn construction_at(&self, uv: DVec2) -> Shape3 {
+        let _ = uv;
+        Shape3::default()
     }
 
     /// The weights of the handles, for a rational object.

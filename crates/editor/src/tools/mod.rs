@@ -6,6 +6,7 @@
 
 pub mod bezier;
 pub mod bspline;
+pub mod gregory;
 pub mod interpolating;
 pub mod nurbs;
 pub mod pens;
@@ -56,6 +57,7 @@ pub(crate) fn ui_of(o: &SceneObject) -> &dyn KindUi {
         SceneObject::SpaceCurve(o) => o,
         SceneObject::Surface(o) => o,
         SceneObject::Interpolating(o) => o.as_ref(),
+        SceneObject::Gregory(o) => o.as_ref(),
     }
 }
 

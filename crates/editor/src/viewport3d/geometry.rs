@@ -194,7 +194,7 @@ pub fn build(scene: &Scene, opts: &Options) -> Geometry {
     }
     for (i, o) in scene.objects.iter().enumerate() {
         // surfaces have their own look (see `super::surface`)
-        if o.surface().is_some() {
+        if o.param_surface().is_some() {
             continue;
         }
         let selected = opts.selected == Some(i);

@@ -165,10 +165,9 @@ impl Viewport3d {
     /// Whether the handles of object `i` can be picked: those of a surface
     /// only while it is selected and its net shown.
     fn pickable(&self, scene: &Scene, i: usize, selected: Option<usize>) -> bool {
-        scene
-            .objects
-            .get(i)
-            .is_some_and(|o| o.surface().is_none() || (selected == Some(i) && self.surface.net))
+        scene.objects.get(i).is_some_and(|o| {
+            o.param_surface().is_none() || (selected == Some(i) && self.surface.net)
+        })
     }
 
     fn pick(&self, scene: &Scene, pos: Pos2, selected: Option<usize>) -> Option<(usize, usize)> {
@@ -195,7 +194,8 @@ impl Viewport3d {
     /// The look of surface object `i` (built when its revision or the
     /// display changed since the last frame).
     fn look(&mut self, scene: &Scene, i: usize) -> Option<Arc<SurfaceLook>> {
-        let s = scene.objects.get(i)?.surface()?;
+        let o = scene.objects.get(i)?;
+        let src = surface::SurfaceSource::of(o.kind())?;
         let (id, rev) = (scene.objects.id(i), scene.objects.revision(i));
         if let Some((r, d, look)) = self.looks.get(&id)
             && *r == rev
@@ -203,8 +203,8 @@ impl Viewport3d {
         {
             return Some(Arc::clone(look));
         }
-        let trimmed = scene.objects.get(i)?.to_trimmed();
-        let look = Arc::new(surface::build(s, trimmed.as_ref(), &self.surface));
+        let trimmed = o.to_trimmed();
+        let look = Arc::new(surface::build(&src, trimmed.as_ref(), &self.surface));
         self.looks
             .insert(id, (rev, self.surface, Arc::clone(&look)));
         Some(look)
@@ -221,7 +221,7 @@ impl Viewport3d {
                 continue;
             };
             if let Some(uv) = surface::pick_uv(&look.mesh, &to, eye, pos) {
-                let s = scene.objects.get(i).and_then(|o| o.surface())?;
+                let s = scene.objects.get(i).and_then(|o| o.param_surface())?;
                 let d = (s.eval(uv.x, uv.y) - eye).length();
                 if best.is_none_or(|(b, ..)| d < b) {
                     best = Some((d, i, uv));
@@ -401,8 +401,8 @@ impl Viewport3d {
                     geometry::add_net(&mut geo, &o.shape3(), true);
                 }
                 // the scaffolding replaces the local hull (it starts from it)
-                if let (Some(s), Some(uv)) = (o.surface(), frame.probe) {
-                    surface::probe(&mut geo, s, uv, frame.scaffold.is_none());
+                if let Some(uv) = frame.probe {
+                    surface::probe(&mut geo, o.kind(), uv, frame.scaffold.is_none());
                 }
                 if let (Some(s), Some((scheme, steps, at))) = (o.surface(), frame.scaffold) {
                     caption = Some(match scaffold::scaffold(&mut geo, s, at, scheme, steps) {

@@ -11,8 +11,10 @@ use casteljau::glam::{DVec2, DVec3};
 use casteljau::surface::curvature::curvature;
 use casteljau::surface::tessellate::{SurfaceMesh, tessellate_on};
 use casteljau::surface::trim::TrimmedSurface;
-use casteljau::surface::{NurbsSurface, ParamSurface};
+use casteljau::surface::{Direction, NurbsSurface, ParamSurfaceDeriv};
 use egui::Pos2;
+
+use crate::document::ObjectKind;
 
 use super::geometry::{Geometry, MeshVertex, rgba};
 
@@ -114,23 +116,51 @@ pub struct SurfaceLook {
     pub error: Option<String>,
 }
 
-/// The parameters of a grid over `[a, b]` that holds every distinct knot
-/// of `k` in range and `per_span` cells per span.
-fn params(k: &casteljau::KnotVector, per_span: usize) -> Vec<f64> {
-    let d = k.domain();
-    let knots: Vec<f64> = k
-        .distinct()
-        .into_iter()
-        .map(|(t, _)| t)
-        .filter(|t| *t >= d.start() && *t <= d.end())
-        .collect();
+/// A surface object as its look is built from: its parametrization, the
+/// parameters where its pieces meet and the size of its control points.
+pub struct SurfaceSource<'a> {
+    /// The surface.
+    pub s: &'a dyn ParamSurfaceDeriv<Point = DVec3>,
+    /// The distinct knots in the domain, in `u` and in `v` (the domain's
+    /// ends for a single patch).
+    pub breaks: [Vec<f64>; 2],
+    /// The diagonal of the box of the control points.
+    pub size: f64,
+}
+
+impl<'a> SurfaceSource<'a> {
+    /// The source of object `o`, if it is a surface.
+    pub fn of(o: &'a dyn ObjectKind) -> Option<Self> {
+        let s = o.param_surface()?;
+        let (du, dv) = s.domain();
+        let breaks =
+            [(Direction::U, du), (Direction::V, dv)].map(|(dir, d)| match o.knots_in(dir) {
+                Some(k) => k
+                    .distinct()
+                    .into_iter()
+                    .map(|(t, _)| t)
+                    .filter(|t| *t >= d.start() && *t <= d.end())
+                    .collect(),
+                None => vec![d.start(), d.end()],
+            });
+        Some(SurfaceSource {
+            s,
+            breaks,
+            size: box_diagonal(o.points3()),
+        })
+    }
+}
+
+/// The parameters of a grid through every break and `per_span` cells per
+/// span between them.
+fn params(breaks: &[f64], per_span: usize) -> Vec<f64> {
     let mut out = Vec::new();
-    for w in knots.windows(2) {
+    for w in breaks.windows(2) {
         for s in 0..per_span {
             out.push(w[0] + (w[1] - w[0]) * s as f64 / per_span as f64);
         }
     }
-    out.push(d.end());
+    out.extend(breaks.last());
     out
 }
 
@@ -155,23 +185,20 @@ pub fn diverging(x: f64) -> [f32; 4] {
 
 /// The look of `s`, trimmed by `trimmed` if given, under `display`.
 pub fn build(
-    s: &NurbsSurface<DVec3>,
+    src: &SurfaceSource<'_>,
     trimmed: Option<&TrimmedSurface<NurbsSurface<DVec3>>>,
     display: &SurfaceDisplay,
 ) -> SurfaceLook {
-    let h = s.homogeneous();
-    let spans = |k: &casteljau::KnotVector| k.distinct().len().saturating_sub(1);
-    let (ku, kv) = (h.knots_u(), h.knots_v());
-    let us = params(ku, per_span(spans(ku)));
-    let vs = params(kv, per_span(spans(kv)));
+    let s = src.s;
+    let [bu, bv] = &src.breaks;
+    let spans = |b: &[f64]| b.len().saturating_sub(1);
+    let us = params(bu, per_span(spans(bu)));
+    let vs = params(bv, per_span(spans(bv)));
     let mut look = SurfaceLook::default();
     let mesh = match trimmed {
         // the trimmed mesh follows the loops (a constrained Delaunay
         // triangulation of the adaptive grid's samples and the loops)
-        Some(t) => {
-            let size = control_size(s);
-            t.tessellate(2e-3 * size)
-        }
+        Some(t) => t.tessellate(2e-3 * src.size),
         None => tessellate_on(s, &us, &vs),
     };
     let mesh = match mesh {
@@ -284,13 +311,6 @@ pub fn build(
     if display.iso {
         // the lines at the knots: the boundaries of the Bézier patches
         let (du, dv) = s.domain();
-        let knots_in = |k: &casteljau::KnotVector, d: casteljau::Interval| -> Vec<f64> {
-            k.distinct()
-                .into_iter()
-                .map(|(t, _)| t)
-                .filter(|t| *t >= d.start() && *t <= d.end())
-                .collect()
-        };
         let inside =
             |u: f64, v: f64| trimmed.is_none_or(|t| t.contains(DVec2::new(u, v)).unwrap_or(false));
         // two grid evaluations: the knots of u against fine v, and fine u
@@ -298,11 +318,11 @@ pub fn build(
         let fine = |d: casteljau::Interval| -> Vec<f64> {
             (0..=96).map(|k| d.global(k as f64 / 96.0)).collect()
         };
-        let (ux, vx) = (knots_in(ku, du), knots_in(kv, dv));
+        let (ux, vx) = (bu, bv);
         let (uf, vf) = (fine(du), fine(dv));
         let mut a = vec![DVec3::ZERO; ux.len() * vf.len()];
         let mut b = vec![DVec3::ZERO; uf.len() * vx.len()];
-        if s.eval_grid(&ux, &vf, &mut a).is_ok() && s.eval_grid(&uf, &vx, &mut b).is_ok() {
+        if s.eval_grid(ux, &vf, &mut a).is_ok() && s.eval_grid(&uf, vx, &mut b).is_ok() {
             for (i, u) in ux.iter().enumerate() {
                 let line: Vec<(DVec2, DVec3)> = (0..vf.len())
                     .map(|l| (DVec2::new(*u, vf[l]), a[i * vf.len() + l]))
@@ -359,9 +379,8 @@ pub fn build(
     look
 }
 
-/// The diagonal of the box of `s`'s control points.
-fn control_size(s: &NurbsSurface<DVec3>) -> f64 {
-    let pts = s.points();
+/// The diagonal of the box of `pts`.
+fn box_diagonal(pts: &[DVec3]) -> f64 {
     let Some(first) = pts.first() else {
         return 1.0;
     };
@@ -373,7 +392,7 @@ fn control_size(s: &NurbsSurface<DVec3>) -> f64 {
 
 /// The parameters and points of an isoparametric curve (97 samples, one
 /// grid evaluation).
-fn iso_params(s: &NurbsSurface<DVec3>, line: IsoLine) -> Vec<(DVec2, DVec3)> {
+fn iso_params(s: &dyn ParamSurfaceDeriv<Point = DVec3>, line: IsoLine) -> Vec<(DVec2, DVec3)> {
     let (du, dv) = s.domain();
     let (us, vs): (Vec<f64>, Vec<f64>) = match line {
         IsoLine::U(u) => (
@@ -431,24 +450,36 @@ pub enum IsoLine {
 }
 
 /// The isoparametric curve `line` of `s` as a polyline of 97 points.
-pub fn iso_line(s: &NurbsSurface<DVec3>, line: IsoLine) -> Vec<DVec3> {
+pub fn iso_line(s: &dyn ParamSurfaceDeriv<Point = DVec3>, line: IsoLine) -> Vec<DVec3> {
     iso_params(s, line).into_iter().map(|(_, p)| p).collect()
 }
 
 /// The colour of the probe: the picked point, its lines and local hull.
 pub const PROBE: [f32; 4] = rgba(235, 90, 210, 255);
 
-/// The probe at `(u, v)` (global parameters): the point, its two
-/// isoparametric curves, and with `hull` the control points whose convex
-/// hull holds the surface over the span pair there (with their sub-net).
-pub fn probe(g: &mut Geometry, s: &NurbsSurface<DVec3>, uv: DVec2, hull: bool) {
-    let (u, v) = (uv.x, uv.y);
-    g.polyline(&iso_line(s, IsoLine::U(u)), 3.0, PROBE);
-    g.polyline(&iso_line(s, IsoLine::V(v)), 3.0, PROBE);
-    if !hull {
-        g.dot(s.eval(u, v), 13.0, rgba(255, 255, 255, 255));
+/// The probe of object `o` at `(u, v)` (global parameters): the point,
+/// its two isoparametric curves, the object's construction there (a
+/// Gregory patch's blended net), and with `hull`, for a NURBS surface, the
+/// control points whose convex hull holds the surface over the span pair
+/// there (with their sub-net).
+pub fn probe(g: &mut Geometry, o: &dyn ObjectKind, uv: DVec2, hull: bool) {
+    let Some(ps) = o.param_surface() else {
         return;
+    };
+    let (u, v) = (uv.x, uv.y);
+    g.polyline(&iso_line(ps, IsoLine::U(u)), 3.0, PROBE);
+    g.polyline(&iso_line(ps, IsoLine::V(v)), 3.0, PROBE);
+    let made = o.construction_at(uv);
+    for line in &made.net {
+        g.polyline(line, 1.6, PROBE);
     }
+    for p in &made.handles {
+        g.dot(*p, 10.0, PROBE);
+    }
+    let Some(s) = o.surface().filter(|_| hull) else {
+        g.dot(ps.eval(u, v), 13.0, rgba(255, 255, 255, 255));
+        return;
+    };
     let (rows, cols) = s.local_hull(u, v);
     let pts = s.points();
     let (_, n) = s.homogeneous().shape();
@@ -531,11 +562,12 @@ mod tests {
     #[test]
     fn a_sphere_maps_its_constant_curvature_and_picks_its_parameters() {
         let s = NurbsSurface::sphere(2.0).unwrap();
+        let o = crate::document::SurfaceObject::new("sphere", s.clone());
         let display = SurfaceDisplay {
             shading: Shading::Gaussian,
             ..SurfaceDisplay::default()
         };
-        let look = build(&s, None, &display);
+        let look = build(&SurfaceSource::of(&o).unwrap(), None, &display);
         let legend = look.legend.expect("a colour map has a legend");
         assert!((legend.limit - 0.25).abs() < 1e-9, "{legend:?}");
         assert!((legend.max - 0.25).abs() < 1e-9, "{legend:?}");
@@ -558,7 +590,8 @@ mod tests {
 
     #[test]
     fn zebra_flags_its_vertices_and_plain_does_not() {
-        let s = NurbsSurface::cylinder(1.0, 2.0).unwrap();
+        let o = crate::document::SurfaceObject::new("c", NurbsSurface::cylinder(1.0, 2.0).unwrap());
+        let s = SurfaceSource::of(&o).unwrap();
         let zebra = build(
             &s,
             None,
@@ -592,5 +625,31 @@ mod tests {
             },
         );
         assert!(!wire.geometry.segments.is_empty());
+    }
+
+    #[test]
+    fn a_gregory_patch_is_drawn_over_its_unit_square_with_its_blends_probed() {
+        let o = match crate::document::gallery::gregory_patch().unwrap() {
+            crate::document::SceneObject::Gregory(g) => *g,
+            _ => unreachable!(),
+        };
+        let src = SurfaceSource::of(&o).unwrap();
+        assert_eq!(src.breaks, [vec![0.0, 1.0], vec![0.0, 1.0]]);
+        let look = build(&src, None, &SurfaceDisplay::default());
+        assert!(look.error.is_none());
+        // the mesh lies on the patch
+        for (p, uv) in look.mesh.positions.iter().zip(&look.mesh.uvs) {
+            assert!((*p - o.patch().eval(uv.x, uv.y)).length() < 1e-12);
+        }
+        let mut g = Geometry::default();
+        probe(&mut g, &o, DVec2::new(0.3, 0.6), true);
+        // the two isoparametric lines, the blended net's 8 rows and columns
+        // with the 4 twin segments; its 4 blended points and the point
+        assert!(
+            g.segments.len() >= 2 * 96 + 8 * 3 + 4,
+            "{}",
+            g.segments.len()
+        );
+        assert_eq!(g.dots.len(), 5);
     }
 }

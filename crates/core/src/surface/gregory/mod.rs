@@ -58,6 +58,35 @@ fn slot(i: usize, j: usize) -> Option<usize> {
     }
 }
 
+/// The reflected coordinates of inner blend `k` at `(u, v)`: `x` (the
+/// weight of the twin `P_ij0` is `x/(x + y)`) and `y`, each with whether it
+/// runs against its parameter (`x = 1 − u`, `y = 1 − v`).
+fn reflected(k: usize, u: f64, v: f64) -> (f64, bool, f64, bool) {
+    match k {
+        0 => (u, false, v, false),
+        1 => (1.0 - u, true, v, false),
+        2 => (u, false, 1.0 - v, true),
+        _ => (1.0 - u, true, 1.0 - v, true),
+    }
+}
+
+/// The weights of the twins `P_ij0` in the blends `Q_ij(u, v)` of the inner
+/// points `(1,1), (2,1), (1,2), (2,2)` (chapter §6.26): `u/(u + v)`,
+/// `(1 − u)/(1 − u + v)`, `u/(u + 1 − v)`, `(1 − u)/(2 − u − v)`; the twin
+/// `P_ij1` has the rest. At a blend's own corner, where it is 0/0, the
+/// weight is ½.
+///
+/// ```
+/// let w = casteljau::surface::gregory::twin_weights(0.25, 0.75);
+/// assert_eq!(w, [0.25, 0.5, 0.5, 0.75]);
+/// ```
+pub fn twin_weights(u: f64, v: f64) -> [f64; 4] {
+    core::array::from_fn(|k| {
+        let (x, _, y, _) = reflected(k, u, v);
+        lambda(x, y, 0, 0)
+    })
+}
+
 /// `∂_x^a ∂_y^b λ` for `λ(x, y) = x/(x + y) = 1 − y g`, `g = (x + y)^{-1}`,
 /// whose partials of total order `n` are `(−1)^n n! (x + y)^{−n−1}`:
 /// `∂^{a,b} (y g) = y g^{(a+b)} + b g^{(a+b−1)}`. At `x + y = 0` (the
@@ -181,17 +210,38 @@ impl<V: Vector> GregoryPatch<V> {
         self.twins.iter().all(|t| t[0] == t[1])
     }
 
+    /// The bicubic net the patch uses at `(u, v)`: the twelve boundary
+    /// points and the four blended inner points `Q_ij(u, v)` (chapter
+    /// §6.26), row by row. `G(u, v)` is the bicubic Bézier patch of this
+    /// net evaluated at `(u, v)`, which is how the editor draws its de
+    /// Casteljau construction. At a blend's own corner the blend is the
+    /// twins' mean.
+    ///
+    /// ```
+    /// use casteljau::surface::{BezierPatch, GregoryPatch, ParamSurface};
+    /// use glam::DVec3;
+    /// let mut g = GregoryPatch::flat_grid();
+    /// g.set_twin(1, 1, [DVec3::new(1.0, 1.0, 1.0), DVec3::new(1.0, 1.0, -1.0)])?;
+    /// let (u, v) = (0.25, 0.75);
+    /// let net = g.blended_net(u, v);
+    /// // Q11 = (u P110 + v P111)/(u + v): a quarter of the way from P111 to P110
+    /// assert_eq!(net[5], DVec3::new(1.0, 1.0, -0.5));
+    /// let at = BezierPatch::from_net(4, 4, net.to_vec())?.eval(u, v);
+    /// assert!((at - g.eval(u, v)).length() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    pub fn blended_net(&self, u: f64, v: f64) -> [V; 16] {
+        let mut net = self.net;
+        for (k, (i, j)) in [(1, 1), (2, 1), (1, 2), (2, 2)].into_iter().enumerate() {
+            net[i * 4 + j] = self.blend(k, u, v, 0, 0);
+        }
+        net
+    }
+
     /// The partial `∂^{a+b} Q_ij / ∂u^a ∂v^b` of inner blend `k`.
     fn blend(&self, k: usize, u: f64, v: f64, a: usize, b: usize) -> V {
         let [p0, p1] = self.twins[k];
-        // reflected coordinates (x along the twin P_ij0's weight) and the
-        // sign of d/du, d/dv in them
-        let (x, flip_u, y, flip_v) = match k {
-            0 => (u, false, v, false),
-            1 => (1.0 - u, true, v, false),
-            2 => (u, false, 1.0 - v, true),
-            _ => (1.0 - u, true, 1.0 - v, true),
-        };
+        let (x, flip_u, y, flip_v) = reflected(k, u, v);
         // d/du = −d/dx where x = 1 − u: one sign per order
         let odd = (flip_u && a % 2 == 1) != (flip_v && b % 2 == 1);
         let l = if odd {

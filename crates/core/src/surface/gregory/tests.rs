@@ -145,6 +145,27 @@ fn a_gregory_patch_from_its_twenty_points() {
 }
 
 #[test]
+fn the_blended_net_reproduces_the_patch() {
+    let g = tangent_grid();
+    for (u, v) in [(0.3, 0.6), (0.9, 0.1), (0.5, 0.5), (0.0, 0.0), (1.0, 0.25)] {
+        let net = g.blended_net(u, v);
+        // the boundary is kept and each blend lies between its twins
+        for k in [0, 1, 2, 3, 4, 7, 8, 11, 12, 13, 14, 15] {
+            assert_eq!(net[k], g.net()[k]);
+        }
+        for (i, j) in [(1, 1), (2, 1), (1, 2), (2, 2)] {
+            let [a, b] = g.twin(i, j).unwrap();
+            let q = net[i * 4 + j];
+            assert!((q - a).length() + (q - b).length() <= (a - b).length() + 1e-12);
+        }
+        let bicubic = BezierPatch::from_net(4, 4, net.to_vec()).unwrap();
+        assert!(close(bicubic.eval(u, v), g.eval(u, v), 1e-13));
+    }
+    // Q11 at (u, v) = (0.3, 0.6): (0.3 P110 + 0.6 P111)/0.9, z = (0.6 − 0.6)/0.9
+    assert!(close(g.blended_net(0.3, 0.6)[5], p(1.0, 1.0, 0.0), 1e-15));
+}
+
+#[test]
 fn bad_indices_and_nets_are_refused() {
     let mut g = GregoryPatch::flat_grid();
     assert!(g.twin(0, 1).is_err() && g.twin(1, 3).is_err());

@@ -8,6 +8,7 @@
 pub mod bezier;
 pub mod bezier_spline;
 pub mod bspline;
+pub mod gregory;
 pub mod interpolating;
 mod knots;
 pub mod nurbs;
@@ -18,6 +19,7 @@ use serde::{Deserialize, Serialize};
 pub use bezier::BezierObject;
 pub use bezier_spline::SplineObject;
 pub use bspline::BSplineObject;
+pub use gregory::GregoryObject;
 pub use interpolating::InterpolatingObject;
 pub use knots::removal_tolerance_for;
 pub use nurbs::NurbsObject;
@@ -44,6 +46,9 @@ pub enum SceneObject {
     /// A surface through a grid of data points (the 3D view).
     #[serde(rename = "interpolating_surface")]
     Interpolating(Box<InterpolatingObject>),
+    /// A Gregory patch, its inner points split into twins (the 3D view).
+    #[serde(rename = "gregory_patch")]
+    Gregory(Box<GregoryObject>),
 }
 
 impl SceneObject {
@@ -57,6 +62,7 @@ impl SceneObject {
             SceneObject::SpaceCurve(o) => o,
             SceneObject::Surface(o) => o,
             SceneObject::Interpolating(o) => o.as_ref(),
+            SceneObject::Gregory(o) => o.as_ref(),
         }
     }
 
@@ -70,6 +76,7 @@ impl SceneObject {
             SceneObject::SpaceCurve(o) => o,
             SceneObject::Surface(o) => o,
             SceneObject::Interpolating(o) => o.as_mut(),
+            SceneObject::Gregory(o) => o.as_mut(),
         }
     }
 }
@@ -112,6 +119,12 @@ impl From<InterpolatingObject> for SceneObject {
     }
 }
 
+impl From<GregoryObject> for SceneObject {
+    fn from(o: GregoryObject) -> Self {
+        SceneObject::Gregory(Box::new(o))
+    }
+}
+
 /// A degree in words: `linear`, `quadratic`, `cubic`, `degree-5`.
 pub(crate) fn degree_word(n: usize) -> String {
     match n {
@@ -135,6 +148,7 @@ mod tests {
         all.push(all[0].subdivided(0.5).unwrap());
         all.push(crate::document::gallery::surface_patch().unwrap());
         all.push(crate::document::gallery::interpolating_patch().unwrap());
+        all.push(crate::document::gallery::gregory_patch().unwrap());
         all
     }
 
@@ -159,7 +173,8 @@ mod tests {
                 "space_curve",
                 "bezier_spline",
                 "surface",
-                "interpolating_surface"
+                "interpolating_surface",
+                "gregory_patch"
             ]
         );
         for o in &all {
@@ -182,6 +197,15 @@ mod tests {
                 assert_eq!(shape.handles, o.points3());
                 let (rows, cols) = s.homogeneous().shape();
                 assert_eq!(shape.net.len(), rows + cols);
+                continue;
+            }
+            if o.param_surface().is_some() {
+                // a single patch that is no NURBS surface (Gregory): its
+                // handles in space, no knots, no weights, no curve
+                assert!(o.curve2().is_none() && o.curve3().is_none() && o.weights().is_none());
+                assert!(o.knots_in(Direction::U).is_none() && o.knots_in(Direction::V).is_none());
+                assert_eq!(o.shape3().handles, o.points3());
+                assert!(o.construction_at(DVec2::splat(0.5)).handles.len() == 4);
                 continue;
             }
             // a curve in the plane or in space, never both
