@@ -63,6 +63,7 @@ pub enum Action {
     AddTeapot,
     RevolveCurve,
     ExtrudeCurve,
+    LoftCurves,
     SplitSurface,
     NewGallery,
     NewEmpty,
@@ -145,7 +146,7 @@ marks the point in the other; the strip holds the knot rulers in u and in v.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 68] = [
+    pub const ALL: [Action; 69] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
@@ -213,6 +214,7 @@ impl Action {
         Action::AddTeapot,
         Action::RevolveCurve,
         Action::ExtrudeCurve,
+        Action::LoftCurves,
         Action::SplitSurface,
     ];
 
@@ -225,7 +227,7 @@ impl Action {
             }
             AddSurfacePatch | AddSurfaceSphere | AddSurfaceTorus | AddSurfaceCylinder
             | AddSurfacePlane | AddInterpolating | AddGregory | AddTeapot | RevolveCurve
-            | ExtrudeCurve | SplitSurface => Group::Surface,
+            | ExtrudeCurve | LoftCurves | SplitSurface => Group::Surface,
             Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
             ElevateDegree | ReduceDegree | ReduceDegreeKeepEnds | DegreeUp | DegreeDown
             | SplitAtT | InsertKnotAtT | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2
@@ -293,6 +295,7 @@ impl Action {
             AddGregory => "Add a Gregory patch (twin inner points)",
             RevolveCurve => "Revolve the selected curve about the z-axis",
             ExtrudeCurve => "Extrude the selected curve along z",
+            LoftCurves => "Loft through curves…",
             SplitSurface => "Split the surface at the picked (u, v)",
             NewGallery => "New (gallery)",
             NewEmpty => "New (empty)",
@@ -379,6 +382,9 @@ impl Action {
             }
             AddSurfacePlane => {
                 "add a flat bicubic B-spline surface to pull into shape in the 3D view"
+            }
+            LoftCurves => {
+                "a surface through several curves in turn: tick them in order, planar ones are stacked along z"
             }
             RevolveCurve => {
                 "the surface of revolution of the selected planar curve, its (x, y) read as (radius, height)"

@@ -220,6 +220,7 @@ impl Session {
             ExportSvg => crate::io::export_svg(app),
             ExportPolyline => crate::io::export_polylines(app),
             SaveAs => crate::io::save_as(app),
+            LoftCurves => app.open_loft(),
             Undo => app.undo(),
             Redo => app.redo(),
             ToggleConstruction => toggle(

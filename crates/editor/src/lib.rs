@@ -69,6 +69,7 @@ pub mod files;
 pub mod inspector;
 pub mod io;
 pub mod knots_ui;
+pub mod loft_ui;
 pub mod plots;
 pub mod session;
 pub mod tools;

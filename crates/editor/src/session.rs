@@ -41,6 +41,33 @@ pub struct TrimDraft {
     pub object: Option<crate::document::objects::ObjectId>,
 }
 
+/// The sections picked for a loft and its settings.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LoftDraft {
+    /// Whether the window is shown.
+    pub open: bool,
+    /// The curves picked, in the surface's order.
+    pub sections: Vec<crate::document::objects::ObjectId>,
+    /// The distance between the planes of consecutive planar sections.
+    pub spacing: f64,
+    /// The degree across the sections (lowered to their number less one).
+    pub degree: usize,
+    /// Why the last loft was refused.
+    pub error: Option<String>,
+}
+
+impl Default for LoftDraft {
+    fn default() -> Self {
+        LoftDraft {
+            open: false,
+            sections: Vec::new(),
+            spacing: 2.0,
+            degree: 3,
+            error: None,
+        }
+    }
+}
+
 /// The de Casteljau scaffolding of a surface at the picked `(u, v)`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ScaffoldOptions {
@@ -282,6 +309,8 @@ pub struct Session {
     pub join_surface: Option<crate::document::objects::ObjectId>,
     /// The trim loop being drawn and the trim switches.
     pub trim_draft: TrimDraft,
+    /// The curves picked for a loft and its settings.
+    pub loft: LoftDraft,
     /// The trim point being dragged: its loop and index.
     pub(crate) trim_drag: Option<(usize, usize)>,
     /// Scroll the object list to the selected object at the next frame
@@ -362,6 +391,7 @@ impl Session {
             scaffold: ScaffoldOptions::default(),
             join_surface: None,
             trim_draft: TrimDraft::default(),
+            loft: LoftDraft::default(),
             trim_drag: None,
             scroll_to_selection: false,
             hover_uv_domain: None,

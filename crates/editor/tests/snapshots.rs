@@ -7,7 +7,8 @@
 //! its Gaussian curvature, zebra stripes on a bump, two steps of the
 //! direct de Casteljau scheme on a bicubic patch, the trim editor with
 //! its ray-parity test, an interpolating surface with its data grid, a
-//! Gregory patch with its twins and the blends at the picked point, the
+//! Gregory patch with its twins and the blends at the picked point, a
+//! loft through two curves with the loft window, the
 //! Utah teapot shaded and with a patch's net, the
 //! hint of an empty scene, a
 //! hovered basis function with its control point marked, and the live
@@ -213,6 +214,21 @@ fn a_gregory_patch_with_its_twins_and_blends() {
     h.state_mut().viewport.frame_scene(&only);
     h.run();
     h.snapshot("surface_gregory");
+}
+
+#[test]
+fn a_loft_through_two_curves_and_its_window() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::LoftCurves);
+        app.loft.sections = [0, 1].map(|i| app.doc.scene.objects.id(i)).into();
+        app.loft.spacing = 3.0;
+        app.make_loft();
+        // the window again, with three curves ticked for the next loft
+        app.run(casteljau_editor::actions::Action::LoftCurves);
+        app.loft.sections = [0, 1, 3].map(|i| app.doc.scene.objects.id(i)).into();
+    });
+    h.run();
+    h.snapshot("surface_loft");
 }
 
 #[test]

@@ -712,3 +712,75 @@ fn a_gregory_twin_dragged_in_3d_shapes_one_boundary_and_the_twins_join_again() {
     h.run();
     assert_eq!(h.state().doc.scene, before);
 }
+
+const CHECKBOX: egui::accesskit::Role = egui::accesskit::Role::CheckBox;
+
+/// Clicks the box labelled `label` (the object list has the same names).
+fn tick(h: &mut Harness<'static, EditorApp>, label: &str) {
+    h.get_by_role_and_label(CHECKBOX, label).click();
+    h.run();
+}
+
+#[test]
+fn a_loft_through_ticked_curves_is_added_and_a_rational_section_refused() {
+    let mut h = harness();
+    h.run();
+    let n = h.state().doc.scene.objects.len();
+    // the selected Bézier curve is the first section already
+    h.get_by_label("Surface").click();
+    h.run();
+    h.get_by_label("Loft through curves…").click();
+    h.run();
+    assert!(
+        h.query_by_role_and_label(CHECKBOX, "1. cubic Bézier")
+            .is_some()
+    );
+    // a circle is rational: refused in the window, the scene kept
+    tick(&mut h, "NURBS circle");
+    h.run();
+    let before = h.state().doc.scene.clone();
+    h.get_by_label("Loft").click();
+    h.run();
+    assert_eq!(h.state().doc.scene, before);
+    // in the window and in the status bar
+    assert_eq!(
+        h.query_all_by_label_contains("weights other than 1")
+            .count(),
+        2,
+        "{}",
+        h.state().status
+    );
+    // untick it, tick the B-spline and the space curve: three sections
+    tick(&mut h, "2. NURBS circle");
+    h.run();
+    tick(&mut h, "cubic B-spline");
+    h.run();
+    tick(&mut h, "space curve");
+    h.run();
+    assert!(
+        h.query_by_role_and_label(CHECKBOX, "3. space curve")
+            .is_some()
+    );
+    h.get_by_label("Loft").click();
+    h.run();
+    let app = h.state();
+    assert_eq!(app.doc.scene.objects.len(), n + 1);
+    assert_eq!(app.selection.object, Some(n));
+    let s = &surface(app, n).surface;
+    assert_eq!(s.degree().1, 2, "degree across three sections");
+    // it passes through the Bézier curve in the plane z = 0
+    let SceneObject::Bezier(b) = &app.doc.scene.objects[0] else {
+        panic!("the gallery starts with a Bézier curve");
+    };
+    let (du, dv) = s.domain();
+    for k in 0..=8 {
+        let t = k as f64 / 8.0;
+        let on = s.eval(du.global(t), dv.start());
+        let c = b.curve.eval(b.curve.domain().global(t));
+        assert!((on - c.extend(0.0)).length() < 1e-12, "{on} vs {c}");
+    }
+    assert!(h.query_by_label("Loft").is_none(), "the window closes");
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    assert_eq!(h.state().doc.scene, before);
+}

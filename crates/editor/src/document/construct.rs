@@ -2,7 +2,8 @@
 //! surface of revolution of the curve as a profile `(r, z) = (x, y)` about
 //! the z-axis, and the extrusion of the curve, lying in the plane z = 0,
 //! along z. The extrusion keeps the curve's degree, knots and weights in
-//! `u`; the revolution has them in `v`, the circle in `u`.
+//! `u`; the revolution has them in `v`, the circle in `u`. The loft
+//! (skinning) of several curves passes through each of them in turn.
 
 use casteljau::glam::{DVec2, DVec3};
 use casteljau::surface::NurbsSurface;
@@ -75,6 +76,76 @@ pub fn extruded(o: &SceneObject, height: f64) -> Result<SceneObject, Refused> {
     Ok(SurfaceObject::new(format!("{} extruded", o.name()), s).into())
 }
 
+/// Object `o` as a section to loft through: a space curve as it is, a
+/// planar curve lifted to the plane `z = height`; every section on the
+/// domain `[0, 1]`.
+///
+/// # Errors
+/// [`Refused`]: not a curve; a NURBS curve with weights other than 1 (the
+/// loft is a B-spline surface).
+fn section(o: &SceneObject, height: f64) -> Result<BSplineCurve<DVec3>, Refused> {
+    let c = match o {
+        SceneObject::SpaceCurve(b) => b.curve.clone(),
+        _ => {
+            let c = planar_nurbs(o).map_err(|_| {
+                Refused(format!(
+                    "{}: only curves are lofted (Bézier, B-spline, NURBS, space curves)",
+                    o.name()
+                ))
+            })?;
+            if c.weights().iter().any(|w| *w != 1.0) {
+                return refuse(&format!(
+                    "{}: a NURBS curve with weights other than 1 is not lofted (the loft is a B-spline surface)",
+                    o.name()
+                ));
+            }
+            let points = c.points().iter().map(|p| p.extend(height)).collect();
+            BSplineCurve::new(c.knots().clone(), points)?
+        }
+    };
+    Ok(c.with_domain(casteljau::Interval::UNIT)?)
+}
+
+/// The loft (a skinned surface: chapter §6.16's lofted surface through
+/// more than two curves; lecture §7.1) of degree up to `degree` across
+/// the curves `sections`, in their order: planar curves are stacked in the
+/// planes `z = k·spacing` (`k` the section's place), space curves stay
+/// where they are; the sections are made compatible (one degree, one knot
+/// vector) and every column of their control points interpolated, so that
+/// the surface passes through each section in turn.
+///
+/// # Errors
+/// [`Refused`]: fewer than two sections, a spacing that is not finite, a
+/// section that is not a curve or is rational, two equal consecutive
+/// sections.
+pub fn lofted(
+    sections: &[&SceneObject],
+    spacing: f64,
+    degree: usize,
+) -> Result<SceneObject, Refused> {
+    if sections.len() < 2 {
+        return refuse("pick at least two curves to loft through");
+    }
+    if !spacing.is_finite() {
+        return refuse("the spacing of the sections must be finite");
+    }
+    let curves = sections
+        .iter()
+        .enumerate()
+        .map(|(k, o)| section(o, k as f64 * spacing))
+        .collect::<Result<Vec<_>, _>>()?;
+    let q = degree.clamp(1, sections.len() - 1);
+    let s = casteljau::surface::BSplineSurface::skin(&curves, q)?;
+    let n = s.net().len();
+    let s = NurbsSurface::new(
+        s.knots_u().clone(),
+        s.knots_v().clone(),
+        s.net().to_vec(),
+        vec![1.0; n],
+    )?;
+    Ok(SurfaceObject::new(format!("loft of {} curves", sections.len()), s).into())
+}
+
 /// A flat bicubic B-spline surface of 5 × 5 points, `size` wide, in the
 /// plane z = 0 about `centre`: a plane to pull into shape.
 ///
@@ -100,6 +171,45 @@ mod tests {
     use super::*;
     use crate::document::gallery::gallery;
     use casteljau::surface::ParamSurface;
+
+    #[test]
+    fn a_loft_passes_through_its_sections_in_their_planes() {
+        let g = gallery();
+        let (bezier, bspline, circle, helix) =
+            (&g.objects[0], &g.objects[1], &g.objects[2], &g.objects[3]);
+        let SceneObject::Surface(s) = lofted(&[bezier, bspline, helix], 2.0, 3).unwrap() else {
+            panic!("a loft is a surface");
+        };
+        // degree 2 across three sections; along u the higher degree, 3
+        assert_eq!(s.surface.degree(), (3, 2));
+        let (du, dv) = s.surface.domain();
+        // F(u, 0) is the Bézier curve in the plane z = 0, F(u, 1) the helix
+        let (c0, c2) = (section(bezier, 0.0).unwrap(), section(helix, 4.0).unwrap());
+        for k in 0..=10 {
+            let u = du.global(k as f64 / 10.0);
+            assert!((s.surface.eval(u, dv.start()) - c0.eval(u)).length() < 1e-12);
+            assert!((s.surface.eval(u, dv.end()) - c2.eval(u)).length() < 1e-12);
+        }
+        // the B-spline in the middle lies in the plane z = 2, on some v
+        let c1 = section(bspline, 2.0).unwrap();
+        let v1 = (0..=2000)
+            .map(|k| dv.global(k as f64 / 2000.0))
+            .min_by(|a, b| {
+                let e = |v: f64| (s.surface.eval(0.5, v) - c1.eval(0.5)).length();
+                e(*a).total_cmp(&e(*b))
+            })
+            .unwrap();
+        assert!((s.surface.eval(0.5, v1) - c1.eval(0.5)).length() < 1e-3);
+        // refusals: too few, a circle (rational), a surface, the same
+        // curve twice in the same place, a spacing that is not finite
+        assert!(lofted(&[bezier], 1.0, 3).is_err());
+        let e = lofted(&[bezier, circle], 1.0, 3).unwrap_err().to_string();
+        assert!(e.contains("weights other than 1"), "{e}");
+        let patch = crate::document::gallery::surface_patch().unwrap();
+        assert!(lofted(&[bezier, &patch], 1.0, 3).is_err());
+        assert!(lofted(&[helix, helix], 1.0, 1).is_err());
+        assert!(lofted(&[bezier, bspline], f64::NAN, 1).is_err());
+    }
 
     #[test]
     fn revolving_the_gallery_curves_keeps_their_profile() {

@@ -106,6 +106,12 @@ impl<V: Vector> BSplineSurface<V> {
             });
         }
         let c = compatible(sections)?;
+        if let Some(s) = (1..c.len()).find(|&s| c[s].points() == c[s - 1].points()) {
+            return Err(Error::Coincident {
+                what: "sections",
+                index: s,
+            });
+        }
         let rows = c[0].points().len();
         let k = c.len();
         // the chordal parameters of each control point's path, averaged

@@ -206,6 +206,23 @@ fn extrusion_ruled_surfaces_and_skinning() {
         assert!(close(s.eval(u, 1.0), sections[3].eval(u), 1e-12));
     }
     assert!(BSplineSurface::skin(&sections[..2], 2).is_err());
+    // two equal sections, alone or among others, are refused
+    for same in [
+        vec![sections[1].clone(), sections[1].clone()],
+        vec![
+            sections[0].clone(),
+            sections[2].clone(),
+            sections[2].clone(),
+        ],
+    ] {
+        assert!(matches!(
+            BSplineSurface::skin(&same, 1),
+            Err(Error::Coincident {
+                what: "sections",
+                ..
+            })
+        ));
+    }
     assert!(
         BSplineSurface::skin(
             &[
