@@ -60,6 +60,7 @@ pub enum Action {
     AddSurfacePlane,
     AddInterpolating,
     AddGregory,
+    AddHierarchical,
     AddTeapot,
     RevolveCurve,
     ExtrudeCurve,
@@ -146,7 +147,7 @@ marks the point in the other; the strip holds the knot rulers in u and in v.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 69] = [
+    pub const ALL: [Action; 70] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
@@ -211,6 +212,7 @@ impl Action {
         Action::AddSurfacePlane,
         Action::AddInterpolating,
         Action::AddGregory,
+        Action::AddHierarchical,
         Action::AddTeapot,
         Action::RevolveCurve,
         Action::ExtrudeCurve,
@@ -226,8 +228,8 @@ impl Action {
                 Group::File
             }
             AddSurfacePatch | AddSurfaceSphere | AddSurfaceTorus | AddSurfaceCylinder
-            | AddSurfacePlane | AddInterpolating | AddGregory | AddTeapot | RevolveCurve
-            | ExtrudeCurve | LoftCurves | SplitSurface => Group::Surface,
+            | AddSurfacePlane | AddInterpolating | AddGregory | AddHierarchical | AddTeapot
+            | RevolveCurve | ExtrudeCurve | LoftCurves | SplitSurface => Group::Surface,
             Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
             ElevateDegree | ReduceDegree | ReduceDegreeKeepEnds | DegreeUp | DegreeDown
             | SplitAtT | InsertKnotAtT | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2
@@ -293,6 +295,7 @@ impl Action {
             AddTeapot => "Add the Utah teapot (32 bicubic patches)",
             AddInterpolating => "Add an interpolating surface (5 × 5 data points)",
             AddGregory => "Add a Gregory patch (twin inner points)",
+            AddHierarchical => "Add a hierarchical surface (a level of detail)",
             RevolveCurve => "Revolve the selected curve about the z-axis",
             ExtrudeCurve => "Extrude the selected curve along z",
             LoftCurves => "Loft through curves…",
@@ -370,6 +373,9 @@ impl Action {
             AddSurfaceTorus => "add the exact torus, a NURBS surface of revolution, to the 3D view",
             AddSurfaceCylinder => {
                 "add the exact cylinder, a NURBS surface of revolution, to the 3D view"
+            }
+            AddHierarchical => {
+                "a B-spline surface with a level of detail over a region: edit it level by level, add levels where you need control"
             }
             AddGregory => {
                 "a bicubic whose inner points are split into twins, each shaping one boundary's tangent plane"

@@ -78,6 +78,9 @@ impl Session {
             AddInterpolating => Command::AddObject(
                 crate::document::gallery::interpolating_patch().map_err(|e| e.to_string())?,
             ),
+            AddHierarchical => Command::AddObject(
+                crate::document::gallery::hierarchical_patch().map_err(|e| e.to_string())?,
+            ),
             AddGregory => Command::AddObject(
                 crate::document::gallery::gregory_patch().map_err(|e| e.to_string())?,
             ),

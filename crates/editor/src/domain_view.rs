@@ -17,6 +17,7 @@ const KNOT_LINE: Color32 = Color32::from_rgb(70, 95, 140);
 const SPAN: Color32 = Color32::from_rgba_premultiplied(55, 18, 50, 60);
 const SUPPORT: Color32 = Color32::from_rgba_premultiplied(30, 60, 30, 60);
 const PICK: Color32 = Color32::from_rgb(235, 90, 210);
+const REGION: Color32 = Color32::from_rgb(240, 190, 80);
 
 /// The square on the screen that shows the unit square of local
 /// parameters (`u` to the right, `v` up) inside `rect`.
@@ -76,10 +77,8 @@ impl Session {
             ui.set_min_size(Vec2::new(size.x, 48.0));
             if trims {
                 self.trim_toolbar(ui, object);
-            } else if spline.is_some() {
-                ui.weak("this surface follows its data points: it is not trimmed");
             } else {
-                ui.weak("a single patch without knots: pick (u, v) to see its construction there");
+                ui.weak(self.doc.scene.objects[object].domain_note());
             }
         });
         // below the square: the ray-parity test in words
@@ -217,6 +216,20 @@ impl Session {
             font.clone(),
             Color32::from_gray(180),
         );
+
+        // the regions of a hierarchical surface's levels, the edited one filled
+        for ([a, b], current) in self.doc.scene.objects[object].domain_regions() {
+            let r = Rect::from_two_pos(to_screen(sq, local(a)), to_screen(sq, local(b)));
+            if current {
+                painter.rect_filled(r, 0.0, REGION.gamma_multiply(0.25));
+            }
+            painter.rect_stroke(
+                r,
+                0.0,
+                Stroke::new(if current { 2.0 } else { 1.0 }, REGION),
+                egui::StrokeKind::Middle,
+            );
+        }
 
         let parity = self.trim_paint(&painter, sq, object, picked, response.hover_pos());
 

@@ -39,29 +39,24 @@ impl Session {
         if self.doc.scene.objects[i].knots_in(Direction::V).is_some() {
             // a surface: a ruler for u (the net's rows) and one for v
             self.hover_basis = None;
-            let follows = matches!(
-                self.doc.scene.objects[i],
-                crate::document::SceneObject::Interpolating(_)
-            );
-            let rows = if follows {
-                [
-                    (Direction::U, "Knots in u: they follow from the data points"),
-                    (Direction::V, "Knots in v: they follow from the data points"),
-                ]
-            } else {
-                [
+            let rows = match self.doc.scene.objects[i].knots_follow() {
+                Some(why) => [
+                    (Direction::U, format!("Knots in u: {why}")),
+                    (Direction::V, format!("Knots in v: {why}")),
+                ],
+                None => [
                     (
                         Direction::U,
-                        "Knots in u (a knot adds a row of the net): drag, click to insert, right-click to remove",
+                        "Knots in u (a knot adds a row of the net): drag, click to insert, right-click to remove".to_owned(),
                     ),
                     (
                         Direction::V,
-                        "Knots in v (a knot adds a column): drag, click to insert, right-click to remove",
+                        "Knots in v (a knot adds a column): drag, click to insert, right-click to remove".to_owned(),
                     ),
-                ]
+                ],
             };
             for (dir, title) in rows {
-                self.multiplicity_ui(ui, i, dir, title);
+                self.multiplicity_ui(ui, i, dir, &title);
                 let at = self.surface_uv[dir as usize];
                 self.knot_ruler_ui(ui, Vec2::new(size.x, 34.0), i, dir, at);
             }

@@ -311,6 +311,9 @@ pub struct Session {
     pub trim_draft: TrimDraft,
     /// The curves picked for a loft and its settings.
     pub loft: LoftDraft,
+    /// The side of a new hierarchical level's region, as a fraction of the
+    /// domain.
+    pub level_size: f64,
     /// The trim point being dragged: its loop and index.
     pub(crate) trim_drag: Option<(usize, usize)>,
     /// Scroll the object list to the selected object at the next frame
@@ -392,6 +395,7 @@ impl Session {
             join_surface: None,
             trim_draft: TrimDraft::default(),
             loft: LoftDraft::default(),
+            level_size: 0.6,
             trim_drag: None,
             scroll_to_selection: false,
             hover_uv_domain: None,

@@ -207,7 +207,7 @@ mod random_sessions {
     }
 
     fn command() -> impl Strategy<Value = Command> {
-        let o = 0usize..6;
+        let o = 0usize..8;
         let i = 0usize..14;
         prop_oneof![
             (o.clone(), i.clone(), number(), number()).prop_map(|(object, index, x, y)| {
@@ -320,8 +320,7 @@ mod random_sessions {
     /// its domain.
     fn finite(s: &Scene) -> bool {
         s.objects.iter().all(|o| {
-            if let Some(s) = o.surface() {
-                use casteljau::surface::ParamSurface as _;
+            if let Some(s) = o.param_surface() {
                 let (du, dv) = s.domain();
                 return (0..=4).all(|a| {
                     (0..=4).all(|b| {
@@ -351,6 +350,8 @@ mod random_sessions {
             let mut history = History::default();
             let mut first = gallery();
             first.objects.push(casteljau_editor::document::gallery::surface_patch().unwrap());
+            first.objects.push(casteljau_editor::document::gallery::gregory_patch().unwrap());
+            first.objects.push(casteljau_editor::document::gallery::hierarchical_patch().unwrap());
             let mut scene = first.clone();
             for s in &steps {
                 match s {

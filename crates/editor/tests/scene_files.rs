@@ -108,6 +108,7 @@ fn version_1_files_still_open() {
             SceneObject::Surface(_) => "surface",
             SceneObject::Interpolating(_) => "interpolating_surface",
             SceneObject::Gregory(_) => "gregory_patch",
+            SceneObject::Hierarchical(_) => "hierarchical_surface",
         })
         .collect();
     assert_eq!(kinds, ["bezier", "b_spline", "nurbs", "space_curve"]);
@@ -186,17 +187,30 @@ fn surfaces_save_and_open_in_version_2_files() {
 }
 
 #[test]
-fn a_gregory_patch_is_saved_and_opened_and_a_damaged_one_refused() {
+fn gregory_and_hierarchical_surfaces_are_saved_and_opened_and_damaged_ones_refused() {
+    use casteljau_editor::document::gallery::{gregory_patch, hierarchical_patch};
     let mut scene = Scene::default();
-    scene
-        .objects
-        .push(casteljau_editor::document::gallery::gregory_patch().unwrap());
+    scene.objects.push(gregory_patch().unwrap());
+    scene.objects.push(hierarchical_patch().unwrap());
     let text = scene.to_json();
     assert_eq!(Scene::from_json(&text).unwrap(), scene);
-    let mut v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    let patch = &mut v["scene"]["objects"][0];
-    assert_eq!(patch["kind"], "gregory_patch");
-    patch["points"].as_array_mut().unwrap().pop();
-    let e = Scene::from_json(&v.to_string()).unwrap_err().to_string();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(v["scene"]["objects"][0]["kind"], "gregory_patch");
+    assert_eq!(v["scene"]["objects"][1]["kind"], "hierarchical_surface");
+    // a Gregory patch short of a point
+    let mut bad = v.clone();
+    bad["scene"]["objects"][0]["points"].as_array_mut().unwrap().pop();
+    let e = Scene::from_json(&bad.to_string()).unwrap_err().to_string();
     assert!(e.contains("20 points"), "{e}");
+    // a level's region outside the domain, or an offset short
+    let mut bad = v.clone();
+    bad["scene"]["objects"][1]["levels"][0]["region_u"] = serde_json::json!([-1.0, 0.5]);
+    assert!(Scene::from_json(&bad.to_string()).is_err());
+    let mut bad = v;
+    bad["scene"]["objects"][1]["levels"][0]["offsets"]
+        .as_array_mut()
+        .unwrap()
+        .pop();
+    let e = Scene::from_json(&bad.to_string()).unwrap_err().to_string();
+    assert!(e.contains("offsets for a net"), "{e}");
 }

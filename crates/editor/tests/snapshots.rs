@@ -8,7 +8,8 @@
 //! direct de Casteljau scheme on a bicubic patch, the trim editor with
 //! its ray-parity test, an interpolating surface with its data grid, a
 //! Gregory patch with its twins and the blends at the picked point, a
-//! loft through two curves with the loft window, the
+//! loft through two curves with the loft window, a hierarchical surface
+//! edited at its level of detail, the
 //! Utah teapot shaded and with a patch's net, the
 //! hint of an empty scene, a
 //! hovered basis function with its control point marked, and the live
@@ -229,6 +230,21 @@ fn a_loft_through_two_curves_and_its_window() {
     });
     h.run();
     h.snapshot("surface_loft");
+}
+
+#[test]
+fn a_hierarchical_surface_at_its_level_of_detail() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddHierarchical);
+        app.surface_uv = [0.5, 0.5];
+    });
+    let scene = h.state().doc.scene.clone();
+    let object = h.state().selection.object.unwrap();
+    let mut only = scene.clone();
+    only.objects = vec![scene.objects.get(object).unwrap().clone()].into();
+    h.state_mut().viewport.frame_scene(&only);
+    h.run();
+    h.snapshot("surface_hierarchical");
 }
 
 #[test]

@@ -784,3 +784,87 @@ fn a_loft_through_ticked_curves_is_added_and_a_rational_section_refused() {
     h.run();
     assert_eq!(h.state().doc.scene, before);
 }
+
+#[test]
+fn a_hierarchical_surface_is_edited_level_by_level_and_flattened() {
+    use casteljau_editor::document::HierarchicalObject;
+    use casteljau_editor::document::ObjectKind as _;
+    let mut h = harness();
+    h.run();
+    h.get_by_label("Surface").click();
+    h.run();
+    h.get_by_label("Add a hierarchical surface (a level of detail)")
+        .click();
+    h.run();
+    h.run();
+    let object = h.state().selection.object.unwrap();
+    let get = |app: &EditorApp| -> HierarchicalObject {
+        match &app.doc.scene.objects[object] {
+            SceneObject::Hierarchical(o) => (**o).clone(),
+            other => panic!("not a hierarchical surface: {other:?}"),
+        }
+    };
+    let before = h.state().doc.scene.clone();
+    let o0 = get(h.state());
+    assert_eq!((o0.levels(), o0.level()), (2, 1));
+    // drag a point of level 1: the surface moves inside the level's region only
+    let k = o0.points3().len() / 2;
+    let p0 = h.state().handle_screen_pos(object, k).expect("in view");
+    drag(&mut h, p0, p0 + Vec2::new(0.0, -30.0));
+    let o1 = get(h.state());
+    assert_ne!(o1.points3()[k], o0.points3()[k]);
+    let (ru, rv) = o1.hierarchy().overlays()[0].region;
+    let (mut inside, mut outside) = (0.0f64, 0.0f64);
+    for a in 0..=20 {
+        for b in 0..=20 {
+            let (u, v) = (a as f64 / 20.0, b as f64 / 20.0);
+            let d = (o1.hierarchy().eval(u, v) - o0.hierarchy().eval(u, v)).length();
+            if ru.contains(u) && rv.contains(v) {
+                inside = inside.max(d);
+            } else {
+                outside = outside.max(d);
+            }
+        }
+    }
+    assert!(inside > 1e-3 && outside == 0.0, "{inside} {outside}");
+    // the base level: its 6 × 6 points
+    h.get_by_label("0 (base)").click();
+    h.run();
+    assert_eq!(get(h.state()).level(), 0);
+    assert_eq!(get(h.state()).points3().len(), 36);
+    // a new level around the point picked in the domain view
+    let at = domain_point(&h, 0.7, 0.3);
+    click(&mut h, at, egui::PointerButton::Primary);
+    h.get_by_label("Add a level around the picked (u, v)")
+        .click();
+    h.run();
+    let o2 = get(h.state());
+    assert_eq!((o2.levels(), o2.level()), (3, 2));
+    let (ru, rv) = o2.hierarchy().overlays()[1].region;
+    assert!(ru.contains(0.7) && rv.contains(0.3), "{ru:?} {rv:?}");
+    assert!(o2.points3().len() >= 9);
+    // the knots come from the levels: the ruler refuses, in words
+    let at = h.state().ruler_screen_pos_in(Direction::U, 0.2).unwrap();
+    click(&mut h, at, egui::PointerButton::Primary);
+    assert!(
+        h.state().status.contains("come from its levels"),
+        "{}",
+        h.state().status
+    );
+    // flattened: one B-spline surface, equal to the hierarchy
+    h.get_by_label("Flatten into one B-spline surface").click();
+    h.run();
+    let flat = surface(h.state(), object).surface.clone();
+    for (u, v) in [(0.5, 0.5), (0.7, 0.3), (0.1, 0.95)] {
+        assert!((flat.eval(u, v) - o2.hierarchy().eval(u, v)).length() < 1e-12);
+    }
+    // four steps: the drag, the level, the new level, the flattening
+    for _ in 0..4 {
+        h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+        h.run();
+    }
+    assert!(
+        h.state().doc.scene == before,
+        "four undo steps restore the scene"
+    );
+}

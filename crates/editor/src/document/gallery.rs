@@ -143,6 +143,30 @@ pub fn gregory_patch() -> Result<SceneObject, crate::document::Refused> {
     Ok(crate::document::GregoryObject::from_handles("Gregory patch", &points)?.into())
 }
 
+/// A hierarchical bicubic surface over a gentle wave of 6 × 6 points, with
+/// one level of detail over the middle of its domain raised into a bump,
+/// edited at that level (lecture §7.5).
+///
+/// # Errors
+/// None in practice (fixed data); the core's validation otherwise.
+pub fn hierarchical_patch() -> Result<SceneObject, crate::document::Refused> {
+    let k = KnotVector::clamped(6, 3, 0.0, 1.0)?;
+    let net = (0..36)
+        .map(|n| {
+            let (i, j) = ((n / 6) as f64, (n % 6) as f64);
+            DVec3::new(-1.0 + 0.9 * i, 6.0 + 0.9 * j, 0.3 * (0.8 * i).sin())
+        })
+        .collect();
+    let base = casteljau::surface::BSplineSurface::new(k.clone(), k, net)?;
+    let whole = crate::document::HierarchicalObject::new("hierarchical surface", base)?;
+    let r = casteljau::Interval::new(0.25, 0.75)?;
+    let mut o = whole.with_level(r, r)?;
+    // lift the level's points: a bump inside the region alone
+    let all: Vec<usize> = (0..crate::document::ObjectKind::points3(&o).len()).collect();
+    crate::document::ObjectKind::translate_points3(&mut o, &all, DVec3::new(0.0, 0.0, 0.6))?;
+    Ok(o.into())
+}
+
 /// The Utah teapot: its 32 bicubic Bézier patches (the classic data that
 /// ships with the core), each a surface object, standing on the plane
 /// z = 0 beside the gallery.

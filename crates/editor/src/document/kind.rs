@@ -253,6 +253,32 @@ pub trait ObjectKind {
         }
     }
 
+    /// The handles as a grid `(rows, columns)`, row by row, for the drags
+    /// of whole rows and columns (a surface's net; `None` for handles that
+    /// are no grid).
+    fn net_shape(&self) -> Option<(usize, usize)> {
+        self.surface().map(|s| s.homogeneous().shape())
+    }
+
+    /// Where the knots come from, for a surface whose knots are shown but
+    /// not edited (they follow from something else): the rulers say it.
+    fn knots_follow(&self) -> Option<&'static str> {
+        None
+    }
+
+    /// What the domain view says of a surface that is not trimmed (one
+    /// without [`ObjectKind::trim_loops`]).
+    fn domain_note(&self) -> &'static str {
+        "a single patch without knots: pick (u, v) to see its construction there"
+    }
+
+    /// Regions of the parameter domain to mark in the domain view, as
+    /// opposite corners, each with whether it is the one being edited: a
+    /// hierarchical surface's levels.
+    fn domain_regions(&self) -> Vec<([DVec2; 2], bool)> {
+        Vec::new()
+    }
+
     /// The polynomial degree (of every segment, for a spline).
     fn degree(&self) -> usize;
 

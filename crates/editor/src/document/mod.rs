@@ -27,8 +27,8 @@ pub use history::{History, HistoryLimits};
 pub use kind::ObjectKind;
 pub use kinds::surface::TrimLoop;
 pub use kinds::{
-    BSplineObject, BezierObject, GregoryObject, InterpolatingObject, NurbsObject, SceneObject,
-    SplineObject, SurfaceObject,
+    BSplineObject, BezierObject, GregoryObject, HierarchicalObject, InterpolatingObject,
+    NurbsObject, SceneObject, SplineObject, SurfaceObject,
 };
 use objects::ObjectList;
 pub use scene::{Scene, SceneError};

@@ -7,6 +7,7 @@
 pub mod bezier;
 pub mod bspline;
 pub mod gregory;
+pub mod hierarchical;
 pub mod interpolating;
 pub mod nurbs;
 pub mod pens;
@@ -58,6 +59,7 @@ pub(crate) fn ui_of(o: &SceneObject) -> &dyn KindUi {
         SceneObject::Surface(o) => o,
         SceneObject::Interpolating(o) => o.as_ref(),
         SceneObject::Gregory(o) => o.as_ref(),
+        SceneObject::Hierarchical(o) => o.as_ref(),
     }
 }
 

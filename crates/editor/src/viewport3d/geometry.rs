@@ -167,9 +167,19 @@ fn flat_params<C: Curve + ?Sized>(c: &C) -> Vec<f64> {
 
 /// The bounding box of every space curve's control points, if any.
 pub fn space_bounds(scene: &Scene) -> Option<(DVec3, DVec3)> {
-    let mut it = scene.objects.iter().flat_map(|o| o.points3()).copied();
-    let first = it.next()?;
-    Some(it.fold((first, first), |(lo, hi), p| (lo.min(p), hi.max(p))))
+    let mut bounds: Option<(DVec3, DVec3)> = None;
+    let mut add = |p: DVec3| {
+        bounds = Some(bounds.map_or((p, p), |(lo, hi)| (lo.min(p), hi.max(p))));
+    };
+    for o in scene.objects.iter() {
+        // a spline surface lies in the hull of its whole net, which may
+        // hold more than its handles (a hierarchical surface's level)
+        match o.surface() {
+            Some(s) => s.points().into_iter().for_each(&mut add),
+            None => o.points3().iter().copied().for_each(&mut add),
+        }
+    }
+    bounds
 }
 
 /// The geometry of `scene` for the 3D view.

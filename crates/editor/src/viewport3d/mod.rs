@@ -309,8 +309,7 @@ impl Viewport3d {
                     {
                         let o = &doc.scene.objects[d.object];
                         let lane = o
-                            .surface()
-                            .map(|s| s.homogeneous().shape())
+                            .net_shape()
                             .and_then(|shape| frame.net_drag.lane(shape, d.index));
                         let cmd = match lane {
                             Some(indices) => Command::TranslatePoints3 {

@@ -62,6 +62,10 @@ fn midpoints_meeting(k: &KnotVector, region: Interval) -> Vec<f64> {
 /// The most halvings a new level makes to fit a basis function in its region.
 const MAX_HALVINGS: usize = 12;
 
+/// The most offsets a level holds (a region refined past this is refused
+/// rather than allocated).
+pub const MAX_LEVEL_POINTS: usize = 1 << 20;
+
 impl<V: Vector> HierarchicalSurface<V> {
     /// The hierarchy of `base` alone (level 0 is the base surface).
     pub fn new(base: BSplineSurface<V>) -> Self {
@@ -107,6 +111,20 @@ impl<V: Vector> HierarchicalSurface<V> {
     /// [`Error::Degenerate`] for a region too small to hold a basis
     /// function of the refined knots.
     pub fn refine(&mut self, ru: Interval, rv: Interval) -> Result<usize> {
+        self.refine_to(ru, rv, 1)
+    }
+
+    /// As [`HierarchicalSurface::refine`], halving the spans until at least
+    /// `per_direction` basis functions of the level fit inside the region
+    /// in each direction (`per_direction × per_direction` editable offsets
+    /// or more; 1 is [`HierarchicalSurface::refine`]).
+    ///
+    /// # Errors
+    /// As [`HierarchicalSurface::refine`]; [`Error::Degenerate`] also when
+    /// 12 halvings do not make room for `per_direction` functions;
+    /// [`Error::TooLarge`] when the level would hold more than
+    /// [`MAX_LEVEL_POINTS`] offsets.
+    pub fn refine_to(&mut self, ru: Interval, rv: Interval, per_direction: usize) -> Result<usize> {
         let (du, dv) = self.base.domain();
         for (r, d) in [(ru, du), (rv, dv)] {
             if r.start() < d.start() || r.end() > d.end() {
@@ -132,6 +150,16 @@ impl<V: Vector> HierarchicalSurface<V> {
                 midpoints_meeting(detail.knots_u(), ru),
                 midpoints_meeting(detail.knots_v(), rv),
             );
+            let (rows, cols) = (
+                detail.knots_u().control_count() + nu.len(),
+                detail.knots_v().control_count() + nv.len(),
+            );
+            if rows.saturating_mul(cols) > MAX_LEVEL_POINTS {
+                return Err(Error::TooLarge {
+                    what: "hierarchical level offsets",
+                    requested: rows.saturating_mul(cols),
+                });
+            }
             detail = detail
                 .refine(Direction::U, &nu)?
                 .refine(Direction::V, &nv)?;
@@ -139,7 +167,16 @@ impl<V: Vector> HierarchicalSurface<V> {
                 region: (ru, rv),
                 detail: detail.clone(),
             });
-            let fits = !self.editable(level)?.is_empty();
+            let free = self.editable(level)?;
+            let count = |pick: fn(&(usize, usize)) -> usize| {
+                free.iter()
+                    .map(pick)
+                    .collect::<alloc::collections::BTreeSet<_>>()
+                    .len()
+            };
+            let fits = !free.is_empty()
+                && count(|p| p.0) >= per_direction
+                && count(|p| p.1) >= per_direction;
             if fits {
                 return Ok(level);
             }
@@ -228,7 +265,27 @@ impl<V: Vector> HierarchicalSurface<V> {
     /// # Errors
     /// As [`BSplineSurface::refine`].
     pub fn flatten(&self) -> Result<BSplineSurface<V>> {
-        let (ku, kv) = self.knots_of(self.levels() - 1);
+        self.up_to(self.levels() - 1)
+    }
+
+    /// The surface of levels `0..=level` summed on the knots of `level`:
+    /// its control point `(i, j)` is where offset `(i, j)` of that level
+    /// puts the surface's shape at that level (the coarser levels refined
+    /// to its knots, plus the offset). Editing a level in those terms moves
+    /// an offset by the displacement of its point.
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`] beyond the finest level; as
+    /// [`BSplineSurface::refine`].
+    pub fn up_to(&self, level: usize) -> Result<BSplineSurface<V>> {
+        if level >= self.levels() {
+            return Err(Error::IndexOutOfRange {
+                what: "hierarchical levels",
+                index: level,
+                len: self.levels(),
+            });
+        }
+        let (ku, kv) = self.knots_of(level);
         let (ku, kv) = (ku.clone(), kv.clone());
         let to_finest = |s: &BSplineSurface<V>| -> Result<BSplineSurface<V>> {
             let extra_u = super::ops::missing_knots(s.knots_u(), &ku);
@@ -237,7 +294,7 @@ impl<V: Vector> HierarchicalSurface<V> {
                 .refine(Direction::V, &extra_v)
         };
         let mut net = to_finest(&self.base)?.net().to_vec();
-        for o in &self.overlays {
+        for o in &self.overlays[..level] {
             for (a, b) in net.iter_mut().zip(to_finest(&o.detail)?.net()) {
                 *a += *b;
             }

@@ -549,6 +549,33 @@ mod hierarchy {
             assert!(close(flat.eval(u, v), s.eval(u, v), 1e-13));
             assert!(close(flat.deriv(u, v, 1, 1), s.deriv(u, v, 1, 1), 1e-10));
         }
+        // the shape at each level: the coarser levels on its knots plus its
+        // offsets; level 0 is the base, the finest is the flat surface
+        assert_eq!(s.up_to(0).unwrap(), *s.base());
+        assert_eq!(s.up_to(2).unwrap(), flat);
+        let at1 = s.up_to(1).unwrap();
+        assert_eq!(at1.knots_u(), s.overlays()[0].detail.knots_u());
+        for (u, v) in [(0.3, 0.3), (0.5, 0.45), (0.9, 0.1)] {
+            let both = s.base().eval(u, v) + s.overlays()[0].detail.eval(u, v);
+            assert!(close(at1.eval(u, v), both, 1e-13));
+        }
+        assert!(s.up_to(3).is_err());
+        // a level with room for 3 × 3 offsets at least, in a region where
+        // the first halving that fits one function fits one only
+        let mut t = h();
+        let r = Interval::new(0.15, 0.85).unwrap();
+        let mut single = t.clone();
+        single.refine(r, r).unwrap();
+        let l = t.refine_to(r, r, 3).unwrap();
+        let (n1, n3) = (
+            single.editable(1).unwrap().len(),
+            t.editable(l).unwrap().len(),
+        );
+        assert!(n3 >= 9 && n3 > n1, "{n1} then {n3}");
+        assert!(matches!(
+            t.refine_to(r, r, 100_000),
+            Err(Error::TooLarge { .. })
+        ));
         // the editable offsets of a level lie in its region
         for (i, j) in s.editable(l2).unwrap() {
             let (a, b) = s.overlays()[1].detail.support(i, j).unwrap();

@@ -252,6 +252,14 @@ impl ObjectKind for InterpolatingObject {
         })
     }
 
+    fn knots_follow(&self) -> Option<&'static str> {
+        Some("they follow from the data points")
+    }
+
+    fn domain_note(&self) -> &'static str {
+        "this surface follows its data points: it is not trimmed"
+    }
+
     fn insert_knot(&mut self, dir: Direction, knot: f64) -> Result<(), Refused> {
         let _ = (dir, knot);
         refuse("an interpolating surface's knots follow from its data points")

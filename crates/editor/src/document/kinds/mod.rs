@@ -9,6 +9,7 @@ pub mod bezier;
 pub mod bezier_spline;
 pub mod bspline;
 pub mod gregory;
+pub mod hierarchical;
 pub mod interpolating;
 mod knots;
 pub mod nurbs;
@@ -20,6 +21,7 @@ pub use bezier::BezierObject;
 pub use bezier_spline::SplineObject;
 pub use bspline::BSplineObject;
 pub use gregory::GregoryObject;
+pub use hierarchical::HierarchicalObject;
 pub use interpolating::InterpolatingObject;
 pub use knots::removal_tolerance_for;
 pub use nurbs::NurbsObject;
@@ -49,6 +51,9 @@ pub enum SceneObject {
     /// A Gregory patch, its inner points split into twins (the 3D view).
     #[serde(rename = "gregory_patch")]
     Gregory(Box<GregoryObject>),
+    /// A hierarchical B-spline surface, edited at one level (the 3D view).
+    #[serde(rename = "hierarchical_surface")]
+    Hierarchical(Box<HierarchicalObject>),
 }
 
 impl SceneObject {
@@ -63,6 +68,7 @@ impl SceneObject {
             SceneObject::Surface(o) => o,
             SceneObject::Interpolating(o) => o.as_ref(),
             SceneObject::Gregory(o) => o.as_ref(),
+            SceneObject::Hierarchical(o) => o.as_ref(),
         }
     }
 
@@ -77,6 +83,7 @@ impl SceneObject {
             SceneObject::Surface(o) => o,
             SceneObject::Interpolating(o) => o.as_mut(),
             SceneObject::Gregory(o) => o.as_mut(),
+            SceneObject::Hierarchical(o) => o.as_mut(),
         }
     }
 }
@@ -119,6 +126,12 @@ impl From<InterpolatingObject> for SceneObject {
     }
 }
 
+impl From<HierarchicalObject> for SceneObject {
+    fn from(o: HierarchicalObject) -> Self {
+        SceneObject::Hierarchical(Box::new(o))
+    }
+}
+
 impl From<GregoryObject> for SceneObject {
     fn from(o: GregoryObject) -> Self {
         SceneObject::Gregory(Box::new(o))
@@ -149,6 +162,7 @@ mod tests {
         all.push(crate::document::gallery::surface_patch().unwrap());
         all.push(crate::document::gallery::interpolating_patch().unwrap());
         all.push(crate::document::gallery::gregory_patch().unwrap());
+        all.push(crate::document::gallery::hierarchical_patch().unwrap());
         all
     }
 
@@ -174,7 +188,8 @@ mod tests {
                 "bezier_spline",
                 "surface",
                 "interpolating_surface",
-                "gregory_patch"
+                "gregory_patch",
+                "hierarchical_surface"
             ]
         );
         for o in &all {
@@ -186,17 +201,22 @@ mod tests {
             if let Some(s) = o.surface() {
                 // a surface: its net in space, weights, knots in u and v
                 assert!(o.curve2().is_none() && o.curve3().is_none());
-                assert_eq!(o.points3().len(), s.points().len());
-                // weights are edited on a NURBS surface, not on one that
-                // interpolates data
-                let interpolating = matches!(o, SceneObject::Interpolating(_));
-                let weights = o.weights().map(<[f64]>::len);
-                assert_eq!(weights, (!interpolating).then(|| s.points().len()));
                 assert!(o.knots_in(casteljau::surface::Direction::V).is_some());
                 let shape = o.shape3();
                 assert_eq!(shape.handles, o.points3());
-                let (rows, cols) = s.homogeneous().shape();
+                let (rows, cols) = o.net_shape().unwrap();
                 assert_eq!(shape.net.len(), rows + cols);
+                assert_eq!(o.points3().len(), rows * cols);
+                // the handles are the net's, with weights, on a NURBS
+                // surface; one that interpolates data or is made of levels
+                // has other handles and no weights
+                if matches!(o, SceneObject::Surface(_)) {
+                    assert_eq!(o.points3(), s.points());
+                    assert_eq!(o.weights().map(<[f64]>::len), Some(s.points().len()));
+                    assert!(o.knots_follow().is_none());
+                } else {
+                    assert!(o.weights().is_none() && o.knots_follow().is_some());
+                }
                 continue;
             }
             if o.param_surface().is_some() {
@@ -231,11 +251,12 @@ mod tests {
         for mut o in every_kind() {
             let before = o.clone();
             let planar = o.curve2().is_some();
-            // an interpolating surface shows knots but takes no knot edits
-            let interpolating = matches!(o, SceneObject::Interpolating(_));
-            let knots = o.knots().is_some() && !interpolating;
+            // a surface may show knots that come from elsewhere and take no
+            // knot edits
+            let follows = o.knots_follow().is_some();
+            let knots = o.knots().is_some() && !follows;
             let bezier = matches!(o, SceneObject::Bezier(_));
-            let surface = o.knots_in(Direction::V).is_some() && !interpolating;
+            let surface = o.knots_in(Direction::V).is_some() && !follows;
             let u = o.domain().global(0.3);
             assert_eq!(
                 o.insert_knot(Direction::U, u).is_ok(),
