@@ -24,6 +24,8 @@ pub enum DomainTool {
     Outer,
     /// Add a point to the hole being drawn.
     Hole,
+    /// Split the surface at the clicked `(u, v)`.
+    Split,
 }
 
 /// The trim loop being drawn in the domain view and the trim switches.

@@ -67,6 +67,8 @@ impl Session {
                 .on_hover_text("click its points; click the first point again or press Enter to close it, Esc cancels");
             ui.selectable_value(&mut d.tool, DomainTool::Hole, "Draw a hole")
                 .on_hover_text("click its points; click the first point again or press Enter to close it, Esc cancels");
+            ui.selectable_value(&mut d.tool, DomainTool::Split, "Split at a click")
+                .on_hover_text("click a point of the domain: the surface splits there into two or four patches");
             if d.tool != before {
                 d.points.clear();
             }
@@ -129,6 +131,20 @@ impl Session {
             let l = to_local(sq, p);
             DVec2::new(du.global(l.x), dv.global(l.y))
         };
+        if self.trim_draft.tool == DomainTool::Split {
+            if response.clicked()
+                && let Some(p) = response.interact_pointer_pos()
+            {
+                let l = to_local(sq, p);
+                self.surface_uv = [l.x, l.y];
+                self.trim_draft.tool = DomainTool::Pick;
+                self.execute(Command::SplitSurface {
+                    object,
+                    at: global(p),
+                });
+            }
+            return response.clicked() || response.dragged();
+        }
         let loops = self.doc.scene.objects[object]
             .trim_loops()
             .map(<[TrimLoop]>::to_vec)
@@ -147,7 +163,7 @@ impl Session {
             }
             best
         };
-        let drawing = self.trim_draft.tool != DomainTool::Pick;
+        let drawing = matches!(self.trim_draft.tool, DomainTool::Outer | DomainTool::Hole);
         let close = |s: &mut Session| {
             let d = &mut s.trim_draft;
             if d.points.len() < 3 {

@@ -199,7 +199,10 @@ fn gregory_and_hierarchical_surfaces_are_saved_and_opened_and_damaged_ones_refus
     assert_eq!(v["scene"]["objects"][1]["kind"], "hierarchical_surface");
     // a Gregory patch short of a point
     let mut bad = v.clone();
-    bad["scene"]["objects"][0]["points"].as_array_mut().unwrap().pop();
+    bad["scene"]["objects"][0]["points"]
+        .as_array_mut()
+        .unwrap()
+        .pop();
     let e = Scene::from_json(&bad.to_string()).unwrap_err().to_string();
     assert!(e.contains("20 points"), "{e}");
     // a level's region outside the domain, or an offset short

@@ -310,6 +310,39 @@ fn the_patch_splits_at_the_picked_point_into_four() {
 }
 
 #[test]
+fn a_click_in_split_mode_splits_the_patch_where_it_lands() {
+    let (mut h, object) = patch_harness();
+    let old = surface(h.state(), object).surface.clone();
+    let n = h.state().doc.scene.objects.len();
+    h.get_by_label("Split at a click").click();
+    h.run();
+    let at = domain_point(&h, 0.5, 0.3);
+    click(&mut h, at, egui::PointerButton::Primary);
+    assert_eq!(
+        h.state().doc.scene.objects.len(),
+        n + 3,
+        "{}",
+        h.state().status
+    );
+    // the first piece ends at the clicked (u, v), and the mode is over
+    let (du, dv) = surface(h.state(), object).surface.domain();
+    assert!((du.end() - 0.5).abs() < 0.01 && (dv.end() - 0.3).abs() < 0.01);
+    let p = surface(h.state(), object).surface.eval(du.end(), dv.end());
+    assert!((p - old.eval(du.end(), dv.end())).length() < 1e-12);
+    let count = h.state().doc.scene.objects.len();
+    let again = domain_point(&h, 0.5, 0.5);
+    click(&mut h, again, egui::PointerButton::Primary);
+    assert_eq!(
+        h.state().doc.scene.objects.len(),
+        count,
+        "one split per click of the mode"
+    );
+    h.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    h.run();
+    assert_eq!(h.state().doc.scene.objects.len(), n);
+}
+
+#[test]
 fn a_curve_revolves_and_extrudes_into_surfaces_and_a_bad_profile_is_refused() {
     let mut h = harness();
     h.run();

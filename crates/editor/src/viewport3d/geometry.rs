@@ -112,6 +112,38 @@ impl Geometry {
         }
     }
 
+    /// Adds a dashed polyline: dashes of length `dash` with gaps as long,
+    /// measured along the line (the pattern runs on across its corners).
+    /// A dash that is not positive, or so short that the line would take
+    /// more than 4096 of them, draws the line solid.
+    pub fn dashed(&mut self, pts: &[DVec3], dash: f64, width: f32, color: [f32; 4]) {
+        let total: f64 = pts.windows(2).map(|w| (w[1] - w[0]).length()).sum();
+        let period = 2.0 * dash;
+        if !(dash > 0.0 && total.is_finite() && total / period <= 4096.0) {
+            return self.polyline(pts, width, color);
+        }
+        // the arc length where the current segment starts; dash k covers
+        // [k·period, k·period + dash]
+        let mut start = 0.0;
+        for w in pts.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            let len = (b - a).length();
+            let end = start + len;
+            if len > 0.0 {
+                let at = |s: f64| a + (b - a) * ((s - start) / len);
+                let mut k = (start / period).floor();
+                while k * period < end {
+                    let (d0, d1) = ((k * period).max(start), (k * period + dash).min(end));
+                    if d1 > d0 {
+                        self.line(at(d0), at(d1), width, color);
+                    }
+                    k += 1.0;
+                }
+            }
+            start = end;
+        }
+    }
+
     /// Adds a point.
     pub fn dot(&mut self, p: DVec3, size: f32, color: [f32; 4]) {
         if p.is_finite() {
@@ -327,6 +359,34 @@ fn tube(g: &mut Geometry, c: &dyn Curve<Point = DVec3>, r: f64) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_dashed_line_draws_half_its_length_across_corners() {
+        let mut g = Geometry::default();
+        // an L of length 3 + 1 with dashes of 0.5: [0, 0.5], [1, 1.5],
+        // [2, 2.5], [3, 3.5] along it, the last one round the corner
+        g.dashed(
+            &[
+                DVec3::ZERO,
+                DVec3::new(3.0, 0.0, 0.0),
+                DVec3::new(3.0, 1.0, 0.0),
+            ],
+            0.5,
+            1.0,
+            GRID,
+        );
+        let drawn: f64 = g
+            .segments
+            .iter()
+            .map(|s| (DVec3::from(s.a.map(f64::from)) - DVec3::from(s.b.map(f64::from))).length())
+            .sum();
+        assert!((drawn - 2.0).abs() < 1e-6, "{drawn}");
+        assert_eq!(g.segments.len(), 4);
+        // a dash that is not positive draws the whole line
+        let mut h = Geometry::default();
+        h.dashed(&[DVec3::ZERO, DVec3::X], 0.0, 1.0, GRID);
+        assert_eq!(h.segments.len(), 1);
+    }
 
     #[test]
     fn a_shape_brings_its_curves_net_handles_and_lit_triangles() {

@@ -65,7 +65,7 @@ pub struct Frame3d {
     /// The probe on the selected surface, in its parameters.
     pub probe: Option<DVec2>,
     /// The control net of the selected object before its last refinement
-    /// (drawn dim, so that the new rows and columns stand out).
+    /// (drawn dashed, so that the new rows and columns stand out).
     pub ghost_net: Vec<Vec<DVec3>>,
     /// What dragging a point of a surface's net moves.
     pub net_drag: NetDrag,
@@ -394,8 +394,11 @@ impl Viewport3d {
                     caption = Some(e.clone());
                 }
                 if self.surface.net {
+                    // the net before the last refinement or elevation, dashed
+                    let size = geometry::space_bounds(&doc.scene)
+                        .map_or(10.0, |(lo, hi)| (hi - lo).length());
                     for n in &frame.ghost_net {
-                        geo.polyline(n, 1.0, geometry::rgba(110, 110, 110, 160));
+                        geo.dashed(n, size / 150.0, 1.2, geometry::rgba(150, 150, 150, 190));
                     }
                     geometry::add_net(&mut geo, &o.shape3(), true);
                 }

@@ -39,8 +39,26 @@ fn line_vs(
         vec2<f32>(0.0, -1.0), vec2<f32>(1.0, 1.0), vec2<f32>(0.0, 1.0),
     );
     let c = corners[vi];
-    let ca = clip_of(a.xyz);
-    let cb = clip_of(b.xyz);
+    // the segment clipped to the near plane (z = 0 in clip space) before
+    // the division by w: a point behind the camera has no screen position,
+    // and a line to it would be drawn across the view at a false depth
+    var ca = u.view_proj * vec4<f32>(a.xyz, 1.0);
+    var cb = u.view_proj * vec4<f32>(b.xyz, 1.0);
+    var out: ColorOut;
+    out.color = color;
+    out.corner = c;
+    if (ca.z < 0.0 && cb.z < 0.0) {
+        // wholly behind: a degenerate quad outside the view
+        out.pos = vec4<f32>(2.0, 2.0, 2.0, 1.0);
+        return out;
+    }
+    if (ca.z < 0.0) {
+        ca = mix(ca, cb, ca.z / (ca.z - cb.z));
+    } else if (cb.z < 0.0) {
+        cb = mix(cb, ca, cb.z / (cb.z - ca.z));
+    }
+    ca.w = max(ca.w, 1e-6);
+    cb.w = max(cb.w, 1e-6);
     let px = u.viewport.xy;
     var dir = (cb.xy / cb.w - ca.xy / ca.w) * px;
     if (length(dir) < 1e-6) {
@@ -54,10 +72,7 @@ fn line_vs(
     if (c.x > 0.5) {
         base = cb;
     }
-    var out: ColorOut;
     out.pos = vec4<f32>(base.xy + offset * base.w, base.z, base.w);
-    out.color = color;
-    out.corner = c;
     return out;
 }
 
@@ -80,6 +95,13 @@ fn dot_vs(
     let c = corners[vi];
     let cc = clip_of(centre.xyz);
     var out: ColorOut;
+    if (cc.z < 0.0) {
+        // behind the camera: nothing
+        out.pos = vec4<f32>(2.0, 2.0, 2.0, 1.0);
+        out.color = color;
+        out.corner = c;
+        return out;
+    }
     // points sit slightly in front of the lines through them
     out.pos = vec4<f32>(cc.xy + c * centre.w / u.viewport.xy * cc.w, cc.z - 2e-4 * cc.w, cc.w);
     out.color = color;
