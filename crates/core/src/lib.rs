@@ -7,8 +7,11 @@
 //! Trimmed surfaces (contours in the parameter domain, the parity test) and
 //! tessellation (grids, a chordal tolerance, trimmed surfaces along their
 //! contours) are there, hierarchical B-spline surfaces, and models of many
-//! patches (the Utah teapot ships as data);
-//! triangular patches and meshes are not part of this release. Every
+//! patches (the Utah teapot ships as data). Triangular Bézier patches
+//! ([`triangle`]: barycentric coordinates, de Casteljau with its
+//! scaffolding, blossoms, derivatives, elevation and splits) are there;
+//! split surfaces over scattered data and meshes are not part of this
+//! release yet. Every
 //! algorithm names its source: the lecture course on
 //! geometric modelling (`lecture §n`) or the textbook chapter on Bézier
 //! methods (`chapter §6.n`).
@@ -203,6 +206,7 @@ mod linalg;
 mod math;
 pub mod poly;
 pub mod surface;
+pub mod triangle;
 mod vector;
 
 pub use curve::bezier::{BezierCurve, CubicBezier};
