@@ -6,7 +6,10 @@
 //! ([`TriangularPatch`]): de Casteljau's algorithm with every level
 //! (Alg. 9.1), the direct formula for an intermediate point, blossoms,
 //! boundary curves, directional derivatives, degree elevation (Alg. 9.2)
-//! and the splits 1-to-2, 1-to-3 and 1-to-4.
+//! and the splits 1-to-2, 1-to-3 and 1-to-4; and the joins of neighbours
+//! ([`join`]: the `C^k` test of Thm. 9.7, the diamonds of `C¹` with their
+//! planarity defects, `G¹` with constant factors checked and enforced,
+//! and a rectangular patch joined to a triangular one).
 //!
 //! Barycentric coordinates are written `[u, v, w]`, with `u + v + w = 1`;
 //! control point `P_ijk` carries the exponents of `u^i v^j w^k`, so
@@ -28,6 +31,7 @@
 pub mod barycentric;
 pub mod bernstein;
 pub mod index;
+pub mod join;
 pub mod patch;
 
 pub use barycentric::DomainTriangle;

@@ -100,6 +100,21 @@ pub struct Split<V: Vector> {
     pub corners: Vec<[[f64; 3]; 3]>,
 }
 
+/// The outer face of scaffolding `s` (degree `n`) towards corner `x`:
+/// the patch over the triangle with the scaffolding's point in place of
+/// corner `x`, whose point `(a, b, c)` is the level-`abc[x]` point with
+/// that index set to 0.
+fn face<V: Vector>(s: &Scaffold<V>, n: usize, x: usize) -> TriangularPatch<V> {
+    let net = indices(n)
+        .map(|abc| {
+            let mut ijk = abc;
+            ijk[x] = 0;
+            s.levels[abc[x]][position(ijk)]
+        })
+        .collect();
+    TriangularPatch { degree: n, net }
+}
+
 /// Barycentric coordinates that sum to 1 within rounding.
 fn check_bary(what: &'static str, b: [f64; 3]) -> Result<()> {
     check_finite(what, &b)?;
@@ -434,22 +449,54 @@ impl<V: Vector> TriangularPatch<V> {
             if px <= 0.0 {
                 continue;
             }
-            // the sub-triangle with p in place of corner x: its point
-            // (a, b, c) is the level-`(x-th index)` point with that index 0
-            let net = indices(n)
-                .map(|abc| {
-                    let r = abc[x];
-                    let mut ijk = abc;
-                    ijk[x] = 0;
-                    s.levels[r][position(ijk)]
-                })
-                .collect();
             let mut corners = unit;
             corners[x] = p;
-            out.patches.push(TriangularPatch { degree: n, net });
+            out.patches.push(face(&s, n, x));
             out.corners.push(corners);
         }
         Ok(out)
+    }
+
+    /// The 1-to-4 split by four runs of de Casteljau's algorithm, after
+    /// Farin and Prautzsch (lecture Alg. 9.4, Fig. 9.9), equal to
+    /// [`TriangularPatch::split4`]: split at the midpoint `m₁` of `VW`
+    /// into `(U, V, m₁)` and `(U, m₁, W)`; split those at the midpoints
+    /// `m₂` of `UV` and `m₃` of `UW`, which gives the corner triangles
+    /// `(m₂, V, m₁)` and `(m₃, m₁, W)` and leaves `(U, m₂, m₁)`; run the
+    /// algorithm on that one at `m₃`, which lies outside it (barycentric
+    /// `(1, −1, 1)` there): the outer faces of that scaffolding are the
+    /// corner triangle `(U, m₂, m₃)` and the middle one. (The figure is not
+    /// in the lecture's text; the fourth step is derived.) The pieces come
+    /// in the order of [`TriangularPatch::split4`].
+    pub fn split4_by_splits(&self) -> Split<V> {
+        let n = self.degree;
+        let run = |p: &Self, at: [f64; 3]| p.scaffold(at).expect("fixed coordinates");
+        // (U, V, m1) is the face towards W, (U, m1, W) the face towards V
+        let s1 = run(self, [0.0, 0.5, 0.5]);
+        let (uvm1, um1w) = (face(&s1, n, 2), face(&s1, n, 1));
+        // (m2, V, m1) and (U, m2, m1)
+        let s2 = run(&uvm1, [0.5, 0.5, 0.0]);
+        let (corner_v, um2m1) = (face(&s2, n, 0), face(&s2, n, 1));
+        // (m3, m1, W)
+        let corner_w = face(&run(&um1w, [0.5, 0.0, 0.5]), n, 0);
+        // in (U, m2, m1): m3 = U − m2 + m1; the face towards m1 is
+        // (U, m2, m3), the face towards U is (m3, m2, m1)
+        let s4 = run(&um2m1, [1.0, -1.0, 1.0]);
+        let corner_u = face(&s4, n, 2);
+        let m3m2m1 = face(&s4, n, 0);
+        // the middle triangle as (m1, m3, m2), the corners of (m3, m2, m1)
+        // turned round: Q_abc = f(m1^a m3^b m2^c) = P_bca
+        let middle = TriangularPatch {
+            degree: n,
+            net: indices(n)
+                .map(|[a, b, c]| m3m2m1.net[position([b, c, a])])
+                .collect(),
+        };
+        let four = self.split4();
+        Split {
+            patches: alloc::vec![corner_u, corner_v, corner_w, middle],
+            corners: four.corners,
+        }
     }
 
     /// The 1-to-4 split at the midpoints of the edges (lecture Fig.

@@ -255,7 +255,21 @@ fn splits_reproduce_the_patch_and_count_the_chapters_points() {
             1e-13
         ));
     }
-    // 1-to-4 at the midpoints
+    // 1-to-4 at the midpoints, by blossoms and by four splits
+    for n in 1..=7 {
+        let t = wavy(n);
+        let (a, b) = (t.split4(), t.split4_by_splits());
+        assert_eq!(a.corners, b.corners);
+        for (x, y) in a.patches.iter().zip(&b.patches) {
+            assert!(
+                x.net()
+                    .iter()
+                    .zip(y.net())
+                    .all(|(p, q)| close(*p, *q, 1e-12)),
+                "n = {n}"
+            );
+        }
+    }
     let four = s.split4();
     for (piece, corners) in four.patches.iter().zip(&four.corners) {
         for b in [[0.2, 0.2, 0.6], [0.0, 1.0, 0.0]] {
