@@ -9,7 +9,8 @@
 //! and the splits 1-to-2, 1-to-3 and 1-to-4; and the joins of neighbours
 //! ([`join`]: the `C^k` test of Thm. 9.7, the diamonds of `C¹` with their
 //! planarity defects, `G¹` with constant factors checked and enforced,
-//! and a rectangular patch joined to a triangular one).
+//! and a rectangular patch joined to a triangular one); and the mesh of a
+//! patch within a proved chordal tolerance ([`tessellate`]).
 //!
 //! Barycentric coordinates are written `[u, v, w]`, with `u + v + w = 1`;
 //! control point `P_ijk` carries the exponents of `u^i v^j w^k`, so
@@ -33,6 +34,7 @@ pub mod bernstein;
 pub mod index;
 pub mod join;
 pub mod patch;
+pub mod tessellate;
 
 pub use barycentric::DomainTriangle;
 pub use patch::{Edge, Scaffold, Split, TriangularPatch};
