@@ -27,6 +27,10 @@ Tasks:
   over all N parameters per run.
 * ``evaluate_single``: a Python loop calling ``curve.evaluate(s)`` once per
   parameter per run.
+* ``triangle_barycentric_multi``: the nodes are a triangular patch of
+  degree ``degree`` (in ``bezier``'s node order), the params file holds
+  ``count`` barycentric triples (3 * count values), and one vectorised call
+  ``Triangle.evaluate_barycentric_multi`` evaluates them all per run.
 * ``intersect``: ``curve.intersect(other)`` called ``count`` times per run,
   where ``other`` is the curve of the request's ``other`` nodes (same
   layout as ``nodes``); ``params_file`` is not read. The checksum is the
@@ -55,7 +59,7 @@ import time
 import bezier
 import numpy as np
 
-TASKS = ("evaluate_multi", "evaluate_single", "intersect")
+TASKS = ("evaluate_multi", "evaluate_single", "intersect", "triangle_barycentric_multi")
 
 
 class RequestError(Exception):
@@ -146,6 +150,17 @@ def bench_single(curve, params, repeats):
     return best, math.fsum(c for point in results for c in point.ravel().tolist())
 
 
+def bench_triangle(triangle, triples, repeats):
+    """Best time of `repeats` vectorised triangle evaluations; checksum."""
+    best = math.inf
+    result = None
+    for _ in range(repeats):
+        start = time.perf_counter()
+        result = triangle.evaluate_barycentric_multi(triples, verify=False)
+        best = min(best, time.perf_counter() - start)
+    return best, math.fsum(result.ravel().tolist())
+
+
 def bench_intersect(curve, other, count, repeats):
     """Best time of `repeats` runs of `count` intersections; checksum of one."""
     best = math.inf
@@ -165,8 +180,15 @@ def main(argv):
         task, rows, params_file, count, repeats = load_request(argv[1])
         # bezier stores control points as columns: shape (dim, degree + 1).
         nodes = np.asfortranarray(rows.T)
-        curve = bezier.Curve(nodes, degree=nodes.shape[1] - 1)
-        if task == "intersect":
+        if task != "triangle_barycentric_multi":
+            curve = bezier.Curve(nodes, degree=nodes.shape[1] - 1)
+        if task == "triangle_barycentric_multi":
+            with open(argv[1], encoding="utf-8") as f:
+                degree = int(json.load(f)["degree"])
+            triangle = bezier.Triangle(np.asfortranarray(rows.T), degree=degree)
+            triples = load_params(params_file, 3 * count).reshape(count, 3)
+            best, checksum = bench_triangle(triangle, np.asfortranarray(triples), repeats)
+        elif task == "intersect":
             with open(argv[1], encoding="utf-8") as f:
                 other_rows = np.array(json.load(f)["other"], dtype=np.float64)
             other_nodes = np.asfortranarray(other_rows.T)

@@ -19,6 +19,8 @@ use casteljau::curve::intersect::intersect;
 use casteljau::curve::nurbs::NurbsCurve;
 use casteljau::glam::{DVec2, DVec3};
 use casteljau::surface::{BSplineSurface, NurbsSurface};
+use casteljau::triangle::TriangularPatch;
+use casteljau::triangle::index::Order;
 use casteljau::{BSplineCurve, BezierCurve, KnotVector, Vector};
 use serde_json::{Value, json};
 
@@ -140,6 +142,52 @@ fn bezier_eval<V: Vector>(
         name,
         ours_per_s: params.len() as f64 / ours_s,
         peer_per_s: params.len() as f64 / peer_s,
+        peer: format!(
+            "bezier {} (numpy {})",
+            answer["version"].as_str().unwrap_or("?"),
+            answer["numpy"].as_str().unwrap_or("?")
+        ),
+        agree,
+    })
+}
+
+/// Triangular de Casteljau (lecture Alg. 9.1) at `bary` against `bezier`'s
+/// `Triangle.evaluate_barycentric_multi`, the same points in the same run.
+fn triangle_eval(
+    name: &'static str,
+    python: &std::path::Path,
+    patch: &TriangularPatch<DVec3>,
+    bary: &[[f64; 3]],
+) -> Result<Measure, String> {
+    let flat: Vec<f64> = bary.iter().flatten().copied().collect();
+    let file = peer::write_params(name, &flat)?;
+    // `bezier` lists the net in rows parallel to the edge w = 0
+    let theirs: Vec<DVec3> = Order::EdgeRowsFirst
+        .indices(patch.degree())
+        .into_iter()
+        .map(|ijk| patch.point(ijk).expect("an index of the net"))
+        .collect();
+    let repeats = 5;
+    let answer = peer::call(
+        python,
+        "bezier_peer.py",
+        &json!({"task": "triangle_barycentric_multi", "nodes": nodes_json(&theirs),
+                "degree": patch.degree(), "params_file": file, "count": bary.len(),
+                "repeats": repeats}),
+    )?;
+    let peer_s = answer["best_seconds"].as_f64().ok_or("no best_seconds")?;
+    let peer_sum = answer["checksum"].as_f64().ok_or("no checksum")?;
+    let mut out = vec![DVec3::ZERO; bary.len()];
+    let ours_s = best_of(repeats, || {
+        patch.eval_many(black_box(bary), &mut out).ok();
+        black_box(&out);
+    });
+    let ours_sum = checksum(&out);
+    let agree = (ours_sum - peer_sum).abs() <= 1e-9 * ours_sum.abs().max(1.0);
+    Ok(Measure {
+        name,
+        ours_per_s: bary.len() as f64 / ours_s,
+        peer_per_s: bary.len() as f64 / peer_s,
         peer: format!(
             "bezier {} (numpy {})",
             answer["version"].as_str().unwrap_or("?"),
@@ -421,6 +469,21 @@ fn main() {
         .expect("positive weights");
     let grid: Vec<f64> = (0..1000).map(|i| i as f64 / 999.0).collect();
 
+    // triangular patches of degree 3 and 7 and a million points inside
+    let tri3 = TriangularPatch::new(3, random_points::<DVec3>(&mut rng, 10)).expect("finite data");
+    let tri7 = TriangularPatch::new(7, random_points::<DVec3>(&mut rng, 36)).expect("finite data");
+    let bary: Vec<[f64; 3]> = (0..1_000_000)
+        .map(|_| {
+            let (a, b) = (rng.next_f64(), rng.next_f64());
+            let (a, b) = if a + b > 1.0 {
+                (1.0 - a, 1.0 - b)
+            } else {
+                (a, b)
+            };
+            [1.0 - a - b, a, b]
+        })
+        .collect();
+
     type Job<'a> = Box<dyn Fn(&std::path::Path) -> Result<Measure, String> + 'a>;
     let jobs: Vec<(&str, Job<'_>)> = vec![
         (
@@ -462,6 +525,14 @@ fn main() {
                     &grid,
                 )
             }),
+        ),
+        (
+            "triangle_eval_many_deg3_3d",
+            Box::new(|py| triangle_eval("triangle_eval_many_deg3_3d", py, &tri3, &bary)),
+        ),
+        (
+            "triangle_eval_many_deg7_3d",
+            Box::new(|py| triangle_eval("triangle_eval_many_deg7_3d", py, &tri7, &bary)),
         ),
         (
             "bspline_interp_cubic_10000",

@@ -126,18 +126,43 @@ fn check_bary(what: &'static str, b: [f64; 3]) -> Result<()> {
     Ok(())
 }
 
+/// Runs `f` on a copy of `net`, kept on the stack up to degree 8.
+#[inline]
+fn with_work<V: Vector, R>(net: &[V], f: impl FnOnce(&mut [V]) -> R) -> R {
+    // two sizes, so that a low degree does not clear the larger buffer
+    const SMALL: usize = count(4);
+    const STACK: usize = count(8);
+    if net.len() <= SMALL {
+        let mut buf = [V::zero(); SMALL];
+        let work = &mut buf[..net.len()];
+        work.copy_from_slice(net);
+        f(work)
+    } else if net.len() <= STACK {
+        let mut buf = [V::zero(); STACK];
+        let work = &mut buf[..net.len()];
+        work.copy_from_slice(net);
+        f(work)
+    } else {
+        let mut work = net.to_vec();
+        f(&mut work)
+    }
+}
+
 /// One de Casteljau step of degree `m` with weights `b` (any triple: a
 /// point, or a direction for a derivative): `count(m)` points in, the
 /// `count(m − 1)` of the next level out, in place at the front.
 fn step<V: Vector>(work: &mut [V], m: usize, [u, v, w]: [f64; 3]) {
-    for ijk in indices(m - 1) {
-        let [i, j, k] = ijk;
-        let p = work[position([i + 1, j, k])] * u
-            + work[position([i, j + 1, k])] * v
-            + work[position([i, j, k + 1])] * w;
-        // positions of degree m − 1 never run ahead of those of degree m
-        // that later points still read (both orders list the top row first)
-        work[position(ijk)] = p;
+    // row j of degree m starts at (m − j)(m − j + 1)/2 and holds P_i,j,m−i−j;
+    // the new point (i, j) of degree m − 1 combines P_(i+1)jk and P_ijk+1
+    // (row j) with P_i(j+1)k (row j + 1), and is stored where P_i(j+1)k
+    // was: row j + 1 is read only by points of rows j + 1 and j, which come
+    // first (the rows run from the top)
+    for j in (0..m).rev() {
+        let top = (m - 1 - j) * (m - j) / 2;
+        let bot = (m - j) * (m - j + 1) / 2;
+        for i in 0..(m - j) {
+            work[top + i] = work[bot + i + 1] * u + work[top + i] * v + work[bot + i] * w;
+        }
     }
 }
 
@@ -193,11 +218,37 @@ impl<V: Vector> TriangularPatch<V> {
     /// [`Error::ParameterOutOfRange`] for coordinates that do not sum to 1.
     pub fn eval(&self, b: [f64; 3]) -> Result<V> {
         check_bary("barycentric coordinates", b)?;
-        let mut work = self.net.clone();
-        for m in (1..=self.degree).rev() {
-            step(&mut work, m, b);
+        Ok(self.eval_unchecked(b))
+    }
+
+    /// `F` at every point of `bs` into `out` (one scratch net, on the
+    /// stack up to degree 8: no allocation per point).
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` has a slot per point; as
+    /// [`TriangularPatch::eval`] for each point.
+    pub fn eval_many(&self, bs: &[[f64; 3]], out: &mut [V]) -> Result<()> {
+        if bs.len() != out.len() {
+            return Err(Error::LengthMismatch {
+                what: "points for the barycentric coordinates",
+                expected: bs.len(),
+                got: out.len(),
+            });
         }
-        Ok(work[0])
+        for (o, b) in out.iter_mut().zip(bs) {
+            check_bary("barycentric coordinates", *b)?;
+            *o = self.eval_unchecked(*b);
+        }
+        Ok(())
+    }
+
+    fn eval_unchecked(&self, b: [f64; 3]) -> V {
+        with_work(&self.net, |work| {
+            for m in (1..=self.degree).rev() {
+                step(work, m, b);
+            }
+            work[0]
+        })
     }
 
     /// `F(b)` from the Bernstein polynomials (eq. 9.6), a check on

@@ -367,6 +367,28 @@ fn bad_nets_points_and_directions_are_refused() {
         s.restrict([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 2.0]])
             .is_err()
     );
+    let mut out = [DVec3::ZERO; 2];
+    assert!(s.eval_many(&[[0.2, 0.3, 0.5]], &mut out).is_err());
+    assert!(
+        s.eval_many(&[[0.2, 0.3, 0.5], [0.2, 0.3, 0.6]], &mut out)
+            .is_err()
+    );
+    s.eval_many(&[[0.2, 0.3, 0.5], [1.0, 0.0, 0.0]], &mut out)
+        .unwrap();
+    assert_eq!(
+        out,
+        [
+            s.eval([0.2, 0.3, 0.5]).unwrap(),
+            s.point([3, 0, 0]).unwrap()
+        ]
+    );
+    // degree 9 takes the heap path
+    let big = wavy(9);
+    assert!(close(
+        big.eval([0.2, 0.3, 0.5]).unwrap(),
+        big.eval_bernstein([0.2, 0.3, 0.5]).unwrap(),
+        1e-12
+    ));
     let sc = s.scaffold([0.2, 0.3, 0.5]).unwrap();
     assert!(sc.at(4, [0, 0, 0]).is_err() && sc.at(1, [1, 1, 1]).is_err());
 }
