@@ -9,9 +9,9 @@
 //! contours) are there, hierarchical B-spline surfaces, and models of many
 //! patches (the Utah teapot ships as data). Triangular Bézier patches
 //! ([`triangle`]: barycentric coordinates, de Casteljau with its
-//! scaffolding, blossoms, derivatives, elevation and splits) are there;
-//! split surfaces over scattered data and meshes are not part of this
-//! release yet. Every
+//! scaffolding, blossoms, derivatives, elevation, splits, joins and
+//! tessellation) are there, and the Clough–Tocher surface over scattered
+//! data; meshes are not part of this release yet. Every
 //! algorithm names its source: the lecture course on
 //! geometric modelling (`lecture §n`) or the textbook chapter on Bézier
 //! methods (`chapter §6.n`).

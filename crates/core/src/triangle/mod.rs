@@ -9,8 +9,10 @@
 //! and the splits 1-to-2, 1-to-3 and 1-to-4; and the joins of neighbours
 //! ([`join`]: the `C^k` test of Thm. 9.7, the diamonds of `C¹` with their
 //! planarity defects, `G¹` with constant factors checked and enforced,
-//! and a rectangular patch joined to a triangular one); and the mesh of a
-//! patch within a proved chordal tolerance ([`tessellate`]).
+//! and a rectangular patch joined to a triangular one); the mesh of a
+//! patch within a proved chordal tolerance ([`tessellate`]); and, with the
+//! `std` feature, scattered data: spade's Delaunay triangulation and the
+//! Clough–Tocher interpolant (`scattered`, lecture §9.6).
 //!
 //! Barycentric coordinates are written `[u, v, w]`, with `u + v + w = 1`;
 //! control point `P_ijk` carries the exponents of `u^i v^j w^k`, so
@@ -34,6 +36,8 @@ pub mod bernstein;
 pub mod index;
 pub mod join;
 pub mod patch;
+#[cfg(feature = "std")]
+pub mod scattered;
 pub mod tessellate;
 
 pub use barycentric::DomainTriangle;

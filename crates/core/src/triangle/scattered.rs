@@ -1,0 +1,684 @@
+//! Split surfaces for scattered data (lecture §9.6): the Delaunay
+//! triangulation of points of the plane (spade), gradients at the data
+//! points, and the Clough–Tocher interpolant (§9.6.1): on every triangle
+//! three cubic triangular patches meeting at its centroid, `C¹` over the
+//! whole triangulation, each a [`TriangularPatch`] so that every patch
+//! operation applies.
+//!
+//! The Clough–Tocher control points of a triangle `(V₁, V₂, V₃)` with
+//! centroid `V₄` (lecture Fig. 9.12), written `c_abcd` with `a + b + c + d
+//! = 3` for the exponents of the four points (one of `a, b, c` is 0 on
+//! each sub-triangle):
+//!
+//! - ■ `c3000 = f(V₁)`, …, the data;
+//! - ○ `c2100 = f₁ + ∇f₁·(V₂ − V₁)/3`, `c2010`, …, from the gradients;
+//! - `c2001 = (c3000 + c2100 + c2010)/3`: the tangent plane at `V₁` (so
+//!   the sub-patches meet with `C¹` at the vertices);
+//! - × on each edge `V_A V_B` the cross-boundary derivative along a
+//!   direction `E_A4 + g E_AB` is required to be linear, which fixes the
+//!   point beside the edge: `c = (g(−c_A + 3c_AAB − 3c_ABB + c_B) + (−c_A +
+//!   2c_AAB − c_ABB + c_AAD + c_BBD))/2` (the second difference of that
+//!   quadratic derivative set to 0). Two neighbours that agree on the
+//!   direction join with `C¹` across the edge. [`CrossDirection`] chooses
+//!   it: the edge's normal (the lecture's "orthogonal" derivative), or the
+//!   line between the two triangles' centroids (affine invariant, the
+//!   choice of scipy's `CloughTocher2DInterpolator`); on the hull, the
+//!   normal or the direction from the edge's midpoint to the centroid;
+//! - □ `c1002 = (c1101 + c1011 + c2001)/3`, …: each point next to the
+//!   centroid is the mean of its three neighbours, which makes the three
+//!   sub-patches `C¹` across their common edges (the diamonds are flat);
+//! - • `c0003 = (c1002 + c0102 + c0012)/3`: the centroid's point is the
+//!   mean of the three around it, in their plane (`C¹` there).
+//!
+//! The interpolant reproduces quadratic polynomials given their exact
+//! gradients: the cross-boundary derivative of a quadratic is linear along
+//! every edge, and every other rule is exact for it (tested).
+
+use alloc::vec::Vec;
+use glam::DVec2;
+use spade::handles::FixedVertexHandle;
+use spade::{DelaunayTriangulation, Point2, PositionInTriangulation, Triangulation};
+
+use super::barycentric::DomainTriangle;
+use super::patch::TriangularPatch;
+use crate::error::{Error, Result};
+use crate::linalg::Matrix;
+use crate::vector::check_finite;
+
+/// The Delaunay triangulation of points of the plane (lecture §9.6 step 1,
+/// by spade), with each triangle's neighbours and point location.
+#[derive(Clone, Debug)]
+pub struct Delaunay {
+    points: Vec<DVec2>,
+    triangles: Vec<[usize; 3]>,
+    neighbours: Vec<[Option<usize>; 3]>,
+    domains: Vec<DomainTriangle>,
+    tri: DelaunayTriangulation<Point2<f64>>,
+    /// spade's face index to ours.
+    face_to_triangle: Vec<usize>,
+}
+
+impl Delaunay {
+    /// The Delaunay triangulation of `points` (its vertices numbered as
+    /// the points; cocircular points are split by spade's choice).
+    ///
+    /// # Errors
+    /// [`Error::TooShort`] for fewer than 3 points; [`Error::NonFinite`];
+    /// [`Error::Coincident`] for a point equal to an earlier one (its
+    /// index); [`Error::Degenerate`] when every point lies on one line.
+    pub fn new(points: &[DVec2]) -> Result<Self> {
+        if points.len() < 3 {
+            return Err(Error::TooShort {
+                what: "scattered data points",
+                needed: 3,
+                got: points.len(),
+            });
+        }
+        check_finite("scattered data points", points)?;
+        let mut tri: DelaunayTriangulation<Point2<f64>> = DelaunayTriangulation::new();
+        for (k, p) in points.iter().enumerate() {
+            let before = tri.num_vertices();
+            tri.insert(Point2::new(p.x, p.y))
+                .map_err(|_| Error::NonFinite {
+                    what: "scattered data point (out of spade's range)",
+                    index: Some(k),
+                })?;
+            if tri.num_vertices() == before {
+                return Err(Error::Coincident {
+                    what: "scattered data points (a point repeats an earlier one)",
+                    index: k,
+                });
+            }
+        }
+        if tri.num_inner_faces() == 0 {
+            return Err(Error::Degenerate {
+                what: "scattered data (every point on one line)",
+            });
+        }
+        let mut face_to_triangle = alloc::vec![usize::MAX; tri.num_all_faces()];
+        let mut triangles = Vec::with_capacity(tri.num_inner_faces());
+        for (t, face) in tri.inner_faces().enumerate() {
+            face_to_triangle[face.fix().index()] = t;
+            triangles.push(face.vertices().map(|v| v.fix().index()));
+        }
+        let mut neighbours = Vec::with_capacity(triangles.len());
+        for face in tri.inner_faces() {
+            // edge k of spade's face runs from vertex k to k + 1: the one
+            // opposite vertex k is edge k + 1
+            let edges = face.adjacent_edges();
+            let across = |k: usize| {
+                edges[(k + 1) % 3]
+                    .rev()
+                    .face()
+                    .as_inner()
+                    .map(|f| face_to_triangle[f.fix().index()])
+            };
+            neighbours.push([across(0), across(1), across(2)]);
+        }
+        let domains = triangles
+            .iter()
+            .map(|t| DomainTriangle::new(points[t[0]], points[t[1]], points[t[2]]))
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Delaunay {
+            points: points.to_vec(),
+            triangles,
+            neighbours,
+            domains,
+            tri,
+            face_to_triangle,
+        })
+    }
+
+    /// The points.
+    pub fn points(&self) -> &[DVec2] {
+        &self.points
+    }
+
+    /// The triangles, as indices of the points, counter-clockwise.
+    pub fn triangles(&self) -> &[[usize; 3]] {
+        &self.triangles
+    }
+
+    /// The neighbour of each triangle across the edge opposite each of
+    /// its corners (`None` on the convex hull).
+    pub fn neighbours(&self) -> &[[Option<usize>; 3]] {
+        &self.neighbours
+    }
+
+    /// Triangle `t` as a domain triangle.
+    pub fn domain(&self, t: usize) -> &DomainTriangle {
+        &self.domains[t]
+    }
+
+    /// The triangle holding `p` (spade's point location) and the
+    /// barycentric coordinates of `p` there.
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`]; [`Error::ParameterOutOfRange`] outside the
+    /// convex hull of the points.
+    pub fn locate(&self, p: DVec2) -> Result<(usize, [f64; 3])> {
+        check_finite("query point", &[p])?;
+        let face = match self.tri.locate(Point2::new(p.x, p.y)) {
+            PositionInTriangulation::OnFace(f) => Some(f.index()),
+            PositionInTriangulation::OnEdge(e) => {
+                let e = self.tri.directed_edge(e);
+                e.face()
+                    .as_inner()
+                    .or_else(|| e.rev().face().as_inner())
+                    .map(|f| f.fix().index())
+            }
+            PositionInTriangulation::OnVertex(v) => self
+                .tri
+                .vertex(v)
+                .out_edges()
+                .find_map(|e| e.face().as_inner())
+                .map(|f| f.fix().index()),
+            _ => None,
+        };
+        let Some(face) = face else {
+            return Err(Error::ParameterOutOfRange {
+                what: "query point (outside the convex hull of the data)",
+                value: p.x,
+            });
+        };
+        let t = self.face_to_triangle[face];
+        Ok((t, self.domains[t].barycentric(p)?))
+    }
+
+    /// The other ends of the edges at vertex `v`.
+    fn ring(&self, v: usize) -> Vec<usize> {
+        self.tri
+            .vertex(FixedVertexHandle::from_index(v))
+            .out_edges()
+            .map(|e| e.to().fix().index())
+            .collect()
+    }
+}
+
+/// How the gradients at the data points are found (lecture §9.6 step 3).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Gradients {
+    /// Given, one per point.
+    Exact(Vec<DVec2>),
+    /// The least-squares quadratic through each point's value and its
+    /// neighbours' (those sharing an edge with it; a plane where there are
+    /// fewer than five).
+    LocalQuadratic,
+}
+
+/// The direction of the cross-boundary derivative that is linear along
+/// each edge (see the module docs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum CrossDirection {
+    /// The edge's normal (the lecture's orthogonal derivative).
+    Normal,
+    /// The line between the centroids of the two triangles at the edge
+    /// (affine invariant; from the edge's midpoint to the centroid on the
+    /// hull), as scipy's `CloughTocher2DInterpolator` takes it.
+    #[default]
+    Centroids,
+}
+
+/// The Clough–Tocher interpolant of scattered data (lecture §9.6.1).
+#[derive(Clone, Debug)]
+pub struct CloughTocher {
+    mesh: Delaunay,
+    values: Vec<f64>,
+    gradients: Vec<DVec2>,
+    /// Per triangle, the patches over `(V₁, V₂, V₄)`, `(V₂, V₃, V₄)` and
+    /// `(V₃, V₁, V₄)`.
+    patches: Vec<[TriangularPatch<f64>; 3]>,
+}
+
+/// The least-squares gradient at vertex `v`.
+fn local_gradient(mesh: &Delaunay, values: &[f64], v: usize) -> DVec2 {
+    let p = mesh.points[v];
+    let ring = mesh.ring(v);
+    let rows: Vec<(DVec2, f64)> = ring
+        .iter()
+        .map(|&w| (mesh.points[w] - p, values[w] - values[v]))
+        .collect();
+    let fit = |cols: usize| -> Option<DVec2> {
+        let basis =
+            |d: DVec2| -> [f64; 5] { [d.x, d.y, 0.5 * d.x * d.x, d.x * d.y, 0.5 * d.y * d.y] };
+        let mut ata = alloc::vec![0.0; cols * cols];
+        let mut atb = alloc::vec![0.0; cols];
+        for (d, z) in &rows {
+            let b = basis(*d);
+            for r in 0..cols {
+                atb[r] += b[r] * z;
+                for c in 0..cols {
+                    ata[r * cols + c] += b[r] * b[c];
+                }
+            }
+        }
+        let m = Matrix::from_rows(cols, cols, ata).ok()?;
+        let x = m.solve(&atb).ok()?;
+        let g = DVec2::new(x[0], x[1]);
+        g.is_finite().then_some(g)
+    };
+    let quadratic = if rows.len() >= 5 { fit(5) } else { None };
+    quadratic.or_else(|| fit(2)).unwrap_or(DVec2::ZERO)
+}
+
+impl CloughTocher {
+    /// The interpolant of `values` at `points` with the gradients from
+    /// `gradients` and the cross-boundary directions `cross`.
+    ///
+    /// ```
+    /// use casteljau::triangle::scattered::{CloughTocher, CrossDirection, Gradients};
+    /// use glam::DVec2;
+    /// let pts = [DVec2::ZERO, DVec2::X, DVec2::Y, DVec2::ONE, DVec2::new(0.4, 0.6)];
+    /// // a quadratic with its exact gradients is reproduced
+    /// let f = |p: DVec2| 1.0 + p.x - 2.0 * p.y + p.x * p.y + 0.5 * p.y * p.y;
+    /// let grad = |p: DVec2| DVec2::new(1.0 + p.y, -2.0 + p.x + p.y);
+    /// let ct = CloughTocher::new(
+    ///     &pts,
+    ///     &pts.map(f),
+    ///     Gradients::Exact(pts.map(grad).to_vec()),
+    ///     CrossDirection::Normal,
+    /// )?;
+    /// let q = DVec2::new(0.3, 0.45);
+    /// assert!((ct.eval(q)? - f(q)).abs() < 1e-14);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`Delaunay::new`]; [`Error::LengthMismatch`] unless there is a
+    /// value (and an exact gradient) per point; [`Error::NonFinite`].
+    pub fn new(
+        points: &[DVec2],
+        values: &[f64],
+        gradients: Gradients,
+        cross: CrossDirection,
+    ) -> Result<Self> {
+        if values.len() != points.len() {
+            return Err(Error::LengthMismatch {
+                what: "values for the scattered points",
+                expected: points.len(),
+                got: values.len(),
+            });
+        }
+        check_finite("scattered data values", values)?;
+        let mesh = Delaunay::new(points)?;
+        let gradients = match gradients {
+            Gradients::Exact(g) => {
+                if g.len() != points.len() {
+                    return Err(Error::LengthMismatch {
+                        what: "gradients for the scattered points",
+                        expected: points.len(),
+                        got: g.len(),
+                    });
+                }
+                check_finite("gradients", &g)?;
+                g
+            }
+            Gradients::LocalQuadratic => (0..points.len())
+                .map(|v| local_gradient(&mesh, values, v))
+                .collect(),
+        };
+        let patches = (0..mesh.triangles.len())
+            .map(|t| element(&mesh, values, &gradients, cross, t))
+            .collect::<Result<Vec<_>>>()?;
+        Ok(CloughTocher {
+            mesh,
+            values: values.to_vec(),
+            gradients,
+            patches,
+        })
+    }
+
+    /// The triangulation.
+    pub fn mesh(&self) -> &Delaunay {
+        &self.mesh
+    }
+
+    /// The data values.
+    pub fn values(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// The gradients at the data points (given or estimated).
+    pub fn gradients(&self) -> &[DVec2] {
+        &self.gradients
+    }
+
+    /// The three cubic patches of triangle `t`: over `(V₁, V₂, V₄)`, `(V₂,
+    /// V₃, V₄)` and `(V₃, V₁, V₄)`, `V₄` its centroid.
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`] for a triangle that is not there.
+    pub fn patches(&self, t: usize) -> Result<&[TriangularPatch<f64>; 3]> {
+        self.patches.get(t).ok_or(Error::IndexOutOfRange {
+            what: "triangles",
+            index: t,
+            len: self.patches.len(),
+        })
+    }
+
+    /// The interpolant at `p`.
+    ///
+    /// # Errors
+    /// As [`Delaunay::locate`]: outside the convex hull the interpolant is
+    /// not defined, and says so.
+    pub fn eval(&self, p: DVec2) -> Result<f64> {
+        let (t, b) = self.mesh.locate(p)?;
+        // the sub-triangle: the one without the corner of least weight;
+        // there the point's coordinates are b − min (twice) and 3·min
+        let k = (0..3)
+            .min_by(|x, y| b[*x].total_cmp(&b[*y]))
+            .expect("three coordinates");
+        let m = b[k];
+        let (sub, bary) = match k {
+            2 => (0, [b[0] - m, b[1] - m, 3.0 * m]),
+            0 => (1, [b[1] - m, b[2] - m, 3.0 * m]),
+            _ => (2, [b[2] - m, b[0] - m, 3.0 * m]),
+        };
+        self.patches[t][sub].eval(bary)
+    }
+
+    /// The interpolant at every point of `ps` into `out`.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` has a slot per point; as
+    /// [`CloughTocher::eval`] for each.
+    pub fn eval_many(&self, ps: &[DVec2], out: &mut [f64]) -> Result<()> {
+        if ps.len() != out.len() {
+            return Err(Error::LengthMismatch {
+                what: "values for the query points",
+                expected: ps.len(),
+                got: out.len(),
+            });
+        }
+        for (o, p) in out.iter_mut().zip(ps) {
+            *o = self.eval(*p)?;
+        }
+        Ok(())
+    }
+}
+
+/// The cross-boundary point beside edge `A → B` (see the module docs).
+fn beside(g: f64, a: f64, aab: f64, abb: f64, b: f64, aad: f64, bbd: f64) -> f64 {
+    (g * (-a + 3.0 * aab - 3.0 * abb + b) + (-a + 2.0 * aab - abb + aad + bbd)) / 2.0
+}
+
+/// The three patches of triangle `t`.
+fn element(
+    mesh: &Delaunay,
+    values: &[f64],
+    grads: &[DVec2],
+    cross: CrossDirection,
+    t: usize,
+) -> Result<[TriangularPatch<f64>; 3]> {
+    let [i1, i2, i3] = mesh.triangles[t];
+    let (v1, v2, v3) = (mesh.points[i1], mesh.points[i2], mesh.points[i3]);
+    let v4 = (v1 + v2 + v3) / 3.0;
+    let (f1, f2, f3) = (values[i1], values[i2], values[i3]);
+    let (g1, g2, g3) = (grads[i1], grads[i2], grads[i3]);
+    // ○ from the gradients, and the tangent-plane points towards V4
+    let c3000 = f1;
+    let c2100 = f1 + g1.dot(v2 - v1) / 3.0;
+    let c2010 = f1 + g1.dot(v3 - v1) / 3.0;
+    let c0300 = f2;
+    let c1200 = f2 + g2.dot(v1 - v2) / 3.0;
+    let c0210 = f2 + g2.dot(v3 - v2) / 3.0;
+    let c0030 = f3;
+    let c1020 = f3 + g3.dot(v1 - v3) / 3.0;
+    let c0120 = f3 + g3.dot(v2 - v3) / 3.0;
+    let c2001 = (c3000 + c2100 + c2010) / 3.0;
+    let c0201 = (c0300 + c1200 + c0210) / 3.0;
+    let c0021 = (c0030 + c1020 + c0120) / 3.0;
+    // × the direction E_A4 + g E_AB on the edge A → B opposite corner o
+    let g_of = |o: usize, a: DVec2, b: DVec2, c_of: [usize; 3]| -> f64 {
+        match (cross, mesh.neighbours[t][o]) {
+            (CrossDirection::Normal, _) => -(v4 - a).dot(b - a) / (b - a).length_squared(),
+            (CrossDirection::Centroids, None) => -0.5,
+            (CrossDirection::Centroids, Some(n)) => {
+                let [j1, j2, j3] = mesh.triangles[n];
+                let centre = (mesh.points[j1] + mesh.points[j2] + mesh.points[j3]) / 3.0;
+                let c = mesh.domains[t]
+                    .barycentric(centre)
+                    .expect("a finite centroid");
+                // V4' − V4 ∝ (V4 − A) + g (B − A)
+                let [co, cb] = [c[c_of[0]], c[c_of[2]]];
+                (cb - co) / (3.0 * co - 1.0)
+            }
+        }
+    };
+    let c0111 = beside(
+        g_of(0, v2, v3, [0, 1, 2]),
+        c0300,
+        c0210,
+        c0120,
+        c0030,
+        c0201,
+        c0021,
+    );
+    let c1011 = beside(
+        g_of(1, v3, v1, [1, 2, 0]),
+        c0030,
+        c1020,
+        c2010,
+        c3000,
+        c0021,
+        c2001,
+    );
+    let c1101 = beside(
+        g_of(2, v1, v2, [2, 0, 1]),
+        c3000,
+        c2100,
+        c1200,
+        c0300,
+        c2001,
+        c0201,
+    );
+    // □ and • the ring about the centroid and the centroid
+    let c1002 = (c1101 + c1011 + c2001) / 3.0;
+    let c0102 = (c1101 + c0111 + c0201) / 3.0;
+    let c0012 = (c1011 + c0111 + c0021) / 3.0;
+    let c0003 = (c1002 + c0102 + c0012) / 3.0;
+    // each sub-patch P_ijk, in storage order, over (A, B, V4)
+    let make = |pts: &dyn Fn([usize; 3]) -> f64| -> Result<TriangularPatch<f64>> {
+        TriangularPatch::new(3, super::index::indices(3).map(pts).collect())
+    };
+    // c_abcd by exponents of (V1, V2, V3, V4)
+    let c = |a: usize, b: usize, cc: usize, d: usize| -> f64 {
+        match (a, b, cc, d) {
+            (3, 0, 0, 0) => c3000,
+            (0, 3, 0, 0) => c0300,
+            (0, 0, 3, 0) => c0030,
+            (0, 0, 0, 3) => c0003,
+            (2, 1, 0, 0) => c2100,
+            (2, 0, 1, 0) => c2010,
+            (2, 0, 0, 1) => c2001,
+            (0, 2, 1, 0) => c0210,
+            (0, 2, 0, 1) => c0201,
+            (0, 0, 2, 1) => c0021,
+            (1, 2, 0, 0) => c1200,
+            (1, 0, 2, 0) => c1020,
+            (1, 0, 0, 2) => c1002,
+            (0, 1, 2, 0) => c0120,
+            (0, 1, 0, 2) => c0102,
+            (0, 0, 1, 2) => c0012,
+            (1, 1, 0, 1) => c1101,
+            (1, 0, 1, 1) => c1011,
+            _ => c0111,
+        }
+    };
+    Ok([
+        make(&|[i, j, k]| c(i, j, 0, k))?,
+        make(&|[i, j, k]| c(0, i, j, k))?,
+        make(&|[i, j, k]| c(j, 0, i, k))?,
+    ])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::triangle::index::{indices, position};
+    use crate::triangle::join::continuity;
+
+    /// Points scattered over the unit square, with its corners.
+    fn scattered(n: usize) -> Vec<DVec2> {
+        let mut s = 12345u64;
+        let mut next = || {
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut pts = alloc::vec![DVec2::ZERO, DVec2::X, DVec2::Y, DVec2::ONE];
+        pts.extend((0..n).map(|_| DVec2::new(next(), next())));
+        pts
+    }
+
+    fn quadratic(p: DVec2) -> f64 {
+        0.5 - 1.2 * p.x + 0.7 * p.y + 1.5 * p.x * p.x - 0.8 * p.x * p.y + 2.0 * p.y * p.y
+    }
+
+    fn quadratic_grad(p: DVec2) -> DVec2 {
+        DVec2::new(-1.2 + 3.0 * p.x - 0.8 * p.y, 0.7 - 0.8 * p.x + 4.0 * p.y)
+    }
+
+    #[test]
+    fn quadratics_are_reproduced_with_their_gradients() {
+        let pts = scattered(40);
+        let z: Vec<f64> = pts.iter().map(|p| quadratic(*p)).collect();
+        let g: Vec<DVec2> = pts.iter().map(|p| quadratic_grad(*p)).collect();
+        for cross in [CrossDirection::Normal, CrossDirection::Centroids] {
+            let ct = CloughTocher::new(&pts, &z, Gradients::Exact(g.clone()), cross).unwrap();
+            for q in scattered(200).iter().skip(4) {
+                assert!((ct.eval(*q).unwrap() - quadratic(*q)).abs() < 1e-13, "{q}");
+            }
+            // the data are interpolated
+            for (p, v) in pts.iter().zip(&z) {
+                assert!((ct.eval(*p).unwrap() - v).abs() < 1e-14);
+            }
+        }
+        // the local quadratic estimate is exact for a quadratic where a
+        // point has five neighbours or more (fewer: a plane)
+        let ct =
+            CloughTocher::new(&pts, &z, Gradients::LocalQuadratic, CrossDirection::Normal).unwrap();
+        let mut exact = 0;
+        for (v, (a, b)) in ct.gradients().iter().zip(&g).enumerate() {
+            if ct.mesh().ring(v).len() >= 5 {
+                assert!((*a - *b).length() < 1e-9, "{a} vs {b}");
+                exact += 1;
+            }
+        }
+        assert!(exact > 30);
+    }
+
+    /// Patch `p` over `(A₀, A₁, A₂)` written over `(A_o[0], A_o[1], A_o[2])`.
+    fn reordered(p: &TriangularPatch<f64>, o: [usize; 3]) -> TriangularPatch<f64> {
+        TriangularPatch::new(
+            3,
+            indices(3)
+                .map(|abc| {
+                    let mut old = [0; 3];
+                    for m in 0..3 {
+                        old[o[m]] = abc[m];
+                    }
+                    p.net()[position(old)]
+                })
+                .collect(),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn the_interpolant_is_c1_across_every_edge() {
+        let pts = scattered(30);
+        let z: Vec<f64> = pts
+            .iter()
+            .map(|p| (3.0 * p.x).sin() * (2.0 * p.y).cos())
+            .collect();
+        for cross in [CrossDirection::Normal, CrossDirection::Centroids] {
+            let ct = CloughTocher::new(&pts, &z, Gradients::LocalQuadratic, cross).unwrap();
+            let mesh = ct.mesh();
+            let mut interior = 0;
+            for (t, tri) in mesh.triangles().iter().enumerate() {
+                let v4 = (pts[tri[0]] + pts[tri[1]] + pts[tri[2]]) / 3.0;
+                for o in 0..3 {
+                    // the edge A → B opposite corner o, and the sub-patch on it
+                    let (a, b) = (tri[(o + 1) % 3], tri[(o + 2) % 3]);
+                    let sub = &ct.patches(t).unwrap()[(o + 1) % 3];
+                    // over (V4, A, B): the shared edge is u = 0
+                    let f = reordered(sub, [2, 0, 1]);
+                    let Some(n) = mesh.neighbours()[t][o] else {
+                        continue;
+                    };
+                    interior += 1;
+                    let ntri = mesh.triangles()[n];
+                    let on = (0..3).find(|k| ntri[*k] != a && ntri[*k] != b).unwrap();
+                    // the neighbour's edge runs B → A; its sub-patch over
+                    // (B, A, V4') written over (V4', A, B)
+                    assert_eq!((ntri[(on + 1) % 3], ntri[(on + 2) % 3]), (b, a));
+                    let nsub = &ct.patches(n).unwrap()[(on + 1) % 3];
+                    let g = reordered(nsub, [2, 1, 0]);
+                    let w4 = (pts[ntri[0]] + pts[ntri[1]] + pts[ntri[2]]) / 3.0;
+                    let there = DomainTriangle::new(w4, pts[a], pts[b]).unwrap();
+                    let r = there.barycentric(v4).unwrap();
+                    let order = continuity(&f, &g, r, 1e-11).unwrap();
+                    assert!(order >= Some(1), "{cross:?} across {a}-{b}: {order:?}");
+                }
+                // and within the triangle, between its sub-patches
+                let p = ct.patches(t).unwrap();
+                let (first, second) = (reordered(&p[0], [1, 0, 2]), reordered(&p[1], [0, 1, 2]));
+                // over (V1, V2, V4) and (V3, V2, V4) with the edge V2 V4 as
+                // u = 0: (V1, V2, V4) as is, and (V2, V3, V4) as (V3, V2, V4)
+                let f = reordered(&first, [1, 0, 2]);
+                let g = reordered(&second, [1, 0, 2]);
+                let there = DomainTriangle::new(pts[tri[2]], pts[tri[1]], v4).unwrap();
+                let r = there.barycentric(pts[tri[0]]).unwrap();
+                assert!(continuity(&f, &g, r, 1e-11).unwrap() >= Some(1));
+            }
+            assert!(interior > 20);
+        }
+    }
+
+    #[test]
+    fn bad_data_and_queries_are_refused() {
+        let pts = scattered(5);
+        let z = alloc::vec![1.0; pts.len()];
+        let c = CrossDirection::Centroids;
+        assert!(CloughTocher::new(&pts[..2], &z[..2], Gradients::LocalQuadratic, c).is_err());
+        assert!(CloughTocher::new(&pts, &z[1..], Gradients::LocalQuadratic, c).is_err());
+        let mut twice = pts.clone();
+        twice.push(pts[3]);
+        let mut z2 = z.clone();
+        z2.push(1.0);
+        assert!(matches!(
+            CloughTocher::new(&twice, &z2, Gradients::LocalQuadratic, c),
+            Err(Error::Coincident { index: 9, .. })
+        ));
+        let line: Vec<DVec2> = (0..5)
+            .map(|k| DVec2::new(k as f64, 2.0 * k as f64))
+            .collect();
+        assert!(matches!(
+            Delaunay::new(&line),
+            Err(Error::Degenerate { .. })
+        ));
+        let mut nan = pts.clone();
+        nan[2].x = f64::NAN;
+        assert!(Delaunay::new(&nan).is_err());
+        let mut bad = z.clone();
+        bad[0] = f64::INFINITY;
+        assert!(CloughTocher::new(&pts, &bad, Gradients::LocalQuadratic, c).is_err());
+        assert!(
+            CloughTocher::new(&pts, &z, Gradients::Exact(alloc::vec![DVec2::ZERO]), c).is_err()
+        );
+        let ct = CloughTocher::new(&pts, &z, Gradients::LocalQuadratic, c).unwrap();
+        assert!(matches!(
+            ct.eval(DVec2::new(1.5, 0.5)),
+            Err(Error::ParameterOutOfRange { .. })
+        ));
+        assert!(ct.eval(DVec2::new(f64::NAN, 0.5)).is_err());
+        // on an edge and at a vertex the point is found
+        assert!((ct.eval(DVec2::new(0.5, 0.0)).unwrap() - 1.0).abs() < 1e-14);
+        assert!((ct.eval(DVec2::ONE).unwrap() - 1.0).abs() < 1e-14);
+        assert!(ct.patches(10_000).is_err());
+        let mut out = [0.0; 1];
+        assert!(ct.eval_many(&[DVec2::ZERO, DVec2::ONE], &mut out).is_err());
+    }
+}
