@@ -164,6 +164,7 @@ fn triangle_eval(
     // `bezier` lists the net in rows parallel to the edge w = 0
     let theirs: Vec<DVec3> = Order::EdgeRowsFirst
         .indices(patch.degree())
+        .map_err(|e| e.to_string())?
         .into_iter()
         .map(|ijk| patch.point(ijk).expect("an index of the net"))
         .collect();

@@ -28,7 +28,8 @@ fn det(a: DVec2, b: DVec2, c: DVec2) -> f64 {
 }
 
 /// The relative size below which a triangle's determinant counts as zero:
-/// its area against the square of its longest side.
+/// the determinant (twice the area) against the square of the longest
+/// side.
 const FLAT: f64 = 1e-12;
 
 impl DomainTriangle {
@@ -46,7 +47,7 @@ impl DomainTriangle {
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a corner that is not finite;
-    /// [`Error::Degenerate`] for collinear or coincident corners (the
+    /// [`Error::Degenerate`] for collinear or coincident corners (twice the
     /// area below `1e-12` of the longest side squared).
     pub fn new(r: DVec2, s: DVec2, t: DVec2) -> Result<Self> {
         check_finite("triangle corners", &[r, s, t])?;
@@ -103,18 +104,24 @@ impl DomainTriangle {
     /// The change of the barycentric coordinates along the vector `d` of
     /// the plane (it sums to 0): the direction a directional derivative of
     /// a patch over this triangle takes.
-    pub fn direction(&self, d: DVec2) -> [f64; 3] {
+    ///
+    /// # Errors
+    /// [`Error::NonFinite`] for a vector that is not finite.
+    pub fn direction(&self, d: DVec2) -> Result<[f64; 3]> {
+        check_finite("direction", &[d])?;
         let du = (d.x * (self.s.y - self.t.y) - d.y * (self.s.x - self.t.x)) / self.det;
         let dv = (d.x * (self.t.y - self.r.y) - d.y * (self.t.x - self.r.x)) / self.det;
-        [du, dv, -du - dv]
+        Ok([du, dv, -du - dv])
     }
 
     /// Whether `p` lies in the closed triangle (every coordinate at least
     /// `−tol`).
     ///
     /// # Errors
-    /// As [`DomainTriangle::barycentric`].
+    /// As [`DomainTriangle::barycentric`]; [`Error::NonFinite`] for a
+    /// tolerance that is not finite.
     pub fn contains(&self, p: DVec2, tol: f64) -> Result<bool> {
+        crate::vector::check_scalar("tolerance", tol)?;
         Ok(self.barycentric(p)?.iter().all(|c| *c >= -tol))
     }
 }
@@ -176,6 +183,8 @@ mod tests {
             DomainTriangle::new(DVec2::ZERO, DVec2::X, DVec2::new(0.5, f64::INFINITY)).is_err()
         );
         assert!(interval_coordinates(1.0, 1.0, 0.5).is_err());
+        assert!(d.direction(DVec2::NAN).is_err());
+        assert!(d.contains(DVec2::ONE, f64::NAN).is_err());
     }
 
     proptest! {
@@ -193,7 +202,7 @@ mod tests {
             }
             // a direction is the difference of the coordinates
             let q = p + DVec2::new(dx, dy);
-            let dir = d.direction(DVec2::new(dx, dy));
+            let dir = d.direction(DVec2::new(dx, dy)).unwrap();
             let bq = d.barycentric(q).unwrap();
             for k in 0..3 {
                 prop_assert!((bq[k] - back[k] - dir[k]).abs() < 1e-11);

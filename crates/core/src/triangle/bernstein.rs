@@ -27,8 +27,10 @@ fn powi(x: f64, e: usize) -> f64 {
 /// [`super::index`], by the recursion (9.5): `O(n²)` products.
 ///
 /// # Errors
+/// [`Error::TooLarge`] beyond [`super::index::MAX_DEGREE`];
 /// [`Error::LengthMismatch`] unless `out` holds `(n + 1)(n + 2)/2` values.
 pub fn bernstein_all(n: usize, [u, v, w]: [f64; 3], out: &mut [f64]) -> Result<()> {
+    super::index::check_degree(n)?;
     if out.len() != count(n) {
         return Err(Error::LengthMismatch {
             what: "triangular Bernstein values",
@@ -38,9 +40,7 @@ pub fn bernstein_all(n: usize, [u, v, w]: [f64; 3], out: &mut [f64]) -> Result<(
     }
     out.iter_mut().for_each(|x| *x = 0.0);
     out[0] = 1.0;
-    // degree d in place: the values of degree d − 1 live at their own
-    // positions of degree d − 1; build degree d from the largest position
-    // down so that every source is read before it is overwritten
+    // degree d from a copy of degree d − 1 (at its own positions)
     let mut prev = alloc::vec![0.0; count(n)];
     for d in 1..=n {
         prev[..count(d - 1)].copy_from_slice(&out[..count(d - 1)]);
@@ -81,8 +81,10 @@ pub fn bernstein_all(n: usize, [u, v, w]: [f64; 3], out: &mut [f64]) -> Result<(
 /// ```
 ///
 /// # Errors
-/// [`Error::InvalidDegree`] for `a + b` beyond the number of arguments.
+/// [`Error::InvalidDegree`] for `a + b` beyond the number of arguments;
+/// [`Error::NonFinite`] for an argument that is not finite.
 pub fn polar_monomial(a: usize, b: usize, args: &[DVec2]) -> Result<f64> {
+    crate::vector::check_finite("polar form arguments", args)?;
     let n = args.len();
     if a + b > n {
         return Err(Error::InvalidDegree {
@@ -166,5 +168,7 @@ mod tests {
     fn bad_lengths_and_degrees_are_refused() {
         assert!(bernstein_all(3, [0.2, 0.3, 0.5], &mut [0.0; 9]).is_err());
         assert!(polar_monomial(2, 1, &[DVec2::ONE; 2]).is_err());
+        assert!(polar_monomial(1, 0, &[DVec2::NAN]).is_err());
+        assert!(bernstein_all(usize::MAX, [0.2, 0.3, 0.5], &mut []).is_err());
     }
 }

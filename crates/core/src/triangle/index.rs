@@ -11,9 +11,35 @@
 
 use crate::error::{Error, Result};
 
-/// The number of control points of a triangular net of degree `n`.
+/// The highest degree a triangular net may have: its
+/// `(n + 1)(n + 2)/2` points then count in the hundreds of thousands, far
+/// from any overflow.
+pub const MAX_DEGREE: usize = 1000;
+
+/// The number of control points of a triangular net of degree `n ≤`
+/// [`MAX_DEGREE`] (for a larger `n` use [`check_degree`] first: the
+/// product may overflow).
 pub const fn count(n: usize) -> usize {
     (n + 1) * (n + 2) / 2
+}
+
+/// Refuses a degree above [`MAX_DEGREE`].
+///
+/// # Errors
+/// [`Error::TooLarge`] beyond [`MAX_DEGREE`].
+pub fn check_degree(n: usize) -> Result<()> {
+    if n > MAX_DEGREE {
+        return Err(Error::TooLarge {
+            what: "degree of a triangular net",
+            requested: n,
+        });
+    }
+    Ok(())
+}
+
+/// The degree `i + j + k` of a triple, if it does not overflow.
+pub fn degree_of([i, j, k]: [usize; 3]) -> Option<usize> {
+    i.checked_add(j)?.checked_add(k)
 }
 
 /// The position of `P_ijk` in the chapter's storage order (degree
@@ -54,13 +80,17 @@ pub enum Order {
 
 impl Order {
     /// The triples of degree `n` in this order.
-    pub fn indices(self, n: usize) -> alloc::vec::Vec<[usize; 3]> {
-        match self {
+    ///
+    /// # Errors
+    /// [`Error::TooLarge`] beyond [`MAX_DEGREE`].
+    pub fn indices(self, n: usize) -> Result<alloc::vec::Vec<[usize; 3]>> {
+        check_degree(n)?;
+        Ok(match self {
             Order::TopFirst => indices(n).collect(),
             Order::EdgeRowsFirst => (0..=n)
                 .flat_map(|k| (0..=n - k).map(move |j| [n - j - k, j, k]))
                 .collect(),
-        }
+        })
     }
 }
 
@@ -68,8 +98,10 @@ impl Order {
 /// storage order.
 ///
 /// # Errors
-/// [`Error::LengthMismatch`] unless there are `(n + 1)(n + 2)/2` points.
+/// [`Error::TooLarge`] beyond [`MAX_DEGREE`]; [`Error::LengthMismatch`]
+/// unless there are `(n + 1)(n + 2)/2` points.
 pub fn reorder<V: Copy>(n: usize, points: &[V], order: Order) -> Result<alloc::vec::Vec<V>> {
+    check_degree(n)?;
     if points.len() != count(n) {
         return Err(Error::LengthMismatch {
             what: "triangular net for its degree",
@@ -78,7 +110,7 @@ pub fn reorder<V: Copy>(n: usize, points: &[V], order: Order) -> Result<alloc::v
         });
     }
     let mut out = points.to_vec();
-    for (p, ijk) in points.iter().zip(order.indices(n)) {
+    for (p, ijk) in points.iter().zip(order.indices(n)?) {
         out[position(ijk)] = *p;
     }
     Ok(out)
@@ -116,7 +148,7 @@ mod tests {
 
     #[test]
     fn another_order_is_reordered_and_a_wrong_length_refused() {
-        let edge = Order::EdgeRowsFirst.indices(2);
+        let edge = Order::EdgeRowsFirst.indices(2).unwrap();
         assert_eq!(edge[0], [2, 0, 0]);
         assert_eq!(edge[2], [0, 2, 0]);
         assert_eq!(edge[5], [0, 0, 2]);
@@ -134,5 +166,9 @@ mod tests {
                 ..
             })
         ));
+        // huge degrees are refused before any arithmetic
+        assert!(reorder(usize::MAX - 1, &labels, Order::TopFirst).is_err());
+        assert!(Order::EdgeRowsFirst.indices(usize::MAX).is_err());
+        assert_eq!(degree_of([usize::MAX, 1, 0]), None);
     }
 }

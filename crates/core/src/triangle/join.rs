@@ -48,11 +48,40 @@ fn dist<V: Vector>(a: V, b: V) -> f64 {
     crate::math::sqrt(d.dot(d))
 }
 
-/// The size of a net: the largest coordinate, at least 1.
+/// The size of a net: its largest coordinate (1 for a net of zeros), so
+/// that tolerances scale with the data.
 fn size<V: Vector>(pts: &[V]) -> f64 {
-    pts.iter()
+    let m = pts
+        .iter()
         .flat_map(|p| (0..V::DIM).map(move |i| p.coord(i).abs()))
-        .fold(1.0, f64::max)
+        .fold(0.0, f64::max);
+    if m > 0.0 { m } else { 1.0 }
+}
+
+/// Two patches of one degree at least 1 whose edges `u = 0` agree within
+/// rounding.
+fn check_join(f: &TriangularPatch<DVec3>, g: &TriangularPatch<DVec3>) -> Result<()> {
+    check_edge(f, g)?;
+    let n = f.degree();
+    if n == 0 {
+        return Err(Error::InvalidDegree {
+            degree: 0,
+            requested: 1,
+        });
+    }
+    let scale = size(f.net()).max(size(g.net()));
+    for j in 0..=n {
+        let (a, b) = (
+            f.net()[position([0, j, n - j])],
+            g.net()[position([0, j, n - j])],
+        );
+        if dist(a, b) > 1e-12 * scale {
+            return Err(Error::Degenerate {
+                what: "triangular join (the patches' edges u = 0 differ)",
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The highest `k` for which `f` and `g` join with `C^k` across their
@@ -72,8 +101,9 @@ fn size<V: Vector>(pts: &[V]) -> f64 {
 /// ```
 ///
 /// # Errors
-/// [`Error::InvalidDegree`] for patches of different degrees; as
-/// [`TriangularPatch::blossom`] for `r_in_g`.
+/// [`Error::InvalidDegree`] for patches of different degrees;
+/// [`Error::InvalidTolerance`]; as [`TriangularPatch::blossom`] for
+/// `r_in_g`.
 pub fn continuity<V: Vector>(
     f: &TriangularPatch<V>,
     g: &TriangularPatch<V>,
@@ -81,6 +111,7 @@ pub fn continuity<V: Vector>(
     tol: f64,
 ) -> Result<Option<usize>> {
     check_edge(f, g)?;
+    crate::vector::check_tolerance(tol)?;
     let n = f.degree();
     let scale = size(f.net()).max(size(g.net()));
     let mut order = None;
@@ -108,16 +139,25 @@ pub fn continuity<V: Vector>(
 pub struct Diamond {
     /// `P_0,i+1,j`, `P_1ij` (of `f`), `P_0,i,j+1`, `Q_1ij` (of `g`).
     pub corners: [DVec3; 4],
-    /// The distance of the point farthest from the plane of the other
-    /// three (the plane of the largest of the four triangles), over the
-    /// diamond's longest diagonal: 0 for a planar diamond.
+    /// The distance of one point from the plane of the other three, where
+    /// those three make the largest of the four triangles the points span
+    /// (the best-conditioned plane), over the diamond's longest diagonal:
+    /// 0 for a planar diamond.
     pub defect: f64,
 }
 
 /// The planarity defect of four points (see [`Diamond::defect`]): robust
 /// where three of them are nearly collinear, since the plane is that of
 /// the largest triangle.
-pub fn planarity_defect(p: [DVec3; 4]) -> f64 {
+///
+/// # Errors
+/// [`Error::NonFinite`] for a point that is not finite.
+pub fn planarity_defect(p: [DVec3; 4]) -> Result<f64> {
+    crate::vector::check_finite("diamond points", &p)?;
+    Ok(defect_of(p))
+}
+
+fn defect_of(p: [DVec3; 4]) -> f64 {
     let diag = (p[0] - p[2]).length().max((p[1] - p[3]).length());
     if diag == 0.0 {
         return 0.0;
@@ -164,7 +204,7 @@ pub fn diamonds(f: &TriangularPatch<DVec3>, g: &TriangularPatch<DVec3>) -> Resul
             ];
             Diamond {
                 corners,
-                defect: planarity_defect(corners),
+                defect: defect_of(corners),
             }
         })
         .collect())
@@ -193,7 +233,10 @@ fn edge_differences(
 /// The constant factors `(α, β)` that best satisfy `B_i = α A_i + β C_i`
 /// along the shared edge (least squares over every `i`), and the largest
 /// residual `|B_i − α A_i − β C_i|` relative to the largest `|B_i|`: the
-/// join is `G¹` with constant factors where it is 0 (chapter §6.24).
+/// tangent planes agree along the edge, with constant factors, where it is
+/// 0 (chapter §6.24). The join is then `G¹` without a fold when `α/β > 0`
+/// (the cross-boundary vectors `A_i` and `C_i` on opposite sides of the
+/// edge); `α/β < 0` means that `g` doubles back over `f`.
 ///
 /// # Errors
 /// [`Error::InvalidDegree`] for patches of different degrees or degree
@@ -203,26 +246,7 @@ pub fn g1_factors(
     f: &TriangularPatch<DVec3>,
     g: &TriangularPatch<DVec3>,
 ) -> Result<(f64, f64, f64)> {
-    check_edge(f, g)?;
-    let n = f.degree();
-    if n == 0 {
-        return Err(Error::InvalidDegree {
-            degree: 0,
-            requested: 1,
-        });
-    }
-    let scale = size(f.net()).max(size(g.net()));
-    for j in 0..=n {
-        if dist(
-            f.net()[position([0, j, n - j])],
-            g.net()[position([0, j, n - j])],
-        ) > 1e-12 * scale
-        {
-            return Err(Error::Degenerate {
-                what: "triangular join (the patches' edges u = 0 differ)",
-            });
-        }
-    }
+    check_join(f, g)?;
     let d = edge_differences(f, g);
     // the normal equations of min Σ |B − αA − βC|²
     let (mut aa, mut ac, mut cc, mut ab, mut cb) = (0.0, 0.0, 0.0, 0.0, 0.0);
@@ -254,18 +278,19 @@ pub fn g1_factors(
 /// (chapter eq. 6.45 solved for `g`).
 ///
 /// # Errors
-/// [`Error::InvalidDegree`] as [`g1_factors`]; [`Error::Degenerate`] for
-/// `β = 0` or factors that are not finite.
+/// As [`g1_factors`] for the patches; [`Error::Degenerate`] for factors
+/// that are not finite or with `α/β ≤ 0` (a fold, or no cross
+/// derivative).
 pub fn make_g1(
     f: &TriangularPatch<DVec3>,
     g: &TriangularPatch<DVec3>,
     alpha: f64,
     beta: f64,
 ) -> Result<TriangularPatch<DVec3>> {
-    check_edge(f, g)?;
-    if !(alpha.is_finite() && beta.is_finite() && beta != 0.0) {
+    check_join(f, g)?;
+    if !(alpha.is_finite() && beta.is_finite()) || alpha * beta <= 0.0 {
         return Err(Error::Degenerate {
-            what: "G1 factors (β must be finite and not zero)",
+            what: "G1 factors (finite, with α/β > 0: otherwise the patches fold over each other)",
         });
     }
     let n = f.degree();
@@ -296,10 +321,14 @@ pub fn make_g1(
 /// mixes index sums, puts `β/n` where `(1 − β)/n` belongs and counts `n`
 /// conditions for `n + 1` quadrilaterals.
 ///
+/// The rectangle's cross derivative points into the rectangle and the
+/// triangle's into the triangle, so a join without a fold has `α < 0`.
+///
 /// # Errors
 /// [`Error::InvalidDegree`] unless the rectangle has degree `n` along the
 /// edge; [`Error::Degenerate`] for a rectangle whose boundary is not the
-/// triangle's edge; [`Error::NonFinite`] for factors that are not finite.
+/// triangle's edge, or `α ≥ 0` (a fold); [`Error::NonFinite`] for factors
+/// that are not finite.
 pub fn rectangle_row_for_g1(
     rect: &BezierPatch<DVec3>,
     t: &TriangularPatch<DVec3>,
@@ -317,6 +346,11 @@ pub fn rectangle_row_for_g1(
         return Err(Error::NonFinite {
             what: "G1 factors",
             index: Some(usize::from(alpha.is_finite())),
+        });
+    }
+    if alpha >= 0.0 {
+        return Err(Error::Degenerate {
+            what: "rectangle-triangle join (α ≥ 0 folds the rectangle back over the triangle)",
         });
     }
     let at = |ijk: [usize; 3]| t.net()[position(ijk)];
@@ -458,6 +492,13 @@ mod tests {
             assert!(a.cross(b).length() < 1e-10, "{a} {b}");
         }
         assert!(make_g1(&f, &kinked, 0.5, 0.0).is_err());
+        // a fold (α/β < 0) and a patch on another edge are refused
+        assert!(make_g1(&f, &kinked, -0.5, 1.0).is_err());
+        let lifted =
+            TriangularPatch::new(3, g.net().iter().map(|p| *p + DVec3::Z).collect()).unwrap();
+        assert!(make_g1(&f, &lifted, 1.0, 1.0).is_err());
+        assert!(continuity(&f, &g, [-1.0, 1.0, 1.0], f64::NAN).is_err());
+        assert!(planarity_defect([DVec3::NAN; 4]).is_err());
         assert!(g1_factors(&f, &wavy(2)).is_err());
     }
 
@@ -493,5 +534,6 @@ mod tests {
         assert!(rectangle_row_for_g1(&off, &t, 1.0, 1.0).is_err());
         assert!(rectangle_row_for_g1(&rect, &wavy(2), 1.0, 1.0).is_err());
         assert!(rectangle_row_for_g1(&rect, &t, f64::NAN, 1.0).is_err());
+        assert!(rectangle_row_for_g1(&rect, &t, 0.5, 1.0).is_err());
     }
 }

@@ -27,9 +27,10 @@
 use alloc::vec::Vec;
 
 use super::bernstein::bernstein_all;
-use super::index::{count, indices, position};
+use super::index::{check_degree, count, degree_of, indices, position};
 use crate::curve::bezier::BezierCurve;
 use crate::error::{Error, Result};
+use crate::vector::check_result;
 use crate::vector::{Vector, check_finite};
 
 /// A triangular Bézier patch of degree `n`: `(n + 1)(n + 2)/2` control
@@ -57,11 +58,15 @@ pub enum Edge {
 /// storage order of degree `n − r`; the last level is the point.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scaffold<V> {
-    /// The levels, the control net first.
-    pub levels: Vec<Vec<V>>,
+    levels: Vec<Vec<V>>,
 }
 
 impl<V: Copy> Scaffold<V> {
+    /// The levels, the control net first and the point last.
+    pub fn levels(&self) -> &[Vec<V>] {
+        &self.levels
+    }
+
     /// `P^r_ijk`, `i + j + k = n − r`.
     ///
     /// # Errors
@@ -73,10 +78,10 @@ impl<V: Copy> Scaffold<V> {
             len: self.levels.len(),
         })?;
         let n = self.levels.len() - 1;
-        if ijk.iter().sum::<usize>() + r != n {
+        if degree_of(ijk) != Some(n - r) {
             return Err(Error::IndexOutOfRange {
                 what: "indices of a de Casteljau level (i + j + k = n − r)",
-                index: ijk.iter().sum::<usize>(),
+                index: degree_of(ijk).unwrap_or(usize::MAX),
                 len: n - r + 1,
             });
         }
@@ -99,6 +104,19 @@ pub struct Split<V: Vector> {
     /// Their corners in the original barycentric coordinates.
     pub corners: Vec<[[f64; 3]; 3]>,
 }
+
+/// The corners of the four triangles of the 1-to-4 split, in the original
+/// barycentric coordinates: `(U, m_UV, m_UW)`, `(m_UV, V, m_VW)`,
+/// `(m_UW, m_VW, W)`, `(m_VW, m_UW, m_UV)`.
+const SPLIT4_CORNERS: [[[f64; 3]; 3]; 4] = {
+    const U: [f64; 3] = [1.0, 0.0, 0.0];
+    const V: [f64; 3] = [0.0, 1.0, 0.0];
+    const W: [f64; 3] = [0.0, 0.0, 1.0];
+    const UV: [f64; 3] = [0.5, 0.5, 0.0];
+    const UW: [f64; 3] = [0.5, 0.0, 0.5];
+    const VW: [f64; 3] = [0.0, 0.5, 0.5];
+    [[U, UV, UW], [UV, V, VW], [UW, VW, W], [VW, UW, UV]]
+};
 
 /// The outer face of scaffolding `s` (degree `n`) towards corner `x`:
 /// the patch over the triangle with the scaffolding's point in place of
@@ -171,9 +189,11 @@ impl<V: Vector> TriangularPatch<V> {
     /// [`super::index`]; [`super::index::reorder`] converts other orders).
     ///
     /// # Errors
+    /// [`Error::TooLarge`] beyond [`super::index::MAX_DEGREE`];
     /// [`Error::LengthMismatch`] unless the net has `(n + 1)(n + 2)/2`
     /// points; [`Error::NonFinite`] for a point that is not finite.
     pub fn new(degree: usize, net: Vec<V>) -> Result<Self> {
+        check_degree(degree)?;
         if net.len() != count(degree) {
             return Err(Error::LengthMismatch {
                 what: "triangular net for its degree",
@@ -200,10 +220,10 @@ impl<V: Vector> TriangularPatch<V> {
     /// # Errors
     /// [`Error::IndexOutOfRange`] unless `i + j + k = n`.
     pub fn point(&self, ijk: [usize; 3]) -> Result<V> {
-        if ijk.iter().sum::<usize>() != self.degree {
+        if degree_of(ijk) != Some(self.degree) {
             return Err(Error::IndexOutOfRange {
                 what: "control points (i + j + k = n)",
-                index: ijk.iter().sum(),
+                index: degree_of(ijk).unwrap_or(usize::MAX),
                 len: self.degree + 1,
             });
         }
@@ -215,10 +235,14 @@ impl<V: Vector> TriangularPatch<V> {
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a coordinate that is not finite;
-    /// [`Error::ParameterOutOfRange`] for coordinates that do not sum to 1.
+    /// [`Error::ParameterOutOfRange`] for coordinates that do not sum to 1;
+    /// [`Error::NumericOverflow`] where the point overflows (coordinates far
+    /// outside the triangle).
     pub fn eval(&self, b: [f64; 3]) -> Result<V> {
         check_bary("barycentric coordinates", b)?;
-        Ok(self.eval_unchecked(b))
+        let p = self.eval_unchecked(b);
+        check_result("triangular patch point", &[p])?;
+        Ok(p)
     }
 
     /// `F` at every point of `bs` into `out` (one scratch net, on the
@@ -239,7 +263,7 @@ impl<V: Vector> TriangularPatch<V> {
             check_bary("barycentric coordinates", *b)?;
             *o = self.eval_unchecked(*b);
         }
-        Ok(())
+        check_result("triangular patch points", out)
     }
 
     fn eval_unchecked(&self, b: [f64; 3]) -> V {
@@ -260,11 +284,13 @@ impl<V: Vector> TriangularPatch<V> {
         check_bary("barycentric coordinates", b)?;
         let mut basis = alloc::vec![0.0; self.net.len()];
         bernstein_all(self.degree, b, &mut basis)?;
-        Ok(self
+        let p = self
             .net
             .iter()
             .zip(&basis)
-            .fold(V::zero(), |acc, (p, c)| acc + *p * *c))
+            .fold(V::zero(), |acc, (p, c)| acc + *p * *c);
+        check_result("triangular patch point", &[p])?;
+        Ok(p)
     }
 
     /// Every level of de Casteljau's algorithm at `b` (chapter §6.23.1).
@@ -280,6 +306,7 @@ impl<V: Vector> TriangularPatch<V> {
             next.truncate(count(m - 1));
             levels.push(next);
         }
+        check_result("de Casteljau points", &levels[levels.len() - 1])?;
         Ok(Scaffold { levels })
     }
 
@@ -291,18 +318,20 @@ impl<V: Vector> TriangularPatch<V> {
     /// [`TriangularPatch::eval`].
     pub fn intermediate(&self, r: usize, [i, j, k]: [usize; 3], b: [f64; 3]) -> Result<V> {
         check_bary("barycentric coordinates", b)?;
-        if i + j + k + r != self.degree {
+        if degree_of([i, j, k]).and_then(|d| d.checked_add(r)) != Some(self.degree) {
             return Err(Error::IndexOutOfRange {
                 what: "indices of a de Casteljau level (i + j + k = n − r)",
-                index: i + j + k,
+                index: degree_of([i, j, k]).unwrap_or(usize::MAX),
                 len: self.degree.saturating_sub(r) + 1,
             });
         }
         let mut basis = alloc::vec![0.0; count(r)];
         bernstein_all(r, b, &mut basis)?;
-        Ok(indices(r).fold(V::zero(), |acc, [a, bb, c]| {
+        let p = indices(r).fold(V::zero(), |acc, [a, bb, c]| {
             acc + self.net[position([i + a, j + bb, k + c])] * basis[position([a, bb, c])]
-        }))
+        });
+        check_result("de Casteljau point", &[p])?;
+        Ok(p)
     }
 
     /// The blossom (polar form) `f(b₁, …, b_n)` (Thm. 9.5): symmetric and
@@ -323,7 +352,9 @@ impl<V: Vector> TriangularPatch<V> {
         for b in args {
             check_bary("blossom argument", *b)?;
         }
-        Ok(self.polar(args))
+        let p = self.polar(args);
+        check_result("blossom value", &[p])?;
+        Ok(p)
     }
 
     /// The blossom with any triples (points or directions), unchecked.
@@ -366,7 +397,9 @@ impl<V: Vector> TriangularPatch<V> {
         let factor = ((self.degree - r + 1)..=self.degree).fold(1.0, |f, m| f * m as f64);
         let mut args: Vec<[f64; 3]> = dirs.to_vec();
         args.resize(self.degree, b);
-        Ok(self.polar(&args) * factor)
+        let d = self.polar(&args) * factor;
+        check_result("triangular patch derivative", &[d])?;
+        Ok(d)
     }
 
     /// The boundary curve on `edge` (Thm. 9.6 (d); chapter eqs.
@@ -446,7 +479,8 @@ impl<V: Vector> TriangularPatch<V> {
     /// outside the triangle (the polynomial extended).
     ///
     /// # Errors
-    /// As [`TriangularPatch::eval`] for each corner.
+    /// As [`TriangularPatch::eval`] for each corner;
+    /// [`Error::NumericOverflow`] where a point overflows.
     pub fn restrict(&self, corners: [[f64; 3]; 3]) -> Result<Self> {
         for c in corners {
             check_bary("corner of a sub-triangle", c)?;
@@ -461,7 +495,8 @@ impl<V: Vector> TriangularPatch<V> {
                 args.extend(core::iter::repeat_n(corners[2], c));
                 self.polar(&args)
             })
-            .collect();
+            .collect::<Vec<_>>();
+        check_result("restricted triangular net", &net)?;
         Ok(TriangularPatch { degree: n, net })
     }
 
@@ -477,6 +512,8 @@ impl<V: Vector> TriangularPatch<V> {
     /// negative coordinate) or at a corner (nothing to split); as
     /// [`TriangularPatch::eval`].
     pub fn split_at(&self, p: [f64; 3]) -> Result<Split<V>> {
+        // a coordinate within rounding of 0 is 0: the point is on the edge
+        let p = p.map(|c| if c.abs() <= 1e-14 { 0.0 } else { c });
         let s = self.scaffold(p)?;
         if let Some(c) = p.iter().find(|c| **c < 0.0) {
             return Err(Error::ParameterOutOfRange {
@@ -543,10 +580,9 @@ impl<V: Vector> TriangularPatch<V> {
                 .map(|[a, b, c]| m3m2m1.net[position([b, c, a])])
                 .collect(),
         };
-        let four = self.split4();
         Split {
             patches: alloc::vec![corner_u, corner_v, corner_w, middle],
-            corners: four.corners,
+            corners: SPLIT4_CORNERS.to_vec(),
         }
     }
 
@@ -556,16 +592,7 @@ impl<V: Vector> TriangularPatch<V> {
     /// then the middle one `(m_VW, m_UW, m_UV)`, each with the orientation
     /// of the original.
     pub fn split4(&self) -> Split<V> {
-        let (u, v, w) = ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
-        let mid = |a: [f64; 3], b: [f64; 3]| {
-            [
-                (a[0] + b[0]) / 2.0,
-                (a[1] + b[1]) / 2.0,
-                (a[2] + b[2]) / 2.0,
-            ]
-        };
-        let (uv, uw, vw) = (mid(u, v), mid(u, w), mid(v, w));
-        let corners = alloc::vec![[u, uv, uw], [uv, v, vw], [uw, vw, w], [vw, uw, uv]];
+        let corners = SPLIT4_CORNERS.to_vec();
         let patches = corners
             .iter()
             .map(|c| self.restrict(*c).expect("midpoints are valid coordinates"))
@@ -587,7 +614,7 @@ impl TriangularPatch<glam::DVec3> {
         let dw = self.derivative(b, &[[-1.0, 0.0, 1.0]])?;
         let n = du.cross(dw);
         let len = n.length();
-        if !len.is_finite() || len <= 1e-300 {
+        if !len.is_finite() || len <= 1e-14 * du.length() * dw.length() || len == 0.0 {
             return Err(Error::Degenerate {
                 what: "triangular patch normal (parallel derivatives)",
             });

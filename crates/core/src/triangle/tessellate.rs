@@ -56,10 +56,10 @@ pub fn tessellate_uniform(p: &TriangularPatch<DVec3>, m: usize) -> Result<Surfac
             got: 0,
         });
     }
-    if count(m) > MAX_VERTICES {
+    if m > 1 << 13 || count(m) > MAX_VERTICES {
         return Err(Error::TooLarge {
             what: "triangular mesh vertices",
-            requested: count(m),
+            requested: if m > 1 << 13 { usize::MAX } else { count(m) },
         });
     }
     let mut mesh = SurfaceMesh::default();
@@ -107,8 +107,12 @@ pub const MAX_PIECES: usize = 1 << 18;
 /// A depth `L` at which every piece of the `4^L` of the 1-to-4 subdivision
 /// is within `tol` of its flat triangle: the subdivision stops in each
 /// region at a piece within `tol/2` (whose pieces at any depth are then
-/// within `tol`: their nets lie in the hull of its net, and their corners
-/// on the patch), and `L` is the deepest of those stops.
+/// within `tol`: a piece's difference from its flat triangle is the
+/// parent's difference `D` less the linear function through `D` at the
+/// piece's corners, and both are bounded by the largest control point of
+/// `D`, since the piece's net of `D` is made of blossom values of `D` inside
+/// the parent, convex combinations of its net), and `L` is the deepest of
+/// those stops.
 ///
 /// # Errors
 /// [`Error::InvalidTolerance`]; [`Error::TooLarge`] beyond
@@ -130,10 +134,8 @@ pub fn depth_for(p: &TriangularPatch<DVec3>, tol: f64) -> Result<usize> {
             });
         }
         stack.extend(
-            q.split4_by_splits()
-                .patches
-                .into_iter()
-                .map(|c| (c, depth + 1)),
+            // by blossoms inside the piece (stable: no extrapolation)
+            q.split4().patches.into_iter().map(|c| (c, depth + 1)),
         );
     }
     Ok(deepest)

@@ -100,7 +100,7 @@ impl KindUi for HierarchicalObject {
                 .enumerate()
             {
                 let mut c = pt.to_array();
-                let change = coordinate_row(ui, &format!("d{a},{b}"), &mut c, &e.refusal);
+                let change = coordinate_row(ui, &format!("P{a},{b}"), &mut c, &e.refusal);
                 e.field(change, || Command::MovePoint3 {
                     object: i,
                     index: k,

@@ -119,7 +119,7 @@ impl Geometry {
     pub fn dashed(&mut self, pts: &[DVec3], dash: f64, width: f32, color: [f32; 4]) {
         let total: f64 = pts.windows(2).map(|w| (w[1] - w[0]).length()).sum();
         let period = 2.0 * dash;
-        if !(dash > 0.0 && total.is_finite() && total / period <= 4096.0) {
+        if !(dash > 0.0 && period.is_finite() && total.is_finite() && total / period <= 4096.0) {
             return self.polyline(pts, width, color);
         }
         // the arc length where the current segment starts; dash k covers

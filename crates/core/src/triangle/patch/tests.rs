@@ -229,20 +229,19 @@ fn splits_reproduce_the_patch_and_count_the_chapters_points() {
                 assert!(close(piece.eval(b).unwrap(), here, 1e-13), "n = {n}");
             }
         }
-        // chapter §6.23.2: the three nets share 3n(n + 1)/2 + 1 points
-        // (19, 31, 46, 64, 85 for n = 3..7; the chapter prints 84 for 7)
-        let mut used = alloc::collections::BTreeSet::new();
-        for x in 0..3 {
-            for abc in indices(n) {
-                let mut ijk = abc;
-                ijk[x] = 0;
-                used.insert((abc[x], ijk));
-            }
+        // chapter §6.23.2: the three nets share 3n(n + 1)/2 + 1 distinct
+        // points (19, 31, 46, 64, 85 for n = 3..7; the chapter prints 84
+        // for 7); counted on the nets the split returns
+        let distinct: alloc::collections::BTreeSet<[u64; 3]> = split
+            .patches
+            .iter()
+            .flat_map(|piece| piece.net().iter().map(|p| p.to_array().map(f64::to_bits)))
+            .collect();
+        assert_eq!(distinct.len(), 3 * n * (n + 1) / 2 + 1, "n = {n}");
+        if n == 7 {
+            assert_eq!(distinct.len(), 85);
         }
-        assert_eq!(used.len(), 3 * n * (n + 1) / 2 + 1, "n = {n}");
     }
-    // n = 7: 85 (L1649 says 84)
-    assert_eq!(3 * 7 * 8 / 2 + 1, 85);
     // on an edge: two patches, over (U, p, W) and (U, V, p)
     let s = wavy(4);
     let edge = s.split_at([0.0, 0.4, 0.6]).unwrap();
@@ -259,7 +258,15 @@ fn splits_reproduce_the_patch_and_count_the_chapters_points() {
     for n in 1..=7 {
         let t = wavy(n);
         let (a, b) = (t.split4(), t.split4_by_splits());
-        assert_eq!(a.corners, b.corners);
+        let (h, o) = (0.5, 0.0);
+        let want = [
+            [[1.0, o, o], [h, h, o], [h, o, h]],
+            [[h, h, o], [o, 1.0, o], [o, h, h]],
+            [[h, o, h], [o, h, h], [o, o, 1.0]],
+            [[o, h, h], [h, o, h], [h, h, o]],
+        ];
+        assert_eq!(a.corners, want);
+        assert_eq!(b.corners, want);
         for (x, y) in a.patches.iter().zip(&b.patches) {
             assert!(
                 x.net()
@@ -330,14 +337,15 @@ fn cartesian_partials_match_finite_differences() {
     let h = 1e-5;
     for e in [DVec2::X, DVec2::Y] {
         let fd = (f(at + e * h) - f(at - e * h)) / (2.0 * h);
-        let exact = s.derivative(b, &[d.direction(e)]).unwrap();
+        let exact = s.derivative(b, &[d.direction(e).unwrap()]).unwrap();
         assert!(close(exact, fd, 1e-8), "{exact} vs {fd}");
         let fd2 = (f(at + e * h) - f(at) * 2.0 + f(at - e * h)) / (h * h);
-        let exact2 = s.derivative(b, &[d.direction(e), d.direction(e)]).unwrap();
+        let de = d.direction(e).unwrap();
+        let exact2 = s.derivative(b, &[de, de]).unwrap();
         assert!(close(exact2, fd2, 1e-3), "{exact2} vs {fd2}");
     }
     // beyond the degree every derivative vanishes
-    let dir = d.direction(DVec2::X);
+    let dir = d.direction(DVec2::X).unwrap();
     assert_eq!(s.derivative(b, &[dir; 5]).unwrap(), DVec3::ZERO);
 }
 
@@ -389,6 +397,22 @@ fn bad_nets_points_and_directions_are_refused() {
         big.eval_bernstein([0.2, 0.3, 0.5]).unwrap(),
         1e-12
     ));
+    // huge degrees, wrapping index sums and overflowing extrapolation
+    assert!(TriangularPatch::<DVec3>::new(usize::MAX, alloc::vec![]).is_err());
+    assert!(s.point([usize::MAX, 4, 0]).is_err());
+    assert!(matches!(
+        s.restrict([[1e200, -1e200, 1.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]),
+        Err(Error::NumericOverflow { .. })
+    ));
+    assert!(s.eval([1e110, -1e110, 1.0]).is_err());
+    // a point a rounding error off an edge splits in two
+    assert_eq!(
+        s.split_at([-1e-17, 0.4, 0.6 + 1e-17])
+            .unwrap()
+            .patches
+            .len(),
+        2
+    );
     let sc = s.scaffold([0.2, 0.3, 0.5]).unwrap();
     assert!(sc.at(4, [0, 0, 0]).is_err() && sc.at(1, [1, 1, 1]).is_err());
 }

@@ -17,16 +17,18 @@ use crate::document::kind::{F64, ObjectKind, Refused, Shape3, refuse};
 /// The inner points `(i, j)` in the order of the twins' slots.
 pub const INNER: [(usize, usize); 4] = [(1, 1), (2, 1), (1, 2), (2, 2)];
 
-/// The handle of twin `which` (0: `P_ij0`, 1: `P_ij1`) of inner slot `k`.
-pub fn twin_handle(k: usize, which: usize) -> usize {
+/// The handle of twin `which` (0: `P_ij0`, 1: `P_ij1`) of inner slot
+/// `k < 4`.
+pub(crate) fn twin_handle(k: usize, which: usize) -> usize {
     let (i, j) = INNER[k];
     if which == 0 { i * 4 + j } else { 16 + k }
 }
 
 /// The boundary point whose cross-boundary derivative twin `which` of
 /// inner slot `k` shapes: `P_ij0` pairs with the point of the boundary
-/// `v = 0` or `v = 1` next to it, `P_ij1` with that of `u = 0` or `u = 1`.
-pub fn twin_anchor(k: usize, which: usize) -> usize {
+/// `v = 0` or `v = 1` next to it, `P_ij1` with that of `u = 0` or `u = 1`
+/// (`k < 4`).
+pub(crate) fn twin_anchor(k: usize, which: usize) -> usize {
     let (i, j) = INNER[k];
     let edge = |t: usize| if t == 1 { 0 } else { 3 };
     if which == 0 {
@@ -122,8 +124,8 @@ impl GregoryObject {
         self.patch.is_bicubic()
     }
 
-    /// The handles with every twin pair moved to its mean: the bicubic
-    /// the patch is closest to.
+    /// The handles with every twin pair moved to its mean (the inner
+    /// points of [`GregoryPatch::net`]): the bicubic of that net.
     pub fn merged_twins(&self) -> Vec<DVec3> {
         let mut h = self.handles.clone();
         for k in 0..4 {
@@ -158,8 +160,8 @@ impl ObjectKind for GregoryObject {
     }
 
     fn heap_bytes(&self) -> usize {
-        // the patch (20 points, 4 of them the means) and the handles
-        self.name.len() + (20 + 20) * 3 * F64
+        // the patch lives inline; the 20 handles are on the heap
+        self.name.len() + 20 * 3 * F64
     }
 
     fn param_surface(&self) -> Option<&dyn ParamSurfaceDeriv<Point = DVec3>> {

@@ -216,8 +216,8 @@ impl HierarchicalObject {
         self.shown.shape()
     }
 
-    /// Moves handles `indices` by `by` (level 0: the base's points; above:
-    /// the level's offsets).
+    /// The surface with each handle of `moves` moved by its displacement
+    /// (level 0: the base's points; above: the level's offsets).
     fn displaced(&self, moves: &[(usize, DVec3)]) -> Result<Self, Refused> {
         let mut h = self.h.clone();
         for &(k, by) in moves {
