@@ -10,8 +10,9 @@
 //! patches (the Utah teapot ships as data). Triangular Bézier patches
 //! ([`triangle`]: barycentric coordinates, de Casteljau with its
 //! scaffolding, blossoms, derivatives, elevation, splits, joins and
-//! tessellation) are there, and the Clough–Tocher surface over scattered
-//! data; meshes are not part of this release yet. Every
+//! tessellation) are there, and the Clough–Tocher and Powell–Sabin
+//! surfaces over scattered data; meshes are not part of this release yet.
+//! Every
 //! algorithm names its source: the lecture course on
 //! geometric modelling (`lecture §n`) or the textbook chapter on Bézier
 //! methods (`chapter §6.n`).

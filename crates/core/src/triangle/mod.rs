@@ -12,7 +12,8 @@
 //! and a rectangular patch joined to a triangular one); the mesh of a
 //! patch within a proved chordal tolerance ([`tessellate`]); and, with the
 //! `std` feature, scattered data: spade's Delaunay triangulation and the
-//! Clough–Tocher interpolant (`scattered`, lecture §9.6).
+//! Clough–Tocher and Powell–Sabin interpolants (`scattered`, lecture
+//! §9.6).
 //!
 //! Barycentric coordinates are written `[u, v, w]`, with `u + v + w = 1`;
 //! control point `P_ijk` carries the exponents of `u^i v^j w^k`, so

@@ -1,9 +1,10 @@
 //! Split surfaces for scattered data (lecture §9.6): the Delaunay
 //! triangulation of points of the plane (spade), gradients at the data
-//! points, and the Clough–Tocher interpolant (§9.6.1): on every triangle
-//! three cubic triangular patches meeting at its centroid, `C¹` over the
-//! whole triangulation, each a [`TriangularPatch`] so that every patch
-//! operation applies.
+//! points, the Clough–Tocher interpolant (§9.6.1): on every triangle three
+//! cubic triangular patches meeting at its centroid, and the Powell–Sabin
+//! interpolant ([`PowellSabin`], §9.6.2): six quadratic patches per
+//! triangle; both `C¹` over the whole triangulation, each piece a
+//! [`TriangularPatch`] so that every patch operation applies.
 //!
 //! The Clough–Tocher control points of a triangle `(V₁, V₂, V₃)` with
 //! centroid `V₄` (lecture Fig. 9.12), written `c_abcd` with `a + b + c + d
@@ -292,6 +293,25 @@ impl CloughTocher {
         gradients: Gradients,
         cross: CrossDirection,
     ) -> Result<Self> {
+        let (mesh, gradients) = Self::check_and_gradients(points, values, gradients)?;
+        let patches = (0..mesh.triangles.len())
+            .map(|t| element(&mesh, values, &gradients, cross, t))
+            .collect::<Result<Vec<_>>>()?;
+        Ok(CloughTocher {
+            mesh,
+            values: values.to_vec(),
+            gradients,
+            patches,
+        })
+    }
+
+    /// The triangulation of `points` and the gradients there, after the
+    /// checks of [`CloughTocher::new`].
+    fn check_and_gradients(
+        points: &[DVec2],
+        values: &[f64],
+        gradients: Gradients,
+    ) -> Result<(Delaunay, Vec<DVec2>)> {
         if values.len() != points.len() {
             return Err(Error::LengthMismatch {
                 what: "values for the scattered points",
@@ -317,15 +337,7 @@ impl CloughTocher {
                 .map(|v| local_gradient(&mesh, values, v))
                 .collect(),
         };
-        let patches = (0..mesh.triangles.len())
-            .map(|t| element(&mesh, values, &gradients, cross, t))
-            .collect::<Result<Vec<_>>>()?;
-        Ok(CloughTocher {
-            mesh,
-            values: values.to_vec(),
-            gradients,
-            patches,
-        })
+        Ok((mesh, gradients))
     }
 
     /// The triangulation.
@@ -394,6 +406,174 @@ impl CloughTocher {
             *o = self.eval(*p)?;
         }
         Ok(())
+    }
+}
+
+/// The Powell–Sabin interpolant of scattered data (lecture §9.6.2): on
+/// every triangle six quadratic triangular patches, `C¹` over the whole
+/// triangulation.
+///
+/// Each triangle `(V₁, V₂, V₃)` is split at its incentre `Z` (●; the
+/// segment between the incentres of two neighbours crosses their common
+/// edge) and at one point `M` of each edge: where that segment crosses it,
+/// or on the hull where the incircle touches it. The six sub-triangles
+/// `(V₁, M₁₂, Z), (M₁₂, V₂, Z), (V₂, M₂₃, Z), …` carry quadratic patches
+/// whose 19 control points are fixed by the data alone (a quadratic `C¹`
+/// spline on this split has exactly the nine degrees of freedom of three
+/// values and three gradients):
+///
+/// - ■ `f(V_i)`; ○ the points halfway to `M` and to `Z`, in the tangent
+///   plane of `V_i`: `a_ij = f_i + ∇f_i·(M_ij − V_i)/2`, `R_i = f_i +
+///   ∇f_i·(Z − V_i)/2`;
+/// - × at `M_ij = (1 − λ) V_i + λ V_j`: `(1 − λ) a_ij + λ a_ji` (the edge
+///   `C¹` at `M`, the diamond of the outer edge);
+/// - □ halfway from `M_ij` to `Z`: `(1 − λ) R_i + λ R_j` (the diamonds of
+///   the inner edges);
+/// - at `Z`: `Σ μ_i R_i` with `μ` the barycentric coordinates of `Z`, the
+///   plane through the three `R_i` (`C¹` at `Z`).
+///
+/// Quadratics are reproduced given their exact gradients (tested).
+#[derive(Clone, Debug)]
+pub struct PowellSabin {
+    mesh: Delaunay,
+    gradients: Vec<DVec2>,
+    /// Per triangle, the six sub-triangles and their patches.
+    pieces: Vec<[(DomainTriangle, TriangularPatch<f64>); 6]>,
+}
+
+/// The incentre of triangle `t`.
+fn incentre(mesh: &Delaunay, t: usize) -> DVec2 {
+    let [a, b, c] = mesh.triangles[t].map(|i| mesh.points[i]);
+    let (la, lb, lc) = ((b - c).length(), (c - a).length(), (a - b).length());
+    (a * la + b * lb + c * lc) / (la + lb + lc)
+}
+
+impl PowellSabin {
+    /// The interpolant of `values` at `points` with the gradients from
+    /// `gradients`.
+    ///
+    /// ```
+    /// use casteljau::triangle::scattered::{Gradients, PowellSabin};
+    /// use glam::DVec2;
+    /// let pts = [DVec2::ZERO, DVec2::X, DVec2::Y, DVec2::ONE, DVec2::new(0.4, 0.6)];
+    /// let f = |p: DVec2| 2.0 - p.x + 3.0 * p.x * p.y - p.y * p.y;
+    /// let grad = |p: DVec2| DVec2::new(-1.0 + 3.0 * p.y, 3.0 * p.x - 2.0 * p.y);
+    /// let ps = PowellSabin::new(&pts, &pts.map(f), Gradients::Exact(pts.map(grad).to_vec()))?;
+    /// let q = DVec2::new(0.7, 0.2);
+    /// assert!((ps.eval(q)? - f(q)).abs() < 1e-14);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`CloughTocher::new`].
+    pub fn new(points: &[DVec2], values: &[f64], gradients: Gradients) -> Result<Self> {
+        let ct_like = CloughTocher::check_and_gradients(points, values, gradients)?;
+        let (mesh, gradients) = ct_like;
+        let z: Vec<DVec2> = (0..mesh.triangles.len())
+            .map(|t| incentre(&mesh, t))
+            .collect();
+        let mut pieces = Vec::with_capacity(mesh.triangles.len());
+        for t in 0..mesh.triangles.len() {
+            let tri = mesh.triangles[t];
+            let v = tri.map(|i| mesh.points[i]);
+            let f = tri.map(|i| values[i]);
+            let g = tri.map(|i| gradients[i]);
+            let zt = z[t];
+            // the edge points M_i,i+1 and their λ
+            let mut m = [DVec2::ZERO; 3];
+            let mut lambda = [0.5; 3];
+            for e in 0..3 {
+                let (a, b) = (v[e], v[(e + 1) % 3]);
+                let d = b - a;
+                // the edge opposite corner e + 2
+                let lam = match mesh.neighbours[t][(e + 2) % 3] {
+                    Some(n) => {
+                        // where Z Z' crosses the line a + λ d
+                        let w = z[n] - zt;
+                        let den = d.perp_dot(w);
+                        (zt - a).perp_dot(w) / den
+                    }
+                    None => (zt - a).dot(d) / d.length_squared(),
+                };
+                if !(lam > 0.0 && lam < 1.0) {
+                    return Err(Error::Degenerate {
+                        what: "Powell-Sabin split (an edge point outside its edge)",
+                    });
+                }
+                lambda[e] = lam;
+                m[e] = a + d * lam;
+            }
+            let mu = mesh.domains[t].barycentric(zt)?;
+            let r: [f64; 3] = core::array::from_fn(|i| f[i] + g[i].dot(zt - v[i]) / 2.0);
+            let zval = (0..3).map(|i| mu[i] * r[i]).sum::<f64>();
+            let mut six: Vec<(DomainTriangle, TriangularPatch<f64>)> = Vec::with_capacity(6);
+            for e in 0..3 {
+                let (i, j) = (e, (e + 1) % 3);
+                let lam = lambda[e];
+                let a_ij = f[i] + g[i].dot(m[e] - v[i]) / 2.0;
+                let a_ji = f[j] + g[j].dot(m[e] - v[j]) / 2.0;
+                let b_m = (1.0 - lam) * a_ij + lam * a_ji;
+                let s_ij = (1.0 - lam) * r[i] + lam * r[j];
+                // (V_i, M, Z) and (M, V_j, Z), nets in storage order:
+                // P020 / P011 P110 / P002 P101 P200
+                let first =
+                    TriangularPatch::new(2, alloc::vec![b_m, s_ij, a_ij, zval, r[i], f[i]])?;
+                let second =
+                    TriangularPatch::new(2, alloc::vec![f[j], r[j], a_ji, zval, s_ij, b_m])?;
+                six.push((DomainTriangle::new(v[i], m[e], zt)?, first));
+                six.push((DomainTriangle::new(m[e], v[j], zt)?, second));
+            }
+            pieces.push(six.try_into().map_err(|_| Error::Degenerate {
+                what: "Powell-Sabin split",
+            })?);
+        }
+        Ok(PowellSabin {
+            mesh,
+            gradients,
+            pieces,
+        })
+    }
+
+    /// The triangulation.
+    pub fn mesh(&self) -> &Delaunay {
+        &self.mesh
+    }
+
+    /// The gradients at the data points (given or estimated).
+    pub fn gradients(&self) -> &[DVec2] {
+        &self.gradients
+    }
+
+    /// The six sub-triangles of triangle `t` and their quadratic patches,
+    /// `(V₁, M₁₂, Z), (M₁₂, V₂, Z), (V₂, M₂₃, Z), …`.
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`] for a triangle that is not there.
+    pub fn pieces(&self, t: usize) -> Result<&[(DomainTriangle, TriangularPatch<f64>); 6]> {
+        self.pieces.get(t).ok_or(Error::IndexOutOfRange {
+            what: "triangles",
+            index: t,
+            len: self.pieces.len(),
+        })
+    }
+
+    /// The interpolant at `p`.
+    ///
+    /// # Errors
+    /// As [`Delaunay::locate`].
+    pub fn eval(&self, p: DVec2) -> Result<f64> {
+        let (t, _) = self.mesh.locate(p)?;
+        // the sub-triangle that holds p best: the largest least coordinate
+        let mut best: Option<(f64, usize, [f64; 3])> = None;
+        for (k, (d, _)) in self.pieces[t].iter().enumerate() {
+            let b = d.barycentric(p)?;
+            let least = b[0].min(b[1]).min(b[2]);
+            if best.is_none_or(|(l, ..)| least > l) {
+                best = Some((least, k, b));
+            }
+        }
+        let (_, k, b) = best.expect("six pieces");
+        self.pieces[t][k].1.eval(b)
     }
 }
 
@@ -638,6 +818,89 @@ mod tests {
     }
 
     #[test]
+    fn powell_sabin_reproduces_quadratics_and_is_c1_across_every_edge() {
+        let pts = scattered(40);
+        let z: Vec<f64> = pts.iter().map(|p| quadratic(*p)).collect();
+        let g: Vec<DVec2> = pts.iter().map(|p| quadratic_grad(*p)).collect();
+        let ps = PowellSabin::new(&pts, &z, Gradients::Exact(g)).unwrap();
+        for q in scattered(200).iter().skip(4) {
+            assert!((ps.eval(*q).unwrap() - quadratic(*q)).abs() < 1e-13, "{q}");
+        }
+        // general data: C1 across every edge of every sub-triangle that
+        // meets another (pieces share an edge when two of their corners
+        // coincide)
+        let w: Vec<f64> = pts
+            .iter()
+            .map(|p| (3.0 * p.x).sin() * (2.0 * p.y).cos())
+            .collect();
+        let ps = PowellSabin::new(&pts, &w, Gradients::LocalQuadratic).unwrap();
+        let all: Vec<(usize, &(DomainTriangle, TriangularPatch<f64>))> =
+            (0..ps.mesh().triangles().len())
+                .flat_map(|t| ps.pieces(t).unwrap().iter().map(move |p| (t, p)))
+                .collect();
+        let interior_edges = ps
+            .mesh()
+            .neighbours()
+            .iter()
+            .flatten()
+            .filter(|n| n.is_some())
+            .count()
+            / 2;
+        let mut across = 0;
+        let same = |a: DVec2, b: DVec2| (a - b).length() < 1e-12;
+        let mut shared = 0;
+        for (x, (ta, (da, pa))) in all.iter().enumerate() {
+            for (tb, (db, pb)) in all.iter().skip(x + 1) {
+                let (ca, cb) = (da.corners(), db.corners());
+                // the corners of a opposite which the edge is shared
+                let pairs: Vec<(usize, usize)> = (0..3)
+                    .flat_map(|i| (0..3).map(move |j| (i, j)))
+                    .filter(|(i, j)| same(ca[*i], cb[*j]))
+                    .collect();
+                if pairs.len() != 2 {
+                    continue;
+                }
+                shared += 1;
+                across += usize::from(ta != tb);
+                let oa = (0..3).find(|i| pairs.iter().all(|p| p.0 != *i)).unwrap();
+                let ob = (0..3).find(|j| pairs.iter().all(|p| p.1 != *j)).unwrap();
+                // write both over (their own opposite corner, S, T) with the
+                // same S and T
+                let (s_a, t_a) = (pairs[0].0, pairs[1].0);
+                let (s_b, t_b) = (pairs[0].1, pairs[1].1);
+                let f = reordered2(pa, [oa, s_a, t_a]);
+                let g = reordered2(pb, [ob, s_b, t_b]);
+                let there = DomainTriangle::new(cb[ob], cb[s_b], cb[t_b]).unwrap();
+                let r = there.barycentric(ca[oa]).unwrap();
+                let order = continuity(&f, &g, r, 1e-11).unwrap();
+                assert!(order >= Some(1), "{order:?} between {ca:?} and {cb:?}");
+            }
+        }
+        assert!(shared > 100, "{shared}");
+        // each interior edge of the triangulation: two halves, each shared
+        // by a piece on either side (the edge point M is the same from both)
+        assert_eq!(across, 2 * interior_edges);
+    }
+
+    /// A quadratic patch over `(A₀, A₁, A₂)` written over `(A_o[0], A_o[1],
+    /// A_o[2])`.
+    fn reordered2(p: &TriangularPatch<f64>, o: [usize; 3]) -> TriangularPatch<f64> {
+        TriangularPatch::new(
+            2,
+            indices(2)
+                .map(|abc| {
+                    let mut old = [0; 3];
+                    for m in 0..3 {
+                        old[o[m]] = abc[m];
+                    }
+                    p.net()[position(old)]
+                })
+                .collect(),
+        )
+        .unwrap()
+    }
+
+    #[test]
     fn bad_data_and_queries_are_refused() {
         let pts = scattered(5);
         let z = alloc::vec![1.0; pts.len()];
@@ -678,6 +941,11 @@ mod tests {
         assert!((ct.eval(DVec2::new(0.5, 0.0)).unwrap() - 1.0).abs() < 1e-14);
         assert!((ct.eval(DVec2::ONE).unwrap() - 1.0).abs() < 1e-14);
         assert!(ct.patches(10_000).is_err());
+        let ps = PowellSabin::new(&pts, &z, Gradients::LocalQuadratic).unwrap();
+        assert!(ps.eval(DVec2::new(-0.5, 0.5)).is_err());
+        assert!((ps.eval(DVec2::new(0.5, 0.0)).unwrap() - 1.0).abs() < 1e-14);
+        assert!(ps.pieces(10_000).is_err());
+        assert!(PowellSabin::new(&twice, &z2, Gradients::LocalQuadratic).is_err());
         let mut out = [0.0; 1];
         assert!(ct.eval_many(&[DVec2::ZERO, DVec2::ONE], &mut out).is_err());
     }
