@@ -25,7 +25,9 @@ triangles' centroids). Layout:
         "id": str, "points": [[x, y], ...], "values": [...],
         "gradients": [[gx, gy], ...],
         "triangles": [[i, j, k], ...],   # sorted indices, sorted list
-        "queries": [[x, y], ...], "results": [...]
+        "queries": [[x, y], ...], "results": [...],
+        "own_gradients": [[gx, gy], ...],  # scipy's estimate (tol 1e-6, 400 sweeps)
+        "own_results": [...]                # the interpolant with those
       }, ...]
     }
 """
@@ -68,9 +70,12 @@ def case(rng, name, count):
     pts = np.concatenate([corners, rng.uniform(0.0, 1.0, size=(count, 2))])
     values = function(pts)
     grads = gradient(pts)
+    own = CloughTocher2DInterpolator(pts, values)
+    queries = rng.uniform(0.02, 0.98, size=(400, 2))
+    own_results = own(queries)
+    own_grads = own.grad.reshape(len(pts), 2).copy()
     ip = CloughTocher2DInterpolator(pts, values)
     ip.grad = grads.reshape(ip.grad.shape).copy()
-    queries = rng.uniform(0.02, 0.98, size=(400, 2))
     results = ip(queries)
     tri = Delaunay(pts)
     triangles = sorted(sorted(int(i) for i in s) for s in tri.simplices)
@@ -82,6 +87,8 @@ def case(rng, name, count):
         "triangles": triangles,
         "queries": [[num(c) for c in q] for q in queries],
         "results": [num(r) for r in results],
+        "own_gradients": [[num(c) for c in g] for g in own_grads],
+        "own_results": [num(r) for r in own_results],
     }
 
 

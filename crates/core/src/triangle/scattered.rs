@@ -205,6 +205,63 @@ pub enum Gradients {
     /// neighbours' (those sharing an edge with it; a plane where there are
     /// fewer than five).
     LocalQuadratic,
+    /// The global estimate of Nielson (1983) and Renka and Cline (1984),
+    /// as scipy's `CloughTocher2DInterpolator` makes it: the gradients that
+    /// minimize the sum over the edges of `∫ |w''|²`, `w` the cubic along
+    /// the edge with the end values and the gradients' projections on it,
+    /// by Gauss–Seidel sweeps over the points in order (each point's 2 × 2
+    /// system `Σ 4 E Eᵀ/L³ ∇f = Σ (6 Δf − 2 E·∇f_other) E/L³` over its
+    /// edges `E`), from zero, until no gradient changes by more than `tol`
+    /// (relative to it where it exceeds 1) in a sweep.
+    Global {
+        /// The stopping tolerance (scipy's default: `1e-6`).
+        tol: f64,
+        /// The most sweeps (scipy's default: 400).
+        max_sweeps: usize,
+    },
+}
+
+/// The global minimum-curvature gradients (see [`Gradients::Global`]).
+fn global_gradients(
+    mesh: &Delaunay,
+    values: &[f64],
+    tol: f64,
+    max_sweeps: usize,
+) -> Result<Vec<DVec2>> {
+    crate::vector::check_tolerance(tol)?;
+    let n = mesh.points.len();
+    let rings: Vec<Vec<usize>> = (0..n).map(|v| mesh.ring(v)).collect();
+    let mut y = alloc::vec![DVec2::ZERO; n];
+    let mut err = f64::INFINITY;
+    for _ in 0..max_sweeps {
+        err = 0.0f64;
+        for v in 0..n {
+            let (mut q, mut s) = ([0.0f64; 3], DVec2::ZERO);
+            for &w in &rings[v] {
+                let e = mesh.points[w] - mesh.points[v];
+                let l3 = e.length().powi(3);
+                q[0] += 4.0 * e.x * e.x / l3;
+                q[1] += 4.0 * e.x * e.y / l3;
+                q[2] += 4.0 * e.y * e.y / l3;
+                let rhs = 6.0 * (values[w] - values[v]) - 2.0 * e.dot(y[w]);
+                s += e * (rhs / l3);
+            }
+            let det = q[0] * q[2] - q[1] * q[1];
+            if !det.is_finite() || det == 0.0 {
+                return Err(Error::Singular {
+                    what: "gradient estimate at a point (its edges are parallel)",
+                });
+            }
+            let r = DVec2::new(q[2] * s.x - q[1] * s.y, -q[1] * s.x + q[0] * s.y) / det;
+            let change = (y[v] - r).abs().max_element() / r.abs().max_element().max(1.0);
+            err = err.max(change);
+            y[v] = r;
+        }
+        if err < tol {
+            return Ok(y);
+        }
+    }
+    Err(Error::ToleranceNotMet { achieved: err })
 }
 
 /// The direction of the cross-boundary derivative that is linear along
@@ -286,7 +343,9 @@ impl CloughTocher {
     ///
     /// # Errors
     /// As [`Delaunay::new`]; [`Error::LengthMismatch`] unless there is a
-    /// value (and an exact gradient) per point; [`Error::NonFinite`].
+    /// value (and an exact gradient) per point; [`Error::NonFinite`];
+    /// for [`Gradients::Global`], [`Error::InvalidTolerance`] and
+    /// [`Error::ToleranceNotMet`] when the sweeps run out first.
     pub fn new(
         points: &[DVec2],
         values: &[f64],
@@ -336,6 +395,9 @@ impl CloughTocher {
             Gradients::LocalQuadratic => (0..points.len())
                 .map(|v| local_gradient(&mesh, values, v))
                 .collect(),
+            Gradients::Global { tol, max_sweeps } => {
+                global_gradients(&mesh, values, tol, max_sweeps)?
+            }
         };
         Ok((mesh, gradients))
     }
@@ -898,6 +960,34 @@ mod tests {
                 .collect(),
         )
         .unwrap()
+    }
+
+    #[test]
+    fn the_global_estimate_is_exact_for_a_plane_and_says_when_it_stops_short() {
+        let pts = scattered(30);
+        let plane = |p: DVec2| 2.0 - 3.0 * p.x + 0.5 * p.y;
+        let z: Vec<f64> = pts.iter().map(|p| plane(*p)).collect();
+        let g = Gradients::Global {
+            tol: 1e-12,
+            max_sweeps: 2000,
+        };
+        let ct = CloughTocher::new(&pts, &z, g, CrossDirection::Centroids).unwrap();
+        for grad in ct.gradients() {
+            assert!((*grad - DVec2::new(-3.0, 0.5)).length() < 1e-9, "{grad}");
+        }
+        let short = Gradients::Global {
+            tol: 1e-12,
+            max_sweeps: 1,
+        };
+        assert!(matches!(
+            CloughTocher::new(&pts, &z, short, CrossDirection::Centroids),
+            Err(Error::ToleranceNotMet { .. })
+        ));
+        let bad = Gradients::Global {
+            tol: 0.0,
+            max_sweeps: 10,
+        };
+        assert!(CloughTocher::new(&pts, &z, bad, CrossDirection::Centroids).is_err());
     }
 
     #[test]
