@@ -68,9 +68,9 @@ import time
 
 import numpy as np
 import scipy
-from scipy.interpolate import BSpline, NdBSpline, make_interp_spline
+from scipy.interpolate import BSpline, CloughTocher2DInterpolator, NdBSpline, make_interp_spline
 
-TASKS = ("bspline_eval", "interp_cubic", "surface_grid")
+TASKS = ("bspline_eval", "interp_cubic", "surface_grid", "clough_tocher")
 
 # Request keys every task needs, and those specific to one task.
 COMMON_KEYS = ("task", "params_file", "count", "repeats")
@@ -78,6 +78,7 @@ TASK_KEYS = {
     "bspline_eval": ("degree", "knots", "coeffs"),
     "interp_cubic": ("dim",),
     "surface_grid": ("degrees", "knots_u", "knots_v", "net", "nu", "nv"),
+    "clough_tocher": ("points",),
 }
 
 
@@ -223,10 +224,30 @@ def bench_surface_grid(req):
     return best, math.fsum(points.ravel().tolist())
 
 
+def bench_clough_tocher(req):
+    """Build the Clough-Tocher interpolant of `points` scattered values and
+    evaluate it at `count` queries; the params file holds the points (x, y
+    pairs), their values, then the queries (x, y pairs)."""
+    n, m = int_field(req, "points", 3), req["count"]
+    values = load_values(req["params_file"], 3 * n + 2 * m)
+    pts = values[: 2 * n].reshape(n, 2)
+    z = values[2 * n : 3 * n]
+    queries = np.ascontiguousarray(values[3 * n :].reshape(m, 2))
+
+    def run():
+        return CloughTocher2DInterpolator(pts, z)(queries)
+
+    best, result = best_of(req["repeats"], run)
+    if not np.all(np.isfinite(result)):
+        raise RequestError("a query lies outside the convex hull of the points")
+    return best, math.fsum(result.ravel().tolist())
+
+
 BENCHES = {
     "bspline_eval": bench_bspline_eval,
     "interp_cubic": bench_interp_cubic,
     "surface_grid": bench_surface_grid,
+    "clough_tocher": bench_clough_tocher,
 }
 
 

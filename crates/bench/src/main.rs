@@ -21,6 +21,7 @@ use casteljau::glam::{DVec2, DVec3};
 use casteljau::surface::{BSplineSurface, NurbsSurface};
 use casteljau::triangle::TriangularPatch;
 use casteljau::triangle::index::Order;
+use casteljau::triangle::scattered::{CloughTocher, CrossDirection, Gradients};
 use casteljau::{BSplineCurve, BezierCurve, KnotVector, Vector};
 use serde_json::{Value, json};
 
@@ -351,6 +352,57 @@ fn interp_cubic(
     finish(name, answer, count, ours_s, sum)
 }
 
+/// The Clough–Tocher interpolant of `n` scattered points (scipy's global
+/// gradients, its cross-boundary directions) built and evaluated at the
+/// queries, against scipy's `CloughTocher2DInterpolator` doing the same;
+/// the rate is of whole jobs (build plus every query).
+fn clough_tocher(
+    name: &'static str,
+    python: &std::path::Path,
+    n: usize,
+    queries: usize,
+) -> Result<Measure, String> {
+    let mut rng = Rng(11);
+    let mut pts = vec![DVec2::ZERO, DVec2::X, DVec2::Y, DVec2::ONE];
+    pts.extend((4..n).map(|_| DVec2::new(rng.next_f64(), rng.next_f64())));
+    let z: Vec<f64> = pts
+        .iter()
+        .map(|p| (3.0 * p.x).sin() * (2.0 * p.y).cos() + p.x * p.y)
+        .collect();
+    let qs: Vec<DVec2> = (0..queries)
+        .map(|_| DVec2::new(0.01 + 0.98 * rng.next_f64(), 0.01 + 0.98 * rng.next_f64()))
+        .collect();
+    let mut file_data: Vec<f64> = pts.iter().flat_map(|p| [p.x, p.y]).collect();
+    file_data.extend(&z);
+    file_data.extend(qs.iter().flat_map(|p| [p.x, p.y]));
+    let file = peer::write_params(name, &file_data)?;
+    let repeats = 3;
+    let answer = peer::call(
+        python,
+        "scipy_peer.py",
+        &json!({"task": "clough_tocher", "points": n, "params_file": file,
+                "count": queries, "repeats": repeats}),
+    )?;
+    let mut out = vec![0.0; queries];
+    let ours_s = best_of(repeats, || {
+        let ct = CloughTocher::new(
+            black_box(&pts),
+            &z,
+            Gradients::Global {
+                tol: 1e-6,
+                max_sweeps: 400,
+            },
+            CrossDirection::Centroids,
+        )
+        .expect("scattered data inside the square");
+        ct.eval_many(&qs, &mut out)
+            .expect("queries inside the hull");
+        black_box(&out);
+    });
+    let sum: f64 = out.iter().sum();
+    finish(name, answer, 1, ours_s, sum)
+}
+
 /// Our single evaluations at random parameters, in points per second (no peer:
 /// a Python call per point measures the interpreter, not the algorithm).
 fn single_eval_rate(curve: &BSplineCurve<DVec3>, params: &[f64]) -> f64 {
@@ -534,6 +586,17 @@ fn main() {
         (
             "triangle_eval_many_deg7_3d",
             Box::new(|py| triangle_eval("triangle_eval_many_deg7_3d", py, &tri7, &bary)),
+        ),
+        (
+            "clough_tocher_10000_points_1000000_queries",
+            Box::new(|py| {
+                clough_tocher(
+                    "clough_tocher_10000_points_1000000_queries",
+                    py,
+                    10_000,
+                    1_000_000,
+                )
+            }),
         ),
         (
             "bspline_interp_cubic_10000",

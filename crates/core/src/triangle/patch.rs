@@ -169,7 +169,7 @@ fn with_work<V: Vector, R>(net: &[V], f: impl FnOnce(&mut [V]) -> R) -> R {
 /// One de Casteljau step of degree `m` with weights `b` (any triple: a
 /// point, or a direction for a derivative): `count(m)` points in, the
 /// `count(m − 1)` of the next level out, in place at the front.
-fn step<V: Vector>(work: &mut [V], m: usize, [u, v, w]: [f64; 3]) {
+pub(crate) fn step<V: Vector>(work: &mut [V], m: usize, [u, v, w]: [f64; 3]) {
     // row j of degree m starts at (m − j)(m − j + 1)/2 and holds P_i,j,m−i−j;
     // the new point (i, j) of degree m − 1 combines P_(i+1)jk and P_ijk+1
     // (row j) with P_i(j+1)k (row j + 1), and is stored where P_i(j+1)k

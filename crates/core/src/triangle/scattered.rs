@@ -38,13 +38,29 @@
 use alloc::vec::Vec;
 use glam::DVec2;
 use spade::handles::FixedVertexHandle;
-use spade::{DelaunayTriangulation, Point2, PositionInTriangulation, Triangulation};
+use spade::{
+    DelaunayTriangulation, HierarchyHintGenerator, Point2, PositionInTriangulation, Triangulation,
+};
 
 use super::barycentric::DomainTriangle;
 use super::patch::TriangularPatch;
 use crate::error::{Error, Result};
 use crate::linalg::Matrix;
 use crate::vector::check_finite;
+
+/// The start of the walk: a `cols × rows` grid over `[lo, hi]`, each cell
+/// with the triangle that holds its centre (or one on the hull near it).
+#[derive(Clone, Debug)]
+struct Grid {
+    lo: DVec2,
+    cell: DVec2,
+    cols: usize,
+    rows: usize,
+    start: Vec<usize>,
+}
+
+/// spade's triangulation with the hierarchy of hints.
+type Tri = DelaunayTriangulation<Point2<f64>, (), (), (), HierarchyHintGenerator<f64>>;
 
 /// The Delaunay triangulation of points of the plane (lecture §9.6 step 1,
 /// by spade), with each triangle's neighbours and point location.
@@ -54,7 +70,15 @@ pub struct Delaunay {
     triangles: Vec<[usize; 3]>,
     neighbours: Vec<[Option<usize>; 3]>,
     domains: Vec<DomainTriangle>,
-    tri: DelaunayTriangulation<Point2<f64>>,
+    /// Per triangle, `u = a₀x + a₁y + a₂` and `v = a₃x + a₄y + a₅`: its
+    /// barycentric coordinates as an affine map, for the walk.
+    affine: Vec<[f64; 6]>,
+    /// A grid over the points' box: for each cell, a triangle near its
+    /// centre to start the walk from.
+    grid: Grid,
+    /// With a hierarchy of hints: point location in `O(log n)` steps for
+    /// queries in any order.
+    tri: Tri,
     /// spade's face index to ours.
     face_to_triangle: Vec<usize>,
 }
@@ -76,7 +100,7 @@ impl Delaunay {
             });
         }
         check_finite("scattered data points", points)?;
-        let mut tri: DelaunayTriangulation<Point2<f64>> = DelaunayTriangulation::new();
+        let mut tri: Tri = DelaunayTriangulation::new();
         for (k, p) in points.iter().enumerate() {
             let before = tri.num_vertices();
             tri.insert(Point2::new(p.x, p.y))
@@ -120,14 +144,75 @@ impl Delaunay {
             .iter()
             .map(|t| DomainTriangle::new(points[t[0]], points[t[1]], points[t[2]]))
             .collect::<Result<Vec<_>>>()?;
-        Ok(Delaunay {
+        let affine = domains
+            .iter()
+            .map(|d| {
+                let [_, s, t] = d.corners();
+                let det = d.determinant();
+                // u = det(p − T, S − T)/det, v = det(R − T, p − T)/det
+                let r = d.corners()[0];
+                let (sx, sy) = (s.x - t.x, s.y - t.y);
+                let (rx, ry) = (r.x - t.x, r.y - t.y);
+                [
+                    sy / det,
+                    -sx / det,
+                    (-t.x * sy + t.y * sx) / det,
+                    -ry / det,
+                    rx / det,
+                    (t.x * ry - t.y * rx) / det,
+                ]
+            })
+            .collect();
+        let mut mesh = Delaunay {
             points: points.to_vec(),
             triangles,
             neighbours,
             domains,
+            affine,
+            grid: Grid {
+                lo: DVec2::ZERO,
+                cell: DVec2::ONE,
+                cols: 0,
+                rows: 0,
+                start: Vec::new(),
+            },
             tri,
             face_to_triangle,
-        })
+        };
+        mesh.grid = mesh.build_grid();
+        Ok(mesh)
+    }
+
+    /// About one cell per two triangles over the box of the points, each
+    /// with the triangle spade locates at its centre (the first triangle
+    /// for a centre outside the hull: the walk finds its way from there).
+    fn build_grid(&self) -> Grid {
+        let (lo, hi) = self
+            .points
+            .iter()
+            .fold((self.points[0], self.points[0]), |(a, b), p| {
+                (a.min(*p), b.max(*p))
+            });
+        let size = (hi - lo).max(DVec2::splat(1e-300));
+        let n = (self.triangles.len() / 2).max(1) as f64;
+        let aspect = size.x / size.y;
+        let cols = ((n * aspect).sqrt().ceil() as usize).clamp(1, 4096);
+        let rows = ((n / aspect).sqrt().ceil() as usize).clamp(1, 4096);
+        let cell = DVec2::new(size.x / cols as f64, size.y / rows as f64);
+        let mut start = Vec::with_capacity(cols * rows);
+        for r in 0..rows {
+            for c in 0..cols {
+                let centre = lo + DVec2::new((c as f64 + 0.5) * cell.x, (r as f64 + 0.5) * cell.y);
+                start.push(self.locate_spade(centre).map_or(0, |(t, _)| t));
+            }
+        }
+        Grid {
+            lo,
+            cell,
+            cols,
+            rows,
+            start,
+        }
     }
 
     /// The points.
@@ -159,6 +244,44 @@ impl Delaunay {
     /// convex hull of the points.
     pub fn locate(&self, p: DVec2) -> Result<(usize, [f64; 3])> {
         check_finite("query point", &[p])?;
+        if let Some(found) = self.walk(p) {
+            return Ok(found);
+        }
+        self.locate_spade(p)
+    }
+
+    /// The walk from the grid cell's triangle towards `p`, across the edge
+    /// of the most negative coordinate each time: the triangle and the
+    /// coordinates there, or `None` when it leaves the hull or takes too
+    /// long (then spade decides).
+    fn walk(&self, p: DVec2) -> Option<(usize, [f64; 3])> {
+        let g = &self.grid;
+        let cell = ((p - g.lo) / g.cell).floor();
+        let (c, r) = (
+            (cell.x.max(0.0) as usize).min(g.cols.checked_sub(1)?),
+            (cell.y.max(0.0) as usize).min(g.rows.checked_sub(1)?),
+        );
+        let mut t = *g.start.get(r * g.cols + c)?;
+        const SLACK: f64 = -1e-13;
+        for _ in 0..(64 + self.triangles.len().min(4096)) {
+            let a = &self.affine[t];
+            let u = a[0] * p.x + a[1] * p.y + a[2];
+            let v = a[3] * p.x + a[4] * p.y + a[5];
+            let b = [u, v, 1.0 - u - v];
+            let (k, least) = (0..3).fold(
+                (0, b[0]),
+                |(k, m), i| if b[i] < m { (i, b[i]) } else { (k, m) },
+            );
+            if least >= SLACK {
+                return Some((t, b));
+            }
+            t = self.neighbours[t][k]?;
+        }
+        None
+    }
+
+    /// spade's point location.
+    fn locate_spade(&self, p: DVec2) -> Result<(usize, [f64; 3])> {
         let face = match self.tri.locate(Point2::new(p.x, p.y)) {
             PositionInTriangulation::OnFace(f) => Some(f.index()),
             PositionInTriangulation::OnEdge(e) => {
@@ -286,6 +409,9 @@ pub struct CloughTocher {
     /// Per triangle, the patches over `(V₁, V₂, V₄)`, `(V₂, V₃, V₄)` and
     /// `(V₃, V₁, V₄)`.
     patches: Vec<[TriangularPatch<f64>; 3]>,
+    /// The same nets side by side, for evaluation without following
+    /// pointers.
+    nets: Vec<[[f64; 10]; 3]>,
 }
 
 /// The least-squares gradient at vertex `v`.
@@ -356,11 +482,22 @@ impl CloughTocher {
         let patches = (0..mesh.triangles.len())
             .map(|t| element(&mesh, values, &gradients, cross, t))
             .collect::<Result<Vec<_>>>()?;
+        let nets = patches
+            .iter()
+            .map(|three| {
+                three.each_ref().map(|p| {
+                    let mut a = [0.0; 10];
+                    a.copy_from_slice(p.net());
+                    a
+                })
+            })
+            .collect();
         Ok(CloughTocher {
             mesh,
             values: values.to_vec(),
             gradients,
             patches,
+            nets,
         })
     }
 
@@ -448,7 +585,12 @@ impl CloughTocher {
             0 => (1, [b[1] - m, b[2] - m, 3.0 * m]),
             _ => (2, [b[2] - m, b[0] - m, 3.0 * m]),
         };
-        self.patches[t][sub].eval(bary)
+        // de Casteljau on a copy of the net (lecture Alg. 9.1)
+        let mut work = self.nets[t][sub];
+        for m in (1..=3).rev() {
+            super::patch::step(&mut work, m, bary);
+        }
+        Ok(work[0])
     }
 
     /// The interpolant at every point of `ps` into `out`.
