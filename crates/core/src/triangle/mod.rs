@@ -34,6 +34,7 @@
 
 pub mod barycentric;
 pub mod bernstein;
+pub mod cartesian;
 pub mod index;
 pub mod join;
 pub mod patch;

@@ -402,6 +402,19 @@ impl<V: Vector> TriangularPatch<V> {
         Ok(d)
     }
 
+    /// The Jacobian of `F` over the domain triangle `d` at `b` (lecture
+    /// §9.4, the derivatives supplement): the Cartesian partials
+    /// `[∂F/∂x, ∂F/∂y]`, the two columns of the `dim × 2` matrix (the text
+    /// says `2 × n`; for `F: R² → Rⁿ` it is `n × 2`).
+    ///
+    /// # Errors
+    /// As [`TriangularPatch::derivative`].
+    pub fn jacobian(&self, d: &super::DomainTriangle, b: [f64; 3]) -> Result<[V; 2]> {
+        let dx = d.direction(glam::DVec2::X)?;
+        let dy = d.direction(glam::DVec2::Y)?;
+        Ok([self.derivative(b, &[dx])?, self.derivative(b, &[dy])?])
+    }
+
     /// The boundary curve on `edge` (Thm. 9.6 (d); chapter eqs.
     /// 6.38-6.39), a Bézier curve of the boundary control points.
     pub fn boundary(&self, edge: Edge) -> BezierCurve<V> {

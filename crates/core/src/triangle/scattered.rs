@@ -49,7 +49,8 @@ use crate::linalg::Matrix;
 use crate::vector::check_finite;
 
 /// The start of the walk: a `cols × rows` grid over `[lo, hi]`, each cell
-/// with the triangle that holds its centre (or one on the hull near it).
+/// with the triangle that holds its centre (triangle 0 for a centre
+/// outside the hull: the walk finds its way from there).
 #[derive(Clone, Debug)]
 struct Grid {
     lo: DVec2,
@@ -70,8 +71,9 @@ pub struct Delaunay {
     triangles: Vec<[usize; 3]>,
     neighbours: Vec<[Option<usize>; 3]>,
     domains: Vec<DomainTriangle>,
-    /// Per triangle, `u = a₀x + a₁y + a₂` and `v = a₃x + a₄y + a₅`: its
-    /// barycentric coordinates as an affine map, for the walk.
+    /// Per triangle, `u = a₀(x − a₂) + a₁(y − a₅)` and `v = a₃(x − a₂) +
+    /// a₄(y − a₅)`, `(a₂, a₅)` its corner `T`: its barycentric coordinates
+    /// as an affine map, for the walk.
     affine: Vec<[f64; 6]>,
     /// A grid over the points' box: for each cell, a triangle near its
     /// centre to start the walk from.
@@ -90,7 +92,12 @@ impl Delaunay {
     /// # Errors
     /// [`Error::TooShort`] for fewer than 3 points; [`Error::NonFinite`];
     /// [`Error::Coincident`] for a point equal to an earlier one (its
-    /// index); [`Error::Degenerate`] when every point lies on one line.
+    /// index); [`Error::Degenerate`] when every point lies on one line, or
+    /// when the triangulation has a triangle too flat to carry barycentric
+    /// coordinates (three nearly collinear points on the hull: twice its
+    /// area below `1e-12` of its longest side squared). A coordinate beyond
+    /// spade's range (magnitude above about `3e60`, or nonzero below about
+    /// `2e-43`) is reported as [`Error::NonFinite`].
     pub fn new(points: &[DVec2]) -> Result<Self> {
         if points.len() < 3 {
             return Err(Error::TooShort {
@@ -153,14 +160,9 @@ impl Delaunay {
                 let r = d.corners()[0];
                 let (sx, sy) = (s.x - t.x, s.y - t.y);
                 let (rx, ry) = (r.x - t.x, r.y - t.y);
-                [
-                    sy / det,
-                    -sx / det,
-                    (-t.x * sy + t.y * sx) / det,
-                    -ry / det,
-                    rx / det,
-                    (t.x * ry - t.y * rx) / det,
-                ]
+                // relative to T, so that data far from the origin keep
+                // their digits
+                [sy / det, -sx / det, t.x, -ry / det, rx / det, t.y]
             })
             .collect();
         let mut mesh = Delaunay {
@@ -236,14 +238,28 @@ impl Delaunay {
         &self.domains[t]
     }
 
-    /// The triangle holding `p` (spade's point location) and the
-    /// barycentric coordinates of `p` there.
+    /// The triangle holding `p` and the barycentric coordinates of `p`
+    /// there: a walk from the triangle at `p`'s grid cell across the edges
+    /// `p` lies beyond, or spade's point location where the walk gives up.
+    /// A point within rounding (`1e-13` in barycentric terms) of the hull
+    /// counts as inside.
     ///
     /// # Errors
     /// [`Error::NonFinite`]; [`Error::ParameterOutOfRange`] outside the
     /// convex hull of the points.
     pub fn locate(&self, p: DVec2) -> Result<(usize, [f64; 3])> {
         check_finite("query point", &[p])?;
+        // outside the points' box is outside the hull (and spade's range
+        // is not put to the test)
+        let g = &self.grid;
+        let hi = g.lo + g.cell * DVec2::new(g.cols as f64, g.rows as f64);
+        let slack = (hi - g.lo) * 1e-12;
+        if p.cmplt(g.lo - slack).any() || p.cmpgt(hi + slack).any() {
+            return Err(Error::ParameterOutOfRange {
+                what: "query point (outside the convex hull of the data)",
+                value: if p.x < g.lo.x || p.x > hi.x { p.x } else { p.y },
+            });
+        }
         if let Some(found) = self.walk(p) {
             return Ok(found);
         }
@@ -265,8 +281,9 @@ impl Delaunay {
         const SLACK: f64 = -1e-13;
         for _ in 0..(64 + self.triangles.len().min(4096)) {
             let a = &self.affine[t];
-            let u = a[0] * p.x + a[1] * p.y + a[2];
-            let v = a[3] * p.x + a[4] * p.y + a[5];
+            let (dx, dy) = (p.x - a[2], p.y - a[5]);
+            let u = a[0] * dx + a[1] * dy;
+            let v = a[3] * dx + a[4] * dy;
             let b = [u, v, 1.0 - u - v];
             let (k, least) = (0..3).fold(
                 (0, b[0]),
@@ -326,7 +343,8 @@ pub enum Gradients {
     Exact(Vec<DVec2>),
     /// The least-squares quadratic through each point's value and its
     /// neighbours' (those sharing an edge with it; a plane where there are
-    /// fewer than five).
+    /// fewer than five or the quadratic fit is singular, and zero where
+    /// neither fits).
     LocalQuadratic,
     /// The global estimate of Nielson (1983) and Renka and Cline (1984),
     /// as scipy's `CloughTocher2DInterpolator` makes it: the gradients that
@@ -372,11 +390,16 @@ fn global_gradients(
             let det = q[0] * q[2] - q[1] * q[1];
             if !det.is_finite() || det == 0.0 {
                 return Err(Error::Singular {
-                    what: "gradient estimate at a point (its edges are parallel)",
+                    what: "gradient estimate at a point (no two of its edges span the plane)",
                 });
             }
             let r = DVec2::new(q[2] * s.x - q[1] * s.y, -q[1] * s.x + q[0] * s.y) / det;
             let change = (y[v] - r).abs().max_element() / r.abs().max_element().max(1.0);
+            if !change.is_finite() {
+                return Err(Error::NumericOverflow {
+                    what: "global gradient estimate",
+                });
+            }
             err = err.max(change);
             y[v] = r;
         }
@@ -470,7 +493,8 @@ impl CloughTocher {
     /// # Errors
     /// As [`Delaunay::new`]; [`Error::LengthMismatch`] unless there is a
     /// value (and an exact gradient) per point; [`Error::NonFinite`];
-    /// for [`Gradients::Global`], [`Error::InvalidTolerance`] and
+    /// for [`Gradients::Global`], [`Error::InvalidTolerance`],
+    /// [`Error::Singular`], [`Error::NumericOverflow`], and
     /// [`Error::ToleranceNotMet`] when the sweeps run out first.
     pub fn new(
         points: &[DVec2],
@@ -590,6 +614,7 @@ impl CloughTocher {
         for m in (1..=3).rev() {
             super::patch::step(&mut work, m, bary);
         }
+        crate::vector::check_result("Clough-Tocher value", &[work[0]])?;
         Ok(work[0])
     }
 
@@ -1006,13 +1031,12 @@ mod tests {
                     let order = continuity(&f, &g, r, 1e-11).unwrap();
                     assert!(order >= Some(1), "{cross:?} across {a}-{b}: {order:?}");
                 }
-                // and within the triangle, between its sub-patches
+                // and within the triangle, between its sub-patches over
+                // (V1, V2, V4) and (V2, V3, V4), across V2 V4: the first as
+                // it is, the second over (V3, V2, V4)
                 let p = ct.patches(t).unwrap();
-                let (first, second) = (reordered(&p[0], [1, 0, 2]), reordered(&p[1], [0, 1, 2]));
-                // over (V1, V2, V4) and (V3, V2, V4) with the edge V2 V4 as
-                // u = 0: (V1, V2, V4) as is, and (V2, V3, V4) as (V3, V2, V4)
-                let f = reordered(&first, [1, 0, 2]);
-                let g = reordered(&second, [1, 0, 2]);
+                let f = p[0].clone();
+                let g = reordered(&p[1], [1, 0, 2]);
                 let there = DomainTriangle::new(pts[tri[2]], pts[tri[1]], v4).unwrap();
                 let r = there.barycentric(pts[tri[0]]).unwrap();
                 assert!(continuity(&f, &g, r, 1e-11).unwrap() >= Some(1));
@@ -1130,6 +1154,39 @@ mod tests {
             max_sweeps: 10,
         };
         assert!(CloughTocher::new(&pts, &z, bad, CrossDirection::Centroids).is_err());
+    }
+
+    #[test]
+    fn the_walk_finds_what_spade_finds_and_data_far_away_keep_their_digits() {
+        let pts = scattered(300);
+        let mesh = Delaunay::new(&pts).unwrap();
+        let mut walked = 0;
+        for q in scattered(500).iter().skip(4) {
+            let (t, b) = mesh.locate(*q).unwrap();
+            let (ts, bs) = mesh.locate_spade(*q).unwrap();
+            walked += usize::from(mesh.walk(*q).is_some());
+            // the same triangle, or a neighbour with q on their edge
+            if t != ts {
+                assert!(b.iter().chain(&bs).any(|c| c.abs() < 1e-12), "{q}");
+            }
+            assert!(b.iter().all(|c| *c >= -1e-12), "{b:?}");
+        }
+        assert!(walked > 480);
+        // the same data a million units away: the same interpolant
+        let far: Vec<DVec2> = pts.iter().map(|p| *p + DVec2::splat(1e6)).collect();
+        let z: Vec<f64> = pts.iter().map(|p| (3.0 * p.x).sin() + p.y).collect();
+        let c = CrossDirection::Centroids;
+        let near = CloughTocher::new(&pts, &z, Gradients::LocalQuadratic, c).unwrap();
+        let away = CloughTocher::new(&far, &z, Gradients::LocalQuadratic, c).unwrap();
+        for q in scattered(100).iter().skip(4) {
+            let (a, b) = (
+                near.eval(*q).unwrap(),
+                away.eval(*q + DVec2::splat(1e6)).unwrap(),
+            );
+            assert!((a - b).abs() < 1e-7, "{a} vs {b}");
+        }
+        // far outside the box: refused at once
+        assert!(near.eval(DVec2::splat(1e300)).is_err());
     }
 
     #[test]

@@ -344,6 +344,10 @@ fn cartesian_partials_match_finite_differences() {
         let exact2 = s.derivative(b, &[de, de]).unwrap();
         assert!(close(exact2, fd2, 1e-3), "{exact2} vs {fd2}");
     }
+    // the Jacobian's columns are the two partials
+    let [jx, jy] = s.jacobian(&d, b).unwrap();
+    let fd = |e: DVec2| (f(at + e * h) - f(at - e * h)) / (2.0 * h);
+    assert!(close(jx, fd(DVec2::X), 1e-8) && close(jy, fd(DVec2::Y), 1e-8));
     // beyond the degree every derivative vanishes
     let dir = d.direction(DVec2::X).unwrap();
     assert_eq!(s.derivative(b, &[dir; 5]).unwrap(), DVec3::ZERO);
