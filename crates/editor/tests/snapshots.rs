@@ -141,12 +141,7 @@ fn the_trim_editor_with_a_spline_outer_loop_a_hole_and_the_ray_parity_test() {
         app.surface_uv = [0.5, 0.48];
         app.trim_draft.parity = true;
     });
-    let scene = h.state().doc.scene.clone();
-    let object = h.state().selection.object.unwrap();
-    let mut only = scene.clone();
-    only.objects = vec![scene.objects.get(object).unwrap().clone()].into();
-    h.state_mut().viewport.frame_scene(&only);
-    h.run();
+    frame_selected(&mut h);
     h.snapshot("surface_trim");
 }
 
@@ -187,18 +182,23 @@ fn the_utah_teapot_with_the_net_of_a_patch() {
     h.snapshot("teapot_net");
 }
 
-#[test]
-fn an_interpolating_surface_through_its_data_points() {
-    let mut h = harness(|app| {
-        app.run(casteljau_editor::actions::Action::AddInterpolating);
-        app.run(casteljau_editor::actions::Action::SurfaceWireframe);
-    });
+/// Turns the 3D view to show the selected object alone.
+fn frame_selected(h: &mut Harness<'static, EditorApp>) {
     let scene = h.state().doc.scene.clone();
     let object = h.state().selection.object.unwrap();
     let mut only = scene.clone();
     only.objects = vec![scene.objects.get(object).unwrap().clone()].into();
     h.state_mut().viewport.frame_scene(&only);
     h.run();
+}
+
+#[test]
+fn an_interpolating_surface_through_its_data_points() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddInterpolating);
+        app.run(casteljau_editor::actions::Action::SurfaceWireframe);
+    });
+    frame_selected(&mut h);
     h.snapshot("surface_interpolating");
 }
 
@@ -208,12 +208,7 @@ fn a_gregory_patch_with_its_twins_and_blends() {
         app.run(casteljau_editor::actions::Action::AddGregory);
         app.surface_uv = [0.3, 0.6];
     });
-    let scene = h.state().doc.scene.clone();
-    let object = h.state().selection.object.unwrap();
-    let mut only = scene.clone();
-    only.objects = vec![scene.objects.get(object).unwrap().clone()].into();
-    h.state_mut().viewport.frame_scene(&only);
-    h.run();
+    frame_selected(&mut h);
     h.snapshot("surface_gregory");
 }
 
@@ -238,12 +233,7 @@ fn a_hierarchical_surface_at_its_level_of_detail() {
         app.run(casteljau_editor::actions::Action::AddHierarchical);
         app.surface_uv = [0.5, 0.5];
     });
-    let scene = h.state().doc.scene.clone();
-    let object = h.state().selection.object.unwrap();
-    let mut only = scene.clone();
-    only.objects = vec![scene.objects.get(object).unwrap().clone()].into();
-    h.state_mut().viewport.frame_scene(&only);
-    h.run();
+    frame_selected(&mut h);
     h.snapshot("surface_hierarchical");
 }
 

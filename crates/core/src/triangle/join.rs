@@ -43,6 +43,18 @@ fn check_edge<V: Vector>(f: &TriangularPatch<V>, g: &TriangularPatch<V>) -> Resu
     Ok(())
 }
 
+/// Two patches of one degree, at least 1 (an edge with a row beside it).
+fn check_degrees<V: Vector>(f: &TriangularPatch<V>, g: &TriangularPatch<V>) -> Result<()> {
+    check_edge(f, g)?;
+    if f.degree() == 0 {
+        return Err(Error::InvalidDegree {
+            degree: 0,
+            requested: 1,
+        });
+    }
+    Ok(())
+}
+
 fn dist<V: Vector>(a: V, b: V) -> f64 {
     let d = a - b;
     crate::math::sqrt(d.dot(d))
@@ -61,14 +73,8 @@ fn size<V: Vector>(pts: &[V]) -> f64 {
 /// Two patches of one degree at least 1 whose edges `u = 0` agree within
 /// rounding.
 fn check_join(f: &TriangularPatch<DVec3>, g: &TriangularPatch<DVec3>) -> Result<()> {
-    check_edge(f, g)?;
+    check_degrees(f, g)?;
     let n = f.degree();
-    if n == 0 {
-        return Err(Error::InvalidDegree {
-            degree: 0,
-            requested: 1,
-        });
-    }
     let scale = size(f.net()).max(size(g.net()));
     for j in 0..=n {
         let (a, b) = (
@@ -115,10 +121,11 @@ pub fn continuity<V: Vector>(
     let n = f.degree();
     let scale = size(f.net()).max(size(g.net()));
     let mut order = None;
+    let mut args = Vec::with_capacity(n);
     for l in 0..=n {
         for i in 0..=(n - l) {
             let j = n - l - i;
-            let mut args = Vec::with_capacity(n);
+            args.clear();
             args.extend(core::iter::repeat_n([0.0, 1.0, 0.0], i));
             args.extend(core::iter::repeat_n([0.0, 0.0, 1.0], j));
             args.extend(core::iter::repeat_n(r_in_g, l));
@@ -164,7 +171,7 @@ fn defect_of(p: [DVec3; 4]) -> f64 {
     }
     let mut best = (0.0, 0.0);
     for out in 0..4 {
-        let t: Vec<DVec3> = (0..4).filter(|k| *k != out).map(|k| p[k]).collect();
+        let t: [DVec3; 3] = core::array::from_fn(|k| p[k + usize::from(k >= out)]);
         let n = (t[1] - t[0]).cross(t[2] - t[0]);
         let area = n.length();
         if area > best.0 {
@@ -184,14 +191,8 @@ fn defect_of(p: [DVec3; 4]) -> f64 {
 /// # Errors
 /// [`Error::InvalidDegree`] for patches of different degrees or degree 0.
 pub fn diamonds(f: &TriangularPatch<DVec3>, g: &TriangularPatch<DVec3>) -> Result<Vec<Diamond>> {
-    check_edge(f, g)?;
+    check_degrees(f, g)?;
     let n = f.degree();
-    if n == 0 {
-        return Err(Error::InvalidDegree {
-            degree: 0,
-            requested: 1,
-        });
-    }
     let at = |p: &TriangularPatch<DVec3>, ijk: [usize; 3]| p.net()[position(ijk)];
     Ok((0..n)
         .map(|i| {

@@ -415,6 +415,48 @@ impl<V: Vector> TriangularPatch<V> {
         Ok([self.derivative(b, &[dx])?, self.derivative(b, &[dy])?])
     }
 
+    /// The same patch with its corners listed in another order: corner `m`
+    /// of the result is corner `o[m]` of this one, so that its point
+    /// `P_abc` is this one's with the exponents moved to those corners
+    /// (`o` a permutation of `0, 1, 2`).
+    ///
+    /// ```
+    /// use casteljau::triangle::TriangularPatch;
+    /// let p = TriangularPatch::new(1, vec![2.0, 3.0, 1.0])?; // P010, P001, P100
+    /// // corners (V, W, U): the first corner is the old V
+    /// let q = p.relabelled([1, 2, 0])?;
+    /// assert_eq!(q.point([1, 0, 0])?, p.point([0, 1, 0])?);
+    /// assert!((q.eval([0.2, 0.3, 0.5])? - p.eval([0.5, 0.2, 0.3])?).abs() < 1e-15);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::IndexOutOfRange`] unless `o` is a permutation of `0, 1, 2`.
+    pub fn relabelled(&self, o: [usize; 3]) -> Result<Self> {
+        let mut sorted = o;
+        sorted.sort_unstable();
+        if sorted != [0, 1, 2] {
+            return Err(Error::IndexOutOfRange {
+                what: "corners of a triangle (a permutation of 0, 1, 2)",
+                index: o.into_iter().max().unwrap_or(0),
+                len: 3,
+            });
+        }
+        let net = indices(self.degree)
+            .map(|abc| {
+                let mut old = [0; 3];
+                for m in 0..3 {
+                    old[o[m]] = abc[m];
+                }
+                self.net[position(old)]
+            })
+            .collect();
+        Ok(TriangularPatch {
+            degree: self.degree,
+            net,
+        })
+    }
+
     /// The boundary curve on `edge` (Thm. 9.6 (d); chapter eqs.
     /// 6.38-6.39), a Bézier curve of the boundary control points.
     pub fn boundary(&self, edge: Edge) -> BezierCurve<V> {
@@ -585,14 +627,9 @@ impl<V: Vector> TriangularPatch<V> {
         let s4 = run(&um2m1, [1.0, -1.0, 1.0]);
         let corner_u = face(&s4, n, 2);
         let m3m2m1 = face(&s4, n, 0);
-        // the middle triangle as (m1, m3, m2), the corners of (m3, m2, m1)
-        // turned round: Q_abc = f(m1^a m3^b m2^c) = P_bca
-        let middle = TriangularPatch {
-            degree: n,
-            net: indices(n)
-                .map(|[a, b, c]| m3m2m1.net[position([b, c, a])])
-                .collect(),
-        };
+        // the middle triangle as (m1, m3, m2): the corners of (m3, m2, m1)
+        // turned round
+        let middle = m3m2m1.relabelled([2, 0, 1]).expect("a permutation");
         Split {
             patches: alloc::vec![corner_u, corner_v, corner_w, middle],
             corners: SPLIT4_CORNERS.to_vec(),

@@ -429,11 +429,9 @@ pub struct CloughTocher {
     mesh: Delaunay,
     values: Vec<f64>,
     gradients: Vec<DVec2>,
-    /// Per triangle, the patches over `(V₁, V₂, V₄)`, `(V₂, V₃, V₄)` and
-    /// `(V₃, V₁, V₄)`.
-    patches: Vec<[TriangularPatch<f64>; 3]>,
-    /// The same nets side by side, for evaluation without following
-    /// pointers.
+    /// Per triangle, the nets of the cubic patches over `(V₁, V₂, V₄)`,
+    /// `(V₂, V₃, V₄)` and `(V₃, V₁, V₄)`, side by side (evaluation follows
+    /// no pointers).
     nets: Vec<[[f64; 10]; 3]>,
 }
 
@@ -503,24 +501,13 @@ impl CloughTocher {
         cross: CrossDirection,
     ) -> Result<Self> {
         let (mesh, gradients) = Self::check_and_gradients(points, values, gradients)?;
-        let patches = (0..mesh.triangles.len())
+        let nets = (0..mesh.triangles.len())
             .map(|t| element(&mesh, values, &gradients, cross, t))
             .collect::<Result<Vec<_>>>()?;
-        let nets = patches
-            .iter()
-            .map(|three| {
-                three.each_ref().map(|p| {
-                    let mut a = [0.0; 10];
-                    a.copy_from_slice(p.net());
-                    a
-                })
-            })
-            .collect();
         Ok(CloughTocher {
             mesh,
             values: values.to_vec(),
             gradients,
-            patches,
             nets,
         })
     }
@@ -583,12 +570,13 @@ impl CloughTocher {
     ///
     /// # Errors
     /// [`Error::IndexOutOfRange`] for a triangle that is not there.
-    pub fn patches(&self, t: usize) -> Result<&[TriangularPatch<f64>; 3]> {
-        self.patches.get(t).ok_or(Error::IndexOutOfRange {
+    pub fn patches(&self, t: usize) -> Result<[TriangularPatch<f64>; 3]> {
+        let nets = self.nets.get(t).ok_or(Error::IndexOutOfRange {
             what: "triangles",
             index: t,
-            len: self.patches.len(),
-        })
+            len: self.nets.len(),
+        })?;
+        Ok(nets.map(|net| TriangularPatch::new(3, net.to_vec()).expect("a finite cubic net")))
     }
 
     /// The interpolant at `p`.
@@ -811,14 +799,14 @@ fn beside(g: f64, a: f64, aab: f64, abb: f64, b: f64, aad: f64, bbd: f64) -> f64
     (g * (-a + 3.0 * aab - 3.0 * abb + b) + (-a + 2.0 * aab - abb + aad + bbd)) / 2.0
 }
 
-/// The three patches of triangle `t`.
+/// The nets of the three patches of triangle `t`.
 fn element(
     mesh: &Delaunay,
     values: &[f64],
     grads: &[DVec2],
     cross: CrossDirection,
     t: usize,
-) -> Result<[TriangularPatch<f64>; 3]> {
+) -> Result<[[f64; 10]; 3]> {
     let [i1, i2, i3] = mesh.triangles[t];
     let (v1, v2, v3) = (mesh.points[i1], mesh.points[i2], mesh.points[i3]);
     let v4 = (v1 + v2 + v3) / 3.0;
@@ -887,9 +875,15 @@ fn element(
     let c0012 = (c1011 + c0111 + c0021) / 3.0;
     let c0003 = (c1002 + c0102 + c0012) / 3.0;
     // each sub-patch P_ijk, in storage order, over (A, B, V4)
-    let make = |pts: &dyn Fn([usize; 3]) -> f64| -> Result<TriangularPatch<f64>> {
-        TriangularPatch::new(3, super::index::indices(3).map(pts).collect())
+    // each sub-patch's net in storage order, from its exponents
+    let net = |pts: &dyn Fn([usize; 3]) -> f64| -> [f64; 10] {
+        let mut out = [0.0; 10];
+        for (o, ijk) in out.iter_mut().zip(super::index::indices(3)) {
+            *o = pts(ijk);
+        }
+        out
     };
+
     // c_abcd by exponents of (V1, V2, V3, V4)
     let c = |a: usize, b: usize, cc: usize, d: usize| -> f64 {
         match (a, b, cc, d) {
@@ -914,17 +908,19 @@ fn element(
             _ => c0111,
         }
     };
-    Ok([
-        make(&|[i, j, k]| c(i, j, 0, k))?,
-        make(&|[i, j, k]| c(0, i, j, k))?,
-        make(&|[i, j, k]| c(j, 0, i, k))?,
-    ])
+    let nets = [
+        net(&|[i, j, k]| c(i, j, 0, k)),
+        net(&|[i, j, k]| c(0, i, j, k)),
+        net(&|[i, j, k]| c(j, 0, i, k)),
+    ];
+    check_finite("Clough-Tocher control points", nets.as_flattened())?;
+    Ok(nets)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::triangle::index::{indices, position};
+
     use crate::triangle::join::continuity;
 
     /// Points scattered over the unit square, with its corners.
@@ -978,23 +974,6 @@ mod tests {
         assert!(exact > 30);
     }
 
-    /// Patch `p` over `(A₀, A₁, A₂)` written over `(A_o[0], A_o[1], A_o[2])`.
-    fn reordered(p: &TriangularPatch<f64>, o: [usize; 3]) -> TriangularPatch<f64> {
-        TriangularPatch::new(
-            3,
-            indices(3)
-                .map(|abc| {
-                    let mut old = [0; 3];
-                    for m in 0..3 {
-                        old[o[m]] = abc[m];
-                    }
-                    p.net()[position(old)]
-                })
-                .collect(),
-        )
-        .unwrap()
-    }
-
     #[test]
     fn the_interpolant_is_c1_across_every_edge() {
         let pts = scattered(30);
@@ -1011,9 +990,9 @@ mod tests {
                 for o in 0..3 {
                     // the edge A → B opposite corner o, and the sub-patch on it
                     let (a, b) = (tri[(o + 1) % 3], tri[(o + 2) % 3]);
-                    let sub = &ct.patches(t).unwrap()[(o + 1) % 3];
+                    let sub = ct.patches(t).unwrap()[(o + 1) % 3].clone();
                     // over (V4, A, B): the shared edge is u = 0
-                    let f = reordered(sub, [2, 0, 1]);
+                    let f = sub.relabelled([2, 0, 1]).unwrap();
                     let Some(n) = mesh.neighbours()[t][o] else {
                         continue;
                     };
@@ -1023,8 +1002,8 @@ mod tests {
                     // the neighbour's edge runs B → A; its sub-patch over
                     // (B, A, V4') written over (V4', A, B)
                     assert_eq!((ntri[(on + 1) % 3], ntri[(on + 2) % 3]), (b, a));
-                    let nsub = &ct.patches(n).unwrap()[(on + 1) % 3];
-                    let g = reordered(nsub, [2, 1, 0]);
+                    let nsub = ct.patches(n).unwrap()[(on + 1) % 3].clone();
+                    let g = nsub.relabelled([2, 1, 0]).unwrap();
                     let w4 = (pts[ntri[0]] + pts[ntri[1]] + pts[ntri[2]]) / 3.0;
                     let there = DomainTriangle::new(w4, pts[a], pts[b]).unwrap();
                     let r = there.barycentric(v4).unwrap();
@@ -1036,7 +1015,7 @@ mod tests {
                 // it is, the second over (V3, V2, V4)
                 let p = ct.patches(t).unwrap();
                 let f = p[0].clone();
-                let g = reordered(&p[1], [1, 0, 2]);
+                let g = p[1].relabelled([1, 0, 2]).unwrap();
                 let there = DomainTriangle::new(pts[tri[2]], pts[tri[1]], v4).unwrap();
                 let r = there.barycentric(pts[tri[0]]).unwrap();
                 assert!(continuity(&f, &g, r, 1e-11).unwrap() >= Some(1));
@@ -1096,8 +1075,8 @@ mod tests {
                 // same S and T
                 let (s_a, t_a) = (pairs[0].0, pairs[1].0);
                 let (s_b, t_b) = (pairs[0].1, pairs[1].1);
-                let f = reordered2(pa, [oa, s_a, t_a]);
-                let g = reordered2(pb, [ob, s_b, t_b]);
+                let f = pa.relabelled([oa, s_a, t_a]).unwrap();
+                let g = pb.relabelled([ob, s_b, t_b]).unwrap();
                 let there = DomainTriangle::new(cb[ob], cb[s_b], cb[t_b]).unwrap();
                 let r = there.barycentric(ca[oa]).unwrap();
                 let order = continuity(&f, &g, r, 1e-11).unwrap();
@@ -1108,24 +1087,6 @@ mod tests {
         // each interior edge of the triangulation: two halves, each shared
         // by a piece on either side (the edge point M is the same from both)
         assert_eq!(across, 2 * interior_edges);
-    }
-
-    /// A quadratic patch over `(A₀, A₁, A₂)` written over `(A_o[0], A_o[1],
-    /// A_o[2])`.
-    fn reordered2(p: &TriangularPatch<f64>, o: [usize; 3]) -> TriangularPatch<f64> {
-        TriangularPatch::new(
-            2,
-            indices(2)
-                .map(|abc| {
-                    let mut old = [0; 3];
-                    for m in 0..3 {
-                        old[o[m]] = abc[m];
-                    }
-                    p.net()[position(old)]
-                })
-                .collect(),
-        )
-        .unwrap()
     }
 
     #[test]
