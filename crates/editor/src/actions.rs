@@ -61,11 +61,14 @@ pub enum Action {
     AddInterpolating,
     AddGregory,
     AddHierarchical,
+    AddTriangular,
+    AddScattered,
     AddTeapot,
     RevolveCurve,
     ExtrudeCurve,
     LoftCurves,
     SplitSurface,
+    SplitInFour,
     NewGallery,
     NewEmpty,
     Save,
@@ -147,7 +150,7 @@ marks the point in the other; the strip holds the knot rulers in u and in v.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 70] = [
+    pub const ALL: [Action; 73] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
@@ -213,11 +216,14 @@ impl Action {
         Action::AddInterpolating,
         Action::AddGregory,
         Action::AddHierarchical,
+        Action::AddTriangular,
+        Action::AddScattered,
         Action::AddTeapot,
         Action::RevolveCurve,
         Action::ExtrudeCurve,
         Action::LoftCurves,
         Action::SplitSurface,
+        Action::SplitInFour,
     ];
 
     /// The menu it is listed in.
@@ -229,7 +235,8 @@ impl Action {
             }
             AddSurfacePatch | AddSurfaceSphere | AddSurfaceTorus | AddSurfaceCylinder
             | AddSurfacePlane | AddInterpolating | AddGregory | AddHierarchical | AddTeapot
-            | RevolveCurve | ExtrudeCurve | LoftCurves | SplitSurface => Group::Surface,
+            | AddTriangular | AddScattered | RevolveCurve | ExtrudeCurve | LoftCurves
+            | SplitSurface | SplitInFour => Group::Surface,
             Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
             ElevateDegree | ReduceDegree | ReduceDegreeKeepEnds | DegreeUp | DegreeDown
             | SplitAtT | InsertKnotAtT | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2
@@ -295,6 +302,9 @@ impl Action {
             AddTeapot => "Add the Utah teapot (32 bicubic patches)",
             AddInterpolating => "Add an interpolating surface (5 × 5 data points)",
             AddGregory => "Add a Gregory patch (twin inner points)",
+            AddTriangular => "Add a triangular Bézier patch",
+            AddScattered => "Add scattered data (Clough–Tocher, Powell–Sabin)",
+            SplitInFour => "Split the triangular patch 1-to-4",
             AddHierarchical => "Add a hierarchical surface (a level of detail)",
             RevolveCurve => "Revolve the selected curve about the z-axis",
             ExtrudeCurve => "Extrude the selected curve along z",
@@ -377,6 +387,15 @@ impl Action {
             AddHierarchical => {
                 "a B-spline surface with a level of detail over a region: edit it level by level, add levels where you need control"
             }
+            AddTriangular => {
+                "a cubic triangular Bézier patch: drag its 10 points, see de Casteljau's scaffolding, split it, raise its degree"
+            }
+            AddScattered => {
+                "points in space and the C1 surface through them over their Delaunay triangulation: click the floor to add points, drag their heights"
+            }
+            SplitInFour => {
+                "split the selected triangular patch at the midpoints of its edges into four patches"
+            }
             AddGregory => {
                 "a bicubic whose inner points are split into twins, each shaping one boundary's tangent plane"
             }
@@ -399,7 +418,7 @@ impl Action {
                 "the selected planar curve swept 3 units along z: a NURBS surface of degree 1 in v"
             }
             SplitSurface => {
-                "split the selected surface at the (u, v) picked in the domain view into two or four patches"
+                "split the selected surface at the (u, v) picked in the domain view into two or four patches (a triangular patch: 1-to-3, or 1-to-2 near an edge)"
             }
             NewGallery => "replace the scene by the gallery (undoable)",
             NewEmpty => "start an empty scene (undoable)",

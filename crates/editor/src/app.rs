@@ -350,6 +350,7 @@ impl EditorApp {
         if let Some(msg) = out.status {
             s.status = msg;
         }
+        s.click3(out.clicked_surface, out.clicked_floor);
         out.hover_uv
     }
 

@@ -81,6 +81,17 @@ impl Session {
             AddHierarchical => Command::AddObject(
                 crate::document::gallery::hierarchical_patch().map_err(|e| e.to_string())?,
             ),
+            AddTriangular => Command::AddObject(
+                crate::document::gallery::triangular_patch().map_err(|e| e.to_string())?,
+            ),
+            AddScattered => Command::AddObject(
+                crate::document::gallery::scattered_data().map_err(|e| e.to_string())?,
+            ),
+            SplitInFour => Command::SplitInFour {
+                object: app
+                    .selected_surface()
+                    .ok_or_else(|| "select a triangular patch first".to_owned())?,
+            },
             AddGregory => Command::AddObject(
                 crate::document::gallery::gregory_patch().map_err(|e| e.to_string())?,
             ),
@@ -101,9 +112,9 @@ impl Session {
                     .selected_surface()
                     .ok_or_else(|| "select a surface first".to_owned())?;
                 let s = app.doc.scene.objects[object]
-                    .surface()
-                    .ok_or("only B-spline and NURBS surfaces split at (u, v)")?;
-                let (du, dv) = casteljau::surface::ParamSurface::domain(s);
+                    .param_surface()
+                    .ok_or("only surfaces split at (u, v)")?;
+                let (du, dv) = s.domain();
                 let at = DVec2::new(du.global(app.surface_uv[0]), dv.global(app.surface_uv[1]));
                 Command::SplitSurface { object, at }
             }

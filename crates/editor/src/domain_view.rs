@@ -34,6 +34,14 @@ pub fn to_screen(sq: Rect, l: DVec2) -> Pos2 {
     )
 }
 
+/// `l` moved into the triangle `u, v ≥ 0, u + v ≤ 1` (along the
+/// diagonal direction where it is beyond the edge `u + v = 1`).
+pub fn into_triangle(l: DVec2) -> DVec2 {
+    let l = l.max(DVec2::ZERO);
+    let s = l.x + l.y;
+    if s > 1.0 { l / s } else { l }
+}
+
 /// The local parameters of screen point `p` in `sq` (clamped to the unit
 /// square).
 pub fn to_local(sq: Rect, p: Pos2) -> DVec2 {
@@ -92,7 +100,20 @@ impl Session {
         self.domain_rect = rect;
         painter.rect_filled(rect, 0.0, Color32::from_gray(24));
         let sq = domain_square(rect);
-        painter.rect_filled(sq, 0.0, Color32::from_gray(34));
+        let tri = self.doc.scene.objects[object].triangular();
+        if tri {
+            // the triangle of barycentric coordinates in the square
+            painter.rect_filled(sq, 0.0, Color32::from_gray(28));
+            painter.add(egui::Shape::convex_polygon(
+                [(0.0, 0.0), (1.0, 0.0), (0.0, 1.0)]
+                    .map(|(u, v)| to_screen(sq, DVec2::new(u, v)))
+                    .to_vec(),
+                Color32::from_gray(40),
+                Stroke::new(1.0, Color32::from_gray(150)),
+            ));
+        } else {
+            painter.rect_filled(sq, 0.0, Color32::from_gray(34));
+        }
 
         // the trim's clicks and drags, else the picked point: click or drag
         let trimming = self.trim_input(ui, &response, sq, object);
@@ -101,7 +122,11 @@ impl Session {
             && let Some(p) = response.interact_pointer_pos()
         {
             let l = to_local(sq, p);
+            let l = if tri { into_triangle(l) } else { l };
             self.surface_uv = [l.x, l.y];
+            if tri && self.click_split && response.clicked() {
+                self.split_triangle_at(object, global(l));
+            }
         }
         let picked = global(DVec2::from(self.surface_uv));
 
@@ -143,6 +168,8 @@ impl Session {
         let font = FontId::proportional(10.0);
         let lines = match &knots {
             Some((ku, kv, _)) => vec![(Direction::U, ku.distinct()), (Direction::V, kv.distinct())],
+            // the triangle is outlined already
+            None if tri => Vec::new(),
             None => vec![
                 (Direction::U, vec![(du.start(), 1), (du.end(), 1)]),
                 (Direction::V, vec![(dv.start(), 1), (dv.end(), 1)]),
@@ -233,37 +260,82 @@ impl Session {
 
         let parity = self.trim_paint(&painter, sq, object, picked, response.hover_pos());
 
-        // the picked point and its isoparametric lines
+        // the picked point and its isoparametric lines (of a triangle: u,
+        // v and w constant, inside it)
         let pp = to_screen(sq, local(picked));
         let iso = Stroke::new(1.0, PICK.gamma_multiply(0.6));
-        painter.line_segment(
-            [Pos2::new(pp.x, sq.top()), Pos2::new(pp.x, sq.bottom())],
-            iso,
-        );
-        painter.line_segment(
-            [Pos2::new(sq.left(), pp.y), Pos2::new(sq.right(), pp.y)],
-            iso,
-        );
+        let segments = if tri {
+            let l = local(picked);
+            let w = 1.0 - l.x - l.y;
+            [
+                (DVec2::new(l.x, 0.0), DVec2::new(l.x, 1.0 - l.x)),
+                (DVec2::new(0.0, l.y), DVec2::new(1.0 - l.y, l.y)),
+                (DVec2::new(0.0, 1.0 - w), DVec2::new(1.0 - w, 0.0)),
+            ]
+            .map(|(a, b)| Some([to_screen(sq, a), to_screen(sq, b)]))
+        } else {
+            [
+                Some([Pos2::new(pp.x, sq.top()), Pos2::new(pp.x, sq.bottom())]),
+                Some([Pos2::new(sq.left(), pp.y), Pos2::new(sq.right(), pp.y)]),
+                None,
+            ]
+        };
+        for seg in segments.into_iter().flatten() {
+            painter.line_segment(seg, iso);
+        }
         painter.circle_filled(pp, 4.5, PICK);
 
         // the point under the pointer, here or on the surface in 3D
         let here = response
             .hover_pos()
             .filter(|p| sq.expand(4.0).contains(*p))
-            .map(|p| global(to_local(sq, p)));
+            .map(|p| to_local(sq, p))
+            .filter(|l| !tri || l.x + l.y <= 1.0 + 1e-3)
+            .map(global);
         if let Some(g) = here.or(self.hover_uv) {
             let p = to_screen(sq, local(g));
             painter.circle_stroke(p, 6.0, Stroke::new(1.5, Color32::WHITE));
         }
+        // where a click splits the patch: the point snapped onto an edge
+        if tri
+            && self.click_split
+            && let Some(g) = here
+            && let Ok(b) = crate::document::kinds::triangular::snapped(
+                crate::document::kinds::triangular::barycentric(g),
+            )
+        {
+            painter.circle_stroke(
+                to_screen(sq, DVec2::new(b[0], b[1])),
+                8.0,
+                Stroke::new(2.0, REGION),
+            );
+        }
         self.hover_uv_domain = here;
-        let caption = match here.or(self.hover_uv) {
-            Some(g) => format!("(u, v) = ({:.3}, {:.3})", g.x, g.y),
-            None => format!("picked ({:.3}, {:.3})", picked.x, picked.y),
+        let caption = match (here.or(self.hover_uv), tri) {
+            (Some(g), true) => format!(
+                "(u, v, w) = ({:.3}, {:.3}, {:.3})",
+                g.x,
+                g.y,
+                1.0 - g.x - g.y
+            ),
+            (Some(g), false) => format!("(u, v) = ({:.3}, {:.3})", g.x, g.y),
+            (None, true) => format!(
+                "picked ({:.3}, {:.3}, {:.3})",
+                picked.x,
+                picked.y,
+                1.0 - picked.x - picked.y
+            ),
+            (None, false) => format!("picked ({:.3}, {:.3})", picked.x, picked.y),
+        };
+        let how = match (tri, self.click_split) {
+            (true, true) => "click to split there (near an edge: 1-to-2 on it)",
+            (true, false) => "click or drag to pick a point of the triangle",
+            _ => "click or drag to pick (u, v)",
         };
         painter.text(
             Pos2::new(rect.left() + 8.0, rect.top() + 6.0),
             Align2::LEFT_TOP,
-            format!("parameter domain · {caption}\nclick or drag to pick (u, v)"),
+            format!("parameter domain · {caption}\n{how}"),
             FontId::proportional(12.0),
             Color32::from_gray(200),
         );

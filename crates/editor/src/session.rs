@@ -4,7 +4,7 @@
 //! goes through ([`Session::execute`], the gesture methods, undo, redo).
 
 use casteljau::curve::bspline::Parametrization;
-use casteljau::glam::DVec2;
+use casteljau::glam::{DVec2, DVec3};
 use casteljau::surface::Direction;
 use egui::{Pos2, Rect};
 
@@ -316,6 +316,12 @@ pub struct Session {
     /// The side of a new hierarchical level's region, as a fraction of the
     /// domain.
     pub level_size: f64,
+    /// A click on a triangular patch (in 3D or in its domain) splits it
+    /// there.
+    pub click_split: bool,
+    /// A click on the floor `z = 0` of the 3D view adds a data point to
+    /// the selected scattered data.
+    pub add_sites: bool,
     /// The trim point being dragged: its loop and index.
     pub(crate) trim_drag: Option<(usize, usize)>,
     /// Scroll the object list to the selected object at the next frame
@@ -398,6 +404,8 @@ impl Session {
             trim_draft: TrimDraft::default(),
             loft: LoftDraft::default(),
             level_size: 0.6,
+            click_split: false,
+            add_sites: false,
             trim_drag: None,
             scroll_to_selection: false,
             hover_uv_domain: None,
@@ -685,6 +693,16 @@ impl Session {
                 dv.global(self.surface_uv[1]),
             ))
         });
+        let triangular = self
+            .selected_surface()
+            .is_some_and(|i| self.doc.scene.objects[i].triangular());
+        let probe = probe.map(|p| {
+            if triangular {
+                crate::domain_view::into_triangle(p)
+            } else {
+                p
+            }
+        });
         let ghost_net = self
             .ghost
             .as_ref()
@@ -696,12 +714,73 @@ impl Session {
             t: self.t,
             probe,
             ghost_net,
+            marks: self.diamond_marks(),
             net_drag: self.net_drag,
             scaffold: surface.filter(|_| self.scaffold.on).map(|s| {
                 let (du, dv) = s.domain();
                 let at = DVec2::new(du.global(self.surface_uv[0]), dv.global(self.surface_uv[1]));
                 (self.scaffold.scheme, self.scaffold.steps, at)
             }),
+        }
+    }
+
+    /// Splits triangular patch `object` at parameters `uv` (1-to-3, or
+    /// 1-to-2 snapped onto a near edge), and leaves the click-to-split mode.
+    pub(crate) fn split_triangle_at(&mut self, object: usize, uv: DVec2) {
+        self.click_split = false;
+        self.execute(Command::SplitSurface { object, at: uv });
+    }
+
+    /// What a click in the 3D view does beyond selecting: splits the
+    /// selected triangular patch where it was clicked (in click-to-split
+    /// mode), or adds a data point to the selected scattered data where the
+    /// click meets the floor (in add-points mode).
+    pub(crate) fn click3(&mut self, surface: Option<(usize, DVec2)>, floor: Option<DVec2>) {
+        let selected = self.selection.object;
+        if self.click_split
+            && let Some((object, uv)) = surface
+            && selected == Some(object)
+            && self.doc.scene.objects[object].triangular()
+        {
+            self.surface_uv = [uv.x, uv.y];
+            self.split_triangle_at(object, uv);
+            return;
+        }
+        if self.add_sites
+            && let Some(at) = floor
+            && let Some(object) = selected
+            && let Some(SceneObject::Scattered(o)) = self.doc.scene.objects.get(object)
+        {
+            let index = o.points().len();
+            self.execute(Command::InsertPoint { object, index, at });
+            self.selection.point = Some(index);
+        }
+    }
+
+    /// The diamonds (lecture Fig. 9.11) across the edge the selected
+    /// triangular patch shares with the one chosen in its join inspector,
+    /// as closed polylines.
+    fn diamond_marks(&self) -> Vec<Vec<DVec3>> {
+        let objects = &self.doc.scene.objects;
+        let pair = self
+            .selection
+            .object
+            .zip(self.join_surface.and_then(|id| objects.position(id)));
+        let Some((SceneObject::Triangular(f), SceneObject::Triangular(g))) =
+            pair.map(|(a, b)| (&objects[a], &objects[b]))
+        else {
+            return Vec::new();
+        };
+        match crate::document::kinds::triangular::edge_join(f, g) {
+            Ok(Some(j)) => j
+                .diamonds
+                .iter()
+                .map(|d| {
+                    let c = d.corners;
+                    vec![c[0], c[1], c[2], c[3], c[0]]
+                })
+                .collect(),
+            _ => Vec::new(),
         }
     }
 
@@ -779,6 +858,9 @@ pub(crate) fn describe(cmd: &Command) -> String {
             "split the surface at (u, v) = ({:.3}, {:.3}) into patches that meet along the isoparametric curves there",
             at.x, at.y
         ),
+        Command::SplitInFour { .. } => {
+            "split the triangular patch at its edges' midpoints into four".into()
+        }
         Command::InsertPoint { index, .. } => format!("inserted point {index}"),
         Command::DeletePoint { index, .. } => format!("deleted point {index}"),
         Command::SetWeight { index, weight, .. } => format!("weight {index} = {weight}"),

@@ -109,6 +109,8 @@ fn version_1_files_still_open() {
             SceneObject::Interpolating(_) => "interpolating_surface",
             SceneObject::Gregory(_) => "gregory_patch",
             SceneObject::Hierarchical(_) => "hierarchical_surface",
+            SceneObject::Triangular(_) => "triangular_patch",
+            SceneObject::Scattered(_) => "scattered_data",
         })
         .collect();
     assert_eq!(kinds, ["bezier", "b_spline", "nurbs", "space_curve"]);

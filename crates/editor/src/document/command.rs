@@ -93,6 +93,12 @@ pub enum Command {
         /// The split parameters.
         at: DVec2,
     },
+    /// Splits a triangular patch at the midpoints of its edges into the
+    /// four patches that replace it.
+    SplitInFour {
+        /// The object index.
+        object: usize,
+    },
     /// Inserts a control point of a Bézier curve before `index`.
     InsertPoint {
         /// The object index.
@@ -279,9 +285,12 @@ pub fn apply(scene: &Scene, cmd: &Command) -> Result<Scene, Refused> {
             degree,
             parametrization,
         } => next.objects[object(i)?].set_interpolation(degree, parametrization)?,
-        &Command::SplitSurface { object: i, at } => {
-            let idx = object(i)?;
-            let parts = scene.objects[idx].split_surface(at)?;
+        Command::SplitSurface { object: i, .. } | Command::SplitInFour { object: i } => {
+            let idx = object(*i)?;
+            let parts = match cmd {
+                Command::SplitSurface { at, .. } => scene.objects[idx].split_surface(*at)?,
+                _ => scene.objects[idx].split_in_four()?,
+            };
             next.objects.remove(idx);
             for (k, p) in parts.into_iter().enumerate() {
                 next.objects.insert(idx + k, p);

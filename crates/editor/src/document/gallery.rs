@@ -251,3 +251,52 @@ pub fn cylinder() -> casteljau::Result<SceneObject> {
     )?;
     Ok(SurfaceObject::new("cylinder", s).into())
 }
+
+/// A cubic triangular Bézier patch over a triangle of side 4, its inner
+/// point raised and one edge bowed (lecture ch. 9).
+///
+/// # Errors
+/// None in practice (fixed data); the core's validation otherwise.
+pub fn triangular_patch() -> Result<SceneObject, crate::document::Refused> {
+    use casteljau::triangle::index::indices;
+    let (a, b, c) = (
+        DVec2::new(-10.0, -7.0),
+        DVec2::new(-6.0, -7.0),
+        DVec2::new(-8.0, -3.5),
+    );
+    let net = indices(3)
+        .map(|[i, j, k]| {
+            let at = (a * i as f64 + b * j as f64 + c * k as f64) / 3.0;
+            let z = match (i.min(j).min(k), k) {
+                (1, _) => 2.4,
+                (_, 0) => 0.8,
+                _ => 0.0,
+            };
+            at.extend(z)
+        })
+        .collect();
+    Ok(crate::document::TriangularObject::new(
+        "triangular patch",
+        casteljau::triangle::TriangularPatch::new(3, net)?,
+    )
+    .into())
+}
+
+/// Fifteen scattered points on a saddle with a bump, and their
+/// Clough–Tocher surface (lecture §9.6).
+///
+/// # Errors
+/// None in practice (fixed data); the core's validation otherwise.
+pub fn scattered_data() -> Result<SceneObject, crate::document::Refused> {
+    let points = (0..15)
+        .map(|k| {
+            // a sunflower's spiral: no three sites on a line, none twice
+            let r = 2.6 * ((f64::from(k) + 0.5) / 15.0).sqrt();
+            let a = f64::from(k) * 2.399_963;
+            let p = DVec2::new(r * a.cos(), r * a.sin());
+            let z = 0.25 * (p.x * p.x - p.y * p.y) + 1.2 * (-p.length_squared()).exp();
+            (p + DVec2::new(12.0, 2.0)).extend(z)
+        })
+        .collect();
+    Ok(crate::document::ScatteredObject::new("scattered data", points)?.into())
+}

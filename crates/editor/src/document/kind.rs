@@ -272,6 +272,13 @@ pub trait ObjectKind {
         "a single patch without knots: pick (u, v) to see its construction there"
     }
 
+    /// Whether the parameter domain is the triangle `u, v ≥ 0, u + v ≤ 1`
+    /// of the unit square, `(u, v, 1 − u − v)` barycentric coordinates (a
+    /// triangular patch): the views mesh, pick and draw inside it only.
+    fn triangular(&self) -> bool {
+        false
+    }
+
     /// Regions of the parameter domain to mark in the domain view, as
     /// opposite corners, each with whether it is the one being edited: a
     /// hierarchical surface's levels.
@@ -516,5 +523,14 @@ pub trait ObjectKind {
     fn split_surface(&self, at: DVec2) -> Result<Vec<SceneObject>, Refused> {
         let _ = at;
         refuse("only surfaces split at (u, v)")
+    }
+
+    /// The four patches of a triangular patch split at the midpoints of
+    /// its edges (lecture Alg. 9.4).
+    ///
+    /// # Errors
+    /// [`Refused`] for every other kind.
+    fn split_in_four(&self) -> Result<Vec<SceneObject>, Refused> {
+        refuse("only triangular patches split 1-to-4")
     }
 }

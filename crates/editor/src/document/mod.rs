@@ -28,7 +28,7 @@ pub use kind::ObjectKind;
 pub use kinds::surface::TrimLoop;
 pub use kinds::{
     BSplineObject, BezierObject, GregoryObject, HierarchicalObject, InterpolatingObject,
-    NurbsObject, SceneObject, SplineObject, SurfaceObject,
+    NurbsObject, ScatteredObject, SceneObject, SplineObject, SurfaceObject, TriangularObject,
 };
 use objects::ObjectList;
 pub use scene::{Scene, SceneError};

@@ -11,8 +11,10 @@ pub mod hierarchical;
 pub mod interpolating;
 pub mod nurbs;
 pub mod pens;
+pub mod scattered;
 pub mod select;
 pub mod surface;
+pub mod triangular;
 
 use egui::{Pos2, Rect};
 
@@ -60,6 +62,8 @@ pub(crate) fn ui_of(o: &SceneObject) -> &dyn KindUi {
         SceneObject::Interpolating(o) => o.as_ref(),
         SceneObject::Gregory(o) => o.as_ref(),
         SceneObject::Hierarchical(o) => o.as_ref(),
+        SceneObject::Triangular(o) => o.as_ref(),
+        SceneObject::Scattered(o) => o.as_ref(),
     }
 }
 

@@ -88,35 +88,13 @@ fn join_ui(s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
         // surface's handles are its data)
         .filter(|k| *k != i && matches!(objects.get(*k), Some(SceneObject::Surface(_))))
         .collect();
-    ui.separator();
-    let title = ui.label("Join with another surface");
-    if others.is_empty() {
-        ui.weak("(split this surface at the picked (u, v) to see how its patches join)");
-        return;
-    }
-    let current = s
-        .join_surface
-        .and_then(|id| objects.position(id))
-        .filter(|k| others.contains(k));
-    let name = |k: usize| {
-        objects
-            .get(k)
-            .map_or(String::new(), |o| o.name().to_owned())
-    };
-    let mut chosen = current;
-    egui::ComboBox::from_id_salt("join surface")
-        .selected_text(chosen.map_or("choose a surface".to_owned(), name))
-        .show_ui(ui, |ui| {
-            for k in &others {
-                ui.selectable_value(&mut chosen, Some(*k), name(*k));
-            }
-        })
-        .response
-        .labelled_by(title.id);
-    if chosen != current {
-        s.join_surface = chosen.map(|k| s.doc.scene.objects.id(k));
-    }
-    let Some(j) = chosen else {
+    let Some(j) = choose_other(
+        s,
+        ui,
+        "Join with another surface",
+        &others,
+        "(split this surface at the picked (u, v) to see how its patches join)",
+    ) else {
         return;
     };
     let objects = &s.doc.scene.objects;
@@ -147,6 +125,48 @@ fn join_ui(s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
             ui.weak(why.to_string());
         }
     }
+}
+
+/// The choice, among the objects `others`, of the one a join inspector
+/// compares the selected object with (kept in the session); `None` until
+/// one is chosen, with `none` said where there is no other.
+pub(crate) fn choose_other(
+    s: &mut Session,
+    ui: &mut egui::Ui,
+    title: &str,
+    others: &[usize],
+    none: &str,
+) -> Option<usize> {
+    ui.separator();
+    let title = ui.label(title);
+    if others.is_empty() {
+        ui.weak(none);
+        return None;
+    }
+    let objects = &s.doc.scene.objects;
+    let current = s
+        .join_surface
+        .and_then(|id| objects.position(id))
+        .filter(|k| others.contains(k));
+    let name = |k: usize| {
+        objects
+            .get(k)
+            .map_or(String::new(), |o| o.name().to_owned())
+    };
+    let mut chosen = current;
+    egui::ComboBox::from_id_salt("join surface")
+        .selected_text(chosen.map_or("choose one".to_owned(), name))
+        .show_ui(ui, |ui| {
+            for k in others {
+                ui.selectable_value(&mut chosen, Some(*k), name(*k));
+            }
+        })
+        .response
+        .labelled_by(title.id);
+    if chosen != current {
+        s.join_surface = chosen.map(|k| s.doc.scene.objects.id(k));
+    }
+    chosen
 }
 
 /// The choice of what a drag in 3D moves: a point, its row or its column.

@@ -67,6 +67,8 @@ pub struct Frame3d {
     /// The control net of the selected object before its last refinement
     /// (drawn dashed, so that the new rows and columns stand out).
     pub ghost_net: Vec<Vec<DVec3>>,
+    /// Polylines to mark (the diamonds across a triangular join).
+    pub marks: Vec<Vec<DVec3>>,
     /// What dragging a point of a surface's net moves.
     pub net_drag: NetDrag,
     /// The de Casteljau scaffolding of the selected surface: the scheme,
@@ -126,6 +128,11 @@ pub struct Outcome {
     pub hover_uv: Option<DVec2>,
     /// A message for the status bar.
     pub status: Option<String>,
+    /// A click off the handles: the surface under it and its parameters
+    /// there.
+    pub clicked_surface: Option<(usize, DVec2)>,
+    /// A click off the handles: where its ray meets the floor `z = 0`.
+    pub clicked_floor: Option<DVec2>,
 }
 
 impl Viewport3d {
@@ -358,8 +365,20 @@ impl Viewport3d {
             if let Some((object, index)) = self.pick(&doc.scene, pos, selected) {
                 out.select = Some(object);
                 out.select_point = Some(index);
-            } else if let Some((object, _)) = self.pick_surface(&doc.scene, pos) {
-                out.select = Some(object);
+            } else {
+                let hit = self.pick_surface(&doc.scene, pos);
+                if let Some((object, _)) = hit {
+                    out.select = Some(object);
+                }
+                // a click that changes the selection only selects
+                if hit.is_none_or(|(object, _)| selected == Some(object)) {
+                    out.clicked_surface = hit;
+                    let (from, dir) = self.camera.ray(rect, pos);
+                    let t = -from.z / dir.z;
+                    if dir.z != 0.0 && t.is_finite() && t > 0.0 {
+                        out.clicked_floor = Some((from + dir * t).truncate());
+                    }
+                }
             }
         }
         // the point under the pointer on the selected surface
@@ -392,6 +411,9 @@ impl Viewport3d {
                 legend = look.legend;
                 if let Some(e) = &look.error {
                     caption = Some(e.clone());
+                }
+                for m in &frame.marks {
+                    geo.polyline(m, 2.4, geometry::rgba(255, 215, 60, 255));
                 }
                 if self.surface.net {
                     // the net before the last refinement or elevation, dashed

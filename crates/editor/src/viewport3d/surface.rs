@@ -126,6 +126,8 @@ pub struct SurfaceSource<'a> {
     pub breaks: [Vec<f64>; 2],
     /// The diagonal of the box of the control points.
     pub size: f64,
+    /// The domain is the triangle `u + v ≤ 1` of the unit square.
+    pub triangular: bool,
 }
 
 impl<'a> SurfaceSource<'a> {
@@ -147,6 +149,7 @@ impl<'a> SurfaceSource<'a> {
             s,
             breaks,
             size: box_diagonal(o.points3()),
+            triangular: o.triangular(),
         })
     }
 }
@@ -161,6 +164,61 @@ fn params(breaks: &[f64], per_span: usize) -> Vec<f64> {
         }
     }
     out.extend(breaks.last());
+    out
+}
+
+/// The segments per edge of the mesh of a triangular domain.
+const TRIANGLE_STEPS: usize = 32;
+
+/// The vertex `(a, b)` (at `u = a/m`, `v = b/m`, `a + b ≤ m`) of the mesh
+/// of the triangle with `m` segments per edge, numbered row by row in `a`.
+fn triangle_vertex(m: usize, a: usize, b: usize) -> u32 {
+    // rows a' < a hold m + 1 − a' vertices each
+    (a * (m + 1) - a * a.saturating_sub(1) / 2 + b) as u32
+}
+
+/// The mesh of `s` over the triangle `u + v ≤ 1` of the unit square, `m`
+/// segments per edge: the square grid's points inside it, with triangles
+/// whose diagonals run along `u + v = const`, so that the edges lie on
+/// the three families of lines `u`, `v` and `w = 1 − u − v` constant.
+fn triangle_mesh(
+    s: &dyn ParamSurfaceDeriv<Point = DVec3>,
+    m: usize,
+) -> casteljau::Result<SurfaceMesh> {
+    let t: Vec<f64> = (0..=m).map(|k| k as f64 / m as f64).collect();
+    let grid = tessellate_on(s, &t, &t)?;
+    let mut mesh = SurfaceMesh::default();
+    for a in 0..=m {
+        for b in 0..=(m - a) {
+            let k = a * (m + 1) + b;
+            mesh.positions.push(grid.positions[k]);
+            mesh.normals.push(grid.normals[k]);
+            mesh.uvs.push(grid.uvs[k]);
+        }
+    }
+    let id = |a, b| triangle_vertex(m, a, b);
+    for a in 0..m {
+        for b in 0..(m - a) {
+            mesh.triangles.push([id(a, b), id(a + 1, b), id(a, b + 1)]);
+            if a + b + 2 <= m {
+                mesh.triangles
+                    .push([id(a + 1, b), id(a + 1, b + 1), id(a, b + 1)]);
+            }
+        }
+    }
+    Ok(mesh)
+}
+
+/// The lines of the triangle mesh of [`triangle_mesh`] with `m` segments
+/// per edge, every `step`-th of each family: `u`, `v` and `w` constant.
+fn triangle_families(mesh: &SurfaceMesh, m: usize, step: usize) -> Vec<Vec<DVec3>> {
+    let at = |a: usize, b: usize| mesh.positions[triangle_vertex(m, a, b) as usize];
+    let mut out = Vec::new();
+    for f in (0..m).step_by(step.max(1)) {
+        out.push((0..=(m - f)).map(|b| at(f, b)).collect());
+        out.push((0..=(m - f)).map(|a| at(a, f)).collect());
+        out.push((0..=(m - f)).map(|a| at(a, m - f - a)).collect());
+    }
     out
 }
 
@@ -199,6 +257,7 @@ pub fn build(
         // the trimmed mesh follows the loops (a constrained Delaunay
         // triangulation of the adaptive grid's samples and the loops)
         Some(t) => t.tessellate(2e-3 * src.size),
+        None if src.triangular => triangle_mesh(s, TRIANGLE_STEPS),
         None => tessellate_on(s, &us, &vs),
     };
     let mesh = match mesh {
@@ -283,7 +342,12 @@ pub fn build(
         }
     }
     let nv = vs.len();
-    if display.wireframe && trimmed.is_some() {
+    if display.wireframe && src.triangular {
+        // the three families of lines of the triangle's mesh
+        for line in triangle_families(&mesh, TRIANGLE_STEPS, 2) {
+            g.polyline(&line, 1.0, WIRE);
+        }
+    } else if display.wireframe && trimmed.is_some() {
         for t in &mesh.triangles {
             let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
             g.polyline(&[a, b, c, a], 1.0, WIRE);
@@ -311,8 +375,15 @@ pub fn build(
     if display.iso {
         // the lines at the knots: the boundaries of the Bézier patches
         let (du, dv) = s.domain();
-        let inside =
-            |u: f64, v: f64| trimmed.is_none_or(|t| t.contains(DVec2::new(u, v)).unwrap_or(false));
+        let inside = |u: f64, v: f64| {
+            (!src.triangular || u + v <= 1.0 + 1e-12)
+                && trimmed.is_none_or(|t| t.contains(DVec2::new(u, v)).unwrap_or(false))
+        };
+        if src.triangular {
+            // the edge w = 0, which no line of the knots runs along
+            let edge = triangle_families(&mesh, TRIANGLE_STEPS, TRIANGLE_STEPS);
+            g.polyline(&edge[2], 1.6, ISO);
+        }
         // two grid evaluations: the knots of u against fine v, and fine u
         // against the knots of v
         let fine = |d: casteljau::Interval| -> Vec<f64> {
@@ -360,8 +431,8 @@ pub fn build(
                 NORMAL,
             );
         };
-        if trimmed.is_some() {
-            // the triangulation's vertices are not a grid: about 150 of them
+        if trimmed.is_some() || src.triangular {
+            // the vertices are not a square grid: about 150 of them
             let n = mesh.positions.len();
             for k in (0..n).step_by((n / 150).max(1)) {
                 at(k);
@@ -467,8 +538,32 @@ pub fn probe(g: &mut Geometry, o: &dyn ObjectKind, uv: DVec2, hull: bool) {
         return;
     };
     let (u, v) = (uv.x, uv.y);
-    g.polyline(&iso_line(ps, IsoLine::U(u)), 3.0, PROBE);
-    g.polyline(&iso_line(ps, IsoLine::V(v)), 3.0, PROBE);
+    if o.triangular() {
+        // the lines u, v and w = 1 − u − v constant through the point,
+        // inside the triangle
+        let inside = |a: f64, b: f64| a + b <= 1.0 + 1e-12;
+        let w = 1.0 - u - v;
+        let diagonal: Vec<(DVec2, DVec3)> = (0..=96)
+            .map(|k| {
+                let a = (1.0 - w) * k as f64 / 96.0;
+                let at = DVec2::new(a, 1.0 - w - a);
+                (at, ps.eval(at.x, at.y))
+            })
+            .collect();
+        let lines = [
+            iso_params(ps, IsoLine::U(u)),
+            iso_params(ps, IsoLine::V(v)),
+            diagonal,
+        ];
+        for line in &lines {
+            for piece in clipped(line, &inside) {
+                g.polyline(&piece, 3.0, PROBE);
+            }
+        }
+    } else {
+        g.polyline(&iso_line(ps, IsoLine::U(u)), 3.0, PROBE);
+        g.polyline(&iso_line(ps, IsoLine::V(v)), 3.0, PROBE);
+    }
     let made = o.construction_at(uv);
     for line in &made.net {
         g.polyline(line, 1.6, PROBE);

@@ -13,7 +13,9 @@ pub mod hierarchical;
 pub mod interpolating;
 mod knots;
 pub mod nurbs;
+pub mod scattered;
 pub mod surface;
+pub mod triangular;
 
 use serde::{Deserialize, Serialize};
 
@@ -25,7 +27,9 @@ pub use hierarchical::HierarchicalObject;
 pub use interpolating::InterpolatingObject;
 pub use knots::removal_tolerance_for;
 pub use nurbs::NurbsObject;
+pub use scattered::ScatteredObject;
 pub use surface::SurfaceObject;
+pub use triangular::TriangularObject;
 
 use super::kind::ObjectKind;
 
@@ -54,6 +58,13 @@ pub enum SceneObject {
     /// A hierarchical B-spline surface, edited at one level (the 3D view).
     #[serde(rename = "hierarchical_surface")]
     Hierarchical(Box<HierarchicalObject>),
+    /// A triangular Bézier patch (the 3D view).
+    #[serde(rename = "triangular_patch")]
+    Triangular(Box<TriangularObject>),
+    /// Scattered data and its Clough–Tocher or Powell–Sabin surface (the
+    /// 3D view).
+    #[serde(rename = "scattered_data")]
+    Scattered(Box<ScatteredObject>),
 }
 
 impl SceneObject {
@@ -69,6 +80,8 @@ impl SceneObject {
             SceneObject::Interpolating(o) => o.as_ref(),
             SceneObject::Gregory(o) => o.as_ref(),
             SceneObject::Hierarchical(o) => o.as_ref(),
+            SceneObject::Triangular(o) => o.as_ref(),
+            SceneObject::Scattered(o) => o.as_ref(),
         }
     }
 
@@ -84,6 +97,8 @@ impl SceneObject {
             SceneObject::Interpolating(o) => o.as_mut(),
             SceneObject::Gregory(o) => o.as_mut(),
             SceneObject::Hierarchical(o) => o.as_mut(),
+            SceneObject::Triangular(o) => o.as_mut(),
+            SceneObject::Scattered(o) => o.as_mut(),
         }
     }
 }
@@ -138,6 +153,18 @@ impl From<GregoryObject> for SceneObject {
     }
 }
 
+impl From<TriangularObject> for SceneObject {
+    fn from(o: TriangularObject) -> Self {
+        SceneObject::Triangular(Box::new(o))
+    }
+}
+
+impl From<ScatteredObject> for SceneObject {
+    fn from(o: ScatteredObject) -> Self {
+        SceneObject::Scattered(Box::new(o))
+    }
+}
+
 /// A degree in words: `linear`, `quadratic`, `cubic`, `degree-5`.
 pub(crate) fn degree_word(n: usize) -> String {
     match n {
@@ -163,6 +190,8 @@ mod tests {
         all.push(crate::document::gallery::interpolating_patch().unwrap());
         all.push(crate::document::gallery::gregory_patch().unwrap());
         all.push(crate::document::gallery::hierarchical_patch().unwrap());
+        all.push(crate::document::gallery::triangular_patch().unwrap());
+        all.push(crate::document::gallery::scattered_data().unwrap());
         all
     }
 
@@ -189,7 +218,9 @@ mod tests {
                 "surface",
                 "interpolating_surface",
                 "gregory_patch",
-                "hierarchical_surface"
+                "hierarchical_surface",
+                "triangular_patch",
+                "scattered_data"
             ]
         );
         for o in &all {
@@ -220,12 +251,24 @@ mod tests {
                 continue;
             }
             if o.param_surface().is_some() {
-                // a single patch that is no NURBS surface (Gregory): its
-                // handles in space, no knots, no weights, no curve
+                // a single patch that is no NURBS surface (Gregory,
+                // triangular): its handles in space, no knots, no weights,
+                // no curve, a construction at a point
                 assert!(o.curve2().is_none() && o.curve3().is_none() && o.weights().is_none());
                 assert!(o.knots_in(Direction::U).is_none() && o.knots_in(Direction::V).is_none());
                 assert_eq!(o.shape3().handles, o.points3());
-                assert!(o.construction_at(DVec2::splat(0.5)).handles.len() == 4);
+                let made = o.construction_at(DVec2::new(0.3, 0.4)).handles.len();
+                assert_eq!(made, if o.triangular() { 6 + 3 + 1 } else { 4 });
+                continue;
+            }
+            if let SceneObject::Scattered(s) = o {
+                // data points in space and the triangles of their surface
+                assert!(o.curve2().is_none() && o.curve3().is_none());
+                let shape = o.shape3();
+                assert_eq!(shape.handles, o.points3());
+                assert!(
+                    !shape.triangles.is_empty() && shape.curves.len() == 3 * s.triangles().len()
+                );
                 continue;
             }
             // a curve in the plane or in space, never both
@@ -274,7 +317,13 @@ mod tests {
             o = before.clone();
             assert_eq!(o.set_weight(0, 2.0).is_ok(), o.weights().is_some());
             o = before.clone();
-            assert_eq!(o.insert_point(1, DVec2::ONE).is_ok(), bezier);
+            // points go into Bézier curves, and data points into scattered
+            // data (at a new site)
+            let scattered = matches!(o, SceneObject::Scattered(_));
+            assert_eq!(
+                o.insert_point(1, DVec2::new(12.3, 2.1)).is_ok(),
+                bezier || scattered
+            );
             o = before.clone();
             assert_eq!(o.subdivided(0.5).is_ok(), bezier);
             assert_eq!(o.reduction_error(false).is_some(), bezier);
