@@ -445,8 +445,10 @@ impl Action {
             Undo => "undo the last edit",
             Redo => "redo the last undone edit",
             DeleteObject => "delete the selected object",
-            DeletePoint => "delete the selected control point of a Bézier curve",
-            ElevateDegree => "raise the degree, same curve (old polygon shown dashed)",
+            DeletePoint => {
+                "delete the selected control point of a Bézier curve, or the selected point of scattered data"
+            }
+            ElevateDegree => "raise the degree, same curve or patch (old polygon shown dashed)",
             ReduceDegree => {
                 "lower a Bézier curve's degree by least squares (the end points move too)"
             }

@@ -69,6 +69,10 @@ impl Session {
             self.surface_rows(ui, s);
             return;
         }
+        if o.curve2().is_none() && o.curve3().is_none() {
+            // scattered data: its own inspector says what it is
+            return;
+        }
         let u = crate::draw::global_t(o, self.t);
         // the arc length is integrated once per revision of the object (a
         // revision is never reused), not once per frame, and not during a drag

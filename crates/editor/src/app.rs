@@ -129,7 +129,7 @@ impl EditorApp {
                 let centre = Vec2::new(rest - width_3d - 8.0, body.y);
                 // a selected surface takes the centre for the 3D view and
                 // shows its parameter domain on the right
-                let surface = self.session.selected_surface();
+                let surface = self.session.selected_in_space();
                 let mut hover_3d = None;
                 ui.allocate_ui_with_layout(
                     centre,
@@ -155,7 +155,13 @@ impl EditorApp {
                         ui.allocate_ui_with_layout(
                             size,
                             egui::Layout::top_down(egui::Align::Min),
-                            |ui| self.session.domain_ui(ui, size, i),
+                            |ui| {
+                                if self.session.selected_surface().is_some() {
+                                    self.session.domain_ui(ui, size, i);
+                                } else {
+                                    self.session.sites_ui(ui, size, i);
+                                }
+                            },
                         );
                     }
                     None => {

@@ -34,14 +34,6 @@ pub fn to_screen(sq: Rect, l: DVec2) -> Pos2 {
     )
 }
 
-/// `l` moved into the triangle `u, v ≥ 0, u + v ≤ 1` (along the
-/// diagonal direction where it is beyond the edge `u + v = 1`).
-pub fn into_triangle(l: DVec2) -> DVec2 {
-    let l = l.max(DVec2::ZERO);
-    let s = l.x + l.y;
-    if s > 1.0 { l / s } else { l }
-}
-
 /// The local parameters of screen point `p` in `sq` (clamped to the unit
 /// square).
 pub fn to_local(sq: Rect, p: Pos2) -> DVec2 {
@@ -122,7 +114,11 @@ impl Session {
             && let Some(p) = response.interact_pointer_pos()
         {
             let l = to_local(sq, p);
-            let l = if tri { into_triangle(l) } else { l };
+            let l = if tri {
+                crate::document::kinds::triangular::into_triangle(l)
+            } else {
+                l
+            };
             self.surface_uv = [l.x, l.y];
             if tri && self.click_split && response.clicked() {
                 self.split_triangle_at(object, global(l));

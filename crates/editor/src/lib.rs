@@ -72,6 +72,7 @@ pub mod knots_ui;
 pub mod loft_ui;
 pub mod plots;
 pub mod session;
+pub mod sites_view;
 pub mod tools;
 pub mod trim_ui;
 pub mod view;

@@ -81,6 +81,19 @@ impl Session {
                     );
                 });
             });
+        } else if self.doc.scene.objects[i].curve2().is_none()
+            && self.doc.scene.objects[i].curve3().is_none()
+        {
+            // scattered data: no curve, no knots
+            self.hover_basis = None;
+            ui.allocate_ui(size, |ui| {
+                ui.set_min_size(size);
+                ui.centered_and_justified(|ui| {
+                    ui.weak(
+                        "scattered data: add and move the points' sites in the plane view (right), drag their heights in 3D",
+                    );
+                });
+            });
         } else {
             self.hover_basis = None;
             self.curvature_plot_ui(ui, size, i);

@@ -322,6 +322,9 @@ pub struct Session {
     /// A click on the floor `z = 0` of the 3D view adds a data point to
     /// the selected scattered data.
     pub add_sites: bool,
+    /// The site being dragged in the plane view of scattered data, and the
+    /// view's map at the start of the drag.
+    pub(crate) site_drag: Option<(usize, View)>,
     /// The trim point being dragged: its loop and index.
     pub(crate) trim_drag: Option<(usize, usize)>,
     /// Scroll the object list to the selected object at the next frame
@@ -406,6 +409,7 @@ impl Session {
             level_size: 0.6,
             click_split: false,
             add_sites: false,
+            site_drag: None,
             trim_drag: None,
             scroll_to_selection: false,
             hover_uv_domain: None,
@@ -667,6 +671,19 @@ impl Session {
         self.domain_rect
     }
 
+    /// The selected object, if it lives in space only (a surface, or
+    /// scattered data): the 3D view takes the centre for it, and its plane
+    /// of parameters (or of sites) is shown beside.
+    pub fn selected_in_space(&self) -> Option<usize> {
+        self.selected_surface()
+            .or(self.selection.object.filter(|i| {
+                matches!(
+                    self.doc.scene.objects.get(*i),
+                    Some(SceneObject::Scattered(_))
+                )
+            }))
+    }
+
     /// The selected object, if it is a surface.
     pub fn selected_surface(&self) -> Option<usize> {
         self.selection.object.filter(|i| {
@@ -698,7 +715,7 @@ impl Session {
             .is_some_and(|i| self.doc.scene.objects[i].triangular());
         let probe = probe.map(|p| {
             if triangular {
-                crate::domain_view::into_triangle(p)
+                crate::document::kinds::triangular::into_triangle(p)
             } else {
                 p
             }

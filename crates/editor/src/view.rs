@@ -23,6 +23,21 @@ impl Default for View {
 }
 
 impl View {
+    /// The view that shows every point of `points` inside `rect`, their box
+    /// centred and filling 80% of it.
+    pub fn fit(points: &[DVec2], rect: Rect) -> Self {
+        let (lo, hi) = points.iter().fold(
+            (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+            |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+        );
+        let size = (hi - lo).max(DVec2::splat(1e-9));
+        let scale = (f64::from(rect.width()) / size.x).min(f64::from(rect.height()) / size.y) * 0.8;
+        View {
+            center: (lo + hi) * 0.5,
+            scale,
+        }
+    }
+
     /// The screen point of scene point `p` on a canvas `rect`.
     pub fn to_screen(&self, rect: Rect, p: DVec2) -> Pos2 {
         let c = rect.center();
@@ -73,5 +88,24 @@ mod tests {
         assert!((v.to_scene(rect, at) - fixed).length() < 1e-9);
         v.pan(Vec2::new(v.scale as f32 * 0.5, 0.0));
         assert!((v.to_scene(rect, at) - fixed - DVec2::new(-0.5, 0.0)).length() < 1e-6);
+    }
+
+    #[test]
+    fn a_fitted_view_shows_every_point_with_y_up() {
+        let pts = [
+            DVec2::new(10.0, 2.0),
+            DVec2::new(14.0, 3.0),
+            DVec2::new(12.0, 6.0),
+        ];
+        let rect = Rect::from_min_size(Pos2::new(100.0, 50.0), Vec2::new(300.0, 200.0));
+        let v = View::fit(&pts, rect);
+        for p in pts {
+            let s = v.to_screen(rect, p);
+            assert!(rect.shrink(10.0).contains(s), "{s:?}");
+            assert!((v.to_scene(rect, s) - p).length() < 1e-4);
+        }
+        assert!(v.to_screen(rect, pts[2]).y < v.to_screen(rect, pts[0]).y);
+        // the taller side fills 80% of the height
+        assert!((v.scale * 4.0 - 160.0).abs() < 1e-9);
     }
 }

@@ -9,7 +9,10 @@
 //! its ray-parity test, an interpolating surface with its data grid, a
 //! Gregory patch with its twins and the blends at the picked point, a
 //! loft through two curves with the loft window, a hierarchical surface
-//! edited at its level of detail, the
+//! edited at its level of detail, a triangular patch with its de
+//! Casteljau scaffolding and the three families of lines, split pieces
+//! with the diamonds across their common edge, scattered data with its
+//! Clough–Tocher surface, the
 //! Utah teapot shaded and with a patch's net, the
 //! hint of an empty scene, a
 //! hovered basis function with its control point marked, and the live
@@ -210,6 +213,59 @@ fn a_gregory_patch_with_its_twins_and_blends() {
     });
     frame_selected(&mut h);
     h.snapshot("surface_gregory");
+}
+
+#[test]
+fn a_triangular_patch_with_its_scaffolding_and_three_families_of_lines() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddTriangular);
+        app.run(casteljau_editor::actions::Action::SurfaceWireframe);
+        app.surface_uv = [0.3, 0.35];
+    });
+    frame_selected(&mut h);
+    h.snapshot("surface_triangular");
+}
+
+#[test]
+fn split_triangular_pieces_with_the_diamonds_across_their_edge() {
+    use casteljau::glam::DVec3;
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddTriangular);
+        app.run(casteljau_editor::actions::Action::SplitInFour);
+        // the middle piece and the corner piece at U: lift the corner
+        // piece's inner point, which bends the diamonds across their edge
+        let first = app.selection.object.unwrap();
+        let (mid, corner) = (first + 3, first);
+        let p = app.doc.scene.objects[corner].points3()[4];
+        app.execute(casteljau_editor::Command::MovePoint3 {
+            object: corner,
+            index: 4,
+            to: p + DVec3::new(0.0, 0.0, 0.8),
+        });
+        app.selection.object = Some(mid);
+        app.join_surface = Some(app.doc.scene.objects.id(corner));
+        app.surface_uv = [0.2, 0.2];
+    });
+    // the patch in view, from higher up
+    let mid = h.state().selection.object.unwrap();
+    let mut pair = h.state().doc.scene.clone();
+    pair.objects = [mid - 3, mid]
+        .map(|k| h.state().doc.scene.objects.get(k).unwrap().clone())
+        .to_vec()
+        .into();
+    h.state_mut().viewport.camera.orbit(Vec2::new(0.0, 60.0));
+    h.state_mut().viewport.frame_scene(&pair);
+    h.run();
+    h.snapshot("surface_triangular_join");
+}
+
+#[test]
+fn scattered_data_and_its_clough_tocher_surface() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddScattered);
+    });
+    frame_selected(&mut h);
+    h.snapshot("scattered_data");
 }
 
 #[test]

@@ -25,13 +25,9 @@ impl KindUi for ScatteredObject {
             object: i,
             with: Box::new(SceneObject::from(with)),
         };
-        let title = ui.label("Interpolant");
+        ui.label("Interpolant");
         for it in Interpolant::ALL {
-            if ui
-                .radio(self.interpolant == it, it.label())
-                .labelled_by(title.id)
-                .clicked()
-            {
+            if ui.radio(self.interpolant == it, it.label()).clicked() {
                 let mut o = self.clone();
                 match o.set_interpolant(it) {
                     Ok(()) => e.cmds.push(replace(o)),
@@ -39,13 +35,9 @@ impl KindUi for ScatteredObject {
                 }
             }
         }
-        let title = ui.label("Gradients at the points");
+        ui.label("Gradients at the points");
         for est in Estimator::ALL {
-            if ui
-                .radio(self.estimator == est, est.label())
-                .labelled_by(title.id)
-                .clicked()
-            {
+            if ui.radio(self.estimator == est, est.label()).clicked() {
                 let mut o = self.clone();
                 match o.set_estimator(est) {
                     Ok(()) => e.cmds.push(replace(o)),

@@ -91,7 +91,7 @@ fn join_ui(s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
     let Some(j) = choose_other(
         s,
         ui,
-        "Join with another surface",
+        ("Join with another surface", "choose a surface"),
         &others,
         "(split this surface at the picked (u, v) to see how its patches join)",
     ) else {
@@ -129,11 +129,12 @@ fn join_ui(s: &mut Session, ui: &mut egui::Ui, i: usize, e: &mut Edits) {
 
 /// The choice, among the objects `others`, of the one a join inspector
 /// compares the selected object with (kept in the session); `None` until
-/// one is chosen, with `none` said where there is no other.
+/// one is chosen, with `none` said where there is no other; `title` is
+/// the choice's title and what the box says before a choice.
 pub(crate) fn choose_other(
     s: &mut Session,
     ui: &mut egui::Ui,
-    title: &str,
+    (title, placeholder): (&str, &str),
     others: &[usize],
     none: &str,
 ) -> Option<usize> {
@@ -155,7 +156,7 @@ pub(crate) fn choose_other(
     };
     let mut chosen = current;
     egui::ComboBox::from_id_salt("join surface")
-        .selected_text(chosen.map_or("choose one".to_owned(), name))
+        .selected_text(chosen.map_or(placeholder.to_owned(), name))
         .show_ui(ui, |ui| {
             for k in others {
                 ui.selectable_value(&mut chosen, Some(*k), name(*k));

@@ -27,7 +27,7 @@ impl KindUi for TriangularObject {
              of de Casteljau's algorithm at the picked point",
         );
         let [u, v] = s.surface_uv;
-        let b = barycentric(crate::domain_view::into_triangle(
+        let b = barycentric(crate::document::kinds::triangular::into_triangle(
             casteljau::glam::DVec2::new(u, v),
         ));
         ui.monospace(format!(
@@ -71,7 +71,7 @@ fn join_ui(f: &TriangularObject, s: &mut Session, ui: &mut egui::Ui, i: usize, e
     let Some(j) = choose_other(
         s,
         ui,
-        "Join with another triangular patch",
+        ("Join with another triangular patch", "choose a patch"),
         &others,
         "(split this patch to see how its pieces join)",
     ) else {

@@ -267,6 +267,14 @@ impl ScatteredObject {
         }
     }
 
+    /// The domain triangles of the surface's patches (the interpolant's
+    /// split of each Delaunay triangle), as corners in the plane.
+    pub fn sub_triangles(&self) -> Vec<[DVec2; 3]> {
+        self.build()
+            .map(|b| b.pieces().iter().map(|(d, _)| d.corners()).collect())
+            .unwrap_or_default()
+    }
+
     /// The number of patches of the surface.
     pub fn patch_count(&self) -> usize {
         self.build().map_or(0, |b| b.pieces().len())

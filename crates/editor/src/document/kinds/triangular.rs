@@ -73,6 +73,14 @@ pub fn barycentric(uv: DVec2) -> [f64; 3] {
     [uv.x, uv.y, 1.0 - uv.x - uv.y]
 }
 
+/// Parameters `l` moved into the triangle `u, v ≥ 0, u + v ≤ 1` (scaled
+/// towards the origin where they are beyond the edge `u + v = 1`).
+pub fn into_triangle(l: DVec2) -> DVec2 {
+    let l = l.max(DVec2::ZERO);
+    let s = l.x + l.y;
+    if s > 1.0 { l / s } else { l }
+}
+
 /// `b` with every coordinate within [`SNAP`] of 0 set to 0 (the point
 /// moved onto the edge), the others scaled to sum to 1.
 ///
