@@ -26,8 +26,9 @@
 //! - the views: the 2D [`canvas`], the knot rulers ([`knots_ui`]), the
 //!   [`plots`], the [`inspector`], the [`viewport3d`] with its own wgpu
 //!   pipeline (curves, and surfaces shaded, colour-mapped or striped with
-//!   their scaffolding), and a surface's parameter domain
-//!   ([`domain_view`], with the trim editor of [`trim_ui`]) linked to it;
+//!   their scaffolding), a surface's parameter domain ([`domain_view`],
+//!   with the trim editor of [`trim_ui`]; a triangle for a triangular
+//!   patch) linked to it, and the plane of scattered data ([`sites_view`]);
 //!   [`dispatch`]: what the named actions of the [`actions`] table do.
 //! - [`EditorApp`], the egui application over them (`cargo run --release
 //!   -p casteljau-editor`): the layout, menus, shortcuts, command palette,

@@ -1,6 +1,9 @@
 //! The tools. One module per kind of object, each owning its inspector
 //! panel and its canvas overlays: [`bezier`] (curves and splines),
-//! [`bspline`] (B-splines and space curves), [`nurbs`] (weights, conics).
+//! [`bspline`] (B-splines and space curves), [`nurbs`] (weights, conics),
+//! [`surface`], [`interpolating`], [`gregory`], [`hierarchical`],
+//! [`triangular`] (triangular patches and their joins), [`scattered`]
+//! (scattered data).
 //! And the canvas tools, each a type implementing [`CanvasTool`]:
 //! [`SelectTool`] and the pens ([`PenTool`], the tools that create curves).
 
