@@ -13,7 +13,8 @@ use core::fmt;
 /// [`Error::IndexOutOfRange`], [`Error::InvalidInterval`],
 /// [`Error::InvalidDegree`]), orderings of lists ([`Error::NotIncreasing`],
 /// [`Error::Coincident`], [`Error::DoesNotChain`]), knot vectors
-/// ([`Error::Knots`] with a [`KnotError`]), tolerances
+/// ([`Error::Knots`] with a [`KnotError`]), triangle meshes
+/// ([`Error::Mesh`] with a [`MeshError`]), tolerances
 /// ([`Error::InvalidTolerance`], [`Error::ToleranceTooSmall`],
 /// [`Error::ToleranceNotMet`]) and what the data makes impossible
 /// ([`Error::Degenerate`], [`Error::SchoenbergWhitney`],
@@ -127,6 +128,9 @@ pub enum Error {
     },
     /// A knot vector is invalid.
     Knots(KnotError),
+    /// A triangle mesh is not what the operation needs (a manifold, a
+    /// disc, a readable file).
+    Mesh(MeshError),
     /// A tolerance or accuracy is not a positive finite number.
     InvalidTolerance {
         /// The value given.
@@ -228,6 +232,124 @@ pub enum KnotError {
     },
 }
 
+/// What is wrong with a triangle mesh (inside [`Error::Mesh`]), with the
+/// offending elements: vertices and faces by their indices in the input.
+///
+/// ```
+/// use casteljau::{Error, MeshError};
+/// let e = Error::from(MeshError::NonManifoldEdge { edge: [3, 7], faces: 3 });
+/// assert_eq!(e.to_string(), "edge (3, 7) has 3 faces: a manifold edge has one or two");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum MeshError {
+    /// An edge has more than two faces.
+    NonManifoldEdge {
+        /// Its vertices.
+        edge: [u32; 2],
+        /// How many faces it has.
+        faces: usize,
+    },
+    /// The faces around a vertex make more than one fan (a bow-tie), or
+    /// none.
+    NonManifoldVertex {
+        /// The vertex.
+        vertex: u32,
+    },
+    /// Two faces run through an edge in the same direction: their
+    /// orientations disagree.
+    InconsistentOrientation {
+        /// The edge, in the direction both faces take.
+        edge: [u32; 2],
+    },
+    /// No orientation of the faces agrees across every edge (a Möbius
+    /// strip).
+    NotOrientable {
+        /// A face whose orientation conflicts with its neighbours'.
+        face: u32,
+    },
+    /// A face has the same vertices as an earlier one.
+    DuplicateFace {
+        /// The face.
+        face: u32,
+        /// The earlier face.
+        of: u32,
+    },
+    /// A face repeats a vertex or has no area.
+    DegenerateFace {
+        /// The face.
+        face: u32,
+    },
+    /// A vertex belongs to no face.
+    UnreferencedVertex {
+        /// The vertex.
+        vertex: u32,
+    },
+    /// The mesh is not a topological disc (one component, one border,
+    /// genus 0), as a disc parametrization needs.
+    NotADisc {
+        /// Its connected components.
+        components: usize,
+        /// Its border loops.
+        borders: usize,
+    },
+    /// A file could not be read or written: what is wrong with it.
+    File {
+        /// What is wrong.
+        what: &'static str,
+    },
+}
+
+impl From<MeshError> for Error {
+    fn from(e: MeshError) -> Self {
+        Error::Mesh(e)
+    }
+}
+
+impl fmt::Display for MeshError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            MeshError::NonManifoldEdge { edge, faces } => write!(
+                f,
+                "edge ({}, {}) has {faces} faces: a manifold edge has one or two",
+                edge[0], edge[1]
+            ),
+            MeshError::NonManifoldVertex { vertex } => write!(
+                f,
+                "the faces around vertex {vertex} do not make one fan (a bow-tie)"
+            ),
+            MeshError::InconsistentOrientation { edge } => write!(
+                f,
+                "two faces run through edge ({}, {}) in the same direction: their orientations disagree",
+                edge[0], edge[1]
+            ),
+            MeshError::NotOrientable { face } => write!(
+                f,
+                "the mesh cannot be oriented consistently (face {face} conflicts): it is not orientable"
+            ),
+            MeshError::DuplicateFace { face, of } => {
+                write!(f, "face {face} has the vertices of face {of}")
+            }
+            MeshError::DegenerateFace { face } => {
+                write!(f, "face {face} repeats a vertex or has no area")
+            }
+            MeshError::UnreferencedVertex { vertex } => {
+                write!(f, "vertex {vertex} belongs to no face")
+            }
+            MeshError::NotADisc {
+                components,
+                borders,
+            } => write!(
+                f,
+                "the mesh is not a disc: {components} components and {borders} border loops (a disc has one of each and genus 0)"
+            ),
+            MeshError::File { what } => write!(f, "mesh file: {what}"),
+        }
+    }
+}
+
+impl core::error::Error for MeshError {}
+
 impl From<KnotError> for Error {
     fn from(e: KnotError) -> Self {
         Error::Knots(e)
@@ -305,6 +427,7 @@ impl fmt::Display for Error {
                 index.saturating_sub(1)
             ),
             Error::Knots(e) => e.fmt(f),
+            Error::Mesh(e) => e.fmt(f),
             Error::InvalidTolerance { value } => {
                 write!(f, "tolerance {value} must be positive and finite")
             }
@@ -339,6 +462,7 @@ impl core::error::Error for Error {
     fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
         match self {
             Error::Knots(e) => Some(e),
+            Error::Mesh(e) => Some(e),
             _ => None,
         }
     }
@@ -355,7 +479,7 @@ mod tests {
     use alloc::string::ToString;
 
     /// Every variant with the extreme values a caller can build.
-    fn every_variant(index: usize, x: f64) -> [Error; 24] {
+    fn every_variant(index: usize, x: f64) -> [Error; 33] {
         let what = "items";
         [
             Error::TooShort {
@@ -407,6 +531,33 @@ mod tests {
             Error::Knots(KnotError::TooClose { index }),
             Error::VanishingDenominatorAt { u: x, v: x },
             Error::Malformed { what, line: index },
+            {
+                let v = index as u32;
+                Error::Mesh(MeshError::NonManifoldEdge {
+                    edge: [v, v],
+                    faces: index,
+                })
+            },
+            Error::Mesh(MeshError::NonManifoldVertex {
+                vertex: index as u32,
+            }),
+            Error::Mesh(MeshError::InconsistentOrientation {
+                edge: [index as u32; 2],
+            }),
+            Error::Mesh(MeshError::NotOrientable { face: index as u32 }),
+            Error::Mesh(MeshError::DuplicateFace {
+                face: index as u32,
+                of: index as u32,
+            }),
+            Error::Mesh(MeshError::DegenerateFace { face: index as u32 }),
+            Error::Mesh(MeshError::UnreferencedVertex {
+                vertex: index as u32,
+            }),
+            Error::Mesh(MeshError::NotADisc {
+                components: index,
+                borders: index,
+            }),
+            Error::Mesh(MeshError::File { what }),
         ]
     }
 
@@ -438,6 +589,15 @@ mod tests {
             Error::Knots(KnotError::TooClose { .. }) => 21,
             Error::VanishingDenominatorAt { .. } => 22,
             Error::Malformed { .. } => 23,
+            Error::Mesh(MeshError::NonManifoldEdge { .. }) => 24,
+            Error::Mesh(MeshError::NonManifoldVertex { .. }) => 25,
+            Error::Mesh(MeshError::InconsistentOrientation { .. }) => 26,
+            Error::Mesh(MeshError::NotOrientable { .. }) => 27,
+            Error::Mesh(MeshError::DuplicateFace { .. }) => 28,
+            Error::Mesh(MeshError::DegenerateFace { .. }) => 29,
+            Error::Mesh(MeshError::UnreferencedVertex { .. }) => 30,
+            Error::Mesh(MeshError::NotADisc { .. }) => 31,
+            Error::Mesh(MeshError::File { .. }) => 32,
         }
     }
 

@@ -203,6 +203,7 @@ pub mod curve;
 mod error;
 mod interval;
 pub mod kernel;
+pub mod mesh;
 mod linalg;
 mod math;
 pub mod poly;
@@ -220,7 +221,7 @@ pub use curve::{
     BezierPiece, Curve, ParamCurve, ParamCurveArclen, ParamCurveBezier, ParamCurveBounds,
     ParamCurveDeriv, ParamCurveFlatten, ParamCurveNearest, ParamCurveSplit, Piecewise,
 };
-pub use error::{Error, KnotError, Result};
+pub use error::{Error, KnotError, MeshError, Result};
 pub use glam;
 pub use interval::Interval;
 pub use linalg::Matrix;
