@@ -45,7 +45,9 @@ impl SharedVertexMesh {
     /// follows).
     pub fn from_halfedge(h: &HalfEdgeMesh) -> Self {
         let nf = h.face_count() as u32;
-        let triangles = (0..nf).map(|f| h.face_vertices(FaceId(f)).map(|v| v.0)).collect();
+        let triangles = (0..nf)
+            .map(|f| h.face_vertices(FaceId(f)).map(|v| v.0))
+            .collect();
         let neighbours = (0..nf)
             .map(|f| h.face_neighbours(FaceId(f)).map(|g| g.map(|g| g.0)))
             .collect();
@@ -112,7 +114,10 @@ mod tests {
     fn the_tetrahedron_table_of_the_lecture() {
         let m = SharedVertexMesh::new(&shapes::tetrahedron()).unwrap();
         // lecture §10.2: v0 → 0, v1 → 0, v2 → 0, v3 → 1
-        assert_eq!((0..4).map(|v| m.vertex_triangle(v)).collect::<Vec<_>>(), [0, 0, 0, 1]);
+        assert_eq!(
+            (0..4).map(|v| m.vertex_triangle(v)).collect::<Vec<_>>(),
+            [0, 0, 0, 1]
+        );
         let n: Vec<[Option<u32>; 3]> = (0..4).map(|t| m.neighbours(t)).collect();
         let s = |a, b, c| [Some(a), Some(b), Some(c)];
         assert_eq!(n, [s(3, 1, 2), s(3, 2, 0), s(3, 0, 1), s(0, 2, 1)]);
@@ -130,7 +135,10 @@ mod tests {
         // a border vertex's triangle has a border edge leaving the vertex
         let v = m.positions().len() as u32 - 1;
         let t = m.vertex_triangle(v);
-        let k = m.triangles()[t as usize].iter().position(|x| *x == v).unwrap();
+        let k = m.triangles()[t as usize]
+            .iter()
+            .position(|x| *x == v)
+            .unwrap();
         // the edge from v to the next corner is opposite corner k + 2
         assert_eq!(m.neighbours(t)[(k + 2) % 3], None);
         assert!(SharedVertexMesh::new(&shapes::bowtie()).is_err());

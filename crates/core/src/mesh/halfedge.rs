@@ -393,7 +393,10 @@ mod tests {
     fn the_tetrahedron_has_the_lectures_tables() {
         let m = shapes::tetrahedron();
         let h = HalfEdgeMesh::new(&m).unwrap();
-        assert_eq!((h.vertex_count(), h.edge_count(), h.face_count()), (4, 6, 4));
+        assert_eq!(
+            (h.vertex_count(), h.edge_count(), h.face_count()),
+            (4, 6, 4)
+        );
         for v in 0..4 {
             assert_eq!(h.valence(VertexId(v)), 3);
             assert!(!h.is_border_vertex(VertexId(v)));
@@ -404,10 +407,7 @@ mod tests {
             .map(|f| h.face_neighbours(FaceId(f)).map(|g| g.unwrap().0))
             .collect();
         assert_eq!(n, vec![[3, 1, 2], [3, 2, 0], [3, 0, 1], [0, 2, 1]]);
-        assert_eq!(
-            h.face_vertices(FaceId(3)),
-            [3, 2, 1].map(VertexId)
-        );
+        assert_eq!(h.face_vertices(FaceId(3)), [3, 2, 1].map(VertexId));
     }
 
     #[test]

@@ -181,10 +181,7 @@ impl IndexedMesh {
             }
             index[i as usize] = positions.len() as u32 - 1;
         }
-        let triangles = index
-            .chunks_exact(3)
-            .map(|c| [c[0], c[1], c[2]])
-            .collect();
+        let triangles = index.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
         Self::new(positions, triangles)
     }
 
@@ -452,7 +449,12 @@ impl IndexedMesh {
     /// The mesh without faces that repeat an earlier face's vertices, and
     /// those faces.
     pub fn without_duplicate_faces(&self) -> (Self, Vec<u32>) {
-        let dup: Vec<u32> = self.validate().duplicate_faces.iter().map(|d| d.0).collect();
+        let dup: Vec<u32> = self
+            .validate()
+            .duplicate_faces
+            .iter()
+            .map(|d| d.0)
+            .collect();
         (self.without_faces(&dup), dup)
     }
 
@@ -520,7 +522,10 @@ impl IndexedMesh {
                 .filter(|f| self.triangles[*f as usize].contains(&v))
                 .filter(|f| !r.degenerate_faces.contains(f))
                 .collect();
-            for (k, fan) in fan_groups(&self.triangles, v, &faces).into_iter().enumerate() {
+            for (k, fan) in fan_groups(&self.triangles, v, &faces)
+                .into_iter()
+                .enumerate()
+            {
                 if k == 0 {
                     continue;
                 }
@@ -637,9 +642,12 @@ mod tests {
         assert_eq!(r.unreferenced_vertices, vec![6]);
         assert!(!r.is_manifold());
         assert_eq!(r.first_error(), Some(MeshError::DegenerateFace { face: 2 }));
-        let (clean, dropped) = IndexedMesh::new(vec![DVec3::ZERO, DVec3::X, DVec3::Y], vec![[0, 1, 1], [0, 1, 2]])
-            .unwrap()
-            .without_degenerate_faces();
+        let (clean, dropped) = IndexedMesh::new(
+            vec![DVec3::ZERO, DVec3::X, DVec3::Y],
+            vec![[0, 1, 1], [0, 1, 2]],
+        )
+        .unwrap()
+        .without_degenerate_faces();
         assert_eq!((clean.triangles().len(), dropped), (1, vec![0]));
     }
 

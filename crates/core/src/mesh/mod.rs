@@ -22,6 +22,8 @@
 pub mod extended;
 pub mod halfedge;
 pub mod indexed;
+#[cfg(feature = "io")]
+pub mod io;
 pub mod query;
 pub mod shapes;
 

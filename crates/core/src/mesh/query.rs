@@ -176,7 +176,10 @@ impl HalfEdgeMesh {
         }
         let loops = self.border_loops();
         for lp in &loops {
-            let face = self.vertex_faces(lp[0]).next().expect("a border vertex has a face");
+            let face = self
+                .vertex_faces(lp[0])
+                .next()
+                .expect("a border vertex has a face");
             b[label[face.0 as usize] as usize] += 1;
         }
         let genus = (0..components)
@@ -213,7 +216,9 @@ impl HalfEdgeMesh {
 
     /// The total area.
     pub fn area(&self) -> f64 {
-        (0..self.face_count() as u32).map(|f| self.face_area(FaceId(f))).sum()
+        (0..self.face_count() as u32)
+            .map(|f| self.face_area(FaceId(f)))
+            .sum()
     }
 
     /// The unit normal at `v`: the faces' normals weighted by their angles

@@ -198,11 +198,7 @@ pub fn mobius(n: usize) -> IndexedMesh {
     for i in 0..n {
         let (a, b) = (2 * i as u32, 2 * i as u32 + 1);
         // the last quad joins the first with its sides swapped
-        let (c, d) = if i + 1 < n {
-            (a + 2, b + 2)
-        } else {
-            (1, 0)
-        };
+        let (c, d) = if i + 1 < n { (a + 2, b + 2) } else { (1, 0) };
         t.push([a, c, d]);
         t.push([a, d, b]);
     }
