@@ -24,6 +24,7 @@ pub mod halfedge;
 pub mod indexed;
 #[cfg(feature = "io")]
 pub mod io;
+pub mod param;
 pub mod query;
 pub mod shapes;
 
