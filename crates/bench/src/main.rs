@@ -8,6 +8,7 @@
 //! installed into a virtual environment under `target/` on first use
 //! (or taken from `CASTELJAU_BENCH_PYTHON`).
 
+mod meshes;
 mod peer;
 mod rust_peers;
 
@@ -639,6 +640,15 @@ fn main() {
             );
         }
     }
+    if "mesh_halfedge_build".contains(&filter) || filter.contains("mesh_halfedge") {
+        extra = true;
+        meshes::halfedge_build();
+    }
+    if "mesh_obj_read".contains(&filter) || filter.contains("mesh_obj") {
+        extra = true;
+        meshes::obj_read();
+    }
+    let mesh_param = "mesh_param_disc".contains(&filter) || filter.contains("mesh_param");
     let mut failed = false;
     for l in &lines {
         println!(
@@ -652,7 +662,7 @@ fn main() {
         );
         failed |= !l.agree;
     }
-    if selected.is_empty() && !single && !rational && !nurbs_grid {
+    if selected.is_empty() && !single && !rational && !nurbs_grid && !mesh_param {
         if !lines.is_empty() || extra {
             std::process::exit(i32::from(failed));
         }
@@ -667,6 +677,10 @@ fn main() {
         }
     };
     let mut nurbs_failed = false;
+    if mesh_param && let Err(e) = meshes::param_disc(&python) {
+        nurbs_failed = true;
+        println!("mesh_param_disc failed: {e}");
+    }
     if nurbs_grid {
         match nurbs_surface_grid(&python, &nurbs20, &grid) {
             Ok(m) => {
