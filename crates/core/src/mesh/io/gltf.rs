@@ -278,6 +278,31 @@ fn f32_bytes(out: &mut Vec<u8>, values: impl Iterator<Item = f64>) {
 /// [`crate::Error::NumericOverflow`] for coordinates beyond `f32` or a
 /// file beyond 4 GiB; [`MeshError::File`] if the JSON cannot be written.
 pub fn write_glb(m: &IndexedMesh) -> Result<Vec<u8>> {
+    glb(m, None)
+}
+
+/// The mesh as a GLB file (as [`write_glb`]) with a material whose base
+/// colour is the PNG image `png`, mapped by the mesh's texture
+/// coordinates.
+///
+/// # Errors
+/// As [`write_glb`]; [`crate::Error::Degenerate`] for a mesh without
+/// texture coordinates or bytes that are not a PNG.
+pub fn write_glb_textured(m: &IndexedMesh, png: &[u8]) -> Result<Vec<u8>> {
+    if m.uvs().is_none() {
+        return Err(crate::Error::Degenerate {
+            what: "textured mesh without texture coordinates",
+        });
+    }
+    if !png.starts_with(b"\x89PNG\r\n\x1a\n") {
+        return Err(crate::Error::Degenerate {
+            what: "texture image (not a PNG)",
+        });
+    }
+    glb(m, Some(png))
+}
+
+fn glb(m: &IndexedMesh, texture: Option<&[u8]>) -> Result<Vec<u8>> {
     let big = |v: f64| v.abs() > f64::from(f32::MAX);
     if m.positions()
         .iter()
@@ -313,6 +338,14 @@ pub fn write_glb(m: &IndexedMesh) -> Result<Vec<u8>> {
                 b.extend_from_slice(&v.to_le_bytes());
             }
         }
+    });
+    let image_section = texture.map(|png| {
+        let start = bin.len();
+        bin.extend_from_slice(png);
+        while bin.len() % 4 != 0 {
+            bin.push(0);
+        }
+        (start, png.len())
     });
     if bin.len() > u32::MAX as usize / 2 {
         return Err(crate::Error::NumericOverflow {
@@ -427,12 +460,49 @@ pub fn write_glb(m: &IndexedMesh) -> Result<Vec<u8>> {
         Type::Scalar,
         None,
     );
+    let material = image_section.map(|(offset, len)| {
+        let view = root.push(json::buffer::View {
+            buffer,
+            byte_length: USize64::from(len),
+            byte_offset: Some(USize64::from(offset)),
+            byte_stride: None,
+            name: None,
+            target: None,
+            extensions: Default::default(),
+            extras: Default::default(),
+        });
+        let image = root.push(json::Image {
+            buffer_view: Some(view),
+            mime_type: Some(json::image::MimeType("image/png".into())),
+            name: None,
+            uri: None,
+            extensions: Default::default(),
+            extras: Default::default(),
+        });
+        let sampler = root.push(json::texture::Sampler::default());
+        let texture = root.push(json::Texture {
+            name: None,
+            sampler: Some(sampler),
+            source: image,
+            extensions: Default::default(),
+            extras: Default::default(),
+        });
+        let mut material = json::Material::default();
+        material.pbr_metallic_roughness.base_color_texture = Some(json::texture::Info {
+            index: texture,
+            tex_coord: 0,
+            extensions: Default::default(),
+            extras: Default::default(),
+        });
+        material.pbr_metallic_roughness.metallic_factor = json::material::StrengthFactor(0.0);
+        root.push(material)
+    });
     let primitive = json::mesh::Primitive {
         attributes,
         extensions: Default::default(),
         extras: Default::default(),
         indices: Some(indices),
-        material: None,
+        material,
         mode: Valid(json::mesh::Mode::Triangles),
         targets: None,
     };

@@ -16,7 +16,7 @@
 mod gltf;
 mod obj;
 
-pub use gltf::{read_gltf, write_glb};
+pub use gltf::{read_gltf, write_glb, write_glb_textured};
 pub use obj::{read_obj, write_obj};
 
 use super::IndexedMesh;

@@ -229,3 +229,17 @@ fn mutated_files_never_panic() {
     // the mutations reach both outcomes
     assert!(ok > 50 && refused > 50, "{ok} read, {refused} refused");
 }
+
+#[test]
+fn a_textured_glb_carries_its_image_and_reads_back() {
+    let m = with_attributes(&shapes::disc(2, 6));
+    // the smallest PNG signature is enough for the file's structure
+    let png = b"\x89PNG\r\n\x1a\nrest of the image".to_vec();
+    let bytes = write_glb_textured(&m, &png).unwrap();
+    let g = ::gltf::Gltf::from_slice(&bytes).unwrap();
+    assert_eq!(g.images().count(), 1);
+    assert_eq!(g.materials().count(), 1);
+    assert_eq!(read_gltf(&bytes).unwrap().mesh.triangles(), m.triangles());
+    assert!(write_glb_textured(&m, b"GIF89a").is_err());
+    assert!(write_glb_textured(&shapes::disc(2, 6), &png).is_err());
+}
