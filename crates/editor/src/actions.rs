@@ -63,6 +63,7 @@ pub enum Action {
     AddHierarchical,
     AddTriangular,
     AddScattered,
+    AddMesh,
     AddTeapot,
     RevolveCurve,
     ExtrudeCurve,
@@ -74,6 +75,7 @@ pub enum Action {
     Save,
     SaveAs,
     Open,
+    ImportMesh,
     ExportSvg,
     ExportPolyline,
     Undo,
@@ -150,12 +152,13 @@ marks the point in the other; the strip holds the knot rulers in u and in v.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 73] = [
+    pub const ALL: [Action; 75] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
         Action::SaveAs,
         Action::Open,
+        Action::ImportMesh,
         Action::ExportSvg,
         Action::ExportPolyline,
         Action::Undo,
@@ -218,6 +221,7 @@ impl Action {
         Action::AddHierarchical,
         Action::AddTriangular,
         Action::AddScattered,
+        Action::AddMesh,
         Action::AddTeapot,
         Action::RevolveCurve,
         Action::ExtrudeCurve,
@@ -230,12 +234,11 @@ impl Action {
     pub fn group(self) -> Group {
         use Action::*;
         match self {
-            NewGallery | NewEmpty | Save | SaveAs | Open | ExportSvg | ExportPolyline => {
-                Group::File
-            }
+            NewGallery | NewEmpty | Save | SaveAs | Open | ImportMesh | ExportSvg
+            | ExportPolyline => Group::File,
             AddSurfacePatch | AddSurfaceSphere | AddSurfaceTorus | AddSurfaceCylinder
             | AddSurfacePlane | AddInterpolating | AddGregory | AddHierarchical | AddTeapot
-            | AddTriangular | AddScattered | RevolveCurve | ExtrudeCurve | LoftCurves
+            | AddTriangular | AddScattered | AddMesh | RevolveCurve | ExtrudeCurve | LoftCurves
             | SplitSurface | SplitInFour => Group::Surface,
             Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
             ElevateDegree | ReduceDegree | ReduceDegreeKeepEnds | DegreeUp | DegreeDown
@@ -303,6 +306,8 @@ impl Action {
             AddInterpolating => "Add an interpolating surface (5 × 5 data points)",
             AddGregory => "Add a Gregory patch (twin inner points)",
             AddTriangular => "Add a triangular Bézier patch",
+            AddMesh => "Add a triangle mesh (a bumpy disc)",
+            ImportMesh => "Import a mesh (OBJ, glTF, GLB)…",
             AddScattered => "Add scattered data (Clough–Tocher, Powell–Sabin)",
             SplitInFour => "Split the triangular patch 1-to-4",
             AddHierarchical => "Add a hierarchical surface (a level of detail)",
@@ -386,6 +391,12 @@ impl Action {
             }
             AddHierarchical => {
                 "a B-spline surface with a level of detail over a region: edit it level by level, add levels where you need control"
+            }
+            AddMesh => {
+                "a disc-like triangle mesh: its topology, the rings of a picked vertex, its parametrization beside the 3D view"
+            }
+            ImportMesh => {
+                "read a triangle mesh from an OBJ, glTF or GLB file (or drop the file on the window) as a new object"
             }
             AddTriangular => {
                 "a cubic triangular Bézier patch: drag its 10 points, see de Casteljau's scaffolding, split it, raise its degree"

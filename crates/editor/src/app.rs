@@ -92,6 +92,8 @@ impl EditorApp {
             self.themed = true;
         }
         self.shortcuts(ui);
+        #[cfg(not(target_arch = "wasm32"))]
+        self.dropped_files(ui);
         if self.animate {
             let dt = ui.input(|i| f64::from(i.stable_dt).min(0.1));
             self.t += self.animate_dir * dt * 0.25;
@@ -159,7 +161,7 @@ impl EditorApp {
                                 if self.session.selected_surface().is_some() {
                                     self.session.domain_ui(ui, size, i);
                                 } else {
-                                    self.session.sites_ui(ui, size, i);
+                                    self.session.plane_ui(ui, size, i);
                                 }
                             },
                         );
@@ -358,6 +360,24 @@ impl EditorApp {
         }
         s.click3(out.clicked_surface, out.clicked_floor);
         out.hover_uv
+    }
+
+    /// Files dropped on the window (the web shell reads them itself): a
+    /// scene (`.json`) is opened, a mesh (OBJ, glTF, GLB) imported as a
+    /// new object.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn dropped_files(&mut self, ui: &egui::Ui) {
+        let dropped = ui.input(|i| i.raw.dropped_files.clone());
+        for f in dropped {
+            let name = f
+                .path()
+                .file_name()
+                .map_or("dropped file".into(), |n| n.to_string_lossy().into_owned());
+            match f.bytes() {
+                Ok(bytes) => crate::io::open_dropped(&mut self.session, &name, &bytes),
+                Err(e) => self.session.status = format!("{name} could not be read: {e}"),
+            }
+        }
     }
 
     /// Runs a named action (menus, shortcuts and the palette all come here).

@@ -81,6 +81,9 @@ impl Session {
             AddHierarchical => Command::AddObject(
                 crate::document::gallery::hierarchical_patch().map_err(|e| e.to_string())?,
             ),
+            AddMesh => Command::AddObject(
+                crate::document::gallery::mesh_disc().map_err(|e| e.to_string())?,
+            ),
             AddTriangular => Command::AddObject(
                 crate::document::gallery::triangular_patch().map_err(|e| e.to_string())?,
             ),
@@ -231,6 +234,7 @@ impl Session {
             NewEmpty => app.replace_scene(Scene::default(), "empty scene"),
             Save => crate::io::save(app),
             Open => crate::io::open(app),
+            ImportMesh => crate::io::import_mesh(app),
             ExportSvg => crate::io::export_svg(app),
             ExportPolyline => crate::io::export_polylines(app),
             SaveAs => crate::io::save_as(app),

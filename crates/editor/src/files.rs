@@ -15,6 +15,8 @@ pub enum Purpose {
     Save,
     /// Choose where to write an export with this extension.
     Export(&'static str),
+    /// Choose a mesh file to import.
+    ImportMesh,
 }
 
 /// Asks the user for a file.
@@ -75,6 +77,10 @@ impl FileDialogs for Native {
                 .set_title("Save the scene")
                 .save_file(),
             Purpose::Export(ext) => d.add_filter(ext, &[ext]).set_title("Export").save_file(),
+            Purpose::ImportMesh => d
+                .add_filter("triangle mesh", &["obj", "gltf", "glb"])
+                .set_title("Import a mesh")
+                .pick_file(),
         }
     }
 }

@@ -214,6 +214,73 @@ pub fn open_path(app: &mut Session, path: &Path) {
     }
 }
 
+/// Imports a mesh file the user chooses (OBJ, glTF, GLB) as a new object.
+/// In the browser the web shell asks for an upload.
+pub fn import_mesh(app: &mut Session) {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let start = suggested(app, "obj");
+        match app.files.dialogs.choose(Purpose::ImportMesh, &start) {
+            Some(path) => match std::fs::read(&path) {
+                Ok(bytes) => {
+                    let name = path
+                        .file_name()
+                        .map_or("mesh".into(), |n| n.to_string_lossy().into_owned());
+                    import_mesh_bytes(app, &name, &bytes);
+                }
+                Err(e) => app.status = format!("nothing imported: {}: {e}", path.display()),
+            },
+            None => app.status = "nothing imported: no file chosen".into(),
+        }
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        app.web_request = Some(crate::session::WebRequest::UploadMesh);
+        app.status = "choose an OBJ, glTF or GLB file".into();
+    }
+}
+
+/// Adds the mesh of the file `name` with contents `bytes` (OBJ, glTF or
+/// GLB, told apart by their contents), selected; a file that is not one
+/// adds nothing and says why.
+pub fn import_mesh_bytes(app: &mut Session, name: &str, bytes: &[u8]) {
+    let read = casteljau::mesh::io::read_mesh(bytes)
+        .map_err(|e| e.to_string())
+        .and_then(|f| {
+            let stem = name.rsplit_once('.').map_or(name, |(s, _)| s);
+            let split = f.split_vertices.len();
+            crate::document::MeshObject::new(stem, f.mesh)
+                .map(|o| (o, split))
+                .map_err(|e| e.to_string())
+        });
+    match read {
+        Ok((o, split)) => {
+            let label = crate::document::ObjectKind::kind_label(&o);
+            app.execute(crate::document::Command::AddObject(o.into()));
+            app.selection.object = Some(app.doc.scene.objects.len() - 1);
+            app.selection.point = None;
+            app.status = if split > 0 {
+                format!(
+                    "imported {name}: {label} ({split} vertices split where their texture coordinates or normals differ)"
+                )
+            } else {
+                format!("imported {name}: {label}")
+            };
+        }
+        Err(e) => app.status = format!("nothing imported from {name}: {e}"),
+    }
+}
+
+/// A file dropped on the window, named `name`: a scene (`.json`) is
+/// opened, anything else imported as a mesh.
+pub fn open_dropped(app: &mut Session, name: &str, bytes: &[u8]) {
+    if name.to_ascii_lowercase().ends_with(".json") {
+        open_text(app, name, &String::from_utf8_lossy(bytes));
+    } else {
+        import_mesh_bytes(app, name, bytes);
+    }
+}
+
 /// Opens a scene from JSON text (an upload, local storage); a bad text
 /// keeps the scene and says why.
 pub fn open_text(app: &mut Session, name: &str, text: &str) {

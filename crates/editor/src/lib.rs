@@ -71,6 +71,7 @@ pub mod inspector;
 pub mod io;
 pub mod knots_ui;
 pub mod loft_ui;
+pub mod mesh_view;
 pub mod plots;
 pub mod session;
 pub mod sites_view;

@@ -84,14 +84,20 @@ impl Session {
         } else if self.doc.scene.objects[i].curve2().is_none()
             && self.doc.scene.objects[i].curve3().is_none()
         {
-            // scattered data: no curve, no knots
+            // scattered data or a mesh: no curve, no knots
             self.hover_basis = None;
+            let text = match &self.doc.scene.objects[i] {
+                crate::document::SceneObject::Mesh(_) => {
+                    "a triangle mesh: click a vertex (in 3D or in its parametrization, right) for its rings; drag it to move it"
+                }
+                _ => {
+                    "scattered data: add and move the points' sites in the plane view (right), drag their heights in 3D"
+                }
+            };
             ui.allocate_ui(size, |ui| {
                 ui.set_min_size(size);
                 ui.centered_and_justified(|ui| {
-                    ui.weak(
-                        "scattered data: add and move the points' sites in the plane view (right), drag their heights in 3D",
-                    );
+                    ui.weak(text);
                 });
             });
         } else {

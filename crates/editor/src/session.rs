@@ -117,6 +117,8 @@ pub enum WebRequest {
     },
     /// Ask the user for a scene file to open.
     Upload,
+    /// Ask the user for a mesh file to import.
+    UploadMesh,
 }
 
 /// What a drag on the 2D canvas moves.
@@ -325,6 +327,8 @@ pub struct Session {
     /// The site being dragged in the plane view of scattered data, and the
     /// view's map at the start of the drag.
     pub(crate) site_drag: Option<(usize, View)>,
+    /// The k of the k-neighbourhood shown round a picked mesh vertex.
+    pub k_ring: usize,
     /// The trim point being dragged: its loop and index.
     pub(crate) trim_drag: Option<(usize, usize)>,
     /// Scroll the object list to the selected object at the next frame
@@ -410,6 +414,7 @@ impl Session {
             click_split: false,
             add_sites: false,
             site_drag: None,
+            k_ring: 1,
             trim_drag: None,
             scroll_to_selection: false,
             hover_uv_domain: None,
@@ -679,7 +684,7 @@ impl Session {
             .or(self.selection.object.filter(|i| {
                 matches!(
                     self.doc.scene.objects.get(*i),
-                    Some(SceneObject::Scattered(_))
+                    Some(SceneObject::Scattered(_) | SceneObject::Mesh(_))
                 )
             }))
     }
@@ -732,6 +737,7 @@ impl Session {
             probe,
             ghost_net,
             marks: self.diamond_marks(),
+            mark_dots: self.ring_dots(),
             net_drag: self.net_drag,
             scaffold: surface.filter(|_| self.scaffold.on).map(|s| {
                 let (du, dv) = s.domain();
@@ -774,10 +780,41 @@ impl Session {
         }
     }
 
+    /// The picked vertex of the selected mesh and its rings' vertices.
+    fn ring_dots(&self) -> Vec<DVec3> {
+        let Some((o, v)) = self.selected_mesh_vertex() else {
+            return Vec::new();
+        };
+        o.k_ring(v, self.k_ring)
+            .map(|(rings, _)| {
+                rings
+                    .iter()
+                    .flatten()
+                    .map(|w| crate::document::ObjectKind::points3(o)[w.0 as usize])
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+
+    /// The selected mesh and its picked vertex.
+    pub(crate) fn selected_mesh_vertex(&self) -> Option<(&crate::document::MeshObject, usize)> {
+        match self.doc.scene.objects.get(self.selection.object?)? {
+            SceneObject::Mesh(o) => Some((o, self.selection.point?)),
+            _ => None,
+        }
+    }
+
     /// The diamonds (lecture Fig. 9.11) across the edge the selected
     /// triangular patch shares with the one chosen in its join inspector,
     /// as closed polylines.
     fn diamond_marks(&self) -> Vec<Vec<DVec3>> {
+        if let Some((o, v)) = self.selected_mesh_vertex() {
+            // a mesh vertex's k-neighbourhood: the edges of its faces
+            return o
+                .k_ring(v, self.k_ring)
+                .map(|(_, edges)| edges.iter().map(|e| e.to_vec()).collect())
+                .unwrap_or_default();
+        }
         let objects = &self.doc.scene.objects;
         let pair = self
             .selection

@@ -111,6 +111,7 @@ fn version_1_files_still_open() {
             SceneObject::Hierarchical(_) => "hierarchical_surface",
             SceneObject::Triangular(_) => "triangular_patch",
             SceneObject::Scattered(_) => "scattered_data",
+            SceneObject::Mesh(_) => "triangle_mesh",
         })
         .collect();
     assert_eq!(kinds, ["bezier", "b_spline", "nurbs", "space_curve"]);

@@ -12,14 +12,15 @@
 //! edited at its level of detail, a triangular patch with its de
 //! Casteljau scaffolding and the three families of lines, split pieces
 //! with the diamonds across their common edge, scattered data with its
-//! Clough–Tocher surface, the
+//! Clough–Tocher surface, a mesh with a checkerboard through its
+//! parametrization and a vertex's 2-ring, the
 //! Utah teapot shaded and with a patch's net, the
 //! hint of an empty scene, a
 //! hovered basis function with its control point marked, and the live
 //! preview of the circle pen after its first click. The PNGs are
 //! committed under `tests/snapshots/`; `UPDATE_SNAPSHOTS=1` rewrites them.
 
-use casteljau_editor::EditorApp;
+use casteljau_editor::{EditorApp, SceneObject};
 use eframe::egui_wgpu::RendererOptions;
 use egui::Vec2;
 use egui_kittest::Harness;
@@ -257,6 +258,26 @@ fn split_triangular_pieces_with_the_diamonds_across_their_edge() {
     h.state_mut().viewport.frame_scene(&pair);
     h.run();
     h.snapshot("surface_triangular_join");
+}
+
+#[test]
+fn a_mesh_with_its_checkerboard_parametrization_and_a_vertex_ring() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddMesh);
+        let object = app.selection.object.unwrap();
+        let SceneObject::Mesh(m) = &app.doc.scene.objects[object] else {
+            panic!("a mesh")
+        };
+        let checked = m.with_settings(m.weights, m.border, true);
+        app.execute(casteljau_editor::Command::Replace {
+            object,
+            with: Box::new(checked.into()),
+        });
+        app.selection.point = Some(40);
+        app.k_ring = 2;
+    });
+    frame_selected(&mut h);
+    h.snapshot("mesh_parametrization");
 }
 
 #[test]

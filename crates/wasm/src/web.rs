@@ -46,6 +46,8 @@ struct Bridge {
     menu: Vec<(String, [f32; 4])>,
     /// A scene to open at the next frame (an upload or a script).
     incoming: Option<(String, String)>,
+    /// Files read from a picker or a drop: their names and bytes.
+    files: Vec<(String, Vec<u8>)>,
     /// The editor's context, to ask for a frame when a script sends a scene.
     ctx: Option<egui::Context>,
 }
@@ -78,6 +80,42 @@ fn download(name: &str, text: &str) -> Result<(), JsValue> {
 }
 
 /// Opens a file picker; the chosen file's text arrives at a later frame.
+/// Asks for a mesh file (or any file): its bytes come back through the
+/// bridge's `files`.
+fn upload_bytes(ctx: egui::Context, accept: &str) -> Result<(), JsValue> {
+    let doc = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or("no document")?;
+    let input: web_sys::HtmlInputElement = doc.create_element("input")?.dyn_into()?;
+    input.set_type("file");
+    input.set_accept(accept);
+    let picker = input.clone();
+    let on_change = Closure::once_into_js(move || {
+        let Some(file) = picker.files().and_then(|f| f.get(0)) else {
+            return;
+        };
+        let name = file.name();
+        wasm_bindgen_futures::spawn_local(async move {
+            if let Ok(buf) = wasm_bindgen_futures::JsFuture::from(file.array_buffer()).await {
+                let bytes = js_sys::Uint8Array::new(&buf).to_vec();
+                bridge().borrow_mut().files.push((name, bytes));
+                ctx.request_repaint();
+            }
+        });
+    });
+    input.set_onchange(Some(on_change.unchecked_ref()));
+    input.style().set_property("display", "none")?;
+    if let Some(body) = doc.body() {
+        if let Some(old) = doc.get_element_by_id("casteljau-upload-bytes") {
+            old.remove();
+        }
+        input.set_id("casteljau-upload-bytes");
+        body.append_child(&input)?;
+    }
+    input.click();
+    Ok(())
+}
+
 fn upload(ctx: egui::Context) -> Result<(), JsValue> {
     let doc = web_sys::window()
         .and_then(|w| w.document())
@@ -138,6 +176,28 @@ impl WebApp {
 
 impl eframe::App for WebApp {
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        // files dropped on the page, read as they arrive
+        for f in ui.input(|i| i.raw.dropped_files.clone()) {
+            let ctx = ui.ctx().clone();
+            wasm_bindgen_futures::spawn_local(async move {
+                let name = f
+                    .path()
+                    .file_name()
+                    .map_or("dropped file".into(), |n| n.to_string_lossy().into_owned());
+                match f.bytes_async().await {
+                    Ok(bytes) => bridge().borrow_mut().files.push((name, bytes)),
+                    Err(e) => bridge()
+                        .borrow_mut()
+                        .files
+                        .push((format!("{name} (unreadable: {e})"), Vec::new())),
+                }
+                ctx.request_repaint();
+            });
+        }
+        let files = std::mem::take(&mut bridge().borrow_mut().files);
+        for (name, bytes) in files {
+            casteljau_editor::io::open_dropped(&mut self.app, &name, &bytes);
+        }
         let incoming = bridge().borrow_mut().incoming.take();
         if let Some((name, text)) = incoming {
             casteljau_editor::io::open_text(&mut self.app, &name, &text);
@@ -156,6 +216,11 @@ impl eframe::App for WebApp {
             }
             Some(WebRequest::Upload) => {
                 if let Err(e) = upload(ui.ctx().clone()) {
+                    self.app.status = format!("no file picker: {e:?}");
+                }
+            }
+            Some(WebRequest::UploadMesh) => {
+                if let Err(e) = upload_bytes(ui.ctx().clone(), ".obj,.gltf,.glb") {
                     self.app.status = format!("no file picker: {e:?}");
                 }
             }

@@ -300,3 +300,22 @@ pub fn scattered_data() -> Result<SceneObject, crate::document::Refused> {
         .collect();
     Ok(crate::document::ScatteredObject::new("scattered data", points)?.into())
 }
+
+/// A disc-like triangle mesh lifted into a bump (a centre and 8 rings of
+/// 24 vertices), beside the gallery, to parametrize (lecture ch. 10).
+///
+/// # Errors
+/// None in practice (fixed data); the core's validation otherwise.
+pub fn mesh_disc() -> Result<SceneObject, crate::document::Refused> {
+    let d = casteljau::mesh::shapes::disc(8, 24);
+    let lifted = d
+        .positions()
+        .iter()
+        .map(|p| {
+            let z = 1.2 * (-3.0 * (*p - DVec3::new(0.3, 0.1, 0.0)).length_squared()).exp();
+            DVec3::new(2.5 * p.x - 12.0, 2.5 * p.y + 8.0, z)
+        })
+        .collect();
+    let mesh = casteljau::mesh::IndexedMesh::new(lifted, d.triangles().to_vec())?;
+    Ok(crate::document::MeshObject::new("bumpy disc", mesh)?.into())
+}

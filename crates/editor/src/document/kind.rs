@@ -111,6 +111,11 @@ pub struct Shape3 {
     pub handles: Vec<DVec3>,
     /// Triangles: three corners, each with its unit normal.
     pub triangles: Vec<[(DVec3, DVec3); 3]>,
+    /// A colour per triangle (empty: the surface colour).
+    pub triangle_colors: Vec<[f32; 4]>,
+    /// The edges of the triangles (a mesh's wireframe), drawn where the
+    /// display's wireframe is on.
+    pub wire: Vec<Vec<DVec3>>,
     /// A planar object shown in the plane z = 0 (its handles are edited
     /// on the 2D canvas, not in space).
     pub planar: bool,

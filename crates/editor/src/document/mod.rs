@@ -28,7 +28,8 @@ pub use kind::ObjectKind;
 pub use kinds::surface::TrimLoop;
 pub use kinds::{
     BSplineObject, BezierObject, GregoryObject, HierarchicalObject, InterpolatingObject,
-    NurbsObject, ScatteredObject, SceneObject, SplineObject, SurfaceObject, TriangularObject,
+    MeshObject, NurbsObject, ScatteredObject, SceneObject, SplineObject, SurfaceObject,
+    TriangularObject,
 };
 use objects::ObjectList;
 pub use scene::{Scene, SceneError};

@@ -3,7 +3,8 @@
 //! [`bspline`] (B-splines and space curves), [`nurbs`] (weights, conics),
 //! [`surface`], [`interpolating`], [`gregory`], [`hierarchical`],
 //! [`triangular`] (triangular patches and their joins), [`scattered`]
-//! (scattered data).
+//! (scattered data), [`mesh`] (triangle meshes and their
+//! parametrization).
 //! And the canvas tools, each a type implementing [`CanvasTool`]:
 //! [`SelectTool`] and the pens ([`PenTool`], the tools that create curves).
 
@@ -12,6 +13,7 @@ pub mod bspline;
 pub mod gregory;
 pub mod hierarchical;
 pub mod interpolating;
+pub mod mesh;
 pub mod nurbs;
 pub mod pens;
 pub mod scattered;
@@ -67,6 +69,7 @@ pub(crate) fn ui_of(o: &SceneObject) -> &dyn KindUi {
         SceneObject::Hierarchical(o) => o.as_ref(),
         SceneObject::Triangular(o) => o.as_ref(),
         SceneObject::Scattered(o) => o.as_ref(),
+        SceneObject::Mesh(o) => o.as_ref(),
     }
 }
 

@@ -79,6 +79,7 @@ const SELECTED: [f32; 4] = rgba(255, 170, 40, 255);
 const GRID: [f32; 4] = rgba(55, 58, 64, 255);
 const TUBE: [f32; 4] = rgba(70, 120, 210, 255);
 const SURFACE: [f32; 4] = rgba(110, 150, 220, 255);
+const WIRE: [f32; 4] = rgba(30, 40, 60, 255);
 /// The colours of the Frenet frame: tangent, main normal, binormal.
 pub const FRAME: [[f32; 4]; 3] = [
     rgba(235, 80, 70, 255),
@@ -190,6 +191,10 @@ pub struct Options {
     pub tube: bool,
     /// Show the planar curves in the plane z = 0.
     pub planar: bool,
+    /// Draw the lit triangles of objects with a fixed mesh.
+    pub shaded: bool,
+    /// Draw their edges.
+    pub wireframe: bool,
 }
 
 /// The parameters of a fine polyline of `c` (the rings of the tube).
@@ -262,7 +267,23 @@ pub fn build(scene: &Scene, opts: &Options) -> Geometry {
                     selected,
                 );
             }
-            _ => add_shape(&mut g, &shape, selected),
+            _ => add_shape(
+                &mut g,
+                &Shape3 {
+                    triangles: if opts.shaded {
+                        shape.triangles
+                    } else {
+                        Vec::new()
+                    },
+                    wire: if opts.wireframe {
+                        shape.wire
+                    } else {
+                        Vec::new()
+                    },
+                    ..shape
+                },
+                selected,
+            ),
         }
         if selected
             && opts.frenet
@@ -280,8 +301,12 @@ fn add_shape(g: &mut Geometry, shape: &Shape3, selected: bool) {
     for c in &shape.curves {
         g.polyline(c, if selected { 3.0 } else { 2.2 }, CURVE);
     }
-    for t in &shape.triangles {
-        g.triangle(t.map(|(p, _)| p), t.map(|(_, n)| n), SURFACE);
+    for (k, t) in shape.triangles.iter().enumerate() {
+        let c = shape.triangle_colors.get(k).copied().unwrap_or(SURFACE);
+        g.triangle(t.map(|(p, _)| p), t.map(|(_, n)| n), c);
+    }
+    for w in &shape.wire {
+        g.polyline(w, 1.0, WIRE);
     }
     add_net(g, shape, selected);
 }
@@ -396,7 +421,7 @@ mod tests {
             net: vec![vec![a, c]],
             handles: vec![a, b, c],
             triangles: vec![[(a, DVec3::Z), (b, DVec3::Z), (c, DVec3::Z)]],
-            planar: false,
+            ..Shape3::default()
         };
         let mut g = Geometry::default();
         add_shape(&mut g, &shape, true);
@@ -404,6 +429,16 @@ mod tests {
             (g.segments.len(), g.dots.len(), g.triangles.len()),
             (3, 3, 3)
         );
+        // a coloured triangle and its wireframe edge
+        let coloured = Shape3 {
+            triangle_colors: vec![[1.0, 0.0, 0.0, 1.0]],
+            wire: vec![vec![a, b]],
+            ..shape.clone()
+        };
+        let mut g = Geometry::default();
+        add_shape(&mut g, &coloured, true);
+        assert_eq!(g.segments.len(), 4);
+        assert!(g.triangles.iter().all(|v| v.color == [1.0, 0.0, 0.0, 1.0]));
         assert!(g.triangles.iter().all(|v| v.normal[2] == 1.0));
         assert!(g.dots.iter().all(|d| d.color == SELECTED));
         // non-finite corners are left out, never drawn
@@ -422,6 +457,8 @@ mod tests {
             frenet: true,
             tube: true,
             planar: true,
+            shaded: true,
+            wireframe: false,
         }
     }
 

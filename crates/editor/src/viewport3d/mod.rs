@@ -67,8 +67,11 @@ pub struct Frame3d {
     /// The control net of the selected object before its last refinement
     /// (drawn dashed, so that the new rows and columns stand out).
     pub ghost_net: Vec<Vec<DVec3>>,
-    /// Polylines to mark (the diamonds across a triangular join).
+    /// Polylines to mark (the diamonds across a triangular join, the edges
+    /// of a mesh vertex's k-neighbourhood).
     pub marks: Vec<Vec<DVec3>>,
+    /// Points to mark (a mesh vertex and its rings).
+    pub mark_dots: Vec<DVec3>,
     /// What dragging a point of a surface's net moves.
     pub net_drag: NetDrag,
     /// The de Casteljau scaffolding of the selected surface: the scheme,
@@ -397,6 +400,8 @@ impl Viewport3d {
             frenet: self.frenet,
             tube: self.tube && self.gpu,
             planar: self.planar,
+            shaded: self.surface.shaded,
+            wireframe: self.surface.wireframe,
         };
         let mut geo = geometry::build(&doc.scene, &opts);
         let mut legend = None;
@@ -411,9 +416,6 @@ impl Viewport3d {
                 legend = look.legend;
                 if let Some(e) = &look.error {
                     caption = Some(e.clone());
-                }
-                for m in &frame.marks {
-                    geo.polyline(m, 2.4, geometry::rgba(255, 215, 60, 255));
                 }
                 if self.surface.net {
                     // the net before the last refinement or elevation, dashed
@@ -435,6 +437,14 @@ impl Viewport3d {
                     });
                 }
             }
+        }
+        // the marks of the selection: a join's diamonds, a vertex's rings
+        let mark = geometry::rgba(255, 215, 60, 255);
+        for m in &frame.marks {
+            geo.polyline(m, 2.4, mark);
+        }
+        for p in &frame.mark_dots {
+            geo.dot(*p, 10.0, mark);
         }
         if self.gpu {
             let ppp = ui.ctx().pixels_per_point();

@@ -12,6 +12,7 @@ pub mod gregory;
 pub mod hierarchical;
 pub mod interpolating;
 mod knots;
+pub mod mesh;
 pub mod nurbs;
 pub mod scattered;
 pub mod surface;
@@ -26,6 +27,7 @@ pub use gregory::GregoryObject;
 pub use hierarchical::HierarchicalObject;
 pub use interpolating::InterpolatingObject;
 pub use knots::removal_tolerance_for;
+pub use mesh::MeshObject;
 pub use nurbs::NurbsObject;
 pub use scattered::ScatteredObject;
 pub use surface::SurfaceObject;
@@ -65,6 +67,10 @@ pub enum SceneObject {
     /// 3D view).
     #[serde(rename = "scattered_data")]
     Scattered(Box<ScatteredObject>),
+    /// A triangle mesh with its topology and parametrization (the 3D
+    /// view).
+    #[serde(rename = "triangle_mesh")]
+    Mesh(Box<MeshObject>),
 }
 
 impl SceneObject {
@@ -82,6 +88,7 @@ impl SceneObject {
             SceneObject::Hierarchical(o) => o.as_ref(),
             SceneObject::Triangular(o) => o.as_ref(),
             SceneObject::Scattered(o) => o.as_ref(),
+            SceneObject::Mesh(o) => o.as_ref(),
         }
     }
 
@@ -99,6 +106,7 @@ impl SceneObject {
             SceneObject::Hierarchical(o) => o.as_mut(),
             SceneObject::Triangular(o) => o.as_mut(),
             SceneObject::Scattered(o) => o.as_mut(),
+            SceneObject::Mesh(o) => o.as_mut(),
         }
     }
 }
@@ -159,6 +167,12 @@ impl From<TriangularObject> for SceneObject {
     }
 }
 
+impl From<MeshObject> for SceneObject {
+    fn from(o: MeshObject) -> Self {
+        SceneObject::Mesh(Box::new(o))
+    }
+}
+
 impl From<ScatteredObject> for SceneObject {
     fn from(o: ScatteredObject) -> Self {
         SceneObject::Scattered(Box::new(o))
@@ -192,6 +206,7 @@ mod tests {
         all.push(crate::document::gallery::hierarchical_patch().unwrap());
         all.push(crate::document::gallery::triangular_patch().unwrap());
         all.push(crate::document::gallery::scattered_data().unwrap());
+        all.push(crate::document::gallery::mesh_disc().unwrap());
         all
     }
 
@@ -220,7 +235,8 @@ mod tests {
                 "gregory_patch",
                 "hierarchical_surface",
                 "triangular_patch",
-                "scattered_data"
+                "scattered_data",
+                "triangle_mesh"
             ]
         );
         for o in &all {
@@ -259,6 +275,14 @@ mod tests {
                 assert_eq!(o.shape3().handles, o.points3());
                 let made = o.construction_at(DVec2::new(0.3, 0.4)).handles.len();
                 assert_eq!(made, if o.triangular() { 6 + 3 + 1 } else { 4 });
+                continue;
+            }
+            if let SceneObject::Mesh(m) = o {
+                // a mesh: its vertices are its handles, its triangles lit
+                let shape = o.shape3();
+                assert_eq!(o.points3(), m.mesh().positions());
+                assert_eq!(shape.triangles.len(), m.mesh().triangles().len());
+                assert_eq!(shape.curves.len(), 1, "one border loop");
                 continue;
             }
             if let SceneObject::Scattered(s) = o {
