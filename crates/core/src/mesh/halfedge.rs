@@ -69,7 +69,7 @@ impl HalfEdgeMesh {
     /// [`Error::TooLarge`] beyond `u32::MAX / 4` faces; the first problem
     /// [`IndexedMesh::validate`] would report as an [`Error::Mesh`]: a
     /// degenerate face, an edge with more than two faces, two faces that
-    /// run through an edge in the same direction (or a duplicate face), a
+    /// run through an edge in the same direction, a duplicate face, a
     /// vertex whose faces make more than one fan, a vertex of no face.
     pub fn new(m: &IndexedMesh) -> Result<Self> {
         let tris = m.triangles();
@@ -161,6 +161,19 @@ impl HalfEdgeMesh {
             }
             twin[h] = found;
         }
+        // two faces on the same three vertices, back to back (a pillow):
+        // every edge of one is an edge of the other
+        for f in 0..nf {
+            let g = [0, 1, 2].map(|k| twin[3 * f + k]);
+            if g.iter().all(|x| *x != NONE) && g[0] / 3 == g[1] / 3 && g[1] / 3 == g[2] / 3 {
+                let other = g[0] / 3;
+                return Err(MeshError::DuplicateFace {
+                    face: (f as u32).max(other),
+                    of: (f as u32).min(other),
+                }
+                .into());
+            }
+        }
         // border half-edges: one per half-edge without a twin, the other
         // way; at most one leaves each vertex
         let mut out = vec![NONE; nv];
@@ -181,8 +194,12 @@ impl HalfEdgeMesh {
             border_out[b as usize] = g;
         }
         for g in nh..to.len() {
-            // g runs b → a; its successor leaves a along the border
+            // g runs b → a; its successor leaves a along the border (there
+            // is one wherever the orientation is consistent)
             let a = to[g];
+            if border_out[a as usize] == NONE {
+                return Err(MeshError::NonManifoldVertex { vertex: a }.into());
+            }
             next[g] = border_out[a as usize];
         }
         for v in 0..nv {
@@ -426,6 +443,41 @@ mod tests {
             assert_eq!(h.valence(v), h.vertex_faces(v).count() + 1);
             let first = h.halfedge(v);
             assert!(h.is_border_halfedge(first) && h.from(first) == v);
+        }
+    }
+
+    proptest::proptest! {
+        /// Any list of triangles over seven points (no three on a line)
+        /// builds a half-edge mesh exactly when the validation finds it a
+        /// manifold, and the mesh built is consistent: twins pair up, faces
+        /// have three half-edges, every half-edge leaving a vertex is met
+        /// walking round it.
+        #[test]
+        fn any_triangle_list_builds_iff_it_is_a_manifold(
+            tris in proptest::collection::vec([0u32..7, 0u32..7, 0u32..7], 1..14)
+        ) {
+            let p: Vec<DVec3> = (0..7)
+                .map(|k| {
+                    let t = f64::from(k) - 3.0;
+                    DVec3::new(t, t * t, t * t * t)
+                })
+                .collect();
+            // keep only the vertices used, so that none is unreferenced
+            let m = IndexedMesh::new(p, tris).unwrap();
+            let (m, _) = m.without_unreferenced_vertices();
+            let built = HalfEdgeMesh::new(&m);
+            proptest::prop_assert_eq!(built.is_ok(), m.validate().is_manifold(), "{:?}", built);
+            if let Ok(h) = built {
+                for e in 0..h.halfedge_count() as u32 {
+                    let e = HalfedgeId(e);
+                    proptest::prop_assert_eq!(h.twin(h.twin(e)), e);
+                    proptest::prop_assert_eq!(h.from(h.twin(e)), h.to(e));
+                    if !h.is_border_halfedge(e) {
+                        proptest::prop_assert_eq!(h.next(h.next(h.next(e))), e);
+                    }
+                    proptest::prop_assert!(h.outgoing(h.from(e)).any(|x| x == e));
+                }
+            }
         }
     }
 
