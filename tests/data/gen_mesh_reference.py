@@ -3,7 +3,8 @@ libigl (PyPI `libigl`, with numpy and scipy): boundary loops, Euler
 characteristics and neighbour lists of a few meshes, and the harmonic
 (cotangent) parametrization `igl.harmonic` and the Tutte (uniform)
 parametrization of a bumpy disc with its border on the unit circle by
-`igl.map_vertices_to_circle`. The Tutte system is libigl's uniform
+`igl.map_vertices_to_circle`, and two levels of Loop subdivision
+(`igl.loop`) of the disc and of a torus. The Tutte system is libigl's uniform
 Laplacian (`igl.adjacency_matrix`) solved with the border fixed by
 scipy's sparse solver.
 
@@ -129,6 +130,20 @@ def main():
             "tutte": tutte(v, f, bnd, bnd_uv).tolist(),
         },
     }
+    # Loop subdivision (Warren's beta, boundary 3/4, 1/8), two levels, on an
+    # open and a closed mesh: libigl keeps the old vertices first
+    tv, tf = torus(8, 6, 2.0, 0.6)
+    out["loop"] = []
+    for name, (lv, lf) in (("bumpy disc", (v, f)), ("torus", (tv, tf))):
+        nv, nf = igl.loop(lv, lf, 2)
+        out["loop"].append({
+            "name": name,
+            "vertices": lv.tolist(),
+            "faces": lf.tolist(),
+            "levels": 2,
+            "result_vertices": nv.tolist(),
+            "result_faces": nf.tolist(),
+        })
     print(json.dumps(out, indent=1))
 
 

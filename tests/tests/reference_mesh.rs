@@ -3,7 +3,11 @@
 //! boundary loops, Euler characteristics and neighbour lists exactly, and
 //! on a bumpy disc with its border on libigl's circle, the harmonic
 //! (cotangent) parametrization of `igl.harmonic` and the Tutte (uniform)
-//! one at 1e-9 relative.
+//! one at 1e-9 relative; two levels of Loop subdivision (`igl.loop`,
+//! Warren's β, boundary ¾, ⅛) of an open and a closed mesh at 1e-12
+//! relative, with the same faces up to the numbering of the new vertices
+//! (both keep the old vertices first; libigl numbers its edges otherwise,
+//! so the new vertices are matched by position).
 
 use casteljau::glam::{DVec2, DVec3};
 use casteljau::mesh::param::{BorderMap, Solver, Weights, parametrize_with};
@@ -29,9 +33,21 @@ struct Param {
 }
 
 #[derive(Deserialize)]
+struct Subdivided {
+    name: String,
+    vertices: Vec<[f64; 3]>,
+    faces: Vec<[u32; 3]>,
+    levels: usize,
+    result_vertices: Vec<[f64; 3]>,
+    result_faces: Vec<[u32; 3]>,
+}
+
+#[derive(Deserialize)]
 struct Reference {
     meshes: Vec<Mesh>,
     parametrization: Param,
+    #[serde(rename = "loop")]
+    loop_: Vec<Subdivided>,
 }
 
 fn reference() -> Reference {
@@ -149,5 +165,70 @@ fn harmonic_and_tutte_parametrizations_agree_with_libigl() {
             DVec2::from_array(p.border_uv[ib]),
         );
         assert!((ours - theirs).abs() < 1e-12, "border step {k}");
+    }
+}
+
+#[test]
+fn loop_subdivision_agrees_with_libigl() {
+    use casteljau::mesh::subdiv::{LoopBeta, loop_subdivide};
+    for case in reference().loop_ {
+        let v = case
+            .vertices
+            .iter()
+            .map(|p| DVec3::from_array(*p))
+            .collect();
+        let h = HalfEdgeMesh::new(&IndexedMesh::new(v, case.faces.clone()).unwrap()).unwrap();
+        let ours = loop_subdivide(&h, case.levels, LoopBeta::Warren).unwrap();
+        let theirs: Vec<DVec3> = case
+            .result_vertices
+            .iter()
+            .map(|p| DVec3::from_array(*p))
+            .collect();
+        assert_eq!(ours.vertex_count(), theirs.len(), "{}", case.name);
+        assert_eq!(ours.face_count(), case.result_faces.len());
+        // the old vertices keep their numbers in both: compare them in
+        // place; the others by position, nearest first
+        let n0 = case.vertices.len();
+        let scale = theirs.iter().map(|p| p.length()).fold(1.0, f64::max);
+        for k in 0..n0 {
+            let d = (ours.positions()[k] - theirs[k]).length();
+            assert!(d <= 1e-12 * scale, "{}: vertex {k} off by {d:e}", case.name);
+        }
+        // our vertex of each of theirs: both sorted by their coordinates
+        // rounded to 1e-9 (far below the vertices' spacing, far above the
+        // rounding errors), then paired in order
+        let order = |pts: &[DVec3]| {
+            let mut o: Vec<usize> = (0..pts.len()).collect();
+            o.sort_by_key(|k| pts[*k].to_array().map(|c| (c * 1e9).round() as i64));
+            o
+        };
+        let (oo, ot) = (order(ours.positions()), order(&theirs));
+        let mut map = vec![0u32; theirs.len()];
+        for (a, b) in oo.iter().zip(&ot) {
+            let d = (ours.positions()[*a] - theirs[*b]).length();
+            assert!(
+                d <= 1e-12 * scale,
+                "{}: a new vertex off by {d:e}",
+                case.name
+            );
+            map[*b] = *a as u32;
+        }
+        // the same faces: each as its vertex set, in our numbering
+        let key = |t: [u32; 3]| {
+            let mut t = t;
+            t.sort_unstable();
+            t
+        };
+        let mut mine: Vec<[u32; 3]> = (0..ours.face_count() as u32)
+            .map(|f| key(ours.face_vertices(casteljau::mesh::FaceId(f)).map(|v| v.0)))
+            .collect();
+        let mut igl: Vec<[u32; 3]> = case
+            .result_faces
+            .iter()
+            .map(|t| key(t.map(|v| map[v as usize])))
+            .collect();
+        mine.sort_unstable();
+        igl.sort_unstable();
+        assert_eq!(mine, igl, "{}", case.name);
     }
 }

@@ -8,13 +8,16 @@ from an independent implementation (``igl``, PyPI ``libigl``):
 REQUEST.json holds one object:
 
     {
-      "task":        "harmonic",
+      "task":        "harmonic" | "loop",
       "params_file": "/abs/path/mesh.f64",  # raw little-endian float64 values
       "vertices":    V,                     # the file holds V * 3 coordinates,
       "faces":       F,                     # then F * 3 vertex indices (as floats)
       "count":       V,
       "repeats":     R
     }
+
+Task ``loop``: each run is one call ``igl.loop(V, F, 1)`` (one step of Loop
+subdivision); the checksum is ``math.fsum`` of the new vertices.
 
 Task ``harmonic``: the border loop ``igl.boundary_loop`` and its map to the
 unit circle ``igl.map_vertices_to_circle`` are made once, outside the timed
@@ -52,7 +55,7 @@ def main(argv):
     try:
         with open(argv[1], encoding="utf-8") as f:
             req = json.load(f)
-        if req.get("task") != "harmonic":
+        if req.get("task") not in ("harmonic", "loop"):
             fail(f"unknown task {req.get('task')!r}")
         nv, nf, repeats = int(req["vertices"]), int(req["faces"]), int(req["repeats"])
         data = np.fromfile(req["params_file"], dtype="<f8")
@@ -60,6 +63,16 @@ def main(argv):
             fail("the mesh file does not hold the vertices and faces announced")
         v = np.ascontiguousarray(data[: 3 * nv].reshape(nv, 3))
         f = np.ascontiguousarray(data[3 * nv :].reshape(nf, 3).astype(np.int64))
+        if req["task"] == "loop":
+            best = math.inf
+            for _ in range(repeats):
+                start = time.perf_counter()
+                nv_, nf_ = igl.loop(v, f, 1)
+                best = min(best, time.perf_counter() - start)
+            print(json.dumps({"peer": "libigl", "version": getattr(igl, "__version__", "2.6"),
+                              "task": "loop", "count": nf, "best_seconds": best,
+                              "checksum": math.fsum(nv_.ravel().tolist())}))
+            return
         bnd = igl.boundary_loop(f)
         bnd_uv = igl.map_vertices_to_circle(v, bnd.astype(np.int32))
         best = math.inf

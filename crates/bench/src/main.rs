@@ -649,6 +649,7 @@ fn main() {
         meshes::obj_read();
     }
     let mesh_param = "mesh_param_disc".contains(&filter) || filter.contains("mesh_param");
+    let mesh_loop = "mesh_loop_step".contains(&filter) || filter.contains("mesh_loop");
     let mut failed = false;
     for l in &lines {
         println!(
@@ -662,7 +663,7 @@ fn main() {
         );
         failed |= !l.agree;
     }
-    if selected.is_empty() && !single && !rational && !nurbs_grid && !mesh_param {
+    if selected.is_empty() && !single && !rational && !nurbs_grid && !mesh_param && !mesh_loop {
         if !lines.is_empty() || extra {
             std::process::exit(i32::from(failed));
         }
@@ -680,6 +681,10 @@ fn main() {
     if mesh_param && let Err(e) = meshes::param_disc(&python) {
         nurbs_failed = true;
         println!("mesh_param_disc failed: {e}");
+    }
+    if mesh_loop && let Err(e) = meshes::loop_step(&python) {
+        nurbs_failed = true;
+        println!("mesh_loop_step failed: {e}");
     }
     if nurbs_grid {
         match nurbs_surface_grid(&python, &nurbs20, &grid) {

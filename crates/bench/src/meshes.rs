@@ -130,3 +130,35 @@ pub fn obj_read() {
         text.len() as f64 / 1e6
     );
 }
+
+/// One step of Loop subdivision of a million-face torus, ours beside
+/// libigl's `loop`.
+pub fn loop_step(python: &std::path::Path) -> Result<(), String> {
+    use casteljau::mesh::subdiv::{LoopBeta, loop_subdivide};
+    let m = shapes::torus(1000, 500, 3.0, 1.0);
+    let h = HalfEdgeMesh::new(&m).map_err(|e| e.to_string())?;
+    let (ours, fine) = best_of(3, || loop_subdivide(&h, 1, LoopBeta::Warren));
+    let fine = fine.map_err(|e| e.to_string())?;
+    let mut data: Vec<f64> = m.positions().iter().flat_map(|p| p.to_array()).collect();
+    data.extend(m.triangles().iter().flatten().map(|v| f64::from(*v)));
+    let file = peer::write_params("mesh_loop_step", &data)?;
+    let answer = peer::call(
+        python,
+        "igl_peer.py",
+        &json!({"task": "loop", "params_file": file, "vertices": m.positions().len(),
+                "faces": m.triangles().len(), "count": m.triangles().len(), "repeats": 3}),
+    )?;
+    let theirs = answer["best_seconds"].as_f64().ok_or("no peer timing")?;
+    let sum: f64 = fine.positions().iter().flat_map(|p| p.to_array()).sum();
+    let want = answer["checksum"].as_f64().unwrap_or(f64::NAN);
+    let agree = (sum - want).abs() <= 1e-9 * want.abs().max(1.0);
+    println!(
+        "mesh_loop_step_1000000 {:.0} ms, {:.1} M input faces/s; libigl loop {:.0} ms; ratio={:.2}{}",
+        ours * 1e3,
+        m.triangles().len() as f64 / ours / 1e6,
+        theirs * 1e3,
+        theirs / ours,
+        if agree { "" } else { " (RESULTS DIFFER)" }
+    );
+    Ok(())
+}

@@ -27,6 +27,7 @@ pub mod io;
 pub mod param;
 pub mod query;
 pub mod shapes;
+pub mod subdiv;
 
 pub use extended::SharedVertexMesh;
 pub use halfedge::{FaceId, HalfEdgeMesh, HalfedgeId, VertexId};
