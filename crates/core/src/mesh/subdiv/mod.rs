@@ -1,6 +1,8 @@
 //! Subdivision of triangle meshes (lecture ch. 11): the 1-to-4 split with
-//! its even (old) and odd (new, one per edge) vertices, and Loop's
-//! approximating scheme (lecture §11.1) with its stencils as data.
+//! its even (old) and odd (new, one per edge) vertices, Loop's
+//! approximating scheme (lecture §11.1) and the modified butterfly
+//! (interpolating, §11.2, see [`butterfly_odd_stencil`]), with their
+//! stencils as data.
 //!
 //! The masks are not in the text (its figures are lost); they are Loop's
 //! (C. Loop, *Smooth subdivision surfaces based on triangles*, 1987) with
@@ -201,6 +203,149 @@ pub fn loop_subdivide(h: &HalfEdgeMesh, levels: usize, beta: LoopBeta) -> Result
     Ok(cur)
 }
 
+/// The weights `s_j` of Zorin's modified butterfly on the ring of an
+/// inner end of valence `k ≥ 3` (its other weight, `¾`, on the end
+/// itself), `s_0` on the edge's other end and on round the ring: `k ≥ 5`:
+/// `s_j = (¼ + cos(2πj/k) + ½ cos(4πj/k))/k`; `k = 4`: `3/8, 0, −1/8, 0`;
+/// `k = 3`: `5/12, −1/12, −1/12` (Zorin, Schröder and Sweldens,
+/// *Interpolating subdivision for meshes with arbitrary topology*, 1996).
+pub fn butterfly_weights(k: usize) -> Vec<f64> {
+    match k {
+        3 => alloc::vec![5.0 / 12.0, -1.0 / 12.0, -1.0 / 12.0],
+        4 => alloc::vec![3.0 / 8.0, 0.0, -1.0 / 8.0, 0.0],
+        _ => (0..k)
+            .map(|j| {
+                let a = core::f64::consts::TAU * j as f64 / k as f64;
+                (0.25 + crate::math::sin_cos(a).1 + 0.5 * crate::math::sin_cos(2.0 * a).1)
+                    / k as f64
+            })
+            .collect(),
+    }
+}
+
+/// The vertex opposite the edge of half-edge `e` in its face, or, across
+/// the border, the reflection `from + to − other` of `other` through the
+/// edge's midpoint (a ghost point that keeps linear functions linear).
+fn across(h: &HalfEdgeMesh, e: HalfedgeId, other: VertexId) -> Stencil {
+    if h.is_border_halfedge(e) {
+        let (a, b) = (h.from(e), h.to(e));
+        Stencil::Ghost(a, b, other)
+    } else {
+        Stencil::Vertex(h.to(h.next(e)))
+    }
+}
+
+/// A point of a butterfly stencil: a vertex, or a ghost `a + b − c`.
+enum Stencil {
+    Vertex(VertexId),
+    Ghost(VertexId, VertexId, VertexId),
+}
+
+fn push(out: &mut Vec<(VertexId, f64)>, s: Stencil, w: f64) {
+    match s {
+        Stencil::Vertex(v) => out.push((v, w)),
+        Stencil::Ghost(a, b, c) => out.extend([(a, w), (b, w), (c, -w)]),
+    }
+}
+
+/// The modified butterfly's stencil of the odd vertex of the edge of
+/// half-edge `e` (see [`butterfly_weights`]), into `out` (cleared first):
+///
+/// - a border edge: the four-point rule `−1/16, 9/16, 9/16, −1/16` along
+///   the border;
+/// - both ends inner of valence 6: the eight-point rule `½ (a + b) + ⅛ (c
+///   + d) − 1/16 (e + f + g + h)`;
+/// - one inner end of another valence: its ring's weights; two: the mean
+///   of both;
+/// - otherwise (an end on the border): the eight-point rule, a tail across
+///   a border edge replaced by its ghost point. (Zorin et al.'s special
+///   boundary rules are not used.)
+pub fn butterfly_odd_stencil(h: &HalfEdgeMesh, e: HalfedgeId, out: &mut Vec<(VertexId, f64)>) {
+    out.clear();
+    let t = h.twin(e);
+    let (a, b) = (h.from(e), h.to(e));
+    if h.is_border_halfedge(e) || h.is_border_halfedge(t) {
+        // along the border, the way the border half-edges run
+        let g = if h.is_border_halfedge(e) { e } else { t };
+        let (p, q) = (h.from(g), h.to(g));
+        let before = h
+            .outgoing(p)
+            .find(|x| h.is_border_halfedge(h.twin(*x)))
+            .map_or(p, |x| h.to(x));
+        let after = h.to(h.next(g));
+        out.extend([
+            (before, -1.0 / 16.0),
+            (p, 9.0 / 16.0),
+            (q, 9.0 / 16.0),
+            (after, -1.0 / 16.0),
+        ]);
+        return;
+    }
+    let irregular = |v: VertexId| !h.is_border_vertex(v) && h.valence(v) != 6;
+    let ring = |v: VertexId, from: HalfedgeId, out: &mut Vec<(VertexId, f64)>, scale: f64| {
+        // the ring of v from the edge's other end, turning round v
+        let k = h.valence(v);
+        out.push((v, 0.75 * scale));
+        let mut x = from;
+        for s in butterfly_weights(k) {
+            out.push((h.to(x), s * scale));
+            x = h.next(h.twin(x));
+        }
+    };
+    match (irregular(a), irregular(b)) {
+        (true, true) => {
+            ring(a, e, out, 0.5);
+            ring(b, t, out, 0.5);
+        }
+        (true, false) => ring(a, e, out, 1.0),
+        (false, true) => ring(b, t, out, 1.0),
+        (false, false) => {
+            let c = h.to(h.next(e));
+            let d = h.to(h.next(t));
+            out.extend([(a, 0.5), (b, 0.5), (c, 0.125), (d, 0.125)]);
+            // the tails: across the wings' outer edges
+            let (bc, ca) = (h.next(e), h.next(h.next(e)));
+            let (ad, db) = (h.next(t), h.next(h.next(t)));
+            push(out, across(h, h.twin(bc), a), -1.0 / 16.0);
+            push(out, across(h, h.twin(ca), b), -1.0 / 16.0);
+            push(out, across(h, h.twin(ad), b), -1.0 / 16.0);
+            push(out, across(h, h.twin(db), a), -1.0 / 16.0);
+        }
+    }
+}
+
+/// `levels` steps of the modified butterfly (lecture §11.2): the old
+/// vertices kept (it interpolates), one new vertex per edge by
+/// [`butterfly_odd_stencil`], the faces by the 1-to-4 split.
+///
+/// ```
+/// use casteljau::mesh::subdiv::butterfly_subdivide;
+/// use casteljau::mesh::{HalfEdgeMesh, shapes};
+/// let ico = HalfEdgeMesh::new(&shapes::icosphere(0))?;
+/// let fine = butterfly_subdivide(&ico, 1)?;
+/// assert_eq!(&fine.positions()[..12], ico.positions());
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// As [`loop_subdivide`].
+pub fn butterfly_subdivide(h: &HalfEdgeMesh, levels: usize) -> Result<HalfEdgeMesh> {
+    check_size(h.face_count(), levels)?;
+    let mut cur = h.clone();
+    let mut s = Vec::with_capacity(16);
+    for _ in 0..levels {
+        let (first, of) = edges(&cur);
+        let pos = cur.positions();
+        let mut p = pos.to_vec();
+        for e in &first {
+            butterfly_odd_stencil(&cur, *e, &mut s);
+            p.push(s.iter().map(|(v, w)| pos[v.0 as usize] * *w).sum());
+        }
+        cur = HalfEdgeMesh::new(&IndexedMesh::new(p, split_faces(&cur, &of))?)?;
+    }
+    Ok(cur)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -266,10 +411,69 @@ mod tests {
     }
 
     #[test]
+    fn the_butterfly_weights_are_zorins_and_sum_to_a_quarter() {
+        // lecture §11.2 [derived]: k = 5 and k = 6
+        let w5 = butterfly_weights(5);
+        let want5 = [0.35, 0.0309017, -0.0809017, -0.0809017, 0.0309017];
+        assert!(w5.iter().zip(want5).all(|(a, b)| (a - b).abs() < 1e-7));
+        let w6 = butterfly_weights(6);
+        let want6 = [
+            7.0 / 24.0,
+            1.0 / 12.0,
+            -1.0 / 12.0,
+            -1.0 / 24.0,
+            -1.0 / 12.0,
+            1.0 / 12.0,
+        ];
+        assert!(w6.iter().zip(want6).all(|(a, b)| (a - b).abs() < 1e-15));
+        for k in 3..=12 {
+            assert!(
+                (butterfly_weights(k).iter().sum::<f64>() - 0.25).abs() < 1e-15,
+                "{k}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_butterfly_interpolates_and_keeps_a_plane() {
+        // an icosahedron: every vertex of valence 5
+        let ico = HalfEdgeMesh::new(&shapes::icosphere(0)).unwrap();
+        let f = butterfly_subdivide(&ico, 2).unwrap();
+        assert_eq!(&f.positions()[..12], ico.positions());
+        assert_eq!(f.topology().euler, 2);
+        // every stencil's weights sum to 1, on a closed and an open mesh
+        let mut s = Vec::new();
+        for m in [shapes::torus(7, 5, 2.0, 0.6), shapes::disc(3, 7)] {
+            let h = HalfEdgeMesh::new(&m).unwrap();
+            for e in 0..h.halfedge_count() as u32 {
+                butterfly_odd_stencil(&h, HalfedgeId(e), &mut s);
+                assert!((s.iter().map(|x| x.1).sum::<f64>() - 1.0).abs() < 1e-14);
+            }
+        }
+        // a tilted plane stays a plane (linear precision), ghosts included
+        let d = shapes::disc(3, 9);
+        let lifted: Vec<DVec3> = d
+            .positions()
+            .iter()
+            .map(|p| DVec3::new(p.x, p.y, 0.3 * p.x - 0.7 * p.y + 2.0))
+            .collect();
+        let h =
+            HalfEdgeMesh::new(&IndexedMesh::new(lifted, d.triangles().to_vec()).unwrap()).unwrap();
+        let f = butterfly_subdivide(&h, 2).unwrap();
+        for p in f.positions() {
+            assert!((p.z - (0.3 * p.x - 0.7 * p.y + 2.0)).abs() < 1e-13);
+        }
+    }
+
+    #[test]
     fn too_many_levels_are_refused_before_allocating() {
         let h = HalfEdgeMesh::new(&shapes::icosphere(2)).unwrap();
         assert!(matches!(
             loop_subdivide(&h, 40, LoopBeta::Loop),
+            Err(Error::TooLarge { .. })
+        ));
+        assert!(matches!(
+            butterfly_subdivide(&h, 40),
             Err(Error::TooLarge { .. })
         ));
         assert_eq!(loop_subdivide(&h, 0, LoopBeta::Loop).unwrap(), h);
