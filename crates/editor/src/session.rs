@@ -736,7 +736,7 @@ impl Session {
             t: self.t,
             probe,
             ghost_net,
-            marks: self.diamond_marks(),
+            marks: self.selection_marks(),
             mark_dots: self.ring_dots(),
             net_drag: self.net_drag,
             scaffold: surface.filter(|_| self.scaffold.on).map(|s| {
@@ -804,10 +804,11 @@ impl Session {
         }
     }
 
-    /// The diamonds (lecture Fig. 9.11) across the edge the selected
-    /// triangular patch shares with the one chosen in its join inspector,
-    /// as closed polylines.
-    fn diamond_marks(&self) -> Vec<Vec<DVec3>> {
+    /// The polylines that mark the selection in 3D: the edges of the
+    /// k-neighbourhood of a picked mesh vertex, or the diamonds (lecture
+    /// Fig. 9.11) across the edge the selected triangular patch shares with
+    /// the one chosen in its join inspector, closed.
+    fn selection_marks(&self) -> Vec<Vec<DVec3>> {
         if let Some((o, v)) = self.selected_mesh_vertex() {
             // a mesh vertex's k-neighbourhood: the edges of its faces
             return o

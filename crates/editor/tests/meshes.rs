@@ -12,29 +12,12 @@ use casteljau_editor::document::ObjectKind as _;
 use casteljau_editor::files::Scripted;
 use casteljau_editor::{EditorApp, SceneObject};
 use egui::accesskit::Role;
-use egui::{Key, Modifiers, Pos2, Vec2};
+use egui::{Key, Modifiers, Vec2};
 use egui_kittest::Harness;
+
+mod common;
+use common::{click, harness};
 use egui_kittest::kittest::Queryable as _;
-
-fn harness(app: EditorApp) -> Harness<'static, EditorApp> {
-    Harness::builder()
-        .with_size(Vec2::new(1280.0, 800.0))
-        .build_ui_state(|ui, app: &mut EditorApp| app.ui(ui), app)
-}
-
-fn click(h: &mut Harness<'static, EditorApp>, p: Pos2) {
-    h.hover_at(p);
-    h.run();
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos: p,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: Modifiers::NONE,
-        });
-    }
-    h.run();
-}
 
 fn mesh(app: &EditorApp, object: usize) -> MeshObject {
     match &app.doc.scene.objects[object] {

@@ -16,40 +16,10 @@ use casteljau_editor::{EditorApp, SceneObject};
 use egui::accesskit::Role;
 use egui::{Key, Modifiers, Pos2, Vec2};
 use egui_kittest::Harness;
+
+mod common;
+use common::{click, drag, harness};
 use egui_kittest::kittest::Queryable as _;
-
-fn harness() -> Harness<'static, EditorApp> {
-    Harness::builder()
-        .with_size(Vec2::new(1280.0, 800.0))
-        .build_ui_state(|ui, app: &mut EditorApp| app.ui(ui), EditorApp::new())
-}
-
-fn click(h: &mut Harness<'static, EditorApp>, p: Pos2) {
-    h.hover_at(p);
-    h.run();
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos: p,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: Modifiers::NONE,
-        });
-    }
-    h.run();
-}
-
-fn drag(h: &mut Harness<'static, EditorApp>, p0: Pos2, p1: Pos2) {
-    h.hover_at(p0);
-    h.run();
-    h.drag_at(p0);
-    h.run();
-    for k in 1..=4 {
-        h.hover_at(p0 + (p1 - p0) * (k as f32 / 4.0));
-        h.run();
-    }
-    h.drop_at(p1);
-    h.run();
-}
 
 /// The screen point of `(u, v)` in the domain view of the last frame.
 fn domain_point(h: &Harness<'static, EditorApp>, u: f64, v: f64) -> Pos2 {
@@ -87,7 +57,7 @@ fn add_patch(h: &mut Harness<'static, EditorApp>) -> usize {
 
 #[test]
 fn a_triangular_patch_is_picked_in_its_triangle_raised_and_split() {
-    let mut h = harness();
+    let mut h = harness(EditorApp::new());
     let object = add_patch(&mut h);
     let n = h.state().doc.scene.objects.len();
     assert_eq!(triangular(h.state(), object).degree(), 3);
@@ -180,7 +150,7 @@ fn a_triangular_patch_is_picked_in_its_triangle_raised_and_split() {
 
 #[test]
 fn the_diamonds_across_split_pieces_are_planar_until_a_drag_and_g1_mends_them() {
-    let mut h = harness();
+    let mut h = harness(EditorApp::new());
     let object = add_patch(&mut h);
     h.state_mut().surface_uv = [0.3, 0.35];
     h.state_mut().run(Action::SplitSurface);
@@ -196,8 +166,8 @@ fn the_diamonds_across_split_pieces_are_planar_until_a_drag_and_g1_mends_them() 
         "the inspector reads the diamonds"
     );
     assert_eq!(h.state().frame3d().marks.len(), 3, "three diamonds drawn");
-    // pull an inner point of the second piece up in 3D: it is point 4 of
-    // the cubic net, P_1,1,1 ... choose the one next to the common edge
+    // pull up in 3D a point of the second piece that bends a diamond (one
+    // next to the common edge)
     let join = casteljau_editor::document::kinds::triangular::edge_join;
     h.state_mut().selection.object = Some(g);
     h.run();
@@ -239,7 +209,7 @@ fn the_diamonds_across_split_pieces_are_planar_until_a_drag_and_g1_mends_them() 
 
 #[test]
 fn scattered_data_switch_interpolants_take_clicked_points_and_dragged_heights() {
-    let mut h = harness();
+    let mut h = harness(EditorApp::new());
     h.run();
     h.get_by_label("Surface").click();
     h.run();

@@ -80,9 +80,9 @@ fn download(name: &str, text: &str) -> Result<(), JsValue> {
 }
 
 /// Opens a file picker; the chosen file's text arrives at a later frame.
-/// Asks for a mesh file (or any file): its bytes come back through the
-/// bridge's `files`.
-fn upload_bytes(ctx: egui::Context, accept: &str) -> Result<(), JsValue> {
+/// Opens the browser's file picker for files matching `accept`, and hands
+/// the file chosen to `chosen`.
+fn pick_file(accept: &str, chosen: impl FnOnce(web_sys::File) + 'static) -> Result<(), JsValue> {
     let doc = web_sys::window()
         .and_then(|w| w.document())
         .ok_or("no document")?;
@@ -91,50 +91,9 @@ fn upload_bytes(ctx: egui::Context, accept: &str) -> Result<(), JsValue> {
     input.set_accept(accept);
     let picker = input.clone();
     let on_change = Closure::once_into_js(move || {
-        let Some(file) = picker.files().and_then(|f| f.get(0)) else {
-            return;
-        };
-        let name = file.name();
-        wasm_bindgen_futures::spawn_local(async move {
-            if let Ok(buf) = wasm_bindgen_futures::JsFuture::from(file.array_buffer()).await {
-                let bytes = js_sys::Uint8Array::new(&buf).to_vec();
-                bridge().borrow_mut().files.push((name, bytes));
-                ctx.request_repaint();
-            }
-        });
-    });
-    input.set_onchange(Some(on_change.unchecked_ref()));
-    input.style().set_property("display", "none")?;
-    if let Some(body) = doc.body() {
-        if let Some(old) = doc.get_element_by_id("casteljau-upload-bytes") {
-            old.remove();
+        if let Some(file) = picker.files().and_then(|f| f.get(0)) {
+            chosen(file);
         }
-        input.set_id("casteljau-upload-bytes");
-        body.append_child(&input)?;
-    }
-    input.click();
-    Ok(())
-}
-
-fn upload(ctx: egui::Context) -> Result<(), JsValue> {
-    let doc = web_sys::window()
-        .and_then(|w| w.document())
-        .ok_or("no document")?;
-    let input: web_sys::HtmlInputElement = doc.create_element("input")?.dyn_into()?;
-    input.set_type("file");
-    input.set_accept(".json,application/json");
-    let picker = input.clone();
-    let on_change = Closure::once_into_js(move || {
-        let Some(file) = picker.files().and_then(|f| f.get(0)) else {
-            return;
-        };
-        let name = file.name();
-        wasm_bindgen_futures::spawn_local(async move {
-            let text = wasm_bindgen_futures::JsFuture::from(file.text()).await;
-            let text = text.ok().and_then(|t| t.as_string()).unwrap_or_default();
-            bridge().borrow_mut().incoming = Some((name, text));
-            ctx.request_repaint();
-        });
     });
     input.set_onchange(Some(on_change.unchecked_ref()));
     // a file input in the document (hidden): every browser opens its picker
@@ -148,6 +107,35 @@ fn upload(ctx: egui::Context) -> Result<(), JsValue> {
     }
     input.click();
     Ok(())
+}
+
+/// Asks for a scene file: its text comes back through the bridge's
+/// `incoming`.
+fn upload(ctx: egui::Context) -> Result<(), JsValue> {
+    pick_file(".json,application/json", move |file| {
+        let name = file.name();
+        wasm_bindgen_futures::spawn_local(async move {
+            let text = wasm_bindgen_futures::JsFuture::from(file.text()).await;
+            let text = text.ok().and_then(|t| t.as_string()).unwrap_or_default();
+            bridge().borrow_mut().incoming = Some((name, text));
+            ctx.request_repaint();
+        });
+    })
+}
+
+/// Asks for a mesh file: its bytes come back through the bridge's
+/// `files`.
+fn upload_bytes(ctx: egui::Context, accept: &str) -> Result<(), JsValue> {
+    pick_file(accept, move |file| {
+        let name = file.name();
+        wasm_bindgen_futures::spawn_local(async move {
+            if let Ok(buf) = wasm_bindgen_futures::JsFuture::from(file.array_buffer()).await {
+                let bytes = js_sys::Uint8Array::new(&buf).to_vec();
+                bridge().borrow_mut().files.push((name, bytes));
+                ctx.request_repaint();
+            }
+        });
+    })
 }
 
 /// The editor with the browser shell around it.

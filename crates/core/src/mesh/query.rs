@@ -38,6 +38,13 @@ pub struct Topology {
     pub genus: usize,
 }
 
+/// The angle at `o` between `a − o` and `b − o`, by `atan2` (accurate
+/// near 0 and π, where `acos` is not).
+pub(crate) fn corner_angle(o: DVec3, a: DVec3, b: DVec3) -> f64 {
+    let (u, v) = (a - o, b - o);
+    crate::math::atan2(u.cross(v).length(), u.dot(v))
+}
+
 impl HalfEdgeMesh {
     /// The vertices at each distance `0 ..= k` from `v` along edges: the
     /// k-neighbourhood of lecture §10.1 (Fig. 10.1), layer by layer.
@@ -229,9 +236,9 @@ impl HalfEdgeMesh {
         for f in self.vertex_faces(v) {
             let corners = self.face_vertices(f);
             let k = corners.iter().position(|c| *c == v).expect("v is a corner");
-            let a = self.positions()[corners[(k + 1) % 3].0 as usize] - p;
-            let b = self.positions()[corners[(k + 2) % 3].0 as usize] - p;
-            let angle = crate::math::atan2(a.cross(b).length(), a.dot(b));
+            let a = self.positions()[corners[(k + 1) % 3].0 as usize];
+            let b = self.positions()[corners[(k + 2) % 3].0 as usize];
+            let angle = corner_angle(p, a, b);
             n += self.face_normal(f) * angle;
         }
         n.normalize_or_zero()

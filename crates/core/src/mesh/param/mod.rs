@@ -196,8 +196,9 @@ pub fn distortion(mesh: &HalfEdgeMesh, uv: &[DVec2]) -> (Vec<FaceId>, Distortion
         d.area_ratio_max = d.area_ratio_max.max(ratio);
         for k in 0..3 {
             let (o, a, b) = (k, (k + 1) % 3, (k + 2) % 3);
-            let t3 = weights::angle(p3[o], p3[a], p3[b]);
-            let t2 = weights::angle(p2[o].extend(0.0), p2[a].extend(0.0), p2[b].extend(0.0));
+            let t3 = super::query::corner_angle(p3[o], p3[a], p3[b]);
+            let t2 =
+                super::query::corner_angle(p2[o].extend(0.0), p2[a].extend(0.0), p2[b].extend(0.0));
             let e = (t3 - t2).abs();
             d.angle_mean += e;
             d.angle_max = d.angle_max.max(e);

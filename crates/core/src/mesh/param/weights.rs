@@ -4,6 +4,7 @@
 use alloc::vec::Vec;
 use glam::{DVec2, DVec3};
 
+use crate::mesh::query::corner_angle as angle;
 use crate::mesh::{HalfEdgeMesh, VertexId};
 
 /// The weights of the edges at an inner vertex.
@@ -61,12 +62,6 @@ fn cot(o: DVec3, a: DVec3, b: DVec3) -> f64 {
 fn tan_half(o: DVec3, a: DVec3, b: DVec3) -> f64 {
     let (u, v) = (a - o, b - o);
     u.cross(v).length() / (u.length() * v.length() + u.dot(v))
-}
-
-/// The angle at `o` between `a − o` and `b − o`.
-pub(crate) fn angle(o: DVec3, a: DVec3, b: DVec3) -> f64 {
-    let (u, v) = (a - o, b - o);
-    crate::math::atan2(u.cross(v).length(), u.dot(v))
 }
 
 /// The weights `(j, D_ij)` of the edges at inner vertex `i`, appended to

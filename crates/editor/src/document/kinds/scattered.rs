@@ -81,6 +81,7 @@ impl Estimator {
 }
 
 /// The built interpolant.
+#[derive(Clone, Debug)]
 enum Built {
     Ct(CloughTocher),
     Ps(PowellSabin),
@@ -123,6 +124,26 @@ impl Built {
     }
 }
 
+/// The interpolant of `points` (sites and heights).
+fn build(
+    points: &[DVec3],
+    interpolant: Interpolant,
+    estimator: Estimator,
+) -> Result<Built, Refused> {
+    let sites: Vec<DVec2> = points.iter().map(|p| p.truncate()).collect();
+    let values: Vec<f64> = points.iter().map(|p| p.z).collect();
+    let g = estimator.gradients();
+    Ok(match interpolant {
+        Interpolant::CloughTocher => Built::Ct(CloughTocher::new(
+            &sites,
+            &values,
+            g,
+            CrossDirection::Centroids,
+        )?),
+        Interpolant::PowellSabin => Built::Ps(PowellSabin::new(&sites, &values, g)?),
+    })
+}
+
 /// The patch over `d` as a patch in space: the graph's control points,
 /// `(domain point, coefficient)`.
 fn lifted(d: &DomainTriangle, p: &TriangularPatch<f64>) -> TriangularPatch<DVec3> {
@@ -149,6 +170,9 @@ pub struct ScatteredObject {
     pub estimator: Estimator,
     /// Dragging a data point moves its height only.
     pub heights_only: bool,
+    /// The interpolant, built with every edit (an edit it cannot be
+    /// built for is refused).
+    built: Built,
     /// The shape in space, built on first use after each edit.
     shape: OnceLock<Shape3>,
 }
@@ -221,16 +245,16 @@ impl ScatteredObject {
     /// [`Refused`] for sites without a triangulation (see the module docs)
     /// or gradients that cannot be estimated.
     pub fn new(name: impl Into<String>, points: Vec<DVec3>) -> Result<Self, Refused> {
-        let o = ScatteredObject {
+        let (interpolant, estimator) = (Interpolant::default(), Estimator::default());
+        Ok(ScatteredObject {
             name: name.into(),
+            built: build(&points, interpolant, estimator)?,
             points,
-            interpolant: Interpolant::default(),
-            estimator: Estimator::default(),
+            interpolant,
+            estimator,
             heights_only: true,
             shape: OnceLock::new(),
-        };
-        o.build()?;
-        Ok(o)
+        })
     }
 
     /// The data points.
@@ -238,54 +262,43 @@ impl ScatteredObject {
         &self.points
     }
 
-    fn build(&self) -> Result<Built, Refused> {
-        let sites: Vec<DVec2> = self.points.iter().map(|p| p.truncate()).collect();
-        let values: Vec<f64> = self.points.iter().map(|p| p.z).collect();
-        let g = self.estimator.gradients();
-        Ok(match self.interpolant {
-            Interpolant::CloughTocher => Built::Ct(CloughTocher::new(
-                &sites,
-                &values,
-                g,
-                CrossDirection::Centroids,
-            )?),
-            Interpolant::PowellSabin => Built::Ps(PowellSabin::new(&sites, &values, g)?),
-        })
-    }
-
     /// The interpolant at `(x, y)`, `None` outside the sites' hull.
     pub fn height_at(&self, at: DVec2) -> Option<f64> {
-        self.build().ok()?.eval(at)
+        self.built.eval(at)
     }
 
     /// The Delaunay triangles, as indices of the data points.
-    pub fn triangles(&self) -> Vec<[usize; 3]> {
-        match self.build() {
-            Ok(Built::Ct(c)) => c.mesh().triangles().to_vec(),
-            Ok(Built::Ps(s)) => s.mesh().triangles().to_vec(),
-            Err(_) => Vec::new(),
+    pub fn triangles(&self) -> &[[usize; 3]] {
+        match &self.built {
+            Built::Ct(c) => c.mesh().triangles(),
+            Built::Ps(s) => s.mesh().triangles(),
         }
     }
 
     /// The domain triangles of the surface's patches (the interpolant's
     /// split of each Delaunay triangle), as corners in the plane.
     pub fn sub_triangles(&self) -> Vec<[DVec2; 3]> {
-        self.build()
-            .map(|b| b.pieces().iter().map(|(d, _)| d.corners()).collect())
-            .unwrap_or_default()
+        self.built
+            .pieces()
+            .iter()
+            .map(|(d, _)| d.corners())
+            .collect()
     }
 
     /// The number of patches of the surface.
     pub fn patch_count(&self) -> usize {
-        self.build().map_or(0, |b| b.pieces().len())
+        match &self.built {
+            Built::Ct(c) => 3 * c.mesh().triangles().len(),
+            Built::Ps(s) => 6 * s.mesh().triangles().len(),
+        }
     }
 
     /// The object with `edit` applied, if it still has a surface.
     fn edited(&mut self, edit: impl FnOnce(&mut Self)) -> Result<(), Refused> {
         let mut next = self.clone();
         edit(&mut next);
+        next.built = build(&next.points, next.interpolant, next.estimator)?;
         next.shape = OnceLock::new();
-        next.build()?;
         *self = next;
         Ok(())
     }
@@ -311,9 +324,6 @@ impl ScatteredObject {
             handles: self.points.clone(),
             ..Shape3::default()
         };
-        let Ok(built) = self.build() else {
-            return shape;
-        };
         // the triangulation in the plane, and a stem under each point
         for t in self.triangles() {
             let v = t.map(|k| self.points[k].truncate().extend(0.0));
@@ -322,7 +332,7 @@ impl ScatteredObject {
         for p in &self.points {
             shape.net.push(vec![p.truncate().extend(0.0), *p]);
         }
-        for (d, p) in built.pieces() {
+        for (d, p) in self.built.pieces() {
             let patch = lifted(&d, &p);
             // the edge U → V of every piece lies on a Delaunay edge; the
             // others run inside the triangle
