@@ -14,6 +14,8 @@ use egui::{Key, Modifiers, Pos2, Vec2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
+mod common;
+
 fn harness() -> Harness<'static, EditorApp> {
     Harness::builder()
         .with_size(Vec2::new(1280.0, 800.0))
@@ -23,16 +25,7 @@ fn harness() -> Harness<'static, EditorApp> {
 /// Drags from `p0` to `p1` in a few steps, with `modifiers` held.
 fn drag(h: &mut Harness<'static, EditorApp>, p0: Pos2, p1: Pos2, modifiers: Modifiers) {
     h.event(egui::Event::ModifiersChanged(modifiers));
-    h.hover_at(p0);
-    h.run();
-    h.drag_at(p0);
-    h.run();
-    for k in 1..=4 {
-        h.hover_at(p0 + (p1 - p0) * (k as f32 / 4.0));
-        h.run();
-    }
-    h.drop_at(p1);
-    h.run();
+    common::drag(h, p0, p1);
     h.event(egui::Event::ModifiersChanged(Modifiers::NONE));
     h.run();
 }

@@ -15,23 +15,13 @@ use egui::{Key, Modifiers, Pos2, Vec2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
 
+mod common;
+use common::drag;
+
 fn harness() -> Harness<'static, EditorApp> {
     Harness::builder()
         .with_size(Vec2::new(1280.0, 800.0))
         .build_ui_state(|ui, app: &mut EditorApp| app.ui(ui), EditorApp::new())
-}
-
-fn drag(h: &mut Harness<'static, EditorApp>, p0: Pos2, p1: Pos2) {
-    h.hover_at(p0);
-    h.run();
-    h.drag_at(p0);
-    h.run();
-    for k in 1..=4 {
-        h.hover_at(p0 + (p1 - p0) * (k as f32 / 4.0));
-        h.run();
-    }
-    h.drop_at(p1);
-    h.run();
 }
 
 fn surface(app: &EditorApp, object: usize) -> &SurfaceObject {

@@ -1,5 +1,6 @@
-//! What the kittests of triangular patches, scattered data and meshes
-//! share: the application at the editor's size, a click and a drag.
+//! What the kittests share: the application at the editor's size, a click
+//! and a drag (each test binary uses some of them).
+#![allow(dead_code)]
 
 use casteljau_editor::EditorApp;
 use egui::{Modifiers, Pos2, Vec2};
@@ -28,7 +29,6 @@ pub fn click(h: &mut Harness<'static, EditorApp>, p: Pos2) {
 }
 
 /// A drag from `p0` to `p1` in four steps.
-#[allow(dead_code)]
 pub fn drag(h: &mut Harness<'static, EditorApp>, p0: Pos2, p1: Pos2) {
     h.hover_at(p0);
     h.run();
