@@ -21,7 +21,7 @@ use core::fmt;
 /// [`Error::VanishingDenominator`], [`Error::VanishingDenominatorAt`],
 /// [`Error::Malformed`],
 /// [`Error::Singular`],
-/// [`Error::NumericOverflow`]).
+/// [`Error::NumericOverflow`], [`Error::NoConvergence`]).
 ///
 /// The enum is `non_exhaustive`: later algorithms add variants without
 /// breaking `match` statements that end in a wildcard arm.
@@ -194,6 +194,12 @@ pub enum Error {
         /// The computation.
         what: &'static str,
     },
+    /// An iteration did not converge within its cap (an eigenvalue
+    /// computation on a matrix too badly conditioned for it).
+    NoConvergence {
+        /// The computation.
+        what: &'static str,
+    },
 }
 
 /// What is wrong with a knot vector (inside [`Error::Knots`]).
@@ -298,6 +304,12 @@ pub enum MeshError {
         /// What is wrong.
         what: &'static str,
     },
+    /// Two vertices named as an edge (a crease to tag) are not joined by
+    /// one.
+    NotAnEdge {
+        /// The two vertices.
+        edge: [u32; 2],
+    },
 }
 
 impl From<MeshError> for Error {
@@ -344,6 +356,9 @@ impl fmt::Display for MeshError {
                 "the mesh is not a disc: {components} components and {borders} border loops (a disc has one of each and genus 0)"
             ),
             MeshError::File { what } => write!(f, "mesh file: {what}"),
+            MeshError::NotAnEdge { edge } => {
+                write!(f, "vertices {} and {} are not joined by an edge", edge[0], edge[1])
+            }
         }
     }
 }
@@ -454,6 +469,7 @@ impl fmt::Display for Error {
             Error::NumericOverflow { what } => {
                 write!(f, "{what} overflowed f64 arithmetic")
             }
+            Error::NoConvergence { what } => write!(f, "{what} did not converge"),
         }
     }
 }
@@ -479,7 +495,7 @@ mod tests {
     use alloc::string::ToString;
 
     /// Every variant with the extreme values a caller can build.
-    fn every_variant(index: usize, x: f64) -> [Error; 33] {
+    fn every_variant(index: usize, x: f64) -> [Error; 35] {
         let what = "items";
         [
             Error::TooShort {
@@ -558,6 +574,10 @@ mod tests {
                 borders: index,
             }),
             Error::Mesh(MeshError::File { what }),
+            Error::NoConvergence { what },
+            Error::Mesh(MeshError::NotAnEdge {
+                edge: [index as u32, 0],
+            }),
         ]
     }
 
@@ -598,6 +618,8 @@ mod tests {
             Error::Mesh(MeshError::UnreferencedVertex { .. }) => 30,
             Error::Mesh(MeshError::NotADisc { .. }) => 31,
             Error::Mesh(MeshError::File { .. }) => 32,
+            Error::NoConvergence { .. } => 33,
+            Error::Mesh(MeshError::NotAnEdge { .. }) => 34,
         }
     }
 

@@ -224,7 +224,7 @@ pub use curve::{
 pub use error::{Error, KnotError, MeshError, Result};
 pub use glam;
 pub use interval::Interval;
-pub use linalg::Matrix;
+pub use linalg::{Eigenvalue, Matrix};
 pub use poly::{LagrangeBasis, LagrangeCurve, MonomialCurve};
 pub use vector::{Projective, Vector};
 

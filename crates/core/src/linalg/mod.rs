@@ -1,5 +1,9 @@
 //! Small dense solvers for the systems of the texts
-//! (degree reduction, interpolation). Right-hand sides may be any [`Vector`].
+//! (degree reduction, interpolation), and the eigenvalues of small
+//! matrices ([`eigen`]). Right-hand sides may be any [`Vector`].
+
+mod eigen;
+pub use eigen::Eigenvalue;
 
 use alloc::vec::Vec;
 
