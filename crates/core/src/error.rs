@@ -357,7 +357,11 @@ impl fmt::Display for MeshError {
             ),
             MeshError::File { what } => write!(f, "mesh file: {what}"),
             MeshError::NotAnEdge { edge } => {
-                write!(f, "vertices {} and {} are not joined by an edge", edge[0], edge[1])
+                write!(
+                    f,
+                    "vertices {} and {} are not joined by an edge",
+                    edge[0], edge[1]
+                )
             }
         }
     }

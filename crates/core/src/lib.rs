@@ -206,6 +206,7 @@ pub mod kernel;
 mod linalg;
 mod math;
 pub mod mesh;
+mod parallel;
 pub mod poly;
 pub mod surface;
 pub mod triangle;

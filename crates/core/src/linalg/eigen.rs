@@ -289,7 +289,11 @@ fn schur_eigenvalues(a: &mut [f64], n: usize) -> Result<Vec<Eigenvalue>> {
             if k != m {
                 p = a[at(k, k - 1)];
                 q = a[at(k + 1, k - 1)];
-                r = if k != nn - 1 { a[at(k + 2, k - 1)] } else { 0.0 };
+                r = if k != nn - 1 {
+                    a[at(k + 2, k - 1)]
+                } else {
+                    0.0
+                };
                 x = p.abs() + q.abs() + r.abs();
                 if x != 0.0 {
                     p /= x;

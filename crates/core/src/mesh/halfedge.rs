@@ -237,6 +237,43 @@ impl HalfEdgeMesh {
         Ok(mesh)
     }
 
+    /// A mesh from its arrays, which the caller has built to the
+    /// invariants of [`HalfEdgeMesh::new`]: faces own half-edges `3f` to
+    /// `3f + 2`, border half-edges come after them, and `out` leaves each
+    /// vertex, on the border where there is one.
+    pub(crate) fn from_parts(
+        positions: Vec<DVec3>,
+        to: Vec<u32>,
+        next: Vec<u32>,
+        twin: Vec<u32>,
+        out: Vec<u32>,
+        faces: usize,
+    ) -> Self {
+        debug_assert!(
+            to.len() == next.len() && to.len() == twin.len() && out.len() == positions.len()
+        );
+        HalfEdgeMesh {
+            positions,
+            to,
+            next,
+            twin,
+            out,
+            faces,
+        }
+    }
+
+    /// The arrays: per half-edge `to`, `next`, `twin`; per vertex `out`.
+    pub(crate) fn parts(&self) -> (&[u32], &[u32], &[u32], &[u32]) {
+        (&self.to, &self.next, &self.twin, &self.out)
+    }
+
+    /// Replaces the positions (as many as there are vertices).
+    pub(crate) fn with_positions(mut self, positions: Vec<DVec3>) -> Self {
+        debug_assert_eq!(positions.len(), self.positions.len());
+        self.positions = positions;
+        self
+    }
+
     /// The next half-edge leaving the same vertex, clockwise round it
     /// (seen from the side the normals of counter-clockwise faces point
     /// to): the successor of the twin.
@@ -275,11 +312,13 @@ impl HalfEdgeMesh {
     }
 
     /// The number of vertices.
+    #[inline]
     pub fn vertex_count(&self) -> usize {
         self.positions.len()
     }
 
     /// The number of faces.
+    #[inline]
     pub fn face_count(&self) -> usize {
         self.faces
     }
@@ -295,21 +334,25 @@ impl HalfEdgeMesh {
     }
 
     /// The vertex `h` points to.
+    #[inline]
     pub fn to(&self, h: HalfedgeId) -> VertexId {
         VertexId(self.to[h.0 as usize])
     }
 
     /// The vertex `h` leaves.
+    #[inline]
     pub fn from(&self, h: HalfedgeId) -> VertexId {
         VertexId(self.to[self.twin[h.0 as usize] as usize])
     }
 
     /// The next half-edge of `h`'s face (or border loop).
+    #[inline]
     pub fn next(&self, h: HalfedgeId) -> HalfedgeId {
         HalfedgeId(self.next[h.0 as usize])
     }
 
     /// The opposite half-edge.
+    #[inline]
     pub fn twin(&self, h: HalfedgeId) -> HalfedgeId {
         HalfedgeId(self.twin[h.0 as usize])
     }
@@ -321,11 +364,13 @@ impl HalfEdgeMesh {
     }
 
     /// Whether `h` is a border half-edge (it has no face).
+    #[inline]
     pub fn is_border_halfedge(&self, h: HalfedgeId) -> bool {
         h.0 as usize >= 3 * self.faces
     }
 
     /// A half-edge leaving `v` (the border one at a border vertex).
+    #[inline]
     pub fn halfedge(&self, v: VertexId) -> HalfedgeId {
         HalfedgeId(self.out[v.0 as usize])
     }
@@ -343,6 +388,7 @@ impl HalfEdgeMesh {
 
     /// The half-edges leaving `v`, clockwise round it (seen from outside),
     /// from its half-edge.
+    #[inline]
     pub fn outgoing(&self, v: VertexId) -> Outgoing<'_> {
         let first = self.out[v.0 as usize];
         Outgoing {
@@ -393,6 +439,7 @@ pub struct Outgoing<'a> {
 
 impl Iterator for Outgoing<'_> {
     type Item = HalfedgeId;
+    #[inline]
     fn next(&mut self) -> Option<HalfedgeId> {
         let h = self.at?;
         let n = self.mesh.rotate(h);
