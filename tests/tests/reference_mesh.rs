@@ -7,7 +7,9 @@
 //! Warren's β, boundary ¾, ⅛) of an open and a closed mesh at 1e-12
 //! relative, with the same faces up to the numbering of the new vertices
 //! (both keep the old vertices first; libigl numbers its edges otherwise,
-//! so the new vertices are matched by position).
+//! so the new vertices are matched by position). The modified butterfly
+//! against pymeshlab's (tests/data/subdiv_reference.json, made by
+//! tests/data/gen_subdiv_reference.py) where both use the same rule.
 
 use casteljau::glam::{DVec2, DVec3};
 use casteljau::mesh::param::{BorderMap, Solver, Weights, parametrize_with};
@@ -168,67 +170,178 @@ fn harmonic_and_tutte_parametrizations_agree_with_libigl() {
     }
 }
 
+/// Checks that `ours` is the reference's subdivided mesh: the old vertices
+/// in place, the new ones matched by position, the same faces.
+fn same_mesh(
+    name: &str,
+    n0: usize,
+    ours: &HalfEdgeMesh,
+    vertices: &[[f64; 3]],
+    faces: &[[u32; 3]],
+) {
+    let theirs: Vec<DVec3> = vertices.iter().map(|p| DVec3::from_array(*p)).collect();
+    assert_eq!(ours.vertex_count(), theirs.len(), "{name}");
+    assert_eq!(ours.face_count(), faces.len(), "{name}");
+    // the old vertices keep their numbers in both: compare them in place;
+    // the others by position
+    let scale = theirs.iter().map(|p| p.length()).fold(1.0, f64::max);
+    for k in 0..n0 {
+        let d = (ours.positions()[k] - theirs[k]).length();
+        assert!(d <= 1e-12 * scale, "{name}: vertex {k} off by {d:e}");
+    }
+    // our vertex of each of theirs: both sorted by their coordinates
+    // rounded to 1e-9 (far below the vertices' spacing, far above the
+    // rounding errors), then paired in order
+    let order = |pts: &[DVec3]| {
+        let mut o: Vec<usize> = (0..pts.len()).collect();
+        o.sort_by_key(|k| pts[*k].to_array().map(|c| (c * 1e9).round() as i64));
+        o
+    };
+    let (oo, ot) = (order(ours.positions()), order(&theirs));
+    let mut map = vec![0u32; theirs.len()];
+    for (a, b) in oo.iter().zip(&ot) {
+        let d = (ours.positions()[*a] - theirs[*b]).length();
+        assert!(d <= 1e-12 * scale, "{name}: a new vertex off by {d:e}");
+        map[*b] = *a as u32;
+    }
+    // the same faces: each as its vertex set, in our numbering
+    let key = |t: [u32; 3]| {
+        let mut t = t;
+        t.sort_unstable();
+        t
+    };
+    let mut mine: Vec<[u32; 3]> = (0..ours.face_count() as u32)
+        .map(|f| key(ours.face_vertices(casteljau::mesh::FaceId(f)).map(|v| v.0)))
+        .collect();
+    let mut other: Vec<[u32; 3]> = faces
+        .iter()
+        .map(|t| key(t.map(|v| map[v as usize])))
+        .collect();
+    mine.sort_unstable();
+    other.sort_unstable();
+    assert_eq!(mine, other, "{name}");
+}
+
+fn input(vertices: &[[f64; 3]], faces: &[[u32; 3]]) -> HalfEdgeMesh {
+    let v = vertices.iter().map(|p| DVec3::from_array(*p)).collect();
+    HalfEdgeMesh::new(&IndexedMesh::new(v, faces.to_vec()).unwrap()).unwrap()
+}
+
 #[test]
 fn loop_subdivision_agrees_with_libigl() {
     use casteljau::mesh::subdiv::{LoopBeta, loop_subdivide};
     for case in reference().loop_ {
-        let v = case
-            .vertices
-            .iter()
-            .map(|p| DVec3::from_array(*p))
-            .collect();
-        let h = HalfEdgeMesh::new(&IndexedMesh::new(v, case.faces.clone()).unwrap()).unwrap();
+        let h = input(&case.vertices, &case.faces);
         let ours = loop_subdivide(&h, case.levels, LoopBeta::Warren).unwrap();
+        same_mesh(
+            &case.name,
+            case.vertices.len(),
+            &ours,
+            &case.result_vertices,
+            &case.result_faces,
+        );
+    }
+}
+
+#[derive(Deserialize)]
+struct ButterflyReference {
+    butterfly: Vec<Subdivided>,
+}
+
+/// pymeshlab's butterfly is the eight-point rule everywhere (VCG's
+/// `MidPointButterfly`): on a regular torus it is Zorin's modified
+/// butterfly, for one level and two; on the icosphere and the disc the two
+/// agree on every edge whose ends are inner vertices of valence 6 whose
+/// stencil stays off the border, and on border edges (the four-point
+/// rule); at an end of valence 5 ours takes Zorin's ring rule and differs.
+#[test]
+fn the_butterfly_agrees_with_pymeshlab_where_both_use_the_eight_point_rule() {
+    use casteljau::mesh::HalfedgeId;
+    use casteljau::mesh::subdiv::{Scheme, Sharpness, butterfly_subdivide};
+    let r: ButterflyReference =
+        serde_json::from_str(include_str!("../data/subdiv_reference.json")).unwrap();
+    let (mut same, mut border, mut differ) = (0, 0, 0);
+    for case in r.butterfly {
+        let h = input(&case.vertices, &case.faces);
+        let ours = butterfly_subdivide(&h, case.levels).unwrap();
+        let n0 = case.vertices.len();
+        if case.name == "torus" {
+            same_mesh(
+                &case.name,
+                n0,
+                &ours,
+                &case.result_vertices,
+                &case.result_faces,
+            );
+            continue;
+        }
+        // their new vertex of each edge: the old vertices that share a face
+        // with a new one are its edge's ends
         let theirs: Vec<DVec3> = case
             .result_vertices
             .iter()
             .map(|p| DVec3::from_array(*p))
             .collect();
-        assert_eq!(ours.vertex_count(), theirs.len(), "{}", case.name);
-        assert_eq!(ours.face_count(), case.result_faces.len());
-        // the old vertices keep their numbers in both: compare them in
-        // place; the others by position, nearest first
-        let n0 = case.vertices.len();
-        let scale = theirs.iter().map(|p| p.length()).fold(1.0, f64::max);
-        for k in 0..n0 {
-            let d = (ours.positions()[k] - theirs[k]).length();
-            assert!(d <= 1e-12 * scale, "{}: vertex {k} off by {d:e}", case.name);
+        let mut ends_of = std::collections::HashMap::<u32, Vec<u32>>::new();
+        for t in &case.result_faces {
+            for &m in t.iter().filter(|m| **m as usize >= n0) {
+                let old = t.iter().filter(|v| (**v as usize) < n0);
+                ends_of.entry(m).or_default().extend(old);
+            }
         }
-        // our vertex of each of theirs: both sorted by their coordinates
-        // rounded to 1e-9 (far below the vertices' spacing, far above the
-        // rounding errors), then paired in order
-        let order = |pts: &[DVec3]| {
-            let mut o: Vec<usize> = (0..pts.len()).collect();
-            o.sort_by_key(|k| pts[*k].to_array().map(|c| (c * 1e9).round() as i64));
-            o
-        };
-        let (oo, ot) = (order(ours.positions()), order(&theirs));
-        let mut map = vec![0u32; theirs.len()];
-        for (a, b) in oo.iter().zip(&ot) {
-            let d = (ours.positions()[*a] - theirs[*b]).length();
-            assert!(
-                d <= 1e-12 * scale,
-                "{}: a new vertex off by {d:e}",
-                case.name
-            );
-            map[*b] = *a as u32;
+        let mut of_edge = std::collections::HashMap::new();
+        for (m, mut v) in ends_of {
+            v.sort_unstable();
+            v.dedup();
+            assert_eq!(v.len(), 2, "{}: new vertex {m}", case.name);
+            of_edge.insert([v[0], v[1]], m);
         }
-        // the same faces: each as its vertex set, in our numbering
-        let key = |t: [u32; 3]| {
-            let mut t = t;
-            t.sort_unstable();
-            t
-        };
-        let mut mine: Vec<[u32; 3]> = (0..ours.face_count() as u32)
-            .map(|f| key(ours.face_vertices(casteljau::mesh::FaceId(f)).map(|v| v.0)))
-            .collect();
-        let mut igl: Vec<[u32; 3]> = case
-            .result_faces
+        let regular = |v: casteljau::mesh::VertexId| !h.is_border_vertex(v) && h.valence(v) == 6;
+        let mut stencil = Vec::new();
+        for e in (0..h.halfedge_count() as u32).map(HalfedgeId) {
+            if e > h.twin(e) {
+                continue;
+            }
+            let (a, b) = (h.from(e), h.to(e));
+            let mut ends = [a.0, b.0];
+            ends.sort_unstable();
+            let p = theirs[of_edge[&ends] as usize];
+            Scheme::BUTTERFLY
+                .odd_stencil(&h, &Sharpness::none(), e, &mut stencil)
+                .unwrap();
+            let q: DVec3 = stencil
+                .iter()
+                .map(|(v, w)| h.positions()[v.0 as usize] * *w)
+                .sum();
+            let on_border = h.is_border_halfedge(e) || h.is_border_halfedge(h.twin(e));
+            let wings_inside = [
+                h.next(e),
+                h.next(h.next(e)),
+                h.next(h.twin(e)),
+                h.next(h.next(h.twin(e))),
+            ]
             .iter()
-            .map(|t| key(t.map(|v| map[v as usize])))
-            .collect();
-        mine.sort_unstable();
-        igl.sort_unstable();
-        assert_eq!(mine, igl, "{}", case.name);
+            .all(|g| !h.is_border_halfedge(h.twin(*g)));
+            let d = (p - q).length();
+            if on_border {
+                assert!(
+                    d < 1e-12,
+                    "{}: border edge {ends:?} off by {d:e}",
+                    case.name
+                );
+                border += 1;
+            } else if regular(a) && regular(b) && wings_inside {
+                assert!(d < 1e-12, "{}: edge {ends:?} off by {d:e}", case.name);
+                same += 1;
+            } else if !h.is_border_vertex(a) && !h.is_border_vertex(b) {
+                // Zorin's ring rule at an irregular end, not the eight points
+                assert!(d > 1e-4, "{}: edge {ends:?}", case.name);
+                differ += 1;
+            }
+        }
     }
+    assert!(
+        same > 100 && border == 12 && differ > 100,
+        "{same} {border} {differ}"
+    );
 }

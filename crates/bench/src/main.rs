@@ -650,6 +650,8 @@ fn main() {
     }
     let mesh_param = "mesh_param_disc".contains(&filter) || filter.contains("mesh_param");
     let mesh_loop = "mesh_loop_step".contains(&filter) || filter.contains("mesh_loop");
+    let mesh_butterfly =
+        "mesh_butterfly_3_levels".contains(&filter) || filter.contains("mesh_butterfly");
     let mut failed = false;
     for l in &lines {
         println!(
@@ -663,7 +665,14 @@ fn main() {
         );
         failed |= !l.agree;
     }
-    if selected.is_empty() && !single && !rational && !nurbs_grid && !mesh_param && !mesh_loop {
+    if selected.is_empty()
+        && !single
+        && !rational
+        && !nurbs_grid
+        && !mesh_param
+        && !mesh_loop
+        && !mesh_butterfly
+    {
         if !lines.is_empty() || extra {
             std::process::exit(i32::from(failed));
         }
@@ -685,6 +694,10 @@ fn main() {
     if mesh_loop && let Err(e) = meshes::loop_step(&python) {
         nurbs_failed = true;
         println!("mesh_loop_step failed: {e}");
+    }
+    if mesh_butterfly && let Err(e) = meshes::butterfly_levels(&python) {
+        nurbs_failed = true;
+        println!("mesh_butterfly_3_levels failed: {e}");
     }
     if nurbs_grid {
         match nurbs_surface_grid(&python, &nurbs20, &grid) {

@@ -162,3 +162,63 @@ pub fn loop_step(python: &std::path::Path) -> Result<(), String> {
     );
     Ok(())
 }
+
+/// Three levels of the butterfly on a 100,000-face torus (every vertex of
+/// valence 6, where Zorin's modified rule is pymeshlab's eight-point
+/// one), ours beside pymeshlab's, with the memory of each level.
+pub fn butterfly_levels(python: &std::path::Path) -> Result<(), String> {
+    use casteljau::mesh::subdiv::{Options, Scheme, subdivide};
+    let m = shapes::torus(250, 200, 3.0, 1.0);
+    let h = HalfEdgeMesh::new(&m).map_err(|e| e.to_string())?;
+    let mut memory = Vec::new();
+    let mut cur = h.clone();
+    for _ in 0..3 {
+        let o = Options {
+            scheme: Scheme::BUTTERFLY,
+            levels: 1,
+            ..Options::default()
+        };
+        cur = subdivide(&cur, None, &o).map_err(|e| e.to_string())?.mesh;
+        // positions and out per vertex; to, next, twin per half-edge
+        memory.push((
+            cur.face_count(),
+            28 * cur.vertex_count() + 12 * cur.halfedge_count(),
+        ));
+    }
+    let o = Options {
+        scheme: Scheme::BUTTERFLY,
+        levels: 3,
+        ..Options::default()
+    };
+    let (ours, fine) = best_of(3, || subdivide(&h, None, &o));
+    let fine = fine.map_err(|e| e.to_string())?.mesh;
+    let mut data: Vec<f64> = m.positions().iter().flat_map(|p| p.to_array()).collect();
+    data.extend(m.triangles().iter().flatten().map(|v| f64::from(*v)));
+    let file = peer::write_params("mesh_butterfly", &data)?;
+    let answer = peer::call(
+        python,
+        "meshlab_peer.py",
+        &json!({"task": "butterfly", "params_file": file, "vertices": m.positions().len(),
+                "faces": m.triangles().len(), "levels": 3, "repeats": 3}),
+    )?;
+    let theirs = answer["best_seconds"].as_f64().ok_or("no peer timing")?;
+    // the torus is centred: compare the sum against the size of its terms
+    let sum: f64 = fine.positions().iter().flat_map(|p| p.to_array()).sum();
+    let size: f64 = fine.positions().iter().map(|p| p.abs().element_sum()).sum();
+    let want = answer["checksum"].as_f64().unwrap_or(f64::NAN);
+    let agree = (sum - want).abs() <= 1e-12 * size
+        && answer["faces_out"].as_u64() == Some(fine.face_count() as u64);
+    let levels: Vec<String> = memory
+        .iter()
+        .map(|(f, b)| format!("{f} faces {:.1} MB", *b as f64 / 1e6))
+        .collect();
+    println!(
+        "mesh_butterfly_3_levels_100000 {:.0} ms; pymeshlab {:.0} ms; ratio={:.2}; levels: {}{}",
+        ours * 1e3,
+        theirs * 1e3,
+        theirs / ours,
+        levels.join(", "),
+        if agree { "" } else { " (RESULTS DIFFER)" }
+    );
+    Ok(())
+}

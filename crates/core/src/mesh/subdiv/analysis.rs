@@ -42,8 +42,14 @@ use super::{Scheme, Sharpness};
 use crate::error::{Error, Result};
 use crate::linalg::{Eigenvalue, Matrix};
 
-/// Eigenvalues closer than this count as equal, and as real.
+/// Eigenvalues closer than this count as equal.
 pub const TOLERANCE: f64 = 1e-9;
+
+/// Imaginary parts below this count as zero: a multiple eigenvalue
+/// without a full eigenspace (a Jordan block of size `m`) comes out of the
+/// QR iteration split by about the `m`-th root of the rounding error (the
+/// butterfly's `¼` at valence 6: by 1e-6).
+pub const IMAGINARY_TOLERANCE: f64 = 1e-5;
 
 /// A local subdivision matrix round a vertex of a model neighbourhood.
 #[derive(Clone, Debug, PartialEq)]
@@ -387,7 +393,7 @@ impl Spectrum {
     pub fn of(s: &Matrix) -> Result<Spectrum> {
         let mut eigenvalues = s.eigenvalues()?;
         for e in &mut eigenvalues {
-            if e.im.abs() < TOLERANCE {
+            if e.im.abs() < IMAGINARY_TOLERANCE {
                 e.im = 0.0;
             }
         }
