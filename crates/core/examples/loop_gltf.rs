@@ -9,7 +9,7 @@
 
 use casteljau::mesh::subdiv::limit::{limit_normals, project_to_limit};
 use casteljau::mesh::subdiv::{Creases, LoopBeta, Options, Scheme, subdivide};
-use casteljau::mesh::{HalfEdgeMesh, VertexId, io, shapes};
+use casteljau::mesh::{HalfEdgeMesh, io, shapes};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
@@ -21,21 +21,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         None => {
             // an icosahedron, creased along the ten edges round its waist
             let m = shapes::icosphere(0);
-            let h = HalfEdgeMesh::new(&m)?;
-            let p = h.positions();
-            let waist = |v: VertexId| p[v.0 as usize].y.abs() < 0.6;
-            let edges = (0..h.halfedge_count() as u32)
-                .map(casteljau::mesh::HalfedgeId)
-                .filter(|e| *e < h.twin(*e) && waist(h.from(*e)) && waist(h.to(*e)))
-                .map(|e| [h.from(e).0, h.to(e).0])
-                .collect();
-            (
-                m,
-                Creases {
-                    edges,
-                    corners: vec![],
-                },
-            )
+            let creases = Creases::waist(&HalfEdgeMesh::new(&m)?);
+            (m, creases)
         }
     };
     let h = HalfEdgeMesh::new(&mesh)?;

@@ -64,6 +64,7 @@ pub enum Action {
     AddTriangular,
     AddScattered,
     AddMesh,
+    AddSubdivision,
     AddTeapot,
     RevolveCurve,
     ExtrudeCurve,
@@ -152,7 +153,7 @@ marks the point in the other; the strip holds the knot rulers in u and in v.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 75] = [
+    pub const ALL: [Action; 76] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
@@ -222,6 +223,7 @@ impl Action {
         Action::AddTriangular,
         Action::AddScattered,
         Action::AddMesh,
+        Action::AddSubdivision,
         Action::AddTeapot,
         Action::RevolveCurve,
         Action::ExtrudeCurve,
@@ -238,8 +240,8 @@ impl Action {
             | ExportPolyline => Group::File,
             AddSurfacePatch | AddSurfaceSphere | AddSurfaceTorus | AddSurfaceCylinder
             | AddSurfacePlane | AddInterpolating | AddGregory | AddHierarchical | AddTeapot
-            | AddTriangular | AddScattered | AddMesh | RevolveCurve | ExtrudeCurve | LoftCurves
-            | SplitSurface | SplitInFour => Group::Surface,
+            | AddTriangular | AddScattered | AddMesh | AddSubdivision | RevolveCurve
+            | ExtrudeCurve | LoftCurves | SplitSurface | SplitInFour => Group::Surface,
             Undo | Redo | DeleteObject | DeletePoint => Group::Edit,
             ElevateDegree | ReduceDegree | ReduceDegreeKeepEnds | DegreeUp | DegreeDown
             | SplitAtT | InsertKnotAtT | RemoveKnot | RefineMidpoints | MakeC1 | MakeC2
@@ -307,6 +309,7 @@ impl Action {
             AddGregory => "Add a Gregory patch (twin inner points)",
             AddTriangular => "Add a triangular Bézier patch",
             AddMesh => "Add a triangle mesh (a bumpy disc)",
+            AddSubdivision => "Add a subdivision surface (Loop, a creased icosahedron)",
             ImportMesh => "Import a mesh (OBJ, glTF, GLB)…",
             AddScattered => "Add scattered data (Clough–Tocher, Powell–Sabin)",
             SplitInFour => "Split the triangular patch 1-to-4",
@@ -394,6 +397,9 @@ impl Action {
             }
             AddMesh => {
                 "a disc-like triangle mesh: its topology, the rings of a picked vertex, its parametrization beside the 3D view"
+            }
+            AddSubdivision => {
+                "an icosahedron as the control mesh of a Loop surface with a crease: change the levels and the scheme, drag its vertices, click edges to tag creases, pick a vertex for its stencil and spectrum"
             }
             ImportMesh => {
                 "read a triangle mesh from an OBJ, glTF or GLB file (or drop the file on the window) as a new object"

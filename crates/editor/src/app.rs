@@ -350,15 +350,19 @@ impl EditorApp {
         if let Some(o) = out.select {
             if s.selection.object != Some(o) {
                 s.selection.knot = None;
+                s.mesh_edge = None;
                 s.scroll_to_selection = true;
             }
             s.selection.object = Some(o);
             s.selection.point = out.select_point;
+            if out.select_point.is_some() {
+                s.mesh_edge = None;
+            }
         }
         if let Some(msg) = out.status {
             s.status = msg;
         }
-        s.click3(out.clicked_surface, out.clicked_floor);
+        s.click3(out.clicked_surface, out.clicked_floor, out.clicked_at);
         out.hover_uv
     }
 

@@ -84,6 +84,9 @@ impl Session {
             AddMesh => Command::AddObject(
                 crate::document::gallery::mesh_disc().map_err(|e| e.to_string())?,
             ),
+            AddSubdivision => Command::AddObject(
+                crate::document::gallery::subdivision_surface().map_err(|e| e.to_string())?,
+            ),
             AddTriangular => Command::AddObject(
                 crate::document::gallery::triangular_patch().map_err(|e| e.to_string())?,
             ),

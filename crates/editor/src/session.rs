@@ -329,6 +329,10 @@ pub struct Session {
     pub(crate) site_drag: Option<(usize, View)>,
     /// The k of the k-neighbourhood shown round a picked mesh vertex.
     pub k_ring: usize,
+    /// Clicks on the edges of the selected mesh tag and untag creases.
+    pub tag_creases: bool,
+    /// The picked edge of the selected mesh (its stencil is shown).
+    pub mesh_edge: Option<[u32; 2]>,
     /// The trim point being dragged: its loop and index.
     pub(crate) trim_drag: Option<(usize, usize)>,
     /// Scroll the object list to the selected object at the next frame
@@ -415,6 +419,8 @@ impl Session {
             add_sites: false,
             site_drag: None,
             k_ring: 1,
+            tag_creases: false,
+            mesh_edge: None,
             trim_drag: None,
             scroll_to_selection: false,
             hover_uv_domain: None,
@@ -554,7 +560,11 @@ impl Session {
         let n = self
             .selection
             .object
-            .map(|s| crate::draw::handles(&self.doc.scene.objects[s]).len())
+            .map(|s| {
+                // the handles on the canvas, or in space
+                let o = &self.doc.scene.objects[s];
+                crate::draw::handles(o).len().max(o.points3().len())
+            })
             .unwrap_or(0);
         if self.selection.point.is_some_and(|p| p >= n) {
             self.selection.point = None;
@@ -738,6 +748,7 @@ impl Session {
             ghost_net,
             marks: self.selection_marks(),
             mark_dots: self.ring_dots(),
+            labels: self.stencil_labels(),
             net_drag: self.net_drag,
             scaffold: surface.filter(|_| self.scaffold.on).map(|s| {
                 let (du, dv) = s.domain();
@@ -758,8 +769,18 @@ impl Session {
     /// selected triangular patch where it was clicked (in click-to-split
     /// mode), or adds a data point to the selected scattered data where the
     /// click meets the floor (in add-points mode).
-    pub(crate) fn click3(&mut self, surface: Option<(usize, DVec2)>, floor: Option<DVec2>) {
+    pub(crate) fn click3(
+        &mut self,
+        surface: Option<(usize, DVec2)>,
+        floor: Option<DVec2>,
+        at: Option<Pos2>,
+    ) {
         let selected = self.selection.object;
+        if let Some(pos) = at
+            && self.click_mesh_edge(pos)
+        {
+            return;
+        }
         if self.click_split
             && let Some((object, uv)) = surface
             && selected == Some(object)
@@ -780,8 +801,103 @@ impl Session {
         }
     }
 
+    /// A click at `pos` in the 3D view on an edge of the selected mesh:
+    /// tags or untags it as a crease (in crease mode), else picks it for
+    /// its stencil. Whether an edge was hit.
+    fn click_mesh_edge(&mut self, pos: Pos2) -> bool {
+        let Some(object) = self.selection.object else {
+            return false;
+        };
+        let Some(SceneObject::Mesh(o)) = self.doc.scene.objects.get(object) else {
+            return false;
+        };
+        let Ok(h) = &o.derived().halfedge else {
+            return false;
+        };
+        let p = h.positions();
+        let edges: Vec<[u32; 2]> = (0..h.halfedge_count() as u32)
+            .map(casteljau::mesh::HalfedgeId)
+            .filter(|e| *e < h.twin(*e))
+            .map(|e| [h.from(e).0, h.to(e).0])
+            .collect();
+        let segments: Vec<[DVec3; 2]> = edges
+            .iter()
+            .map(|[a, b]| [p[*a as usize], p[*b as usize]])
+            .collect();
+        let Some(k) = self.viewport.nearest_segment(pos, &segments, 10.0) else {
+            return false;
+        };
+        let [a, b] = edges[k];
+        if self.tag_creases {
+            let with = o.with_subdivision(o.subdivision.toggled_crease([a, b]));
+            self.execute(Command::Replace {
+                object,
+                with: Box::new(SceneObject::from(with)),
+            });
+            self.status = format!("toggled the crease on edge ({a}, {b})");
+        } else {
+            self.mesh_edge = Some([a, b]);
+            self.selection.point = None;
+        }
+        true
+    }
+
+    /// The stencil shown for the selected mesh: of its picked edge, else
+    /// of its picked vertex.
+    pub(crate) fn mesh_stencil(
+        &self,
+    ) -> Option<(
+        &crate::document::MeshObject,
+        crate::document::kinds::subdivision::StencilView,
+    )> {
+        let o = match self.doc.scene.objects.get(self.selection.object?)? {
+            SceneObject::Mesh(o) => o,
+            _ => return None,
+        };
+        let h = o.derived().halfedge.as_ref().ok()?;
+        let st = match (self.mesh_edge, self.selection.point) {
+            (Some(e), _) => o.subdivision.edge_stencil(h, e)?,
+            (None, Some(v)) if v < h.vertex_count() => o
+                .subdivision
+                .vertex_stencil(h, casteljau::mesh::VertexId(v as u32))?,
+            _ => return None,
+        };
+        Some((o, st))
+    }
+
+    /// The weights of the shown stencil at its vertices that the drawn
+    /// surface does not hide from the camera.
+    fn stencil_labels(&self) -> Vec<(DVec3, String)> {
+        let Some((o, st)) = self.mesh_stencil() else {
+            return Vec::new();
+        };
+        let Ok(h) = &o.derived().halfedge else {
+            return Vec::new();
+        };
+        let surface = match &o.derived().refined {
+            Some(Ok(r)) => &r.mesh,
+            _ => h,
+        };
+        let p = h.positions();
+        let eye = self.viewport.camera.eye();
+        st.weights
+            .iter()
+            .filter(|(v, _)| !hidden(surface, eye, p[v.0 as usize]))
+            .map(|(v, w)| {
+                (
+                    p[v.0 as usize],
+                    crate::document::kinds::subdivision::fraction(*w),
+                )
+            })
+            .collect()
+    }
+
     /// The picked vertex of the selected mesh and its rings' vertices.
     fn ring_dots(&self) -> Vec<DVec3> {
+        if let Some((o, st)) = self.mesh_stencil().filter(|_| self.mesh_edge.is_some()) {
+            let p = crate::document::ObjectKind::points3(o);
+            return st.weights.iter().map(|(v, _)| p[v.0 as usize]).collect();
+        }
         let Some((o, v)) = self.selected_mesh_vertex() else {
             return Vec::new();
         };
@@ -809,6 +925,17 @@ impl Session {
     /// Fig. 9.11) across the edge the selected triangular patch shares with
     /// the one chosen in its join inspector, closed.
     fn selection_marks(&self) -> Vec<Vec<DVec3>> {
+        if let Some((o, st)) = self.mesh_stencil().filter(|_| self.mesh_edge.is_some()) {
+            // the picked edge, and the stencil round it
+            let p = crate::document::ObjectKind::points3(o);
+            let [a, b] = self.mesh_edge.unwrap_or_default();
+            let mut m = vec![vec![p[a as usize], p[b as usize]]];
+            m.extend(st.weights.iter().map(|(v, _)| {
+                let c = (p[a as usize] + p[b as usize]) * 0.5;
+                vec![c, p[v.0 as usize]]
+            }));
+            return m;
+        }
         if let Some((o, v)) = self.selected_mesh_vertex() {
             // a mesh vertex's k-neighbourhood: the edges of its faces
             return o
@@ -930,4 +1057,29 @@ pub(crate) fn describe(cmd: &Command) -> String {
         Command::RefineMidpoints { .. } => "every knot span halved".into(),
         Command::Replace { object, .. } => format!("object {object} replaced"),
     }
+}
+
+/// Whether a face of `m` lies between `eye` and `p` (beyond 100,000
+/// faces nothing is hidden, to keep frames fast).
+fn hidden(m: &casteljau::mesh::HalfEdgeMesh, eye: DVec3, p: DVec3) -> bool {
+    if m.face_count() > 100_000 {
+        return false;
+    }
+    let d = p - eye;
+    (0..m.face_count() as u32).any(|f| {
+        let [a, b, c] = m.face_points(casteljau::mesh::FaceId(f));
+        // Möller–Trumbore: eye + t d = a + u (b − a) + v (c − a)
+        let (e1, e2) = (b - a, c - a);
+        let q = d.cross(e2);
+        let det = e1.dot(q);
+        if det.abs() < 1e-14 {
+            return false;
+        }
+        let s = eye - a;
+        let u = s.dot(q) / det;
+        let r = s.cross(e1);
+        let v = d.dot(r) / det;
+        let t = e2.dot(r) / det;
+        u >= 0.0 && v >= 0.0 && u + v <= 1.0 && t > 1e-6 && t < 1.0 - 1e-6
+    })
 }

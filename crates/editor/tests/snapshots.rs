@@ -281,6 +281,35 @@ fn a_mesh_with_its_checkerboard_parametrization_and_a_vertex_ring() {
 }
 
 #[test]
+fn a_creased_loop_surface_with_a_vertex_stencil_and_its_spectrum() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddSubdivision);
+    });
+    // seen from the side, the pole nearest the camera picked: its even
+    // stencil written at its vertices
+    h.state_mut().viewport.camera.orbit(Vec2::new(90.0, 0.0));
+    frame_selected(&mut h);
+    let object = h.state().selection.object.unwrap();
+    let SceneObject::Mesh(m) = &h.state().doc.scene.objects[object] else {
+        panic!("a mesh")
+    };
+    let eye = h.state().viewport.camera.eye();
+    let p = m.mesh().positions();
+    let pole = (0..12usize)
+        .filter(|v| {
+            !m.subdivision
+                .creases
+                .iter()
+                .any(|c| c.contains(&(*v as u32)))
+        })
+        .min_by(|a, b| (p[*a] - eye).length().total_cmp(&(p[*b] - eye).length()))
+        .unwrap();
+    h.state_mut().selection.point = Some(pole);
+    h.run();
+    h.snapshot("subdivision_loop");
+}
+
+#[test]
 fn scattered_data_and_its_clough_tocher_surface() {
     let mut h = harness(|app| {
         app.run(casteljau_editor::actions::Action::AddScattered);

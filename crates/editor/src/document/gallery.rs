@@ -301,6 +301,32 @@ pub fn scattered_data() -> Result<SceneObject, crate::document::Refused> {
     Ok(crate::document::ScatteredObject::new("scattered data", points)?.into())
 }
 
+/// An icosahedron as the control mesh of a Loop surface, three levels,
+/// with a sharp crease round its waist (lecture ch. 11), beside the
+/// gallery.
+///
+/// # Errors
+/// None in practice (fixed data); the core's validation otherwise.
+pub fn subdivision_surface() -> Result<SceneObject, crate::document::Refused> {
+    use crate::document::kinds::subdivision::Subdivision;
+    let ico = casteljau::mesh::shapes::icosphere(0);
+    let placed: Vec<DVec3> = ico
+        .positions()
+        .iter()
+        .map(|p| DVec3::new(3.0 * p.x + 12.0, 3.0 * p.y + 8.0, 3.0 * p.z + 3.5))
+        .collect();
+    let mesh = casteljau::mesh::IndexedMesh::new(placed, ico.triangles().to_vec())?;
+    let h = casteljau::mesh::HalfEdgeMesh::new(&mesh)?;
+    let creases = casteljau::mesh::subdiv::Creases::waist(&h).edges;
+    let o = crate::document::MeshObject::new("subdivision surface", mesh)?;
+    Ok(o.with_subdivision(Subdivision {
+        levels: 3,
+        creases,
+        ..Subdivision::default()
+    })
+    .into())
+}
+
 /// A disc-like triangle mesh lifted into a bump (a centre and 8 rings of
 /// 24 vertices), beside the gallery, to parametrize (lecture ch. 10).
 ///

@@ -116,6 +116,9 @@ pub struct Shape3 {
     /// The edges of the triangles (a mesh's wireframe), drawn where the
     /// display's wireframe is on.
     pub wire: Vec<Vec<DVec3>>,
+    /// Sharp edges (the creases of a subdivision surface's control mesh),
+    /// drawn in orange.
+    pub sharp: Vec<Vec<DVec3>>,
     /// A planar object shown in the plane z = 0 (its handles are edited
     /// on the 2D canvas, not in space).
     pub planar: bool,

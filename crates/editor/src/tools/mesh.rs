@@ -2,6 +2,7 @@
 //! topology (V, E, F, the Euler characteristic, genus, components, border
 //! loops; lecture Thm. 10.1) or why the mesh is not a manifold with the
 //! repairs that apply, the picked vertex's valence, fan and k-rings, and
+//! the subdivision surface it controls ([`crate::tools::subdivision`]),
 //! the parametrization's weights, border map and checkerboard; the 3D
 //! view draws the k-neighbourhood and the border loops, the plane beside
 //! it the parametrization.
@@ -106,6 +107,7 @@ impl KindUi for MeshObject {
             }
         }
         action_button(ui, Action::ImportMesh, e);
+        crate::tools::subdivision::subdivision_ui(self, s, ui, i, e);
     }
 }
 
@@ -129,7 +131,9 @@ fn repairs(
             && ui.button(label).on_hover_text(tip).clicked()
             && let Ok(mut next) = MeshObject::new(o.name.clone(), fixed)
         {
-            next = next.with_settings(o.weights, o.border, o.checker);
+            next = next
+                .with_settings(o.weights, o.border, o.checker)
+                .with_subdivision(o.subdivision.clone());
             e.cmds.push(replace(next));
         }
     };

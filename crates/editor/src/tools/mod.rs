@@ -18,6 +18,7 @@ pub mod nurbs;
 pub mod pens;
 pub mod scattered;
 pub mod select;
+pub mod subdivision;
 pub mod surface;
 pub mod triangular;
 

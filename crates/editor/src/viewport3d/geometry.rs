@@ -74,6 +74,8 @@ pub const fn rgba(r: u8, g: u8, b: u8, a: u8) -> [f32; 4] {
 const CURVE: [f32; 4] = rgba(66, 135, 245, 255);
 const FLAT: [f32; 4] = rgba(90, 110, 150, 255);
 const POLYGON: [f32; 4] = rgba(150, 150, 150, 255);
+/// Sharp edges (creases).
+const SHARP: [f32; 4] = rgba(255, 140, 30, 255);
 const HANDLE: [f32; 4] = rgba(235, 235, 235, 255);
 const SELECTED: [f32; 4] = rgba(255, 170, 40, 255);
 const GRID: [f32; 4] = rgba(55, 58, 64, 255);
@@ -307,6 +309,9 @@ fn add_shape(g: &mut Geometry, shape: &Shape3, selected: bool) {
     }
     for w in &shape.wire {
         g.polyline(w, 1.0, WIRE);
+    }
+    for e in &shape.sharp {
+        g.polyline(e, if selected { 3.0 } else { 2.2 }, SHARP);
     }
     add_net(g, shape, selected);
 }

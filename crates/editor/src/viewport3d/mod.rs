@@ -72,6 +72,8 @@ pub struct Frame3d {
     pub marks: Vec<Vec<DVec3>>,
     /// Points to mark (a mesh vertex and its rings).
     pub mark_dots: Vec<DVec3>,
+    /// Texts at points (the weights of a subdivision stencil).
+    pub labels: Vec<(DVec3, String)>,
     /// What dragging a point of a surface's net moves.
     pub net_drag: NetDrag,
     /// The de Casteljau scaffolding of the selected surface: the scheme,
@@ -136,6 +138,8 @@ pub struct Outcome {
     pub clicked_surface: Option<(usize, DVec2)>,
     /// A click off the handles: where its ray meets the floor `z = 0`.
     pub clicked_floor: Option<DVec2>,
+    /// A click off the handles: where it was, on the screen.
+    pub clicked_at: Option<Pos2>,
 }
 
 impl Viewport3d {
@@ -376,6 +380,7 @@ impl Viewport3d {
                 // a click that changes the selection only selects
                 if hit.is_none_or(|(object, _)| selected == Some(object)) {
                     out.clicked_surface = hit;
+                    out.clicked_at = Some(pos);
                     let (from, dir) = self.camera.ray(rect, pos);
                     let t = -from.z / dir.z;
                     if dir.z != 0.0 && t.is_finite() && t > 0.0 {
@@ -479,6 +484,19 @@ impl Viewport3d {
         if let Some(l) = legend {
             surface_legend(&painter, rect, &l);
         }
+        let to = self.camera.projector(rect);
+        for (p, text) in &frame.labels {
+            if let Some(at) = to(*p) {
+                let g = painter.layout_no_wrap(
+                    text.clone(),
+                    FontId::monospace(12.0),
+                    Color32::from_rgb(255, 230, 120),
+                );
+                let r = Rect::from_min_size(at + Vec2::new(6.0, -18.0), g.size()).expand(2.0);
+                painter.rect_filled(r, 3.0, Color32::from_black_alpha(190));
+                painter.galley(r.min + Vec2::splat(2.0), g, Color32::WHITE);
+            }
+        }
         if let Some(c) = caption {
             painter.text(
                 rect.left_bottom() + Vec2::new(8.0, -6.0),
@@ -489,6 +507,30 @@ impl Viewport3d {
             );
         }
         out
+    }
+
+    /// The segment of `segments` nearest the screen point `pos` in the
+    /// last frame, if one passes within `within` points of it.
+    pub fn nearest_segment(
+        &self,
+        pos: Pos2,
+        segments: &[[DVec3; 2]],
+        within: f32,
+    ) -> Option<usize> {
+        let to = self.camera.projector(self.rect);
+        let mut best: Option<(f32, usize)> = None;
+        for (i, [a, b]) in segments.iter().enumerate() {
+            let (Some(a), Some(b)) = (to(*a), to(*b)) else {
+                continue;
+            };
+            let ab = b - a;
+            let t = ((pos - a).dot(ab) / ab.length_sq().max(1e-6)).clamp(0.0, 1.0);
+            let d = (a + ab * t - pos).length();
+            if d <= within && best.is_none_or(|(e, _)| d < e) {
+                best = Some((d, i));
+            }
+        }
+        best.map(|(_, i)| i)
     }
 
     /// The fallback drawing: the same geometry projected without depth.

@@ -59,6 +59,48 @@ impl Creases {
         Creases::default()
     }
 
+    /// The waist of a mesh between two poles: vertex 0 and the vertex
+    /// farthest from it; the edges from a neighbour of the one to a
+    /// neighbour of the other (on an icosahedron, the zigzag of ten edges
+    /// round its middle). Empty where the two rings share no edge.
+    ///
+    /// ```
+    /// use casteljau::mesh::subdiv::{Creases, VertexRule};
+    /// use casteljau::mesh::{HalfEdgeMesh, VertexId, shapes};
+    /// let ico = HalfEdgeMesh::new(&shapes::icosphere(0))?;
+    /// let w = Creases::waist(&ico);
+    /// assert_eq!(w.edges.len(), 10);
+    /// let s = w.resolve(&ico)?;
+    /// let creased = (0..12).filter(|v| s.rule(&ico, VertexId(*v)) == VertexRule::Crease);
+    /// assert_eq!(creased.count(), 10);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    pub fn waist(h: &HalfEdgeMesh) -> Creases {
+        let p = h.positions();
+        let a = VertexId(0);
+        let Some(b) = (0..h.vertex_count() as u32).map(VertexId).max_by(|x, y| {
+            let d = |v: &VertexId| (p[v.0 as usize] - p[0]).length_squared();
+            d(x).total_cmp(&d(y))
+        }) else {
+            return Creases::new();
+        };
+        let ra: Vec<VertexId> = h.neighbours(a).collect();
+        let rb: Vec<VertexId> = h.neighbours(b).collect();
+        let edges = (0..h.halfedge_count() as u32)
+            .map(HalfedgeId)
+            .filter(|e| *e < h.twin(*e))
+            .map(|e| (h.from(e), h.to(e)))
+            .filter(|(u, w)| {
+                (ra.contains(u) && rb.contains(w)) || (ra.contains(w) && rb.contains(u))
+            })
+            .map(|(u, w)| [u.0, w.0])
+            .collect();
+        Creases {
+            edges,
+            corners: Vec::new(),
+        }
+    }
+
     /// Whether nothing is tagged.
     pub fn is_empty(&self) -> bool {
         self.edges.is_empty() && self.corners.is_empty()

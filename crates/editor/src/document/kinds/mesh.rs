@@ -17,6 +17,7 @@ use casteljau::mesh::{FaceId, HalfEdgeMesh, IndexedMesh, Topology, VertexId};
 use serde::{Deserialize, Serialize};
 
 use crate::document::kind::{F64, ObjectKind, Refused, Shape3, refuse};
+use crate::document::kinds::subdivision::{Refined, Subdivision};
 
 /// How the border of a mesh is placed for its parametrization.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -65,6 +66,9 @@ pub struct Derived {
     pub halfedge: Result<HalfEdgeMesh, String>,
     /// The parametrization, or why there is none.
     pub param: Result<Parametrization, String>,
+    /// The subdivision surface, where one is asked for, or why there is
+    /// none.
+    pub refined: Option<Result<Refined, String>>,
     shape: Shape3,
 }
 
@@ -81,6 +85,8 @@ pub struct MeshObject {
     pub border: Border,
     /// Colour the mesh by a checkerboard through its parametrization.
     pub checker: bool,
+    /// The subdivision surface it controls.
+    pub subdivision: Subdivision,
     derived: OnceLock<Derived>,
 }
 
@@ -92,6 +98,7 @@ impl Clone for MeshObject {
             weights: self.weights,
             border: self.border,
             checker: self.checker,
+            subdivision: self.subdivision.clone(),
             derived: OnceLock::new(),
         }
     }
@@ -105,7 +112,15 @@ impl PartialEq for MeshObject {
             self.weights,
             self.border,
             self.checker,
-        ) == (&o.name, &o.mesh, o.weights, o.border, o.checker)
+            &self.subdivision,
+        ) == (
+            &o.name,
+            &o.mesh,
+            o.weights,
+            o.border,
+            o.checker,
+            &o.subdivision,
+        )
     }
 }
 
@@ -121,6 +136,8 @@ struct MeshData {
     border: Border,
     #[serde(default)]
     checker: bool,
+    #[serde(default)]
+    subdivision: Subdivision,
 }
 
 /// The weights in files, by name.
@@ -168,6 +185,7 @@ impl TryFrom<MeshData> for MeshObject {
         o.weights = d.weights.into();
         o.border = d.border;
         o.checker = d.checker;
+        o.subdivision = d.subdivision;
         Ok(o)
     }
 }
@@ -180,6 +198,7 @@ impl From<MeshObject> for MeshData {
             weights: o.weights.into(),
             border: o.border,
             checker: o.checker,
+            subdivision: o.subdivision,
             name: o.name,
         }
     }
@@ -208,6 +227,7 @@ impl MeshObject {
             weights: Weights::ShapePreserving,
             border: Border::Circle,
             checker: false,
+            subdivision: Subdivision::default(),
             derived: OnceLock::new(),
         })
     }
@@ -253,10 +273,41 @@ impl MeshObject {
             Ok(h) => parametrize(h, &self.border_map(h), self.weights).map_err(|e| e.to_string()),
             Err(_) => Err("no parametrization without a manifold".into()),
         };
-        let shape = self.make_shape(halfedge.as_ref().ok(), param.as_ref().ok());
+        let refined = match &halfedge {
+            Ok(h) if self.subdivision.is_on() => Some(self.subdivision.refine(h)),
+            _ => None,
+        };
+        let mut shape = self.make_shape(halfedge.as_ref().ok(), param.as_ref().ok());
+        if let Some(Ok(r)) = &refined {
+            // the surface replaces the mesh, which stays as its control
+            // mesh (drawn as a net) and its handles
+            shape.net = std::mem::take(&mut shape.wire);
+            let p = r.mesh.positions();
+            shape.triangle_colors.clear();
+            shape.triangles = (0..r.mesh.face_count() as u32)
+                .map(|f| {
+                    r.mesh
+                        .face_vertices(FaceId(f))
+                        .map(|v| (p[v.0 as usize], r.normals[v.0 as usize]))
+                })
+                .collect();
+        }
+        if let Ok(h) = &halfedge {
+            // the creases
+            let pos = self.mesh.positions();
+            let sharp = self.subdivision.sharpness(h);
+            shape.sharp.extend(
+                sharp
+                    .to_creases(h)
+                    .edges
+                    .iter()
+                    .map(|[a, b]| vec![pos[*a as usize], pos[*b as usize]]),
+            );
+        }
         Derived {
             halfedge,
             param,
+            refined,
             shape,
         }
     }
@@ -357,6 +408,13 @@ impl MeshObject {
         Some((rings, edges))
     }
 
+    /// The mesh with its subdivision settings changed.
+    pub fn with_subdivision(&self, subdivision: Subdivision) -> Self {
+        let mut o = self.clone();
+        o.subdivision = subdivision;
+        o
+    }
+
     /// The mesh with its weights, border map or checkerboard changed.
     pub fn with_settings(&self, weights: Weights, border: Border, checker: bool) -> Self {
         let mut o = self.clone();
@@ -377,8 +435,22 @@ impl ObjectKind for MeshObject {
     }
 
     fn kind_label(&self) -> String {
+        let s = &self.subdivision;
+        let sub = if s.is_on() {
+            format!(
+                ", {} {}",
+                s.scheme.label(),
+                if s.limit_applies() {
+                    format!("{} levels, on the limit", s.levels)
+                } else {
+                    format!("{} levels", s.levels)
+                }
+            )
+        } else {
+            String::new()
+        };
         format!(
-            "triangle mesh, {} vertices, {} triangles",
+            "triangle mesh, {} vertices, {} triangles{sub}",
             self.mesh.positions().len(),
             self.mesh.triangles().len()
         )

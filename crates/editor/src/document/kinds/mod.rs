@@ -15,6 +15,7 @@ mod knots;
 pub mod mesh;
 pub mod nurbs;
 pub mod scattered;
+pub mod subdivision;
 pub mod surface;
 pub mod triangular;
 
