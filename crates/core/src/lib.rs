@@ -208,6 +208,7 @@ mod math;
 pub mod mesh;
 mod parallel;
 pub mod poly;
+pub mod raytrace;
 pub mod surface;
 pub mod triangle;
 mod vector;
@@ -234,10 +235,12 @@ pub use vector::{Projective, Vector};
 #[doc = include_str!("../../../README.md")]
 struct ReadmeDoctests;
 
-/// The capability traits of curves, for `use casteljau::prelude::*;`.
+/// The capability traits of curves, and the ray intersection of
+/// surfaces, for `use casteljau::prelude::*;`.
 pub mod prelude {
     pub use crate::curve::{
         Curve, ParamCurve, ParamCurveArclen, ParamCurveBezier, ParamCurveBounds, ParamCurveDeriv,
         ParamCurveFlatten, ParamCurveNearest, ParamCurveSplit,
     };
+    pub use crate::raytrace::RayIntersect;
 }

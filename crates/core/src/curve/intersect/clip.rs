@@ -94,7 +94,7 @@ pub(crate) fn clip_range(p: &BezierPiece<'_, DVec2>, f: &FatLine) -> Option<(f64
 /// `e ≥ 0`: the abscissae of the points with `e_i ≥ 0` and of the zeros of
 /// every segment between a point above and one below (the hull's edges are
 /// among them). O(n²).
-fn nonnegative_range(n: usize, e: impl Fn(usize) -> f64) -> Option<(f64, f64)> {
+pub(crate) fn nonnegative_range(n: usize, e: impl Fn(usize) -> f64) -> Option<(f64, f64)> {
     let x = |i: usize| i as f64 / n as f64;
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for i in 0..=n {

@@ -19,7 +19,7 @@
 //! that coincide along a stretch as an [`Overlap`], not as a cloud of
 //! points. The clipping steps are data on request ([`intersect_recorded`]).
 
-mod clip;
+pub(crate) mod clip;
 mod line;
 mod overlap;
 mod selfx;

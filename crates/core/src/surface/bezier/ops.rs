@@ -17,6 +17,7 @@ use crate::vector::{Vector, check_finite, check_scalar, check_scalars};
 
 /// A direction of the parameter rectangle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum Direction {
     /// Along `u`: the lanes are the columns `b_0j … b_mj`.
     U,

@@ -1,0 +1,380 @@
+//! Bézier clipping of a ray against a rational tensor-product Bézier
+//! patch (lecture ch. 8; T. Nishita, T. W. Sederberg and M. Kakimoto, *Ray
+//! tracing trimmed rational surface patches*, SIGGRAPH 1990), steps 2 to
+//! 7, with the inventory's corrections:
+//!
+//! - the patch's homogeneous net projected onto the ray's two planes gives
+//!   a non-rational 2D patch `(R, S)` whose zeros are the hits (step 2);
+//! - clipping in `u` measures the signed distances `d_ij` of the projected
+//!   points to the line `L_u` through the origin *along the `v` edges*
+//!   (the average of `P_{i,m} − P_{i,0}`), so that `D(u, v) = Σ d_ij B_i
+//!   B_j` varies with `u`; `L_v` likewise along the `u` edges (step 3, the
+//!   text's formula and words disagree);
+//! - the convex hull of the points `(i/n, d_ij)` cut by the axis bounds
+//!   the `u` where `D` can vanish (steps 4 to 6), and the patch is
+//!   restricted to it by de Casteljau subdivision (step 7);
+//! - `u` and `v` alternate; where a pair of clips removes less than 20 %
+//!   of the box, it is split in half along its longer side and both halves
+//!   are clipped (several hits);
+//! - a box stops when its projected net lies within the accuracy of the
+//!   ray (or within 16 times it where clipping stalls), or at a cap on the
+//!   boxes examined (a grazing ray), its centre then a candidate; every
+//!   candidate is polished by Newton's method on `(R, S) = 0`.
+
+use alloc::vec::Vec;
+use glam::{DVec2, DVec3, DVec4};
+
+use super::Ray;
+use crate::curve::intersect::clip::nonnegative_range;
+use crate::surface::{BezierPatch, Direction};
+
+/// The most boxes one ray examines in one patch.
+pub const MAX_BOXES: usize = 4096;
+
+/// A box whose clipping stalls within this many times the accuracy of the
+/// ray has converged.
+const STALLED: f64 = 16.0;
+
+/// A box of the patch's domain, `[u0, u1] × [v0, v1]`.
+pub type DomainBox = [f64; 4];
+
+/// One clipping step, for display (lecture Figs. 8.2 to 8.5).
+#[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ClipStep {
+    /// The box of the domain before the step.
+    pub domain: DomainBox,
+    /// The direction clipped.
+    pub direction: Direction,
+    /// The projected net `(r_ij, s_ij)`, row `i` (in `u`) by row.
+    pub net: Vec<DVec2>,
+    /// Its rows and columns.
+    pub shape: (usize, usize),
+    /// The direction of the line `L_u` or `L_v` (unit).
+    pub line: DVec2,
+    /// The points `(i/n, d_ij)` (or `(j/m, d_ij)`) of the diagram.
+    pub diagram: Vec<DVec2>,
+    /// Their convex hull, counter-clockwise.
+    pub hull: Vec<DVec2>,
+    /// The part of `[0, 1]` where the hull meets the axis, `None`: the
+    /// box holds no hit.
+    pub interval: Option<(f64, f64)>,
+}
+
+/// What the clipping did: every step, the splits, the boxes that
+/// converged.
+#[derive(Clone, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct ClipRecord {
+    /// The steps, in order.
+    pub steps: Vec<ClipStep>,
+    /// The boxes split in two.
+    pub splits: Vec<DomainBox>,
+    /// The boxes that converged (each gave a candidate).
+    pub converged: Vec<DomainBox>,
+    /// Whether the cap on the boxes was reached.
+    pub capped: bool,
+}
+
+/// The projection of the homogeneous net `h` onto the ray's planes:
+/// `r_ij = ⟨n_1, P_ij⟩ + d_1 w_ij`, `s_ij` likewise.
+///
+/// # Errors
+/// [`crate::Error::NonFinite`] where the projection overflows.
+pub(crate) fn project(h: &BezierPatch<DVec4>, ray: &Ray) -> crate::Result<BezierPatch<DVec2>> {
+    let [(n1, d1), (n2, d2)] = ray.planes();
+    let (rows, cols) = h.shape();
+    let net = h
+        .net()
+        .iter()
+        .map(|p| {
+            let x = p.truncate();
+            DVec2::new(n1.dot(x) + d1 * p.w, n2.dot(x) + d2 * p.w)
+        })
+        .collect();
+    BezierPatch::from_net(rows, cols, net)
+}
+
+/// The direction of the clipping line for `dir`: along the edges of the
+/// other parameter (see the module docs), or, where they vanish, across
+/// the edges of `dir`; the `r` axis for a net that is a point.
+fn line(p: &BezierPatch<DVec2>, dir: Direction) -> DVec2 {
+    let (rows, cols) = p.shape();
+    let net = p.net();
+    let at = |i: usize, j: usize| net[i * cols + j];
+    let (n, m) = (rows - 1, cols - 1);
+    let along_v = (at(0, m) - at(0, 0)) + (at(n, m) - at(n, 0));
+    let along_u = (at(n, 0) - at(0, 0)) + (at(n, m) - at(0, m));
+    let (first, second) = match dir {
+        Direction::U => (along_v, along_u.perp()),
+        Direction::V => (along_u, along_v.perp()),
+    };
+    first
+        .try_normalize()
+        .or_else(|| second.try_normalize())
+        .unwrap_or(DVec2::X)
+}
+
+/// The local range of `dir` where `D` can come within `slack` of zero,
+/// and the diagram.
+fn clip(
+    p: &BezierPatch<DVec2>,
+    dir: Direction,
+    l: DVec2,
+    slack: f64,
+) -> (Option<(f64, f64)>, Vec<DVec2>) {
+    let (rows, cols) = p.shape();
+    let net = p.net();
+    let (k, other) = match dir {
+        Direction::U => (rows, cols),
+        Direction::V => (cols, rows),
+    };
+    let d = |a: usize, b: usize| {
+        let q = match dir {
+            Direction::U => net[a * cols + b],
+            Direction::V => net[b * cols + a],
+        };
+        l.perp_dot(q)
+    };
+    let deg = k - 1;
+    let hi = |a: usize| {
+        (0..other)
+            .map(|b| d(a, b))
+            .fold(f64::NEG_INFINITY, f64::max)
+            + slack
+    };
+    let lo = |a: usize| (0..other).map(|b| d(a, b)).fold(f64::INFINITY, f64::min) - slack;
+    let diagram = (0..k)
+        .flat_map(|a| {
+            let x = if deg == 0 { 0.0 } else { a as f64 / deg as f64 };
+            (0..other).map(move |b| (x, a, b))
+        })
+        .map(|(x, a, b)| DVec2::new(x, d(a, b)))
+        .collect();
+    if deg == 0 {
+        let hit = lo(0) <= 0.0 && hi(0) >= 0.0;
+        return (hit.then_some((0.0, 1.0)), diagram);
+    }
+    let range = nonnegative_range(deg, hi)
+        .zip(nonnegative_range(deg, |a| -lo(a)))
+        .map(|(a, b)| (a.0.max(b.0), a.1.min(b.1)))
+        .filter(|(a, b)| a <= b);
+    (range, diagram)
+}
+
+/// The convex hull of `pts`, counter-clockwise (monotone chain).
+fn hull(pts: &[DVec2]) -> Vec<DVec2> {
+    let mut p = pts.to_vec();
+    p.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    p.dedup();
+    if p.len() < 3 {
+        return p;
+    }
+    let mut h: Vec<DVec2> = Vec::with_capacity(2 * p.len());
+    for pass in 0..2 {
+        let start = h.len();
+        let iter: alloc::boxed::Box<dyn Iterator<Item = &DVec2>> = if pass == 0 {
+            alloc::boxed::Box::new(p.iter())
+        } else {
+            alloc::boxed::Box::new(p.iter().rev())
+        };
+        for q in iter {
+            while h.len() >= start + 2
+                && (h[h.len() - 1] - h[h.len() - 2]).perp_dot(*q - h[h.len() - 2]) <= 0.0
+            {
+                h.pop();
+            }
+            h.push(*q);
+        }
+        h.pop();
+    }
+    h
+}
+
+/// Whether the net's bounding box holds the origin, widened by `slack`.
+fn may_hold_origin(p: &BezierPatch<DVec2>, slack: f64) -> bool {
+    let (mut lo, mut hi) = (DVec2::INFINITY, DVec2::NEG_INFINITY);
+    for q in p.net() {
+        lo = lo.min(*q);
+        hi = hi.max(*q);
+    }
+    lo.x <= slack && lo.y <= slack && hi.x >= -slack && hi.y >= -slack
+}
+
+/// The largest distance of a net point from the origin.
+fn extent(p: &BezierPatch<DVec2>) -> f64 {
+    p.net().iter().fold(0.0f64, |m, q| m.max(q.length()))
+}
+
+/// The candidate parameters of the zeros of the projected patch `p` on
+/// the unit square: the centres of the boxes that converged to within
+/// `tol` of the origin (in the projection's units, the homogeneous
+/// distance). Records the steps into `record` when given.
+pub(crate) fn candidates(
+    p: &BezierPatch<DVec2>,
+    tol: f64,
+    mut record: Option<&mut ClipRecord>,
+) -> Vec<DVec2> {
+    let slack = 4.0 * f64::EPSILON * extent(p);
+    let mut out = Vec::new();
+    let mut stack: Vec<(BezierPatch<DVec2>, DomainBox)> =
+        alloc::vec![(p.clone(), [0.0, 1.0, 0.0, 1.0])];
+    let mut boxes = 0;
+    while let Some((mut q, mut b)) = stack.pop() {
+        boxes += 1;
+        if boxes > MAX_BOXES {
+            if let Some(r) = record.as_deref_mut() {
+                r.capped = true;
+            }
+            // what is left: each box's centre, where it is near the ray
+            if extent(&q) <= crate::math::sqrt(tol) {
+                out.push(DVec2::new(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])));
+            }
+            continue;
+        }
+        if !may_hold_origin(&q, slack + tol) {
+            continue;
+        }
+        let before = [b[1] - b[0], b[3] - b[2]];
+        let mut empty = false;
+        for dir in [Direction::U, Direction::V] {
+            if extent(&q) <= tol {
+                break;
+            }
+            let l = line(&q, dir);
+            let (range, diagram) = clip(&q, dir, l, tol + 8.0 * f64::EPSILON * extent(&q));
+            if let Some(r) = record.as_deref_mut() {
+                r.steps.push(ClipStep {
+                    domain: b,
+                    direction: dir,
+                    net: q.net().to_vec(),
+                    shape: q.shape(),
+                    line: l,
+                    hull: hull(&diagram),
+                    diagram,
+                    interval: range,
+                });
+            }
+            let Some((lo, hi)) = range else {
+                empty = true;
+                break;
+            };
+            // keep a hair of slack so that a hit on the cut is not lost
+            let pad = 1e-12;
+            let (lo, hi) = ((lo - pad).max(0.0), (hi + pad).min(1.0));
+            if lo > 0.0 || hi < 1.0 {
+                q = match dir {
+                    Direction::U => q.restrict(lo, hi, 0.0, 1.0),
+                    Direction::V => q.restrict(0.0, 1.0, lo, hi),
+                }
+                .unwrap_or(q);
+                let (a, c) = match dir {
+                    Direction::U => (0, 1),
+                    Direction::V => (2, 3),
+                };
+                let w = b[c] - b[a];
+                (b[a], b[c]) = (b[a] + lo * w, b[a] + hi * w);
+            }
+        }
+        if empty {
+            continue;
+        }
+        let size = [b[1] - b[0], b[3] - b[2]];
+        if extent(&q) <= tol || (size[0] <= 1e-15 && size[1] <= 1e-15) {
+            if let Some(r) = record.as_deref_mut() {
+                r.converged.push(b);
+            }
+            out.push(DVec2::new(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])));
+            continue;
+        }
+        let shrunk = (size[0] * size[1]) <= 0.64 * (before[0] * before[1]);
+        if shrunk {
+            stack.push((q, b));
+            continue;
+        }
+        // clipping stalls on a box the ray passes within a few times the
+        // accuracy of: the rounding of its net, not another hit
+        if extent(&q) <= STALLED * tol {
+            if let Some(r) = record.as_deref_mut() {
+                r.converged.push(b);
+            }
+            out.push(DVec2::new(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])));
+            continue;
+        }
+        // less than 20 % clipped in each direction: split the longer side
+        if let Some(r) = record.as_deref_mut() {
+            r.splits.push(b);
+        }
+        let dir = if size[0] >= size[1] {
+            Direction::U
+        } else {
+            Direction::V
+        };
+        if let Ok((x, y)) = q.subdivide(dir, 0.5) {
+            let (bx, by) = match dir {
+                Direction::U => {
+                    let m = 0.5 * (b[0] + b[1]);
+                    ([b[0], m, b[2], b[3]], [m, b[1], b[2], b[3]])
+                }
+                Direction::V => {
+                    let m = 0.5 * (b[2] + b[3]);
+                    ([b[0], b[1], b[2], m], [b[0], b[1], m, b[3]])
+                }
+            };
+            stack.push((y, by));
+            stack.push((x, bx));
+        }
+    }
+    out
+}
+
+/// Newton's method on `(R, S)(u, v) = 0` from `start`, kept in the unit
+/// square: the parameters, and the size of `(R, S)` there.
+pub(crate) fn polish(p: &BezierPatch<DVec2>, start: DVec2) -> (DVec2, f64) {
+    let mut x = start;
+    let mut f = p.eval(x.x, x.y);
+    for _ in 0..16 {
+        let fu = p.deriv(x.x, x.y, 1, 0);
+        let fv = p.deriv(x.x, x.y, 0, 1);
+        let det = fu.perp_dot(fv);
+        if det == 0.0 || !det.is_finite() {
+            break;
+        }
+        // solve [fu fv] δ = −f
+        let delta = DVec2::new(f.perp_dot(fv), fu.perp_dot(f)) / -det;
+        let next = (x + delta).clamp(DVec2::ZERO, DVec2::ONE);
+        let g = p.eval(next.x, next.y);
+        if g.length() >= f.length() {
+            break;
+        }
+        x = next;
+        f = g;
+        if delta.length() <= 1e-16 {
+            break;
+        }
+    }
+    (x, f.length())
+}
+
+/// The point and the unit normal `F_u × F_v` of the homogeneous patch `h`
+/// at `(u, v)` (quotient rule); where the partials are parallel (a
+/// collapsed edge), the normal of a point a little inside.
+pub(crate) fn point_normal(h: &BezierPatch<DVec4>, u: f64, v: f64) -> (DVec3, DVec3) {
+    let frame = |u: f64, v: f64| {
+        let a = h.eval(u, v);
+        let au = h.deriv(u, v, 1, 0);
+        let av = h.deriv(u, v, 0, 1);
+        let p = a.truncate() / a.w;
+        let fu = (au.truncate() - p * au.w) / a.w;
+        let fv = (av.truncate() - p * av.w) / a.w;
+        (p, fu.cross(fv), fu.length() * fv.length())
+    };
+    let (p, n, scale) = frame(u, v);
+    if n.length() > 1e-10 * scale {
+        return (p, n.normalize());
+    }
+    let e = 1e-6;
+    let inside = |x: f64| if x < 0.5 { x + e } else { x - e };
+    let (_, n, _) = frame(inside(u), inside(v));
+    (p, n.normalize_or_zero())
+}
