@@ -17,9 +17,11 @@
 //!   of the box, it is split in half along its longer side and both halves
 //!   are clipped (several hits);
 //! - a box stops when its projected net lies within the accuracy of the
-//!   ray (or within 16 times it where clipping stalls), or at a cap on the
-//!   boxes examined (a grazing ray), its centre then a candidate; every
-//!   candidate is polished by Newton's method on `(R, S) = 0`.
+//!   ray (or within 16 times it where clipping stalls), when it is smaller
+//!   than 2.5e-7 in both parameters, or at a cap on the boxes examined, its
+//!   centre then a candidate; every candidate is polished by Newton's
+//!   method on `(R, S) = 0`, and candidates within 1e-6 of each other are
+//!   one hit.
 
 use alloc::vec::Vec;
 use glam::{DVec2, DVec3, DVec4};
@@ -34,6 +36,12 @@ pub const MAX_BOXES: usize = 4096;
 /// A box whose clipping stalls within this many times the accuracy of the
 /// ray has converged.
 const STALLED: f64 = 16.0;
+
+/// A box this small in both parameters has converged: its centre is close
+/// enough for Newton's method, and hits closer than this are one (near a
+/// grazing ray, the boxes within the accuracy of it would otherwise tile
+/// a thin strip along the ray's shadow by the million).
+pub(crate) const SMALL_BOX: f64 = 2.5e-7;
 
 /// A box of the patch's domain, `[u0, u1] × [v0, v1]`.
 pub type DomainBox = [f64; 4];
@@ -280,7 +288,7 @@ pub(crate) fn candidates(
             continue;
         }
         let size = [b[1] - b[0], b[3] - b[2]];
-        if extent(&q) <= tol || (size[0] <= 1e-15 && size[1] <= 1e-15) {
+        if extent(&q) <= tol || size[0].max(size[1]) <= SMALL_BOX {
             if let Some(r) = record.as_deref_mut() {
                 r.converged.push(b);
             }
