@@ -26,14 +26,20 @@
 //! # Ok::<(), casteljau::Error>(())
 //! ```
 
+mod bvh;
 mod clip;
 mod ray;
+mod render;
+mod scene;
 
 use alloc::vec::Vec;
 use glam::{DVec2, DVec3, DVec4};
 
+pub use bvh::{Aabb, Bvh};
 pub use clip::{ClipRecord, ClipStep, DomainBox, MAX_BOXES};
 pub use ray::Ray;
+pub use render::{Camera, Image, Progress, RenderOptions, render};
+pub use scene::{Light, Material, Scene, SceneHit, Trim};
 
 use crate::error::Result;
 use crate::surface::{
