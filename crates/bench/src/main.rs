@@ -10,6 +10,7 @@
 
 mod meshes;
 mod peer;
+mod raytrace;
 mod rust_peers;
 
 use std::hint::black_box;
@@ -643,6 +644,14 @@ fn main() {
     if "mesh_halfedge_build".contains(&filter) || filter.contains("mesh_halfedge") {
         extra = true;
         meshes::halfedge_build();
+    }
+    if "raytrace_bicubic_patch_tests".contains(&filter) || filter.contains("raytrace") {
+        extra = true;
+        raytrace::patch_tests();
+    }
+    if "raytrace_teapot_1024".contains(&filter) || filter.contains("raytrace") {
+        extra = true;
+        raytrace::teapot();
     }
     if "mesh_obj_read".contains(&filter) || filter.contains("mesh_obj") {
         extra = true;

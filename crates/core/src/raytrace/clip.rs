@@ -27,6 +27,7 @@ use alloc::vec::Vec;
 use glam::{DVec2, DVec3, DVec4};
 
 use super::Ray;
+use super::net::Net;
 use crate::curve::intersect::clip::nonnegative_range;
 use crate::surface::{BezierPatch, Direction};
 
@@ -84,35 +85,28 @@ pub struct ClipRecord {
     pub capped: bool,
 }
 
-/// The projection of the homogeneous net `h` onto the ray's planes:
-/// `r_ij = ⟨n_1, P_ij⟩ + d_1 w_ij`, `s_ij` likewise.
+/// The projection of the homogeneous net `h` onto the ray's planes into
+/// `pts` (as many as the net has): `r_ij = ⟨n_1, P_ij⟩ + d_1 w_ij`, `s_ij`
+/// likewise.
 ///
 /// # Errors
 /// [`crate::Error::NonFinite`] where the projection overflows.
-pub(crate) fn project(h: &BezierPatch<DVec4>, ray: &Ray) -> crate::Result<BezierPatch<DVec2>> {
+pub(crate) fn project(h: &BezierPatch<DVec4>, ray: &Ray, pts: &mut [DVec2]) -> crate::Result<()> {
     let [(n1, d1), (n2, d2)] = ray.planes();
-    let (rows, cols) = h.shape();
-    let net = h
-        .net()
-        .iter()
-        .map(|p| {
-            let x = p.truncate();
-            DVec2::new(n1.dot(x) + d1 * p.w, n2.dot(x) + d2 * p.w)
-        })
-        .collect();
-    BezierPatch::from_net(rows, cols, net)
+    for (q, p) in pts.iter_mut().zip(h.net()) {
+        let x = p.truncate();
+        *q = DVec2::new(n1.dot(x) + d1 * p.w, n2.dot(x) + d2 * p.w);
+    }
+    crate::vector::check_finite("projected control points", &pts[..h.net().len()])
 }
 
 /// The direction of the clipping line for `dir`: along the edges of the
 /// other parameter (see the module docs), or, where they vanish, across
 /// the edges of `dir`; the `r` axis for a net that is a point.
-fn line(p: &BezierPatch<DVec2>, dir: Direction) -> DVec2 {
-    let (rows, cols) = p.shape();
-    let net = p.net();
-    let at = |i: usize, j: usize| net[i * cols + j];
-    let (n, m) = (rows - 1, cols - 1);
-    let along_v = (at(0, m) - at(0, 0)) + (at(n, m) - at(n, 0));
-    let along_u = (at(n, 0) - at(0, 0)) + (at(n, m) - at(0, m));
+fn line<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(p: &Net<P>, dir: Direction) -> DVec2 {
+    let (n, m) = (p.rows - 1, p.cols - 1);
+    let along_v = (p.at(0, m) - p.at(0, 0)) + (p.at(n, m) - p.at(n, 0));
+    let along_u = (p.at(n, 0) - p.at(0, 0)) + (p.at(n, m) - p.at(0, m));
     let (first, second) = match dir {
         Direction::U => (along_v, along_u.perp()),
         Direction::V => (along_u, along_v.perp()),
@@ -124,50 +118,53 @@ fn line(p: &BezierPatch<DVec2>, dir: Direction) -> DVec2 {
 }
 
 /// The local range of `dir` where `D` can come within `slack` of zero,
-/// and the diagram.
-fn clip(
-    p: &BezierPatch<DVec2>,
+/// and, when `diagram` is given, the points of the diagram into it.
+fn clip<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
+    p: &Net<P>,
     dir: Direction,
     l: DVec2,
     slack: f64,
-) -> (Option<(f64, f64)>, Vec<DVec2>) {
-    let (rows, cols) = p.shape();
-    let net = p.net();
+    diagram: Option<&mut Vec<DVec2>>,
+) -> Option<(f64, f64)> {
     let (k, other) = match dir {
-        Direction::U => (rows, cols),
-        Direction::V => (cols, rows),
+        Direction::U => (p.rows, p.cols),
+        Direction::V => (p.cols, p.rows),
     };
     let d = |a: usize, b: usize| {
         let q = match dir {
-            Direction::U => net[a * cols + b],
-            Direction::V => net[b * cols + a],
+            Direction::U => p.at(a, b),
+            Direction::V => p.at(b, a),
         };
         l.perp_dot(q)
     };
     let deg = k - 1;
-    let hi = |a: usize| {
-        (0..other)
-            .map(|b| d(a, b))
-            .fold(f64::NEG_INFINITY, f64::max)
-            + slack
-    };
-    let lo = |a: usize| (0..other).map(|b| d(a, b)).fold(f64::INFINITY, f64::min) - slack;
-    let diagram = (0..k)
-        .flat_map(|a| {
-            let x = if deg == 0 { 0.0 } else { a as f64 / deg as f64 };
-            (0..other).map(move |b| (x, a, b))
-        })
-        .map(|(x, a, b)| DVec2::new(x, d(a, b)))
-        .collect();
-    if deg == 0 {
-        let hit = lo(0) <= 0.0 && hi(0) >= 0.0;
-        return (hit.then_some((0.0, 1.0)), diagram);
+    // the column maxima and minima, widened by the slack
+    let (mut hi, mut lo) = ([f64::NEG_INFINITY; 16], [f64::INFINITY; 16]);
+    for a in 0..k.min(16) {
+        for b in 0..other {
+            let x = d(a, b);
+            hi[a] = hi[a].max(x);
+            lo[a] = lo[a].min(x);
+        }
+        hi[a] += slack;
+        lo[a] -= slack;
     }
-    let range = nonnegative_range(deg, hi)
-        .zip(nonnegative_range(deg, |a| -lo(a)))
+    if let Some(out) = diagram {
+        for a in 0..k {
+            let x = if deg == 0 { 0.0 } else { a as f64 / deg as f64 };
+            out.extend((0..other).map(|b| DVec2::new(x, d(a, b))));
+        }
+    }
+    if deg == 0 {
+        return (lo[0] <= 0.0 && hi[0] >= 0.0).then_some((0.0, 1.0));
+    }
+    if k > 16 {
+        return Some((0.0, 1.0)); // no bound for degrees beyond 15
+    }
+    nonnegative_range(deg, |a| hi[a])
+        .zip(nonnegative_range(deg, |a| -lo[a]))
         .map(|(a, b)| (a.0.max(b.0), a.1.min(b.1)))
-        .filter(|(a, b)| a <= b);
-    (range, diagram)
+        .filter(|(a, b)| a <= b)
 }
 
 /// The convex hull of `pts`, counter-clockwise (monotone chain).
@@ -178,55 +175,44 @@ fn hull(pts: &[DVec2]) -> Vec<DVec2> {
     if p.len() < 3 {
         return p;
     }
-    let mut h: Vec<DVec2> = Vec::with_capacity(2 * p.len());
-    for pass in 0..2 {
-        let start = h.len();
-        let iter: alloc::boxed::Box<dyn Iterator<Item = &DVec2>> = if pass == 0 {
-            alloc::boxed::Box::new(p.iter())
-        } else {
-            alloc::boxed::Box::new(p.iter().rev())
-        };
-        for q in iter {
-            while h.len() >= start + 2
-                && (h[h.len() - 1] - h[h.len() - 2]).perp_dot(*q - h[h.len() - 2]) <= 0.0
-            {
-                h.pop();
-            }
-            h.push(*q);
+    let turn = |h: &[DVec2], q: DVec2| {
+        let k = h.len();
+        (h[k - 1] - h[k - 2]).perp_dot(q - h[k - 2]) <= 0.0
+    };
+    let mut lower: Vec<DVec2> = Vec::with_capacity(p.len());
+    for q in &p {
+        while lower.len() >= 2 && turn(&lower, *q) {
+            lower.pop();
         }
-        h.pop();
+        lower.push(*q);
     }
-    h
-}
-
-/// Whether the net's bounding box holds the origin, widened by `slack`.
-fn may_hold_origin(p: &BezierPatch<DVec2>, slack: f64) -> bool {
-    let (mut lo, mut hi) = (DVec2::INFINITY, DVec2::NEG_INFINITY);
-    for q in p.net() {
-        lo = lo.min(*q);
-        hi = hi.max(*q);
+    let mut upper: Vec<DVec2> = Vec::with_capacity(p.len());
+    for q in p.iter().rev() {
+        while upper.len() >= 2 && turn(&upper, *q) {
+            upper.pop();
+        }
+        upper.push(*q);
     }
-    lo.x <= slack && lo.y <= slack && hi.x >= -slack && hi.y >= -slack
+    lower.pop();
+    upper.pop();
+    lower.extend(upper);
+    lower
 }
 
-/// The largest distance of a net point from the origin.
-fn extent(p: &BezierPatch<DVec2>) -> f64 {
-    p.net().iter().fold(0.0f64, |m, q| m.max(q.length()))
-}
-
-/// The candidate parameters of the zeros of the projected patch `p` on
-/// the unit square: the centres of the boxes that converged to within
-/// `tol` of the origin (in the projection's units, the homogeneous
-/// distance). Records the steps into `record` when given.
-pub(crate) fn candidates(
-    p: &BezierPatch<DVec2>,
+/// The candidate parameters of the zeros of the projected net `p` on the
+/// unit square: the centres of the boxes that converged to within `tol`
+/// of the origin (in the projection's units, the homogeneous distance).
+/// Records the steps into `record` when given.
+pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
+    p: &Net<P>,
     tol: f64,
     mut record: Option<&mut ClipRecord>,
 ) -> Vec<DVec2> {
-    let slack = 4.0 * f64::EPSILON * extent(p);
+    let slack = 4.0 * f64::EPSILON * p.extent();
     let mut out = Vec::new();
-    let mut stack: Vec<(BezierPatch<DVec2>, DomainBox)> =
-        alloc::vec![(p.clone(), [0.0, 1.0, 0.0, 1.0])];
+    let mut stack: Vec<(Net<P>, DomainBox)> = Vec::with_capacity(8);
+    stack.push((p.clone(), [0.0, 1.0, 0.0, 1.0]));
+    let centre = |b: &DomainBox| DVec2::new(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]));
     let mut boxes = 0;
     while let Some((mut q, mut b)) = stack.pop() {
         boxes += 1;
@@ -235,34 +221,41 @@ pub(crate) fn candidates(
                 r.capped = true;
             }
             // what is left: each box's centre, where it is near the ray
-            if extent(&q) <= crate::math::sqrt(tol) {
-                out.push(DVec2::new(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])));
+            if q.extent() <= crate::math::sqrt(tol) {
+                out.push(centre(&b));
             }
             continue;
         }
-        if !may_hold_origin(&q, slack + tol) {
+        if !q.may_hold_origin(slack + tol) {
             continue;
         }
         let before = [b[1] - b[0], b[3] - b[2]];
         let mut empty = false;
         for dir in [Direction::U, Direction::V] {
-            if extent(&q) <= tol {
+            let ext = q.extent();
+            if ext <= tol {
                 break;
             }
             let l = line(&q, dir);
-            let (range, diagram) = clip(&q, dir, l, tol + 8.0 * f64::EPSILON * extent(&q));
-            if let Some(r) = record.as_deref_mut() {
-                r.steps.push(ClipStep {
-                    domain: b,
-                    direction: dir,
-                    net: q.net().to_vec(),
-                    shape: q.shape(),
-                    line: l,
-                    hull: hull(&diagram),
-                    diagram,
-                    interval: range,
-                });
-            }
+            let s = tol + 8.0 * f64::EPSILON * ext;
+            let range = match record.as_deref_mut() {
+                Some(r) => {
+                    let mut diagram = Vec::new();
+                    let range = clip(&q, dir, l, s, Some(&mut diagram));
+                    r.steps.push(ClipStep {
+                        domain: b,
+                        direction: dir,
+                        net: q.points().to_vec(),
+                        shape: (q.rows, q.cols),
+                        line: l,
+                        hull: hull(&diagram),
+                        diagram,
+                        interval: range,
+                    });
+                    range
+                }
+                None => clip(&q, dir, l, s, None),
+            };
             let Some((lo, hi)) = range else {
                 empty = true;
                 break;
@@ -271,11 +264,7 @@ pub(crate) fn candidates(
             let pad = 1e-12;
             let (lo, hi) = ((lo - pad).max(0.0), (hi + pad).min(1.0));
             if lo > 0.0 || hi < 1.0 {
-                q = match dir {
-                    Direction::U => q.restrict(lo, hi, 0.0, 1.0),
-                    Direction::V => q.restrict(0.0, 1.0, lo, hi),
-                }
-                .unwrap_or(q);
+                q.restrict(dir, lo, hi);
                 let (a, c) = match dir {
                     Direction::U => (0, 1),
                     Direction::V => (2, 3),
@@ -288,11 +277,11 @@ pub(crate) fn candidates(
             continue;
         }
         let size = [b[1] - b[0], b[3] - b[2]];
-        if extent(&q) <= tol || size[0].max(size[1]) <= SMALL_BOX {
+        if q.extent() <= tol || size[0].max(size[1]) <= SMALL_BOX {
             if let Some(r) = record.as_deref_mut() {
                 r.converged.push(b);
             }
-            out.push(DVec2::new(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])));
+            out.push(centre(&b));
             continue;
         }
         let shrunk = (size[0] * size[1]) <= 0.64 * (before[0] * before[1]);
@@ -302,11 +291,11 @@ pub(crate) fn candidates(
         }
         // clipping stalls on a box the ray passes within a few times the
         // accuracy of: the rounding of its net, not another hit
-        if extent(&q) <= STALLED * tol {
+        if q.extent() <= STALLED * tol {
             if let Some(r) = record.as_deref_mut() {
                 r.converged.push(b);
             }
-            out.push(DVec2::new(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])));
+            out.push(centre(&b));
             continue;
         }
         // less than 20 % clipped in each direction: split the longer side
@@ -318,32 +307,32 @@ pub(crate) fn candidates(
         } else {
             Direction::V
         };
-        if let Ok((x, y)) = q.subdivide(dir, 0.5) {
-            let (bx, by) = match dir {
-                Direction::U => {
-                    let m = 0.5 * (b[0] + b[1]);
-                    ([b[0], m, b[2], b[3]], [m, b[1], b[2], b[3]])
-                }
-                Direction::V => {
-                    let m = 0.5 * (b[2] + b[3]);
-                    ([b[0], b[1], b[2], m], [b[0], b[1], m, b[3]])
-                }
-            };
-            stack.push((y, by));
-            stack.push((x, bx));
-        }
+        let (x, y) = q.halves(dir);
+        let (bx, by) = match dir {
+            Direction::U => {
+                let m = 0.5 * (b[0] + b[1]);
+                ([b[0], m, b[2], b[3]], [m, b[1], b[2], b[3]])
+            }
+            Direction::V => {
+                let m = 0.5 * (b[2] + b[3]);
+                ([b[0], b[1], b[2], m], [b[0], b[1], m, b[3]])
+            }
+        };
+        stack.push((y, by));
+        stack.push((x, bx));
     }
     out
 }
 
 /// Newton's method on `(R, S)(u, v) = 0` from `start`, kept in the unit
 /// square: the parameters, and the size of `(R, S)` there.
-pub(crate) fn polish(p: &BezierPatch<DVec2>, start: DVec2) -> (DVec2, f64) {
+pub(crate) fn polish<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
+    p: &Net<P>,
+    start: DVec2,
+) -> (DVec2, f64) {
     let mut x = start;
-    let mut f = p.eval(x.x, x.y);
+    let (mut f, mut fu, mut fv) = p.eval_partials(x.x, x.y);
     for _ in 0..16 {
-        let fu = p.deriv(x.x, x.y, 1, 0);
-        let fv = p.deriv(x.x, x.y, 0, 1);
         let det = fu.perp_dot(fv);
         if det == 0.0 || !det.is_finite() {
             break;
@@ -351,12 +340,11 @@ pub(crate) fn polish(p: &BezierPatch<DVec2>, start: DVec2) -> (DVec2, f64) {
         // solve [fu fv] δ = −f
         let delta = DVec2::new(f.perp_dot(fv), fu.perp_dot(f)) / -det;
         let next = (x + delta).clamp(DVec2::ZERO, DVec2::ONE);
-        let g = p.eval(next.x, next.y);
+        let (g, gu, gv) = p.eval_partials(next.x, next.y);
         if g.length() >= f.length() {
             break;
         }
-        x = next;
-        f = g;
+        (x, f, fu, fv) = (next, g, gu, gv);
         if delta.length() <= 1e-16 {
             break;
         }

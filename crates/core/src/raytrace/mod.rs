@@ -28,6 +28,7 @@
 
 mod bvh;
 mod clip;
+mod net;
 mod ray;
 mod render;
 mod scene;
@@ -92,7 +93,54 @@ fn trace(
     record: Option<&mut ClipRecord>,
 ) -> Result<Vec<Hit>> {
     let accuracy = crate::curve::intersect::check_accuracy(accuracy)?;
-    let p = clip::project(h, ray)?;
+    let (rows, cols) = h.shape();
+    // the net on the stack for the common sizes
+    match rows * cols {
+        0..=16 => trace_in(
+            h,
+            ray,
+            accuracy,
+            record,
+            net::Net {
+                rows,
+                cols,
+                pts: [DVec2::ZERO; 16],
+            },
+        ),
+        17..=64 => trace_in(
+            h,
+            ray,
+            accuracy,
+            record,
+            net::Net {
+                rows,
+                cols,
+                pts: [DVec2::ZERO; 64],
+            },
+        ),
+        n => trace_in(
+            h,
+            ray,
+            accuracy,
+            record,
+            net::Net {
+                rows,
+                cols,
+                pts: alloc::vec![DVec2::ZERO; n],
+            },
+        ),
+    }
+}
+
+/// [`trace`] with the projected net in `net`'s buffer.
+fn trace_in<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
+    h: &BezierPatch<DVec4>,
+    ray: &Ray,
+    accuracy: f64,
+    record: Option<&mut ClipRecord>,
+    mut net: net::Net<P>,
+) -> Result<Vec<Hit>> {
+    clip::project(h, ray, net.pts.as_mut())?;
     // (R, S) is w(u, v) times the distance to the ray's line: its bound
     // is the accuracy times the smallest weight
     let wmin = h
@@ -100,10 +148,10 @@ fn trace(
         .iter()
         .fold(f64::INFINITY, |m, q| m.min(q.w.abs()))
         .max(f64::MIN_POSITIVE);
-    let found = clip::candidates(&p, accuracy * wmin, record);
+    let found = clip::candidates(&net, accuracy * wmin, record);
     let mut hits: Vec<Hit> = Vec::with_capacity(found.len());
     for c in found {
-        let (uv, _) = clip::polish(&p, c);
+        let (uv, _) = clip::polish(&net, c);
         let (point, normal) = clip::point_normal(h, uv.x, uv.y);
         let t = ray.param_of(point);
         let residual = (point - ray.at(t)).length();
@@ -130,6 +178,9 @@ const SAME_HIT: f64 = 1e-6;
 /// parameters, the one nearest the ray.
 fn merge(hits: Vec<Hit>) -> Vec<Hit> {
     let n = hits.len();
+    if n <= 1 {
+        return hits;
+    }
     let mut root: Vec<usize> = (0..n).collect();
     fn find(root: &mut [usize], mut i: usize) -> usize {
         while root[i] != i {
