@@ -126,6 +126,7 @@ pub enum Action {
     ShadeMean,
     ShadeZebra,
     ResetView,
+    ToggleRender,
     Animate,
     Palette,
     Help,
@@ -153,7 +154,7 @@ marks the point in the other; the strip holds the knot rulers in u and in v.";
 
 impl Action {
     /// Every action, in menu order.
-    pub const ALL: [Action; 76] = [
+    pub const ALL: [Action; 77] = [
         Action::NewGallery,
         Action::NewEmpty,
         Action::Save,
@@ -209,6 +210,7 @@ impl Action {
         Action::ShadeMean,
         Action::ShadeZebra,
         Action::ResetView,
+        Action::ToggleRender,
         Action::Animate,
         Action::Palette,
         Action::Help,
@@ -250,7 +252,7 @@ impl Action {
             | ToolInterpolate | ToolFit | ToolConic | ToolCircle | ToolArc => Group::Tools,
             ToggleConstruction | ToggleBlossom | ToggleHull | ToggleLocalHull
             | ToggleBezierPoints | ToggleComb | ToggleOsculating | ToggleSnap | ToggleFrenet3d
-            | ToggleTube | ResetView | Animate => Group::View,
+            | ToggleTube | ResetView | ToggleRender | Animate => Group::View,
             SurfaceShaded | SurfaceWireframe | SurfaceIso | SurfaceNormals | SurfaceNet
             | ShadePlain | ShadeGaussian | ShadeMean | ShadeZebra => Group::View,
             Palette | Help => Group::Help,
@@ -372,6 +374,7 @@ impl Action {
             ShadeMean => "Surface colour: mean curvature",
             ShadeZebra => "Surface colour: zebra stripes",
             ResetView => "Reset 2D view",
+            ToggleRender => "Ray-traced render…",
             Animate => "Animate t",
             Palette => "Command palette",
             Help => "Help",
@@ -526,6 +529,9 @@ impl Action {
                 "reflected stripes: they stay continuous across a G1 join, and smooth across a G2 one"
             }
             ResetView => "reset pan and zoom of the 2D canvas",
+            ToggleRender => {
+                "the scene's surfaces ray traced by Bézier clipping from the 3D view's camera; click a pixel to see its ray clipped step by step"
+            }
             Animate => "sweep t back and forth: the constructions move along the curve",
             Palette => "find and run any command by name",
             Help => "this list of every tool and shortcut",

@@ -192,6 +192,7 @@ impl EditorApp {
         self.palette_ui(ui);
         self.help_ui(ui);
         self.session.loft_ui(ui.ctx());
+        self.session.render_ui(ui.ctx());
         let ms = (web_time_now() - start) * 1e3;
         self.frame_ms = 0.9 * self.frame_ms + 0.1 * ms as f32;
     }

@@ -303,6 +303,7 @@ impl Session {
                 app.status = format!("surfaces coloured: {}", shading.label());
             }
             ResetView => app.view = View::default(),
+            ToggleRender => app.render.open = !app.render.open,
             Animate => toggle(&mut app.animate, &mut app.status, "animation"),
             // the palette and the help belong to the window
             Palette | Help => {}

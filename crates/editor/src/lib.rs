@@ -73,6 +73,7 @@ pub mod knots_ui;
 pub mod loft_ui;
 pub mod mesh_view;
 pub mod plots;
+pub mod render_ui;
 pub mod session;
 pub mod sites_view;
 pub mod tools;

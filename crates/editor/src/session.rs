@@ -315,6 +315,8 @@ pub struct Session {
     pub trim_draft: TrimDraft,
     /// The curves picked for a loft and its settings.
     pub loft: LoftDraft,
+    /// The ray-traced render window.
+    pub render: crate::viewport3d::render::RenderView,
     /// The side of a new hierarchical level's region, as a fraction of the
     /// domain.
     pub level_size: f64,
@@ -414,6 +416,7 @@ impl Session {
             join_surface: None,
             trim_draft: TrimDraft::default(),
             loft: LoftDraft::default(),
+            render: crate::viewport3d::render::RenderView::default(),
             level_size: 0.6,
             click_split: false,
             add_sites: false,

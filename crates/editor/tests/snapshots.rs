@@ -310,6 +310,28 @@ fn a_creased_loop_surface_with_a_vertex_stencil_and_its_spectrum() {
 }
 
 #[test]
+fn the_ray_traced_render_and_a_rays_clipping() {
+    let mut h = harness(|app| {
+        app.run(casteljau_editor::actions::Action::AddSurfaceSphere);
+    });
+    frame_selected(&mut h);
+    h.state_mut().render.open = true;
+    h.state_mut().render.width = 160;
+    for _ in 0..80 {
+        h.step();
+    }
+    // the ray through a pixel on the sphere, a few steps in
+    let img = h.state().render.image.clone().unwrap();
+    let (x, y) = (img.width / 2 + 8, img.height / 2 - 6);
+    assert!(img.surface[y * img.width + x].is_some());
+    let objects = h.state().doc.scene.objects.clone();
+    h.state_mut().render.pick(&objects, x, y);
+    h.state_mut().render.step = 3;
+    h.run();
+    h.snapshot("raytrace_render");
+}
+
+#[test]
 fn scattered_data_and_its_clough_tocher_surface() {
     let mut h = harness(|app| {
         app.run(casteljau_editor::actions::Action::AddScattered);

@@ -39,7 +39,7 @@ use glam::{DVec2, DVec3, DVec4};
 pub use bvh::{Aabb, Bvh};
 pub use clip::{ClipRecord, ClipStep, DomainBox, MAX_BOXES};
 pub use ray::Ray;
-pub use render::{Camera, Image, Progress, RenderOptions, render};
+pub use render::{Camera, Image, Progress, RenderOptions, render, render_tile};
 pub use scene::{Light, Material, Scene, SceneHit, Trim};
 
 use crate::error::Result;

@@ -217,21 +217,11 @@ pub fn render(
     let total = tiles.len();
     let cancelled = AtomicBool::new(false);
     let done = AtomicUsize::new(0);
-    let size = scene
-        .bounds()
-        .map_or(1.0, |b| (b.max - b.min).length().max(1e-300));
     let shade_tile = |&(x0, y0): &(usize, usize)| -> Result<Option<Vec<Pixel>>> {
         if cancelled.load(Ordering::Relaxed) {
             return Ok(None);
         }
-        let mut px = Vec::with_capacity(side * side);
-        for y in y0..(y0 + side).min(h) {
-            for x in x0..(x0 + side).min(w) {
-                let ray = camera.ray(x as f64 + 0.5, y as f64 + 0.5)?;
-                let (c, s) = trace_pixel(scene, &ray, options, size, 0)?;
-                px.push((y * w + x, c, s));
-            }
-        }
+        let px = render_tile(scene, camera, options, [x0, y0, side, side])?;
         let n = done.fetch_add(1, Ordering::Relaxed) + 1;
         if !progress(Progress {
             done: n,
@@ -267,6 +257,34 @@ pub fn render(
         }
     }
     Ok(img)
+}
+
+/// The pixels of the rectangle `[x0, y0, width, height]` of the image
+/// (clipped to it): each pixel's index in the image, its linear colour
+/// and the surface its primary ray hits. For a caller that spreads a
+/// render over frames ([`render`] is made of these).
+///
+/// # Errors
+/// As [`render`].
+pub fn render_tile(
+    scene: &Scene,
+    camera: &Camera,
+    options: &RenderOptions,
+    [x0, y0, tw, th]: [usize; 4],
+) -> Result<Vec<(usize, DVec3, Option<u32>)>> {
+    let (w, h) = (camera.width, camera.height);
+    let size = scene
+        .bounds()
+        .map_or(1.0, |b| (b.max - b.min).length().max(1e-300));
+    let mut px = Vec::with_capacity(tw * th);
+    for y in y0..(y0 + th).min(h) {
+        for x in x0..(x0 + tw).min(w) {
+            let ray = camera.ray(x as f64 + 0.5, y as f64 + 0.5)?;
+            let (c, s) = trace_pixel(scene, &ray, options, size, 0)?;
+            px.push((y * w + x, c, s));
+        }
+    }
+    Ok(px)
 }
 
 /// The colour seen along `ray` and the surface it hits first.

@@ -8,6 +8,7 @@
 
 pub mod geometry;
 pub mod gpu;
+pub mod render;
 pub mod scaffold;
 pub mod surface;
 
