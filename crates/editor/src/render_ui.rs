@@ -213,7 +213,7 @@ fn net_plot(
     );
     painter.circle_filled(to(DVec2::ZERO), 3.0, Color32::WHITE);
     painter.text(
-        Rect::from_min_size(painter.clip_rect().min, Vec2::ZERO).min + Vec2::new(4.0, 2.0),
+        painter.clip_rect().min + Vec2::new(4.0, 2.0),
         egui::Align2::LEFT_TOP,
         "(r, s) net, L",
         egui::FontId::proportional(10.0),

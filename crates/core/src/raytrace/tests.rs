@@ -107,8 +107,6 @@ fn several_hits_on_one_patch() {
     // a ray near the plane's tangent: grazing rays end, with at most two
     // hits each within the accuracy
     for dz in [0.0, 1e-9, 1e-4] {
-        let top = p.eval(0.1, 0.5).z.max(p.eval(0.15, 0.5).z);
-        let _ = top;
         let g = Ray::new(DVec3::new(-1.0, 0.5, 0.37 + dz), DVec3::X).unwrap();
         let h = p.intersect_ray(&g, 1e-10).unwrap();
         assert!(h.len() <= 4, "{h:?}");
@@ -236,7 +234,13 @@ fn bad_input_is_refused() {
     assert!(w.is_err());
     // a far ray stays finite or is refused, never a panic
     let far = Ray::new(DVec3::splat(1e300), DVec3::new(-1.0, -1.0, -1.0)).unwrap();
-    let _ = p.intersect_ray(&far, 1e-12);
+    match p.intersect_ray(&far, 1e-12) {
+        Ok(hits) => assert!(
+            hits.iter()
+                .all(|h| h.point.is_finite() && h.residual <= 1e-12)
+        ),
+        Err(e) => assert!(matches!(e, Error::NonFinite { .. }), "{e:?}"),
+    }
 }
 
 proptest::proptest! {
