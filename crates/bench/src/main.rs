@@ -661,6 +661,7 @@ fn main() {
     let mesh_loop = "mesh_loop_step".contains(&filter) || filter.contains("mesh_loop");
     let mesh_butterfly =
         "mesh_butterfly_3_levels".contains(&filter) || filter.contains("mesh_butterfly");
+    let embree = "raytrace_teapot_embree".contains(&filter) || filter.contains("embree");
     let mut failed = false;
     for l in &lines {
         println!(
@@ -681,6 +682,7 @@ fn main() {
         && !mesh_param
         && !mesh_loop
         && !mesh_butterfly
+        && !embree
     {
         if !lines.is_empty() || extra {
             std::process::exit(i32::from(failed));
@@ -707,6 +709,10 @@ fn main() {
     if mesh_butterfly && let Err(e) = meshes::butterfly_levels(&python) {
         nurbs_failed = true;
         println!("mesh_butterfly_3_levels failed: {e}");
+    }
+    if embree && let Err(e) = raytrace::embree(&python) {
+        nurbs_failed = true;
+        println!("raytrace_teapot_embree failed: {e}");
     }
     if nurbs_grid {
         match nurbs_surface_grid(&python, &nurbs20, &grid) {
