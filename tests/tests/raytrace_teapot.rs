@@ -1,7 +1,9 @@
 //! The Utah teapot ray traced by Bézier clipping is watertight: its
 //! silhouette mask equals the mask of a fine tessellation seen by the same
 //! camera except on the silhouette itself, and no pixel misses between
-//! neighbouring patches (no miss surrounded by hits).
+//! neighbouring patches (no miss surrounded by hits). At 120 × 120 in
+//! every run; `CASTELJAU_WATERTIGHT_SIZE=1024 cargo test --release -p
+//! casteljau-tests --test raytrace_teapot` checks 1024 × 1024.
 
 use casteljau::glam::DVec3;
 use casteljau::raytrace::{Camera, Material, RenderOptions, Scene, render};
@@ -34,7 +36,12 @@ fn the_teapot_has_no_cracks() {
     fine.add_triangles(&m.positions, &m.normals, &m.triangles, Material::default())
         .unwrap();
     fine.build();
-    let n = 120;
+    // 120 pixels a side in every run; CASTELJAU_WATERTIGHT_SIZE=1024 (in
+    // release) for the full check
+    let n: usize = std::env::var("CASTELJAU_WATERTIGHT_SIZE")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(120);
     for eye in [
         DVec3::new(5.0, -8.4, 5.2),
         DVec3::new(-7.0, 3.0, 1.0),
