@@ -21,9 +21,10 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 
-def bumpy_disc(rings, sectors):
-    """A disc of `rings` rings of `sectors` vertices round a centre,
-    alternate rings turned by half a sector, lifted by a bump."""
+def ring_disc(rings, sectors):
+    """A disc in the plane: `rings` rings of `sectors` vertices round a
+    centre of radius 1, alternate rings turned by half a sector; its points
+    (x, y) and its triangles."""
     v = [(0.0, 0.0)]
     for r in range(1, rings + 1):
         rad = r / rings
@@ -44,6 +45,12 @@ def bumpy_disc(rings, sectors):
                 c, d = vid(r + 1, s + sectors - 1), vid(r + 1, s)
             f.append([a, c, d])
             f.append([a, d, b])
+    return v, f
+
+
+def bumpy_disc(rings, sectors):
+    """The disc of `ring_disc` lifted by a bump."""
+    v, f = ring_disc(rings, sectors)
     pts = [(x, y, 0.5 * math.exp(-3 * ((x - 0.2) ** 2 + y * y)) + 0.1 * x * y) for x, y in v]
     return np.array(pts, dtype=np.float64), np.array(f, dtype=np.int64)
 

@@ -21,10 +21,12 @@ import random
 from importlib.metadata import version
 from pathlib import Path
 
-from OCP.collections import Array1_double, Array1_int, Array2_double, Array2_gp_Pnt
+from OCP.collections import Array2_double, Array2_gp_Pnt
 from OCP.Geom import Geom_BezierSurface, Geom_BSplineSurface, Geom_Line
 from OCP.GeomAPI import GeomAPI_IntCS
 from OCP.gp import gp_Dir, gp_Lin, gp_Pnt, gp_Vec
+
+from gen_occ_surface_reference import distinct
 
 HERE = Path(__file__).resolve().parent
 OUTPUT = HERE / "occ_ray_reference.json"
@@ -45,21 +47,6 @@ def weights(w, nu, nv):
         for j in range(nv):
             a.SetValue(i + 1, j + 1, w[i * nv + j])
     return a
-
-
-def distinct(knots):
-    values, mults = [], []
-    for t in knots:
-        if values and t == values[-1]:
-            mults[-1] += 1
-        else:
-            values.append(t)
-            mults.append(1)
-    a, m = Array1_double(1, len(values)), Array1_int(1, len(values))
-    for k, (t, c) in enumerate(zip(values, mults), start=1):
-        a.SetValue(k, t)
-        m.SetValue(k, c)
-    return a, m
 
 
 def occ_surface(case):

@@ -24,6 +24,8 @@ import sys
 import numpy as np
 import pymeshlab
 
+from gen_mesh_reference import ring_disc
+
 
 def torus(m, n):
     v = []
@@ -68,27 +70,9 @@ def icosphere1():
     return v, out
 
 
-def ring_disc(rings, sectors):
-    """A disc: rings of `sectors` vertices round a centre, alternate rings
-    turned by half a sector, lifted by a smooth bump."""
-    v = [(0.0, 0.0)]
-    for r in range(1, rings + 1):
-        for s in range(sectors):
-            a = 2 * math.pi * (s + 0.5 * (r % 2)) / sectors
-            v.append((r / rings * math.cos(a), r / rings * math.sin(a)))
-
-    def vid(r, s):
-        return 1 + (r - 1) * sectors + s % sectors
-
-    f = [[0, vid(1, s), vid(1, s + 1)] for s in range(sectors)]
-    for r in range(1, rings):
-        for s in range(sectors):
-            a, b = vid(r, s), vid(r, s + 1)
-            if r % 2 == 1:
-                c, d = vid(r + 1, s), vid(r + 1, s + 1)
-            else:
-                c, d = vid(r + 1, s + sectors - 1), vid(r + 1, s)
-            f += [[a, c, d], [a, d, b]]
+def lifted_disc(rings, sectors):
+    """The disc of the mesh reference lifted by a smooth bump."""
+    v, f = ring_disc(rings, sectors)
     return [(x, y, 0.3 * math.exp(-2 * (x * x + y * y)) + 0.1 * x * y) for x, y in v], f
 
 
@@ -107,7 +91,7 @@ def main():
         ("torus", torus(12, 8), 1),
         ("torus", torus(12, 8), 2),
         ("icosphere", icosphere1(), 1),
-        ("disc", ring_disc(4, 12), 1),
+        ("disc", lifted_disc(4, 12), 1),
     ]:
         rv, rf = butterfly(v, f, levels)
         cases.append({"name": name, "vertices": [list(p) for p in v], "faces": f,

@@ -1068,21 +1068,13 @@ fn hidden(m: &casteljau::mesh::HalfEdgeMesh, eye: DVec3, p: DVec3) -> bool {
     if m.face_count() > 100_000 {
         return false;
     }
-    let d = p - eye;
+    // the segment from the eye to p is the ray's t in [0, 1]
+    let Ok(ray) = casteljau::raytrace::Ray::new(eye, p - eye) else {
+        return false;
+    };
     (0..m.face_count() as u32).any(|f| {
-        let [a, b, c] = m.face_points(casteljau::mesh::FaceId(f));
-        // Möller–Trumbore: eye + t d = a + u (b − a) + v (c − a)
-        let (e1, e2) = (b - a, c - a);
-        let q = d.cross(e2);
-        let det = e1.dot(q);
-        if det.abs() < 1e-14 {
-            return false;
-        }
-        let s = eye - a;
-        let u = s.dot(q) / det;
-        let r = s.cross(e1);
-        let v = d.dot(r) / det;
-        let t = e2.dot(r) / det;
-        u >= 0.0 && v >= 0.0 && u + v <= 1.0 && t > 1e-6 && t < 1.0 - 1e-6
+        let tri = m.face_points(casteljau::mesh::FaceId(f));
+        casteljau::raytrace::ray_triangle(&ray, &tri)
+            .is_some_and(|(t, _)| t > 1e-6 && t < 1.0 - 1e-6)
     })
 }

@@ -398,6 +398,25 @@ impl HalfEdgeMesh {
         }
     }
 
+    /// The half-edge from `a` to `b`, if an edge joins them (`None` also
+    /// for a vertex the mesh does not have).
+    ///
+    /// ```
+    /// use casteljau::mesh::{HalfEdgeMesh, VertexId, shapes};
+    /// let tet = HalfEdgeMesh::new(&shapes::tetrahedron())?;
+    /// let e = tet.halfedge_between(VertexId(0), VertexId(1)).unwrap();
+    /// assert_eq!((tet.from(e), tet.to(e)), (VertexId(0), VertexId(1)));
+    /// assert!(tet.halfedge_between(VertexId(0), VertexId(9)).is_none());
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    pub fn halfedge_between(&self, a: VertexId, b: VertexId) -> Option<HalfedgeId> {
+        let n = self.vertex_count() as u32;
+        if a.0 >= n || b.0 >= n {
+            return None;
+        }
+        self.outgoing(a).find(|e| self.to(*e) == b)
+    }
+
     /// The neighbours of `v` (its 1-ring of vertices, lecture §10.1),
     /// clockwise.
     pub fn neighbours(&self, v: VertexId) -> impl Iterator<Item = VertexId> + '_ {

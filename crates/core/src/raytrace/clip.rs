@@ -28,8 +28,12 @@ use glam::{DVec2, DVec3, DVec4};
 
 use super::Ray;
 use super::net::Net;
+use crate::curve::bezier::convex_hull;
 use crate::curve::intersect::clip::nonnegative_range;
-use crate::surface::{BezierPatch, Direction};
+use crate::interval::Interval;
+use crate::surface::rational::rational_partials;
+use crate::surface::{BezierPatch, Direction, ParamSurface, ParamSurfaceDeriv, surface_normal};
+use crate::vector::Projective;
 
 /// The most boxes one ray examines in one patch.
 pub const MAX_BOXES: usize = 4096;
@@ -167,38 +171,6 @@ fn clip<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
         .filter(|(a, b)| a <= b)
 }
 
-/// The convex hull of `pts`, counter-clockwise (monotone chain).
-fn hull(pts: &[DVec2]) -> Vec<DVec2> {
-    let mut p = pts.to_vec();
-    p.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
-    p.dedup();
-    if p.len() < 3 {
-        return p;
-    }
-    let turn = |h: &[DVec2], q: DVec2| {
-        let k = h.len();
-        (h[k - 1] - h[k - 2]).perp_dot(q - h[k - 2]) <= 0.0
-    };
-    let mut lower: Vec<DVec2> = Vec::with_capacity(p.len());
-    for q in &p {
-        while lower.len() >= 2 && turn(&lower, *q) {
-            lower.pop();
-        }
-        lower.push(*q);
-    }
-    let mut upper: Vec<DVec2> = Vec::with_capacity(p.len());
-    for q in p.iter().rev() {
-        while upper.len() >= 2 && turn(&upper, *q) {
-            upper.pop();
-        }
-        upper.push(*q);
-    }
-    lower.pop();
-    upper.pop();
-    lower.extend(upper);
-    lower
-}
-
 /// The candidate parameters of the zeros of the projected net `p` on the
 /// unit square: the centres of the boxes that converged to within `tol`
 /// of the origin (in the projection's units, the homogeneous distance).
@@ -248,7 +220,7 @@ pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
                         net: q.points().to_vec(),
                         shape: (q.rows, q.cols),
                         line: l,
-                        hull: hull(&diagram),
+                        hull: convex_hull(&diagram),
                         diagram,
                         interval: range,
                     });
@@ -352,25 +324,51 @@ pub(crate) fn polish<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
     (x, f.length())
 }
 
+/// A homogeneous patch as the rational surface it projects to, for the
+/// surface machinery (its partials by the shared quotient rule).
+struct Projected<'a>(&'a BezierPatch<DVec4>);
+
+impl ParamSurface for Projected<'_> {
+    type Point = DVec3;
+    fn domain(&self) -> (Interval, Interval) {
+        (Interval::UNIT, Interval::UNIT)
+    }
+    fn eval(&self, u: f64, v: f64) -> DVec3 {
+        DVec3::project(self.0.eval(u, v))
+    }
+}
+
+impl ParamSurfaceDeriv for Projected<'_> {
+    fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> DVec3 {
+        // the normal needs partials up to order 2 in each parameter
+        let n = (ku + 1) * (kv + 1);
+        let mut out = [DVec3::ZERO; 9];
+        match out
+            .get_mut(..n)
+            .map(|o| rational_partials(self.0, u, v, ku, kv, o))
+        {
+            Some(Ok(())) => out[n - 1],
+            _ => DVec3::NAN,
+        }
+    }
+}
+
 /// The point and the unit normal `F_u × F_v` of the homogeneous patch `h`
-/// at `(u, v)` (quotient rule); where the partials are parallel (a
-/// collapsed edge), the normal of a point a little inside.
+/// at `(u, v)` (first partials by the quotient rule); where they are
+/// parallel (a collapsed edge), [`surface_normal`]'s limit from inside;
+/// zero where the surface has no normal.
 pub(crate) fn point_normal(h: &BezierPatch<DVec4>, u: f64, v: f64) -> (DVec3, DVec3) {
-    let frame = |u: f64, v: f64| {
-        let a = h.eval(u, v);
-        let au = h.deriv(u, v, 1, 0);
-        let av = h.deriv(u, v, 0, 1);
-        let p = a.truncate() / a.w;
-        let fu = (au.truncate() - p * au.w) / a.w;
-        let fv = (av.truncate() - p * av.w) / a.w;
-        (p, fu.cross(fv), fu.length() * fv.length())
-    };
-    let (p, n, scale) = frame(u, v);
-    if n.length() > 1e-10 * scale {
+    let a = h.eval(u, v);
+    let (au, av) = (h.deriv(u, v, 1, 0), h.deriv(u, v, 0, 1));
+    let p = DVec3::project(a);
+    let fu = (au.truncate() - p * au.w) / a.w;
+    let fv = (av.truncate() - p * av.w) / a.w;
+    let n = fu.cross(fv);
+    if n.length() > 1e-10 * fu.length() * fv.length() {
         return (p, n.normalize());
     }
-    let e = 1e-6;
-    let inside = |x: f64| if x < 0.5 { x + e } else { x - e };
-    let (_, n, _) = frame(inside(u), inside(v));
-    (p, n.normalize_or_zero())
+    (
+        p,
+        surface_normal(&Projected(h), u, v).unwrap_or(DVec3::ZERO),
+    )
 }

@@ -40,7 +40,7 @@ pub use bvh::{Aabb, Bvh};
 pub use clip::{ClipRecord, ClipStep, DomainBox, MAX_BOXES};
 pub use ray::Ray;
 pub use render::{Camera, Image, Progress, RenderOptions, render, render_tile};
-pub use scene::{Light, Material, Scene, SceneHit, Trim};
+pub use scene::{Light, Material, Scene, SceneHit, Trim, ray_triangle};
 
 use crate::error::Result;
 use crate::surface::{

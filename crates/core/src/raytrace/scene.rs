@@ -385,10 +385,20 @@ impl Scene {
     }
 }
 
-/// The hit of `ray` with the triangle `p` (Möller–Trumbore), its normal
-/// interpolated from `n`; `uv` are the barycentric weights of corners 1
-/// and 2.
-fn triangle(p: &[DVec3; 3], n: &[DVec3; 3], ray: &Ray) -> Option<Hit> {
+/// Where `ray` meets the triangle `p` (Möller–Trumbore: T. Möller and B.
+/// Trumbore, *Fast, minimum storage ray/triangle intersection*, 1997): the
+/// ray parameter `t ≥ 0` and the barycentric weights `(u, v)` of corners 1
+/// and 2; `None` for a miss or a ray in the triangle's plane.
+///
+/// ```
+/// use casteljau::glam::DVec3;
+/// use casteljau::raytrace::{Ray, ray_triangle};
+/// let r = Ray::new(DVec3::new(0.2, 0.3, 1.0), -DVec3::Z)?;
+/// let (t, uv) = ray_triangle(&r, &[DVec3::ZERO, DVec3::X, DVec3::Y]).unwrap();
+/// assert!((t - 1.0).abs() < 1e-15 && (uv.x - 0.2).abs() < 1e-15);
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+pub fn ray_triangle(ray: &Ray, p: &[DVec3; 3]) -> Option<(f64, DVec2)> {
     let d = ray.direction();
     let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
     let q = d.cross(e2);
@@ -401,15 +411,18 @@ fn triangle(p: &[DVec3; 3], n: &[DVec3; 3], ray: &Ray) -> Option<Hit> {
     let r = s.cross(e1);
     let v = d.dot(r) / det;
     let t = e2.dot(r) / det;
-    if u < 0.0 || v < 0.0 || u + v > 1.0 || t < 0.0 {
-        return None;
-    }
-    let point = ray.at(t);
-    let normal = (n[0] * (1.0 - u - v) + n[1] * u + n[2] * v).normalize_or_zero();
+    (u >= 0.0 && v >= 0.0 && u + v <= 1.0 && t >= 0.0).then_some((t, DVec2::new(u, v)))
+}
+
+/// The hit of `ray` with the triangle `p`, its normal interpolated from
+/// `n`.
+fn triangle(p: &[DVec3; 3], n: &[DVec3; 3], ray: &Ray) -> Option<Hit> {
+    let (t, uv) = ray_triangle(ray, p)?;
+    let normal = (n[0] * (1.0 - uv.x - uv.y) + n[1] * uv.x + n[2] * uv.y).normalize_or_zero();
     Some(Hit {
         t,
-        uv: DVec2::new(u, v),
-        point,
+        uv,
+        point: ray.at(t),
         normal,
         residual: 0.0,
     })

@@ -48,6 +48,25 @@ fn the_inventorys_vectors() {
 }
 
 #[test]
+fn a_collapsed_corner_has_the_limit_normal() {
+    // the edge u = 0 collapses to the apex: F_u × F_v vanishes there
+    let apex = DVec3::ZERO;
+    let p = BezierPatch::new(vec![
+        vec![apex, apex],
+        vec![DVec3::X, DVec3::new(1.0, 1.0, 0.0)],
+    ])
+    .unwrap();
+    let h = p.intersect_ray(&down(0.0, 0.0), 1e-12).unwrap();
+    assert_eq!(h.len(), 1);
+    assert!(h[0].uv.x < 1e-9, "{h:?}");
+    let want = crate::surface::surface_normal(&p, h[0].uv.x, h[0].uv.y).unwrap();
+    assert!(
+        (h[0].normal - want).length() < 1e-9 && want.z.abs() > 0.999,
+        "{h:?}"
+    );
+}
+
+#[test]
 fn corners_and_shared_edges_are_hit_once() {
     let p = bilinear();
     for (x, y) in [(0.0, 0.0), (1.0, 1.0), (1.0, 0.0), (0.5, 0.0), (0.0, 0.7)] {

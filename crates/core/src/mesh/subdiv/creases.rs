@@ -131,8 +131,7 @@ impl Creases {
         for &[a, b] in &self.edges {
             let (va, vb) = (check(a)?, check(b)?);
             let e = h
-                .outgoing(va)
-                .find(|e| h.to(*e) == vb)
+                .halfedge_between(va, vb)
                 .ok_or(MeshError::NotAnEdge { edge: [a, b] })?;
             s.sharp[e.0 as usize] = true;
             s.sharp[h.twin(e).0 as usize] = true;

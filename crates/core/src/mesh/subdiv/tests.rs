@@ -395,6 +395,15 @@ fn limit_points_are_where_the_steps_go() {
             let m = limit_stencil(&h, &s, VertexId(v), LoopBeta::Warren).unwrap();
             assert!((sum(&m) - 1.0).abs() < 1e-12);
         }
+        let far = VertexId(h.vertex_count() as u32);
+        assert!(matches!(
+            limit_stencil(&h, &s, far, LoopBeta::Warren),
+            Err(Error::IndexOutOfRange { .. })
+        ));
+        assert!(matches!(
+            tangent_stencils(&h, &s, far, LoopBeta::Warren),
+            Err(Error::IndexOutOfRange { .. })
+        ));
     }
 }
 

@@ -329,11 +329,7 @@ pub fn fraction(w: f64) -> String {
 
 /// The half-edge from `a` to `b`.
 pub fn edge(h: &HalfEdgeMesh, a: u32, b: u32) -> Option<HalfedgeId> {
-    let n = h.vertex_count() as u32;
-    if a >= n || b >= n {
-        return None;
-    }
-    h.outgoing(VertexId(a)).find(|e| h.to(*e) == VertexId(b))
+    h.halfedge_between(VertexId(a), VertexId(b))
 }
 
 /// A stencil with each vertex once (the butterfly's ghost points add to
