@@ -221,7 +221,7 @@ proptest! {
         let fd = (c.eval(u + h) - c.eval(u - h)) / (2.0 * h);
         let d = c.deriv(u, 1);
         prop_assert!((fd - d).length() <= 1e-5 * (1.0 + d.length()));
-        let hod = c.hodograph();
+        let hod = c.hodograph().unwrap();
         prop_assert!(close(hod.eval(u), d, 1e-11));
         // second derivative of the hodograph equals the third of the curve
         prop_assert!(close(hod.deriv(u, 2), c.deriv(u, 3), 1e-9));

@@ -80,7 +80,7 @@ fn hodograph_case<V: Vector>(c: &reference::Hodograph) {
     let sc = scale(&[&c.nodes, &c.vectors]);
     let d: Vec<V> = c.s.iter().map(|&s| curve.deriv(s, 1)).collect();
     check(&c.id, &d, &c.vectors, sc);
-    let h = curve.hodograph();
+    let h = curve.hodograph().unwrap();
     let d2: Vec<V> = c.s.iter().map(|&s| h.eval(s)).collect();
     check(&c.id, &d2, &c.vectors, sc);
 }

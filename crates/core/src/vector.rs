@@ -74,10 +74,22 @@ pub trait Vector:
         self.dot(self)
     }
 
-    /// The Euclidean norm.
+    /// The Euclidean norm, without overflow or underflow in the squares: a
+    /// vector of coordinates near `1e300` (or `1e-300`) has its true length.
+    ///
+    /// ```
+    /// use casteljau::Vector;
+    /// use glam::DVec2;
+    /// assert_eq!(DVec2::new(3e300, 4e300).norm(), 5e300);
+    /// assert_eq!(DVec2::new(3e-300, 4e-300).norm(), 5e-300);
+    /// ```
     #[inline]
     fn norm(self) -> f64 {
-        crate::math::sqrt(self.dot(self))
+        let s = self.dot(self);
+        if s.is_finite() && s >= f64::MIN_POSITIVE {
+            return crate::math::sqrt(s);
+        }
+        scaled_norm(self)
     }
 
     /// The largest absolute coordinate (the max norm).
@@ -253,6 +265,22 @@ pub(crate) fn try_vec<T: Clone>(
         .map_err(|_| Error::TooLarge { what, requested: n })?;
     v.resize(n, value);
     Ok(v)
+}
+
+/// The norm of a vector whose squares overflow or underflow: scaled by its
+/// largest coordinate first.
+#[cold]
+fn scaled_norm<V: Vector>(v: V) -> f64 {
+    let s = v.dot(v);
+    if s.is_nan() {
+        return f64::NAN;
+    }
+    let m = v.max_abs();
+    if m == 0.0 || !m.is_finite() {
+        return m;
+    }
+    let u = v / m;
+    m * crate::math::sqrt(u.dot(u))
 }
 
 /// Checks that a scalar is finite.

@@ -171,6 +171,8 @@ impl<V: Vector> BezierSpline<V> {
         crate::vector::check_tolerance(tol)?;
         let (f, g) = self.join(join)?;
         let u = g.domain().start();
+        // Above both degrees every derivative is zero on both sides.
+        let k = k.min(f.degree().max(g.degree()));
         Ok((0..=k).all(|j| close(f.deriv(u, j), g.deriv(u, j), tol)))
     }
 

@@ -27,6 +27,7 @@ use crate::vector::{check_finite, check_scalar, check_scalars};
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "ConicData", into = "ConicData"))]
 pub struct ImplicitConic {
     a: f64,
     b: f64,
@@ -34,6 +35,35 @@ pub struct ImplicitConic {
     d: f64,
     e: f64,
     f: f64,
+}
+
+/// The serialized form of an [`ImplicitConic`], validated by
+/// [`ImplicitConic::new`] when read.
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct ConicData {
+    a: f64,
+    b: f64,
+    c: f64,
+    d: f64,
+    e: f64,
+    f: f64,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<ConicData> for ImplicitConic {
+    type Error = Error;
+    fn try_from(g: ConicData) -> Result<Self> {
+        ImplicitConic::new(g.a, g.b, g.c, g.d, g.e, g.f)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<ImplicitConic> for ConicData {
+    fn from(g: ImplicitConic) -> Self {
+        let ImplicitConic { a, b, c, d, e, f } = g;
+        ConicData { a, b, c, d, e, f }
+    }
 }
 
 impl ImplicitConic {
@@ -67,31 +97,51 @@ impl ImplicitConic {
 
     /// The type from the sign of `det [[a, b/2], [b/2, c]]` (lecture
     /// L2224-L2227): positive ellipse, zero parabola, negative hyperbola.
-    /// "Zero" means within `1e-14` of `a² + b² + c²`.
+    ///
+    /// Both determinants are taken of the symmetric matrix equilibrated by a
+    /// diagonal scaling `D M D` (each row and column divided by the square
+    /// root of its largest entry), an affine change of coordinates that keeps
+    /// the type and the signs: so `x²·10²⁰⁰ + y²·10⁻²⁰⁰ = 1` is an ellipse.
+    /// "Zero" means within `1e-14` of the scaled entries (cubed for the full
+    /// determinant, squared for the quadratic part).
+    ///
+    /// ```
+    /// use casteljau::curve::conic::ImplicitConic;
+    /// use casteljau::curve::rational::ConicType;
+    /// let g = ImplicitConic::new(1e200, 0.0, 1e-200, 0.0, 0.0, -1.0)?;
+    /// assert_eq!(g.classify()?, ConicType::Ellipse);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
     ///
     /// # Errors
     /// [`Error::Degenerate`] if the full 3×3 determinant vanishes (a pair of
     /// lines, a point, or empty).
     pub fn classify(&self) -> Result<ConicType> {
-        let (a, b, c, d, e, f) = (
-            self.a,
-            self.b / 2.0,
-            self.c,
-            self.d / 2.0,
-            self.e / 2.0,
-            self.f,
-        );
+        let m = [
+            [self.a, self.b / 2.0, self.d / 2.0],
+            [self.b / 2.0, self.c, self.e / 2.0],
+            [self.d / 2.0, self.e / 2.0, self.f],
+        ];
+        let scale = m.map(|row| {
+            let r = row.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
+            if r > 0.0 {
+                1.0 / crate::math::sqrt(r)
+            } else {
+                1.0
+            }
+        });
+        let n: [[f64; 3]; 3] =
+            core::array::from_fn(|i| core::array::from_fn(|j| m[i][j] * scale[i] * scale[j]));
+        let [[a, b, d], [_, c, e], [_, _, f]] = n;
         let full = a * (c * f - e * e) - b * (b * f - e * d) + d * (b * e - c * d);
-        let scale = [a, b, c, d, e, f]
-            .iter()
-            .fold(0.0f64, |m, v| m.max(v.abs()));
-        if full.abs() <= 1e-14 * scale * scale * scale {
+        let big = n.iter().flatten().fold(0.0f64, |acc, v| acc.max(v.abs()));
+        if !full.is_finite() || full.abs() <= 1e-14 * big * big * big {
             return Err(Error::Degenerate {
                 what: "degenerate conic (lines or a point)",
             });
         }
         let det = a * c - b * b;
-        let q = self.a * self.a + self.b * self.b + self.c * self.c;
+        let q = a * a + 4.0 * b * b + c * c;
         Ok(if det.abs() <= 1e-14 * q {
             ConicType::Parabola
         } else if det > 0.0 {

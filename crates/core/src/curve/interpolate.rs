@@ -180,8 +180,9 @@ pub fn chapter_interpolant<V: Vector>(points: &[V]) -> Result<BezierSpline<V>> {
 /// The chapter's interpolating Bézier curve II (chapter §6.13, eq. 6.28):
 /// the single curve of degree `n = points.len() − 1` over
 /// `[t_0, t_n]` with `F(t_i) = Q_i`, from the system `M P = Q`,
-/// `M_ij = B_j^n(t_i)`. The matrix is ill-conditioned for high degrees;
-/// the solve reports a singular system as an error. O(n³).
+/// `M_ij = B_j^n(t_i)`. The matrix is ill-conditioned for high degrees:
+/// a singular system, or a solution that misses a data point by more than
+/// [`INTERPOLATION_TOLERANCE`] times the largest point, is an error. O(n³).
 ///
 /// ```
 /// use casteljau::curve::interpolate::interpolating_bezier;
@@ -195,7 +196,8 @@ pub fn chapter_interpolant<V: Vector>(points: &[V]) -> Result<BezierSpline<V>> {
 ///
 /// # Errors
 /// [`Error::TooShort`] for fewer than 2 points; [`Error::LengthMismatch`];
-/// [`Error::NonFinite`]; [`Error::NotIncreasing`]; [`Error::Singular`].
+/// [`Error::NonFinite`]; [`Error::NotIncreasing`]; [`Error::Singular`] for a
+/// singular or too ill-conditioned system.
 pub fn interpolating_bezier<V: Vector>(points: &[V], params: &[f64]) -> Result<BezierCurve<V>> {
     if points.len() < 2 {
         return Err(Error::TooShort {
@@ -226,8 +228,25 @@ pub fn interpolating_bezier<V: Vector>(points: &[V], params: &[f64]) -> Result<B
     b[0] = points[0];
     let last = b.len() - 1;
     b[last] = points[points.len() - 1];
-    BezierCurve::with_interval(b, interval)
+    let c = BezierCurve::with_interval(b, interval)?;
+    // The matrix is ill-conditioned for high degrees: a solution that misses
+    // a data point is reported, not returned.
+    let scale = points.iter().fold(0.0f64, |m, p| m.max(p.norm()));
+    let miss = points
+        .iter()
+        .zip(params)
+        .fold(0.0f64, |m, (p, &t)| m.max((c.eval(t) - *p).norm()));
+    if miss.is_nan() || miss > INTERPOLATION_TOLERANCE * scale {
+        return Err(Error::Singular {
+            what: "Bézier interpolation system (too ill-conditioned to meet the data)",
+        });
+    }
+    Ok(c)
 }
+
+/// The largest miss [`interpolating_bezier`] accepts, relative to the
+/// largest data point: `1e-9`.
+pub const INTERPOLATION_TOLERANCE: f64 = 1e-9;
 
 /// [`interpolating_bezier`] at the uniform parameters `t_i = i/n` (chapter eq. 6.29).
 ///

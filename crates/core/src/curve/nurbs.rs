@@ -102,7 +102,8 @@ impl<V: Projective> NurbsCurve<V> {
     /// The curve whose homogeneous B-spline is `h`.
     ///
     /// # Errors
-    /// [`Error::VanishingDenominator`].
+    /// [`Error::VanishingDenominator`]; [`Error::NumericOverflow`] when a
+    /// projected point is not finite (a tiny weight).
     pub fn from_homogeneous(h: BSplineCurve<V::Homogeneous>) -> Result<Self> {
         let (points, weights): (Vec<V>, Vec<f64>) = h
             .points()
@@ -119,6 +120,7 @@ impl<V: Projective> NurbsCurve<V> {
                 )
             })
             .unzip();
+        crate::vector::check_result("projected control points", &points)?;
         check_denominator(&h, &weights)?;
         Ok(NurbsCurve { points, weights, h })
     }
@@ -331,9 +333,12 @@ impl<V: Projective> NurbsCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// As [`NurbsCurve::derivs_checked`].
+    /// As [`NurbsCurve::derivs_checked`]; [`Error::TooLarge`] for `k` above
+    /// [`MAX_DERIVATIVE_ORDER`](crate::curve::rational::MAX_DERIVATIVE_ORDER);
+    /// [`Error::NumericOverflow`] when an order overflows.
     pub fn deriv_checked(&self, u: f64, k: usize) -> Result<V> {
-        let mut out = crate::vector::try_vec("derivatives", k.saturating_add(1), V::zero())?;
+        crate::curve::rational::check_derivative_order(k)?;
+        let mut out = crate::vector::try_vec("derivatives", k + 1, V::zero())?;
         self.derivs_checked(u, &mut out)?;
         Ok(out[k])
     }
@@ -354,6 +359,9 @@ impl<V: Projective> NurbsCurve<V> {
             let mut out = [V::zero(); 8];
             crate::curve::ParamCurveDeriv::derivs(self, u, &mut out[..=k]);
             return out[k];
+        }
+        if crate::curve::rational::check_derivative_order(k).is_err() {
+            return crate::vector::nan();
         }
         let mut out = alloc::vec![V::zero(); k + 1];
         crate::curve::ParamCurveDeriv::derivs(self, u, &mut out);

@@ -154,9 +154,12 @@ impl<V: Projective> RationalBezierCurve<V> {
     /// The curve whose homogeneous control points are those of `h`.
     ///
     /// # Errors
-    /// [`Error::VanishingDenominator`] as for [`RationalBezierCurve::with_interval`].
+    /// [`Error::VanishingDenominator`] as for [`RationalBezierCurve::with_interval`];
+    /// [`Error::NumericOverflow`] when a projected point `b_i = (w b_i)/w_i`
+    /// is not finite (a tiny weight).
     pub fn from_homogeneous(h: BezierCurve<V::Homogeneous>) -> Result<Self> {
         let (points, weights) = split::<V>(h.points());
+        crate::vector::check_result("projected control points", &points)?;
         check_denominator(&weights, h.domain())?;
         Ok(RationalBezierCurve { points, weights, h })
     }
@@ -380,7 +383,7 @@ impl<V: Projective> RationalBezierCurve<V> {
 
     /// The derivatives of order `0..=k` at `u` into `out` (length `k + 1`),
     /// from those of the homogeneous curve `A = w R` by the Leibniz rule:
-    /// `R^(k) = (A^(k) − Σ_{i=1}^{k} C(k, i) w^(i) R^(k−i)) / w`. O(k n² + k²).
+    /// `R^(k) = (A^(k) − Σ_{i=1}^{k} C(k, i) w^(i) R^(k−i)) / w`. O(k n²).
     ///
     /// ```
     /// use casteljau::RationalBezierCurve;
@@ -395,7 +398,8 @@ impl<V: Projective> RationalBezierCurve<V> {
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] for an empty `out`; [`Error::NonFinite`];
-    /// [`Error::VanishingDenominator`] where the denominator is zero.
+    /// [`Error::VanishingDenominator`] where the denominator is zero;
+    /// [`Error::NumericOverflow`] when an order overflows.
     pub fn derivs_checked(&self, u: f64, out: &mut [V]) -> Result<()> {
         let k = out.len().checked_sub(1).ok_or(Error::LengthMismatch {
             what: "derivatives",
@@ -420,9 +424,12 @@ impl<V: Projective> RationalBezierCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// As [`RationalBezierCurve::derivs_checked`].
+    /// As [`RationalBezierCurve::derivs_checked`]; [`Error::TooLarge`] for `k` above
+    /// [`MAX_DERIVATIVE_ORDER`](crate::curve::rational::MAX_DERIVATIVE_ORDER);
+    /// [`Error::NumericOverflow`] when an order overflows.
     pub fn deriv_checked(&self, u: f64, k: usize) -> Result<V> {
-        let mut out = crate::vector::try_vec("derivatives", k.saturating_add(1), V::zero())?;
+        check_derivative_order(k)?;
+        let mut out = crate::vector::try_vec("derivatives", k + 1, V::zero())?;
         self.derivs_checked(u, &mut out)?;
         Ok(out[k])
     }
@@ -684,14 +691,42 @@ pub(crate) fn rational_derivs<V: Projective>(
     if w0 == 0.0 {
         return Err(Error::VanishingDenominator { at: u });
     }
+    // Orders of the weight function that vanish (all above its degree) add
+    // nothing: the work is O(k·n), not O(k²).
+    let last = a.iter().rposition(|h| V::weight(*h) != 0.0).unwrap_or(0);
     for k in 0..out.len() {
         let mut v = V::head(a[k]);
-        for i in 1..=k {
-            v -= out[k - i] * (binomial(k, i) * V::weight(a[i]));
+        for i in 1..=k.min(last) {
+            let w = V::weight(a[i]);
+            if w != 0.0 {
+                v -= out[k - i] * (binomial(k, i) * w);
+            }
         }
         out[k] = v / w0;
+        if !out[k].is_finite_vec() {
+            // Every higher order depends on this one.
+            return Err(Error::NumericOverflow {
+                what: "rational derivatives",
+            });
+        }
     }
-    crate::vector::check_result("rational derivatives", out)
+    Ok(())
+}
+
+/// The highest derivative order the rational and NURBS curves compute
+/// (2^16): `deriv_checked` refuses higher orders with [`Error::TooLarge`]
+/// before it allocates, and `deriv` returns NaN for them.
+pub const MAX_DERIVATIVE_ORDER: usize = 1 << 16;
+
+/// [`Error::TooLarge`] above [`MAX_DERIVATIVE_ORDER`].
+pub(crate) fn check_derivative_order(k: usize) -> Result<()> {
+    if k > MAX_DERIVATIVE_ORDER {
+        return Err(Error::TooLarge {
+            what: "derivative order",
+            requested: k,
+        });
+    }
+    Ok(())
 }
 
 impl<V: Projective> crate::curve::ParamCurve for RationalBezierCurve<V> {

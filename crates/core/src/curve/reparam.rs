@@ -8,12 +8,18 @@ use crate::error::{Error, Result};
 use crate::poly::bernstein_product;
 use crate::vector::Vector;
 
+/// The most multiply-adds [`BezierCurve::compose`] spends (2^28, a fraction
+/// of a second): larger compositions are refused with [`Error::TooLarge`].
+pub const MAX_COMPOSE_WORK: usize = 1 << 28;
+
 impl<V: Vector> BezierCurve<V> {
     /// The composition `F ∘ φ` with a polynomial parameter map `φ` given as a
     /// 1-D Bézier curve over its own interval (lecture §6.1: reparametrization
     /// `F̃ = F ∘ φ`), exactly in Bernstein form: de Casteljau run with the
     /// polynomial `x(u) = (φ(u) − s)/(t − s)` in place of a number. The result
-    /// has degree `n·m` and `φ`'s interval. O(n² m²).
+    /// has degree `n·m` and `φ`'s interval. O(n³ m²): compositions of degree
+    /// above [`MAX_ELEVATED_DEGREE`](crate::curve::bezier::MAX_ELEVATED_DEGREE)
+    /// or of more than [`MAX_COMPOSE_WORK`] operations are refused.
     ///
     /// ```
     /// use casteljau::{BezierCurve, Interval};
@@ -28,16 +34,29 @@ impl<V: Vector> BezierCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// [`Error::NumericOverflow`]; [`Error::TooLarge`] for an absurd degree.
+    /// [`Error::NumericOverflow`]; [`Error::TooLarge`] for a degree or an
+    /// amount of work above the limits.
     pub fn compose(&self, phi: &BezierCurve<f64>) -> Result<BezierCurve<V>> {
+        let n = self.degree();
+        let m = phi.degree();
+        let degree = n.saturating_mul(m);
+        if degree > crate::curve::bezier::MAX_ELEVATED_DEGREE {
+            return Err(Error::TooLarge {
+                what: "composition degree",
+                requested: degree,
+            });
+        }
+        // Σ_k (n − k + 1)·(k·m + 1)·(m + 1) multiply-adds, about n³m²/6.
+        let work = (n as f64 + 1.0).powi(3) * (m as f64 + 1.0).powi(2) / 6.0;
+        if work > MAX_COMPOSE_WORK as f64 {
+            return Err(Error::TooLarge {
+                what: "composition work",
+                requested: work as usize,
+            });
+        }
         let d = self.domain();
         let x: Vec<f64> = phi.points().iter().map(|v| d.local(*v)).collect();
         let y: Vec<f64> = x.iter().map(|v| 1.0 - v).collect();
-        let n = self.degree();
-        n.checked_mul(phi.degree()).ok_or(Error::TooLarge {
-            what: "composition degree",
-            requested: usize::MAX,
-        })?;
         // level[i] is a Bernstein polynomial (vector coefficients) of degree k·m.
         let mut level: Vec<Vec<V>> = self.points().iter().map(|p| alloc::vec![*p]).collect();
         for k in 1..=n {
@@ -74,7 +93,7 @@ impl<V: Vector> BezierCurve<V> {
     /// # Errors
     /// [`Error::Degenerate`] unless `φ` increases strictly; as [`BezierCurve::compose`].
     pub fn reparametrize(&self, phi: &BezierCurve<f64>) -> Result<BezierCurve<V>> {
-        let d = phi.hodograph();
+        let d = phi.hodograph()?;
         let increasing = d.points().iter().all(|v| *v > 0.0)
             || (d.points().iter().any(|v| *v > 0.0)
                 && matches!(bernstein_roots(d.points(), 1e-14), Ok(r) if r.is_empty())
@@ -125,9 +144,10 @@ impl<V: Vector> BezierCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// [`Error::InvalidTolerance`]; [`Error::Degenerate`] for a constant curve.
+    /// [`Error::InvalidTolerance`]; [`Error::Degenerate`] for a constant curve;
+    /// as [`BezierCurve::hodograph`].
     pub fn singular_params(&self, tol: f64) -> Result<Vec<f64>> {
-        let h = self.hodograph();
+        let h = self.hodograph()?;
         let mut candidates: Option<Vec<f64>> = None;
         for axis in 0..V::DIM {
             let c: Vec<f64> = h.points().iter().map(|p| p.coord(axis)).collect();

@@ -62,10 +62,11 @@ impl<V: Vector> BezierCurve<V> {
     ///
     /// # Errors
     /// As [`BezierCurve::elevate`]; [`Error::InvalidDegree`] if the new
-    /// degree would exceed [`MAX_ELEVATED_DEGREE`].
+    /// degree would exceed [`MAX_ELEVATED_DEGREE`] (`k = 0` returns the
+    /// curve itself at any degree).
     pub fn elevate_by(&self, k: usize) -> Result<Self> {
         let target = self.degree().saturating_add(k);
-        if target > MAX_ELEVATED_DEGREE {
+        if k > 0 && target > MAX_ELEVATED_DEGREE {
             return Err(Error::InvalidDegree {
                 degree: self.degree(),
                 requested: target,

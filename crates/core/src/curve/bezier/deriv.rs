@@ -2,6 +2,7 @@
 //! Cor. 3.1, L1135; chapter §6.4, eq. 6.13).
 
 use super::{BezierCurve, with_scratch};
+use crate::error::Result;
 use crate::kernel::{deriv_in_place, difference_in_place};
 use crate::vector::Vector;
 
@@ -17,18 +18,33 @@ impl<V: Vector> BezierCurve<V> {
     /// let c = BezierCurve::new(vec![
     ///     DVec2::new(0.0, 0.0), DVec2::new(0.7, 1.0), DVec2::new(0.3, 1.0), DVec2::new(1.0, 0.0),
     /// ])?;
-    /// let d = c.hodograph();
+    /// let d = c.hodograph()?;
     /// assert!((d.eval(0.0) - DVec2::new(2.1, 3.0)).length() < 1e-15);
     /// # Ok::<(), casteljau::Error>(())
     /// ```
-    pub fn hodograph(&self) -> BezierCurve<V> {
+    ///
+    /// # Errors
+    /// [`Error::NumericOverflow`](crate::Error::NumericOverflow) when a derivative control point is not
+    /// finite (huge coordinates or a tiny interval).
+    pub fn hodograph(&self) -> Result<BezierCurve<V>> {
         self.derivative_curve(1)
     }
 
     /// The `k`-th derivative curve, of degree `max(n − k, 0)`:
     /// `F^(k) = n!/((n−k)!(t−s)^k) Σ_i B_i^{Δ,n−k} Σ_j C(k,j)(−1)^(k−j) b_{i+j}`
     /// (lecture L1135). For `k > n` it is the zero constant. O(nk).
-    pub fn derivative_curve(&self, k: usize) -> BezierCurve<V> {
+    ///
+    /// ```
+    /// use casteljau::BezierCurve;
+    /// let c = BezierCurve::new(vec![0.0, 1.0, 4.0])?; // 2u + 2u²
+    /// assert_eq!(c.derivative_curve(2)?.points(), &[4.0]);
+    /// assert_eq!(c.derivative_curve(5)?.points(), &[0.0]);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`BezierCurve::hodograph`].
+    pub fn derivative_curve(&self, k: usize) -> Result<BezierCurve<V>> {
         let mut w = self.points.clone();
         let len = difference_in_place(&mut w, k, self.interval.len());
         if len == 0 {
@@ -37,7 +53,8 @@ impl<V: Vector> BezierCurve<V> {
         } else {
             w.truncate(len);
         }
-        BezierCurve::from_parts(w, self.interval)
+        crate::vector::check_result("derivative control points", &w)?;
+        Ok(BezierCurve::from_parts(w, self.interval))
     }
 
     /// The `k`-th derivative at `u` (`k = 0` gives the point). O(n²), no

@@ -10,6 +10,11 @@ use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::vector::check_scalars;
 
+/// The most knots a [`KnotVector`] holds (2^26, half a gigabyte of `f64`):
+/// constructors that would build more return [`Error::TooLarge`] before they
+/// allocate.
+pub const MAX_KNOTS: usize = 1 << 26;
+
 /// A knot vector `t_0 ≤ t_1 ≤ … ≤ t_{m+n}` for degree `n` and `m` control
 /// points (lecture §4.1, L1270; generalized knot vector eq. 4.7).
 ///
@@ -111,9 +116,9 @@ impl KnotVector {
     /// A knot vector for degree `degree`.
     ///
     /// # Errors
-    /// [`Error::TooShort`] for fewer than `2n + 2` knots;
-    /// [`Error::NonFinite`]; [`Error::Knots`];
-    /// [`Error::Knots`]; [`Error::InvalidInterval`] for an
+    /// [`Error::TooShort`] for fewer than `2n + 2` knots; [`Error::TooLarge`]
+    /// for more than [`MAX_KNOTS`];
+    /// [`Error::NonFinite`]; [`Error::Knots`]; [`Error::InvalidInterval`] for an
     /// empty domain `t_n = t_m`; [`Error::NumericOverflow`] when the knot
     /// range `t_last − t_0` overflows; [`Error::Knots`] for two
     /// knots that differ by less than the knot range times `f64::EPSILON`
@@ -129,6 +134,7 @@ impl KnotVector {
     pub fn new(knots: Vec<f64>, degree: usize) -> Result<Self> {
         let n = degree;
         let needed = 2usize.saturating_mul(n).saturating_add(2);
+        check_knot_count(knots.len())?;
         if knots.len() < needed {
             return Err(Error::TooShort {
                 what: "knots",
@@ -275,7 +281,8 @@ impl KnotVector {
     /// ```
     ///
     /// # Errors
-    /// [`Error::TooShort`] for `m ≤ n`; [`Error::InvalidInterval`] for a bad `[a, b]`.
+    /// [`Error::TooShort`] for `m ≤ n`; [`Error::InvalidInterval`] for a bad `[a, b]`;
+    /// [`Error::TooLarge`] for more than [`MAX_KNOTS`] knots.
     pub fn uniform(m: usize, degree: usize, a: f64, b: f64) -> Result<Self> {
         let d = Interval::new(a, b)?;
         check_count(m, degree)?;
@@ -300,7 +307,8 @@ impl KnotVector {
     /// ```
     ///
     /// # Errors
-    /// [`Error::TooShort`] for `m ≤ n`; [`Error::InvalidInterval`] for a bad `[a, b]`.
+    /// [`Error::TooShort`] for `m ≤ n`; [`Error::InvalidInterval`] for a bad `[a, b]`;
+    /// [`Error::TooLarge`] for more than [`MAX_KNOTS`] knots.
     pub fn periodic(m: usize, degree: usize, a: f64, b: f64) -> Result<Self> {
         let d = Interval::new(a, b)?;
         check_count(m, degree)?;
@@ -328,7 +336,8 @@ impl KnotVector {
     /// ```
     ///
     /// # Errors
-    /// [`Error::TooShort`] for `m ≤ n`; [`Error::InvalidInterval`] for a bad `[a, b]`.
+    /// [`Error::TooShort`] for `m ≤ n`; [`Error::InvalidInterval`] for a bad `[a, b]`;
+    /// [`Error::TooLarge`] for more than [`MAX_KNOTS`] knots.
     pub fn clamped(m: usize, degree: usize, a: f64, b: f64) -> Result<Self> {
         let d = Interval::new(a, b)?;
         check_count(m, degree)?;
@@ -362,7 +371,12 @@ impl KnotVector {
                 value: v,
             });
         }
-        let mut knots = Vec::with_capacity(interior.len() + 2 * degree + 2);
+        let count = interior
+            .len()
+            .saturating_add(degree.saturating_mul(2))
+            .saturating_add(2);
+        check_knot_count(count)?;
+        let mut knots = Vec::with_capacity(count);
         knots.extend(core::iter::repeat_n(a, degree + 1));
         knots.extend_from_slice(interior);
         knots.extend(core::iter::repeat_n(b, degree + 1));
@@ -405,7 +419,9 @@ impl KnotVector {
                 index: i + 1,
             });
         }
-        let mut knots = Vec::with_capacity(degree * breaks.len() + 2);
+        let count = degree.saturating_mul(breaks.len()).saturating_add(2);
+        check_knot_count(count)?;
+        let mut knots = Vec::with_capacity(count);
         knots.push(breaks[0]);
         for &b in breaks {
             knots.extend(core::iter::repeat_n(b, degree));
@@ -599,8 +615,19 @@ fn check_count(m: usize, degree: usize) -> Result<()> {
     if m <= degree {
         return Err(Error::TooShort {
             what: "control points",
-            needed: degree + 1,
+            needed: degree.saturating_add(1),
             got: m,
+        });
+    }
+    check_knot_count(m.saturating_add(degree).saturating_add(1))
+}
+
+/// [`Error::TooLarge`] for more than [`MAX_KNOTS`] knots, before anything is allocated.
+fn check_knot_count(count: usize) -> Result<()> {
+    if count > MAX_KNOTS {
+        return Err(Error::TooLarge {
+            what: "knot vector",
+            requested: count,
         });
     }
     Ok(())

@@ -24,7 +24,7 @@ pub use fit::{
     CubicEnds, Fit, fit_least_squares, fit_to_tolerance, interpolate, interpolate_cubic,
 };
 pub use interp::{interpolate_not_a_knot, interpolate_periodic, not_a_knot_knots, periodic_knots};
-pub use knots::KnotVector;
+pub use knots::{KnotVector, MAX_KNOTS};
 pub use parametrize::{Parametrization, check_schoenberg_whitney, knots_by_averaging, parametrize};
 pub use refine::{BoehmInsertion, KnotRemoval};
 pub use subdivide::{chaikin, cubic_subdivision, lane_riesenfeld};

@@ -53,7 +53,8 @@ impl Parametrization {
 /// [`Error::TooShort`] for fewer than 2 points; [`Error::NonFinite`];
 /// [`Error::ParameterOutOfRange`] for a negative or non-finite exponent;
 /// [`Error::Coincident`] when two consecutive points coincide and
-/// `p > 0` (their parameters would coincide).
+/// `p > 0`, or lie so close against the whole polygon that their
+/// parameters round to the same value.
 pub fn parametrize<V: Vector>(
     points: &[V],
     method: Parametrization,
@@ -108,6 +109,13 @@ pub fn parametrize<V: Vector>(
         } else {
             interval.start() + *v / total * interval.len()
         };
+    }
+    // A chord tiny against the total length rounds to a repeated parameter.
+    if let Some(i) = x.windows(2).position(|w| w[1] <= w[0]) {
+        return Err(Error::Coincident {
+            what: "data points",
+            index: i + 1,
+        });
     }
     Ok(x)
 }
