@@ -386,3 +386,224 @@ fn arc_length_answers_on_valid_input_it_once_refused() {
     assert_eq!(us.len(), 5);
     assert!(us.iter().all(|u| (0.0..=1.0).contains(u)) && us.windows(2).all(|w| w[0] <= w[1]));
 }
+
+// Found by the fuzz targets (fuzz/), each reduced to its cause.
+
+#[test]
+fn de_casteljau_schemes_far_outside_the_domain_overflow_with_an_error() {
+    // Once `Ok` holding -inf.
+    let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::new(1e300, -1e300), DVec2::X]).unwrap();
+    assert!(matches!(
+        c.de_casteljau(-1e10),
+        Err(Error::NumericOverflow { .. })
+    ));
+    assert!(c.de_casteljau(0.5).is_ok());
+}
+
+#[test]
+fn blossoms_far_outside_the_domain_overflow_with_an_error() {
+    // Once `Ok` holding -inf.
+    let c = BezierCurve::new(vec![DVec2::ZERO, DVec2::splat(1e300), DVec2::X]).unwrap();
+    assert!(matches!(
+        c.blossom(&[-1e10, 1e10]),
+        Err(Error::NumericOverflow { .. })
+    ));
+    assert!(matches!(
+        casteljau::poly::blossom_monomial(&[0.0, 1e300, 1e300], &[1e10, 1e10]),
+        Err(Error::NumericOverflow { .. })
+    ));
+    assert_eq!(c.blossom(&[0.5, 0.5]).unwrap(), c.eval(0.5));
+}
+
+#[test]
+fn degree_reduction_near_the_overflow_range_reports_an_error_or_a_finite_bound() {
+    // Once `Ok` with an error bound of inf.
+    let big = 1.7e308;
+    let c = BezierCurve::new(vec![
+        DVec2::splat(-big),
+        DVec2::splat(big),
+        DVec2::splat(-big),
+        DVec2::splat(big),
+    ])
+    .unwrap();
+    for r in [c.reduce(), c.reduce_keep_ends()] {
+        match r {
+            Ok(r) => assert!(r.error.is_finite() && r.curve.points().iter().all(|p| p.is_finite())),
+            Err(e) => assert!(matches!(e, Error::NumericOverflow { .. }), "{e:?}"),
+        }
+    }
+}
+
+#[test]
+fn nested_compositions_terminate() {
+    // Once over 10 s for degree 19 composed with 7 and then with 3 (the
+    // binomials of every product term were recomputed).
+    let c = BezierCurve::new(vec![DVec2::new(-8.125, -4.625); 20]).unwrap();
+    let phi = BezierCurve::new(vec![0.0, 0.1, 0.3, 0.2, 0.6, 0.9, 0.8, 1.0]).unwrap();
+    let psi = BezierCurve::new(vec![0.0, 0.4, 0.7, 1.0]).unwrap();
+    let g = terminates(move || c.compose(&phi).and_then(|g| g.compose(&psi))).unwrap();
+    assert_eq!(g.degree(), 19 * 7 * 3);
+    assert!((g.eval(0.3) - DVec2::new(-8.125, -4.625)).length() < 1e-9);
+}
+
+#[test]
+fn rays_cameras_and_basis_elements_are_validated_when_read() {
+    // Once read from JSON without the checks of their constructors.
+    use casteljau::curve::bspline::BasisElement;
+    use casteljau::raytrace::{Camera, Ray};
+    assert!(serde_json::from_str::<Ray>(r#"{"origin":[0,0,0],"direction":[0,0,0]}"#).is_err());
+    let r = Ray::new(DVec3::ZERO, DVec3::X).unwrap();
+    assert_eq!(
+        serde_json::from_str::<Ray>(&serde_json::to_string(&r).unwrap()).unwrap(),
+        r
+    );
+    let cam = Camera::new(
+        DVec3::new(0.0, 0.0, 5.0),
+        DVec3::ZERO,
+        DVec3::Y,
+        40.0,
+        32,
+        24,
+    )
+    .unwrap();
+    let json = serde_json::to_string(&cam).unwrap();
+    assert_eq!(serde_json::from_str::<Camera>(&json).unwrap(), cam);
+    for bad in [
+        json.replace("\"width\":32", "\"width\":18446744073709551615"),
+        json.replace("\"width\":32", "\"width\":0"),
+        json.replace("\"half\":", "\"half\":-"),
+    ] {
+        assert_ne!(bad, json);
+        assert!(serde_json::from_str::<Camera>(&bad).is_err(), "{bad}");
+    }
+    let flat = r#"{"eye":[0,0,0],"forward":[0,0,0],"right":[1,0,0],"up":[0,1,0],"width":4,"height":4,"half":1}"#;
+    assert!(serde_json::from_str::<Camera>(flat).is_err());
+    assert!(serde_json::from_str::<BasisElement>("[1, 0]").is_err());
+    assert!(serde_json::from_str::<BasisElement>("[0, 1, 2]").is_ok());
+}
+
+#[test]
+fn renders_with_impossible_options_are_refused() {
+    // The camera's size and the options are public fields: once a capacity
+    // overflow for a width of usize::MAX, an overflow for a tile of usize::MAX.
+    use casteljau::raytrace::{Camera, RenderOptions, Scene, render, render_tile};
+    let mut scene = Scene::default();
+    scene.build();
+    let cam = Camera::new(DVec3::new(0.0, 0.0, 5.0), DVec3::ZERO, DVec3::Y, 40.0, 8, 8).unwrap();
+    let ok = RenderOptions::default();
+    let mut wide = cam;
+    wide.width = usize::MAX;
+    assert!(matches!(
+        render(&scene, &wide, &ok, &|_| true),
+        Err(Error::TooLarge { .. })
+    ));
+    let mut empty = cam;
+    empty.height = 0;
+    assert!(matches!(
+        render(&scene, &empty, &ok, &|_| true),
+        Err(Error::TooShort { .. })
+    ));
+    let deep = RenderOptions {
+        reflections: usize::MAX,
+        ..ok
+    };
+    assert!(matches!(
+        render(&scene, &cam, &deep, &|_| true),
+        Err(Error::TooLarge { .. })
+    ));
+    let huge_tile = RenderOptions {
+        tile: usize::MAX,
+        ..ok
+    };
+    let img = render(&scene, &cam, &huge_tile, &|_| true).unwrap();
+    assert!(img.complete && img.rgb.len() == 64);
+    let px = render_tile(
+        &scene,
+        &cam,
+        &ok,
+        [usize::MAX, usize::MAX, usize::MAX, usize::MAX],
+    )
+    .unwrap();
+    assert!(px.is_empty());
+}
+
+#[test]
+fn deep_subdivision_of_a_high_degree_is_refused() {
+    // Once minutes and gigabytes: depth 17 of degree 1016.
+    let c = BezierCurve::new(vec![DVec2::ONE; 1017]).unwrap();
+    assert!(matches!(
+        c.subdivision_polyline(17),
+        Err(Error::TooLarge { .. })
+    ));
+    assert!(matches!(
+        c.subdivide_to_depth(17),
+        Err(Error::TooLarge { .. })
+    ));
+    assert_eq!(c.subdivide_to_depth(2).unwrap().len(), 4);
+}
+
+#[test]
+fn absurd_counts_and_orders_are_refused_without_overflow() {
+    // Once panics in a debug build: "capacity overflow" for a circle of 2^40
+    // arcs, "attempt to add with overflow" for orders and indices near
+    // usize::MAX, and a comb of usize::MAX teeth that ran for ever.
+    use casteljau::curve::bspline::{BasisElement, not_a_knot_knots, periodic_knots};
+    use casteljau::curve::conic::circle;
+    use casteljau::curve::frame::curvature_comb;
+    assert!(matches!(
+        circle(DVec2::ZERO, 1.0, 1 << 40),
+        Err(Error::TooLarge { .. })
+    ));
+    assert_eq!(circle(DVec2::ZERO, 1.0, 5).unwrap().len(), 5);
+    let e = BasisElement::new(&[0.0, 1.0, 2.0]).unwrap();
+    assert_eq!(e.deriv(0.5, usize::MAX), 0.0);
+    assert!(e.deriv(f64::NAN, usize::MAX).is_nan());
+    let t = KnotVector::clamped(21, 14, -5.125, -3.0).unwrap();
+    assert_eq!(t.basis_function(usize::MAX, 9, 0.5), 0.0);
+    assert!(not_a_knot_knots(&[], usize::MAX).is_err());
+    let x = [0.0, 0.25, 0.5, 0.75, 1.0];
+    assert!(matches!(
+        periodic_knots(&x, usize::MAX),
+        Err(Error::TooLarge { .. })
+    ));
+    let c = quartic();
+    assert!(matches!(
+        curvature_comb(&c, usize::MAX, 1.0),
+        Err(Error::TooLarge { .. })
+    ));
+    assert!(matches!(
+        c.sample_uniform(1 << 40),
+        Err(Error::TooLarge { .. })
+    ));
+    assert!(matches!(
+        sample_by_arc_length(&c, 0.0, 1.0, 1 << 40, 1e-9),
+        Err(Error::TooLarge { .. })
+    ));
+}
+
+#[test]
+fn arc_length_of_a_rational_line_with_extreme_weights_is_not_lost() {
+    // Once 1.6e-15 for a segment of length 3.4: all the speed lay between
+    // two quadrature nodes near the end.
+    let q = RationalBezierCurve::new(
+        vec![DVec2::new(5.0, 1e-300), DVec2::new(5.375, 3.375)],
+        vec![8.75, 1e-300],
+    )
+    .unwrap();
+    let chord = (q.eval(1.0) - q.eval(0.0)).length();
+    match arc_length(&q, 0.0, 1.0, 0.16) {
+        Ok(l) => assert!(l >= chord - 0.16, "{l} below the chord {chord}"),
+        Err(e) => assert!(matches!(e, Error::ToleranceTooSmall { .. }), "{e:?}"),
+    }
+}
+
+#[test]
+fn basis_elements_on_knots_too_close_to_tell_apart_are_refused() {
+    // Once NaN inside the support: knots 2.9e-309 apart.
+    use casteljau::curve::bspline::BasisElement;
+    let mut k = vec![0.0; 10];
+    k.extend([2.89e-309, 2e-31, 111.0]);
+    assert!(matches!(BasisElement::new(&k), Err(Error::Knots(_))));
+    let e = BasisElement::new(&[0.0, 0.0, 1.0, 3.0]).unwrap();
+    assert!(e.eval(0.5).is_finite());
+}

@@ -200,7 +200,7 @@ pub(crate) fn lift_control<V: Projective>(
         });
     }
     check_finite("control point", core::slice::from_ref(&p))?;
-    check_scalar("weight", w)?;
+    check_weights(core::slice::from_ref(&w))?;
     let h = p.lift(w);
     check_result("homogeneous point", core::slice::from_ref(&h))?;
     Ok(h)
@@ -281,6 +281,20 @@ fn scaled_norm<V: Vector>(v: V) -> f64 {
     }
     let u = v / m;
     m * crate::math::sqrt(u.dot(u))
+}
+
+/// Checks weights: finite, and zero or normal. A subnormal weight (below
+/// `f64::MIN_POSITIVE`, about `2.2e-308`) leaves a denominator that
+/// underflows to zero where the curve is still defined.
+pub(crate) fn check_weights(w: &[f64]) -> Result<()> {
+    check_scalars("weights", w)?;
+    match w.iter().position(|w| *w != 0.0 && !w.is_normal()) {
+        Some(i) => Err(Error::ParameterOutOfRange {
+            what: "weight (subnormal: the denominator would underflow)",
+            value: w[i],
+        }),
+        None => Ok(()),
+    }
 }
 
 /// Checks that a scalar is finite.

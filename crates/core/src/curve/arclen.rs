@@ -50,7 +50,15 @@ fn adaptive<C: ParamCurveDeriv + ?Sized>(
     if !(l + r).is_finite() {
         return Err(Error::NumericOverflow { what: "arc length" });
     }
-    if (l + r - whole).abs() <= tol.max(floor) || m <= a || m >= b {
+    // The chord is a lower bound: halves that agree below it have missed
+    // a burst of speed between the nodes (a rational curve with extreme
+    // weights), so the panel is split further.
+    let chord = (c.eval(b) * 0.5 - c.eval(a) * 0.5).norm() * 2.0;
+    let above_chord = l + r >= chord - tol.max(floor);
+    if m <= a || m >= b {
+        return Ok((l + r).max(chord));
+    }
+    if above_chord && (l + r - whole).abs() <= tol.max(floor) {
         return Ok(l + r);
     }
     if depth == 0 {
@@ -194,7 +202,8 @@ fn solve_length<C: ParamCurveDeriv + ?Sized>(
 /// ```
 ///
 /// # Errors
-/// As [`arc_length`]; [`Error::TooShort`] for `count < 2`.
+/// As [`arc_length`]; [`Error::TooShort`] for `count < 2`; [`Error::TooLarge`]
+/// above [`MAX_SAMPLES`](crate::curve::MAX_SAMPLES).
 pub fn sample_by_arc_length<C: ParamCurveDeriv + ?Sized>(
     c: &C,
     a: f64,
@@ -209,6 +218,7 @@ pub fn sample_by_arc_length<C: ParamCurveDeriv + ?Sized>(
             got: count,
         });
     }
+    crate::curve::check_samples(count)?;
     let total = arc_length(c, a, b, tol)?;
     let mut out = crate::vector::try_vec("samples", count, a)?;
     for (k, o) in out.iter_mut().enumerate().skip(1) {

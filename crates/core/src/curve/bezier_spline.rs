@@ -68,10 +68,10 @@ impl<V: Vector> BezierSpline<V> {
             });
         }
         let segs = check_breaks(breaks)?;
-        if points.len() != degree * segs + 1 {
+        if points.len() != degree.saturating_mul(segs).saturating_add(1) {
             return Err(Error::LengthMismatch {
                 what: "spline control points",
-                expected: degree * segs + 1,
+                expected: degree.saturating_mul(segs).saturating_add(1),
                 got: points.len(),
             });
         }
@@ -440,7 +440,7 @@ impl<V: Vector> BezierSpline<V> {
         if de_boor.len() != l + 3 {
             return Err(Error::LengthMismatch {
                 what: "de Boor points",
-                expected: l + 3,
+                expected: l.saturating_add(3),
                 got: de_boor.len(),
             });
         }

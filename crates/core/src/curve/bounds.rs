@@ -90,8 +90,48 @@ pub fn bounding_box<C: ParamCurveBezier + ?Sized>(c: &C) -> Result<BoundingBox<C
     Ok(b)
 }
 
-/// The tight box of one piece.
+/// The tight box of one piece. A rational piece is first brought to its
+/// balanced form (end weights equal, by the reparametrization of lecture
+/// §5.1.3, `w_i ↦ w_i ρ^i`, `ρ = (w_0/w_n)^(1/n)`): the same curve, whose
+/// extrema no longer crowd into an end where a weight is tiny.
 fn piece_box<V: Vector>(p: &BezierPiece<'_, V>) -> Result<BoundingBox<V>> {
+    match balanced(p) {
+        Some(b) => piece_box_of(&b),
+        None => piece_box_of(p),
+    }
+}
+
+/// The balanced form of a rational piece whose end weights differ, if its
+/// numbers stay finite.
+fn balanced<V: Vector>(p: &BezierPiece<'_, V>) -> Option<BezierPiece<'static, V>> {
+    let w = p.weights()?;
+    let n = p.degree();
+    let (w0, wn) = (w[0], w[n]);
+    if n == 0 || w0 * wn <= 0.0 || w0 == wn {
+        return None;
+    }
+    let rho = crate::math::powf(w0 / wn, 1.0 / n as f64);
+    let factors: Vec<f64> = (0..=n).map(|i| crate::math::powi(rho, i) / w0).collect();
+    let weights: Vec<f64> = w.iter().zip(&factors).map(|(w, f)| w * f).collect();
+    let weighted: Vec<V> = p
+        .weighted_points()
+        .iter()
+        .zip(&factors)
+        .map(|(q, f)| *q * *f)
+        .collect();
+    let fine = factors.iter().all(|v| v.is_finite() && *v != 0.0)
+        && weights.iter().all(|v| v.is_finite())
+        && weighted.iter().all(Vector::is_finite_vec);
+    fine.then(|| {
+        BezierPiece::rational(
+            alloc::borrow::Cow::Owned(weighted),
+            alloc::borrow::Cow::Owned(weights),
+            p.domain(),
+        )
+    })
+}
+
+fn piece_box_of<V: Vector>(p: &BezierPiece<'_, V>) -> Result<BoundingBox<V>> {
     let n = p.degree();
     let mut b = BoundingBox {
         min: p.point(0),

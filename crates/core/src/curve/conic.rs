@@ -338,7 +338,8 @@ pub fn arc_spline(
 /// ```
 ///
 /// # Errors
-/// [`Error::ParameterOutOfRange`] for fewer than 3 segments or a bad radius.
+/// [`Error::ParameterOutOfRange`] for fewer than 3 segments or a bad radius;
+/// [`Error::TooLarge`] for more than [`MAX_CIRCLE_SEGMENTS`].
 pub fn circle(center: DVec2, r: f64, segments: usize) -> Result<RationalBezierSpline<DVec2>> {
     if segments < 3 {
         return Err(Error::ParameterOutOfRange {
@@ -346,8 +347,17 @@ pub fn circle(center: DVec2, r: f64, segments: usize) -> Result<RationalBezierSp
             value: segments as f64,
         });
     }
+    if segments > MAX_CIRCLE_SEGMENTS {
+        return Err(Error::TooLarge {
+            what: "circle segments",
+            requested: segments,
+        });
+    }
     arc_pieces(center, r, 0.0, 2.0 * core::f64::consts::PI, segments)
 }
+
+/// The most arcs [`circle`] makes a circle of (2^16).
+pub const MAX_CIRCLE_SEGMENTS: usize = 1 << 16;
 
 fn arc_pieces(
     center: DVec2,

@@ -97,7 +97,8 @@ pub fn planar_frame<C: ParamCurveDeriv<Point = DVec2> + ?Sized>(
 /// ```
 ///
 /// # Errors
-/// As [`planar_frame`]; [`Error::TooShort`]; [`Error::NonFinite`] for the scale.
+/// As [`planar_frame`]; [`Error::TooShort`]; [`Error::NonFinite`] for the
+/// scale; [`Error::TooLarge`] above [`MAX_SAMPLES`](crate::curve::MAX_SAMPLES).
 pub fn curvature_comb<C: ParamCurveDeriv<Point = DVec2> + ?Sized>(
     c: &C,
     count: usize,
@@ -111,6 +112,7 @@ pub fn curvature_comb<C: ParamCurveDeriv<Point = DVec2> + ?Sized>(
             got: count,
         });
     }
+    crate::curve::check_samples(count)?;
     let d = c.domain();
     (0..count)
         .map(|k| {

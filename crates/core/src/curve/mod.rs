@@ -23,6 +23,22 @@ pub mod reparam;
 pub mod traits;
 
 pub use nearest::Nearest;
+
+/// The most samples the sampling functions make (2^24): uniform samples,
+/// arc-length samples, curvature combs. More is refused with
+/// [`crate::Error::TooLarge`] before anything is allocated.
+pub const MAX_SAMPLES: usize = 1 << 24;
+
+/// [`crate::Error::TooLarge`] above [`MAX_SAMPLES`].
+pub(crate) fn check_samples(count: usize) -> crate::Result<()> {
+    if count > MAX_SAMPLES {
+        return Err(crate::Error::TooLarge {
+            what: "samples",
+            requested: count,
+        });
+    }
+    Ok(())
+}
 pub use piece::BezierPiece;
 pub use piecewise::Piecewise;
 pub use traits::{

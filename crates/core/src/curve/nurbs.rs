@@ -87,7 +87,7 @@ impl<V: Projective> NurbsCurve<V> {
             });
         }
         check_finite("control points", &points)?;
-        check_scalars("weights", &weights)?;
+        crate::vector::check_weights(&weights)?;
         let hp: Vec<V::Homogeneous> = points
             .iter()
             .zip(&weights)

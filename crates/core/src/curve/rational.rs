@@ -7,7 +7,7 @@ use crate::curve::bezier::{BezierCurve, bernstein_roots};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::poly::binomial;
-use crate::vector::{Projective, Vector, check_finite, check_scalar, check_scalars};
+use crate::vector::{Projective, Vector, check_finite, check_scalar};
 
 /// A rational Bézier curve `R(u) = Σ w_i b_i B_i^n(u) / Σ w_i B_i^n(u)`
 /// (lecture eq. 5.1; chapter §6.15), held as the polynomial curve of the
@@ -136,7 +136,7 @@ impl<V: Projective> RationalBezierCurve<V> {
             });
         }
         check_finite("control points", &points)?;
-        check_scalars("weights", &weights)?;
+        crate::vector::check_weights(&weights)?;
         check_denominator(&weights, interval)?;
         let hp: Vec<V::Homogeneous> = points
             .iter()

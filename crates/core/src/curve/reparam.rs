@@ -5,7 +5,7 @@ use alloc::vec::Vec;
 
 use crate::curve::bezier::{BezierCurve, bernstein_roots};
 use crate::error::{Error, Result};
-use crate::poly::bernstein_product;
+use crate::poly::{ProductRows, bernstein_product_rows};
 use crate::vector::Vector;
 
 /// The most multiply-adds [`BezierCurve::compose`] spends (2^28, a fraction
@@ -61,9 +61,11 @@ impl<V: Vector> BezierCurve<V> {
         let mut level: Vec<Vec<V>> = self.points().iter().map(|p| alloc::vec![*p]).collect();
         for k in 1..=n {
             let mut next = Vec::with_capacity(n + 1 - k);
+            // Every product of this level multiplies degree (k − 1)·m by m.
+            let rows = ProductRows::new((k - 1) * m, m);
             for i in 0..=n - k {
-                let mut a = bernstein_product(&level[i], &y);
-                let b = bernstein_product(&level[i + 1], &x);
+                let mut a = bernstein_product_rows(&level[i], &y, &rows);
+                let b = bernstein_product_rows(&level[i + 1], &x, &rows);
                 for (ai, bi) in a.iter_mut().zip(&b) {
                     *ai += *bi;
                 }

@@ -262,7 +262,8 @@ where
 ///
 /// # Errors
 /// [`Error::TooShort`]; [`Error::LengthMismatch`] unless there are `n`
-/// arguments; [`Error::NonFinite`].
+/// arguments; [`Error::NonFinite`]; [`Error::NumericOverflow`] if the value
+/// overflows (arguments far outside the interval).
 pub fn blossom<V: Vector, L: Lane<V> + ?Sized>(points: &L, args: &[f64]) -> Result<V> {
     let n = points.len().saturating_sub(1);
     if args.len() != n {
@@ -273,14 +274,15 @@ pub fn blossom<V: Vector, L: Lane<V> + ?Sized>(points: &L, args: &[f64]) -> Resu
         });
     }
     check_scalars("blossom arguments", args)?;
-    gathered(points, |w| {
+    let value = gathered(points, |w| {
         for (level, &x) in args.iter().enumerate() {
             for i in 0..n - level {
                 w[i] = V::lerp(w[i], w[i + 1], x);
             }
         }
         w[0]
-    })
+    })?;
+    crate::vector::check_point("blossom", value)
 }
 
 /// `F(x)` by Horner's scheme in Bernstein form (the Volk-Schumaker scheme on

@@ -211,10 +211,10 @@ pub fn find_span(knots: &[f64], n: usize, u: f64) -> Result<usize> {
 /// or an empty one; [`Error::LengthMismatch`] unless `out` has `n + 1` entries.
 pub fn basis_funs(knots: &[f64], n: usize, span: usize, u: f64, out: &mut [f64]) -> Result<()> {
     check_span(knots, n, span, u)?;
-    if out.len() != n + 1 {
+    if out.len() != n.saturating_add(1) {
         return Err(Error::LengthMismatch {
             what: "basis values",
-            expected: n + 1,
+            expected: n.saturating_add(1),
             got: out.len(),
         });
     }
@@ -312,10 +312,10 @@ where
             got: points.len(),
         });
     }
-    if out.len() != m + 1 {
+    if out.len() != m.saturating_add(1) {
         return Err(Error::LengthMismatch {
             what: "inserted de Boor points",
-            expected: m + 1,
+            expected: m.saturating_add(1),
             got: out.len(),
         });
     }

@@ -56,10 +56,10 @@ pub fn bernstein_on(n: usize, i: usize, u: f64, interval: Interval) -> f64 {
 /// # Errors
 /// [`Error::LengthMismatch`] if `out.len() != n + 1`; [`Error::NonFinite`] if `x` is not finite.
 pub fn bernstein_all(n: usize, x: f64, out: &mut [f64]) -> Result<()> {
-    if out.len() != n + 1 {
+    if out.len() != n.saturating_add(1) {
         return Err(Error::LengthMismatch {
             what: "Bernstein values",
-            expected: n + 1,
+            expected: n.saturating_add(1),
             got: out.len(),
         });
     }
@@ -107,10 +107,10 @@ pub fn bernstein_deriv_all(
     interval: Interval,
     out: &mut [f64],
 ) -> Result<()> {
-    if out.len() != n + 1 {
+    if out.len() != n.saturating_add(1) {
         return Err(Error::LengthMismatch {
             what: "Bernstein derivatives",
-            expected: n + 1,
+            expected: n.saturating_add(1),
             got: out.len(),
         });
     }
@@ -142,11 +142,39 @@ pub fn bernstein_deriv_all(
 /// (degree p) and one with scalar coefficients `c` (degree q), in Bernstein
 /// form of degree p + q: `e_k = Σ_{i+j=k} C(p,i) C(q,j)/C(p+q,k) a_i c_j`.
 pub(crate) fn bernstein_product<V: Vector>(a: &[V], c: &[f64]) -> Vec<V> {
+    bernstein_product_rows(a, c, &ProductRows::new(a.len() - 1, c.len() - 1))
+}
+
+/// The binomial rows `C(p, ·)`, `C(q, ·)` and `C(p + q, ·)` of a product of
+/// Bernstein polynomials of degrees `p` and `q` (the values of
+/// [`binomial`]), made once for many products of the same degrees.
+pub(crate) struct ProductRows {
+    bp: Vec<f64>,
+    bq: Vec<f64>,
+    bpq: Vec<f64>,
+}
+
+impl ProductRows {
+    pub(crate) fn new(p: usize, q: usize) -> Self {
+        let row = |n: usize| (0..=n).map(|k| binomial(n, k)).collect::<Vec<f64>>();
+        ProductRows {
+            bp: row(p),
+            bq: row(q),
+            bpq: row(p + q),
+        }
+    }
+}
+
+/// [`bernstein_product`] with the rows made beforehand (degrees `p` and `q`
+/// of `rows`).
+pub(crate) fn bernstein_product_rows<V: Vector>(a: &[V], c: &[f64], rows: &ProductRows) -> Vec<V> {
     let (p, q) = (a.len() - 1, c.len() - 1);
+    debug_assert!(rows.bp.len() == p + 1 && rows.bq.len() == q + 1);
+    let (bp, bq, bpq) = (&rows.bp, &rows.bq, &rows.bpq);
     let mut out = alloc::vec![V::zero(); p + q + 1];
     for (i, ai) in a.iter().enumerate() {
         for (j, cj) in c.iter().enumerate() {
-            out[i + j] += *ai * (binomial(p, i) * binomial(q, j) * cj / binomial(p + q, i + j));
+            out[i + j] += *ai * (bp[i] * bq[j] * cj / bpq[i + j]);
         }
     }
     out

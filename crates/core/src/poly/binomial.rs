@@ -73,10 +73,10 @@ pub fn binomial(n: usize, k: usize) -> f64 {
 /// # Errors
 /// [`Error::LengthMismatch`] if `out.len() != n + 1`.
 pub fn pascal_row(n: usize, out: &mut [f64]) -> Result<()> {
-    if out.len() != n + 1 {
+    if out.len() != n.saturating_add(1) {
         return Err(Error::LengthMismatch {
             what: "Pascal row",
-            expected: n + 1,
+            expected: n.saturating_add(1),
             got: out.len(),
         });
     }

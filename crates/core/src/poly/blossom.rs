@@ -39,7 +39,8 @@ pub(crate) fn elementary_symmetric(args: &[f64], out: &mut [f64]) {
 ///
 /// # Errors
 /// [`Error::TooShort`] for no coefficients, [`Error::LengthMismatch`] if
-/// `args.len() != n`, [`Error::NonFinite`] for NaN or infinite input.
+/// `args.len() != n`, [`Error::NonFinite`] for NaN or infinite input;
+/// [`Error::NumericOverflow`] if the value overflows (arguments far outside).
 pub fn blossom_monomial<V: Vector>(coeffs: &[V], args: &[f64]) -> Result<V> {
     if coeffs.is_empty() {
         return Err(Error::TooShort {
@@ -64,7 +65,7 @@ pub fn blossom_monomial<V: Vector>(coeffs: &[V], args: &[f64]) -> Result<V> {
         .iter()
         .enumerate()
         .fold(V::zero(), |acc, (k, a)| acc + *a * (e[k] / binomial(n, k)));
-    Ok(r)
+    crate::vector::check_point("blossom", r)
 }
 
 /// The blossom of the Bézier curve with control points `points` over

@@ -104,7 +104,8 @@ impl LagrangeBasis {
     /// All `L_0(u) … L_n(u)` into `out` (length `n + 1`). Cost O(n²).
     ///
     /// # Errors
-    /// [`Error::LengthMismatch`] for a wrong `out` length; [`Error::NonFinite`] for a non-finite `u`.
+    /// [`Error::LengthMismatch`] for a wrong `out` length; [`Error::NonFinite`] for a non-finite `u`;
+    /// [`Error::NumericOverflow`] when a value overflows (nodes extremely close together).
     pub fn eval_all(&self, u: f64, out: &mut [f64]) -> Result<()> {
         if out.len() != self.nodes.len() {
             return Err(Error::LengthMismatch {
@@ -117,7 +118,7 @@ impl LagrangeBasis {
         for (i, o) in out.iter_mut().enumerate() {
             *o = self.eval(i, u);
         }
-        Ok(())
+        crate::vector::check_result("Lagrange values", out)
     }
 }
 

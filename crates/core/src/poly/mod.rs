@@ -17,8 +17,10 @@ pub use basis_change::{
     bernstein_to_lagrange, bernstein_to_monomial, chapter_basis_matrix, lagrange_to_bernstein,
     lagrange_to_monomial, monomial_to_bernstein, monomial_to_lagrange,
 };
+pub(crate) use bernstein::{
+    ProductRows, bernstein_all_unchecked, bernstein_product, bernstein_product_rows,
+};
 pub use bernstein::{bernstein, bernstein_all, bernstein_deriv_all, bernstein_on};
-pub(crate) use bernstein::{bernstein_all_unchecked, bernstein_product};
 pub use binomial::{binomial, binomial_exact, binomial_u64, pascal_row};
 pub use blossom::{blossom_bezier, blossom_monomial};
 pub use lagrange::{LagrangeBasis, LagrangeCurve};

@@ -39,7 +39,9 @@ use glam::{DVec2, DVec3, DVec4};
 pub use bvh::{Aabb, Bvh};
 pub use clip::{ClipRecord, ClipStep, DomainBox, MAX_BOXES};
 pub use ray::Ray;
-pub use render::{Camera, Image, Progress, RenderOptions, render, render_tile};
+pub use render::{
+    Camera, Image, MAX_IMAGE_SIDE, MAX_REFLECTIONS, Progress, RenderOptions, render, render_tile,
+};
 pub use scene::{Light, Material, Scene, SceneHit, Trim, ray_triangle};
 
 use crate::error::Result;

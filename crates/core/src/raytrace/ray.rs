@@ -17,9 +17,36 @@ use crate::error::{Error, Result};
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "RayData", into = "RayData"))]
 pub struct Ray {
     origin: DVec3,
     direction: DVec3,
+}
+
+/// The serialized form of a [`Ray`], validated by [`Ray::new`] when read.
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct RayData {
+    origin: DVec3,
+    direction: DVec3,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<RayData> for Ray {
+    type Error = Error;
+    fn try_from(r: RayData) -> Result<Self> {
+        Ray::new(r.origin, r.direction)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<Ray> for RayData {
+    fn from(r: Ray) -> Self {
+        RayData {
+            origin: r.origin,
+            direction: r.direction,
+        }
+    }
 }
 
 impl Ray {

@@ -16,6 +16,7 @@ use crate::error::{Error, Result};
 /// A pinhole camera.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "CameraData", into = "CameraData"))]
 pub struct Camera {
     eye: DVec3,
     forward: DVec3,
@@ -26,6 +27,70 @@ pub struct Camera {
     /// The image height in pixels.
     pub height: usize,
     half: f64,
+}
+
+/// The serialized form of a [`Camera`], checked when read: finite, an
+/// orthonormal frame, a positive half-height and a size [`Camera::new`]
+/// accepts.
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+struct CameraData {
+    eye: DVec3,
+    forward: DVec3,
+    right: DVec3,
+    up: DVec3,
+    width: usize,
+    height: usize,
+    half: f64,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<CameraData> for Camera {
+    type Error = Error;
+    fn try_from(c: CameraData) -> Result<Self> {
+        let frame = [c.forward, c.right, c.up];
+        if !c.eye.is_finite() || frame.iter().any(|v| !v.is_finite()) || !c.half.is_finite() {
+            return Err(Error::NonFinite {
+                what: "camera",
+                index: None,
+            });
+        }
+        let unit = frame.iter().all(|v| (v.length() - 1.0).abs() <= 1e-9);
+        let orthogonal = c.forward.dot(c.right).abs() <= 1e-9
+            && c.forward.dot(c.up).abs() <= 1e-9
+            && c.right.dot(c.up).abs() <= 1e-9;
+        if !unit || !orthogonal || c.half <= 0.0 {
+            return Err(Error::Degenerate {
+                what: "camera frame (not orthonormal, or no field of view)",
+            });
+        }
+        let cam = Camera {
+            eye: c.eye,
+            forward: c.forward,
+            right: c.right,
+            up: c.up,
+            width: c.width,
+            height: c.height,
+            half: c.half,
+        };
+        check_render(&cam, &RenderOptions::default())?;
+        Ok(cam)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<Camera> for CameraData {
+    fn from(c: Camera) -> Self {
+        CameraData {
+            eye: c.eye,
+            forward: c.forward,
+            right: c.right,
+            up: c.up,
+            width: c.width,
+            height: c.height,
+            half: c.half,
+        }
+    }
 }
 
 impl Camera {
@@ -66,7 +131,7 @@ impl Camera {
                 got: 0,
             });
         }
-        if width > 16384 || height > 16384 {
+        if width > MAX_IMAGE_SIDE || height > MAX_IMAGE_SIDE {
             return Err(Error::TooLarge {
                 what: "image pixels",
                 requested: width.max(height),
@@ -108,6 +173,45 @@ impl Camera {
     pub fn eye(&self) -> DVec3 {
         self.eye
     }
+}
+
+/// The largest width or height of an image (16384 pixels).
+pub const MAX_IMAGE_SIDE: usize = 16384;
+
+/// The deepest chain of mirror reflections [`render`] follows (32).
+pub const MAX_REFLECTIONS: usize = 32;
+
+/// Checks what [`render`] and [`render_tile`] are given: the camera's
+/// public size and the options, which a caller may have set to anything.
+fn check_render(camera: &Camera, options: &RenderOptions) -> Result<()> {
+    let side = camera.width.max(camera.height);
+    if camera.width == 0 || camera.height == 0 {
+        return Err(Error::TooShort {
+            what: "image pixels",
+            needed: 1,
+            got: 0,
+        });
+    }
+    if side > MAX_IMAGE_SIDE {
+        return Err(Error::TooLarge {
+            what: "image pixels",
+            requested: side,
+        });
+    }
+    if options.reflections > MAX_REFLECTIONS {
+        return Err(Error::TooLarge {
+            what: "reflection depth",
+            requested: options.reflections,
+        });
+    }
+    if options.tile == 0 {
+        return Err(Error::TooShort {
+            what: "tile side",
+            needed: 1,
+            got: 0,
+        });
+    }
+    Ok(())
 }
 
 /// How to render.
@@ -202,15 +306,18 @@ pub struct Progress {
 /// ```
 ///
 /// # Errors
-/// Those of [`Scene::nearest`].
+/// Those of [`Scene::nearest`]; [`Error::TooShort`] for an empty image or a
+/// tile side of 0; [`Error::TooLarge`] for a side above [`MAX_IMAGE_SIDE`] or
+/// more than [`MAX_REFLECTIONS`] reflections.
 pub fn render(
     scene: &Scene,
     camera: &Camera,
     options: &RenderOptions,
     progress: &(dyn Fn(Progress) -> bool + Sync),
 ) -> Result<Image> {
+    check_render(camera, options)?;
     let (w, h) = (camera.width, camera.height);
-    let side = options.tile.max(1);
+    let side = options.tile.min(w.max(h));
     let tiles: Vec<(usize, usize)> = (0..h.div_ceil(side))
         .flat_map(|ty| (0..w.div_ceil(side)).map(move |tx| (tx * side, ty * side)))
         .collect();
@@ -272,13 +379,15 @@ pub fn render_tile(
     options: &RenderOptions,
     [x0, y0, tw, th]: [usize; 4],
 ) -> Result<Vec<(usize, DVec3, Option<u32>)>> {
+    check_render(camera, options)?;
     let (w, h) = (camera.width, camera.height);
     let size = scene
         .bounds()
         .map_or(1.0, |b| (b.max - b.min).length().max(1e-300));
-    let mut px = Vec::with_capacity(tw * th);
-    for y in y0..(y0 + th).min(h) {
-        for x in x0..(x0 + tw).min(w) {
+    let (x1, y1) = (x0.saturating_add(tw).min(w), y0.saturating_add(th).min(h));
+    let mut px = Vec::with_capacity(x1.saturating_sub(x0) * y1.saturating_sub(y0));
+    for y in y0..y1 {
+        for x in x0..x1 {
             let ray = camera.ray(x as f64 + 0.5, y as f64 + 0.5)?;
             let (c, s) = trace_pixel(scene, &ray, options, size, 0)?;
             px.push((y * w + x, c, s));

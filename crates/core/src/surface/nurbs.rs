@@ -16,7 +16,7 @@ use super::traits::{ParamSurface, ParamSurfaceDeriv};
 use crate::curve::bspline::KnotVector;
 use crate::error::{Error, Result};
 use crate::interval::Interval;
-use crate::vector::{Projective, check_finite, check_scalars};
+use crate::vector::{Projective, check_finite};
 
 /// A NURBS surface.
 ///
@@ -91,7 +91,7 @@ impl<V: Projective> NurbsSurface<V> {
             });
         }
         check_finite("control net", &points)?;
-        check_scalars("weights", &weights)?;
+        crate::vector::check_weights(&weights)?;
         if let Some(&w) = weights.iter().find(|w| **w <= 0.0) {
             return Err(Error::ParameterOutOfRange {
                 what: "NURBS weight (must be positive)",

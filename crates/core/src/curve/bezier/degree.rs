@@ -162,7 +162,14 @@ impl<V: Vector> BezierCurve<V> {
         let error = elevated
             .iter()
             .zip(&self.points)
-            .fold(0.0f64, |m, (a, b)| m.max((*a - *b).norm()));
+            // Halved first: the difference of two finite points can overflow.
+            .fold(0.0f64, |m, (a, b)| m.max((*a * 0.5 - *b * 0.5).norm()))
+            * 2.0;
+        if !error.is_finite() {
+            return Err(Error::NumericOverflow {
+                what: "degree reduction error",
+            });
+        }
         Ok(DegreeReduction {
             curve: BezierCurve::from_parts(points, self.interval),
             error,

@@ -154,7 +154,8 @@ impl<V: Vector> BezierCurve<V> {
     ///
     /// # Errors
     /// [`Error::NonFinite`] for a non-finite `u`; [`Error::TooLarge`] if the
-    /// scheme cannot be allocated.
+    /// scheme cannot be allocated; [`Error::NumericOverflow`] if a point of
+    /// the scheme overflows (far extrapolation).
     pub fn de_casteljau(&self, u: f64) -> Result<DeCasteljauScheme<V>> {
         check_scalar("parameter", u)?;
         let x = self.interval.local(u);
@@ -183,6 +184,7 @@ impl<V: Vector> BezierCurve<V> {
             }
             start += len;
         }
+        crate::vector::check_result("de Casteljau scheme", &points)?;
         Ok(DeCasteljauScheme {
             degree: n,
             param: u,

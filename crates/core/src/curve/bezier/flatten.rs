@@ -13,6 +13,11 @@ use crate::vector::Vector;
 /// The deepest uniform subdivision [`BezierCurve::subdivide_to_depth`] makes (2^20 pieces).
 pub const MAX_SUBDIVISION_DEPTH: usize = 20;
 
+/// The most de Casteljau steps a uniform subdivision takes,
+/// `2^depth · (n + 1)²` (2^30, about a second): deeper subdivisions of
+/// high degrees are refused with [`Error::TooLarge`].
+pub const MAX_SUBDIVISION_WORK: usize = 1 << 30;
+
 /// Lemma 3.1's bound on the distance between a Bézier curve over its own
 /// interval and its chord: `‖F − L‖ ≤ 1/8 · max‖F''‖ ≤ n(n−1)/8 · max_i ‖Δ²b_i‖`
 /// (in the local parameter, where `(t − s)` is 1).
@@ -59,9 +64,11 @@ impl<V: Vector> BezierCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// As [`BezierCurve::sample_uniform_into`]; [`Error::TooLarge`] if
-    /// `count` points cannot be allocated.
+    /// As [`BezierCurve::sample_uniform_into`]; [`Error::TooLarge`] above
+    /// [`MAX_SAMPLES`](crate::curve::MAX_SAMPLES) or if `count` points cannot
+    /// be allocated.
     pub fn sample_uniform(&self, count: usize) -> Result<Vec<V>> {
+        crate::curve::check_samples(count)?;
         let mut out = crate::vector::try_vec("sample points", count, V::zero())?;
         self.sample_uniform_into(&mut out)?;
         Ok(out)
@@ -81,12 +88,21 @@ impl<V: Vector> BezierCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`] for `depth > MAX_SUBDIVISION_DEPTH` (20).
+    /// [`Error::ParameterOutOfRange`] for `depth > MAX_SUBDIVISION_DEPTH` (20);
+    /// [`Error::TooLarge`] for more than [`MAX_SUBDIVISION_WORK`] steps.
     pub fn subdivide_to_depth(&self, depth: usize) -> Result<Vec<BezierCurve<V>>> {
         if depth > MAX_SUBDIVISION_DEPTH {
             return Err(Error::ParameterOutOfRange {
                 what: "subdivision depth",
                 value: depth as f64,
+            });
+        }
+        let w = self.points.len();
+        let work = (1usize << depth).saturating_mul(w.saturating_mul(w));
+        if work > MAX_SUBDIVISION_WORK {
+            return Err(Error::TooLarge {
+                what: "subdivision work",
+                requested: work,
             });
         }
         let mut pieces = alloc::vec![self.clone()];

@@ -29,10 +29,10 @@ impl KnotVector {
     /// [`Error::ParameterOutOfRange`] outside the domain.
     pub fn basis(&self, u: f64, out: &mut [f64]) -> Result<usize> {
         let n = self.degree();
-        if out.len() != n + 1 {
+        if out.len() != n.saturating_add(1) {
             return Err(Error::LengthMismatch {
                 what: "basis values",
-                expected: n + 1,
+                expected: n.saturating_add(1),
                 got: out.len(),
             });
         }
@@ -99,7 +99,7 @@ impl KnotVector {
     /// ```
     pub fn basis_function(&self, i: usize, k: usize, u: f64) -> f64 {
         let t = self.knots();
-        if k > self.degree() || i + k + 1 >= t.len() || !u.is_finite() {
+        if k > self.degree() || i.saturating_add(k).saturating_add(1) >= t.len() || !u.is_finite() {
             return 0.0;
         }
         // At the right end of the domain only the last non-empty span counts.

@@ -235,7 +235,7 @@ impl<V: Vector> BSplineCurve<V> {
         if points.len() <= degree {
             return Err(Error::TooShort {
                 what: "control points",
-                needed: degree + 1,
+                needed: degree.saturating_add(1),
                 got: points.len(),
             });
         }

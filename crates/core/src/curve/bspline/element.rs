@@ -24,8 +24,22 @@ use crate::vector::check_scalars;
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(try_from = "Vec<f64>", into = "Vec<f64>"))]
 pub struct BasisElement {
     knots: Vec<f64>,
+}
+
+impl TryFrom<Vec<f64>> for BasisElement {
+    type Error = Error;
+    fn try_from(knots: Vec<f64>) -> Result<Self> {
+        BasisElement::new(&knots)
+    }
+}
+
+impl From<BasisElement> for Vec<f64> {
+    fn from(e: BasisElement) -> Self {
+        e.knots
+    }
 }
 
 impl BasisElement {
@@ -33,8 +47,10 @@ impl BasisElement {
     /// not all equal); its degree is `knots.len() − 2`.
     ///
     /// # Errors
-    /// [`Error::TooShort`]; [`Error::NonFinite`]; [`Error::Knots`];
-    /// [`Error::Degenerate`] if every knot is the same (the function is zero).
+    /// [`Error::TooShort`]; [`Error::NonFinite`]; [`Error::Knots`] for
+    /// decreasing knots or two that differ by less than the range times
+    /// `f64::EPSILON`; [`Error::Degenerate`] if every knot is the same (the
+    /// function is zero); [`Error::NumericOverflow`] if the range overflows.
     pub fn new(knots: &[f64]) -> Result<Self> {
         if knots.len() < 2 {
             return Err(Error::TooShort {
@@ -49,10 +65,26 @@ impl BasisElement {
                 index: i + 1,
             }));
         }
-        if knots[0] == knots[knots.len() - 1] {
+        let range = knots[knots.len() - 1] - knots[0];
+        if range == 0.0 {
             return Err(Error::Degenerate {
                 what: "all local knots are equal",
             });
+        }
+        if !range.is_finite() {
+            return Err(Error::NumericOverflow {
+                what: "the knot range",
+            });
+        }
+        // As for knot vectors: a gap below the range's rounding is noise that
+        // the recursion would divide by.
+        if let Some(i) = knots
+            .windows(2)
+            .position(|w| w[1] > w[0] && w[1] - w[0] < range * f64::EPSILON)
+        {
+            return Err(Error::Knots(crate::error::KnotError::TooClose {
+                index: i + 1,
+            }));
         }
         Ok(BasisElement {
             knots: knots.to_vec(),
@@ -83,6 +115,9 @@ impl BasisElement {
 
     /// The `nu`-th derivative `N^(ν)(u)` (zero above the degree).
     pub fn deriv(&self, u: f64, nu: usize) -> f64 {
+        if nu > self.degree() {
+            return if u.is_finite() { 0.0 } else { f64::NAN };
+        }
         let mut d = alloc::vec![0.0; nu + 1];
         self.derivs(u, &mut d);
         d[nu]

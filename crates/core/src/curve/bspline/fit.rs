@@ -56,6 +56,16 @@ pub fn interpolate<V: Vector>(
     degree: usize,
     knots: Option<KnotVector>,
 ) -> Result<BSplineCurve<V>> {
+    let c = interpolate_solve(points, params, degree, knots)?;
+    crate::curve::bspline::fit::meets_data(c, points, params)
+}
+
+fn interpolate_solve<V: Vector>(
+    points: &[V],
+    params: &[f64],
+    degree: usize,
+    knots: Option<KnotVector>,
+) -> Result<BSplineCurve<V>> {
     check_data(points, params)?;
     check_params(params, degree)?;
     let knots = match knots {
@@ -120,6 +130,15 @@ pub fn interpolate<V: Vector>(
 /// `NotAKnot`, 3 for `Bessel` and `Periodic`); [`Error::Degenerate`] for
 /// `Periodic` data that does not close.
 pub fn interpolate_cubic<V: Vector>(
+    points: &[V],
+    params: &[f64],
+    ends: CubicEnds<V>,
+) -> Result<BSplineCurve<V>> {
+    let c = interpolate_cubic_solve(points, params, ends)?;
+    crate::curve::bspline::fit::meets_data(c, points, params)
+}
+
+fn interpolate_cubic_solve<V: Vector>(
     points: &[V],
     params: &[f64],
     ends: CubicEnds<V>,
@@ -418,6 +437,29 @@ pub fn fit_to_tolerance<V: Vector>(
         }
         interior = candidate;
     }
+}
+
+/// An interpolant that misses a data point by more than
+/// [`INTERPOLATION_TOLERANCE`](crate::curve::interpolate::INTERPOLATION_TOLERANCE)
+/// times the largest point is reported as too ill-conditioned (very
+/// uneven parameters), not returned.
+pub(crate) fn meets_data<V: Vector>(
+    c: BSplineCurve<V>,
+    points: &[V],
+    params: &[f64],
+) -> Result<BSplineCurve<V>> {
+    let scale = points.iter().fold(0.0f64, |m, p| m.max(p.norm()));
+    let tol = crate::curve::interpolate::INTERPOLATION_TOLERANCE * scale;
+    let misses = points.iter().zip(params).any(|(p, &t)| {
+        let miss = (c.eval(t) - *p).norm();
+        miss.is_nan() || miss > tol
+    });
+    if misses {
+        return Err(Error::Singular {
+            what: "interpolation system (too ill-conditioned to meet the data)",
+        });
+    }
+    Ok(c)
 }
 
 fn check_data<V: Vector>(points: &[V], params: &[f64]) -> Result<()> {

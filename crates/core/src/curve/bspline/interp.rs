@@ -72,6 +72,15 @@ pub fn interpolate_not_a_knot<V: Vector>(
     x: &[f64],
     k: usize,
 ) -> Result<BSplineCurve<V>> {
+    let c = interpolate_not_a_knot_solve(points, x, k)?;
+    crate::curve::bspline::fit::meets_data(c, points, x)
+}
+
+fn interpolate_not_a_knot_solve<V: Vector>(
+    points: &[V],
+    x: &[f64],
+    k: usize,
+) -> Result<BSplineCurve<V>> {
     check_lengths(points, x)?;
     let knots = not_a_knot_knots(x, k)?;
     if k == 3 {
@@ -188,7 +197,8 @@ fn not_a_knot_cubic<V: Vector>(
 ///
 /// # Errors
 /// [`Error::InvalidDegree`] for `k = 0`; [`Error::TooShort`] for fewer
-/// than 3 parameters; [`Error::NonFinite`]; [`Error::NotIncreasing`].
+/// than 3 parameters; [`Error::NonFinite`]; [`Error::NotIncreasing`];
+/// [`Error::TooLarge`] past [`MAX_KNOTS`](crate::curve::bspline::MAX_KNOTS).
 pub fn periodic_knots(x: &[f64], k: usize) -> Result<KnotVector> {
     if k == 0 {
         return Err(Error::InvalidDegree {
@@ -199,6 +209,13 @@ pub fn periodic_knots(x: &[f64], k: usize) -> Result<KnotVector> {
     // At least three sites, finite and increasing (as for a quadratic).
     check_params(x, 2)?;
     let n = x.len();
+    let count = k.saturating_mul(2).saturating_add(n).saturating_add(1);
+    if count > crate::curve::bspline::MAX_KNOTS {
+        return Err(Error::TooLarge {
+            what: "knot vector",
+            requested: count,
+        });
+    }
     let inner: Vec<f64> = if k % 2 == 1 {
         x.to_vec()
     } else {
@@ -247,6 +264,15 @@ pub fn periodic_knots(x: &[f64], k: usize) -> Result<KnotVector> {
 /// As [`periodic_knots`]; [`Error::LengthMismatch`]; [`Error::NonFinite`];
 /// [`Error::Degenerate`] for data that does not close; [`Error::Singular`].
 pub fn interpolate_periodic<V: Vector>(
+    points: &[V],
+    x: &[f64],
+    k: usize,
+) -> Result<BSplineCurve<V>> {
+    let c = interpolate_periodic_solve(points, x, k)?;
+    crate::curve::bspline::fit::meets_data(c, points, x)
+}
+
+fn interpolate_periodic_solve<V: Vector>(
     points: &[V],
     x: &[f64],
     k: usize,

@@ -562,10 +562,17 @@ impl KnotVector {
         let n = self.degree;
         (0..self.control_count())
             .map(|i| {
-                if n == 0 {
-                    0.5 * (self.knots[i] + self.knots[i + 1])
+                let ts = if n == 0 {
+                    &self.knots[i..=i + 1]
                 } else {
-                    self.knots[i + 1..=i + n].iter().sum::<f64>() / n as f64
+                    &self.knots[i + 1..=i + n]
+                };
+                let sum = ts.iter().sum::<f64>();
+                if sum.is_finite() {
+                    sum / ts.len() as f64
+                } else {
+                    // Knots near the overflow range: average without the sum.
+                    ts.iter().map(|t| t / ts.len() as f64).sum()
                 }
             })
             .collect()

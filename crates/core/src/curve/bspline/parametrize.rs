@@ -196,7 +196,7 @@ pub(crate) fn check_params(params: &[f64], degree: usize) -> Result<()> {
     if params.len() <= degree {
         return Err(Error::TooShort {
             what: "data parameters",
-            needed: degree + 1,
+            needed: degree.saturating_add(1),
             got: params.len(),
         });
     }

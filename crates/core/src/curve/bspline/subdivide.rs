@@ -131,7 +131,7 @@ pub fn lane_riesenfeld<V: Vector>(points: &[V], degree: usize) -> Result<Vec<V>>
     if points.len() <= degree {
         return Err(Error::TooShort {
             what: "control points",
-            needed: degree + 1,
+            needed: degree.saturating_add(1),
             got: points.len(),
         });
     }

@@ -217,7 +217,7 @@ pub fn local_matrix(
     let mut filled = alloc::vec![false; n];
     let too_far = Error::TooShort {
         what: "rings of the neighbourhood (the stencils reach beyond it)",
-        needed: rings + 1,
+        needed: rings.saturating_add(1),
         got: rings,
     };
     let mut fill = |key: [u32; 3], stencil: &[(VertexId, f64)]| -> Result<()> {

@@ -98,10 +98,10 @@ impl<V: Vector> BSplineSurface<V> {
     /// [`crate::curve::bspline::interpolate`]; [`Error::Coincident`] for two
     /// equal consecutive sections.
     pub fn skin(sections: &[BSplineCurve<V>], q: usize) -> Result<Self> {
-        if sections.len() < q + 1 || q == 0 {
+        if sections.len() <= q || q == 0 {
             return Err(Error::TooShort {
                 what: "sections for the degree",
-                needed: q.max(1) + 1,
+                needed: q.max(1).saturating_add(1),
                 got: sections.len(),
             });
         }

@@ -15,7 +15,7 @@ use super::traits::{ParamSurface, ParamSurfaceDeriv};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::poly::binomial;
-use crate::vector::{Projective, check_finite, check_scalars};
+use crate::vector::{Projective, check_finite};
 
 /// A rational Bézier patch of degree `m × n`.
 ///
@@ -152,7 +152,7 @@ impl<V: Projective> RationalBezierPatch<V> {
     pub fn from_nets(rows: usize, cols: usize, points: Vec<V>, weights: Vec<f64>) -> Result<Self> {
         let w = BezierPatch::from_net(rows, cols, weights)?;
         let p = BezierPatch::from_net(rows, cols, points)?;
-        check_scalars("weights", w.net())?;
+        crate::vector::check_weights(w.net())?;
         let sign = if w.net()[0] < 0.0 { -1.0 } else { 1.0 };
         check_sign(&w, sign, (0.0, 1.0, 0.0, 1.0), SIGN_DEPTH)?;
         let h: Vec<V::Homogeneous> = p
