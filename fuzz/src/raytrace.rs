@@ -1,6 +1,7 @@
 //! Rays against patches by Bézier clipping, and scenes (lecture ch. 8):
 //! every hit lies on the ray ahead of its origin, inside the patch's
-//! domain, with a finite point and a unit normal.
+//! domain, with a finite point and a unit normal (or none, zero, where
+//! the surface has none).
 
 use arbitrary::Arbitrary;
 use casteljau::glam::DVec3;
@@ -40,11 +41,9 @@ pub fn run(data: &[u8]) {
                 "hit outside the domain: {h:?}"
             );
             finite("hit", &[h.point, h.normal]);
-            assert!(
-                (h.normal.length() - 1.0).abs() < 1e-6,
-                "normal {:?}",
-                h.normal
-            );
+            // Unit, or zero where the surface has no normal (a collapsed patch).
+            let n = h.normal.length();
+            assert!(n == 0.0 || (n - 1.0).abs() < 1e-6, "normal {:?}", h.normal);
         }
     }
     if let Some((eye, target, w, hgt, reflections)) = &input.render {

@@ -607,3 +607,251 @@ fn basis_elements_on_knots_too_close_to_tell_apart_are_refused() {
     let e = BasisElement::new(&[0.0, 0.0, 1.0, 3.0]).unwrap();
     assert!(e.eval(0.5).is_finite());
 }
+
+#[test]
+fn greville_abscissae_of_knots_near_the_overflow_range_are_finite() {
+    // Once inf: the sum of eleven knots of 1e308 overflowed.
+    let t = KnotVector::clamped_with_interior(&[], 11, -5.0, 1e308).unwrap();
+    let g = t.greville();
+    assert!(g.iter().all(|v| v.is_finite()), "{g:?}");
+    assert!(g.windows(2).all(|w| w[0] <= w[1]));
+    assert_eq!((g[0], g[g.len() - 1]), (-5.0, 1e308));
+}
+
+#[test]
+fn subnormal_weights_are_refused() {
+    // Once NaN inside the domain: with weights of 5e-324 the denominator
+    // underflowed to zero.
+    let pts = vec![DVec2::new(3.5, 0.0), DVec2::new(0.0, 1.25)];
+    assert!(matches!(
+        RationalBezierCurve::new(pts.clone(), vec![5e-324, 5e-324]),
+        Err(Error::ParameterOutOfRange { .. })
+    ));
+    let mut c = RationalBezierCurve::new(pts.clone(), vec![1.0, 1.0]).unwrap();
+    assert!(c.set_weight(0, 1e-310).is_err());
+    assert_eq!(c.weights(), &[1.0, 1.0]);
+    let knots = KnotVector::clamped(2, 1, 0.0, 1.0).unwrap();
+    assert!(NurbsCurve::new(knots, pts, vec![1.0, 2e-320]).is_err());
+    // The smallest normal weight is a curve, finite everywhere inside.
+    let q = RationalBezierCurve::new(
+        vec![DVec2::new(3.5, 0.0), DVec2::new(0.0, 1.25)],
+        vec![f64::MIN_POSITIVE, f64::MIN_POSITIVE],
+    )
+    .unwrap();
+    assert!((0..=8).all(|i| q.eval(f64::from(i) / 8.0).is_finite()));
+}
+
+#[test]
+fn interpolants_that_miss_their_data_are_refused() {
+    // Once a cubic (Bessel ends) that missed a point by 3.5e-4 with no error:
+    // parameters from chord lengths to the power 5.875, some 1e13 times
+    // closer together than others.
+    let pts = [
+        DVec2::new(-0.00390625, 96.99609375),
+        DVec2::new(-0.82421875, -82.00390625),
+        DVec2::new(-0.00390625, -82.00390625),
+        DVec2::new(1.0000000000000002, -5.375),
+        DVec2::new(-0.00390625, -0.00390625),
+        DVec2::new(96.99609375, 122.99609375),
+    ];
+    let x = parametrize(&pts, Parametrization::Exponent(5.875), Interval::UNIT).unwrap();
+    let scale = pts.iter().fold(0.0f64, |m, p| m.max(p.length()));
+    for ends in [CubicEnds::Bessel, CubicEnds::Natural, CubicEnds::NotAKnot] {
+        match interpolate_cubic(&pts, &x, ends) {
+            Ok(c) => {
+                for (p, u) in pts.iter().zip(&x) {
+                    assert!((c.eval(*u) - *p).length() <= 1e-9 * scale);
+                }
+            }
+            Err(e) => assert!(matches!(e, Error::Singular { .. }), "{e:?}"),
+        }
+    }
+    // Chordal parameters of the same points are fine.
+    let x = parametrize(&pts, Parametrization::Chordal, Interval::UNIT).unwrap();
+    assert!(interpolate_cubic(&pts, &x, CubicEnds::Bessel).is_ok());
+}
+
+#[test]
+fn tight_boxes_of_rational_curves_with_extreme_weights_hold_the_curve() {
+    // Once a box that missed the points near b_1: weights 3.375, 3.375, 1e-300.
+    let q = RationalBezierCurve::new(
+        vec![
+            DVec2::splat(-6.125),
+            DVec2::new(-5.875, 1e-300),
+            DVec2::splat(-5.875),
+        ],
+        vec![3.375, 3.375, 1e-300],
+    )
+    .unwrap();
+    let b = bounding_box(&q).unwrap();
+    for i in 0..=1000 {
+        let p = q.eval(f64::from(i) / 1000.0);
+        let slack = 1e-12;
+        assert!(
+            p.x >= b.min.x - slack
+                && p.y >= b.min.y - slack
+                && p.x <= b.max.x + slack
+                && p.y <= b.max.y + slack,
+            "{p:?} outside {b:?}"
+        );
+    }
+}
+
+#[test]
+fn lagrange_values_that_overflow_are_an_error() {
+    // Once `Ok` holding infinities: nodes 2e-311 apart.
+    let l = casteljau::LagrangeBasis::new(vec![5.0, 1.0, 2e-311, 71.0, 0.0]).unwrap();
+    let mut out = [0.0; 5];
+    assert!(matches!(
+        l.eval_all(0.5, &mut out),
+        Err(Error::NumericOverflow { .. })
+    ));
+    let l = casteljau::LagrangeBasis::new(vec![0.0, 0.5, 1.0]).unwrap();
+    let mut out = [0.0; 3];
+    l.eval_all(0.25, &mut out).unwrap();
+    assert!((out.iter().sum::<f64>() - 1.0).abs() < 1e-15);
+}
+
+#[test]
+fn skinning_with_an_absurd_degree_is_refused() {
+    // Once "attempt to add with overflow" in a debug build.
+    use casteljau::surface::BSplineSurface;
+    let s: Vec<BSplineCurve<DVec3>> = vec![];
+    assert!(matches!(
+        BSplineSurface::skin(&s, usize::MAX),
+        Err(Error::TooShort { .. })
+    ));
+}
+
+#[test]
+fn design_matrices_of_absurd_orders_are_refused() {
+    // Once a timeout: derivatives up to order 2^26 + 1 for one parameter.
+    let t = KnotVector::clamped(13, 8, -5.125, 6.125).unwrap();
+    assert!(matches!(
+        t.design_matrix_derivs(&[-2.25], (1 << 26) + 1),
+        Err(Error::TooLarge { .. })
+    ));
+    assert!(matches!(
+        t.design_matrix_derivs(&[-2.25], usize::MAX),
+        Err(Error::TooLarge { .. })
+    ));
+    assert_eq!(t.design_matrix_derivs(&[-2.25, 0.0], 2).unwrap().rows(), 2);
+}
+
+#[test]
+fn rational_de_casteljau_far_outside_overflows_with_an_error() {
+    // Once `Ok` holding NaN at u = 3.5e199.
+    let q = RationalBezierCurve::with_interval(
+        vec![
+            DVec2::new(2.125, -4.75),
+            DVec2::new(1e-300, 0.625),
+            DVec2::new(-6.5, 2.125),
+        ],
+        vec![5.875, 2.125, 1.125],
+        Interval::new(-4.875, 2.125).unwrap(),
+    )
+    .unwrap();
+    assert!(
+        q.eval_rational_de_casteljau(3.4731859892388778e199)
+            .is_err()
+    );
+    assert!(q.eval_rational_de_casteljau(-4.875).is_ok());
+}
+
+#[test]
+fn periodic_interpolation_of_an_absurd_degree_is_refused() {
+    // Once a timeout: degree 65536 through three points.
+    use casteljau::curve::bspline::interpolate_periodic;
+    let pts = [
+        DVec2::splat(7.4e-309),
+        DVec2::splat(-0.00390625),
+        DVec2::splat(7.4e-309),
+    ];
+    let x = [0.0, 0.5, 1.0];
+    assert!(matches!(
+        terminates(move || interpolate_periodic(&pts, &x, 65536)),
+        Err(Error::TooLarge { .. })
+    ));
+}
+
+#[test]
+fn surface_derivatives_of_absurd_orders_are_nan_not_a_panic() {
+    // Once "attempt to add with overflow" in NurbsSurface::deriv.
+    use casteljau::surface::{NurbsSurface, ParamSurfaceDeriv};
+    let s = NurbsSurface::sphere(0.875).unwrap();
+    assert!(
+        !s.deriv(f64::NAN, f64::NAN, usize::MAX, usize::MAX)
+            .is_finite()
+    );
+    assert!(!s.deriv(0.3, 0.3, 1 << 20, 1 << 20).is_finite());
+    assert!(s.deriv(0.3, 0.3, 1, 0).is_finite());
+    let mut out = vec![DVec3::ZERO; 3];
+    assert!(s.derivs(0.3, 0.3, usize::MAX, &mut out).is_err());
+}
+
+#[test]
+fn tessellation_grids_of_absurd_size_are_refused() {
+    // Once "capacity overflow".
+    use casteljau::surface::NurbsSurface;
+    use casteljau::surface::tessellate::tessellate_grid;
+    let s = NurbsSurface::sphere(0.40625).unwrap();
+    assert!(matches!(
+        tessellate_grid(&s, usize::MAX, usize::MAX),
+        Err(Error::TooLarge { .. })
+    ));
+    assert!(matches!(
+        tessellate_grid(&s, 1 << 20, 1 << 20),
+        Err(Error::TooLarge { .. })
+    ));
+    assert_eq!(tessellate_grid(&s, 4, 4).unwrap().positions.len(), 25);
+}
+
+#[test]
+fn barycentric_coordinates_that_overflow_are_an_error() {
+    // Once `Ok` holding infinities for a point at y = f64::MAX.
+    use casteljau::triangle::DomainTriangle;
+    let d = DomainTriangle::new(
+        DVec2::new(127.859375, 4.875),
+        DVec2::new(2.0, -8.625),
+        DVec2::new(-5.75, 2.125),
+    )
+    .unwrap();
+    assert!(matches!(
+        d.barycentric(DVec2::new(4.875, f64::MAX)),
+        Err(Error::NumericOverflow { .. })
+    ));
+    let b = d.barycentric(DVec2::new(4.875, 4.875)).unwrap();
+    assert!((b.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn inverse_arc_length_of_a_rational_line_with_extreme_weights_terminates() {
+    // Once a timeout: an accuracy of 1e-300 on a segment whose weights are
+    // 116 and 1e-300.
+    let q = RationalBezierCurve::new(
+        vec![DVec2::new(-5.75, -1.75), DVec2::new(115.16015625, -5.875)],
+        vec![115.99609375, 1e-300],
+    )
+    .unwrap();
+    let r = terminates(move || casteljau::ParamCurveArclen::inv_arclen(&q, 3.375, 1e-300));
+    match r {
+        Ok(u) => assert!((0.0..=1.0).contains(&u), "{u}"),
+        Err(e) => assert!(matches!(e, Error::ToleranceTooSmall { .. }), "{e:?}"),
+    }
+}
+
+#[test]
+fn glb_files_with_a_header_shorter_than_itself_are_refused() {
+    // Once "attempt to subtract with overflow" inside the gltf crate: a GLB
+    // header declaring a length of 2 bytes.
+    use casteljau::mesh::io::{read_gltf, read_mesh};
+    let mut bytes = b"glTF".to_vec();
+    bytes.extend(2u32.to_le_bytes());
+    bytes.extend(0u32.to_le_bytes());
+    bytes.extend([0u8; 64]);
+    assert!(read_gltf(&bytes).is_err());
+    assert!(read_mesh(&bytes).is_err());
+    bytes[8..12].copy_from_slice(&(1u32 << 30).to_le_bytes());
+    assert!(read_gltf(&bytes).is_err());
+    assert!(read_gltf(b"glTF\x02\0\0").is_err());
+}

@@ -45,6 +45,31 @@ fn adaptive<C: ParamCurveDeriv + ?Sized>(
     floor: f64,
     depth: usize,
 ) -> Result<f64> {
+    let mut budget = MAX_PANELS;
+    adaptive_within(c, a, b, whole, tol, floor, depth, &mut budget)
+}
+
+/// The most panels one integral is split into (2^16): a speed that keeps
+/// every panel from converging (a pole just outside the interval, from
+/// extreme weights) gives [`Error::ToleranceTooSmall`] instead of a tree of
+/// 2^40 panels.
+const MAX_PANELS: usize = 1 << 16;
+
+#[allow(clippy::too_many_arguments)]
+fn adaptive_within<C: ParamCurveDeriv + ?Sized>(
+    c: &C,
+    a: f64,
+    b: f64,
+    whole: f64,
+    tol: f64,
+    floor: f64,
+    depth: usize,
+    budget: &mut usize,
+) -> Result<f64> {
+    if *budget == 0 {
+        return Err(Error::ToleranceTooSmall { value: tol });
+    }
+    *budget -= 1;
     let m = 0.5 * (a + b);
     let (l, r) = (gauss(c, a, m), gauss(c, m, b));
     if !(l + r).is_finite() {
@@ -53,8 +78,12 @@ fn adaptive<C: ParamCurveDeriv + ?Sized>(
     // The chord is a lower bound: halves that agree below it have missed
     // a burst of speed between the nodes (a rational curve with extreme
     // weights), so the panel is split further.
-    let chord = (c.eval(b) * 0.5 - c.eval(a) * 0.5).norm() * 2.0;
-    let above_chord = l + r >= chord - tol.max(floor);
+    let (fa, fb) = (c.eval(a), c.eval(b));
+    let chord = (fb * 0.5 - fa * 0.5).norm() * 2.0;
+    // On a straight panel the quadrature and the chord differ by rounding
+    // alone: relative, and that of the two points the chord joins.
+    let rounding = 4.0 * f64::EPSILON * (fa.max_abs() + fb.max_abs());
+    let above_chord = l + r >= chord * (1.0 - 1e-9) - rounding - tol.max(floor);
     if m <= a || m >= b {
         return Ok((l + r).max(chord));
     }
@@ -65,8 +94,8 @@ fn adaptive<C: ParamCurveDeriv + ?Sized>(
         return Err(Error::ToleranceTooSmall { value: tol });
     }
     let half = 0.5 * tol;
-    Ok(adaptive(c, a, m, l, half, floor, depth - 1)?
-        + adaptive(c, m, b, r, half, floor, depth - 1)?)
+    Ok(adaptive_within(c, a, m, l, half, floor, depth - 1, budget)?
+        + adaptive_within(c, m, b, r, half, floor, depth - 1, budget)?)
 }
 
 /// The arc length `∫_a^b ‖F'(u)‖ du` (lecture eq. 6.1, Thm. 6.1) to the
@@ -85,7 +114,8 @@ fn adaptive<C: ParamCurveDeriv + ?Sized>(
 ///
 /// # Errors
 /// [`Error::NonFinite`] for bad bounds; [`Error::InvalidTolerance`];
-/// [`Error::ToleranceTooSmall`] if 40 levels of halving do not reach `tol`;
+/// [`Error::ToleranceTooSmall`] if 40 levels of halving, or 2^16 panels, do
+/// not reach `tol`;
 /// [`Error::NumericOverflow`] if the speed is not finite on `[a, b]`.
 pub fn arc_length<C: ParamCurveDeriv + ?Sized>(c: &C, a: f64, b: f64, tol: f64) -> Result<f64> {
     check_scalar("start", a)?;

@@ -247,7 +247,8 @@ impl<V: Projective> RationalBezierCurve<V> {
     ///
     /// # Errors
     /// [`Error::NonFinite`]; [`Error::VanishingDenominator`] if an
-    /// intermediate weight `w_i^k` is zero (possible with zero or negative weights).
+    /// intermediate weight `w_i^k` is zero (possible with zero or negative weights);
+    /// [`Error::NumericOverflow`] if the point overflows (far outside).
     pub fn eval_rational_de_casteljau(&self, u: f64) -> Result<V> {
         check_scalar("parameter", u)?;
         let x = self.domain().local(u);
@@ -264,7 +265,7 @@ impl<V: Projective> RationalBezierCurve<V> {
                 w[i] = wk;
             }
         }
-        Ok(b[0])
+        crate::vector::check_point("rational de Casteljau", b[0])
     }
 
     /// Evaluates at every parameter into `out` (same length).

@@ -47,7 +47,8 @@ impl<V: Vector> BezierCurve<V> {
             });
         }
         // Σ_k (n − k + 1)·(k·m + 1)·(m + 1) multiply-adds, about n³m²/6.
-        let work = (n as f64 + 1.0).powi(3) * (m as f64 + 1.0).powi(2) / 6.0;
+        let (n1, m1) = (n as f64 + 1.0, m as f64 + 1.0);
+        let work = n1 * n1 * n1 * m1 * m1 / 6.0;
         if work > MAX_COMPOSE_WORK as f64 {
             return Err(Error::TooLarge {
                 what: "composition work",

@@ -341,7 +341,9 @@ impl ParamSurface for Projected<'_> {
 impl ParamSurfaceDeriv for Projected<'_> {
     fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> DVec3 {
         // the normal needs partials up to order 2 in each parameter
-        let n = (ku + 1) * (kv + 1);
+        let Some(n) = crate::surface::traits::partials_len(ku, kv) else {
+            return DVec3::NAN;
+        };
         let mut out = [DVec3::ZERO; 9];
         match out
             .get_mut(..n)

@@ -165,7 +165,9 @@ impl<V: Projective> NurbsSurface<V> {
 
     /// `∂^{ku+kv} F / ∂u^{ku} ∂v^{kv}` at `(u, v)`.
     pub fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> V {
-        let n = (ku + 1) * (kv + 1);
+        let Some(n) = crate::surface::traits::partials_len(ku, kv) else {
+            return crate::vector::nan();
+        };
         let mut out = alloc::vec![V::zero(); n];
         match self.partials(u, v, ku, kv, &mut out) {
             Ok(()) => out[n - 1],

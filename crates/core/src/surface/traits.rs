@@ -52,6 +52,19 @@ pub trait ParamSurface {
 }
 
 /// Checks the parameters and the output length of a grid evaluation.
+/// The size `(ku + 1)(kv + 1)` of a table of rational partial derivatives,
+/// or `None` beyond [`MAX_PARTIALS`] entries (the derivative is then NaN).
+pub(crate) fn partials_len(ku: usize, kv: usize) -> Option<usize> {
+    ku.checked_add(1)
+        .zip(kv.checked_add(1))
+        .and_then(|(a, b)| a.checked_mul(b))
+        .filter(|&n| n <= MAX_PARTIALS)
+}
+
+/// The largest table of partial derivatives a rational surface computes for
+/// one `deriv` (2^20 entries): higher orders give NaN.
+pub const MAX_PARTIALS: usize = 1 << 20;
+
 pub(crate) fn check_grid(us: &[f64], vs: &[f64], out: usize) -> Result<()> {
     crate::vector::check_scalars("u parameters", us)?;
     crate::vector::check_scalars("v parameters", vs)?;
@@ -82,7 +95,11 @@ pub trait ParamSurfaceDeriv: ParamSurface {
     /// # Errors
     /// [`Error::LengthMismatch`] for another length of `out`.
     fn derivs(&self, u: f64, v: f64, order: usize, out: &mut [Self::Point]) -> Result<()> {
-        let expected = (order + 1) * (order + 2) / 2;
+        let expected = order
+            .checked_add(1)
+            .zip(order.checked_add(2))
+            .and_then(|(a, b)| a.checked_mul(b))
+            .map_or(usize::MAX, |n| n / 2);
         if out.len() != expected {
             return Err(Error::LengthMismatch {
                 what: "partial derivatives",

@@ -88,12 +88,20 @@ impl DomainTriangle {
     /// to 1, and are all positive inside the triangle.
     ///
     /// # Errors
-    /// [`Error::NonFinite`] for a point that is not finite.
+    /// [`Error::NonFinite`] for a point that is not finite;
+    /// [`Error::NumericOverflow`] when the coordinates overflow (a point
+    /// near `f64::MAX`).
     pub fn barycentric(&self, p: DVec2) -> Result<[f64; 3]> {
         check_finite("point", &[p])?;
         let u = det(p, self.s, self.t) / self.det;
         let v = det(self.r, p, self.t) / self.det;
-        Ok([u, v, 1.0 - u - v])
+        let w = 1.0 - u - v;
+        if !(u.is_finite() && v.is_finite() && w.is_finite()) {
+            return Err(Error::NumericOverflow {
+                what: "barycentric coordinates",
+            });
+        }
+        Ok([u, v, w])
     }
 
     /// The point with barycentric coordinates `b`.

@@ -98,13 +98,17 @@ impl DesignMatrix {
     }
 }
 
+/// The most entries a [`DesignMatrix`] holds, `(order + 1)(n + 1)` per
+/// parameter (2^26, half a gigabyte).
+pub const MAX_DESIGN_ENTRIES: usize = 1 << 26;
+
 impl KnotVector {
     /// The design matrix and its derivative rows up to `order` at the
     /// parameters `x` (each in the domain), in band form. O(#x · order · n²).
     ///
     /// # Errors
     /// [`Error::NonFinite`]; [`Error::ParameterOutOfRange`] outside the
-    /// domain; [`Error::TooLarge`].
+    /// domain; [`Error::TooLarge`] beyond [`MAX_DESIGN_ENTRIES`].
     pub fn design_matrix_derivs(&self, x: &[f64], order: usize) -> Result<DesignMatrix> {
         let n = self.degree();
         let w = n + 1;
@@ -120,6 +124,12 @@ impl KnotVector {
             what: "design matrix",
             requested: usize::MAX,
         })?;
+        if len > MAX_DESIGN_ENTRIES {
+            return Err(Error::TooLarge {
+                what: "design matrix",
+                requested: len,
+            });
+        }
         let mut values = crate::vector::try_vec("design matrix", len, 0.0)?;
         let mut first = Vec::with_capacity(x.len());
         for (r, &u) in x.iter().enumerate() {

@@ -49,7 +49,9 @@ pub enum CubicEnds<V: Vector> {
 /// # Errors
 /// [`Error::LengthMismatch`]; [`Error::NonFinite`]; [`Error::NotIncreasing`];
 /// [`Error::InvalidDegree`]; [`Error::TooShort`];
-/// [`Error::SchoenbergWhitney`]; [`Error::Singular`].
+/// [`Error::SchoenbergWhitney`]; [`Error::Singular`] for a singular system
+/// or an interpolant that misses its data; [`Error::TooLarge`] above
+/// [`MAX_INTERPOLATION_WORK`].
 pub fn interpolate<V: Vector>(
     points: &[V],
     params: &[f64],
@@ -68,6 +70,7 @@ fn interpolate_solve<V: Vector>(
 ) -> Result<BSplineCurve<V>> {
     check_data(points, params)?;
     check_params(params, degree)?;
+    check_work(params.len(), degree)?;
     let knots = match knots {
         Some(k) => {
             if k.degree() != degree {
@@ -437,6 +440,23 @@ pub fn fit_to_tolerance<V: Vector>(
         }
         interior = candidate;
     }
+}
+
+/// The most basis evaluations an interpolation spends, `N·(n + 1)²` for
+/// `N` data points of degree `n` (2^30): higher degrees are refused.
+pub const MAX_INTERPOLATION_WORK: usize = 1 << 30;
+
+/// [`Error::TooLarge`] above [`MAX_INTERPOLATION_WORK`].
+pub(crate) fn check_work(points: usize, degree: usize) -> Result<()> {
+    let w = degree.saturating_add(1);
+    let work = points.saturating_mul(w.saturating_mul(w));
+    if work > MAX_INTERPOLATION_WORK {
+        return Err(Error::TooLarge {
+            what: "interpolation work",
+            requested: work,
+        });
+    }
+    Ok(())
 }
 
 /// An interpolant that misses a data point by more than

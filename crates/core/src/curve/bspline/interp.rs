@@ -82,6 +82,7 @@ fn interpolate_not_a_knot_solve<V: Vector>(
     k: usize,
 ) -> Result<BSplineCurve<V>> {
     check_lengths(points, x)?;
+    crate::curve::bspline::fit::check_work(x.len(), k)?;
     let knots = not_a_knot_knots(x, k)?;
     if k == 3 {
         check_finite("data points", points)?;
@@ -278,6 +279,7 @@ fn interpolate_periodic_solve<V: Vector>(
     k: usize,
 ) -> Result<BSplineCurve<V>> {
     check_lengths(points, x)?;
+    crate::curve::bspline::fit::check_work(x.len(), k)?;
     check_finite("data points", points)?;
     let knots = periodic_knots(x, k)?;
     let n = x.len();

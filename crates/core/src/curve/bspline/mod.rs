@@ -18,10 +18,11 @@ mod subdivide;
 
 pub(crate) use curve::SpanCache;
 pub use curve::{BSplineCurve, DeBoorScheme};
-pub use design::DesignMatrix;
+pub use design::{DesignMatrix, MAX_DESIGN_ENTRIES};
 pub use element::BasisElement;
 pub use fit::{
-    CubicEnds, Fit, fit_least_squares, fit_to_tolerance, interpolate, interpolate_cubic,
+    CubicEnds, Fit, MAX_INTERPOLATION_WORK, fit_least_squares, fit_to_tolerance, interpolate,
+    interpolate_cubic,
 };
 pub use interp::{interpolate_not_a_knot, interpolate_periodic, not_a_knot_knots, periodic_knots};
 pub use knots::{KnotVector, MAX_KNOTS};

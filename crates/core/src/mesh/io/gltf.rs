@@ -91,10 +91,28 @@ fn fits(a: &gltf::Accessor<'_>, data: &[Vec<u8>]) -> bool {
     matches!((need, view_end), (Some(n), Some(e)) if n <= view.length() && e <= buf.len())
 }
 
+/// A GLB's 12-byte header, before gltf reads it: its declared length is at
+/// least the header and at most the file (gltf subtracts the header from it
+/// unchecked, which a debug build stops on).
+fn check_glb_header(bytes: &[u8]) -> Result<()> {
+    if !bytes.starts_with(b"glTF") {
+        return Ok(());
+    }
+    let length = bytes
+        .get(8..12)
+        .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+        .ok_or_else(|| file("a GLB header shorter than 12 bytes"))?;
+    if length < 12 || length > bytes.len() {
+        return Err(file("a GLB whose declared length is not that of the file"));
+    }
+    Ok(())
+}
+
 /// The document and binary chunk of `bytes`, validated. (gltf's own
 /// validation indexes the POSITION accessor before checking that it is
 /// there, so the primitives' accessors are checked first.)
 fn parse(bytes: &[u8]) -> Result<gltf::Gltf> {
+    check_glb_header(bytes)?;
     let raw = gltf::Gltf::from_slice_without_validation(bytes)
         .map_err(|_| file("not a valid glTF 2.0 file"))?;
     let root = raw.document.into_json();

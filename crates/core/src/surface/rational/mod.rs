@@ -236,7 +236,9 @@ impl<V: Projective> RationalBezierPatch<V> {
     /// `∂^{ku+kv} S / ∂u^{ku} ∂v^{kv}` at `(u, v)` by the quotient rule;
     /// not finite where the denominator vanishes.
     pub fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> V {
-        let n = (ku + 1) * (kv + 1);
+        let Some(n) = crate::surface::traits::partials_len(ku, kv) else {
+            return crate::vector::nan();
+        };
         let mut out = alloc::vec![V::zero(); n];
         match self.partials(u, v, ku, kv, &mut out) {
             Ok(()) => out[n - 1],

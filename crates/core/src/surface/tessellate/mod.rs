@@ -185,6 +185,17 @@ where
             got: 0,
         });
     }
+    let count = nu
+        .checked_add(1)
+        .zip(nv.checked_add(1))
+        .and_then(|(a, b)| a.checked_mul(b))
+        .unwrap_or(usize::MAX);
+    if count > MAX_VERTICES {
+        return Err(Error::TooLarge {
+            what: "grid points",
+            requested: count,
+        });
+    }
     let (du, dv) = s.domain();
     let us: Vec<f64> = (0..=nu).map(|k| du.global(k as f64 / nu as f64)).collect();
     let vs: Vec<f64> = (0..=nv).map(|k| dv.global(k as f64 / nv as f64)).collect();
