@@ -855,3 +855,16 @@ fn glb_files_with_a_header_shorter_than_itself_are_refused() {
     assert!(read_gltf(&bytes).is_err());
     assert!(read_gltf(b"glTF\x02\0\0").is_err());
 }
+
+#[test]
+fn basis_derivatives_of_a_degree_beyond_their_table_are_refused() {
+    // Once an abort: degree 65536 asked for a table of 2^32 values.
+    let t = KnotVector::clamped_with_interior(&[], 65536, -2.25, 54.12109375).unwrap();
+    let mut out = vec![0.0; 16 * 65537];
+    assert!(matches!(t.basis_derivs(0.5, 15, &mut out), Err(Error::TooLarge { .. })));
+    assert!(matches!(t.design_matrix_derivs(&[0.5], 15), Err(Error::TooLarge { .. })));
+    let t = KnotVector::clamped(8, 3, 0.0, 1.0).unwrap();
+    let mut out = vec![0.0; 3 * 4];
+    t.basis_derivs(0.5, 2, &mut out).unwrap();
+    assert!((out[..4].iter().sum::<f64>() - 1.0).abs() < 1e-15);
+}

@@ -36,6 +36,24 @@ pub(crate) fn basis_on_span(
     }
 }
 
+/// The largest scratch table of basis derivatives, `(n + 1)² + 4(n + 1)`
+/// values (2^26: degrees up to about 8190).
+pub const MAX_BASIS_TABLE: usize = 1 << 26;
+
+/// [`Error::TooLarge`] for a degree whose derivative table exceeds
+/// [`MAX_BASIS_TABLE`].
+pub(crate) fn check_basis_degree(n: usize) -> Result<()> {
+    let w = n.saturating_add(1);
+    let len = w.saturating_mul(w).saturating_add(w.saturating_mul(4));
+    if len > MAX_BASIS_TABLE {
+        return Err(Error::TooLarge {
+            what: "basis derivative table (the degree is too high)",
+            requested: len,
+        });
+    }
+    Ok(())
+}
+
 /// Derivatives `0..=d` of the non-zero basis functions on span `j` into
 /// `out` (row-major, `(d + 1) × (n + 1)`): row `k` holds
 /// `(N_{j−n+r}^n)^(k)(u)`, from the derivative formula (lecture eq. 4.3)
@@ -48,11 +66,17 @@ pub(crate) fn basis_derivs_on_span(
     d: usize,
     out: &mut [f64],
 ) {
-    let w = n + 1;
+    let w = n.saturating_add(1);
     // One scratch buffer, on the stack up to degree 9: the ndu table, left,
     // right and the two rows of a.
     const STACK: usize = 128;
-    let len = w * w + 4 * w;
+    let len = w.saturating_mul(w).saturating_add(w.saturating_mul(4));
+    if len > MAX_BASIS_TABLE {
+        // A degree beyond the table's budget: no derivatives (see
+        // `check_basis_degree`, which the fallible callers ask first).
+        out.iter_mut().for_each(|o| *o = f64::NAN);
+        return;
+    }
     if len <= STACK {
         let mut buf = [0.0; STACK];
         basis_derivs_with(t, n, j, u, d, out, &mut buf[..len]);
@@ -238,7 +262,8 @@ pub fn basis_funs(knots: &[f64], n: usize, span: usize, u: f64, out: &mut [f64])
 ///
 /// # Errors
 /// As [`basis_funs`]; [`Error::LengthMismatch`] unless `out` has
-/// `(d + 1)(n + 1)` entries.
+/// `(d + 1)(n + 1)` entries; [`Error::TooLarge`] for a degree whose table
+/// exceeds [`MAX_BASIS_TABLE`].
 pub fn basis_derivs(
     knots: &[f64],
     n: usize,
@@ -248,7 +273,8 @@ pub fn basis_derivs(
     out: &mut [f64],
 ) -> Result<()> {
     check_span(knots, n, span, u)?;
-    let len = d.saturating_add(1).saturating_mul(n + 1);
+    check_basis_degree(n)?;
+    let len = d.saturating_add(1).saturating_mul(n.saturating_add(1));
     if out.len() != len {
         return Err(Error::LengthMismatch {
             what: "basis derivatives",

@@ -62,7 +62,9 @@ impl KnotVector {
     /// ```
     ///
     /// # Errors
-    /// [`Error::LengthMismatch`]; [`Error::ParameterOutOfRange`].
+    /// [`Error::LengthMismatch`]; [`Error::ParameterOutOfRange`];
+    /// [`Error::TooLarge`] for a degree whose table exceeds
+    /// [`MAX_BASIS_TABLE`](crate::kernel::MAX_BASIS_TABLE).
     pub fn basis_derivs(&self, u: f64, d: usize, out: &mut [f64]) -> Result<usize> {
         let n = self.degree();
         let len = d
@@ -80,6 +82,7 @@ impl KnotVector {
             });
         }
         let j = self.span(u)?;
+        crate::kernel::check_basis_degree(n)?;
         basis_derivs_on_span(self.knots(), n, j, u, d, out);
         Ok(j)
     }

@@ -108,9 +108,12 @@ impl KnotVector {
     ///
     /// # Errors
     /// [`Error::NonFinite`]; [`Error::ParameterOutOfRange`] outside the
-    /// domain; [`Error::TooLarge`] beyond [`MAX_DESIGN_ENTRIES`].
+    /// domain; [`Error::TooLarge`] beyond [`MAX_DESIGN_ENTRIES`] or for a
+    /// degree whose derivative table exceeds
+    /// [`MAX_BASIS_TABLE`](crate::kernel::MAX_BASIS_TABLE).
     pub fn design_matrix_derivs(&self, x: &[f64], order: usize) -> Result<DesignMatrix> {
         let n = self.degree();
+        crate::kernel::check_basis_degree(n)?;
         let w = n + 1;
         let per_row =
             order
