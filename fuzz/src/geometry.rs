@@ -204,7 +204,12 @@ fn apply(c: &dyn Curve<Point = DVec2>, other: Option<&dyn Curve<Point = DVec2>>,
             }
         }
         Op::Bounds => {
-            let cb = c.control_box();
+            // (The control box need not hold the curve: weights may be
+            // negative.)
+            finite("control box", &{
+                let cb = c.control_box();
+                [cb.min, cb.max]
+            });
             if let Some(b) = ok(c.bounding_box()) {
                 finite("bounding box", &[b.min, b.max]);
                 let slack = 1e-9 * scale(&[b.min, b.max]);
@@ -215,7 +220,6 @@ fn apply(c: &dyn Curve<Point = DVec2>, other: Option<&dyn Curve<Point = DVec2>>,
                         "{p:?} outside the tight box {b:?}"
                     );
                 }
-                let _ = cb;
             }
         }
         Op::Frame(u) => {

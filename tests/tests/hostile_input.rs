@@ -861,10 +861,65 @@ fn basis_derivatives_of_a_degree_beyond_their_table_are_refused() {
     // Once an abort: degree 65536 asked for a table of 2^32 values.
     let t = KnotVector::clamped_with_interior(&[], 65536, -2.25, 54.12109375).unwrap();
     let mut out = vec![0.0; 16 * 65537];
-    assert!(matches!(t.basis_derivs(0.5, 15, &mut out), Err(Error::TooLarge { .. })));
-    assert!(matches!(t.design_matrix_derivs(&[0.5], 15), Err(Error::TooLarge { .. })));
+    assert!(matches!(
+        t.basis_derivs(0.5, 15, &mut out),
+        Err(Error::TooLarge { .. })
+    ));
+    assert!(matches!(
+        t.design_matrix_derivs(&[0.5], 15),
+        Err(Error::TooLarge { .. })
+    ));
     let t = KnotVector::clamped(8, 3, 0.0, 1.0).unwrap();
     let mut out = vec![0.0; 3 * 4];
     t.basis_derivs(0.5, 2, &mut out).unwrap();
     assert!((out[..4].iter().sum::<f64>() - 1.0).abs() < 1e-15);
+}
+
+#[test]
+fn frames_of_long_derivatives_have_a_finite_curvature() {
+    // Once a NaN curvature: ‖F'‖³ overflowed while F' and F'' were finite.
+    let c = BezierCurve::new(vec![
+        DVec2::splat(7.125),
+        DVec2::splat(7.125),
+        DVec2::new(7.375, -110.003_906_25),
+        DVec2::new(-5.375, 8.625),
+        DVec2::new(1.0, 1e300),
+    ])
+    .unwrap();
+    for u in [7.125, -110.386_718_75, 0.5] {
+        match casteljau::curve::frame::planar_frame(&c, u) {
+            Ok(f) => {
+                assert!(f.curvature.is_finite(), "κ({u}) = {}", f.curvature);
+                if let Some((m, r)) = f.osculating_circle() {
+                    assert!(m.is_finite() && r.is_finite() && r > 0.0);
+                }
+            }
+            Err(e) => assert!(matches!(e, Error::NumericOverflow { .. }), "{e:?}"),
+        }
+    }
+    let f = casteljau::curve::frame::planar_frame(&c, 7.125).unwrap();
+    assert!(f.curvature.abs() < 1e-200);
+    // A curvature near the underflow range has no representable circle.
+    assert_eq!(
+        casteljau::curve::frame::PlanarFrame {
+            curvature: 1e-320,
+            ..f
+        }
+        .osculating_circle(),
+        None
+    );
+
+    let s = BezierCurve::new(vec![
+        DVec3::ZERO,
+        DVec3::new(1e200, 0.0, 0.0),
+        DVec3::new(1e200, 1e200, 0.0),
+        DVec3::new(0.0, 1e200, 1e200),
+    ])
+    .unwrap();
+    let f = casteljau::curve::frame::space_frame(&s, 0.5).unwrap();
+    let unit = |c: BezierCurve<DVec3>| casteljau::curve::frame::space_frame(&c, 0.5).unwrap();
+    let g = unit(BezierCurve::new(s.points().iter().map(|p| *p * 1e-200).collect()).unwrap());
+    assert!((f.curvature * 1e200 / g.curvature - 1.0).abs() < 1e-12);
+    assert!((f.torsion * 1e200 / g.torsion - 1.0).abs() < 1e-12);
+    assert!((f.binormal - g.binormal).length() < 1e-14);
 }

@@ -28,14 +28,13 @@ pub struct PlanarFrame {
 
 impl PlanarFrame {
     /// The osculating circle `(centre, radius)`: `M = F + e2/κ`, `ρ = 1/|κ|`
-    /// (lecture L2534-L2536 with the signed `κ`); `None` where `κ = 0`.
+    /// (lecture L2534-L2536 with the signed `κ`); `None` where `κ = 0` or
+    /// the circle is too large for `f64` (a curvature near the underflow
+    /// range, or a point near the overflow range).
     pub fn osculating_circle(&self) -> Option<(DVec2, f64)> {
-        (self.curvature != 0.0).then(|| {
-            (
-                self.point + self.normal / self.curvature,
-                1.0 / self.curvature.abs(),
-            )
-        })
+        let centre = self.point + self.normal / self.curvature;
+        let radius = 1.0 / self.curvature.abs();
+        (centre.is_finite() && radius.is_finite()).then_some((centre, radius))
     }
 }
 
@@ -67,18 +66,24 @@ pub fn planar_frame<C: ParamCurveDeriv<Point = DVec2> + ?Sized>(
     check_finite("derivatives", &[p, d1, d2]).map_err(|_| Error::NumericOverflow {
         what: "curve derivatives",
     })?;
-    let v = d1.length();
+    let v = d1.norm();
     if v == 0.0 {
         return Err(Error::Degenerate {
             what: "the tangent vanishes (a singular point)",
         });
     }
     let e1 = d1 / v;
+    // κ = (F' ∧ F'') / ‖F'‖³, divided step by step so that neither the
+    // cube of a long tangent nor that of a short one leaves the range.
+    let curvature = e1.perp_dot(d2) / v / v;
+    if !curvature.is_finite() {
+        return Err(Error::NumericOverflow { what: "curvature" });
+    }
     Ok(PlanarFrame {
         point: p,
         tangent: e1,
         normal: e1.perp(),
-        curvature: d1.perp_dot(d2) / (v * v * v),
+        curvature,
     })
 }
 
@@ -117,7 +122,13 @@ pub fn curvature_comb<C: ParamCurveDeriv<Point = DVec2> + ?Sized>(
     (0..count)
         .map(|k| {
             let f = planar_frame(c, d.global(k as f64 / (count - 1) as f64))?;
-            Ok((f.point, f.point - f.normal * (scale * f.curvature)))
+            let tip = f.point - f.normal * (scale * f.curvature);
+            if !tip.is_finite() {
+                return Err(Error::NumericOverflow {
+                    what: "curvature comb tooth",
+                });
+            }
+            Ok((f.point, tip))
         })
         .collect()
 }
@@ -174,23 +185,38 @@ pub fn space_frame<C: ParamCurveDeriv<Point = DVec3> + ?Sized>(
     check_finite("derivatives", &[p, d1, d2, d3]).map_err(|_| Error::NumericOverflow {
         what: "curve derivatives",
     })?;
-    let v = d1.length();
-    let b = d1.cross(d2);
-    let bl = b.length();
-    if v == 0.0 || bl <= 1e-14 * v * d2.length() || bl == 0.0 {
-        return Err(Error::Degenerate {
-            what: "F' and F'' are parallel: κ = 0, no Frenet frame",
-        });
+    // With unit e1 = F'/v and F''/s, the binormal b = F'×F'' is
+    // v s b̂: κ = s‖b̂‖/v² and τ = (b̂·F''')/(v s ‖b̂‖²), evaluated without
+    // forming the products that overflow for long derivatives.
+    let v = d1.norm();
+    let s = d2.norm();
+    let parallel = Error::Degenerate {
+        what: "F' and F'' are parallel: κ = 0, no Frenet frame",
+    };
+    if v == 0.0 || s == 0.0 {
+        return Err(parallel);
     }
     let e1 = d1 / v;
+    let b = e1.cross(d2 / s);
+    let bl = b.norm();
+    if bl <= 1e-14 {
+        return Err(parallel);
+    }
     let e3 = b / bl;
+    let curvature = s * bl / v / v;
+    let torsion = e3.dot(d3) / bl / v / s;
+    if !curvature.is_finite() || !torsion.is_finite() {
+        return Err(Error::NumericOverflow {
+            what: "curvature or torsion",
+        });
+    }
     Ok(SpaceFrame {
         point: p,
         tangent: e1,
         normal: e3.cross(e1),
         binormal: e3,
-        curvature: bl / (v * v * v),
-        torsion: b.dot(d3) / (bl * bl),
+        curvature,
+        torsion,
     })
 }
 

@@ -31,7 +31,7 @@ pub(crate) use bezier::{
     power_of_cubic, split_points, with_scratch,
 };
 pub use bezier::{blossom, de_casteljau, elevate, horner, subdivide};
-pub use bspline::{MAX_BASIS_TABLE, basis_derivs, basis_funs, boehm, find_span, refine};
 pub(crate) use bspline::check_basis_degree;
+pub use bspline::{MAX_BASIS_TABLE, basis_derivs, basis_funs, boehm, find_span, refine};
 pub(crate) use bspline::{basis_derivs_on_span, basis_on_span, boehm_ratio, refine_points};
 pub use lane::{Lane, LaneMut, Strided, StridedMut};
