@@ -10,7 +10,7 @@ use casteljau::curve::frame::{
 use casteljau::curve::intersect::{
     intersect, intersect_line, intersect_recorded, self_intersections,
 };
-use casteljau::glam::{DVec2, DVec3};
+use casteljau::glam::DVec2;
 use casteljau::{
     BSplineCurve, BezierCurve, BezierSpline, Curve, Interval, KnotVector, NurbsCurve,
     RationalBezierCurve, RationalBezierSpline,
@@ -285,7 +285,6 @@ fn apply(c: &dyn Curve<Point = DVec2>, other: Option<&dyn Curve<Point = DVec2>>,
                     finite("rotation-minimizing frame", &[f.point, f.tangent, f.normal]);
                 }
             }
-            let _ = DVec3::ZERO;
         }
         Op::Continuity(l, r, tol) => {
             let l = [l[0].get(), l[1].get(), l[2].get()];

@@ -923,3 +923,61 @@ fn frames_of_long_derivatives_have_a_finite_curvature() {
     assert!((f.torsion * 1e200 / g.torsion - 1.0).abs() < 1e-12);
     assert!((f.binormal - g.binormal).length() < 1e-14);
 }
+
+#[test]
+fn rotation_minimizing_frames_far_outside_the_domain_are_an_overflow() {
+    // Once a frame at u = -1e308 with an infinite point and a NaN normal.
+    let q = BezierCurve::new(vec![
+        DVec3::new(-0.003_906_25, -31.125, -0.125),
+        DVec3::new(-30.003_906_25, 33.144_531_25, -8.921_875),
+    ])
+    .unwrap();
+    let n0 = DVec3::new(-5.375, -31.125, -0.003_906_25);
+    let r = casteljau::curve::frame::rotation_minimizing_frames(
+        &q,
+        &[-4.375, -5.625, -1e308, -5.375],
+        n0,
+    );
+    assert!(matches!(r, Err(Error::NumericOverflow { .. })), "{r:?}");
+    // Two finite points whose chord overflows.
+    let wide = BezierCurve::new(vec![DVec3::splat(-1e308), DVec3::splat(1e308)]).unwrap();
+    let r = casteljau::curve::frame::rotation_minimizing_frames(&wide, &[0.0, 1.0], DVec3::X);
+    assert!(matches!(r, Err(Error::NumericOverflow { .. })), "{r:?}");
+    // Far but representable: finite unit frames.
+    let f = casteljau::curve::frame::rotation_minimizing_frames(&q, &[-4.375, 1e300], n0).unwrap();
+    for x in &f {
+        assert!(x.point.is_finite() && (x.normal.length() - 1.0).abs() < 1e-15);
+        assert!(x.normal.dot(x.tangent).abs() < 1e-15);
+    }
+}
+
+#[test]
+fn line_intersections_near_the_overflow_range_are_finite_or_an_overflow() {
+    // Once a hit with an infinite line parameter: (p − p0)·d overflowed.
+    let c = BezierCurve::new(vec![
+        DVec2::splat(1e308),
+        DVec2::new(1.0, -6.875),
+        DVec2::new(1e308, -85.335_937_5),
+    ])
+    .unwrap();
+    let lines = [
+        (DVec2::new(-2.625, -1.0), DVec2::new(3.0, -0.75)),
+        (DVec2::new(6.5, 1.0), DVec2::new(6.375, 6.5)),
+        (DVec2::new(-1e308, 0.0), DVec2::new(1e308, 1.0)),
+    ];
+    for (p0, p1) in lines {
+        match casteljau::curve::intersect::intersect_line(&c, p0, p1, 1e-12) {
+            Ok(x) => {
+                for h in &x.hits {
+                    assert!(h.point.is_finite() && h.t.is_finite() && h.distance.is_finite());
+                }
+            }
+            Err(e) => assert!(matches!(e, Error::NumericOverflow { .. }), "{e:?}"),
+        }
+    }
+    // The first line crosses the curve once, near its far end, at a line
+    // parameter near 1.8e307: representable.
+    let x = casteljau::curve::intersect::intersect_line(&c, lines[0].0, lines[0].1, 1e-12).unwrap();
+    assert_eq!(x.hits.len(), 1, "{x:?}");
+    assert!(x.hits[0].t > 1e306 && x.hits[0].t.is_finite(), "{x:?}");
+}

@@ -254,7 +254,9 @@ pub struct Frame {
 ///
 /// # Errors
 /// [`Error::TooShort`] for no parameters; [`Error::NonFinite`];
-/// [`Error::Degenerate`] for a vanishing tangent or a `normal0` parallel to it.
+/// [`Error::Degenerate`] for a vanishing tangent or a `normal0` parallel to
+/// it; [`Error::NumericOverflow`] for points (or chords between them) out
+/// of the range of `f64`, at parameters far outside the domain.
 pub fn rotation_minimizing_frames<C: ParamCurveDeriv<Point = DVec3> + ?Sized>(
     c: &C,
     params: &[f64],
@@ -269,53 +271,64 @@ pub fn rotation_minimizing_frames<C: ParamCurveDeriv<Point = DVec3> + ?Sized>(
     }
     crate::vector::check_scalars("parameters", params)?;
     check_finite("normal", &[normal0])?;
-    let tangent = |u: f64| -> Result<DVec3> {
-        let d = c.deriv(u, 1);
-        let l = d.length();
-        if !(l > 0.0 && l.is_finite()) {
+    // The point and unit tangent at u; a point or tangent out of range
+    // (a parameter far outside the domain) is an overflow, not a frame.
+    let at = |u: f64| -> Result<(DVec3, DVec3)> {
+        let mut d = [DVec3::ZERO; 2];
+        c.derivs(u, &mut d);
+        let [x, t] = d;
+        check_finite("curve point and tangent", &[x, t]).map_err(|_| Error::NumericOverflow {
+            what: "curve point or tangent",
+        })?;
+        let l = t.norm();
+        if l == 0.0 {
             return Err(Error::Degenerate {
                 what: "the tangent vanishes",
             });
         }
-        Ok(d / l)
+        Ok((x, t / l))
     };
-    let t0 = tangent(params[0])?;
+    // The reflection of `x` in the plane through the origin normal to `v`,
+    // formed with the unit normal so that long vectors do not overflow.
+    let reflect = |x: DVec3, v: DVec3| -> DVec3 {
+        let l = v.norm();
+        if l == 0.0 {
+            return x;
+        }
+        let n = v / l;
+        x - n * (2.0 * n.dot(x))
+    };
+    let (x0, t0) = at(params[0])?;
     let n0 = normal0 - t0 * normal0.dot(t0);
-    if n0.length() <= 1e-12 * normal0.length() || n0.length() == 0.0 {
+    if n0.norm() <= 1e-12 * normal0.norm() || n0.norm() == 0.0 {
         return Err(Error::Degenerate {
             what: "the initial normal is parallel to the tangent",
         });
     }
     let mut frames = Vec::with_capacity(params.len());
     frames.push(Frame {
-        point: c.eval(params[0]),
+        point: x0,
         tangent: t0,
-        normal: n0.normalize(),
+        normal: n0 / n0.norm(),
     });
     for &u in &params[1..] {
         let prev = frames[frames.len() - 1];
-        let (x1, t1) = (c.eval(u), tangent(u)?);
+        let (x1, t1) = at(u)?;
+        // The chord of two finite points may itself overflow.
         let v1 = x1 - prev.point;
-        let c1 = v1.dot(v1);
-        let (rl, tl) = if c1 == 0.0 {
-            (prev.normal, prev.tangent)
-        } else {
-            (
-                prev.normal - v1 * (2.0 / c1 * v1.dot(prev.normal)),
-                prev.tangent - v1 * (2.0 / c1 * v1.dot(prev.tangent)),
-            )
-        };
-        let v2 = t1 - tl;
-        let c2 = v2.dot(v2);
-        let r1 = if c2 == 0.0 {
-            rl
-        } else {
-            rl - v2 * (2.0 / c2 * v2.dot(rl))
-        };
+        if !v1.is_finite() {
+            return Err(Error::NumericOverflow {
+                what: "chord between frames",
+            });
+        }
+        let rl = reflect(prev.normal, v1);
+        let tl = reflect(prev.tangent, v1);
+        let r1 = reflect(rl, t1 - tl);
+        let n1 = r1 - t1 * r1.dot(t1);
         frames.push(Frame {
             point: x1,
             tangent: t1,
-            normal: (r1 - t1 * r1.dot(t1)).normalize(),
+            normal: n1 / n1.norm(),
         });
     }
     Ok(frames)

@@ -11,7 +11,7 @@ use crate::curve::ParamCurveBezier;
 use crate::curve::bezier::bernstein_roots;
 use crate::error::{Error, Result};
 use crate::interval::Interval;
-use crate::vector::check_finite;
+use crate::vector::{Vector, check_finite};
 
 /// The points where a planar curve meets the infinite line through `p0`
 /// and `p1`: each hit's `s` is the curve parameter (to `accuracy` in the
@@ -33,7 +33,9 @@ use crate::vector::check_finite;
 ///
 /// # Errors
 /// [`Error::NonFinite`] for non-finite points; [`Error::Degenerate`] if
-/// `p0 = p1`; [`Error::InvalidTolerance`].
+/// `p0 = p1`; [`Error::InvalidTolerance`]; [`Error::NumericOverflow`] when
+/// a distance to the line or a hit's `t` is out of the range of `f64`
+/// (points near `±1.8e308`).
 pub fn intersect_line<C>(c: &C, p0: DVec2, p1: DVec2, accuracy: f64) -> Result<Intersections>
 where
     C: ParamCurveBezier<Point = DVec2> + ?Sized,
@@ -41,12 +43,22 @@ where
     check_finite("line points", &[p0, p1])?;
     let tol = check_accuracy(accuracy)?;
     let d = p1 - p0;
-    let Some(normal) = d.perp().try_normalize() else {
+    if !d.is_finite() {
+        return Err(Error::NumericOverflow {
+            what: "the line's direction p1 − p0",
+        });
+    }
+    let len = d.norm();
+    if len == 0.0 {
         return Err(Error::Degenerate {
             what: "the line's two points coincide",
         });
-    };
-    let along = |p: DVec2| (p - p0).dot(d) / d.length_squared();
+    }
+    let normal = d.perp() / len;
+    // The line parameter of a point, with `d/‖d‖²` formed first so that a
+    // far point and a long line do not overflow in the product.
+    let dn = d / len / len;
+    let along = |p: DVec2| (p - p0).dot(dn);
     let mut hits: Vec<Hit> = Vec::new();
     let mut overlaps: Vec<Overlap> = Vec::new();
     let mut result = Ok(());
@@ -61,6 +73,12 @@ where
                 normal.dot(pts[i]) - w * normal.dot(p0)
             })
             .collect();
+        if !e.iter().all(|x| x.is_finite()) {
+            result = Err(Error::NumericOverflow {
+                what: "distances of control points to the line",
+            });
+            return;
+        }
         let iv = piece.domain();
         match bernstein_roots(&e, tol) {
             Ok(roots) => {
@@ -93,6 +111,19 @@ where
         }
     });
     result?;
+    // Points near the overflow range can put a hit's line parameter or
+    // distance out of the range of `f64`.
+    let finite = hits
+        .iter()
+        .all(|h| h.point.is_finite() && h.t.is_finite() && h.distance.is_finite())
+        && overlaps
+            .iter()
+            .all(|o| o.t.0.is_finite() && o.t.1.is_finite());
+    if !finite {
+        return Err(Error::NumericOverflow {
+            what: "curve-line intersection",
+        });
+    }
     merge_overlaps(&mut overlaps);
     hits.sort_by(|x, y| x.s.total_cmp(&y.s));
     // A root at a break is found by both pieces; roots on an overlap belong to it.
