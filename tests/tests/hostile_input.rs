@@ -981,3 +981,32 @@ fn line_intersections_near_the_overflow_range_are_finite_or_an_overflow() {
     assert_eq!(x.hits.len(), 1, "{x:?}");
     assert!(x.hits[0].t > 1e306 && x.hits[0].t.is_finite(), "{x:?}");
 }
+
+#[test]
+fn flattening_to_a_tolerance_past_the_chord_budget_is_refused_quickly() {
+    // Once over 10 s: a rational quadratic flattened to 1e-15.
+    let r = casteljau::RationalBezierCurve::new(
+        vec![
+            DVec2::new(8.875, -5.125),
+            DVec2::new(3.375, -2.625),
+            DVec2::new(-4.5, -6.375),
+        ],
+        vec![3.375, 6.5, 2.5],
+    )
+    .unwrap();
+    let c = quartic();
+    use casteljau::prelude::*;
+    let (a, b, g) = terminates(move || {
+        (
+            r.flatten(1e-15),
+            c.flatten(1e-15),
+            c.flatten_geometric(1e-15),
+        )
+    });
+    for x in [a, b, g] {
+        match x {
+            Ok(v) => assert!(v.len() <= casteljau::curve::MAX_FLATTEN_CHORDS + 1),
+            Err(e) => assert!(matches!(e, Error::ToleranceTooSmall { .. }), "{e:?}"),
+        }
+    }
+}

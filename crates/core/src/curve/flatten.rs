@@ -23,9 +23,10 @@ use crate::curve::piece::BezierPiece;
 use crate::error::{Error, Result};
 use crate::vector::Vector;
 
-/// The deepest recursion adaptive flattening accepts: `bound/tol ≤ 4^26`
-/// covers tolerances down to f64 resolution relative to the curve's size.
-pub(crate) const MAX_FLATTEN_DEPTH: usize = 26;
+/// The deepest recursion adaptive flattening accepts: `bound/tol ≤ 4^22`,
+/// so that a piece takes at most
+/// [`MAX_FLATTEN_CHORDS`](crate::curve::MAX_FLATTEN_CHORDS) equal steps.
+pub(crate) const MAX_FLATTEN_DEPTH: usize = 22;
 
 /// The deepest split of a rational piece (its weights may need a few
 /// levels to turn positive before the tolerance is approached).
@@ -47,8 +48,9 @@ const MAX_RATIONAL_DEPTH: usize = MAX_FLATTEN_DEPTH + 8;
 ///
 /// # Errors
 /// [`Error::InvalidTolerance`] for `tol ≤ 0` or non-finite;
-/// [`Error::ToleranceTooSmall`] if a piece needs more than 26 halvings
-/// (`bound/tol > 4^26`).
+/// [`Error::ToleranceTooSmall`] if a piece needs more than 22 halvings
+/// (`bound/tol > 4^22`) or more than
+/// [`MAX_FLATTEN_CHORDS`](crate::curve::MAX_FLATTEN_CHORDS) chords.
 pub fn flatten<C: ParamCurveBezier + ?Sized>(
     c: &C,
     tol: f64,
@@ -144,11 +146,16 @@ fn flatten_rational<V: Vector>(
     emit: &mut dyn FnMut(f64, V),
 ) -> Result<()> {
     let mut stack = alloc::vec![(piece.into_owned(), 0usize)];
+    let mut chords = 0usize;
     while let Some((p, depth)) = stack.pop() {
         let dev = p.chord_deviation();
         if dev <= tol {
+            chords += 1;
             emit(p.domain().end(), p.point(p.degree()));
             continue;
+        }
+        if chords >= crate::curve::MAX_FLATTEN_CHORDS {
+            return Err(Error::ToleranceTooSmall { value: tol });
         }
         // The deviation falls by about 4 per halving: refuse before the
         // work when the tolerance needs more halvings than the polynomial case.

@@ -50,7 +50,7 @@ const TARGET: f64 = 0.9;
 const MAX_CHECK_DEPTH: usize = 24;
 
 /// The most chords one piece may take.
-const MAX_CHORDS: f64 = (1u64 << 26) as f64;
+const MAX_CHORDS: f64 = crate::curve::MAX_FLATTEN_CHORDS as f64;
 
 /// Flattens `c` within `tol` by its curvature (see the module docs):
 /// `emit(t, F(t))` for the start and the end of every chord.
@@ -70,8 +70,9 @@ const MAX_CHORDS: f64 = (1u64 << 26) as f64;
 ///
 /// # Errors
 /// [`Error::InvalidTolerance`] for `tol ≤ 0` or non-finite;
-/// [`Error::ToleranceTooSmall`] if a piece would need more than 2^26
-/// chords or a chord more than 24 halvings.
+/// [`Error::ToleranceTooSmall`] if a piece would need more than
+/// [`MAX_FLATTEN_CHORDS`](crate::curve::MAX_FLATTEN_CHORDS) chords or a
+/// chord more than 24 halvings.
 pub fn flatten_geometric<C: ParamCurveBezier + ?Sized>(
     c: &C,
     tol: f64,

@@ -29,6 +29,12 @@ pub use nearest::Nearest;
 /// [`crate::Error::TooLarge`] before anything is allocated.
 pub const MAX_SAMPLES: usize = 1 << 24;
 
+/// The most chords adaptive flattening places on one Bézier piece (2^22):
+/// a tolerance that would need more (about `1e-13` of the piece's size for
+/// a cubic) is refused with [`crate::Error::ToleranceTooSmall`] before the
+/// work, so that one call's time and memory stay bounded.
+pub const MAX_FLATTEN_CHORDS: usize = 1 << 22;
+
 /// [`crate::Error::TooLarge`] above [`MAX_SAMPLES`].
 pub(crate) fn check_samples(count: usize) -> crate::Result<()> {
     if count > MAX_SAMPLES {

@@ -190,7 +190,7 @@ pub trait ParamCurveFlatten: ParamCurveBezier {
     /// # Errors
     /// [`crate::Error::InvalidTolerance`] unless `tol` is positive and finite;
     /// [`crate::Error::ToleranceTooSmall`] if a piece needs more than
-    /// 2^26 chords.
+    /// [`MAX_FLATTEN_CHORDS`](crate::curve::MAX_FLATTEN_CHORDS) chords.
     fn flatten_with(&self, tol: f64, emit: &mut dyn FnMut(f64, Self::Point)) -> Result<()> {
         crate::curve::flatten::flatten(self, tol, emit)
     }
@@ -212,8 +212,9 @@ pub trait ParamCurveFlatten: ParamCurveBezier {
     ///
     /// # Errors
     /// [`crate::Error::InvalidTolerance`] unless `tol` is positive and finite;
-    /// [`crate::Error::ToleranceTooSmall`] if a piece needs more than 2^26
-    /// chords or a chord more than 24 halvings.
+    /// [`crate::Error::ToleranceTooSmall`] if a piece needs more than
+    /// [`MAX_FLATTEN_CHORDS`](crate::curve::MAX_FLATTEN_CHORDS) chords or a
+    /// chord more than 24 halvings.
     fn flatten_geometric_with(
         &self,
         tol: f64,
