@@ -1010,3 +1010,23 @@ fn flattening_to_a_tolerance_past_the_chord_budget_is_refused_quickly() {
         }
     }
 }
+
+#[test]
+fn adaptive_grids_for_a_subnormal_tolerance_are_refused_quickly() {
+    // Once over 10 s: every pass re-examined the whole grid, up to 2^24
+    // points, for a tolerance no grid can meet.
+    use casteljau::surface::NurbsSurface;
+    use casteljau::surface::tessellate::{MAX_ADAPTIVE_VERTICES, adaptive_grid};
+    let r = terminates(|| {
+        let s = NurbsSurface::sphere(0.011_718_75).unwrap();
+        adaptive_grid(&s, 7.416_912_861_690_67e-309, 4)
+    });
+    assert!(
+        matches!(r, Err(Error::TooLarge { requested, .. }) if requested > MAX_ADAPTIVE_VERTICES)
+            || matches!(r, Err(Error::ToleranceTooSmall { .. })),
+        "{r:?}"
+    );
+    // A start grid past the budget is refused before it is built.
+    let r = adaptive_grid(&NurbsSurface::sphere(1.0).unwrap(), 1e-3, usize::MAX);
+    assert!(matches!(r, Err(Error::TooLarge { .. })), "{r:?}");
+}

@@ -34,6 +34,12 @@ pub struct SurfaceMesh {
 /// refused rather than exhausting memory).
 pub const MAX_VERTICES: usize = 1 << 24;
 
+/// The most grid points [`adaptive_grid`] refines to (a 1024 × 1024 grid):
+/// a tolerance that needs more is refused before the finer grid is
+/// examined, so that one call does at most a few million surface
+/// evaluations.
+pub const MAX_ADAPTIVE_VERTICES: usize = 1 << 20;
+
 impl SurfaceMesh {
     /// Adds the vertex of `s` at `(u, v)` and returns its index.
     pub(crate) fn vertex<S>(&mut self, s: &S, u: f64, v: f64) -> Result<u32>
@@ -211,9 +217,17 @@ where
 /// may stray further (a chordal tolerance checked at those points, not a
 /// proven bound).
 ///
+/// After the first pass only the cells of intervals just halved are
+/// examined again (a cell whose two intervals are unchanged asked for no
+/// split before and asks for none now), so the work is proportional to
+/// the final grid, not to the grid times the number of passes.
+///
 /// # Errors
 /// [`Error::InvalidTolerance`]; [`Error::TooLarge`] if the tolerance needs
-/// more than [`MAX_VERTICES`] grid points.
+/// more than [`MAX_ADAPTIVE_VERTICES`] grid points;
+/// [`Error::ToleranceTooSmall`] if it needs an interval halved below the
+/// resolution of `f64`; [`Error::NumericOverflow`] for surface points out
+/// of range.
 pub fn adaptive_grid<S>(s: &S, tol: f64, start: usize) -> Result<(Vec<f64>, Vec<f64>)>
 where
     S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
@@ -221,72 +235,103 @@ where
     check_tolerance(tol)?;
     let (du, dv) = s.domain();
     let n0 = start.max(1);
+    let too_many = |n: usize| Error::TooLarge {
+        what: "surface mesh vertices (tolerance too small)",
+        requested: n,
+    };
+    let first = n0.saturating_add(1).saturating_mul(n0.saturating_add(1));
+    if first > MAX_ADAPTIVE_VERTICES {
+        return Err(too_many(first));
+    }
     let mut us: Vec<f64> = (0..=n0).map(|k| du.global(k as f64 / n0 as f64)).collect();
     let mut vs: Vec<f64> = (0..=n0).map(|k| dv.global(k as f64 / n0 as f64)).collect();
+    // The intervals halved by the last pass (at first: all of them).
+    let mut fresh_u = alloc::vec![true; n0];
+    let mut fresh_v = alloc::vec![true; n0];
     loop {
-        if us.len().saturating_mul(vs.len()) > MAX_VERTICES {
-            return Err(Error::TooLarge {
-                what: "surface mesh vertices (tolerance too small)",
-                requested: us.len().saturating_mul(vs.len()),
-            });
-        }
         let (mut split_u, mut split_v) = (
             alloc::vec![false; us.len() - 1],
             alloc::vec![false; vs.len() - 1],
         );
         for i in 0..us.len() - 1 {
             for j in 0..vs.len() - 1 {
-                let (u0, u1, v0, v1) = (us[i], us[i + 1], vs[j], vs[j + 1]);
-                let (um, vm) = (0.5 * (u0 + u1), 0.5 * (v0 + v1));
-                let c = [
-                    s.eval(u0, v0),
-                    s.eval(u1, v0),
-                    s.eval(u0, v1),
-                    s.eval(u1, v1),
-                ];
-                let dev = |p: DVec3, q: DVec3| p.distance(q);
-                // along u: the edges v0 and v1 at their midpoints; along v likewise
-                let eu = dev(s.eval(um, v0), (c[0] + c[1]) * 0.5)
-                    .max(dev(s.eval(um, v1), (c[2] + c[3]) * 0.5));
-                let ev = dev(s.eval(u0, vm), (c[0] + c[2]) * 0.5)
-                    .max(dev(s.eval(u1, vm), (c[1] + c[3]) * 0.5));
-                // the centre against the quad's mean and against the midpoint of
-                // the diagonal the two triangles share
-                let centre = s.eval(um, vm);
-                let ec = dev(centre, (c[0] + c[1] + c[2] + c[3]) * 0.25)
-                    .max(dev(centre, (c[0] + c[3]) * 0.5));
-                if !(eu.is_finite() && ev.is_finite() && ec.is_finite()) {
-                    return Err(Error::NumericOverflow {
-                        what: "surface points of the tessellation",
-                    });
+                if !(fresh_u[i] || fresh_v[j]) {
+                    continue;
                 }
-                if eu > tol || (ec > tol && eu >= ev) {
-                    split_u[i] = true;
-                }
-                if ev > tol || (ec > tol && ev > eu) {
-                    split_v[j] = true;
-                }
+                let (ask_u, ask_v) = cell_asks(s, [us[i], us[i + 1]], [vs[j], vs[j + 1]], tol)?;
+                split_u[i] |= ask_u;
+                split_v[j] |= ask_v;
             }
         }
-        if !split_u.contains(&true) && !split_v.contains(&true) {
+        let (nu, nv) = (
+            split_u.iter().filter(|&&x| x).count(),
+            split_v.iter().filter(|&&x| x).count(),
+        );
+        if nu == 0 && nv == 0 {
             return Ok((us, vs));
         }
-        us = refine_list(&us, &split_u);
-        vs = refine_list(&vs, &split_v);
+        let next = (us.len() + nu).saturating_mul(vs.len() + nv);
+        if next > MAX_ADAPTIVE_VERTICES {
+            return Err(too_many(next));
+        }
+        (us, fresh_u) = refine_list(&us, &split_u, tol)?;
+        (vs, fresh_v) = refine_list(&vs, &split_v, tol)?;
     }
 }
 
-/// `t` with the marked intervals halved.
-fn refine_list(t: &[f64], split: &[bool]) -> Vec<f64> {
+/// Whether the cell `[u0, u1] × [v0, v1]` asks for its u and its v
+/// interval to be halved (see [`adaptive_grid`]).
+fn cell_asks<S>(s: &S, [u0, u1]: [f64; 2], [v0, v1]: [f64; 2], tol: f64) -> Result<(bool, bool)>
+where
+    S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
+{
+    let (um, vm) = (0.5 * (u0 + u1), 0.5 * (v0 + v1));
+    let c = [
+        s.eval(u0, v0),
+        s.eval(u1, v0),
+        s.eval(u0, v1),
+        s.eval(u1, v1),
+    ];
+    let dev = |p: DVec3, q: DVec3| p.distance(q);
+    // along u: the edges v0 and v1 at their midpoints; along v likewise
+    let eu = dev(s.eval(um, v0), (c[0] + c[1]) * 0.5).max(dev(s.eval(um, v1), (c[2] + c[3]) * 0.5));
+    let ev = dev(s.eval(u0, vm), (c[0] + c[2]) * 0.5).max(dev(s.eval(u1, vm), (c[1] + c[3]) * 0.5));
+    // the centre against the quad's mean and against the midpoint of
+    // the diagonal the two triangles share
+    let centre = s.eval(um, vm);
+    let ec = dev(centre, (c[0] + c[1] + c[2] + c[3]) * 0.25).max(dev(centre, (c[0] + c[3]) * 0.5));
+    if !(eu.is_finite() && ev.is_finite() && ec.is_finite()) {
+        return Err(Error::NumericOverflow {
+            what: "surface points of the tessellation",
+        });
+    }
+    Ok((
+        eu > tol || (ec > tol && eu >= ev),
+        ev > tol || (ec > tol && ev > eu),
+    ))
+}
+
+/// `t` with the marked intervals halved, and which intervals of the result
+/// are new halves. An interval too narrow to halve in `f64` is
+/// [`Error::ToleranceTooSmall`].
+fn refine_list(t: &[f64], split: &[bool], tol: f64) -> Result<(Vec<f64>, Vec<bool>)> {
     let mut out = Vec::with_capacity(t.len() * 2);
+    let mut fresh = Vec::with_capacity(t.len() * 2);
     for (k, w) in t.windows(2).enumerate() {
         out.push(w[0]);
         if split[k] {
-            out.push(0.5 * (w[0] + w[1]));
+            let m = 0.5 * (w[0] + w[1]);
+            if !(w[0] < m && m < w[1]) {
+                return Err(Error::ToleranceTooSmall { value: tol });
+            }
+            out.push(m);
+            fresh.extend([true, true]);
+        } else {
+            fresh.push(false);
         }
     }
     out.push(t[t.len() - 1]);
-    out
+    Ok((out, fresh))
 }
 
 /// The mesh of `s` to the chordal tolerance `tol` (checked at the samples of
