@@ -1030,3 +1030,20 @@ fn adaptive_grids_for_a_subnormal_tolerance_are_refused_quickly() {
     let r = adaptive_grid(&NurbsSurface::sphere(1.0).unwrap(), 1e-3, usize::MAX);
     assert!(matches!(r, Err(Error::TooLarge { .. })), "{r:?}");
 }
+
+#[test]
+fn thin_surfaces_keep_their_normals_in_a_tessellation() {
+    // Once 30 s for a million vertices and +z normals: the squares of the
+    // partials' cross product underflowed on a cylinder of height 1e-300,
+    // and every vertex took the slow fallback.
+    use casteljau::surface::NurbsSurface;
+    use casteljau::surface::tessellate::tessellate_grid;
+    for h in [1e-300, 7.416_912_861_690_67e-309] {
+        let s = NurbsSurface::cylinder(120.746_093_75, h).unwrap();
+        let m = terminates(move || tessellate_grid(&s, 64, 3).unwrap());
+        for (p, n) in m.positions.iter().zip(&m.normals) {
+            let radial = DVec3::new(p.x, p.y, 0.0).normalize();
+            assert!(n.dot(radial).abs() > 1.0 - 1e-12, "{p} {n}");
+        }
+    }
+}

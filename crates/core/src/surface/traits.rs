@@ -183,14 +183,14 @@ where
     // the scale against which a term counts as zero
     let scale = [su, sv, d_u, d_v]
         .iter()
-        .map(|x| x.length())
+        .map(|x| x.norm())
         .fold(0.0f64, f64::max);
     let terms = [su.cross(sv), d_u.cross(sv) + su.cross(d_v), d_u.cross(d_v)];
     for (k, t) in terms.into_iter().enumerate() {
-        let n = t.length();
+        let n = t.norm();
         // a term counts where it is not rounding noise of the products
-        let floor = 1e-12 * scale * scale * (k as f64 + 1.0);
-        if n.is_finite() && n > floor {
+        // (compared by quotients: the square of the scale may leave the range)
+        if n.is_finite() && n > 0.0 && n / scale / scale > 1e-12 * (k as f64 + 1.0) {
             return Ok(t / n);
         }
     }

@@ -13,7 +13,7 @@ use glam::{DVec2, DVec3};
 
 use super::traits::{ParamSurfaceDeriv, surface_normal};
 use crate::error::{Error, Result};
-use crate::vector::check_tolerance;
+use crate::vector::{Vector, check_tolerance};
 
 /// A triangle mesh with per-vertex normals and parameters.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -30,9 +30,10 @@ pub struct SurfaceMesh {
     pub triangles: Vec<[u32; 3]>,
 }
 
-/// The most vertices a tessellation makes (a tolerance that needs more is
-/// refused rather than exhausting memory).
-pub const MAX_VERTICES: usize = 1 << 24;
+/// The most vertices a tessellation makes (2^22, about 700 MB with the
+/// grid of partials, normals, parameters and triangles): a grid or a
+/// tolerance that needs more is refused before anything is allocated.
+pub const MAX_VERTICES: usize = 1 << 22;
 
 /// The most grid points [`adaptive_grid`] refines to (a 1024 × 1024 grid):
 /// a tolerance that needs more is refused before the finer grid is
@@ -139,9 +140,11 @@ where
             let [p, su, sv] = grid[k * vs.len() + l];
             crate::vector::check_result("surface point", &[p])?;
             let cross = su.cross(sv);
-            let len = cross.length();
+            // (norms without underflow: a thin or tiny surface keeps its
+            // normals, and its vertices the cheap path)
+            let len = cross.norm();
             // where the partials do not span a plane: the limit normal
-            let n = if len > 1e-12 * su.length() * sv.length() && len.is_finite() && len > 0.0 {
+            let n = if len.is_finite() && len > 0.0 && len / su.norm() / sv.norm() > 1e-12 {
                 cross / len
             } else {
                 normal_near(s, u, v)
