@@ -1046,4 +1046,10 @@ fn thin_surfaces_keep_their_normals_in_a_tessellation() {
             assert!(n.dot(radial).abs() > 1.0 - 1e-12, "{p} {n}");
         }
     }
+    // Height 5e-324: the v partial itself underflows; every vertex takes
+    // the limit-normal fallback, which evaluates one table of partials per
+    // try (once ten single partials with allocation: 60 s for 4M vertices).
+    let s = NurbsSurface::cylinder(4.875, 5e-324).unwrap();
+    let m = terminates(move || tessellate_grid(&s, 64, 64).unwrap());
+    assert!(m.normals.iter().all(|n| (n.length() - 1.0).abs() < 1e-12));
 }

@@ -168,8 +168,15 @@ impl<V: Projective> NurbsSurface<V> {
         let Some(n) = crate::surface::traits::partials_len(ku, kv) else {
             return crate::vector::nan();
         };
-        let mut out = alloc::vec![V::zero(); n];
-        match self.partials(u, v, ku, kv, &mut out) {
+        let mut small = [V::zero(); 9];
+        let mut large = Vec::new();
+        let out: &mut [V] = if n <= small.len() {
+            &mut small[..n]
+        } else {
+            large.resize(n, V::zero());
+            &mut large
+        };
+        match self.partials(u, v, ku, kv, out) {
             Ok(()) => out[n - 1],
             Err(_) => crate::vector::nan(),
         }
@@ -350,6 +357,35 @@ impl<V: Projective> ParamSurface for NurbsSurface<V> {
 impl<V: Projective> ParamSurfaceDeriv for NurbsSurface<V> {
     fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> V {
         NurbsSurface::deriv(self, u, v, ku, kv)
+    }
+
+    /// The quotient rule on one table of homogeneous partials; a zero of
+    /// the denominator gives NaN entries, as [`NurbsSurface::deriv`] does.
+    fn partial_table(&self, u: f64, v: f64, a: usize, b: usize, out: &mut [V]) -> Result<()> {
+        crate::surface::traits::check_table(a, b, out.len())?;
+        if self.partials(u, v, a, b, out).is_err() {
+            out.fill(crate::vector::nan());
+        }
+        Ok(())
+    }
+
+    fn derivs(&self, u: f64, v: f64, order: usize, out: &mut [V]) -> Result<()> {
+        crate::surface::traits::check_derivs(order, out.len())?;
+        let Some(n) = crate::surface::traits::partials_len(order, order) else {
+            out.fill(crate::vector::nan());
+            return Ok(());
+        };
+        let mut small = [V::zero(); 9];
+        let mut large = Vec::new();
+        let t: &mut [V] = if n <= small.len() {
+            &mut small[..n]
+        } else {
+            large.resize(n, V::zero());
+            &mut large
+        };
+        self.partial_table(u, v, order, order, t)?;
+        crate::surface::traits::derivs_from_table(t, order, out);
+        Ok(())
     }
 
     fn eval_grid_partials(&self, us: &[f64], vs: &[f64], out: &mut [[V; 3]]) -> Result<()> {

@@ -82,6 +82,53 @@ pub(crate) fn check_grid(us: &[f64], vs: &[f64], out: usize) -> Result<()> {
     Ok(())
 }
 
+/// [`Error::LengthMismatch`] unless `len` is `(order+1)(order+2)/2`, the
+/// length of [`ParamSurfaceDeriv::derivs`]'s output.
+pub(crate) fn check_derivs(order: usize, len: usize) -> Result<()> {
+    let expected = order
+        .checked_add(1)
+        .zip(order.checked_add(2))
+        .and_then(|(a, b)| a.checked_mul(b))
+        .map_or(usize::MAX, |n| n / 2);
+    if len != expected {
+        return Err(Error::LengthMismatch {
+            what: "partial derivatives",
+            expected,
+            got: len,
+        });
+    }
+    Ok(())
+}
+
+/// [`Error::LengthMismatch`] unless `len` is `(a+1)(b+1)`, the length of
+/// [`ParamSurfaceDeriv::partial_table`]'s output.
+pub(crate) fn check_table(a: usize, b: usize, len: usize) -> Result<()> {
+    let expected = a
+        .checked_add(1)
+        .zip(b.checked_add(1))
+        .and_then(|(a, b)| a.checked_mul(b))
+        .unwrap_or(usize::MAX);
+    if len != expected {
+        return Err(Error::LengthMismatch {
+            what: "partial derivatives",
+            expected,
+            got: len,
+        });
+    }
+    Ok(())
+}
+
+/// Fills `out` (the layout of [`ParamSurfaceDeriv::derivs`], up to
+/// `order`) from a table of partials (the layout of
+/// [`ParamSurfaceDeriv::partial_table`] with `a = b = order`).
+pub(crate) fn derivs_from_table<P: Copy>(table: &[P], order: usize, out: &mut [P]) {
+    for k in 0..=order {
+        for kv in 0..=k {
+            out[k * (k + 1) / 2 + kv] = table[(k - kv) * (order + 1) + kv];
+        }
+    }
+}
+
 /// A surface with partial derivatives of every order.
 pub trait ParamSurfaceDeriv: ParamSurface {
     /// `∂^{ku+kv} S / ∂u^{ku} ∂v^{kv}` at `(u, v)` (`(0, 0)` is the point).
@@ -95,21 +142,34 @@ pub trait ParamSurfaceDeriv: ParamSurface {
     /// # Errors
     /// [`Error::LengthMismatch`] for another length of `out`.
     fn derivs(&self, u: f64, v: f64, order: usize, out: &mut [Self::Point]) -> Result<()> {
-        let expected = order
-            .checked_add(1)
-            .zip(order.checked_add(2))
-            .and_then(|(a, b)| a.checked_mul(b))
-            .map_or(usize::MAX, |n| n / 2);
-        if out.len() != expected {
-            return Err(Error::LengthMismatch {
-                what: "partial derivatives",
-                expected,
-                got: out.len(),
-            });
-        }
+        check_derivs(order, out.len())?;
         for k in 0..=order {
             for kv in 0..=k {
                 out[k * (k + 1) / 2 + kv] = self.deriv(u, v, k - kv, kv);
+            }
+        }
+        Ok(())
+    }
+
+    /// The partials `S^(i, j)` for `i ≤ a`, `j ≤ b` at `(u, v)` into
+    /// `out[i·(b+1) + j]`: by default one [`ParamSurfaceDeriv::deriv`] each;
+    /// B-spline surfaces (and through them NURBS surfaces) evaluate the
+    /// basis derivatives of each direction once for the whole table.
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds `(a+1)(b+1)` points.
+    fn partial_table(
+        &self,
+        u: f64,
+        v: f64,
+        a: usize,
+        b: usize,
+        out: &mut [Self::Point],
+    ) -> Result<()> {
+        check_table(a, b, out.len())?;
+        for i in 0..=a {
+            for j in 0..=b {
+                out[i * (b + 1) + j] = self.deriv(u, v, i, j);
             }
         }
         Ok(())
@@ -170,27 +230,34 @@ pub fn surface_normal<S>(s: &S, u: f64, v: f64) -> Result<DVec3>
 where
     S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
 {
-    let (su, sv) = (s.deriv(u, v, 1, 0), s.deriv(u, v, 0, 1));
+    let mut d = [DVec3::ZERO; 6];
+    s.derivs(u, v, 2, &mut d)?;
+    let [_, su, sv, suu, suv, svv] = d;
     let (du, dv) = s.domain();
     let sign_u = if u >= du.end() { -1.0 } else { 1.0 };
     let sign_v = if v >= dv.end() { -1.0 } else { 1.0 };
-    let (suu, suv, svv) = (
-        s.deriv(u, v, 2, 0),
-        s.deriv(u, v, 1, 1),
-        s.deriv(u, v, 0, 2),
-    );
     let (d_u, d_v) = (suu * sign_u + suv * sign_v, suv * sign_u + svv * sign_v);
     // the scale against which a term counts as zero
     let scale = [su, sv, d_u, d_v]
         .iter()
         .map(|x| x.norm())
         .fold(0.0f64, f64::max);
-    let terms = [su.cross(sv), d_u.cross(sv) + su.cross(d_v), d_u.cross(d_v)];
-    for (k, t) in terms.into_iter().enumerate() {
+    // The first term from the unit partials, so that partials near the
+    // underflow range (a thin or tiny surface) keep their normal.
+    let (lu, lv) = (su.norm(), sv.norm());
+    if lu > 0.0 && lv > 0.0 {
+        let t = (su / lu).cross(sv / lv);
+        let n = t.norm();
+        if n.is_finite() && n > 0.0 && n * (lu / scale) * (lv / scale) > 1e-12 {
+            return Ok(t / n);
+        }
+    }
+    let terms = [d_u.cross(sv) + su.cross(d_v), d_u.cross(d_v)];
+    for (k, t) in (1u32..).zip(terms) {
         let n = t.norm();
         // a term counts where it is not rounding noise of the products
         // (compared by quotients: the square of the scale may leave the range)
-        if n.is_finite() && n > 0.0 && n / scale / scale > 1e-12 * (k as f64 + 1.0) {
+        if n.is_finite() && n > 0.0 && n / scale / scale > 1e-12 * f64::from(k + 1) {
             return Ok(t / n);
         }
     }

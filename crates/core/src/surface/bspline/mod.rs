@@ -233,6 +233,72 @@ impl<V: Vector> BSplineSurface<V> {
         }
     }
 
+    /// The partials `F^(i, j)`, `i ≤ a`, `j ≤ b`, at `(u, v)` into
+    /// `out[i·(b+1) + j]`: the basis derivatives of each direction once
+    /// (lecture eq. 4.3), then one pass over the `(n+1)(m+1)` points of the
+    /// span pair. Partials past the degree are zero. No allocation below
+    /// degree 16 and orders below 8.
+    ///
+    /// ```
+    /// use casteljau::KnotVector;
+    /// use casteljau::surface::BSplineSurface;
+    /// let ku = KnotVector::clamped(4, 2, 0.0, 1.0)?;
+    /// let kv = KnotVector::clamped(5, 3, 0.0, 1.0)?;
+    /// let net = (0..20).map(|k| ((k * k) % 7) as f64).collect();
+    /// let s = BSplineSurface::new(ku, kv, net)?;
+    /// let mut t = [0.0; 2 * 4];
+    /// s.partial_table(0.3, 0.6, 1, 3, &mut t)?;
+    /// for (i, j) in [(0, 0), (1, 0), (0, 2), (1, 3)] {
+    ///     assert!((t[i * 4 + j] - s.deriv(0.3, 0.6, i, j)).abs() < 1e-12);
+    /// }
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`Error::LengthMismatch`] unless `out` holds `(a+1)(b+1)` points.
+    pub fn partial_table(&self, u: f64, v: f64, a: usize, b: usize, out: &mut [V]) -> Result<()> {
+        crate::surface::traits::check_table(a, b, out.len())?;
+        out.fill(V::zero());
+        let (n, m) = self.degree();
+        let (da, db) = (a.min(n), b.min(m));
+        let (ju, jv) = (self.ku.span_clamped(u), self.kv.span_clamped(v));
+        let (tu, tv) = (self.ku.knots(), self.kv.knots());
+        let cols = self.shape().1;
+        let mut fill = |bu: &[f64], bv: &[f64], inner: &mut [V]| {
+            for r in 0..=n {
+                let row = (ju - n + r) * cols + jv - m;
+                for (j, x) in inner.iter_mut().enumerate() {
+                    let mut acc = V::zero();
+                    for c in 0..=m {
+                        acc += self.net[row + c] * bv[j * (m + 1) + c];
+                    }
+                    *x = acc;
+                }
+                for i in 0..=da {
+                    let w = bu[i * (n + 1) + r];
+                    for (j, x) in inner.iter().enumerate() {
+                        out[i * (b + 1) + j] += *x * w;
+                    }
+                }
+            }
+        };
+        if n < STACK && m < STACK && da < 8 && db < 8 {
+            let (mut bu, mut bv) = ([0.0; 8 * STACK], [0.0; 8 * STACK]);
+            let mut inner = [V::zero(); 8];
+            basis_values(tu, n, ju, u, da, &mut bu);
+            basis_values(tv, m, jv, v, db, &mut bv);
+            fill(&bu, &bv, &mut inner[..=db]);
+        } else {
+            let mut bu = alloc::vec![0.0; (da + 1) * (n + 1)];
+            let mut bv = alloc::vec![0.0; (db + 1) * (m + 1)];
+            let mut inner = alloc::vec![V::zero(); db + 1];
+            basis_values(tu, n, ju, u, da, &mut bu);
+            basis_values(tv, m, jv, v, db, &mut bv);
+            fill(&bu, &bv, &mut inner);
+        }
+        Ok(())
+    }
+
     /// The point at `(u, v)` ([`BSplineSurface::deriv`] of order 0).
     pub fn eval(&self, u: f64, v: f64) -> V {
         self.deriv(u, v, 0, 0)
@@ -457,6 +523,25 @@ impl<V: Vector> ParamSurface for BSplineSurface<V> {
 impl<V: Vector> ParamSurfaceDeriv for BSplineSurface<V> {
     fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> V {
         BSplineSurface::deriv(self, u, v, ku, kv)
+    }
+
+    fn partial_table(&self, u: f64, v: f64, a: usize, b: usize, out: &mut [V]) -> Result<()> {
+        BSplineSurface::partial_table(self, u, v, a, b, out)
+    }
+
+    fn derivs(&self, u: f64, v: f64, order: usize, out: &mut [V]) -> Result<()> {
+        crate::surface::traits::check_derivs(order, out.len())?;
+        if order <= 2 {
+            let mut t = [V::zero(); 9];
+            let t = &mut t[..(order + 1) * (order + 1)];
+            self.partial_table(u, v, order, order, t)?;
+            crate::surface::traits::derivs_from_table(t, order, out);
+        } else {
+            let mut t = alloc::vec![V::zero(); (order + 1) * (order + 1)];
+            self.partial_table(u, v, order, order, &mut t)?;
+            crate::surface::traits::derivs_from_table(&t, order, out);
+        }
+        Ok(())
     }
 
     fn eval_grid_partials(&self, us: &[f64], vs: &[f64], out: &mut [[V; 3]]) -> Result<()> {

@@ -676,3 +676,55 @@ impl<S: crate::surface::ParamSurfaceDeriv<Point = DVec3>> ParamSurfaceDerivDyn f
         self.deriv(u, v, a, b)
     }
 }
+
+proptest! {
+    /// One table of partials (and the `derivs` built on it) agrees with
+    /// the partials taken one by one, for B-spline and NURBS surfaces, in
+    /// and outside the domain, past the degree included.
+    #[test]
+    fn a_table_of_partials_agrees_with_single_partials(
+        u in -0.05f64..1.05,
+        v in -0.05f64..1.05,
+        a in 0usize..5,
+        b in 0usize..5,
+        wi in prop::collection::vec(0.3f64..3.0, 42),
+    ) {
+        let s = surface();
+        let (du, dv) = s.domain();
+        let (u, v) = (du.global(u), dv.global(v));
+        let (rows, cols) = s.shape();
+        let weights: Vec<f64> = wi.iter().cycle().take(rows * cols).copied().collect();
+        let r = NurbsSurface::new(
+            s.knots_u().clone(),
+            s.knots_v().clone(),
+            s.net().to_vec(),
+            weights,
+        )
+        .unwrap();
+        let close = |x: DVec3, y: DVec3| (x - y).length() <= 1e-11 * (1.0 + y.length());
+        let mut t = vec![DVec3::ZERO; (a + 1) * (b + 1)];
+        s.partial_table(u, v, a, b, &mut t).unwrap();
+        let mut q = vec![DVec3::ZERO; (a + 1) * (b + 1)];
+        ParamSurfaceDeriv::partial_table(&r, u, v, a, b, &mut q).unwrap();
+        for i in 0..=a {
+            for j in 0..=b {
+                prop_assert!(close(t[i * (b + 1) + j], s.deriv(u, v, i, j)), "B-spline ({i}, {j})");
+                prop_assert!(close(q[i * (b + 1) + j], r.deriv(u, v, i, j)), "NURBS ({i}, {j})");
+            }
+        }
+        let order = a.min(3);
+        let n = (order + 1) * (order + 2) / 2;
+        let (mut d, mut e) = (vec![DVec3::ZERO; n], vec![DVec3::ZERO; n]);
+        s.derivs(u, v, order, &mut d).unwrap();
+        ParamSurfaceDeriv::derivs(&r, u, v, order, &mut e).unwrap();
+        for k in 0..=order {
+            for kv in 0..=k {
+                let idx = k * (k + 1) / 2 + kv;
+                prop_assert!(close(d[idx], s.deriv(u, v, k - kv, kv)));
+                prop_assert!(close(e[idx], r.deriv(u, v, k - kv, kv)));
+            }
+        }
+        prop_assert!(s.partial_table(u, v, a, b, &mut t[1..]).is_err());
+        prop_assert!(s.derivs(u, v, order, &mut d[1..]).is_err());
+    }
+}

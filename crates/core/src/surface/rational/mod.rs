@@ -15,7 +15,7 @@ use super::traits::{ParamSurface, ParamSurfaceDeriv};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::poly::binomial;
-use crate::vector::{Projective, check_finite};
+use crate::vector::{Projective, Vector, check_finite};
 
 /// A rational Bézier patch of degree `m × n`.
 ///
@@ -100,17 +100,28 @@ where
             got: out.len(),
         });
     }
-    let w0 = V::weight(h.deriv(u, v, 0, 0));
+    // The homogeneous partials, one table (on the stack up to 3 × 3).
+    let mut small = [V::Homogeneous::zero(); 9];
+    let mut large = Vec::new();
+    let table: &mut [V::Homogeneous] = if rows * cols <= small.len() {
+        &mut small[..rows * cols]
+    } else {
+        large.resize(rows * cols, V::Homogeneous::zero());
+        &mut large
+    };
+    h.partial_table(u, v, a, b, table)?;
+    let table = &*table;
+    let w0 = V::weight(table[0]);
     if w0 == 0.0 || !w0.is_finite() {
         return Err(Error::VanishingDenominatorAt { u, v });
     }
     for k in 0..rows {
         for l in 0..cols {
-            let mut s = V::head(h.deriv(u, v, k, l));
+            let mut s = V::head(table[k * cols + l]);
             for i in 0..=k {
                 for j in 0..=l {
                     if i + j > 0 {
-                        let wij = V::weight(h.deriv(u, v, i, j));
+                        let wij = V::weight(table[i * cols + j]);
                         s -=
                             out[(k - i) * cols + (l - j)] * (binomial(k, i) * binomial(l, j) * wij);
                     }

@@ -139,12 +139,14 @@ where
         for (l, &v) in vs.iter().enumerate() {
             let [p, su, sv] = grid[k * vs.len() + l];
             crate::vector::check_result("surface point", &[p])?;
-            let cross = su.cross(sv);
-            // (norms without underflow: a thin or tiny surface keeps its
-            // normals, and its vertices the cheap path)
+            // The cross product of the unit partials: a thin or tiny
+            // surface (partials near the underflow range) keeps its
+            // normals, and its vertices the cheap path.
+            let (lu, lv) = (su.norm(), sv.norm());
+            let cross = (su / lu).cross(sv / lv);
             let len = cross.norm();
             // where the partials do not span a plane: the limit normal
-            let n = if len.is_finite() && len > 0.0 && len / su.norm() / sv.norm() > 1e-12 {
+            let n = if lu > 0.0 && lv > 0.0 && len.is_finite() && len > 1e-12 {
                 cross / len
             } else {
                 normal_near(s, u, v)
