@@ -1053,3 +1053,23 @@ fn thin_surfaces_keep_their_normals_in_a_tessellation() {
     let m = terminates(move || tessellate_grid(&s, 64, 64).unwrap());
     assert!(m.normals.iter().all(|n| (n.length() - 1.0).abs() < 1e-12));
 }
+
+#[test]
+fn global_gradient_sweeps_have_a_work_limit() {
+    // Once endless: `max_sweeps: usize::MAX` with a subnormal tolerance no
+    // sweep can meet.
+    use casteljau::triangle::scattered::{CloughTocher, CrossDirection, Gradients};
+    let pts = vec![
+        DVec2::new(-6.125, -3.125),
+        DVec2::new(-120.644_531_25, 5.875),
+        DVec2::new(5.875, 0.375),
+        DVec2::new(-3.625, -3.75),
+    ];
+    let values = vec![5.875, 5.875, 5.875, -3.75];
+    let g = Gradients::Global {
+        tol: 3.997_433_3e-317,
+        max_sweeps: usize::MAX,
+    };
+    let r = terminates(move || CloughTocher::new(&pts, &values, g, CrossDirection::Centroids));
+    assert!(matches!(r, Err(Error::ToleranceNotMet { .. })), "{r:?}");
+}

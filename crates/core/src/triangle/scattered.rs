@@ -353,7 +353,11 @@ pub enum Gradients {
     /// by Gauss–Seidel sweeps over the points in order (each point's 2 × 2
     /// system `Σ 4 E Eᵀ/L³ ∇f = Σ (6 Δf − 2 E·∇f_other) E/L³` over its
     /// edges `E`), from zero, until no gradient changes by more than `tol`
-    /// (relative to it where it exceeds 1) in a sweep.
+    /// (relative to it where it exceeds 1) in a sweep. The sweeps stop
+    /// after [`MAX_GRADIENT_WORK`] edge visits in all, whatever
+    /// `max_sweeps` says, and after 64 sweeps in a row that do not lower
+    /// the largest change (the rounding of the sweeps reached: a tolerance
+    /// below it cannot be met).
     Global {
         /// The stopping tolerance (scipy's default: `1e-6`).
         tol: f64,
@@ -361,6 +365,11 @@ pub enum Gradients {
         max_sweeps: usize,
     },
 }
+
+/// The most edge visits the sweeps of [`Gradients::Global`] make in all
+/// (2^28, about a second): past it the estimate stops with
+/// [`Error::ToleranceNotMet`] and the change it reached.
+pub const MAX_GRADIENT_WORK: usize = 1 << 28;
 
 /// The global minimum-curvature gradients (see [`Gradients::Global`]).
 fn global_gradients(
@@ -374,7 +383,9 @@ fn global_gradients(
     let rings: Vec<Vec<usize>> = (0..n).map(|v| mesh.ring(v)).collect();
     let mut y = alloc::vec![DVec2::ZERO; n];
     let mut err = f64::INFINITY;
-    for _ in 0..max_sweeps {
+    let per_sweep = rings.iter().map(Vec::len).sum::<usize>().max(1);
+    let (mut best, mut stalled) = (f64::INFINITY, 0usize);
+    for _ in 0..max_sweeps.min((MAX_GRADIENT_WORK / per_sweep).max(1)) {
         err = 0.0f64;
         for v in 0..n {
             let (mut q, mut s) = ([0.0f64; 3], DVec2::ZERO);
@@ -406,9 +417,23 @@ fn global_gradients(
         if err < tol {
             return Ok(y);
         }
+        // A change that has not reached a new low for STALL sweeps has met
+        // the rounding of the sweeps: no further sweep gets below it.
+        if err < best {
+            (best, stalled) = (err, 0);
+        } else {
+            stalled += 1;
+            if stalled >= STALL {
+                return Err(Error::ToleranceNotMet { achieved: best });
+            }
+        }
     }
     Err(Error::ToleranceNotMet { achieved: err })
 }
+
+/// The sweeps of [`Gradients::Global`] without a new lowest change after
+/// which the estimate stops.
+const STALL: usize = 64;
 
 /// The direction of the cross-boundary derivative that is linear along
 /// each edge (see the module docs).
