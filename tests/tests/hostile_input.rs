@@ -1073,3 +1073,32 @@ fn global_gradient_sweeps_have_a_work_limit() {
     let r = terminates(move || CloughTocher::new(&pts, &values, g, CrossDirection::Centroids));
     assert!(matches!(r, Err(Error::ToleranceNotMet { .. })), "{r:?}");
 }
+
+#[test]
+fn triangular_elevation_near_the_overflow_range_stays_finite() {
+    // Once −inf: the elevation summed i·b before dividing by n + 1.
+    use casteljau::triangle::TriangularPatch;
+    let mut p = TriangularPatch::new(0, vec![DVec3::new(-3.5, -1e308, -3.625)]).unwrap();
+    for _ in 0..3 {
+        p = p.elevate();
+        let c = DVec3::new(-3.5, -1e308, -3.625);
+        assert!(
+            p.net()
+                .iter()
+                .all(|q| ((*q - c) / c).abs().max_element() < 1e-15),
+            "{:?}",
+            p.net()
+        );
+    }
+    let wide = TriangularPatch::new(
+        1,
+        vec![
+            DVec3::splat(1.7e308),
+            DVec3::splat(1.7e308),
+            DVec3::splat(-1.7e308),
+        ],
+    )
+    .unwrap()
+    .elevate();
+    assert!(wide.net().iter().all(|q| q.is_finite()), "{:?}", wide.net());
+}

@@ -510,19 +510,22 @@ impl<V: Vector> TriangularPatch<V> {
     /// `Q_ijk = (i P_(i−1)jk + j P_i(j−1)k + k P_ij(k−1))/(n + 1)`.
     pub fn elevate(&self) -> Self {
         let n = self.degree;
+        let m = (n + 1) as f64;
+        // A convex combination, weights first: points near the overflow
+        // range stay finite (the sum of `i·b` before the division did not).
         let net = indices(n + 1)
             .map(|[i, j, k]| {
                 let mut q = V::zero();
                 if i > 0 {
-                    q += self.net[position([i - 1, j, k])] * i as f64;
+                    q += self.net[position([i - 1, j, k])] * (i as f64 / m);
                 }
                 if j > 0 {
-                    q += self.net[position([i, j - 1, k])] * j as f64;
+                    q += self.net[position([i, j - 1, k])] * (j as f64 / m);
                 }
                 if k > 0 {
-                    q += self.net[position([i, j, k - 1])] * k as f64;
+                    q += self.net[position([i, j, k - 1])] * (k as f64 / m);
                 }
-                q / (n + 1) as f64
+                q
             })
             .collect();
         TriangularPatch { degree: n + 1, net }
