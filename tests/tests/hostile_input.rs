@@ -1102,3 +1102,27 @@ fn triangular_elevation_near_the_overflow_range_stays_finite() {
     .elevate();
     assert!(wide.net().iter().all(|q| q.is_finite()), "{:?}", wide.net());
 }
+
+#[test]
+fn rays_hit_patches_of_degree_sixteen_and_more() {
+    // Once an index out of bounds: Newton's polish kept its Bernstein
+    // values in arrays of 16.
+    use casteljau::raytrace::{Ray, RayIntersect};
+    use casteljau::surface::BezierPatch;
+    for m in [15usize, 16, 20] {
+        let row = |y: f64| -> Vec<DVec3> {
+            (0..=m)
+                .map(|j| DVec3::new(j as f64 / m as f64, y, 0.0))
+                .collect()
+        };
+        let p = BezierPatch::new(vec![row(0.0), row(1.0)]).unwrap();
+        let ray = Ray::new(DVec3::new(0.3, 0.6, 1.0), DVec3::NEG_Z).unwrap();
+        let hits = p.intersect_ray(&ray, 1e-12).unwrap();
+        assert_eq!(hits.len(), 1, "degree {m}: {hits:?}");
+        let h = &hits[0];
+        assert!(
+            (h.t - 1.0).abs() < 1e-12 && (h.point - DVec3::new(0.3, 0.6, 0.0)).length() < 1e-12
+        );
+        assert!((h.uv - DVec2::new(0.6, 0.3)).length() < 1e-12, "{:?}", h.uv);
+    }
+}

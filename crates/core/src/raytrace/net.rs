@@ -92,13 +92,27 @@ impl<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone> Net<P> {
     }
 
     /// The point and the first partials at `(u, v)`, by the Bernstein sums
-    /// (degrees below 16).
+    /// (on the stack for degrees below 16).
     pub(crate) fn eval_partials(&self, u: f64, v: f64) -> (DVec2, DVec2, DVec2) {
+        let k = self.rows.max(self.cols);
+        if k <= 16 {
+            self.partials_with(u, v, &mut [0.0; 5 * 16][..5 * k])
+        } else {
+            self.partials_with(u, v, &mut alloc::vec![0.0; 5 * k])
+        }
+    }
+
+    /// [`Net::eval_partials`] with `scratch` of five rows of
+    /// `max(rows, cols)` values.
+    fn partials_with(&self, u: f64, v: f64, scratch: &mut [f64]) -> (DVec2, DVec2, DVec2) {
         let (n, m) = (self.rows - 1, self.cols - 1);
-        let (mut bu, mut du) = ([0.0; 16], [0.0; 16]);
-        let (mut bv, mut dv) = ([0.0; 16], [0.0; 16]);
-        bernstein_and_derivative(n, u, &mut bu, &mut du);
-        bernstein_and_derivative(m, v, &mut bv, &mut dv);
+        let k = scratch.len() / 5;
+        let (bu, rest) = scratch.split_at_mut(k);
+        let (du, rest) = rest.split_at_mut(k);
+        let (bv, rest) = rest.split_at_mut(k);
+        let (dv, low) = rest.split_at_mut(k);
+        bernstein_and_derivative(n, u, bu, du, low);
+        bernstein_and_derivative(m, v, bv, dv, low);
         let (mut f, mut fu, mut fv) = (DVec2::ZERO, DVec2::ZERO, DVec2::ZERO);
         for i in 0..=n {
             for j in 0..=m {
@@ -112,22 +126,23 @@ impl<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone> Net<P> {
     }
 }
 
-/// The Bernstein polynomials of degree `n < 16` at `t` into `b` and their
-/// derivatives into `d`.
-fn bernstein_and_derivative(n: usize, t: f64, b: &mut [f64; 16], d: &mut [f64; 16]) {
+/// The Bernstein polynomials of degree `n` at `t` into `b` and their
+/// derivatives into `d` (`n + 1` values each), with `low` (as long) as
+/// scratch.
+fn bernstein_and_derivative(n: usize, t: f64, b: &mut [f64], d: &mut [f64], low: &mut [f64]) {
+    if n == 0 {
+        b[0] = 1.0;
+        d[0] = 0.0;
+        return;
+    }
     // degree n − 1 first, by the recurrence; then degree n and the
     // derivative n (B_{i−1}^{n−1} − B_i^{n−1})
-    let mut low = [0.0f64; 16];
+    low.fill(0.0);
     low[0] = 1.0;
     for k in 1..n {
         for i in (0..=k).rev() {
             low[i] = low[i] * (1.0 - t) + if i > 0 { low[i - 1] * t } else { 0.0 };
         }
-    }
-    if n == 0 {
-        b[0] = 1.0;
-        d[0] = 0.0;
-        return;
     }
     for i in 0..=n {
         let a = if i > 0 { low[i - 1] } else { 0.0 };
