@@ -1126,3 +1126,25 @@ fn rays_hit_patches_of_degree_sixteen_and_more() {
         assert!((h.uv - DVec2::new(0.6, 0.3)).length() < 1e-12, "{:?}", h.uv);
     }
 }
+
+#[test]
+fn end_tangents_that_overflow_are_an_error() {
+    // Once Ok((inf, 0)): (b1 − b0)·n·w1/w0 left the range of f64.
+    let r = RationalBezierCurve::new(
+        vec![DVec2::splat(0.875), DVec2::new(f64::MAX, 0.875)],
+        vec![0.625, 0.875],
+    )
+    .unwrap();
+    assert!(matches!(
+        r.end_tangents(),
+        Err(Error::NumericOverflow { .. })
+    ));
+    let c = BezierCurve::new(vec![DVec2::splat(-f64::MAX), DVec2::splat(f64::MAX)]).unwrap();
+    assert!(matches!(
+        c.end_tangents(),
+        Err(Error::NumericOverflow { .. })
+    ));
+    // In range: the tangents of lecture Thm. 3.3.3.
+    let (a, b) = quartic().end_tangents().unwrap();
+    assert_eq!((a, b), (DVec2::new(4.0, 12.0), DVec2::new(4.0, -8.0)));
+}

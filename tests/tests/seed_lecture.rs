@@ -182,7 +182,7 @@ fn l816_blossom_in_both_orders() {
 fn l714_end_tangents() {
     // F'(s) = n/(t-s)(b1 - b0), F'(t) = n/(t-s)(b_n - b_{n-1}) (minus signs lost at L714)
     let c = parabola();
-    let (d0, d1) = c.end_tangents();
+    let (d0, d1) = c.end_tangents().unwrap();
     assert_eq!(d0, v2(1.0, -2.0)); // F'(u) = (1, 2u) at u = -1
     assert_eq!(d1, v2(1.0, 2.0));
     assert_eq!(c.deriv(-1.0, 1), d0);

@@ -473,7 +473,8 @@ impl<V: Projective> RationalBezierCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// [`Error::VanishingDenominator`] if an end weight is zero.
+    /// [`Error::VanishingDenominator`] if an end weight is zero;
+    /// [`Error::NumericOverflow`] where a tangent leaves the range of `f64`.
     pub fn end_tangents(&self) -> Result<(V, V)> {
         let n = self.degree();
         if n == 0 {
@@ -490,7 +491,7 @@ impl<V: Projective> RationalBezierCurve<V> {
             });
         }
         let f = n as f64 / self.domain().len();
-        Ok((
+        crate::curve::bezier::deriv::check_tangents((
             (b[1] - b[0]) * (f * w[1] / w[0]),
             (b[n] - b[n - 1]) * (f * w[n - 1] / w[n]),
         ))

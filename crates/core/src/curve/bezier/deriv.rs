@@ -79,15 +79,32 @@ impl<V: Vector> BezierCurve<V> {
 
     /// The end tangents `(F'(s), F'(t)) = (n/(t−s)(b_1 − b_0), n/(t−s)(b_n − b_{n−1}))`
     /// (lecture Thm. 3.3.3; chapter §6.4.6). Zero for degree 0.
-    pub fn end_tangents(&self) -> (V, V) {
+    ///
+    /// # Errors
+    /// [`crate::Error::NumericOverflow`] where a tangent leaves the range of
+    /// `f64` (points near `±1.8e308`, a tiny interval).
+    pub fn end_tangents(&self) -> Result<(V, V)> {
         let n = self.degree();
         if n == 0 {
-            return (V::zero(), V::zero());
+            return Ok((V::zero(), V::zero()));
         }
         let f = n as f64 / self.interval.len();
-        (
+        let t = (
             (self.points[1] - self.points[0]) * f,
             (self.points[n] - self.points[n - 1]) * f,
-        )
+        );
+        check_tangents(t)
+    }
+}
+
+/// The end tangents `t`, or [`crate::Error::NumericOverflow`] where one is
+/// not finite.
+pub(crate) fn check_tangents<V: Vector>(t: (V, V)) -> Result<(V, V)> {
+    if t.0.is_finite_vec() && t.1.is_finite_vec() {
+        Ok(t)
+    } else {
+        Err(crate::Error::NumericOverflow {
+            what: "end tangents",
+        })
     }
 }

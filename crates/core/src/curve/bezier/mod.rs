@@ -25,7 +25,7 @@ use crate::vector::{Vector, check_finite};
 
 mod cubic;
 mod degree;
-mod deriv;
+pub(crate) mod deriv;
 pub(crate) mod eval;
 mod flatten;
 mod function;
