@@ -1148,3 +1148,33 @@ fn end_tangents_that_overflow_are_an_error() {
     let (a, b) = quartic().end_tangents().unwrap();
     assert_eq!((a, b), (DVec2::new(4.0, 12.0), DVec2::new(4.0, -8.0)));
 }
+
+#[test]
+fn clamped_b_splines_of_any_degree_flatten_to_their_end_points_exactly() {
+    // Once off by 1e-15 at degree 5: the piece table's ratios were formed
+    // with a reciprocal, and (b − t)·(1/(b − t)) is not always 1.
+    use casteljau::prelude::*;
+    let pts: Vec<DVec2> = (0..24)
+        .map(|i| {
+            let x = i as f64;
+            DVec2::new(
+                (1.7 * x).sin() * 50.0 + 0.125,
+                (0.9 * x).cos() * 7.0 - 0.375,
+            )
+        })
+        .chain([DVec2::new(-0.453_125, 6.375)])
+        .collect();
+    for degree in 1..=9 {
+        let k = KnotVector::clamped(pts.len(), degree, 0.0, 1.0).unwrap();
+        let c = BSplineCurve::new(k, pts.clone()).unwrap();
+        for tol in [3.125, 1.0, 1e-3] {
+            let v = c.flatten(tol).unwrap();
+            assert_eq!(v[0], pts[0], "degree {degree}");
+            assert_eq!(
+                *v.last().unwrap(),
+                pts[pts.len() - 1],
+                "degree {degree}, tol {tol}"
+            );
+        }
+    }
+}

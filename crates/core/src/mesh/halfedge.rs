@@ -279,7 +279,20 @@ impl HalfEdgeMesh {
     /// to): the successor of the twin.
     #[inline]
     fn rotate(&self, h: u32) -> u32 {
-        self.next[self.twin[h as usize] as usize]
+        self.next_of(self.twin[h as usize])
+    }
+
+    /// The successor of half-edge `g`: by arithmetic inside the faces
+    /// (half-edges `3f, 3f + 1, 3f + 2` run around face `f`), from the
+    /// table on the border, so that a walk round a vertex reads one table
+    /// entry per step.
+    #[inline]
+    fn next_of(&self, g: u32) -> u32 {
+        if (g as usize) < 3 * self.faces {
+            if g % 3 == 2 { g - 2 } else { g + 1 }
+        } else {
+            self.next[g as usize]
+        }
     }
 
     /// The vertices.
@@ -342,13 +355,21 @@ impl HalfEdgeMesh {
     /// The vertex `h` leaves.
     #[inline]
     pub fn from(&self, h: HalfedgeId) -> VertexId {
-        VertexId(self.to[self.twin[h.0 as usize] as usize])
+        let g = h.0;
+        // inside a face: where the face's previous half-edge ends (the
+        // same few bytes of the table, not a jump through the twin)
+        let before = if (g as usize) < 3 * self.faces {
+            if g.is_multiple_of(3) { g + 2 } else { g - 1 }
+        } else {
+            self.twin[g as usize]
+        };
+        VertexId(self.to[before as usize])
     }
 
     /// The next half-edge of `h`'s face (or border loop).
     #[inline]
     pub fn next(&self, h: HalfedgeId) -> HalfedgeId {
-        HalfedgeId(self.next[h.0 as usize])
+        HalfedgeId(self.next_of(h.0))
     }
 
     /// The opposite half-edge.

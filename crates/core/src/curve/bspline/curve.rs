@@ -813,12 +813,24 @@ impl<V: Vector> PieceTable<V> {
         for k in 1..=n {
             // The ratios of this level for the arguments a and b (they do not
             // depend on the state): one division per point of the level.
+            // At an end of the step's interval (a multiple knot) the ratio is
+            // 0 or 1 exactly, so that clamped ends keep their points exactly.
+            let ratio = |u: f64, lo: f64, hi: f64, inv: f64| {
+                if u == hi {
+                    1.0
+                } else if u == lo {
+                    0.0
+                } else {
+                    (u - lo) * inv
+                }
+            };
             for i in j - n + k..=j {
                 let q = i - k0;
-                let inv = 1.0 / (t[i + n + 1 - k] - t[i]);
+                let (lo, hi) = (t[i], t[i + n + 1 - k]);
+                let inv = 1.0 / (hi - lo);
                 if q < 16 {
-                    alpha_a[q] = (a - t[i]) * inv;
-                    alpha_b[q] = (b - t[i]) * inv;
+                    alpha_a[q] = ratio(a, lo, hi, inv);
+                    alpha_b[q] = ratio(b, lo, hi, inv);
                 }
             }
             // States r = k down to 0 (so that state k−1 is still level k−1 when state k reads it).

@@ -55,10 +55,20 @@ where
         });
     }
     let normal = d.perp() / len;
-    // The line parameter of a point, with `d/‖d‖²` formed first so that a
-    // far point and a long line do not overflow in the product.
-    let dn = d / len / len;
-    let along = |p: DVec2| (p - p0).dot(dn);
+    // The line parameter of a point: `(p − p0)·d / ‖d‖²`, and where that
+    // overflows (a far point, a long or very short line) the same with `d`
+    // scaled to unit length first.
+    let ls = d.length_squared();
+    let unit = d / len;
+    let along = |p: DVec2| {
+        let q = p - p0;
+        let x = q.dot(d);
+        if ls.is_finite() && ls >= f64::MIN_POSITIVE && x.is_finite() {
+            x / ls
+        } else {
+            q.dot(unit) / len
+        }
+    };
     let mut hits: Vec<Hit> = Vec::new();
     let mut overlaps: Vec<Overlap> = Vec::new();
     let mut result = Ok(());

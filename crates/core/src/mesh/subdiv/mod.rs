@@ -273,22 +273,25 @@ pub fn subdivide(h: &HalfEdgeMesh, uvs: Option<&[DVec2]>, o: &Options) -> Result
         }
         None => None,
     };
-    let mut cur = h.clone();
+    // The input is read in place by the first level, not copied.
+    let mut refined: Option<HalfEdgeMesh> = None;
     for _ in 0..o.levels {
-        let edges = Edges::new(&cur);
-        let p = refine(&cur, &edges, &rules, &sharp, cur.positions());
+        let cur = refined.as_ref().unwrap_or(h);
+        let edges = Edges::new(cur);
+        let p = refine(cur, &edges, &rules, &sharp, cur.positions());
 
         if let Some(t) = uv.as_mut() {
             *t = match o.uvs {
-                UvRule::Smooth => refine(&cur, &edges, &rules, &sharp, t),
-                UvRule::Linear => with_midpoints(&cur, &edges, t),
+                UvRule::Smooth => refine(cur, &edges, &rules, &sharp, t),
+                UvRule::Linear => with_midpoints(cur, &edges, t),
             };
         }
-        sharp = sharp.refined(&cur, p.len());
-        cur = split::split(&cur, &edges, p);
+        sharp = sharp.refined(cur, p.len());
+        let next = split::split(cur, &edges, p);
+        refined = Some(next);
     }
     Ok(Refined {
-        mesh: cur,
+        mesh: refined.unwrap_or_else(|| h.clone()),
         uvs: uv,
         sharpness: sharp,
     })
