@@ -1151,8 +1151,9 @@ fn end_tangents_that_overflow_are_an_error() {
 
 #[test]
 fn clamped_b_splines_of_any_degree_flatten_to_their_end_points_exactly() {
-    // Once off by 1e-15 at degree 5: the piece table's ratios were formed
-    // with a reciprocal, and (b − t)·(1/(b − t)) is not always 1.
+    // Once off by 1e-15: the piece table's ratios and the evaluation's
+    // local parameter were formed with a reciprocal, and (b − t)·(1/(b − t))
+    // is not always 1.
     use casteljau::prelude::*;
     let pts: Vec<DVec2> = (0..24)
         .map(|i| {
@@ -1167,6 +1168,9 @@ fn clamped_b_splines_of_any_degree_flatten_to_their_end_points_exactly() {
     for degree in 1..=9 {
         let k = KnotVector::clamped(pts.len(), degree, 0.0, 1.0).unwrap();
         let c = BSplineCurve::new(k, pts.clone()).unwrap();
+        // and evaluation at the ends gives the end points themselves
+        assert_eq!(c.eval(0.0), pts[0], "degree {degree}");
+        assert_eq!(c.eval(1.0), pts[pts.len() - 1], "degree {degree}");
         for tol in [3.125, 1.0, 1e-3] {
             let v = c.flatten(tol).unwrap();
             assert_eq!(v[0], pts[0], "degree {degree}");
@@ -1177,4 +1181,26 @@ fn clamped_b_splines_of_any_degree_flatten_to_their_end_points_exactly() {
             );
         }
     }
+}
+
+#[test]
+fn rational_surface_partials_of_high_order_are_quick() {
+    // Once 14 s: the quotient rule recomputed every binomial C(l, j) for a
+    // partial of order 4097, and orders near 1000 in both directions were
+    // allowed an O(a²b²) rule.
+    use casteljau::surface::NurbsSurface;
+    let s = NurbsSurface::cylinder(6.625, 6.625).unwrap();
+    let (d, e, f) = terminates(move || {
+        (
+            s.deriv(1.996_093_75, -0.5, 0, 4097),
+            s.deriv(0.3, 0.2, 1023, 1023),
+            s.deriv(0.3, 0.2, 1, 2),
+        )
+    });
+    // Past the degree in v, a NURBS cylinder's v-partials vanish: its
+    // weights do not depend on v (terms with a vanishing partial of the
+    // weight are skipped, whose binomials overflow here).
+    assert!(d.is_finite() && d.length() < 1e-9, "{d}");
+    assert!(e.is_nan(), "{e}");
+    assert!(f.is_finite());
 }

@@ -158,7 +158,10 @@ impl<V: Projective> NurbsSurface<V> {
     /// partials.
     ///
     /// # Errors
-    /// [`Error::LengthMismatch`] unless `out` holds `(a+1)(b+1)` points.
+    /// [`Error::LengthMismatch`] unless `out` holds `(a+1)(b+1)` points;
+    /// [`Error::TooLarge`] for orders past
+    /// [`MAX_PARTIALS`](crate::surface::traits::MAX_PARTIALS);
+    /// [`Error::VanishingDenominatorAt`]; [`Error::NumericOverflow`].
     pub fn partials(&self, u: f64, v: f64, a: usize, b: usize, out: &mut [V]) -> Result<()> {
         rational_partials(&self.h, u, v, a, b, out)
     }
@@ -360,7 +363,8 @@ impl<V: Projective> ParamSurfaceDeriv for NurbsSurface<V> {
     }
 
     /// The quotient rule on one table of homogeneous partials; a zero of
-    /// the denominator gives NaN entries, as [`NurbsSurface::deriv`] does.
+    /// the denominator gives NaN entries, as [`NurbsSurface::deriv`] does,
+    /// and so do orders past [`MAX_PARTIALS`](crate::surface::traits::MAX_PARTIALS).
     fn partial_table(&self, u: f64, v: f64, a: usize, b: usize, out: &mut [V]) -> Result<()> {
         crate::surface::traits::check_table(a, b, out.len())?;
         if self.partials(u, v, a, b, out).is_err() {

@@ -51,20 +51,26 @@ pub trait ParamSurface {
     }
 }
 
-/// Checks the parameters and the output length of a grid evaluation.
 /// The size `(ku + 1)(kv + 1)` of a table of rational partial derivatives,
-/// or `None` beyond [`MAX_PARTIALS`] entries (the derivative is then NaN).
+/// or `None` beyond [`MAX_PARTIALS`] entries or beyond [`MAX_PARTIALS`]·64
+/// steps of the quotient rule over the table (the derivative is then NaN).
 pub(crate) fn partials_len(ku: usize, kv: usize) -> Option<usize> {
+    // the quotient rule's steps: Σ_{k ≤ ku} Σ_{l ≤ kv} (k + 1)(l + 1)
+    let triangle = |k: usize| (k as f64 + 1.0) * (k as f64 + 2.0) / 2.0;
     ku.checked_add(1)
         .zip(kv.checked_add(1))
         .and_then(|(a, b)| a.checked_mul(b))
         .filter(|&n| n <= MAX_PARTIALS)
+        .filter(|_| triangle(ku) * triangle(kv) <= (MAX_PARTIALS * 64) as f64)
 }
 
 /// The largest table of partial derivatives a rational surface computes for
-/// one `deriv` (2^20 entries): higher orders give NaN.
+/// one `deriv` (2^20 entries, and 2^26 steps of the quotient rule: orders
+/// up to about 125 in both directions, or one up to about 11,500): higher
+/// orders give NaN.
 pub const MAX_PARTIALS: usize = 1 << 20;
 
+/// Checks the parameters and the output length of a grid evaluation.
 pub(crate) fn check_grid(us: &[f64], vs: &[f64], out: usize) -> Result<()> {
     crate::vector::check_scalars("u parameters", us)?;
     crate::vector::check_scalars("v parameters", vs)?;

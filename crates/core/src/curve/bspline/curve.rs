@@ -286,7 +286,7 @@ impl<V: Vector> BSplineCurve<V> {
             // the common case inline: one slice check, the cubic sum
             let k = j - 3;
             let pieces = self.pieces();
-            let x = (u - self.knots.knots()[j]) * pieces.inv_len[k];
+            let x = self.local(j, u);
             if let [p0, p1, p2, p3] = pieces.points[4 * k..4 * k + 4] {
                 return crate::kernel::cubic_bernstein(&[p0, p1, p2, p3], x);
             }
@@ -322,6 +322,20 @@ impl<V: Vector> BSplineCurve<V> {
         self.eval(v)
     }
 
+    /// The local parameter of `u` on span `j` (non-empty), by the stored
+    /// reciprocal of its length, and exactly 1 at the span's end (where
+    /// `(b − a)·(1/(b − a))` may round below 1, and a clamped end would
+    /// miss its control point).
+    #[inline]
+    fn local(&self, j: usize, u: f64) -> f64 {
+        let t = self.knots.knots();
+        if u == t[j + 1] {
+            1.0
+        } else {
+            (u - t[j]) * self.pieces().inv_len[j - self.degree()]
+        }
+    }
+
     /// The point on span `j` (which must be non-empty) from its piece in
     /// Bernstein form: the Bernstein sum for cubics, Horner's scheme
     /// otherwise; exact at the span's ends.
@@ -334,7 +348,7 @@ impl<V: Vector> BSplineCurve<V> {
         let w = n + 1;
         let k = j - n;
         let pieces = self.pieces();
-        let x = (u - self.knots.knots()[j]) * pieces.inv_len[k];
+        let x = self.local(j, u);
         let p = &pieces.points[k * w..(k + 1) * w];
         match n {
             1 => V::lerp(p[0], p[1], x),

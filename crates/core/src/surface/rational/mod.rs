@@ -14,7 +14,6 @@ use super::bezier::ops::Direction;
 use super::traits::{ParamSurface, ParamSurfaceDeriv};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
-use crate::poly::binomial;
 use crate::vector::{Projective, Vector, check_finite};
 
 /// A rational Bézier patch of degree `m × n`.
@@ -92,21 +91,29 @@ where
     V: Projective,
     S: ParamSurfaceDeriv<Point = V::Homogeneous> + ?Sized,
 {
+    let Some(len) = crate::surface::traits::partials_len(a, b) else {
+        return Err(Error::TooLarge {
+            what: "rational partial derivatives (the quotient rule's work)",
+            requested: a.saturating_add(1).saturating_mul(b.saturating_add(1)),
+        });
+    };
     let (rows, cols) = (a + 1, b + 1);
-    if out.len() != rows * cols {
+    if out.len() != len {
         return Err(Error::LengthMismatch {
             what: "partial derivatives",
-            expected: rows * cols,
+            expected: len,
             got: out.len(),
         });
     }
-    // The homogeneous partials, one table (on the stack up to 3 × 3).
+    // The homogeneous partials, one table (on the stack up to 3 × 3), and
+    // the rows of Pascal's triangle for k and l, kept up to date as k and l
+    // grow (the binomials cost one addition each).
     let mut small = [V::Homogeneous::zero(); 9];
     let mut large = Vec::new();
-    let table: &mut [V::Homogeneous] = if rows * cols <= small.len() {
-        &mut small[..rows * cols]
+    let table: &mut [V::Homogeneous] = if len <= small.len() {
+        &mut small[..len]
     } else {
-        large.resize(rows * cols, V::Homogeneous::zero());
+        large.resize(len, V::Homogeneous::zero());
         &mut large
     };
     h.partial_table(u, v, a, b, table)?;
@@ -115,15 +122,27 @@ where
     if w0 == 0.0 || !w0.is_finite() {
         return Err(Error::VanishingDenominatorAt { u, v });
     }
+    let mut pascal_small = [0.0f64; 2 * 16];
+    let mut pascal_large = Vec::new();
+    let pascal: &mut [f64] = if rows <= 16 && cols <= 16 {
+        &mut pascal_small
+    } else {
+        pascal_large.resize(rows.max(cols) * 2, 0.0);
+        &mut pascal_large
+    };
+    let (ck, cl) = pascal.split_at_mut(pascal.len() / 2);
     for k in 0..rows {
+        pascal_row(ck, k);
         for l in 0..cols {
+            pascal_row(cl, l);
             let mut s = V::head(table[k * cols + l]);
             for i in 0..=k {
                 for j in 0..=l {
-                    if i + j > 0 {
-                        let wij = V::weight(table[i * cols + j]);
-                        s -=
-                            out[(k - i) * cols + (l - j)] * (binomial(k, i) * binomial(l, j) * wij);
+                    let wij = V::weight(table[i * cols + j]);
+                    // (a vanishing partial of the weight adds nothing, even
+                    // where its binomial overflows)
+                    if i + j > 0 && wij != 0.0 {
+                        s -= out[(k - i) * cols + (l - j)] * (ck[i] * cl[j] * wij);
                     }
                 }
             }
@@ -131,6 +150,20 @@ where
         }
     }
     crate::vector::check_result("rational partial derivatives", out)
+}
+
+/// Row `n` of Pascal's triangle in `row` from row `n − 1` (row 0 when
+/// `n = 0`).
+fn pascal_row(row: &mut [f64], n: usize) {
+    if n == 0 {
+        row.fill(0.0);
+        row[0] = 1.0;
+        return;
+    }
+    for i in (1..n).rev() {
+        row[i] += row[i - 1];
+    }
+    row[n] = 1.0;
 }
 
 impl<V: Projective> RationalBezierPatch<V> {

@@ -43,6 +43,7 @@ pub const MAX_ADAPTIVE_VERTICES: usize = 1 << 20;
 
 impl SurfaceMesh {
     /// Adds the vertex of `s` at `(u, v)` and returns its index.
+    #[cfg(feature = "std")]
     pub(crate) fn vertex<S>(&mut self, s: &S, u: f64, v: f64) -> Result<u32>
     where
         S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
