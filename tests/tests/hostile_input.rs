@@ -1204,3 +1204,46 @@ fn rational_surface_partials_of_high_order_are_quick() {
     assert!(e.is_nan(), "{e}");
     assert!(f.is_finite());
 }
+
+#[test]
+fn subdivision_that_overflows_is_an_error() {
+    // Once Ok with infinite positions: a butterfly tension of 8.8e223.
+    use casteljau::mesh::subdiv::{Options, Scheme, split4, subdivide};
+    use casteljau::mesh::{HalfEdgeMesh, IndexedMesh};
+    let m = IndexedMesh::new(
+        vec![
+            DVec3::splat(7.875),
+            DVec3::new(-105.0, 7.875, 8.875),
+            DVec3::new(0.0, 0.0, -5.75),
+            DVec3::new(0.0, 7.875, 7.875),
+        ],
+        vec![[3, 1, 0], [2, 3, 0]],
+    )
+    .unwrap();
+    let h = HalfEdgeMesh::new(&m).unwrap();
+    let o = Options {
+        scheme: Scheme::Butterfly {
+            tension: 8.800_114_776_174_644e223,
+        },
+        levels: 3,
+        ..Options::default()
+    };
+    let r = subdivide(&h, None, &o);
+    assert!(matches!(r, Err(Error::NumericOverflow { .. })), "{r:?}");
+    // Midpoints of points near the overflow range stay finite.
+    let wide = IndexedMesh::new(
+        vec![
+            DVec3::splat(1.7e308),
+            DVec3::new(1.7e308, -1.7e308, 0.0),
+            DVec3::new(-1.0, 1.7e308, 1.7e308),
+        ],
+        vec![[0, 1, 2]],
+    )
+    .unwrap();
+    let s = split4(&HalfEdgeMesh::new(&wide).unwrap()).unwrap();
+    assert!(
+        s.positions().iter().all(|p| p.is_finite()),
+        "{:?}",
+        s.positions()
+    );
+}

@@ -254,7 +254,9 @@ fn check_size(faces: usize, levels: usize) -> Result<()> {
 /// [`MAX_FACES`] faces (refused before anything is allocated);
 /// [`Error::LengthMismatch`] for texture coordinates that are not one per
 /// vertex; the errors of [`Creases::resolve`]; [`Error::NonFinite`] for a
-/// non-finite tension or texture coordinate.
+/// non-finite tension or texture coordinate; [`Error::NumericOverflow`]
+/// where a refined position or texture coordinate leaves the range of
+/// `f64` (a huge tension, points near `±1.8e308`).
 pub fn subdivide(h: &HalfEdgeMesh, uvs: Option<&[DVec2]>, o: &Options) -> Result<Refined> {
     check_size(h.face_count(), o.levels)?;
     let rules = o.scheme.rules()?;
@@ -279,12 +281,15 @@ pub fn subdivide(h: &HalfEdgeMesh, uvs: Option<&[DVec2]>, o: &Options) -> Result
         let cur = refined.as_ref().unwrap_or(h);
         let edges = Edges::new(cur);
         let p = refine(cur, &edges, &rules, &sharp, cur.positions());
+        // (a huge tension, or points near the overflow range)
+        crate::vector::check_result("subdivided positions", &p)?;
 
         if let Some(t) = uv.as_mut() {
             *t = match o.uvs {
                 UvRule::Smooth => refine(cur, &edges, &rules, &sharp, t),
                 UvRule::Linear => with_midpoints(cur, &edges, t),
             };
+            crate::vector::check_result("subdivided texture coordinates", t)?;
         }
         sharp = sharp.refined(cur, p.len());
         let next = split::split(cur, &edges, p);
@@ -335,7 +340,8 @@ where
     p.extend_from_slice(x);
     p.extend(edges.first.iter().map(|&g| {
         let g = HalfedgeId(g);
-        (x[h.from(g).0 as usize] + x[h.to(g).0 as usize]) * 0.5
+        // halves first: the same rounding, and no overflow near ±1.8e308
+        x[h.from(g).0 as usize] * 0.5 + x[h.to(g).0 as usize] * 0.5
     }));
     p
 }
