@@ -158,9 +158,15 @@ fn mesh_op(h: &HalfEdgeMesh, op: &Op) -> Option<HalfEdgeMesh> {
                 edges: edges.iter().map(|e| e.map(u32::from)).collect(),
                 corners: corners.iter().map(|&c| u32::from(c)).collect(),
             };
+            // chained steps would grow without bound: at most 2^18 faces
+            // out of one input keeps every run well inside its time budget
+            let levels = levels.0.min(3);
+            if h.face_count() << (2 * levels) > 1 << 18 {
+                return None;
+            }
             let o = Options {
                 scheme,
-                levels: levels.0.min(3),
+                levels,
                 creases,
                 uvs: if *smooth {
                     UvRule::Smooth

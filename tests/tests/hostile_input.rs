@@ -1247,3 +1247,95 @@ fn subdivision_that_overflows_is_an_error() {
         s.positions()
     );
 }
+
+#[test]
+fn curvature_of_a_steep_surface_is_finite_and_right() {
+    use casteljau::surface::curvature::curvature;
+    use casteljau::surface::{BezierPatch, ParamSurfaceDeriv};
+    // Far outside its domain this height field is so steep that
+    // `EG − F²` cancelled to nothing and the curvatures came out infinite.
+    let p = BezierPatch::height_field(vec![
+        vec![-8.125, 85.230_468_75],
+        vec![-8.125, -8.125],
+        vec![-8.125, 1.0],
+        vec![-8.125, -8.125],
+        vec![3.625, -0.375],
+    ])
+    .unwrap();
+    for (u, v) in [(-83.328_125, -0.625), (0.3, 0.6)] {
+        let c = curvature(&p, u, v).unwrap();
+        assert!(
+            [c.gaussian, c.mean, c.principal[0], c.principal[1]]
+                .iter()
+                .all(|x| x.is_finite()),
+            "{c:?}"
+        );
+        // a graph z = h(u, v): K and H in closed form, with 1 + |∇h|²
+        // summed directly
+        let mut d = [DVec3::ZERO; 6];
+        p.derivs(u, v, 2, &mut d).unwrap();
+        let (hu, hv, huu, huv, hvv) = (d[1].z, d[2].z, d[3].z, d[4].z, d[5].z);
+        let w = 1.0 + hu * hu + hv * hv;
+        let k = (huu * hvv - huv * huv) / (w * w);
+        let h = ((1.0 + hv * hv) * huu - 2.0 * hu * hv * huv + (1.0 + hu * hu) * hvv)
+            / (2.0 * w * w.sqrt());
+        let close = |a: f64, b: f64, scale: f64| (a - b).abs() <= 1e-9 * scale;
+        assert!(
+            close(c.gaussian, k, k.abs().max(c.principal[0].powi(2))),
+            "{c:?} vs {k}"
+        );
+        assert!(
+            close(c.mean, h, h.abs().max(c.principal[0].abs())),
+            "{c:?} vs {h}"
+        );
+        assert!(close(
+            c.principal[0] * c.principal[1],
+            k,
+            c.principal[0].powi(2)
+        ));
+        assert!(c.directions[0].dot(c.directions[1]).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn curve_intersections_out_of_range_are_an_error() {
+    use casteljau::curve::intersect::intersect;
+    // A degree-ten rational curve with weights of both signs and a
+    // coordinate of −1e308 once gave a hit at a NaN point: its derivatives
+    // overflow where its points do not.
+    let pw = [
+        ((-0.875, -0.75), -1e308),
+        ((-64.808_593_75, -0.75), -2.875),
+        ((101.996_093_75, -1e308), -0.003_906_25),
+        ((0.375, 0.375), 0.375),
+        ((0.375, 0.375), 0.375),
+        ((0.375, 3.875), 0.375),
+        ((3.875, 3.875), 3.875),
+        ((3.875, 3.875), 3.875),
+        ((3.875, 3.875), 3.875),
+        ((3.875, 3.875), 0.375),
+        ((0.375, 1.625), -6.875),
+    ];
+    let a = RationalBezierCurve::new(
+        pw.iter().map(|((x, y), _)| DVec2::new(*x, *y)).collect(),
+        pw.iter().map(|(_, w)| *w).collect(),
+    )
+    .unwrap();
+    let b = RationalBezierCurve::new(
+        vec![
+            DVec2::splat(4.375),
+            DVec2::splat(0.375),
+            DVec2::splat(0.375),
+        ],
+        vec![4.375, 0.375, 0.375],
+    )
+    .unwrap();
+    match terminates(move || intersect(&a, &b, 0.375)) {
+        Ok(x) => {
+            for h in &x.hits {
+                assert!(h.point.is_finite() && h.distance.is_finite(), "{h:?}");
+            }
+        }
+        Err(e) => assert!(matches!(e, Error::NumericOverflow { .. }), "{e:?}"),
+    }
+}

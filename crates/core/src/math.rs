@@ -14,6 +14,18 @@ pub(crate) fn sqrt(x: f64) -> f64 {
 
 #[cfg(feature = "std")]
 #[inline]
+pub(crate) fn hypot(x: f64, y: f64) -> f64 {
+    x.hypot(y)
+}
+
+#[cfg(all(not(feature = "std"), feature = "libm"))]
+#[inline]
+pub(crate) fn hypot(x: f64, y: f64) -> f64 {
+    libm::hypot(x, y)
+}
+
+#[cfg(feature = "std")]
+#[inline]
 pub(crate) fn log2(x: f64) -> f64 {
     x.log2()
 }

@@ -127,20 +127,17 @@ impl<'a, V: Vector> BezierPiece<'a, V> {
     pub fn derivs_local(&self, x: f64, out: &mut [V]) {
         let len = self.points.len();
         const STACK: usize = 16;
-        if len <= STACK && out.len() <= STACK {
-            let mut pts = [V::zero(); STACK];
-            let mut wts = [0.0f64; STACK];
-            let mut a = [V::zero(); STACK];
-            let mut w = [0.0f64; STACK];
-            self.derivs_with(x, out, &mut pts[..len], &mut wts[..len], &mut a, &mut w);
-        } else {
-            let k = out.len();
-            let mut pts = alloc::vec![V::zero(); len];
-            let mut wts = alloc::vec![0.0f64; len];
-            let mut a = alloc::vec![V::zero(); k];
-            let mut w = alloc::vec![0.0f64; k];
-            self.derivs_with(x, out, &mut pts, &mut wts, &mut a, &mut w);
-        }
+        use crate::kernel::with_zeroed;
+        let k = out.len();
+        with_zeroed::<V, STACK, ()>(len, V::zero(), |pts| {
+            with_zeroed::<f64, STACK, ()>(len, 0.0, |wts| {
+                with_zeroed::<V, STACK, ()>(k, V::zero(), |a| {
+                    with_zeroed::<f64, STACK, ()>(k, 0.0, |w| {
+                        self.derivs_with(x, out, pts, wts, a, w);
+                    });
+                });
+            });
+        });
     }
 
     /// [`BezierPiece::derivs_local`] with scratch: `pts`, `wts` of the

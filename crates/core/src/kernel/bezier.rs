@@ -13,16 +13,10 @@ use crate::vector::{Vector, check_scalar, check_scalars};
 /// below 16 so that evaluation does not allocate.
 #[inline]
 pub(crate) fn with_scratch<V: Vector, R>(points: &[V], f: impl FnOnce(&mut [V]) -> R) -> R {
-    const STACK: usize = 16;
-    if points.len() <= STACK {
-        let mut buf = [V::zero(); STACK];
-        let work = &mut buf[..points.len()];
+    super::with_zeroed::<V, 16, R>(points.len(), V::zero(), |work| {
         work.copy_from_slice(points);
         f(work)
-    } else {
-        let mut work = points.to_vec();
-        f(&mut work)
-    }
+    })
 }
 
 /// de Casteljau in place at local parameter `x`; returns `F(x)`.
@@ -162,17 +156,12 @@ fn gathered<V: Vector, L: Lane<V> + ?Sized, R>(
             got: 0,
         });
     }
-    const STACK: usize = 16;
-    if n <= STACK {
-        let mut buf = [V::zero(); STACK];
-        for (i, b) in buf[..n].iter_mut().enumerate() {
-            *b = points.at(i);
-        }
-        Ok(f(&mut buf[..n]))
-    } else {
-        let mut work: Vec<V> = (0..n).map(|i| points.at(i)).collect();
-        Ok(f(&mut work))
-    }
+    Ok(super::with_gathered::<V, 16, R>(
+        n,
+        V::zero(),
+        |i| points.at(i),
+        f,
+    ))
 }
 
 fn check_len<V: Vector, M: Lane<V> + ?Sized>(

@@ -77,13 +77,9 @@ pub(crate) fn basis_derivs_on_span(
         out.iter_mut().for_each(|o| *o = f64::NAN);
         return;
     }
-    if len <= STACK {
-        let mut buf = [0.0; STACK];
-        basis_derivs_with(t, n, j, u, d, out, &mut buf[..len]);
-    } else {
-        let mut buf = alloc::vec![0.0; len];
-        basis_derivs_with(t, n, j, u, d, out, &mut buf);
-    }
+    super::with_zeroed::<f64, STACK, ()>(len, 0.0, |buf| {
+        basis_derivs_with(t, n, j, u, d, out, buf)
+    });
 }
 
 /// [`basis_derivs_on_span`] with a zeroed scratch buffer of `(n+1)² + 4(n+1)` values.

@@ -24,6 +24,7 @@
 mod bezier;
 mod bspline;
 mod lane;
+mod scratch;
 
 pub(crate) use bezier::{
     bernstein_horner, binomial_scaled, cubic_bernstein, de_casteljau_in_place, deriv_in_place,
@@ -35,3 +36,4 @@ pub(crate) use bspline::check_basis_degree;
 pub use bspline::{MAX_BASIS_TABLE, basis_derivs, basis_funs, boehm, find_span, refine};
 pub(crate) use bspline::{basis_derivs_on_span, basis_on_span, boehm_ratio, refine_points};
 pub use lane::{Lane, LaneMut, Strided, StridedMut};
+pub(crate) use scratch::{with_gathered, with_zeroed};

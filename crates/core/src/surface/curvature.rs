@@ -71,19 +71,29 @@ where
     s.derivs(u, v, 2, &mut d)?;
     crate::vector::check_result("surface partial", &d)?;
     let (su, sv, suu, suv, svv) = (d[1], d[2], d[3], d[4], d[5]);
-    let cross = su.cross(sv);
+    let (lu, lv) = (su.length(), sv.length());
+    if !(lu.is_finite() && lv.is_finite()) {
+        return Err(Error::NumericOverflow {
+            what: "surface partial",
+        });
+    }
+    // the sine of the angle between the partials: no tangent plane where
+    // they are parallel or one vanishes
+    let cross = (su / lu).cross(sv / lv);
     let len = cross.length();
-    // no tangent plane: the partials are parallel or one vanishes
-    let scale = su.length() * sv.length();
-    if !(len > 1e-14 * scale && len > 0.0) {
+    if len.is_nan() || len <= 1e-14 {
         return Err(Error::Degenerate {
             what: "surface point without a tangent plane (parallel or vanishing partials)",
         });
     }
     let n = cross / len;
+    let first = [su.dot(su), su.dot(sv), sv.dot(sv)];
+    let second = [suu.dot(n), suv.dot(n), svv.dot(n)];
+    crate::vector::check_result("surface fundamental form", &first)?;
+    crate::vector::check_result("surface fundamental form", &second)?;
     Ok(FundamentalForms {
-        first: [su.dot(su), su.dot(sv), sv.dot(sv)],
-        second: [suu.dot(n), suv.dot(n), svv.dot(n)],
+        first,
+        second,
         normal: n,
         partials: [su, sv],
     })
@@ -106,44 +116,51 @@ where
 /// # Errors
 /// [`Error::NonFinite`] for a non-finite parameter or partial;
 /// [`Error::Degenerate`] where the surface has no tangent plane (a pole, a
-/// collapsed edge: parallel or vanishing first partials).
+/// collapsed edge: parallel or vanishing first partials);
+/// [`Error::NumericOverflow`] where a fundamental form or a curvature is
+/// out of the range of `f64`.
 pub fn curvature<S>(s: &S, u: f64, v: f64) -> Result<SurfaceCurvature>
 where
     S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
 {
     let FundamentalForms {
-        first: [e, f, g],
         second: [l, m, nn],
         normal,
         partials: [su, sv],
+        ..
     } = fundamental_forms(s, u, v)?;
-    let det = e * g - f * f;
-    let gaussian = (l * nn - m * m) / det;
-    let mean = (e * nn - 2.0 * f * m + g * l) / (2.0 * det);
-    // κ₁,₂ = H ± √(H² − K); the discriminant is ((κ₁−κ₂)/2)² ≥ 0 up to
-    // rounding, computed from the shape operator's entries to keep it so
-    let a = (l * g - m * f) / det; // shape operator W = I⁻¹ II
-    let b = (m * g - nn * f) / det;
-    let c = (m * e - l * f) / det;
-    let dd = (nn * e - m * f) / det;
-    let half = 0.5 * (a - dd);
-    let disc = crate::math::sqrt((half * half + b * c).max(0.0));
+    // The shape operator in the orthonormal tangent frame e₁ = S_u/|S_u|,
+    // e₂ = n × e₁, where it is the symmetric matrix [[p, q], [q, r]]. With
+    // A = [[α, β], [0, γ]] the partials in that frame (S_u = α e₁,
+    // S_v = β e₁ + γ e₂) it is A⁻ᵀ II A⁻¹, and `EG − F² = (αγ)²` never
+    // has to be formed: on a steep surface the cancellation in `EG − F²`
+    // loses every digit of it.
+    let alpha = su.length();
+    let e1 = su / alpha;
+    let e2 = normal.cross(e1);
+    let (beta, gamma) = (sv.dot(e1), sv.dot(e2));
+    let w = beta / alpha;
+    let p = l / alpha / alpha;
+    let q = (m - w * l) / alpha / gamma;
+    let r = (nn - 2.0 * w * m + w * w * l) / gamma / gamma;
+    let gaussian = p * r - q * q;
+    let mean = 0.5 * (p + r);
+    // κ₁,₂ = H ± √(((p − r)/2)² + q²), never a negative discriminant
+    let half = 0.5 * (p - r);
+    let disc = crate::math::hypot(half, q);
     let principal = [mean + disc, mean - disc];
-    // eigenvectors of W = [[a, b], [c, dd]] in the (S_u, S_v) basis
-    let tangent = |k: f64| -> Option<DVec3> {
-        let (x, y) = if (a - k).abs() + b.abs() >= (dd - k).abs() + c.abs() {
-            (b, k - a)
-        } else {
-            (k - dd, c)
-        };
-        let t = su * x + sv * y;
-        let len = t.length();
-        (len > 1e-12 * (su.length() + sv.length()) * (x.abs() + y.abs())
-            && len > 0.0
-            && disc > 1e-12 * (mean.abs() + disc))
-            .then(|| t / len)
+    crate::vector::check_result("surface curvature", &[gaussian, principal[0], principal[1]])?;
+    // the eigenvector of κ₁, from the better conditioned row of
+    // [[p − κ₁, q], [q, r − κ₁]]; at an umbilic, e₁
+    let (x, y) = if disc <= 1e-12 * (mean.abs() + disc) {
+        (1.0, 0.0)
+    } else if half >= 0.0 {
+        (half / disc + 1.0, q / disc)
+    } else {
+        (q / disc, 1.0 - half / disc)
     };
-    let d1 = tangent(principal[0]).unwrap_or_else(|| su.normalize());
+    let t = e1 * x + e2 * y;
+    let d1 = t / t.length();
     let d2 = normal.cross(d1);
     Ok(SurfaceCurvature {
         normal,

@@ -171,18 +171,12 @@ impl<V: Projective> NurbsSurface<V> {
         let Some(n) = crate::surface::traits::partials_len(ku, kv) else {
             return crate::vector::nan();
         };
-        let mut small = [V::zero(); 9];
-        let mut large = Vec::new();
-        let out: &mut [V] = if n <= small.len() {
-            &mut small[..n]
-        } else {
-            large.resize(n, V::zero());
-            &mut large
-        };
-        match self.partials(u, v, ku, kv, out) {
-            Ok(()) => out[n - 1],
-            Err(_) => crate::vector::nan(),
-        }
+        crate::kernel::with_zeroed::<V, 9, V>(n, V::zero(), |out| {
+            match self.partials(u, v, ku, kv, out) {
+                Ok(()) => out[n - 1],
+                Err(_) => crate::vector::nan(),
+            }
+        })
     }
 
     /// `knot` inserted once in direction `d` (on the homogeneous net).
@@ -379,17 +373,11 @@ impl<V: Projective> ParamSurfaceDeriv for NurbsSurface<V> {
             out.fill(crate::vector::nan());
             return Ok(());
         };
-        let mut small = [V::zero(); 9];
-        let mut large = Vec::new();
-        let t: &mut [V] = if n <= small.len() {
-            &mut small[..n]
-        } else {
-            large.resize(n, V::zero());
-            &mut large
-        };
-        self.partial_table(u, v, order, order, t)?;
-        crate::surface::traits::derivs_from_table(t, order, out);
-        Ok(())
+        crate::kernel::with_zeroed::<V, 9, Result<()>>(n, V::zero(), |t| {
+            self.partial_table(u, v, order, order, t)?;
+            crate::surface::traits::derivs_from_table(t, order, out);
+            Ok(())
+        })
     }
 
     fn eval_grid_partials(&self, us: &[f64], vs: &[f64], out: &mut [[V; 3]]) -> Result<()> {

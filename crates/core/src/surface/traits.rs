@@ -57,9 +57,7 @@ pub trait ParamSurface {
 pub(crate) fn partials_len(ku: usize, kv: usize) -> Option<usize> {
     // the quotient rule's steps: Σ_{k ≤ ku} Σ_{l ≤ kv} (k + 1)(l + 1)
     let triangle = |k: usize| (k as f64 + 1.0) * (k as f64 + 2.0) / 2.0;
-    ku.checked_add(1)
-        .zip(kv.checked_add(1))
-        .and_then(|(a, b)| a.checked_mul(b))
+    table_len(ku, kv)
         .filter(|&n| n <= MAX_PARTIALS)
         .filter(|_| triangle(ku) * triangle(kv) <= (MAX_PARTIALS * 64) as f64)
 }
@@ -70,6 +68,26 @@ pub(crate) fn partials_len(ku: usize, kv: usize) -> Option<usize> {
 /// orders give NaN.
 pub const MAX_PARTIALS: usize = 1 << 20;
 
+/// [`Error::LengthMismatch`] unless `got` is `expected` (`None`: a length
+/// past `usize::MAX`, which no slice has).
+fn check_len(what: &'static str, expected: Option<usize>, got: usize) -> Result<()> {
+    if expected == Some(got) {
+        return Ok(());
+    }
+    Err(Error::LengthMismatch {
+        what,
+        expected: expected.unwrap_or(usize::MAX),
+        got,
+    })
+}
+
+/// `(a + 1)(b + 1)`, if it fits.
+fn table_len(a: usize, b: usize) -> Option<usize> {
+    a.checked_add(1)
+        .zip(b.checked_add(1))
+        .and_then(|(a, b)| a.checked_mul(b))
+}
+
 /// Checks the parameters and the output length of a grid evaluation.
 pub(crate) fn check_grid(us: &[f64], vs: &[f64], out: usize) -> Result<()> {
     crate::vector::check_scalars("u parameters", us)?;
@@ -78,14 +96,7 @@ pub(crate) fn check_grid(us: &[f64], vs: &[f64], out: usize) -> Result<()> {
         what: "grid",
         requested: usize::MAX,
     })?;
-    if out != expected {
-        return Err(Error::LengthMismatch {
-            what: "grid output",
-            expected,
-            got: out,
-        });
-    }
-    Ok(())
+    check_len("grid output", Some(expected), out)
 }
 
 /// [`Error::LengthMismatch`] unless `len` is `(order+1)(order+2)/2`, the
@@ -95,33 +106,14 @@ pub(crate) fn check_derivs(order: usize, len: usize) -> Result<()> {
         .checked_add(1)
         .zip(order.checked_add(2))
         .and_then(|(a, b)| a.checked_mul(b))
-        .map_or(usize::MAX, |n| n / 2);
-    if len != expected {
-        return Err(Error::LengthMismatch {
-            what: "partial derivatives",
-            expected,
-            got: len,
-        });
-    }
-    Ok(())
+        .map(|n| n / 2);
+    check_len("partial derivatives", expected, len)
 }
 
 /// [`Error::LengthMismatch`] unless `len` is `(a+1)(b+1)`, the length of
 /// [`ParamSurfaceDeriv::partial_table`]'s output.
 pub(crate) fn check_table(a: usize, b: usize, len: usize) -> Result<()> {
-    let expected = a
-        .checked_add(1)
-        .zip(b.checked_add(1))
-        .and_then(|(a, b)| a.checked_mul(b))
-        .unwrap_or(usize::MAX);
-    if len != expected {
-        return Err(Error::LengthMismatch {
-            what: "partial derivatives",
-            expected,
-            got: len,
-        });
-    }
-    Ok(())
+    check_len("partial derivatives", table_len(a, b), len)
 }
 
 /// Fills `out` (the layout of [`ParamSurfaceDeriv::derivs`], up to

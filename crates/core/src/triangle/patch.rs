@@ -150,19 +150,14 @@ fn with_work<V: Vector, R>(net: &[V], f: impl FnOnce(&mut [V]) -> R) -> R {
     // two sizes, so that a low degree does not clear the larger buffer
     const SMALL: usize = count(4);
     const STACK: usize = count(8);
+    let fill = |work: &mut [V]| {
+        work.copy_from_slice(net);
+        f(work)
+    };
     if net.len() <= SMALL {
-        let mut buf = [V::zero(); SMALL];
-        let work = &mut buf[..net.len()];
-        work.copy_from_slice(net);
-        f(work)
-    } else if net.len() <= STACK {
-        let mut buf = [V::zero(); STACK];
-        let work = &mut buf[..net.len()];
-        work.copy_from_slice(net);
-        f(work)
+        crate::kernel::with_zeroed::<V, SMALL, R>(net.len(), V::zero(), fill)
     } else {
-        let mut work = net.to_vec();
-        f(&mut work)
+        crate::kernel::with_zeroed::<V, STACK, R>(net.len(), V::zero(), fill)
     }
 }
 

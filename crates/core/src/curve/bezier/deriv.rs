@@ -100,11 +100,5 @@ impl<V: Vector> BezierCurve<V> {
 /// The end tangents `t`, or [`crate::Error::NumericOverflow`] where one is
 /// not finite.
 pub(crate) fn check_tangents<V: Vector>(t: (V, V)) -> Result<(V, V)> {
-    if t.0.is_finite_vec() && t.1.is_finite_vec() {
-        Ok(t)
-    } else {
-        Err(crate::Error::NumericOverflow {
-            what: "end tangents",
-        })
-    }
+    crate::vector::check_result("end tangents", &[t.0, t.1]).map(|()| t)
 }

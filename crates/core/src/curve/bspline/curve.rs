@@ -674,15 +674,10 @@ impl<V: Vector> BSplineCurve<V> {
         };
         const STACK: usize = 64;
         let len = (k + 1) * w;
-        if len <= STACK {
-            let mut ders = [0.0; STACK];
-            basis_derivs_on_span(self.knots.knots(), n, j, u, k, &mut ders[..len]);
-            combine(&ders[..len]);
-        } else {
-            let mut ders = alloc::vec![0.0; len];
-            basis_derivs_on_span(self.knots.knots(), n, j, u, k, &mut ders);
-            combine(&ders);
-        }
+        crate::kernel::with_zeroed::<f64, STACK, ()>(len, 0.0, |ders| {
+            basis_derivs_on_span(self.knots.knots(), n, j, u, k, ders);
+            combine(ders);
+        });
     }
 
     /// The B-spline blossom `f_j(u_1, …, u_n)` of the polynomial piece on the

@@ -144,13 +144,7 @@ impl BasisElement {
         let w = k + 1;
         const STACK: usize = 16 * 16 + 17;
         let len = w * w + w + 1;
-        if len <= STACK {
-            let mut buf = [0.0; STACK];
-            self.derivs_with(u, out, &mut buf[..len]);
-        } else {
-            let mut buf = alloc::vec![0.0; len];
-            self.derivs_with(u, out, &mut buf);
-        }
+        crate::kernel::with_zeroed::<f64, STACK, ()>(len, 0.0, |buf| self.derivs_with(u, out, buf));
     }
 
     /// [`BasisElement::derivs`] for `u` in the support, with a zeroed scratch

@@ -83,10 +83,8 @@ where
                 normal.dot(pts[i]) - w * normal.dot(p0)
             })
             .collect();
-        if !e.iter().all(|x| x.is_finite()) {
-            result = Err(Error::NumericOverflow {
-                what: "distances of control points to the line",
-            });
+        if let Err(e) = crate::vector::check_result("distances of control points to the line", &e) {
+            result = Err(e);
             return;
         }
         let iv = piece.domain();

@@ -611,10 +611,12 @@ where
     } else {
         Contact::Transversal
     };
+    // the point from an evaluation, as the gap was: `derivs` gives up on
+    // every order where one of them overflows
     Hit {
         s,
         t,
-        point: fa[0],
+        point: a.eval(s),
         distance: best,
         contact,
     }

@@ -94,16 +94,7 @@ fn with_lane<V: Vector, R>(
     at: impl Fn(usize) -> V,
     f: impl FnOnce(&mut [V]) -> R,
 ) -> R {
-    if len <= STACK {
-        let mut buf = [V::zero(); STACK];
-        for (k, b) in buf[..len].iter_mut().enumerate() {
-            *b = at(k);
-        }
-        f(&mut buf[..len])
-    } else {
-        let mut v: Vec<V> = (0..len).map(at).collect();
-        f(&mut v)
-    }
+    crate::kernel::with_gathered::<V, STACK, R>(len, V::zero(), at, f)
 }
 
 impl<V: Vector> BezierPatch<V> {

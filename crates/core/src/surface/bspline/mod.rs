@@ -17,7 +17,7 @@ use alloc::vec::Vec;
 use crate::curve::bspline::{BSplineCurve, KnotVector};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
-use crate::kernel::{basis_derivs_on_span, basis_on_span};
+use crate::kernel::{basis_derivs_on_span, basis_on_span, with_zeroed};
 use crate::surface::traits::{ParamSurface, ParamSurfaceDeriv, check_grid};
 use crate::vector::{Vector, check_finite};
 
@@ -84,6 +84,10 @@ impl<V: Vector> From<BSplineSurface<V>> for SurfaceData<V> {
 
 /// The most basis values a direction keeps on the stack (degree 15).
 const STACK: usize = 16;
+
+/// The most basis values and derivatives of one direction kept on the
+/// stack (orders below 8 at degree 15).
+const TABLE: usize = 8 * STACK;
 
 impl<V: Vector> BSplineSurface<V> {
     /// A surface from its knot vectors and its net, row by row
@@ -216,21 +220,13 @@ impl<V: Vector> BSplineSurface<V> {
             }
             acc
         };
-        if n < STACK && m < STACK && du < 8 && dv < 8 {
-            let (mut bu, mut bv) = ([0.0; 8 * STACK], [0.0; 8 * STACK]);
-            basis_values(tu, n, ju, u, du, &mut bu);
-            basis_values(tv, m, jv, v, dv, &mut bv);
-            sum(
-                &bu[du * (n + 1)..(du + 1) * (n + 1)],
-                &bv[dv * (m + 1)..(dv + 1) * (m + 1)],
-            )
-        } else {
-            let mut bu = alloc::vec![0.0; (du + 1) * (n + 1)];
-            let mut bv = alloc::vec![0.0; (dv + 1) * (m + 1)];
-            basis_values(tu, n, ju, u, du, &mut bu);
-            basis_values(tv, m, jv, v, dv, &mut bv);
-            sum(&bu[du * (n + 1)..], &bv[dv * (m + 1)..])
-        }
+        with_zeroed::<f64, TABLE, V>((du + 1) * (n + 1), 0.0, |bu| {
+            with_zeroed::<f64, TABLE, V>((dv + 1) * (m + 1), 0.0, |bv| {
+                basis_values(tu, n, ju, u, du, bu);
+                basis_values(tv, m, jv, v, dv, bv);
+                sum(&bu[du * (n + 1)..], &bv[dv * (m + 1)..])
+            })
+        })
     }
 
     /// The partials `F^(i, j)`, `i ≤ a`, `j ≤ b`, at `(u, v)` into
@@ -282,20 +278,15 @@ impl<V: Vector> BSplineSurface<V> {
                 }
             }
         };
-        if n < STACK && m < STACK && da < 8 && db < 8 {
-            let (mut bu, mut bv) = ([0.0; 8 * STACK], [0.0; 8 * STACK]);
-            let mut inner = [V::zero(); 8];
-            basis_values(tu, n, ju, u, da, &mut bu);
-            basis_values(tv, m, jv, v, db, &mut bv);
-            fill(&bu, &bv, &mut inner[..=db]);
-        } else {
-            let mut bu = alloc::vec![0.0; (da + 1) * (n + 1)];
-            let mut bv = alloc::vec![0.0; (db + 1) * (m + 1)];
-            let mut inner = alloc::vec![V::zero(); db + 1];
-            basis_values(tu, n, ju, u, da, &mut bu);
-            basis_values(tv, m, jv, v, db, &mut bv);
-            fill(&bu, &bv, &mut inner);
-        }
+        with_zeroed::<f64, TABLE, ()>((da + 1) * (n + 1), 0.0, |bu| {
+            with_zeroed::<f64, TABLE, ()>((db + 1) * (m + 1), 0.0, |bv| {
+                with_zeroed::<V, 8, ()>(db + 1, V::zero(), |inner| {
+                    basis_values(tu, n, ju, u, da, bu);
+                    basis_values(tv, m, jv, v, db, bv);
+                    fill(bu, bv, inner);
+                });
+            });
+        });
         Ok(())
     }
 
@@ -487,21 +478,11 @@ impl<V: Vector> BSplineSurface<V> {
 /// (`(d + 1) × (n + 1)` values).
 fn basis_values(t: &[f64], n: usize, j: usize, u: f64, d: usize, out: &mut [f64]) {
     if d == 0 {
-        let (mut left, mut right) = ([0.0; STACK + 1], [0.0; STACK + 1]);
-        if n < STACK {
-            basis_on_span(
-                t,
-                n,
-                j,
-                u,
-                &mut out[..=n],
-                &mut left[..=n],
-                &mut right[..=n],
-            );
-        } else {
-            let (mut l, mut r) = (alloc::vec![0.0; n + 1], alloc::vec![0.0; n + 1]);
-            basis_on_span(t, n, j, u, &mut out[..=n], &mut l, &mut r);
-        }
+        with_zeroed::<f64, STACK, ()>(n + 1, 0.0, |left| {
+            with_zeroed::<f64, STACK, ()>(n + 1, 0.0, |right| {
+                basis_on_span(t, n, j, u, &mut out[..=n], left, right);
+            });
+        });
     } else {
         basis_derivs_on_span(t, n, j, u, d, &mut out[..(d + 1) * (n + 1)]);
     }

@@ -98,57 +98,41 @@ where
         });
     };
     let (rows, cols) = (a + 1, b + 1);
-    if out.len() != len {
-        return Err(Error::LengthMismatch {
-            what: "partial derivatives",
-            expected: len,
-            got: out.len(),
-        });
-    }
+    crate::surface::traits::check_table(a, b, out.len())?;
     // The homogeneous partials, one table (on the stack up to 3 × 3), and
     // the rows of Pascal's triangle for k and l, kept up to date as k and l
     // grow (the binomials cost one addition each).
-    let mut small = [V::Homogeneous::zero(); 9];
-    let mut large = Vec::new();
-    let table: &mut [V::Homogeneous] = if len <= small.len() {
-        &mut small[..len]
-    } else {
-        large.resize(len, V::Homogeneous::zero());
-        &mut large
-    };
-    h.partial_table(u, v, a, b, table)?;
-    let table = &*table;
-    let w0 = V::weight(table[0]);
-    if w0 == 0.0 || !w0.is_finite() {
-        return Err(Error::VanishingDenominatorAt { u, v });
-    }
-    let mut pascal_small = [0.0f64; 2 * 16];
-    let mut pascal_large = Vec::new();
-    let pascal: &mut [f64] = if rows <= 16 && cols <= 16 {
-        &mut pascal_small
-    } else {
-        pascal_large.resize(rows.max(cols) * 2, 0.0);
-        &mut pascal_large
-    };
-    let (ck, cl) = pascal.split_at_mut(pascal.len() / 2);
-    for k in 0..rows {
-        pascal_row(ck, k);
-        for l in 0..cols {
-            pascal_row(cl, l);
-            let mut s = V::head(table[k * cols + l]);
-            for i in 0..=k {
-                for j in 0..=l {
-                    let wij = V::weight(table[i * cols + j]);
-                    // (a vanishing partial of the weight adds nothing, even
-                    // where its binomial overflows)
-                    if i + j > 0 && wij != 0.0 {
-                        s -= out[(k - i) * cols + (l - j)] * (ck[i] * cl[j] * wij);
+    use crate::kernel::with_zeroed;
+    with_zeroed::<V::Homogeneous, 9, Result<()>>(len, V::Homogeneous::zero(), |table| {
+        h.partial_table(u, v, a, b, table)?;
+        let w0 = V::weight(table[0]);
+        if w0 == 0.0 || !w0.is_finite() {
+            return Err(Error::VanishingDenominatorAt { u, v });
+        }
+        with_zeroed::<f64, 16, ()>(rows, 0.0, |ck| {
+            with_zeroed::<f64, 16, ()>(cols, 0.0, |cl| {
+                for k in 0..rows {
+                    pascal_row(ck, k);
+                    for l in 0..cols {
+                        pascal_row(cl, l);
+                        let mut s = V::head(table[k * cols + l]);
+                        for i in 0..=k {
+                            for j in 0..=l {
+                                let wij = V::weight(table[i * cols + j]);
+                                // (a vanishing partial of the weight adds
+                                // nothing, even where its binomial overflows)
+                                if i + j > 0 && wij != 0.0 {
+                                    s -= out[(k - i) * cols + (l - j)] * (ck[i] * cl[j] * wij);
+                                }
+                            }
+                        }
+                        out[k * cols + l] = s / w0;
                     }
                 }
-            }
-            out[k * cols + l] = s / w0;
-        }
-    }
+            });
+        });
+        Ok(())
+    })?;
     crate::vector::check_result("rational partial derivatives", out)
 }
 
