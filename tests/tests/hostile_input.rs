@@ -1339,3 +1339,27 @@ fn curve_intersections_out_of_range_are_an_error() {
         Err(e) => assert!(matches!(e, Error::NumericOverflow { .. }), "{e:?}"),
     }
 }
+
+#[test]
+fn gregory_partials_of_huge_order_are_nan_at_once() {
+    use casteljau::surface::{BezierPatch, GregoryPatch, ParamSurfaceDeriv};
+    // Orders near usize::MAX overflowed `a + b` (and would have looped
+    // that many times in the blend's partials).
+    let net: Vec<Vec<DVec3>> = (0..4)
+        .map(|i| {
+            (0..4)
+                .map(|j| DVec3::new(i as f64, j as f64, ((i * j) % 3) as f64))
+                .collect()
+        })
+        .collect();
+    let g = GregoryPatch::from_bicubic(&BezierPatch::new(net).unwrap()).unwrap();
+    let d = terminates(move || {
+        [
+            g.deriv(-79.9375, 0.5, usize::MAX / 2, usize::MAX),
+            g.deriv(0.3, 0.6, 1 << 17, 0),
+            g.deriv(0.3, 0.6, 1, 1),
+        ]
+    });
+    assert!(d[0].is_nan() && d[1].is_nan(), "{d:?}");
+    assert!(d[2].is_finite(), "{d:?}");
+}

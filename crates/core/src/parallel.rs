@@ -22,14 +22,13 @@ pub(crate) fn fill<T: Send>(out: &mut [T], f: impl Fn(usize) -> T + Sync) {
     }
 }
 
-/// `f(i, a_i, b_i, c_i)` for the `i`-th blocks of `len` items of three
-/// slices of equal length.
-pub(crate) fn for_each_block3<T: Send>(
+/// `f(i, a_i, b_i)` for the `i`-th blocks of `len` items of two slices of
+/// equal length.
+pub(crate) fn for_each_block2<T: Send>(
     len: usize,
     a: &mut [T],
     b: &mut [T],
-    c: &mut [T],
-    f: impl Fn(usize, &mut [T], &mut [T], &mut [T]) + Sync,
+    f: impl Fn(usize, &mut [T], &mut [T]) + Sync,
 ) {
     #[cfg(feature = "parallel")]
     {
@@ -37,26 +36,15 @@ pub(crate) fn for_each_block3<T: Send>(
         let per = len * (CHUNK / 8);
         a.par_chunks_mut(per)
             .zip(b.par_chunks_mut(per))
-            .zip(c.par_chunks_mut(per))
             .enumerate()
-            .for_each(|(k, ((a, b), c))| {
-                for (i, ((x, y), z)) in a
-                    .chunks_exact_mut(len)
-                    .zip(b.chunks_exact_mut(len))
-                    .zip(c.chunks_exact_mut(len))
-                    .enumerate()
-                {
-                    f(k * (CHUNK / 8) + i, x, y, z);
+            .for_each(|(k, (a, b))| {
+                for (i, (x, y)) in a.chunks_exact_mut(len).zip(b.chunks_exact_mut(len)).enumerate() {
+                    f(k * (CHUNK / 8) + i, x, y);
                 }
             });
     }
     #[cfg(not(feature = "parallel"))]
-    for (i, ((x, y), z)) in a
-        .chunks_exact_mut(len)
-        .zip(b.chunks_exact_mut(len))
-        .zip(c.chunks_exact_mut(len))
-        .enumerate()
-    {
-        f(i, x, y, z);
+    for (i, (x, y)) in a.chunks_exact_mut(len).zip(b.chunks_exact_mut(len)).enumerate() {
+        f(i, x, y);
     }
 }

@@ -51,7 +51,8 @@ pub struct HalfEdgeMesh {
     positions: Vec<DVec3>,
     /// Per half-edge: the vertex it points to.
     to: Vec<u32>,
-    /// Per half-edge: the next half-edge of its face (or border loop).
+    /// Per border half-edge `3·faces + i`, at `i`: the next half-edge of
+    /// its border loop (inside a face the successor is arithmetic).
     next: Vec<u32>,
     /// Per half-edge: the opposite half-edge.
     twin: Vec<u32>,
@@ -97,11 +98,10 @@ impl HalfEdgeMesh {
         }
         let nh = 3 * nf;
         let mut to = Vec::with_capacity(nh + nh / 8);
-        let mut next = Vec::with_capacity(nh + nh / 8);
-        for (f, t) in tris.iter().enumerate() {
+        let mut next = Vec::new();
+        for t in tris {
             for k in 0..3 {
                 to.push(t[(k + 1) % 3]);
-                next.push((3 * f + (k + 1) % 3) as u32);
             }
         }
         let from = |h: usize| tris[h / 3][h % 3];
@@ -200,7 +200,7 @@ impl HalfEdgeMesh {
             if border_out[a as usize] == NONE {
                 return Err(MeshError::NonManifoldVertex { vertex: a }.into());
             }
-            next[g] = border_out[a as usize];
+            next[g - nh] = border_out[a as usize];
         }
         for v in 0..nv {
             out[v] = if border_out[v] != NONE {
@@ -239,8 +239,9 @@ impl HalfEdgeMesh {
 
     /// A mesh from its arrays, which the caller has built to the
     /// invariants of [`HalfEdgeMesh::new`]: faces own half-edges `3f` to
-    /// `3f + 2`, border half-edges come after them, and `out` leaves each
-    /// vertex, on the border where there is one.
+    /// `3f + 2`, border half-edges come after them (`next` holds their
+    /// successors, in their order), and `out` leaves each vertex, on the
+    /// border where there is one.
     pub(crate) fn from_parts(
         positions: Vec<DVec3>,
         to: Vec<u32>,
@@ -250,7 +251,9 @@ impl HalfEdgeMesh {
         faces: usize,
     ) -> Self {
         debug_assert!(
-            to.len() == next.len() && to.len() == twin.len() && out.len() == positions.len()
+            to.len() == 3 * faces + next.len()
+                && to.len() == twin.len()
+                && out.len() == positions.len()
         );
         HalfEdgeMesh {
             positions,
@@ -262,7 +265,8 @@ impl HalfEdgeMesh {
         }
     }
 
-    /// The arrays: per half-edge `to`, `next`, `twin`; per vertex `out`.
+    /// The arrays: per half-edge `to` and `twin`, per border half-edge its
+    /// successor (from `3·faces` on), per vertex `out`.
     pub(crate) fn parts(&self) -> (&[u32], &[u32], &[u32], &[u32]) {
         (&self.to, &self.next, &self.twin, &self.out)
     }
@@ -291,7 +295,7 @@ impl HalfEdgeMesh {
         if (g as usize) < 3 * self.faces {
             if g % 3 == 2 { g - 2 } else { g + 1 }
         } else {
-            self.next[g as usize]
+            self.next[g as usize - 3 * self.faces]
         }
     }
 

@@ -77,12 +77,12 @@ pub(crate) fn split(h: &HalfEdgeMesh, edges: &Edges, positions: Vec<DVec3>) -> H
     let total = inner + 2 * nb as usize;
     let (mut nto, mut nnext, mut ntwin) = (
         alloc::vec![0u32; total],
-        alloc::vec![0u32; total],
+        alloc::vec![0u32; total - inner],
         alloc::vec![0u32; total],
     );
     let of = &edges.of;
     // every half-edge of face f's four children lies in 12f..12f + 12
-    let block = |f: usize, bt: &mut [u32], bn: &mut [u32], bw: &mut [u32]| {
+    let block = |f: usize, bt: &mut [u32], bw: &mut [u32]| {
         let g = 3 * f;
         let base = 12 * f as u32;
         // corner k is where half-edge 3f + k starts
@@ -93,16 +93,12 @@ pub(crate) fn split(h: &HalfEdgeMesh, edges: &Edges, positions: Vec<DVec3>) -> H
             bt[b] = m[i];
             bt[b + 1] = m[(i + 2) % 3];
             bt[b + 2] = c[i];
-            bn[b] = base + b as u32 + 1;
-            bn[b + 1] = base + b as u32 + 2;
-            bn[b + 2] = base + b as u32;
             // the inner edge m_i → m_{i−1} against the middle face
             let mid = 9 + (i + 2) % 3;
             bw[b + 1] = base + mid as u32;
             bw[mid] = base + b as u32 + 1;
             // the middle face (m_0, m_1, m_2)
             bt[9 + i] = m[(i + 1) % 3];
-            bn[9 + i] = base + 9 + ((i + 1) % 3) as u32;
         }
         for k in 0..3 {
             let g = (g + k) as u32;
@@ -111,13 +107,7 @@ pub(crate) fn split(h: &HalfEdgeMesh, edges: &Edges, positions: Vec<DVec3>) -> H
             bw[(second_half(g, nf) - base) as usize] = first_half(t, nf);
         }
     };
-    crate::parallel::for_each_block3(
-        12,
-        &mut nto[..inner],
-        &mut nnext[..inner],
-        &mut ntwin[..inner],
-        block,
-    );
+    crate::parallel::for_each_block2(12, &mut nto[..inner], &mut ntwin[..inner], block);
     for g in 3 * nf..to.len() as u32 {
         // a border half-edge and its two halves
         let gu = g as usize;
@@ -125,8 +115,8 @@ pub(crate) fn split(h: &HalfEdgeMesh, edges: &Edges, positions: Vec<DVec3>) -> H
         let bu = b as usize;
         nto[bu] = nv + of[gu];
         nto[bu + 1] = to[gu];
-        nnext[bu] = b + 1;
-        nnext[bu + 1] = first_half(next[gu], nf);
+        nnext[bu - inner] = b + 1;
+        nnext[bu + 1 - inner] = first_half(next[gu - 3 * nf as usize], nf);
         ntwin[bu] = second_half(twin[gu], nf);
         ntwin[bu + 1] = first_half(twin[gu], nf);
     }

@@ -257,8 +257,15 @@ impl<V: Vector> GregoryPatch<V> {
     }
 
     /// `∂^{a+b} G / ∂u^a ∂v^b` at `(u, v)` by the Leibniz rule over the
-    /// Bernstein factors and the blends.
+    /// Bernstein factors and the blends; NaN for an order above
+    /// [`MAX_DERIVATIVE_ORDER`](crate::curve::rational::MAX_DERIVATIVE_ORDER)
+    /// in either direction (the blends are rational: every order is
+    /// nonzero, at a cost that grows with it).
     pub fn deriv(&self, u: f64, v: f64, a: usize, b: usize) -> V {
+        use crate::curve::rational::MAX_DERIVATIVE_ORDER;
+        if a > MAX_DERIVATIVE_ORDER || b > MAX_DERIVATIVE_ORDER {
+            return crate::vector::nan();
+        }
         let mut bu = [[0.0f64; 4]; 4];
         let mut bv = [[0.0f64; 4]; 4];
         for k in 0..4 {
