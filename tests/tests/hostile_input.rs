@@ -1342,7 +1342,7 @@ fn curve_intersections_out_of_range_are_an_error() {
 
 #[test]
 fn gregory_partials_of_huge_order_are_nan_at_once() {
-    use casteljau::surface::{BezierPatch, GregoryPatch, ParamSurfaceDeriv};
+    use casteljau::surface::{BezierPatch, GregoryPatch};
     // Orders near usize::MAX overflowed `a + b` (and would have looped
     // that many times in the blend's partials).
     let net: Vec<Vec<DVec3>> = (0..4)
@@ -1362,4 +1362,34 @@ fn gregory_partials_of_huge_order_are_nan_at_once() {
     });
     assert!(d[0].is_nan() && d[1].is_nan(), "{d:?}");
     assert!(d[2].is_finite(), "{d:?}");
+}
+
+#[test]
+fn trimmed_tessellation_of_a_steep_high_degree_patch_refuses() {
+    use casteljau::glam::DVec2;
+    use casteljau::surface::BezierPatch;
+    use casteljau::surface::trim::{Contour, TrimmedSurface};
+    // A 2 × 19 net with a coordinate of 5e120 and subnormal ones: the
+    // tolerance cannot be met within the vertex budget. Each sample of the
+    // adaptive grid was a de Casteljau run of degree 18, which took
+    // seconds to reach the refusal; the grid is now sampled a batch of
+    // lines at a time.
+    let tiny = 5e-324;
+    let mut r0 = vec![
+        DVec3::new(-0.519_531_25, 33.0, -64.011_718_75),
+        DVec3::new(7.4e-309, -8.625, -8.625),
+        DVec3::new(1.8e-284, tiny, tiny),
+    ];
+    r0.extend(std::iter::repeat_n(DVec3::splat(tiny), 16));
+    let r1: Vec<DVec3> = (0..19)
+        .map(|k| {
+            let z = if k == 15 { 5.16e120 } else { -8.6 };
+            DVec3::new(k as f64 * 0.3, (k * k % 7) as f64, z)
+        })
+        .collect();
+    let p = BezierPatch::new(vec![r0, r1]).unwrap();
+    let t =
+        TrimmedSurface::new(p, Contour::Polyline(vec![DVec2::splat(0.125); 4]), vec![]).unwrap();
+    let r = terminates(move || t.tessellate(0.05));
+    assert!(matches!(r, Err(Error::TooLarge { .. })), "{r:?}");
 }

@@ -38,13 +38,21 @@ pub(crate) fn for_each_block2<T: Send>(
             .zip(b.par_chunks_mut(per))
             .enumerate()
             .for_each(|(k, (a, b))| {
-                for (i, (x, y)) in a.chunks_exact_mut(len).zip(b.chunks_exact_mut(len)).enumerate() {
+                for (i, (x, y)) in a
+                    .chunks_exact_mut(len)
+                    .zip(b.chunks_exact_mut(len))
+                    .enumerate()
+                {
                     f(k * (CHUNK / 8) + i, x, y);
                 }
             });
     }
     #[cfg(not(feature = "parallel"))]
-    for (i, (x, y)) in a.chunks_exact_mut(len).zip(b.chunks_exact_mut(len)).enumerate() {
+    for (i, (x, y)) in a
+        .chunks_exact_mut(len)
+        .zip(b.chunks_exact_mut(len))
+        .enumerate()
+    {
         f(i, x, y);
     }
 }

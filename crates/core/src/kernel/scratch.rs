@@ -27,12 +27,17 @@ pub(crate) fn with_gathered<T: Copy, const N: usize, R>(
     at: impl Fn(usize) -> T,
     f: impl FnOnce(&mut [T]) -> R,
 ) -> R {
-    with_zeroed::<T, N, R>(len, zero, |buf| {
-        for (k, b) in buf.iter_mut().enumerate() {
+    if len <= N {
+        let mut buf = [zero; N];
+        for (k, b) in buf[..len].iter_mut().enumerate() {
             *b = at(k);
         }
-        f(buf)
-    })
+        f(&mut buf[..len])
+    } else {
+        // collected, not zeroed and then overwritten
+        let mut buf: alloc::vec::Vec<T> = (0..len).map(at).collect();
+        f(&mut buf)
+    }
 }
 
 #[cfg(test)]

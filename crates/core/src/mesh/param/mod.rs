@@ -21,6 +21,8 @@
 
 mod border;
 mod fit;
+#[cfg(feature = "sparse")]
+mod order;
 mod solve;
 mod weights;
 
@@ -31,7 +33,7 @@ pub use weights::Weights;
 
 use alloc::vec;
 use alloc::vec::Vec;
-use glam::DVec2;
+use glam::{DVec2, DVec3};
 
 use super::{FaceId, HalfEdgeMesh, VertexId};
 use crate::error::Result;
@@ -152,7 +154,11 @@ pub fn parametrize_with(
         a.start.push(a.col.len());
     }
     if n > 0 {
-        let x = solve::solve(&a, &rhs, weights.is_symmetric(), solver)?;
+        let at: Vec<DVec3> = inner
+            .iter()
+            .map(|v| mesh.positions()[v.0 as usize])
+            .collect();
+        let x = solve::solve(&a, &rhs, weights.is_symmetric(), solver, &at)?;
         for (r, v) in inner.iter().enumerate() {
             uv[v.0 as usize] = DVec2::new(x[0][r], x[1][r]);
         }

@@ -5,6 +5,7 @@
 
 use alloc::vec;
 use alloc::vec::Vec;
+use glam::DVec3;
 
 use crate::error::{Error, Result};
 
@@ -130,12 +131,14 @@ fn bicgstab(a: &Csr, b: &[f64], tol: f64, max_iterations: usize) -> Result<Vec<f
 }
 
 /// `a x = b` for each right-hand side, by `solver`; `symmetric` says `a`
-/// is.
+/// is; `at` holds the positions of the unknowns (for the direct solver's
+/// ordering).
 pub(crate) fn solve(
     a: &Csr,
     rhs: &[Vec<f64>],
     symmetric: bool,
     solver: Solver,
+    at: &[DVec3],
 ) -> Result<Vec<Vec<f64>>> {
     if a.diag.iter().any(|d| !(*d > 0.0 && d.is_finite())) {
         return Err(Error::Singular {
@@ -152,7 +155,7 @@ pub(crate) fn solve(
                 .map(|b| bicgstab(a, b, tol, max_iterations))
                 .collect::<Result<Vec<_>>>()?
         }
-        Solver::Direct => direct(a, rhs, symmetric)?,
+        Solver::Direct => direct(a, rhs, symmetric, at)?,
     };
     if out.iter().flatten().any(|x| !x.is_finite()) {
         return Err(Error::Singular {
@@ -163,42 +166,95 @@ pub(crate) fn solve(
 }
 
 #[cfg(feature = "sparse")]
-fn direct(a: &Csr, rhs: &[Vec<f64>], symmetric: bool) -> Result<Vec<Vec<f64>>> {
+fn direct(a: &Csr, rhs: &[Vec<f64>], symmetric: bool, at: &[DVec3]) -> Result<Vec<Vec<f64>>> {
     use faer::linalg::solvers::Solve;
     use faer::sparse::{SparseColMat, Triplet};
-    let mut t = Vec::with_capacity(a.val.len());
-    for r in 0..a.n {
-        for k in a.start[r]..a.start[r + 1] {
-            t.push(Triplet::new(r, a.col[k] as usize, a.val[k]));
-        }
-    }
-    let m = SparseColMat::<usize, f64>::try_new_from_triplets(a.n, a.n, &t).map_err(|_| {
-        Error::TooLarge {
-            what: "sparse parametrization system",
-            requested: a.val.len(),
-        }
-    })?;
     let b = faer::Mat::<f64>::from_fn(a.n, rhs.len(), |i, j| rhs[j][i]);
     let singular = Error::Singular {
         what: "parametrization",
     };
-    let llt = if symmetric {
-        m.sp_cholesky(faer::Side::Lower).ok()
-    } else {
-        None
+    let too_large = Error::TooLarge {
+        what: "sparse parametrization system",
+        requested: a.val.len(),
     };
-    let x = match llt {
-        Some(f) => f.solve(&b),
-        None => m.sp_lu().map_err(|_| singular.clone())?.solve(&b),
+    let x = if symmetric {
+        match cholesky(a, at, b.as_ref()) {
+            Some(x) => x,
+            // not positive definite after all: LU below
+            None => return direct(a, rhs, false, at),
+        }
+    } else {
+        let mut t = Vec::with_capacity(a.val.len());
+        for r in 0..a.n {
+            for k in a.start[r]..a.start[r + 1] {
+                t.push(Triplet::new(r, a.col[k] as usize, a.val[k]));
+            }
+        }
+        let m = SparseColMat::<usize, f64>::try_new_from_triplets(a.n, a.n, &t)
+            .map_err(|_| too_large.clone())?;
+        m.sp_lu().map_err(|_| singular.clone())?.solve(&b)
     };
     Ok((0..rhs.len())
         .map(|j| (0..a.n).map(|i| x[(i, j)]).collect())
         .collect())
 }
 
+/// The sparse Cholesky solution of the symmetric system `a` (compressed
+/// rows, which are its compressed columns) for the columns of `b`, in a
+/// nested-dissection order of the unknowns by their positions `at`; `None`
+/// where `a` is not positive definite.
+#[cfg(feature = "sparse")]
+fn cholesky(a: &Csr, at: &[DVec3], b: faer::MatRef<'_, f64>) -> Option<faer::Mat<f64>> {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::perm::PermRef;
+    use faer::sparse::linalg::cholesky::{
+        CholeskySymbolicParams, SymmetricOrdering, factorize_symbolic_cholesky,
+    };
+    use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+    let col: Vec<usize> = a.col.iter().map(|&c| c as usize).collect();
+    let sym = SymbolicSparseColMatRef::new_unsorted_checked(a.n, a.n, &a.start, None, &col);
+    let m = SparseColMatRef::new(sym, &a.val);
+    let fwd = super::order::nested_dissection(a, at);
+    let mut inv = alloc::vec![0usize; a.n];
+    for (k, &v) in fwd.iter().enumerate() {
+        inv[v] = k;
+    }
+    let perm = PermRef::new_checked(&fwd, &inv, a.n);
+    let symbolic = factorize_symbolic_cholesky(
+        sym,
+        faer::Side::Lower,
+        SymmetricOrdering::Custom(perm),
+        CholeskySymbolicParams::default(),
+    )
+    .ok()?;
+    let par = faer::get_global_parallelism();
+    let mut values = Vec::new();
+    values.try_reserve_exact(symbolic.len_val()).ok()?;
+    values.resize(symbolic.len_val(), 0.0);
+    let mut scratch =
+        MemBuffer::try_new(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()))
+            .ok()?;
+    let llt = symbolic
+        .factorize_numeric_llt::<f64>(
+            &mut values,
+            m,
+            faer::Side::Lower,
+            Default::default(),
+            par,
+            MemStack::new(&mut scratch),
+            Default::default(),
+        )
+        .ok()?;
+    let mut x = b.to_owned();
+    let mut scratch =
+        MemBuffer::try_new(symbolic.solve_in_place_scratch::<f64>(b.ncols(), par)).ok()?;
+    llt.solve_in_place_with_conj(faer::Conj::No, x.as_mut(), par, MemStack::new(&mut scratch));
+    Some(x)
+}
+
 #[cfg(not(feature = "sparse"))]
-fn direct(a: &Csr, rhs: &[Vec<f64>], symmetric: bool) -> Result<Vec<Vec<f64>>> {
-    let _ = (a, rhs, symmetric);
+fn direct(a: &Csr, rhs: &[Vec<f64>], symmetric: bool, at: &[DVec3]) -> Result<Vec<Vec<f64>>> {
+    let _ = (a, rhs, symmetric, at);
     Err(Error::Degenerate {
         what: "direct solver (it needs the `sparse` feature; use Solver::Iterative)",
     })

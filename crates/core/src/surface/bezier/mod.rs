@@ -347,28 +347,39 @@ impl<V: Vector> BezierPatch<V> {
         ]
     }
 
-    /// `S` on the grid `us × vs` into `out`, row by row: each row of the
-    /// net reduced along `u` once per `u`, then every `v` of the grid on the
-    /// resulting curve. O(|us| (m² n + |vs| n²)).
+    /// `S` on the grid `us × vs` into `out`, row by row: the Bernstein
+    /// values of every `v` once for the grid, those of each `u` once for
+    /// its row, the columns of the net reduced to a curve at each `u`, and
+    /// then `O(n)` per point. O(|vs| n² + |us| (m² + m n + |vs| n)) for
+    /// degree `m × n`.
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] unless `out` holds `|us|·|vs|` points;
-    /// [`Error::NonFinite`] for a non-finite parameter.
+    /// [`Error::NonFinite`] for a non-finite parameter; [`Error::TooLarge`]
+    /// for a table of Bernstein values that cannot be allocated.
     pub fn eval_grid(&self, us: &[f64], vs: &[f64], out: &mut [V]) -> Result<()> {
         check_grid(us, vs, out.len())?;
         let (rows, cols, net) = (self.rows, self.cols, &self.net);
+        let len = vs.len().checked_mul(cols).ok_or(Error::TooLarge {
+            what: "Bernstein values of a grid",
+            requested: usize::MAX,
+        })?;
+        let mut bv = crate::vector::try_vec("Bernstein values of a grid", len, 0.0)?;
+        for (b, &v) in bv.chunks_exact_mut(cols).zip(vs) {
+            crate::poly::bernstein_all_unchecked(v, b);
+        }
+        let mut bu = alloc::vec![0.0; rows];
         let mut curve = alloc::vec![V::zero(); cols];
-        for (k, &u) in us.iter().enumerate() {
+        for (&u, row) in us.iter().zip(out.chunks_exact_mut(vs.len().max(1))) {
+            crate::poly::bernstein_all_unchecked(u, &mut bu);
             for (j, c) in curve.iter_mut().enumerate() {
-                *c = with_lane(
-                    rows,
-                    |i| net[i * cols + j],
-                    |w| deriv_in_place(w, 0, 1.0, u),
-                );
+                *c = (0..rows).fold(V::zero(), |acc, i| acc + net[i * cols + j] * bu[i]);
             }
-            for (l, &v) in vs.iter().enumerate() {
-                out[k * vs.len() + l] =
-                    with_lane(cols, |j| curve[j], |w| deriv_in_place(w, 0, 1.0, v));
+            for (o, b) in row.iter_mut().zip(bv.chunks_exact(cols)) {
+                *o = curve
+                    .iter()
+                    .zip(b)
+                    .fold(V::zero(), |acc, (c, w)| acc + *c * *w);
             }
         }
         Ok(())
@@ -392,6 +403,78 @@ impl<V: Vector> ParamSurfaceDeriv for BezierPatch<V> {
     fn deriv(&self, u: f64, v: f64, ku: usize, kv: usize) -> V {
         BezierPatch::deriv(self, u, v, ku, kv)
     }
+
+    /// The Bernstein values and first derivatives of every `v` once for
+    /// the grid and of each `u` once for its row; then `O(m)` per point
+    /// (chapter §6.6: the partials are sums over the same net).
+    fn eval_grid_partials(&self, us: &[f64], vs: &[f64], out: &mut [[V; 3]]) -> Result<()> {
+        check_grid(us, vs, out.len())?;
+        let (n, m) = self.degree();
+        let (w, cols) = (2 * (m + 1), self.cols);
+        let len = vs.len().checked_mul(w).ok_or(Error::TooLarge {
+            what: "Bernstein values of a grid",
+            requested: usize::MAX,
+        })?;
+        let mut bv = crate::vector::try_vec("Bernstein values of a grid", len, 0.0)?;
+        for (b, &v) in bv.chunks_exact_mut(w).zip(vs) {
+            basis_with_deriv(v, b);
+        }
+        let mut bu = alloc::vec![0.0; 2 * (n + 1)];
+        let (mut c, mut d) = (alloc::vec![V::zero(); cols], alloc::vec![V::zero(); cols]);
+        for (&u, row) in us.iter().zip(out.chunks_exact_mut(vs.len().max(1))) {
+            basis_with_deriv(u, &mut bu);
+            let (b, db) = bu.split_at(n + 1);
+            // the columns at u, and their u-derivatives: two curves in v
+            for j in 0..cols {
+                let (mut p, mut q) = (V::zero(), V::zero());
+                for i in 0..=n {
+                    let x = self.net[i * cols + j];
+                    p += x * b[i];
+                    q += x * db[i];
+                }
+                (c[j], d[j]) = (p, q);
+            }
+            for (o, b) in row.iter_mut().zip(bv.chunks_exact(w)) {
+                let (b, db) = b.split_at(m + 1);
+                let (mut p, mut pu, mut pv) = (V::zero(), V::zero(), V::zero());
+                for j in 0..cols {
+                    p += c[j] * b[j];
+                    pu += d[j] * b[j];
+                    pv += c[j] * db[j];
+                }
+                *o = [p, pu, pv];
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The Bernstein values `B_i^n(x)` of degree `n = out.len()/2 − 1` into
+/// the first half of `out` and their derivatives
+/// `n (B_{i−1}^{n−1} − B_i^{n−1})` into the second (lecture Thm. 3.2).
+fn basis_with_deriv(x: f64, out: &mut [f64]) {
+    let k = out.len() / 2;
+    let (b, d) = out.split_at_mut(k);
+    let n = k - 1;
+    // degree n − 1 first, for the derivatives
+    crate::poly::bernstein_all_unchecked(x, &mut b[..n.max(1)]);
+    if n == 0 {
+        b[0] = 1.0;
+        d[0] = 0.0;
+        return;
+    }
+    for i in 0..=n {
+        let left = if i > 0 { b[i - 1] } else { 0.0 };
+        let right = if i < n { b[i] } else { 0.0 };
+        d[i] = n as f64 * (left - right);
+    }
+    // then degree n from it, right to left
+    let y = 1.0 - x;
+    b[n] = x * b[n - 1];
+    for i in (1..n).rev() {
+        b[i] = x * b[i - 1] + y * b[i];
+    }
+    b[0] *= y;
 }
 
 #[cfg(test)]

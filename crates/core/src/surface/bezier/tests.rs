@@ -559,3 +559,32 @@ fn the_half_patch_of_chapter_6_25_in_natural_row_order() {
         );
     }
 }
+
+proptest! {
+    #[test]
+    fn grid_partials_are_the_pointwise_partials(
+        rows in 1usize..7,
+        cols in 1usize..7,
+        seed in proptest::collection::vec(-3.0f64..3.0, 3 * 36),
+        us in proptest::collection::vec(-0.5f64..1.5, 0..5),
+        vs in proptest::collection::vec(-0.5f64..1.5, 0..5),
+    ) {
+        let net: Vec<Vec<DVec3>> = (0..rows)
+            .map(|i| (0..cols).map(|j| {
+                let k = 3 * (i * 6 + j);
+                p(seed[k], seed[k + 1], seed[k + 2])
+            }).collect())
+            .collect();
+        let s = BezierPatch::new(net).unwrap();
+        let mut out = vec![[DVec3::ZERO; 3]; us.len() * vs.len()];
+        s.eval_grid_partials(&us, &vs, &mut out).unwrap();
+        for (k, &u) in us.iter().enumerate() {
+            for (l, &v) in vs.iter().enumerate() {
+                let want = [s.deriv(u, v, 0, 0), s.deriv(u, v, 1, 0), s.deriv(u, v, 0, 1)];
+                for (a, b) in out[k * vs.len() + l].iter().zip(want) {
+                    prop_assert!(close(*a, b, 1e-11 * (1.0 + b.length())), "{a} vs {b}");
+                }
+            }
+        }
+    }
+}

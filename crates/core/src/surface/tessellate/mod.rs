@@ -259,16 +259,16 @@ where
             alloc::vec![false; us.len() - 1],
             alloc::vec![false; vs.len() - 1],
         );
-        for i in 0..us.len() - 1 {
-            for j in 0..vs.len() - 1 {
-                if !(fresh_u[i] || fresh_v[j]) {
-                    continue;
-                }
-                let (ask_u, ask_v) = cell_asks(s, [us[i], us[i + 1]], [vs[j], vs[j + 1]], tol)?;
-                split_u[i] |= ask_u;
-                split_v[j] |= ask_v;
-            }
-        }
+        examine(
+            s,
+            &us,
+            &vs,
+            &fresh_u,
+            &fresh_v,
+            tol,
+            &mut split_u,
+            &mut split_v,
+        )?;
         let (nu, nv) = (
             split_u.iter().filter(|&&x| x).count(),
             split_v.iter().filter(|&&x| x).count(),
@@ -285,26 +285,101 @@ where
     }
 }
 
-/// Whether the cell `[u0, u1] × [v0, v1]` asks for its u and its v
-/// interval to be halved (see [`adaptive_grid`]).
-fn cell_asks<S>(s: &S, [u0, u1]: [f64; 2], [v0, v1]: [f64; 2], tol: f64) -> Result<(bool, bool)>
+/// The most samples one batch of [`examine`] evaluates at once.
+const BATCH: usize = 1 << 14;
+
+/// One pass of [`adaptive_grid`]: the cells of the fresh intervals asked
+/// whether they split, their samples evaluated a batch of lines at a time
+/// ([`eval_grid`](crate::surface::ParamSurface::eval_grid), which shares
+/// the work along a line):
+/// every sample of a fresh `u` interval with the rows of the interval's
+/// ends and middle, the other cells with columns.
+#[allow(clippy::too_many_arguments)]
+fn examine<S>(
+    s: &S,
+    us: &[f64],
+    vs: &[f64],
+    fresh_u: &[bool],
+    fresh_v: &[bool],
+    tol: f64,
+    split_u: &mut [bool],
+    split_v: &mut [bool],
+) -> Result<()>
 where
     S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
 {
-    let (um, vm) = (0.5 * (u0 + u1), 0.5 * (v0 + v1));
-    let c = [
-        s.eval(u0, v0),
-        s.eval(u1, v0),
-        s.eval(u0, v1),
-        s.eval(u1, v1),
-    ];
+    // the grid values and the midpoints between them, interleaved
+    let doubled = |t: &[f64]| -> Vec<f64> {
+        let mut d = Vec::with_capacity(2 * t.len());
+        for w in t.windows(2) {
+            d.extend([w[0], 0.5 * (w[0] + w[1])]);
+        }
+        d.push(t[t.len() - 1]);
+        d
+    };
+    let (uu, vv) = (doubled(us), doubled(vs));
+    let mut buf = Vec::new();
+    // by rows: the fresh u intervals, several at a time
+    let per = (BATCH / (3 * vv.len())).max(1);
+    let fresh: Vec<usize> = (0..fresh_u.len()).filter(|&i| fresh_u[i]).collect();
+    let mut lines = Vec::new();
+    for chunk in fresh.chunks(per) {
+        lines.clear();
+        lines.extend(
+            chunk
+                .iter()
+                .flat_map(|&i| uu[2 * i..2 * i + 3].iter().copied()),
+        );
+        buf.resize(lines.len() * vv.len(), DVec3::ZERO);
+        s.eval_grid(&lines, &vv, &mut buf)?;
+        for (k, &i) in chunk.iter().enumerate() {
+            for j in 0..split_v.len() {
+                let at = |a: usize, b: usize| buf[(3 * k + a) * vv.len() + 2 * j + b];
+                let (ask_u, ask_v) = cell_asks(at, tol)?;
+                split_u[i] |= ask_u;
+                split_v[j] |= ask_v;
+            }
+        }
+    }
+    // by columns: the fresh v intervals, for the cells not examined above
+    if fresh_u.iter().all(|&f| f) {
+        return Ok(());
+    }
+    let per = (BATCH / (3 * uu.len())).max(1);
+    let fresh: Vec<usize> = (0..fresh_v.len()).filter(|&j| fresh_v[j]).collect();
+    for chunk in fresh.chunks(per) {
+        lines.clear();
+        lines.extend(
+            chunk
+                .iter()
+                .flat_map(|&j| vv[2 * j..2 * j + 3].iter().copied()),
+        );
+        buf.resize(uu.len() * lines.len(), DVec3::ZERO);
+        s.eval_grid(&uu, &lines, &mut buf)?;
+        for (k, &j) in chunk.iter().enumerate() {
+            for i in (0..split_u.len()).filter(|&i| !fresh_u[i]) {
+                let at = |a: usize, b: usize| buf[(2 * i + a) * lines.len() + 3 * k + b];
+                let (ask_u, ask_v) = cell_asks(at, tol)?;
+                split_u[i] |= ask_u;
+                split_v[j] |= ask_v;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Whether a cell asks for its u and its v interval to be halved (see
+/// [`adaptive_grid`]), from its samples `at(a, b)`: `a` = 0, 1, 2 for the
+/// start, middle and end of its u interval, `b` likewise along v.
+fn cell_asks(at: impl Fn(usize, usize) -> DVec3, tol: f64) -> Result<(bool, bool)> {
+    let c = [at(0, 0), at(2, 0), at(0, 2), at(2, 2)];
     let dev = |p: DVec3, q: DVec3| p.distance(q);
     // along u: the edges v0 and v1 at their midpoints; along v likewise
-    let eu = dev(s.eval(um, v0), (c[0] + c[1]) * 0.5).max(dev(s.eval(um, v1), (c[2] + c[3]) * 0.5));
-    let ev = dev(s.eval(u0, vm), (c[0] + c[2]) * 0.5).max(dev(s.eval(u1, vm), (c[1] + c[3]) * 0.5));
+    let eu = dev(at(1, 0), (c[0] + c[1]) * 0.5).max(dev(at(1, 2), (c[2] + c[3]) * 0.5));
+    let ev = dev(at(0, 1), (c[0] + c[2]) * 0.5).max(dev(at(2, 1), (c[1] + c[3]) * 0.5));
     // the centre against the quad's mean and against the midpoint of
     // the diagonal the two triangles share
-    let centre = s.eval(um, vm);
+    let centre = at(1, 1);
     let ec = dev(centre, (c[0] + c[1] + c[2] + c[3]) * 0.25).max(dev(centre, (c[0] + c[3]) * 0.5));
     if !(eu.is_finite() && ev.is_finite() && ec.is_finite()) {
         return Err(Error::NumericOverflow {

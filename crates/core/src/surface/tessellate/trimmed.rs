@@ -49,12 +49,13 @@ impl<S: ParamSurfaceDeriv<Point = DVec3>> TrimmedSurface<S> {
         let s = self.surface();
         let (us, vs) = adaptive_grid(s, tol, 4)?;
         // the largest first partial on the grid: parameter tolerance
+        // (a row of the grid at a time: the batch shares the work of a row)
         let mut speed = 0.0f64;
-        for &u in &us {
-            for &v in &vs {
-                speed = speed
-                    .max(s.deriv(u, v, 1, 0).length())
-                    .max(s.deriv(u, v, 0, 1).length());
+        let mut row = alloc::vec![[DVec3::ZERO; 3]; vs.len()];
+        for u in &us {
+            s.eval_grid_partials(core::slice::from_ref(u), &vs, &mut row)?;
+            for [_, su, sv] in &row {
+                speed = speed.max(su.length()).max(sv.length());
             }
         }
         let ptol = if speed > 0.0 { tol / speed } else { tol };
