@@ -314,7 +314,10 @@ proptest! {
             let u = c.inv_arclen(frac * l, 1e-10).unwrap();
             prop_assert!(d.contains(u));
             let back = c.arclen_between(d.start(), u, 1e-11).unwrap();
-            prop_assert!((back - frac * l).abs() <= 1e-8 * (1.0 + l), "{} vs {}", back, frac * l);
+            // to the accuracy asked: 1e-10 for the length found, as much
+            // for the lengths of the pieces before it, 1e-11 for `back`
+            let slack = 2.1e-10 + 16.0 * f64::EPSILON * l;
+            prop_assert!((back - frac * l).abs() <= slack, "{} vs {}", back, frac * l);
         }
         prop_assert!((c.arclen_between(d.end(), d.start(), 1e-10).unwrap() + l).abs() <= 1e-9 * (1.0 + l));
     }

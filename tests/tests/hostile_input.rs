@@ -1393,3 +1393,33 @@ fn trimmed_tessellation_of_a_steep_high_degree_patch_refuses() {
     let r = terminates(move || t.tessellate(0.05));
     assert!(matches!(r, Err(Error::TooLarge { .. })), "{r:?}");
 }
+
+#[test]
+fn inverse_arc_length_integrates_each_step_from_the_nearer_known_end() {
+    use casteljau::{ParamCurve, ParamCurveArclen};
+    // A degree-six B-spline whose last points are at 1e300: every step of
+    // the search for a length integrated from the start again, each to the
+    // panel budget, and the three calls took over ten seconds.
+    let mut p = vec![DVec2::splat(-0.003_906_25); 7];
+    p.extend([
+        DVec2::new(-0.003_906_25, -4.625),
+        DVec2::new(-5.0, 7.125),
+        DVec2::new(7.125, 1e300),
+        DVec2::splat(1e300),
+    ]);
+    let t = KnotVector::clamped(p.len(), 6, 0.0, 1.0).unwrap();
+    let c = BSplineCurve::new(t, p).unwrap();
+    let d = c.domain();
+    let (u, w, x) = terminates(move || {
+        (
+            param_at_length(&c, 110.796_875, 100.429_687_5, 2.75, 11.042_968_75),
+            c.inv_arclen(7.125, 0.625),
+            c.inv_arclen(7.125, 7.125),
+        )
+    });
+    assert!(u.is_err() || u.is_ok_and(|u| (100.429_687_5..=110.796_875).contains(&u)));
+    for r in [w, x] {
+        let u = r.unwrap();
+        assert!(d.contains(u), "{u}");
+    }
+}

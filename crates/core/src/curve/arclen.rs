@@ -192,17 +192,44 @@ fn solve_length<C: ParamCurveDeriv + ?Sized>(
     if s <= 0.0 || total.is_nan() || total <= 0.0 {
         return Ok(a);
     }
+    // The lengths at the ends of the bracket are known; each step
+    // integrates only from the nearer one to the new guess, so that the
+    // whole search costs about one integral, not one per step. A known
+    // length carries the errors of the pieces it was summed from: each
+    // new piece is integrated to half of what is left of a tenth of `tol`
+    // at its end, so that no sum strays by more than that. All steps draw
+    // on one budget of panels.
+    let floor = 4.0 * f64::EPSILON * total;
+    let mut budget = 4 * MAX_PANELS;
     let (mut lo, mut hi) = (a, b);
+    // (length, error allowance spent) at each end
+    let (mut at_lo, mut at_hi) = ((0.0, 0.0), (total, 0.0));
     let mut u = a + (b - a) * (s / total).clamp(0.0, 1.0);
     for _ in 0..100 {
-        let f = arc_length(c, a, u, tol * 0.1)? - s;
+        let piece = |x: f64, y: f64, spent: f64, budget: &mut usize| -> Result<(f64, f64)> {
+            let t = 0.5 * (0.1 * tol - spent);
+            let len = if x < y {
+                adaptive_within(c, x, y, gauss(c, x, y), t, floor, 40, budget)?
+            } else {
+                0.0
+            };
+            Ok((len, spent + t))
+        };
+        let here = if u - lo <= hi - u {
+            let (len, spent) = piece(lo, u, at_lo.1, &mut budget)?;
+            (at_lo.0 + len, spent)
+        } else {
+            let (len, spent) = piece(u, hi, at_hi.1, &mut budget)?;
+            (at_hi.0 - len, spent)
+        };
+        let f = here.0 - s;
         if f.abs() <= tol {
             return Ok(u);
         }
         if f > 0.0 {
-            hi = u;
+            (hi, at_hi) = (u, here);
         } else {
-            lo = u;
+            (lo, at_lo) = (u, here);
         }
         let v = speed(c, u);
         let newton = u - f / v;
