@@ -320,6 +320,18 @@ proptest! {
             prop_assert!((back - frac * l).abs() <= slack, "{} vs {}", back, frac * l);
         }
         prop_assert!((c.arclen_between(d.end(), d.start(), 1e-10).unwrap() + l).abs() <= 1e-9 * (1.0 + l));
+        // equal steps of length on a smooth stretch (one piece: the plain
+        // quadrature does not look for corners), each sample found from
+        // the one before
+        let p = c.pieces()[0].domain();
+        let lp = c.arclen_between(p.start(), p.end(), 1e-11).unwrap();
+        let us = casteljau::curve::arclen::sample_by_arc_length(c, p.start(), p.end(), 7, 1e-10).unwrap();
+        prop_assert!(us.windows(2).all(|w| w[0] <= w[1]));
+        for (k, u) in us.iter().enumerate() {
+            let at = c.arclen_between(p.start(), *u, 1e-11).unwrap();
+            let slack = 2.2e-10 + 16.0 * f64::EPSILON * lp;
+            prop_assert!((at - lp * k as f64 / 6.0).abs() <= slack, "sample {}: {} of {}", k, at, lp);
+        }
     }
 
     #[test]

@@ -1396,7 +1396,7 @@ fn trimmed_tessellation_of_a_steep_high_degree_patch_refuses() {
 
 #[test]
 fn inverse_arc_length_integrates_each_step_from_the_nearer_known_end() {
-    use casteljau::{ParamCurve, ParamCurveArclen};
+    use casteljau::ParamCurveArclen;
     // A degree-six B-spline whose last points are at 1e300: every step of
     // the search for a length integrated from the start again, each to the
     // panel budget, and the three calls took over ten seconds.
@@ -1421,5 +1421,31 @@ fn inverse_arc_length_integrates_each_step_from_the_nearer_known_end() {
     for r in [w, x] {
         let u = r.unwrap();
         assert!(d.contains(u), "{u}");
+    }
+}
+
+#[test]
+fn arc_length_samples_far_outside_a_high_degree_curve_are_quick_to_refuse() {
+    // Far outside its domain a degree-17 B-spline is rounding noise of
+    // size 1e9 on lengths of 1e17: no panel of the quadrature converges.
+    // Each integral took 2^16 panels to give up, and the sampling ran one
+    // search per sample from the start; now an integral gives up after
+    // 2^12 panels and the samples share one chain and one budget.
+    let h = DVec2::splat(0.125);
+    let (a, b) = (DVec2::new(1.0, -6.875), DVec2::new(1.0, 8.375));
+    let mut p = vec![h; 7];
+    p.extend([a, b, h, h, h, a, b, DVec2::new(89.347_656_25, 1.0), h]);
+    p.extend([
+        DVec2::new(-0.003_906_25, 0.125),
+        h,
+        DVec2::new(0.125, -5.375),
+    ]);
+    p.push(DVec2::new(25.160_156_25, 3.125));
+    let t = KnotVector::clamped(p.len(), 17, 0.0, 1.0).unwrap();
+    let c = BSplineCurve::new(t, p).unwrap();
+    let r = terminates(move || sample_by_arc_length(&c, -0.996_093_75, 7.875, 20, 6.375));
+    match r {
+        Ok(us) => assert!(us.windows(2).all(|w| w[0] <= w[1]), "{us:?}"),
+        Err(e) => assert!(matches!(e, Error::ToleranceTooSmall { .. }), "{e:?}"),
     }
 }

@@ -49,11 +49,13 @@ fn adaptive<C: ParamCurveDeriv + ?Sized>(
     adaptive_within(c, a, b, whole, tol, floor, depth, &mut budget)
 }
 
-/// The most panels one integral is split into (2^16): a speed that keeps
-/// every panel from converging (a pole just outside the interval, from
-/// extreme weights) gives [`Error::ToleranceTooSmall`] instead of a tree of
-/// 2^40 panels.
-const MAX_PANELS: usize = 1 << 16;
+/// The most panels one integral is split into (2^12, 2^17 evaluations of
+/// the speed): a speed that keeps every panel from converging (a pole just
+/// outside the interval, from extreme weights, or rounding noise far
+/// outside a high-degree curve's domain) gives
+/// [`Error::ToleranceTooSmall`] instead of a tree of 2^40 panels. A few
+/// spikes, each followed down 40 levels, take some hundreds.
+const MAX_PANELS: usize = 1 << 12;
 
 #[allow(clippy::too_many_arguments)]
 fn adaptive_within<C: ParamCurveDeriv + ?Sized>(
@@ -114,7 +116,7 @@ fn adaptive_within<C: ParamCurveDeriv + ?Sized>(
 ///
 /// # Errors
 /// [`Error::NonFinite`] for bad bounds; [`Error::InvalidTolerance`];
-/// [`Error::ToleranceTooSmall`] if 40 levels of halving, or 2^16 panels, do
+/// [`Error::ToleranceTooSmall`] if 40 levels of halving, or 2^12 panels, do
 /// not reach `tol`;
 /// [`Error::NumericOverflow`] if the speed is not finite on `[a, b]`.
 pub fn arc_length<C: ParamCurveDeriv + ?Sized>(c: &C, a: f64, b: f64, tol: f64) -> Result<f64> {
@@ -188,48 +190,96 @@ fn solve_length<C: ParamCurveDeriv + ?Sized>(
     total: f64,
     tol: f64,
 ) -> Result<f64> {
-    // A curve of zero length (all points equal) reaches every length at its start.
-    if s <= 0.0 || total.is_nan() || total <= 0.0 {
-        return Ok(a);
-    }
-    // The lengths at the ends of the bracket are known; each step
-    // integrates only from the nearer one to the new guess, so that the
-    // whole search costs about one integral, not one per step. A known
-    // length carries the errors of the pieces it was summed from: each
-    // new piece is integrated to half of what is left of a tenth of `tol`
-    // at its end, so that no sum strays by more than that. All steps draw
-    // on one budget of panels.
-    let floor = 4.0 * f64::EPSILON * total;
     let mut budget = 4 * MAX_PANELS;
-    let (mut lo, mut hi) = (a, b);
-    // (length, error allowance spent) at each end
-    let (mut at_lo, mut at_hi) = ((0.0, 0.0), (total, 0.0));
-    let mut u = a + (b - a) * (s / total).clamp(0.0, 1.0);
-    for _ in 0..100 {
-        let piece = |x: f64, y: f64, spent: f64, budget: &mut usize| -> Result<(f64, f64)> {
-            let t = 0.5 * (0.1 * tol - spent);
-            let len = if x < y {
-                adaptive_within(c, x, y, gauss(c, x, y), t, floor, 40, budget)?
-            } else {
-                0.0
-            };
-            Ok((len, spent + t))
-        };
-        let here = if u - lo <= hi - u {
-            let (len, spent) = piece(lo, u, at_lo.1, &mut budget)?;
-            (at_lo.0 + len, spent)
+    let ends = [(a, Known::start()), (b, Known::end(total))];
+    Ok(search(c, ends, s, total, tol, 0.1 * tol, &mut budget)?.0)
+}
+
+/// The length from the start to a parameter, and the error allowance the
+/// pieces it was summed from have spent.
+#[derive(Clone, Copy)]
+struct Known {
+    length: f64,
+    spent: f64,
+}
+
+impl Known {
+    fn start() -> Self {
+        Known {
+            length: 0.0,
+            spent: 0.0,
+        }
+    }
+    fn end(total: f64) -> Self {
+        Known {
+            length: total,
+            spent: 0.0,
+        }
+    }
+}
+
+/// The parameter `u` in the bracket `[lo, hi]`, whose lengths are known,
+/// where the length reaches `s`, with the length found there. Newton's
+/// method safeguarded by bisection; each step integrates only from the
+/// nearer end of the bracket, so that the whole search costs about one
+/// integral, not one per step. Each new piece is integrated to half of
+/// what its end has left of `allowance`, so that no sum strays by more
+/// than that (and rounding); every piece draws on `budget`.
+fn search<C: ParamCurveDeriv + ?Sized>(
+    c: &C,
+    [(mut lo, mut at_lo), (mut hi, mut at_hi)]: [(f64, Known); 2],
+    s: f64,
+    total: f64,
+    tol: f64,
+    allowance: f64,
+    budget: &mut usize,
+) -> Result<(f64, Known)> {
+    // A curve of zero length (all points equal) reaches every length at its start.
+    if s <= at_lo.length || total.is_nan() || total <= 0.0 {
+        return Ok((lo, at_lo));
+    }
+    let (a, b) = (lo, hi);
+    let floor = 4.0 * f64::EPSILON * total;
+    let piece = |x: f64, y: f64, from: Known, budget: &mut usize| -> Result<Known> {
+        let t = 0.5 * (allowance - from.spent);
+        let len = if x < y {
+            adaptive_within(c, x, y, gauss(c, x, y), t, floor, 40, budget)?
         } else {
-            let (len, spent) = piece(u, hi, at_hi.1, &mut budget)?;
-            (at_hi.0 - len, spent)
+            0.0
         };
-        let f = here.0 - s;
+        Ok(Known {
+            length: len,
+            spent: from.spent + t,
+        })
+    };
+    let span = (at_hi.length - at_lo.length).max(f64::MIN_POSITIVE);
+    let mut u = lo + (hi - lo) * ((s - at_lo.length) / span).clamp(0.0, 1.0);
+    for _ in 0..100 {
+        let here = if u - lo <= hi - u {
+            let p = piece(lo, u, at_lo, budget)?;
+            Known {
+                length: at_lo.length + p.length,
+                spent: p.spent,
+            }
+        } else {
+            let p = piece(u, hi, at_hi, budget)?;
+            Known {
+                length: at_hi.length - p.length,
+                spent: p.spent,
+            }
+        };
+        let f = here.length - s;
         if f.abs() <= tol {
-            return Ok(u);
+            return Ok((u, here));
         }
         if f > 0.0 {
             (hi, at_hi) = (u, here);
         } else {
             (lo, at_lo) = (u, here);
+        }
+        if hi - lo <= f64::EPSILON * (a.abs() + b.abs()) {
+            // the bracket has closed on the parameter just measured
+            return Ok((u, here));
         }
         let v = speed(c, u);
         let newton = u - f / v;
@@ -238,11 +288,9 @@ fn solve_length<C: ParamCurveDeriv + ?Sized>(
         } else {
             0.5 * (lo + hi)
         };
-        if hi - lo <= f64::EPSILON * (a.abs() + b.abs()) {
-            return Ok(u);
-        }
     }
-    Ok(u)
+    // after 100 steps: the end of the bracket below the length
+    Ok((lo, at_lo))
 }
 
 /// `count ≥ 2` parameters at equal arc-length steps from `a` to `b`
@@ -278,11 +326,21 @@ pub fn sample_by_arc_length<C: ParamCurveDeriv + ?Sized>(
     crate::curve::check_samples(count)?;
     let total = arc_length(c, a, b, tol)?;
     let mut out = crate::vector::try_vec("samples", count, a)?;
+    // Each sample's search starts from the one before, whose length it
+    // knows, so that the samples cost about one integral in all. The chain
+    // of pieces to sample k may spend k/(count − 1) of a tenth of `tol`.
+    let mut budget = (4 * MAX_PANELS).saturating_add(16 * count);
+    let mut from = (a, Known::start());
     for (k, o) in out.iter_mut().enumerate().skip(1) {
         *o = if k == count - 1 {
             b
         } else {
-            solve_length(c, a, b, total * k as f64 / (count - 1) as f64, total, tol)?
+            let share = k as f64 / (count - 1) as f64;
+            let s = total * share;
+            let ends = [from, (b, Known::end(total))];
+            let (u, at) = search(c, ends, s, total, tol, 0.1 * tol * share, &mut budget)?;
+            from = (u, at);
+            u
         };
     }
     Ok(out)
