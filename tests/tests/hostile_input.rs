@@ -1449,3 +1449,26 @@ fn arc_length_samples_far_outside_a_high_degree_curve_are_quick_to_refuse() {
         Err(e) => assert!(matches!(e, Error::ToleranceTooSmall { .. }), "{e:?}"),
     }
 }
+
+#[test]
+fn arc_length_near_an_almost_vanishing_speed_meets_its_tolerance() {
+    // The speed of this quadratic almost vanishes near t = 0.48 (a complex
+    // zero 0.02 away): the Gauss estimates of a panel and of its halves
+    // agreed by chance while both were 2.9e-9 off, and the length came back
+    // that far from the truth for tolerances down to 1e-10. A random
+    // proptest case found it; the quarters must now agree too.
+    let c = BezierCurve::new(vec![
+        DVec2::new(3.715_069_492_658_786_4, 4.105_361_375_337_42),
+        DVec2::new(-1.715_769_495_376_898, 1.264_065_267_180_421_3),
+        DVec2::new(4.355_718_911_757_23, 3.820_475_476_260_156),
+    ])
+    .unwrap();
+    let truth = arc_length(&c, 0.0, 1.0, 1e-14).unwrap();
+    for tol in [1e-6, 1e-8, 1e-10] {
+        let l = arc_length(&c, 0.0, 1.0, tol).unwrap();
+        assert!((l - truth).abs() <= tol, "{tol:e}: {l} vs {truth}");
+        let parts = arc_length(&c, 0.0, 0.1, tol / 2.0).unwrap()
+            + arc_length(&c, 0.1, 1.0, tol / 2.0).unwrap();
+        assert!((parts - truth).abs() <= tol, "{tol:e}: {parts} vs {truth}");
+    }
+}

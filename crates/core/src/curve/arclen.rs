@@ -90,7 +90,14 @@ fn adaptive_within<C: ParamCurveDeriv + ?Sized>(
         return Ok((l + r).max(chord));
     }
     if above_chord && (l + r - whole).abs() <= tol.max(floor) {
-        return Ok(l + r);
+        // Two estimates can agree by chance near a speed that almost
+        // vanishes (a complex zero close to the panel), both off alike:
+        // the quarters must agree with the halves too.
+        let (q1, q3) = (0.5 * (a + m), 0.5 * (m + b));
+        let quarters = gauss(c, a, q1) + gauss(c, q1, m) + gauss(c, m, q3) + gauss(c, q3, b);
+        if (quarters - (l + r)).abs() <= tol.max(floor) {
+            return Ok(quarters);
+        }
     }
     if depth == 0 {
         return Err(Error::ToleranceTooSmall { value: tol });
@@ -102,8 +109,9 @@ fn adaptive_within<C: ParamCurveDeriv + ?Sized>(
 
 /// The arc length `∫_a^b ‖F'(u)‖ du` (lecture eq. 6.1, Thm. 6.1) to the
 /// absolute accuracy `tol`, by adaptive 8-point Gauss-Legendre quadrature
-/// (a panel is accepted when its two halves agree with it to the panel's
-/// share of `tol`). `a > b` gives the negative length. Tolerances below the
+/// (a panel is accepted when its two halves agree with it, and its four
+/// quarters with its halves, to the panel's share of `tol`). `a > b` gives
+/// the negative length. Tolerances below the
 /// rounding of the length (`4ε·L`) are raised to it.
 ///
 /// ```
