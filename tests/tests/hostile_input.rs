@@ -1472,3 +1472,18 @@ fn arc_length_near_an_almost_vanishing_speed_meets_its_tolerance() {
         assert!((parts - truth).abs() <= tol, "{tol:e}: {parts} vs {truth}");
     }
 }
+
+#[test]
+fn a_grid_on_a_surface_degenerate_everywhere_is_quick_and_has_unit_normals() {
+    use casteljau::surface::NurbsSurface;
+    use casteljau::surface::tessellate::tessellate_grid;
+    // A cylinder of subnormal radius: its partials around vanish in the
+    // quotient rule everywhere, and every vertex of a 22 × 65536 grid
+    // looked for a limit normal (two second-order evaluations, which fail
+    // too): over ten seconds. The limits are now sought for at most two
+    // rows, two columns and 64 points' worth of vertices.
+    let s = NurbsSurface::cylinder(7.416_912_861_690_67e-309, -1.25).unwrap();
+    let m = terminates(move || tessellate_grid(&s, 22, 4096)).unwrap();
+    assert_eq!(m.positions.len(), 23 * 4097);
+    assert!(m.normals.iter().all(|n| (n.length() - 1.0).abs() < 1e-12));
+}

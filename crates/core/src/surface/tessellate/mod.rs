@@ -102,7 +102,11 @@ where
 }
 
 /// The mesh of `s` on the tensor grid `us × vs` (increasing parameters):
-/// one vertex per grid point, two triangles per cell.
+/// one vertex per grid point, two triangles per cell. The normals come
+/// from the first partials; where those do not span a plane, from the
+/// limit of [`surface_normal`] (or a point just inside), for up to
+/// `2(|us| + |vs|) + 64` vertices (collapsed edges and isolated points),
+/// and `+z` beyond that or where no normal is found.
 ///
 /// # Errors
 /// [`Error::TooShort`] for fewer than 2 parameters in a direction;
@@ -136,6 +140,11 @@ where
         uvs: Vec::with_capacity(count),
         triangles: Vec::new(),
     };
+    // Limit normals cost two second-order evaluations each: enough for
+    // collapsed edges (two rows and two columns) and isolated points; a
+    // surface degenerate beyond that (partials lost to underflow
+    // everywhere) gets the fallback of `normal_near` at the rest.
+    let mut limits = 2 * (us.len() + vs.len()) + 64;
     for (k, &u) in us.iter().enumerate() {
         for (l, &v) in vs.iter().enumerate() {
             let [p, su, sv] = grid[k * vs.len() + l];
@@ -149,8 +158,11 @@ where
             // where the partials do not span a plane: the limit normal
             let n = if lu > 0.0 && lv > 0.0 && len.is_finite() && len > 1e-12 {
                 cross / len
-            } else {
+            } else if limits > 0 {
+                limits -= 1;
                 normal_near(s, u, v)
+            } else {
+                DVec3::Z
             };
             m.positions.push(p);
             m.normals.push(n);
