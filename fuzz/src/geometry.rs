@@ -246,8 +246,17 @@ fn apply(c: &dyn Curve<Point = DVec2>, other: Option<&dyn Curve<Point = DVec2>>,
         }
         Op::SelfIntersections(acc) => {
             if let Some(x) = ok(self_intersections(c, acc.0)) {
+                let (a, b) = (c.eval(d.start()), c.eval(d.end()));
+                let closed = (a - b).length() <= 1e-9 * (1.0 + a.abs().max_element());
                 for h in &x.hits {
                     assert!(d.contains(h.s) && d.contains(h.t) && h.point.is_finite());
+                    assert!(h.s < h.t && h.distance.is_finite(), "{h:?}");
+                    // where nothing moved the parameters after polishing
+                    // (the end of a closed curve becomes its start)
+                    if !closed {
+                        let gap = (c.eval(h.s) - c.eval(h.t)).length();
+                        assert!(gap <= 2.0 * h.distance + 1e-300, "{h:?}: {gap} apart");
+                    }
                 }
             }
         }
@@ -269,6 +278,8 @@ fn apply(c: &dyn Curve<Point = DVec2>, other: Option<&dyn Curve<Point = DVec2>>,
                 for h in &x.hits {
                     assert!(d.contains(h.s) && o.domain().contains(h.t), "{h:?}");
                     assert!(h.point.is_finite() && h.distance.is_finite());
+                    let gap = (c.eval(h.s) - o.eval(h.t)).length();
+                    assert!(gap <= 2.0 * h.distance + 1e-300, "{h:?}: {gap} apart");
                 }
             }
         }

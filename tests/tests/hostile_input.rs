@@ -11,6 +11,7 @@ use casteljau::curve::bounds::bounding_box;
 use casteljau::curve::bspline::{CubicEnds, Parametrization, interpolate_cubic, parametrize};
 use casteljau::curve::conic::ImplicitConic;
 use casteljau::curve::interpolate::{interpolating_bezier, interpolating_bezier_uniform};
+use casteljau::curve::intersect::self_intersections;
 use casteljau::curve::rational::ConicType;
 use casteljau::curve::rational::MAX_DERIVATIVE_ORDER;
 use casteljau::glam::{DVec2, DVec3};
@@ -1486,4 +1487,52 @@ fn a_grid_on_a_surface_degenerate_everywhere_is_quick_and_has_unit_normals() {
     let m = terminates(move || tessellate_grid(&s, 22, 4096)).unwrap();
     assert_eq!(m.positions.len(), 23 * 4097);
     assert!(m.normals.iter().all(|n| (n.length() - 1.0).abs() < 1e-12));
+}
+
+/// A degree-32 rational curve whose first twelve control points coincide
+/// (the first with a weight 23,000 times the others'), so that it stands on
+/// one point, to rounding, over its first hundredth, then runs through
+/// clusters of equal points.
+fn curve_that_dwells_on_a_point() -> casteljau::RationalBezierSpline<DVec2> {
+    let (a, f, t) = (-0.00390625, -5.875, -0.375);
+    let mut pw = vec![(DVec2::new(a, a), -90.00390625)];
+    pw.extend([(DVec2::new(a, a), a); 11]);
+    pw.push((DVec2::new(a, -0.45703125), a));
+    pw.push((DVec2::new(a, f), f));
+    pw.extend([(DVec2::new(f, f), f); 5]);
+    pw.push((DVec2::new(41.16015625, f), f));
+    pw.extend([(DVec2::new(t, t), t); 2]);
+    pw.extend([(DVec2::new(f, f), f); 7]);
+    pw.push((DVec2::new(f, 45.17578125), a));
+    pw.push((DVec2::new(58.54296875, -100.00390625), t));
+    pw.push((DVec2::new(-0.5, -8.375), t));
+    pw.push((DVec2::new(1.0, -6.875), -5.375));
+    let (p, w): (Vec<_>, Vec<_>) = pw.into_iter().unzip();
+    let c = RationalBezierCurve::new(p, w).unwrap();
+    casteljau::RationalBezierSpline::new(vec![c]).unwrap()
+}
+
+#[test]
+fn self_intersections_of_a_curve_that_dwells_on_a_point_are_few_and_real() {
+    // The stretch where the curve stands still used to be cut into 640
+    // parts of width 2^-16, whose 200,000 pairs took two minutes in a
+    // release build and gave 647 hits; it is one part now. Every hit must
+    // be a point where the curve meets itself.
+    for accuracy in [0.60546875, 1e-9] {
+        let c = curve_that_dwells_on_a_point();
+        let x = terminates(move || self_intersections(&c, accuracy).unwrap());
+        assert!(x.hits.len() <= 4, "{} hits", x.hits.len());
+        let c = curve_that_dwells_on_a_point();
+        for h in &x.hits {
+            let gap = (c.eval(h.s) - c.eval(h.t)).length();
+            assert!(h.s < h.t && (0.0..=1.0).contains(&h.s) && (0.0..=1.0).contains(&h.t));
+            assert!(
+                gap <= 1e-9 && gap <= 2.0 * h.distance + 1e-15,
+                "{h:?}: the curves are {gap} apart"
+            );
+        }
+        for o in &x.overlaps {
+            assert!(o.s.start() >= 0.0 && o.s.end() <= 1.0);
+        }
+    }
 }

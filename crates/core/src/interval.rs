@@ -105,6 +105,28 @@ impl Interval {
         }
     }
 
+    /// The point of the interval nearest to `u` (`u` itself inside it; NaN
+    /// stays NaN). Unlike `f64::clamp` it has no bounds to check: an
+    /// interval's ends are ordered.
+    ///
+    /// ```
+    /// use casteljau::Interval;
+    /// let d = Interval::new(0.0, 2.0)?;
+    /// assert_eq!((d.clamp(-1.0), d.clamp(0.5), d.clamp(3.0)), (0.0, 0.5, 2.0));
+    /// assert!(d.clamp(f64::NAN).is_nan());
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    #[inline]
+    pub fn clamp(&self, u: f64) -> f64 {
+        if u < self.start {
+            self.start
+        } else if u > self.end {
+            self.end
+        } else {
+            u
+        }
+    }
+
     /// Whether `u` lies in the closed interval.
     #[inline]
     pub fn contains(&self, u: f64) -> bool {

@@ -31,10 +31,18 @@ pub struct Nearest<V: Vector> {
 /// The nearest point on a flat leaf `[lo, hi]`: the best of nine samples,
 /// a golden-section search around it (the distance is unimodal on a flat
 /// leaf), and Newton's method on `(F − p)·F' = 0` to polish, kept inside the
-/// leaf and never worse than what the search found. `f(u)` gives `F, F', F''`.
-fn leaf_minimum<V: Vector>(p: V, lo: f64, hi: f64, f: impl Fn(f64) -> [V; 3]) -> Nearest<V> {
+/// leaf and never worse than what the search found. `eval(u)` gives `F`, and
+/// `f(u)` gives `F, F', F''` (asked for by Newton's steps only: the search
+/// needs points, which cost a third of the three orders).
+fn leaf_minimum<V: Vector>(
+    p: V,
+    lo: f64,
+    hi: f64,
+    eval: impl Fn(f64) -> V,
+    f: impl Fn(f64) -> [V; 3],
+) -> Nearest<V> {
     let dist = |u: f64| {
-        let q = f(u)[0];
+        let q = eval(u);
         Nearest {
             param: u,
             point: q,
@@ -158,11 +166,17 @@ pub fn nearest<C: ParamCurveBezier + ?Sized>(
             }
             if depth >= MAX_DEPTH || hull && is_flat(&piece, tol) {
                 let iv = piece.domain();
-                let cand = leaf_minimum(p, iv.start(), iv.end(), |u| {
-                    let mut der = [C::Point::zero(); 3];
-                    c.derivs(u, &mut der);
-                    der
-                });
+                let cand = leaf_minimum(
+                    p,
+                    iv.start(),
+                    iv.end(),
+                    |u| c.eval(u),
+                    |u| {
+                        let mut der = [C::Point::zero(); 3];
+                        c.derivs(u, &mut der);
+                        der
+                    },
+                );
                 if cand.distance < best.distance || best.distance.is_nan() {
                     best = cand;
                 }

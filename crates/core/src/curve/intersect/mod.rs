@@ -590,10 +590,10 @@ where
         // [A' −B'] (ds, dt) = −r, by Cramer's rule.
         let ds = (-r).perp_dot(-fb[1]) / det;
         let dt = fa[1].perp_dot(-r) / det;
-        let (ns, nt) = (
-            (s + ds).clamp(da.start(), da.end()),
-            (t + dt).clamp(db.start(), db.end()),
-        );
+        // `Interval::clamp`, not `f64::clamp`: with the latter, LLVM 22's
+        // codegen preparation once returned t = 0 from this loop in
+        // optimized builds (the tests run in the bench profile too).
+        let (ns, nt) = (da.clamp(s + ds), db.clamp(t + dt));
         let g = gap(a, b, (ns, nt));
         if g.is_nan() || g >= best {
             if g == best {

@@ -69,6 +69,9 @@ where
         core::mem::take(&mut clipper.candidates),
     );
     let same = 1e-7 * d.len();
+    for h in &hits {
+        std::eprintln!("raw {:e} {:e} {:e} closed {}", h.s, h.t, h.distance, closed);
+    }
     for h in &mut hits {
         // On a closed curve the end is the start.
         if closed && d.end() - h.t <= same {
@@ -95,19 +98,30 @@ where
 /// Splits `p` until the Bernstein coefficients of its tangent direction
 /// (`Δb_i`, or those of `X'W − XW'` for a rational piece) lie in an open
 /// half-plane: then the tangent turns by less than π and the part has no
-/// self-intersection.
+/// self-intersection. A part whose control points agree to rounding is a
+/// point and is not split: its directions are rounding noise, and a curve
+/// that dwells on a point (many equal control points) would otherwise be cut
+/// into tens of thousands of parts, all meeting all.
 fn simple_parts(
     p: BezierPiece<'static, DVec2>,
     depth: usize,
     out: &mut Vec<BezierPiece<'static, DVec2>>,
 ) {
-    if depth >= MAX_DEPTH || (p.has_hull() && directions_in_half_plane(&p)) {
+    if depth >= MAX_DEPTH || (p.has_hull() && (is_point(&p) || directions_in_half_plane(&p))) {
         out.push(p);
         return;
     }
     let (l, r) = p.split(0.5);
     simple_parts(l, depth + 1, out);
     simple_parts(r, depth + 1, out);
+}
+
+/// Whether the (projected) control points of `p` agree to a few ulps of its
+/// size: then the part, inside their box, is one point to rounding.
+fn is_point(p: &BezierPiece<'_, DVec2>) -> bool {
+    let b = p.control_box();
+    let spread = (b.max - b.min).max_element();
+    spread <= 16.0 * f64::EPSILON * b.min.abs().max(b.max.abs()).max_element()
 }
 
 fn directions_in_half_plane(p: &BezierPiece<'_, DVec2>) -> bool {
