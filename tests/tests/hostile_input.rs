@@ -620,6 +620,28 @@ fn greville_abscissae_of_knots_near_the_overflow_range_are_finite() {
 }
 
 #[test]
+fn greville_abscissae_of_a_huge_degree_take_linear_time() {
+    // Each abscissa once summed its n knots afresh: O(n m), 2^40 additions
+    // for this degree. The Bernstein knots of [a, b] have the abscissae
+    // a + (b − a) i/n.
+    let n = 1 << 20;
+    let g = terminates(move || {
+        KnotVector::clamped_with_interior(&[], n, 3.125, 38.5)
+            .unwrap()
+            .greville()
+    });
+    assert_eq!(g.len(), n + 1);
+    for (i, gi) in g.iter().enumerate().step_by(997) {
+        let want = 3.125 + 35.375 * i as f64 / n as f64;
+        assert!(
+            (gi - want).abs() <= 1e-13 * 38.5,
+            "abscissa {i}: {gi} against {want}"
+        );
+    }
+    assert_eq!((g[0], g[n]), (3.125, 38.5));
+}
+
+#[test]
 fn subnormal_weights_are_refused() {
     // Once NaN inside the domain: with weights of 5e-324 the denominator
     // underflowed to zero.

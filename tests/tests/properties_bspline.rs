@@ -385,6 +385,32 @@ proptest! {
 }
 
 proptest! {
+    /// Greville abscissae slide their window sums along the vector; on
+    /// knots that are multiples of 1/8 every sum is exact, so each abscissa
+    /// must be the window's exact sum divided once by the degree.
+    #[test]
+    fn greville_abscissae_are_the_window_averages(
+        n in 0usize..40,
+        mut inner in prop::collection::vec(-8000i32..8000, 0..120),
+    ) {
+        inner.sort();
+        let (a, b) = (-8001.0 / 8.0, 8001.0 / 8.0);
+        let inner: Vec<f64> = inner.iter().map(|k| f64::from(*k) / 8.0).collect();
+        let kv = KnotVector::clamped_with_interior(&inner, n, a, b);
+        prop_assume!(kv.is_ok()); // a knot repeated more than n + 1 times
+        let kv = kv.unwrap();
+        let t = kv.knots();
+        let g = kv.greville();
+        prop_assert_eq!(g.len(), kv.control_count());
+        for (i, gi) in g.iter().enumerate() {
+            let w = if n == 0 { &t[i..=i + 1] } else { &t[i + 1..=i + n] };
+            let exact = w.iter().sum::<f64>() / w.len() as f64;
+            prop_assert_eq!(*gi, exact, "abscissa {}", i);
+        }
+    }
+}
+
+proptest! {
     #![proptest_config(ProptestConfig::with_cases(100))]
 
     /// The cubic not-a-knot interpolant on its own five-diagonal band is the

@@ -558,22 +558,35 @@ impl KnotVector {
     /// The Greville abscissae `t*_i = (t_{i+1} + … + t_{i+n})/n`, i = 0..m−1
     /// (lecture Def. 4.3); for degree 0 the span midpoints. They give linear
     /// precision, `Σ N_i^n(u) t*_i = u` (lecture L1963).
+    ///
+    /// O(m) for any degree: each window's sum is the last one's with a knot
+    /// added and one taken away, in compensated (two-sum) arithmetic, and
+    /// summed afresh every `n` windows, so that no error builds up along the
+    /// vector. Knots so large that a window's sum would overflow are summed
+    /// scaled by a power of two (exactly).
     pub fn greville(&self) -> Vec<f64> {
         let n = self.degree;
+        let (first, w) = if n == 0 { (0, 2) } else { (1, n) };
+        let big = self.knots.iter().fold(0.0f64, |m, t| m.max(t.abs()));
+        // 2^-k with 2^k ≥ 4w: then w knots of the scaled vector sum below 2^1022
+        let scale = if big * (w as f64) < 1e300 {
+            1.0
+        } else {
+            let k = (usize::BITS - w.leading_zeros()) as usize + 2;
+            1.0 / crate::math::powi(2.0, k)
+        };
+        let knots = &self.knots[first..];
+        let mut sum = TwoSum::default();
         (0..self.control_count())
             .map(|i| {
-                let ts = if n == 0 {
-                    &self.knots[i..=i + 1]
+                if i % w == 0 {
+                    sum = TwoSum::default();
+                    knots[i..i + w].iter().for_each(|t| sum.add(t * scale));
                 } else {
-                    &self.knots[i + 1..=i + n]
-                };
-                let sum = ts.iter().sum::<f64>();
-                if sum.is_finite() {
-                    sum / ts.len() as f64
-                } else {
-                    // Knots near the overflow range: average without the sum.
-                    ts.iter().map(|t| t / ts.len() as f64).sum()
+                    sum.add(knots[i + w - 1] * scale);
+                    sum.add(-(knots[i - 1] * scale));
                 }
+                sum.value() / w as f64 / scale
             })
             .collect()
     }
@@ -638,4 +651,25 @@ fn check_knot_count(count: usize) -> Result<()> {
         });
     }
     Ok(())
+}
+
+/// A sum kept as `hi + lo` with `lo` the rounding errors of `hi`
+/// (Knuth's two-sum): as accurate as summing in twice the precision.
+#[derive(Clone, Copy, Default)]
+struct TwoSum {
+    hi: f64,
+    lo: f64,
+}
+
+impl TwoSum {
+    fn add(&mut self, x: f64) {
+        let s = self.hi + x;
+        let b = s - self.hi;
+        self.lo += (self.hi - (s - b)) + (x - b);
+        self.hi = s;
+    }
+
+    fn value(&self) -> f64 {
+        self.hi + self.lo
+    }
 }
