@@ -71,16 +71,44 @@ pub fn bernstein_all(n: usize, x: f64, out: &mut [f64]) -> Result<()> {
 /// The recursion of [`bernstein_all`] without checks; `out.len() = n + 1`.
 #[inline]
 pub(crate) fn bernstein_all_unchecked(x: f64, out: &mut [f64]) {
-    let y = 1.0 - x;
     out[0] = 1.0;
     for j in 1..out.len() {
-        // Level j from level j-1, right to left so that out[i-1] is still level j-1.
-        out[j] = x * out[j - 1];
-        for i in (1..j).rev() {
-            out[i] = x * out[i - 1] + y * out[i];
-        }
-        out[0] *= y;
+        raise_level(x, &mut out[..=j]);
     }
+}
+
+/// One level of the recursion `B_i^j = x B_{i−1}^{j−1} + (1 − x) B_i^{j−1}`:
+/// `out[..j]` holds the values of degree `j − 1` and receives those of
+/// degree `j = out.len() − 1` (right to left, so that `out[i − 1]` is still
+/// of the lower degree when it is read).
+#[inline]
+fn raise_level(x: f64, out: &mut [f64]) {
+    let (y, j) = (1.0 - x, out.len() - 1);
+    out[j] = x * out[j - 1];
+    for i in (1..j).rev() {
+        out[i] = x * out[i - 1] + y * out[i];
+    }
+    out[0] *= y;
+}
+
+/// The Bernstein values `B_i^n(x)` into `b` and their first derivatives
+/// `n (B_{i−1}^{n−1} − B_i^{n−1})` (lecture Thm. 3.2) into `d`, both of
+/// length `n + 1`: the values of degree `n − 1` serve both, so this costs
+/// one run of the recursion, not the two of [`bernstein_all`] and
+/// [`bernstein_deriv_all`].
+pub(crate) fn bernstein_with_deriv_unchecked(x: f64, b: &mut [f64], d: &mut [f64]) {
+    let n = b.len() - 1;
+    if n == 0 {
+        (b[0], d[0]) = (1.0, 0.0);
+        return;
+    }
+    bernstein_all_unchecked(x, &mut b[..n]);
+    for i in 0..=n {
+        let left = if i > 0 { b[i - 1] } else { 0.0 };
+        let right = if i < n { b[i] } else { 0.0 };
+        d[i] = n as f64 * (left - right);
+    }
+    raise_level(x, b);
 }
 
 /// The `k`-th derivatives of all `B_i^{Δ,n}` at `u` into `out` (length `n + 1`):
@@ -178,4 +206,27 @@ pub(crate) fn bernstein_product_rows<V: Vector>(a: &[V], c: &[f64], rows: &Produ
         }
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn values_with_derivatives_agree_with_the_separate_recursions() {
+        for n in 0..14 {
+            for x in [0.0, 0.125, 0.3, 0.5, 0.9, 1.0, -0.5, 1.75] {
+                let (mut b, mut d) = (vec![0.0; n + 1], vec![0.0; n + 1]);
+                bernstein_with_deriv_unchecked(x, &mut b, &mut d);
+                let (mut b0, mut d0) = (vec![0.0; n + 1], vec![0.0; n + 1]);
+                bernstein_all(n, x, &mut b0).unwrap();
+                bernstein_deriv_all(n, 1, x, Interval::UNIT, &mut d0).unwrap();
+                for i in 0..=n {
+                    assert!((b[i] - b0[i]).abs() <= 1e-14, "n = {n}, x = {x}: B_{i}");
+                    let scale = 1.0 + d0[i].abs();
+                    assert!((d[i] - d0[i]).abs() <= 1e-13 * scale, "n = {n}, x = {x}: B'_{i}");
+                }
+            }
+        }
+    }
 }

@@ -19,6 +19,7 @@ pub use basis_change::{
 };
 pub(crate) use bernstein::{
     ProductRows, bernstein_all_unchecked, bernstein_product, bernstein_product_rows,
+    bernstein_with_deriv_unchecked,
 };
 pub use bernstein::{bernstein, bernstein_all, bernstein_deriv_all, bernstein_on};
 pub use binomial::{binomial, binomial_exact, binomial_u64, pascal_row};

@@ -360,14 +360,7 @@ impl<V: Vector> BezierPatch<V> {
     pub fn eval_grid(&self, us: &[f64], vs: &[f64], out: &mut [V]) -> Result<()> {
         check_grid(us, vs, out.len())?;
         let (rows, cols, net) = (self.rows, self.cols, &self.net);
-        let len = vs.len().checked_mul(cols).ok_or(Error::TooLarge {
-            what: "Bernstein values of a grid",
-            requested: usize::MAX,
-        })?;
-        let mut bv = crate::vector::try_vec("Bernstein values of a grid", len, 0.0)?;
-        for (b, &v) in bv.chunks_exact_mut(cols).zip(vs) {
-            crate::poly::bernstein_all_unchecked(v, b);
-        }
+        let bv = v_table(vs, cols, crate::poly::bernstein_all_unchecked)?;
         let mut bu = alloc::vec![0.0; rows];
         let mut curve = alloc::vec![V::zero(); cols];
         for (&u, row) in us.iter().zip(out.chunks_exact_mut(vs.len().max(1))) {
@@ -411,14 +404,7 @@ impl<V: Vector> ParamSurfaceDeriv for BezierPatch<V> {
         check_grid(us, vs, out.len())?;
         let (n, m) = self.degree();
         let (w, cols) = (2 * (m + 1), self.cols);
-        let len = vs.len().checked_mul(w).ok_or(Error::TooLarge {
-            what: "Bernstein values of a grid",
-            requested: usize::MAX,
-        })?;
-        let mut bv = crate::vector::try_vec("Bernstein values of a grid", len, 0.0)?;
-        for (b, &v) in bv.chunks_exact_mut(w).zip(vs) {
-            basis_with_deriv(v, b);
-        }
+        let bv = v_table(vs, w, basis_with_deriv)?;
         let mut bu = alloc::vec![0.0; 2 * (n + 1)];
         let (mut c, mut d) = (alloc::vec![V::zero(); cols], alloc::vec![V::zero(); cols]);
         for (&u, row) in us.iter().zip(out.chunks_exact_mut(vs.len().max(1))) {
@@ -449,32 +435,26 @@ impl<V: Vector> ParamSurfaceDeriv for BezierPatch<V> {
     }
 }
 
-/// The Bernstein values `B_i^n(x)` of degree `n = out.len()/2 − 1` into
-/// the first half of `out` and their derivatives
-/// `n (B_{i−1}^{n−1} − B_i^{n−1})` into the second (lecture Thm. 3.2).
+/// A table of `stride` values for each of `vs`, filled by `fill(v, row)`:
+/// the Bernstein values of a grid's `v` parameters, computed once for all
+/// its rows.
+fn v_table(vs: &[f64], stride: usize, fill: impl Fn(f64, &mut [f64])) -> Result<Vec<f64>> {
+    let what = "Bernstein values of a grid";
+    let len = vs.len().checked_mul(stride).ok_or(Error::TooLarge {
+        what,
+        requested: usize::MAX,
+    })?;
+    let mut table = crate::vector::try_vec(what, len, 0.0)?;
+    for (row, &v) in table.chunks_exact_mut(stride).zip(vs) {
+        fill(v, row);
+    }
+    Ok(table)
+}
+
+/// [`crate::poly::bernstein_with_deriv_unchecked`] into the two halves of `out`.
 fn basis_with_deriv(x: f64, out: &mut [f64]) {
-    let k = out.len() / 2;
-    let (b, d) = out.split_at_mut(k);
-    let n = k - 1;
-    // degree n − 1 first, for the derivatives
-    crate::poly::bernstein_all_unchecked(x, &mut b[..n.max(1)]);
-    if n == 0 {
-        b[0] = 1.0;
-        d[0] = 0.0;
-        return;
-    }
-    for i in 0..=n {
-        let left = if i > 0 { b[i - 1] } else { 0.0 };
-        let right = if i < n { b[i] } else { 0.0 };
-        d[i] = n as f64 * (left - right);
-    }
-    // then degree n from it, right to left
-    let y = 1.0 - x;
-    b[n] = x * b[n - 1];
-    for i in (1..n).rev() {
-        b[i] = x * b[i - 1] + y * b[i];
-    }
-    b[0] *= y;
+    let (b, d) = out.split_at_mut(out.len() / 2);
+    crate::poly::bernstein_with_deriv_unchecked(x, b, d);
 }
 
 #[cfg(test)]
