@@ -224,7 +224,10 @@ mod tests {
                 for i in 0..=n {
                     assert!((b[i] - b0[i]).abs() <= 1e-14, "n = {n}, x = {x}: B_{i}");
                     let scale = 1.0 + d0[i].abs();
-                    assert!((d[i] - d0[i]).abs() <= 1e-13 * scale, "n = {n}, x = {x}: B'_{i}");
+                    assert!(
+                        (d[i] - d0[i]).abs() <= 1e-13 * scale,
+                        "n = {n}, x = {x}: B'_{i}"
+                    );
                 }
             }
         }

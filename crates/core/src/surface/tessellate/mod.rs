@@ -331,53 +331,94 @@ where
     };
     let (uu, vv) = (doubled(us), doubled(vs));
     let mut buf = Vec::new();
-    // by rows: the fresh u intervals, several at a time
-    let per = (BATCH / (3 * vv.len())).max(1);
-    let fresh: Vec<usize> = (0..fresh_u.len()).filter(|&i| fresh_u[i]).collect();
-    let mut lines = Vec::new();
-    for chunk in fresh.chunks(per) {
-        lines.clear();
-        lines.extend(
-            chunk
-                .iter()
-                .flat_map(|&i| uu[2 * i..2 * i + 3].iter().copied()),
-        );
-        buf.resize(lines.len() * vv.len(), DVec3::ZERO);
-        s.eval_grid(&lines, &vv, &mut buf)?;
-        for (k, &i) in chunk.iter().enumerate() {
-            for j in 0..split_v.len() {
-                let at = |a: usize, b: usize| buf[(3 * k + a) * vv.len() + 2 * j + b];
-                let (ask_u, ask_v) = cell_asks(at, tol)?;
-                split_u[i] |= ask_u;
-                split_v[j] |= ask_v;
-            }
-        }
-    }
-    // by columns: the fresh v intervals, for the cells not examined above
+    // by rows: the fresh u intervals, with every cell along them
+    let rows = Lines {
+        along: &uu,
+        across: &vv,
+        fresh: fresh_u,
+        by_rows: true,
+    };
+    rows.examine(s, |_| true, tol, split_u, split_v, &mut buf)?;
     if fresh_u.iter().all(|&f| f) {
         return Ok(());
     }
-    let per = (BATCH / (3 * uu.len())).max(1);
-    let fresh: Vec<usize> = (0..fresh_v.len()).filter(|&j| fresh_v[j]).collect();
-    for chunk in fresh.chunks(per) {
-        lines.clear();
-        lines.extend(
-            chunk
-                .iter()
-                .flat_map(|&j| vv[2 * j..2 * j + 3].iter().copied()),
-        );
-        buf.resize(uu.len() * lines.len(), DVec3::ZERO);
-        s.eval_grid(&uu, &lines, &mut buf)?;
-        for (k, &j) in chunk.iter().enumerate() {
-            for i in (0..split_u.len()).filter(|&i| !fresh_u[i]) {
-                let at = |a: usize, b: usize| buf[(2 * i + a) * lines.len() + 3 * k + b];
-                let (ask_u, ask_v) = cell_asks(at, tol)?;
-                split_u[i] |= ask_u;
-                split_v[j] |= ask_v;
+    // by columns: the fresh v intervals, for the cells not examined above
+    let columns = Lines {
+        along: &vv,
+        across: &uu,
+        fresh: fresh_v,
+        by_rows: false,
+    };
+    columns.examine(s, |i| !fresh_u[i], tol, split_v, split_u, &mut buf)
+}
+
+/// One direction of [`examine`]: the fresh intervals of `along` (grid
+/// values and midpoints interleaved), each sampled on the lines of its
+/// ends and middle across the whole of `across`; `by_rows` when `along`
+/// holds the `u` values.
+struct Lines<'a> {
+    along: &'a [f64],
+    across: &'a [f64],
+    fresh: &'a [bool],
+    by_rows: bool,
+}
+
+impl Lines<'_> {
+    /// Asks the cells of the fresh intervals whose index across `take`
+    /// admits, a batch of lines at a time, whether they split along or across.
+    fn examine<S>(
+        &self,
+        s: &S,
+        take: impl Fn(usize) -> bool,
+        tol: f64,
+        split_along: &mut [bool],
+        split_across: &mut [bool],
+        buf: &mut Vec<DVec3>,
+    ) -> Result<()>
+    where
+        S: ParamSurfaceDeriv<Point = DVec3> + ?Sized,
+    {
+        let (across, n) = (self.across, self.across.len());
+        let per = (BATCH / (3 * n)).max(1);
+        let fresh: Vec<usize> = (0..self.fresh.len()).filter(|&i| self.fresh[i]).collect();
+        let mut lines = Vec::new();
+        for chunk in fresh.chunks(per) {
+            lines.clear();
+            lines.extend(
+                chunk
+                    .iter()
+                    .flat_map(|&i| self.along[2 * i..2 * i + 3].iter().copied()),
+            );
+            buf.resize(lines.len() * n, DVec3::ZERO);
+            if self.by_rows {
+                s.eval_grid(&lines, across, buf)?;
+            } else {
+                s.eval_grid(across, &lines, buf)?;
+            }
+            let l = lines.len();
+            for (k, &i) in chunk.iter().enumerate() {
+                for j in (0..split_across.len()).filter(|&j| take(j)) {
+                    // sample (a, b) of the cell, a along u and b along v
+                    let at = |a: usize, b: usize| {
+                        if self.by_rows {
+                            buf[(3 * k + a) * n + 2 * j + b]
+                        } else {
+                            buf[(2 * j + a) * l + 3 * k + b]
+                        }
+                    };
+                    let (ask_u, ask_v) = cell_asks(at, tol)?;
+                    let (ask_along, ask_across) = if self.by_rows {
+                        (ask_u, ask_v)
+                    } else {
+                        (ask_v, ask_u)
+                    };
+                    split_along[i] |= ask_along;
+                    split_across[j] |= ask_across;
+                }
             }
         }
+        Ok(())
     }
-    Ok(())
 }
 
 /// Whether a cell asks for its u and its v interval to be halved (see
