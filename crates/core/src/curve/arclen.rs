@@ -46,7 +46,7 @@ fn adaptive<C: ParamCurveDeriv + ?Sized>(
     depth: usize,
 ) -> Result<f64> {
     let mut budget = MAX_PANELS;
-    adaptive_within(c, a, b, whole, tol, floor, depth, &mut budget)
+    adaptive_within(c, a, b, whole, None, tol, floor, depth, &mut budget)
 }
 
 /// The most panels one integral is split into (2^12, 2^17 evaluations of
@@ -63,6 +63,7 @@ fn adaptive_within<C: ParamCurveDeriv + ?Sized>(
     a: f64,
     b: f64,
     whole: f64,
+    halves: Option<[f64; 2]>,
     tol: f64,
     floor: f64,
     depth: usize,
@@ -73,7 +74,8 @@ fn adaptive_within<C: ParamCurveDeriv + ?Sized>(
     }
     *budget -= 1;
     let m = 0.5 * (a + b);
-    let (l, r) = (gauss(c, a, m), gauss(c, m, b));
+    // the halves' rules, unless the parent already ran them as its quarters
+    let [l, r] = halves.unwrap_or_else(|| [gauss(c, a, m), gauss(c, m, b)]);
     if !(l + r).is_finite() {
         return Err(Error::NumericOverflow { what: "arc length" });
     }
@@ -89,22 +91,36 @@ fn adaptive_within<C: ParamCurveDeriv + ?Sized>(
     if m <= a || m >= b {
         return Ok((l + r).max(chord));
     }
+    let mut quarters = None;
     if above_chord && (l + r - whole).abs() <= tol.max(floor) {
         // Two estimates can agree by chance near a speed that almost
         // vanishes (a complex zero close to the panel), both off alike:
         // the quarters must agree with the halves too.
         let (q1, q3) = (0.5 * (a + m), 0.5 * (m + b));
-        let quarters = gauss(c, a, q1) + gauss(c, q1, m) + gauss(c, m, q3) + gauss(c, q3, b);
-        if (quarters - (l + r)).abs() <= tol.max(floor) {
-            return Ok(quarters);
+        let q = [
+            gauss(c, a, q1),
+            gauss(c, q1, m),
+            gauss(c, m, q3),
+            gauss(c, q3, b),
+        ];
+        let sum = q[0] + q[1] + q[2] + q[3];
+        if (sum - (l + r)).abs() <= tol.max(floor) {
+            return Ok(sum);
         }
+        quarters = Some(q);
     }
     if depth == 0 {
         return Err(Error::ToleranceTooSmall { value: tol });
     }
     let half = 0.5 * tol;
-    Ok(adaptive_within(c, a, m, l, half, floor, depth - 1, budget)?
-        + adaptive_within(c, m, b, r, half, floor, depth - 1, budget)?)
+    let (left, right) = match quarters {
+        Some(q) => (Some([q[0], q[1]]), Some([q[2], q[3]])),
+        None => (None, None),
+    };
+    Ok(
+        adaptive_within(c, a, m, l, left, half, floor, depth - 1, budget)?
+            + adaptive_within(c, m, b, r, right, half, floor, depth - 1, budget)?,
+    )
 }
 
 /// The arc length `∫_a^b ‖F'(u)‖ du` (lecture eq. 6.1, Thm. 6.1) to the
@@ -251,7 +267,7 @@ fn search<C: ParamCurveDeriv + ?Sized>(
     let piece = |x: f64, y: f64, from: Known, budget: &mut usize| -> Result<Known> {
         let t = 0.5 * (allowance - from.spent);
         let len = if x < y {
-            adaptive_within(c, x, y, gauss(c, x, y), t, floor, 40, budget)?
+            adaptive_within(c, x, y, gauss(c, x, y), None, t, floor, 40, budget)?
         } else {
             0.0
         };

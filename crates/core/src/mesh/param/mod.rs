@@ -96,7 +96,8 @@ pub fn parametrize(
 /// mesh) or a system without a unique solution;
 /// [`crate::Error::ToleranceNotMet`] when the iterative solver does not
 /// converge; [`crate::Error::Degenerate`] for [`Solver::Direct`] without
-/// the `sparse` feature.
+/// the `sparse` feature, [`crate::Error::TooLarge`] with it for a system
+/// whose factor cannot be allocated.
 pub fn parametrize_with(
     mesh: &HalfEdgeMesh,
     border: &BorderMap,

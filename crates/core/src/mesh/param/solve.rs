@@ -178,7 +178,7 @@ fn direct(a: &Csr, rhs: &[Vec<f64>], symmetric: bool, at: &[DVec3]) -> Result<Ve
         requested: a.val.len(),
     };
     let x = if symmetric {
-        match cholesky(a, at, b.as_ref()) {
+        match cholesky(a, at, b.as_ref())? {
             Some(x) => x,
             // not positive definite after all: LU below
             None => return direct(a, rhs, false, at),
@@ -201,16 +201,25 @@ fn direct(a: &Csr, rhs: &[Vec<f64>], symmetric: bool, at: &[DVec3]) -> Result<Ve
 
 /// The sparse Cholesky solution of the symmetric system `a` (compressed
 /// rows, which are its compressed columns) for the columns of `b`, in a
-/// nested-dissection order of the unknowns by their positions `at`; `None`
-/// where `a` is not positive definite.
+/// nested-dissection order of the unknowns by their positions `at`;
+/// `Ok(None)` where `a` is not positive definite.
+///
+/// # Errors
+/// [`Error::TooLarge`] where the factor or its scratch cannot be allocated
+/// (or indexed).
 #[cfg(feature = "sparse")]
-fn cholesky(a: &Csr, at: &[DVec3], b: faer::MatRef<'_, f64>) -> Option<faer::Mat<f64>> {
-    use faer::dyn_stack::{MemBuffer, MemStack};
+fn cholesky(a: &Csr, at: &[DVec3], b: faer::MatRef<'_, f64>) -> Result<Option<faer::Mat<f64>>> {
+    use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
     use faer::perm::PermRef;
     use faer::sparse::linalg::cholesky::{
         CholeskySymbolicParams, SymmetricOrdering, factorize_symbolic_cholesky,
     };
     use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+    let too_large = |requested: usize| Error::TooLarge {
+        what: "sparse Cholesky factor",
+        requested,
+    };
+    let scratch = |req: StackReq| MemBuffer::try_new(req).map_err(|_| too_large(req.size_bytes()));
     let col: Vec<usize> = a.col.iter().map(|&c| c as usize).collect();
     let sym = SymbolicSparseColMatRef::new_unsorted_checked(a.n, a.n, &a.start, None, &col);
     let m = SparseColMatRef::new(sym, &a.val);
@@ -220,36 +229,35 @@ fn cholesky(a: &Csr, at: &[DVec3], b: faer::MatRef<'_, f64>) -> Option<faer::Mat
         inv[v] = k;
     }
     let perm = PermRef::new_checked(&fwd, &inv, a.n);
+    // faer's symbolic errors are index overflow and allocation failure
     let symbolic = factorize_symbolic_cholesky(
         sym,
         faer::Side::Lower,
         SymmetricOrdering::Custom(perm),
         CholeskySymbolicParams::default(),
     )
-    .ok()?;
+    .map_err(|_| too_large(usize::MAX))?;
     let par = faer::get_global_parallelism();
+    let len = symbolic.len_val();
     let mut values = Vec::new();
-    values.try_reserve_exact(symbolic.len_val()).ok()?;
-    values.resize(symbolic.len_val(), 0.0);
-    let mut scratch =
-        MemBuffer::try_new(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()))
-            .ok()?;
-    let llt = symbolic
-        .factorize_numeric_llt::<f64>(
-            &mut values,
-            m,
-            faer::Side::Lower,
-            Default::default(),
-            par,
-            MemStack::new(&mut scratch),
-            Default::default(),
-        )
-        .ok()?;
+    values.try_reserve_exact(len).map_err(|_| too_large(len))?;
+    values.resize(len, 0.0);
+    let mut work = scratch(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()))?;
+    let Ok(llt) = symbolic.factorize_numeric_llt::<f64>(
+        &mut values,
+        m,
+        faer::Side::Lower,
+        Default::default(),
+        par,
+        MemStack::new(&mut work),
+        Default::default(),
+    ) else {
+        return Ok(None); // a pivot that is not positive
+    };
     let mut x = b.to_owned();
-    let mut scratch =
-        MemBuffer::try_new(symbolic.solve_in_place_scratch::<f64>(b.ncols(), par)).ok()?;
-    llt.solve_in_place_with_conj(faer::Conj::No, x.as_mut(), par, MemStack::new(&mut scratch));
-    Some(x)
+    let mut work = scratch(symbolic.solve_in_place_scratch::<f64>(b.ncols(), par))?;
+    llt.solve_in_place_with_conj(faer::Conj::No, x.as_mut(), par, MemStack::new(&mut work));
+    Ok(Some(x))
 }
 
 #[cfg(not(feature = "sparse"))]
