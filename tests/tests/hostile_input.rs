@@ -641,6 +641,58 @@ fn greville_abscissae_of_a_huge_degree_take_linear_time() {
     assert_eq!((g[0], g[n]), (3.125, 38.5));
 }
 
+/// A periodic spline of degree 19 through 4096 wandering points.
+fn long_spline_of_degree_19() -> BSplineCurve<DVec2> {
+    let pts: Vec<DVec2> = (0..4096)
+        .map(|i| {
+            let a = i as f64 * 0.37;
+            DVec2::new(a.cos() * (1.0 + 0.1 * i as f64), (2.0 * a).sin())
+        })
+        .collect();
+    BSplineCurve::periodic(pts, 19).unwrap()
+}
+
+#[test]
+fn elevation_of_a_long_high_degree_spline_shares_its_blossoms() {
+    // Each elevated point once took n + 1 separate blossoms, O(m n³): a
+    // periodic spline of degree 19 with 65536 points took over ten seconds
+    // in the fuzz build. The blossoms share their de Boor steps now; the
+    // elevated curve must still be the curve.
+    let c = long_spline_of_degree_19();
+    let e = terminates({
+        let c = c.clone();
+        move || c.elevate().unwrap()
+    });
+    assert_eq!(e.degree(), 20);
+    let d = c.domain();
+    for k in 0..=200 {
+        let u = d.global(k as f64 / 200.0);
+        let (p, q) = (c.eval(u), e.eval(u));
+        assert!(
+            (p - q).length() <= 1e-10 * (1.0 + p.length()),
+            "u = {u}: {p} against {q}"
+        );
+    }
+}
+
+#[test]
+fn bezier_pieces_by_blossoms_of_a_long_high_degree_spline_share_their_steps() {
+    // O(L n³) once, like elevation; the pieces must be those of knot
+    // insertion.
+    let c = long_spline_of_degree_19();
+    let by_blossoms = terminates({
+        let c = c.clone();
+        move || c.to_bezier_spline_by_blossoms().unwrap()
+    });
+    let by_insertion = c.to_bezier_spline().unwrap();
+    assert_eq!(by_blossoms.segments().len(), by_insertion.segments().len());
+    for (s, t) in by_blossoms.segments().iter().zip(by_insertion.segments()) {
+        for (p, q) in s.points().iter().zip(t.points()) {
+            assert!((p - q).length() <= 1e-10 * (1.0 + q.length()), "{p} against {q}");
+        }
+    }
+}
+
 #[test]
 fn subnormal_weights_are_refused() {
     // Once NaN inside the domain: with weights of 5e-324 the denominator

@@ -63,7 +63,8 @@ impl<V: Vector> BSplineCurve<V> {
     /// The Bézier points of every piece from the polar form:
     /// `b_{j,r} = f_j(t_j^(n−r), t_{j+1}^r)` (lecture §4.5.2, method 2;
     /// Thm. 4.2, L1478-L1480). Equal to [`BSplineCurve::to_bezier_spline`]
-    /// up to rounding. O(L n³) for L pieces.
+    /// up to rounding. The `n + 1` blossoms of a piece share their de Boor
+    /// steps (see `two_value_blossoms`): O(L n²) for L pieces.
     ///
     /// ```
     /// use casteljau::{BSplineCurve, KnotVector};
@@ -87,18 +88,15 @@ impl<V: Vector> BSplineCurve<V> {
             });
         }
         let t = self.knots().knots();
-        let mut args = alloc::vec![0.0; n];
+        let depth = (usize::BITS - (n + 1).leading_zeros()) as usize + 1;
+        let mut scratch = alloc::vec![V::zero(); (n + 1) * depth];
         let mut segments = Vec::new();
         for j in n..self.points().len() {
             if t[j] < t[j + 1] {
-                let pts: Vec<V> = (0..=n)
-                    .map(|r| {
-                        for (k, a) in args.iter_mut().enumerate() {
-                            *a = if k < n - r { t[j] } else { t[j + 1] };
-                        }
-                        self.blossom_on_span(j, &args)
-                    })
-                    .collect();
+                let mut pts = alloc::vec![V::zero(); n + 1];
+                let w = &self.points()[j - n..=j];
+                let ends = (t[j], t[j + 1]);
+                self.two_value_blossoms(j, w, ends, (0, n), &mut pts, &mut scratch);
                 crate::vector::check_result("Bézier points", &pts)?;
                 segments.push(BezierCurve::with_interval(
                     pts,
@@ -107,6 +105,41 @@ impl<V: Vector> BSplineCurve<V> {
             }
         }
         BezierSpline::new(segments)
+    }
+
+    /// The blossoms `f_j(a^(n−r), b^r)` of span `j` for `r` in `lo..=hi`
+    /// into `out[r]`, from the de Boor points `w` after the steps that all
+    /// of them share: `n − hi` at `a` and `lo` at `b` (`w[n − hi + lo..]`
+    /// hold them). The blossom is symmetric, so the lower half of the range
+    /// shares `hi − mid` more steps at `a`, the upper half `mid + 1 − lo`
+    /// more at `b`; with `s = hi − lo + 1` points left to step, that is
+    /// `T(s) = 2 T(s/2) + O(s²)`, O(n²) for the piece instead of the O(n³)
+    /// of `n + 1` separate blossoms. `scratch` holds `n + 1` points for
+    /// each level of halving below this one.
+    fn two_value_blossoms(
+        &self,
+        j: usize,
+        w: &[V],
+        (a, b): (f64, f64),
+        (lo, hi): (usize, usize),
+        out: &mut [V],
+        scratch: &mut [V],
+    ) {
+        let n = self.degree();
+        let level = n - hi + lo;
+        if lo == hi {
+            out[lo] = w[n];
+            return;
+        }
+        let mid = (lo + hi) / 2;
+        let (buf, rest) = scratch.split_at_mut(n + 1);
+        for (u, steps, range) in [(a, hi - mid, (lo, mid)), (b, mid + 1 - lo, (mid + 1, hi))] {
+            buf[level..].copy_from_slice(&w[level..]);
+            for l in level..level + steps {
+                self.de_boor_step(j, buf, l, u);
+            }
+            self.two_value_blossoms(j, buf, (a, b), range, out, rest);
+        }
     }
 
     /// The B-spline of a C0 Bézier spline: knots of multiplicity `n` at the

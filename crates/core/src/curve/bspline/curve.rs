@@ -715,18 +715,24 @@ impl<V: Vector> BSplineCurve<V> {
     /// The blossom of the piece on span `j` (non-empty), arguments unchecked.
     pub(crate) fn blossom_on_span(&self, j: usize, args: &[f64]) -> V {
         let n = self.degree();
-        let t = self.knots.knots();
         crate::curve::bezier::with_scratch(&self.points[j - n..=j], |w| {
-            for k in 1..=n {
-                let u = args[k - 1];
-                for i in (j - n + k..=j).rev() {
-                    let q = i - (j - n);
-                    let a = (u - t[i]) / (t[i + n + 1 - k] - t[i]);
-                    w[q] = V::lerp(w[q - 1], w[q], a);
-                }
+            for (level, &u) in args.iter().enumerate() {
+                self.de_boor_step(j, w, level, u);
             }
             w[n]
         })
+    }
+
+    /// Step `level + 1` of the blossom's de Boor recursion on span `j`
+    /// (lecture Thm. 4.2) at the argument `u`, in place on `w[level..]`.
+    pub(crate) fn de_boor_step(&self, j: usize, w: &mut [V], level: usize, u: f64) {
+        let n = self.degree();
+        let t = self.knots().knots();
+        for q in (level + 1..=n).rev() {
+            let i = q + j - n;
+            let a = (u - t[i]) / (t[i + n - level] - t[i]);
+            w[q] = V::lerp(w[q - 1], w[q], a);
+        }
     }
 }
 

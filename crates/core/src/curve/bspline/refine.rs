@@ -299,7 +299,8 @@ impl<V: Vector> BSplineCurve<V> {
     /// the domain one knot is added at each end). The new control points are blossom
     /// values `d̄_l = f̄(t̄_{l+1}, …, t̄_{l+n+1})` of the elevated blossom
     /// `f̄(u_1..u_{n+1}) = 1/(n+1) Σ_k f(u_1..û_k..u_{n+1})` (lecture eq. 3.9,
-    /// applied piecewise with Thm. 4.2). O(m n³).
+    /// applied piecewise with Thm. 4.2). The `n + 1` blossoms of a point
+    /// share their de Boor steps (see `omitted_sum`): O(m n²).
     ///
     /// ```
     /// use casteljau::BSplineCurve;
@@ -339,7 +340,8 @@ impl<V: Vector> BSplineCurve<V> {
         let t = kv.knots();
         let mm = kv.control_count();
         let (dom_lo, dom_hi) = (n + 1, mm - 1);
-        let mut args = alloc::vec![0.0; n];
+        let depth = (usize::BITS - (n + 1).leading_zeros()) as usize + 1;
+        let mut scratch = alloc::vec![V::zero(); (n + 1) * depth];
         let mut points = Vec::with_capacity(mm);
         for l in 0..mm {
             // A non-empty span of the new vector inside the support and the domain.
@@ -354,20 +356,40 @@ impl<V: Vector> BSplineCurve<V> {
             let mid = 0.5 * (t[jn] + t[jn + 1]);
             let jo = self.knots().span_clamped(mid);
             let full = &t[l + 1..=l + n + 1];
-            let mut acc = V::zero();
-            for skip in 0..=n {
-                let mut q = 0;
-                for (k, &v) in full.iter().enumerate() {
-                    if k != skip {
-                        args[q] = v;
-                        q += 1;
-                    }
-                }
-                acc += self.blossom_on_span(jo, &args);
-            }
+            let w = &self.points()[jo - n..=jo];
+            let acc = self.omitted_sum(jo, w, 0, full, &mut scratch);
             points.push(acc / (n + 1) as f64);
         }
         check_result("elevated control points", &points)?;
         Ok(BSplineCurve::from_parts(kv, points))
+    }
+
+    /// `Σ_k f(args without args[k])`, the blossoms of span `j` at all
+    /// arguments but one, from the de Boor points `w` after `level` steps
+    /// (`w[level..]` hold them; `args.len() = n + 1 − level`). The blossom
+    /// is symmetric, so the arguments may be taken in any order: the
+    /// omissions from each half of `args` share the steps of the other
+    /// half, taken first. With `s = args.len()` that is
+    /// `T(s) = 2 T(s/2) + O(s n)`, O(n²) in all instead of the O(n³) of
+    /// `n + 1` separate blossoms. `scratch` holds `n + 1` points for each
+    /// level of halving below this one.
+    fn omitted_sum(&self, j: usize, w: &[V], level: usize, args: &[f64], scratch: &mut [V]) -> V {
+        let n = self.degree();
+        if args.len() == 1 {
+            return w[n]; // every other argument is taken: the blossom's value
+        }
+        let (first, second) = args.split_at(args.len() / 2);
+        let (buf, rest) = scratch.split_at_mut(n + 1);
+        let mut sum = V::zero();
+        for (take, omit) in [(second, first), (first, second)] {
+            buf[level..].copy_from_slice(&w[level..]);
+            let mut l = level;
+            for &u in take {
+                self.de_boor_step(j, buf, l, u);
+                l += 1;
+            }
+            sum += self.omitted_sum(j, buf, l, omit, rest);
+        }
+        sum
     }
 }
