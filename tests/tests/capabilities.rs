@@ -332,6 +332,15 @@ proptest! {
             let slack = 2.2e-10 + 16.0 * f64::EPSILON * lp;
             prop_assert!((at - lp * k as f64 / 6.0).abs() <= slack, "sample {}: {} of {}", k, at, lp);
         }
+        // and over the whole domain, corners and all, piece by piece
+        let us = c.arclen_samples(9, 1e-10).unwrap();
+        prop_assert_eq!((us[0], us[8]), (d.start(), d.end()));
+        prop_assert!(us.windows(2).all(|w| w[0] <= w[1]));
+        for (k, u) in us.iter().enumerate() {
+            let at = c.arclen_between(d.start(), *u, 1e-11).unwrap();
+            let slack = 2.2e-10 + 16.0 * f64::EPSILON * l;
+            prop_assert!((at - l * k as f64 / 8.0).abs() <= slack, "sample {}: {} of {}", k, at, l);
+        }
     }
 
     #[test]

@@ -130,6 +130,13 @@ fn adaptive_within<C: ParamCurveDeriv + ?Sized>(
 /// the negative length. Tolerances below the
 /// rounding of the length (`4ε·L`) are raised to it.
 ///
+/// The speed is integrated as one smooth function: a corner inside
+/// `[a, b]` (a join of a piecewise curve where the speed jumps) keeps the
+/// panel around it from converging, whatever `tol`, and ends in
+/// [`Error::ToleranceTooSmall`]. For the curve types of this crate the
+/// methods of [`crate::curve::ParamCurveArclen`] (`arclen_between`,
+/// `inv_arclen`, `arclen_samples`) integrate piece by piece instead.
+///
 /// ```
 /// use casteljau::curve::{conic::circular_arc, arclen::arc_length};
 /// use glam::DVec2;
@@ -318,7 +325,10 @@ fn search<C: ParamCurveDeriv + ?Sized>(
 }
 
 /// `count ≥ 2` parameters at equal arc-length steps from `a` to `b`
-/// (arc-length-uniform sampling; the ends are exact).
+/// (arc-length-uniform sampling; the ends are exact). Integrates across
+/// corners as [`arc_length`] does; see
+/// [`ParamCurveArclen::arclen_samples`](crate::curve::ParamCurveArclen::arclen_samples)
+/// for piecewise curves.
 ///
 /// ```
 /// use casteljau::curve::{conic::circular_arc, arclen::sample_by_arc_length};
@@ -470,4 +480,60 @@ pub(crate) fn piecewise_param_at_length<C: ParamCurveBezier + ?Sized>(
         what: "arc length",
         value: s,
     })
+}
+
+/// `count ≥ 2` parameters at equal arc-length steps over the domain of `c`,
+/// the ends exact: [`sample_by_arc_length`] on the Bézier pieces of `c`.
+/// The length of each piece is found to its share of `tol`, so that a
+/// corner at a join costs nothing; then each sample is searched for on its
+/// piece alone, from the sample before it when that lies on the same piece.
+///
+/// # Errors
+/// As [`sample_by_arc_length`].
+pub(crate) fn piecewise_samples<C: ParamCurveBezier + ?Sized>(
+    c: &C,
+    count: usize,
+    tol: f64,
+) -> Result<Vec<f64>> {
+    if count < 2 {
+        return Err(Error::TooShort {
+            what: "samples",
+            needed: 2,
+            got: count,
+        });
+    }
+    crate::curve::check_samples(count)?;
+    crate::vector::check_tolerance(tol)?;
+    let d = c.domain();
+    let (parts, floor) = stretches(c, d.start(), d.end());
+    let mut lengths = Vec::with_capacity(parts.len());
+    for &part in &parts {
+        lengths.push(stretch_length(c, part, d.len(), tol, floor)?);
+    }
+    let total: f64 = lengths.iter().sum();
+    let mut out = crate::vector::try_vec("samples", count, d.start())?;
+    out[count - 1] = d.end();
+    let mut budget = (4 * MAX_PANELS).saturating_add(16 * count);
+    // the piece of the last sample, the length before it, and where on it
+    // the last sample lies
+    let (mut i, mut before) = (0, 0.0);
+    let mut from = (parts[0].0, Known::start());
+    for (k, o) in out.iter_mut().enumerate().take(count - 1).skip(1) {
+        let s = total * (k as f64 / (count - 1) as f64);
+        while i + 1 < parts.len() && s > before + lengths[i] {
+            before += lengths[i];
+            i += 1;
+            from = (parts[i].0, Known::start());
+        }
+        let len = lengths[i];
+        let ends = [from, (parts[i].1, Known::end(len))];
+        let local = (s - before).clamp(0.0, len);
+        // the chain along this piece may spend a tenth of `tol`, in shares
+        // that grow with the samples (as in `sample_by_arc_length`)
+        let share = (local / len).max(1.0 / (count - 1) as f64).min(1.0);
+        let (u, at) = search(c, ends, local, len, tol, 0.1 * tol * share, &mut budget)?;
+        from = (u, at);
+        *o = u;
+    }
+    Ok(out)
 }

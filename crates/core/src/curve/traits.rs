@@ -141,6 +141,32 @@ pub trait ParamCurveArclen: ParamCurveBezier {
     fn inv_arclen(&self, s: f64, accuracy: f64) -> Result<f64> {
         crate::curve::arclen::piecewise_param_at_length(self, s, accuracy)
     }
+
+    /// `count ≥ 2` parameters at equal arc-length steps over the domain
+    /// (the ends exact), each to `accuracy` in length; piece by piece, so
+    /// that corners at the joins cost nothing (unlike
+    /// [`crate::curve::arclen::sample_by_arc_length`], which integrates
+    /// across them).
+    ///
+    /// ```
+    /// use casteljau::prelude::*;
+    /// use casteljau::BezierSpline;
+    /// use glam::DVec2;
+    /// // two segments of lengths 1 and 3 meeting at a right angle
+    /// let p = [DVec2::ZERO, DVec2::X, DVec2::new(1.0, 3.0)];
+    /// let s = BezierSpline::from_joined_points(&p, 1, &[0.0, 1.0, 2.0])?;
+    /// let u = s.arclen_samples(5, 1e-12)?;
+    /// assert_eq!((u[0], u[4]), (0.0, 2.0));
+    /// assert!((s.eval(u[1]) - DVec2::new(1.0, 0.0)).length() < 1e-11);
+    /// assert!((s.eval(u[2]) - DVec2::new(1.0, 1.0)).length() < 1e-11);
+    /// # Ok::<(), casteljau::Error>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`crate::curve::arclen::sample_by_arc_length`].
+    fn arclen_samples(&self, count: usize, accuracy: f64) -> Result<alloc::vec::Vec<f64>> {
+        crate::curve::arclen::piecewise_samples(self, count, accuracy)
+    }
 }
 
 /// The nearest point of a curve to a query point, to an explicit accuracy

@@ -370,7 +370,7 @@ impl<V: Vector> BSplineCurve<V> {
     /// is symmetric, so the arguments may be taken in any order: the
     /// omissions from each half of `args` share the steps of the other
     /// half, taken first. With `s = args.len()` that is
-    /// `T(s) = 2 T(s/2) + O(s n)`, O(n²) in all instead of the O(n³) of
+    /// `T(s) = 2 T(s/2) + O(s²)`, O(n²) in all instead of the O(n³) of
     /// `n + 1` separate blossoms. `scratch` holds `n + 1` points for each
     /// level of halving below this one.
     fn omitted_sum(&self, j: usize, w: &[V], level: usize, args: &[f64], scratch: &mut [V]) -> V {
