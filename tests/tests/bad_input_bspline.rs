@@ -103,18 +103,27 @@ fn knots_that_f64_cannot_tell_apart_and_points_that_overflow() {
         KnotVector::new(vec![-1e308, -1e308, 1e308, 1e308], 1),
         Err(Error::NumericOverflow { .. })
     ));
-    // de Boor points so large that the kept Bézier pieces overflow
+    // de Boor points near the end of the range (they were refused while
+    // the kept Bézier pieces could overflow): finite everywhere inside,
+    // one by one and in batches
     let t = KnotVector::clamped(4, 3, 0.0, 1.0).unwrap();
-    assert!(matches!(
-        BSplineCurve::new(t.clone(), vec![0.0, 1.5e308, -1.5e308, 0.0]),
-        Err(Error::NumericOverflow { .. })
-    ));
-    let c = BSplineCurve::new(t, vec![0.0, 1e300, -1e300, 0.0]).unwrap();
-    assert!((0..=20).all(|k| c.eval(f64::from(k) / 20.0).is_finite()));
-    // and a NURBS weight that makes them overflow
+    let us: Vec<f64> = (0..=20).map(|k| f64::from(k) / 20.0).collect();
+    let c = BSplineCurve::new(t, vec![0.0, 1.5e308, -1.5e308, 0.0]).unwrap();
+    let mut out = vec![0.0; us.len()];
+    c.eval_many(&us, &mut out).unwrap();
+    assert!(us.iter().zip(&out).all(|(&u, v)| c.eval(u).is_finite() && v.is_finite()));
+    // and a NURBS weight that takes its homogeneous points there
     let circle = casteljau::NurbsCurve::circle(DVec2::new(-3.5, -4.0), 2.0).unwrap();
     let mut w = circle.weights().to_vec();
     w[3] = 1.9e307;
+    let c = casteljau::NurbsCurve::new(circle.knots().clone(), circle.points().to_vec(), w)
+        .unwrap();
+    let mut out = vec![DVec2::ZERO; us.len()];
+    c.eval_many(&us, &mut out).unwrap();
+    assert!(out.iter().all(|p| p.is_finite()), "{out:?}");
+    // a homogeneous point that does overflow
+    let mut w = circle.weights().to_vec();
+    w[3] = 1.7e308;
     assert!(matches!(
         casteljau::NurbsCurve::new(circle.knots().clone(), circle.points().to_vec(), w),
         Err(Error::NumericOverflow { .. })

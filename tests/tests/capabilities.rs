@@ -496,7 +496,9 @@ fn weights_and_points_are_edited_in_place() {
     )
     .unwrap();
     assert_eq!(c, rebuilt);
-    // B-spline points whose Bézier pieces would overflow are refused, the curve kept
+    // a B-spline point at the end of the range is taken, and the curve
+    // stays finite inside its domain; a non-finite one is refused, the
+    // curve kept
     let mut b = BSplineCurve::clamped_uniform(
         vec![DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y, DVec2::ZERO],
         2,
@@ -504,10 +506,13 @@ fn weights_and_points_are_edited_in_place() {
     .unwrap();
     let b0 = b.clone();
     assert!(matches!(
-        b.set_point(2, DVec2::splat(f64::MAX)),
-        Err(Error::NumericOverflow { .. })
+        b.set_point(2, DVec2::new(f64::INFINITY, 0.0)),
+        Err(Error::NonFinite { .. })
     ));
     assert_eq!(b, b0);
+    b.set_point(2, DVec2::splat(f64::MAX)).unwrap();
+    let d = b.domain();
+    assert!((0..=16).all(|k| b.eval(d.global(f64::from(k) / 16.0)).is_finite()));
 }
 
 #[test]

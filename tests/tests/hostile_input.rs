@@ -688,8 +688,67 @@ fn bezier_pieces_by_blossoms_of_a_long_high_degree_spline_share_their_steps() {
     assert_eq!(by_blossoms.segments().len(), by_insertion.segments().len());
     for (s, t) in by_blossoms.segments().iter().zip(by_insertion.segments()) {
         for (p, q) in s.points().iter().zip(t.points()) {
-            assert!((p - q).length() <= 1e-10 * (1.0 + q.length()), "{p} against {q}");
+            assert!(
+                (p - q).length() <= 1e-10 * (1.0 + q.length()),
+                "{p} against {q}"
+            );
         }
+    }
+}
+
+#[test]
+fn splines_near_the_end_of_the_range_evaluate_finite_inside_their_domain() {
+    // The piece table scaled Bézier points by binomials for Horner's
+    // scheme: C(8, 4) times 1e306 overflowed, and eval, eval_many and the
+    // Bézier pieces came back infinite inside the domain (a NURBS circle
+    // at y = 1.4e306, elevated to degree 14, was the fuzzer's find). Such
+    // pieces are kept unscaled now, for de Casteljau's scheme.
+    let close = |p: DVec2, q: DVec2| (p - q).length() <= 1e-13 * q.length();
+    let big: Vec<DVec2> = (0..12)
+        .map(|i| {
+            DVec2::new(
+                1e306 * (1.0 + i as f64 / 7.0),
+                -1.5e306 * ((i % 3) as f64 - 1.0),
+            )
+        })
+        .collect();
+    let us: Vec<f64> = (0..=64).map(|k| k as f64 / 64.0).collect();
+    for n in [2, 3, 5, 8] {
+        let c = BSplineCurve::clamped_uniform(big.clone(), n).unwrap();
+        let mut out = vec![DVec2::ZERO; us.len()];
+        c.eval_many(&us, &mut out).unwrap();
+        for (&u, p) in us.iter().zip(&out) {
+            let truth = c.de_boor(u).unwrap().point();
+            assert!(
+                close(c.eval(u), truth) && close(*p, truth),
+                "degree {n} at {u}: {p}"
+            );
+        }
+        for b in c.to_bezier_spline().unwrap().segments() {
+            assert!(b.points().iter().all(|p| p.is_finite()), "degree {n}");
+        }
+    }
+    // the fuzzer's circle, elevated
+    let mut c = NurbsCurve::circle(DVec2::new(-4.75, 1.371_616_401_727_434e306), 4.875).unwrap();
+    for _ in 0..6 {
+        c = c.elevate().unwrap();
+    }
+    let mut out = vec![DVec2::ZERO; us.len()];
+    let d = c.domain();
+    let params: Vec<f64> = us.iter().map(|&x| d.global(x)).collect();
+    c.eval_many(&params, &mut out).unwrap();
+    assert!(out.iter().all(|p| p.is_finite()), "{out:?}");
+    // degrees whose binomials overflow
+    let pts: Vec<DVec2> = (0..1100)
+        .map(|i| DVec2::new(i as f64, (i % 7) as f64))
+        .collect();
+    let c = BSplineCurve::clamped_uniform(pts, 1099).unwrap();
+    for u in [0.25, 0.5, 0.9] {
+        let truth = c.de_boor(u).unwrap().point();
+        assert!(
+            (c.eval(u) - truth).length() <= 1e-9 * (1.0 + truth.length()),
+            "at {u}"
+        );
     }
 }
 

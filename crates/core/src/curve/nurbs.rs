@@ -141,8 +141,8 @@ impl<V: Projective> NurbsCurve<V> {
     ///
     /// # Errors
     /// [`Error::IndexOutOfRange`]; [`Error::NonFinite`];
-    /// [`Error::NumericOverflow`] for a point whose homogeneous form or
-    /// Bézier pieces overflow; the curve is unchanged on error.
+    /// [`Error::NumericOverflow`] for a point whose homogeneous form
+    /// overflows; the curve is unchanged on error.
     pub fn set_point(&mut self, i: usize, p: V) -> Result<()> {
         let w = self.weights.get(i).copied().unwrap_or(1.0);
         let h = crate::vector::lift_control(i, self.points.len(), p, w)?;

@@ -141,15 +141,16 @@ impl<V: Vector> BSplineCurve<V> {
     /// # Errors
     /// [`Error::LengthMismatch`] for the wrong number of points;
     /// [`Error::NonFinite`] for a NaN or infinite coordinate;
-    /// [`Error::NumericOverflow`] for points so large that the Bézier pieces
-    /// kept for evaluation overflow (coordinates near `f64::MAX / 2^n`).
+    /// [`Error::NumericOverflow`] for a knot span too short for the
+    /// reciprocal of its length. Points anywhere in the f64 range are
+    /// fine: pieces whose scaled form could overflow are evaluated by de
+    /// Casteljau's scheme, within the convex hull.
     ///
     /// ```
-    /// use casteljau::{BSplineCurve, Error, KnotVector};
+    /// use casteljau::{BSplineCurve, KnotVector};
     /// let t = KnotVector::clamped(3, 2, 0.0, 1.0)?;
-    /// assert!(BSplineCurve::new(t.clone(), vec![0.0, 1e300, 1.0]).is_ok());
-    /// let big = BSplineCurve::new(t, vec![0.0, 1.7e308, 1.0]);
-    /// assert!(matches!(big, Err(Error::NumericOverflow { .. })));
+    /// let big = BSplineCurve::new(t, vec![0.0, 1.7e308, 1.0])?;
+    /// assert_eq!(big.eval(0.5), 0.25 + 0.5 * 1.7e308);
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     pub fn new(knots: KnotVector, points: Vec<V>) -> Result<Self> {
@@ -161,12 +162,6 @@ impl<V: Vector> BSplineCurve<V> {
             });
         }
         check_finite("de Boor points", &points)?;
-        let limit = piece_limit(knots.degree());
-        if points.iter().any(|p| p.max_abs() > limit) {
-            return Err(Error::NumericOverflow {
-                what: "de Boor points too large: their Bézier pieces overflow",
-            });
-        }
         // 1/(t_{j+1} − t_j) must be finite for every non-empty span
         let t = knots.knots();
         if t.windows(2)
@@ -239,9 +234,8 @@ impl<V: Vector> BSplineCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// [`Error::IndexOutOfRange`], [`Error::NonFinite`];
-    /// [`Error::NumericOverflow`] if the Bézier pieces could overflow
-    /// (coordinates near `f64::MAX / 2^n`; the curve is then unchanged).
+    /// [`Error::IndexOutOfRange`], [`Error::NonFinite`] (the curve is then
+    /// unchanged).
     pub fn set_point(&mut self, i: usize, p: V) -> Result<()> {
         if i >= self.points.len() {
             return Err(Error::IndexOutOfRange {
@@ -251,11 +245,6 @@ impl<V: Vector> BSplineCurve<V> {
             });
         }
         check_finite("de Boor point", core::slice::from_ref(&p))?;
-        if p.max_abs() > piece_limit(self.degree()) {
-            return Err(Error::NumericOverflow {
-                what: "Bézier pieces of the B-spline",
-            });
-        }
         self.points[i] = p;
         self.pieces = OnceBox::new();
         Ok(())
@@ -353,6 +342,9 @@ impl<V: Vector> BSplineCurve<V> {
         match n {
             1 => V::lerp(p[0], p[1], x),
             3 => crate::kernel::cubic_bernstein(&[p[0], p[1], p[2], p[3]], x),
+            _ if pieces.is_plain(k) => {
+                crate::kernel::with_scratch(p, |w| crate::kernel::de_casteljau_in_place(w, x))
+            }
             _ => crate::kernel::bernstein_horner(p, x),
         }
     }
@@ -525,6 +517,14 @@ impl<V: Vector> BSplineCurve<V> {
                 out[i] = map(self.eval_on_span(j, u));
                 i += 1;
                 let (lo, hi) = (t[j], t[j + 1]);
+                if pieces.is_plain(j - 3) {
+                    // points whose power form would overflow: the Bernstein sum
+                    while i < params.len() && lo <= params[i] && params[i] < hi {
+                        out[i] = map(self.eval_on_span(j, params[i]));
+                        i += 1;
+                    }
+                    continue;
+                }
                 let b = &pieces.points[(j - 3) * 4..(j - 2) * 4];
                 let c = crate::kernel::power_of_cubic([b[0], b[1], b[2], b[3]]);
                 let inv = pieces.inv_len[j - 3];
@@ -740,10 +740,17 @@ impl<V: Vector> BSplineCurve<V> {
 /// and 3) and the reciprocal `1/(t_{j+1} − t_j)` of the span's length, so
 /// that evaluation needs no division; empty spans hold zeros and 1 (they
 /// are never evaluated).
+///
+/// A piece whose scaled points or sums could overflow (points near the
+/// end of the f64 range, or degrees whose binomials do) is stored as it
+/// is and marked `plain`: it is evaluated by de Casteljau's scheme, whose
+/// convex combinations stay within its points. `plain` is empty when no
+/// piece is.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct PieceTable<V: Vector> {
     pub(crate) points: Vec<V>,
     pub(crate) inv_len: Vec<f64>,
+    plain: Vec<bool>,
 }
 
 impl<V: Vector> PieceTable<V> {
@@ -759,12 +766,37 @@ impl<V: Vector> PieceTable<V> {
                 alloc::vec![V::zero(); spans * (n + 1)]
             },
             inv_len: alloc::vec![1.0; spans],
+            plain: Vec::new(),
         };
         let mut lattice = Vec::with_capacity((n + 1) * (n + 1));
         for j in n..points.len() {
             table.fill_piece(knots, points, j, &mut lattice);
         }
         table
+    }
+
+    /// Whether piece `k` (of span `k + n`) is stored unscaled, for de
+    /// Casteljau's scheme.
+    #[inline]
+    pub(crate) fn is_plain(&self, k: usize) -> bool {
+        !self.plain.is_empty() && self.plain[k]
+    }
+
+    /// Marks piece `k` plain.
+    fn mark_plain(&mut self, k: usize) {
+        if self.plain.is_empty() {
+            self.plain = alloc::vec![false; self.inv_len.len()];
+        }
+        self.plain[k] = true;
+    }
+
+    /// Whether sums of the points `p` weighted by up to `2^bits` could
+    /// overflow (or a point is not finite).
+    fn could_overflow(p: &[V], bits: usize) -> bool {
+        let big = p.iter().fold(0.0f64, |m, q| m.max(q.max_abs()));
+        // MAX / 2^(bits + 1), 0 once 2^(bits + 1) is out of range
+        let limit = f64::MAX * crate::math::powi(0.5, bits + 1);
+        big.is_nan() || big > limit
     }
 
     /// The Bézier points `b_r = f_j(t_j^(n−r), t_{j+1}^r)` of span `j`
@@ -815,6 +847,11 @@ impl<V: Vector> PieceTable<V> {
             let out = &mut self.points[k0 * w..(k0 + 1) * w];
             out.copy_from_slice(&[b0, b1, b2, b3]);
             self.inv_len[k0] = 1.0 / (b - a);
+            // the Bernstein sum stays within the points; only the power
+            // form of the batches (sums of up to 27 points) could not
+            if Self::could_overflow(&[b0, b1, b2, b3], 5) {
+                self.mark_plain(k0);
+            }
             return;
         }
         // lattice[r][q]: state r (r arguments equal to b), point q of the level.
@@ -864,12 +901,17 @@ impl<V: Vector> PieceTable<V> {
                 }
             }
         }
-        for r in 0..=n {
-            let mut p = lattice[r * w + n];
-            if n != 1 && n != 3 {
-                p = p * crate::poly::binomial(n, r);
+        let out = &mut self.points[k0 * w..(k0 + 1) * w];
+        for (r, o) in out.iter_mut().enumerate() {
+            *o = lattice[r * w + n];
+        }
+        // Horner's sums of the scaled points reach 2^n times the points
+        if n != 1 && Self::could_overflow(out, n) {
+            self.mark_plain(k0);
+        } else if n != 1 {
+            for (r, o) in out.iter_mut().enumerate() {
+                *o = *o * crate::poly::binomial(n, r);
             }
-            self.points[k0 * w + r] = p;
         }
         self.inv_len[k0] = 1.0 / (b - a);
     }
@@ -959,6 +1001,7 @@ impl<V: Vector> ParamCurveBezier for BSplineCurve<V> {
                 let stored = &pieces.points[(j - n) * w..(j - n + 1) * w];
                 match n {
                     1 | 3 => buf.extend_from_slice(stored),
+                    _ if pieces.is_plain(j - n) => buf.extend_from_slice(stored),
                     _ => buf.extend(
                         stored
                             .iter()
@@ -984,17 +1027,4 @@ impl<V: Vector> crate::curve::ParamCurveSplit for BSplineCurve<V> {
     fn with_domain(&self, to: Interval) -> Result<Self> {
         BSplineCurve::with_domain(self, to)
     }
-}
-
-/// The largest coordinate a de Boor point may have: the Bézier pieces are
-/// convex combinations of the de Boor points, scaled by `C(n, r)` for
-/// Horner's scheme (degrees other than 1 and 3), whose sums reach `2^n`
-/// times the largest of them.
-fn piece_limit(n: usize) -> f64 {
-    let scale = if n == 1 || n == 3 {
-        1.0
-    } else {
-        crate::poly::binomial(n, n / 2)
-    };
-    f64::MAX / (scale * crate::math::powi(2.0, n.min(1023)))
 }
