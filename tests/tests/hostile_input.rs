@@ -753,6 +753,46 @@ fn splines_near_the_end_of_the_range_evaluate_finite_inside_their_domain() {
 }
 
 #[test]
+fn one_evaluation_of_a_long_spline_of_high_degree_builds_no_table() {
+    // The first evaluation built the Bézier pieces of every span, O(m n³)
+    // steps and (n + 1) m points: 1 GB and over ten seconds for a degree-23
+    // spline of 2.6 million points. Beyond MAX_PIECE_TABLE entries (or
+    // MAX_PIECE_TABLE_WORK steps) the curve is evaluated by de Boor's
+    // scheme at each parameter; points, batches and pieces must agree
+    // with the scheme's record and with a curve small enough for a table.
+    use casteljau::curve::bspline::MAX_PIECE_TABLE;
+    let n = 23;
+    let m = MAX_PIECE_TABLE / (n + 1) + 64;
+    let pts: Vec<DVec2> = (0..m)
+        .map(|i| DVec2::new((i as f64 * 0.37).cos(), (i as f64 * 0.11).sin()))
+        .collect();
+    let c = BSplineCurve::periodic(pts.clone(), n).unwrap();
+    let d = c.domain();
+    let us: Vec<f64> = (0..=50).map(|k| d.global(k as f64 / 50.0)).collect();
+    let got = terminates({
+        let (c, us) = (c.clone(), us.clone());
+        move || us.iter().map(|&u| c.eval(u)).collect::<Vec<_>>()
+    });
+    let mut batch = vec![DVec2::ZERO; us.len()];
+    c.eval_many(&us, &mut batch).unwrap();
+    for ((&u, p), q) in us.iter().zip(&got).zip(&batch) {
+        let truth = c.de_boor(u).unwrap().point();
+        assert!((*p - truth).length() <= 1e-13 && p == q, "at {u}: {p} against {truth}");
+    }
+    // the first pieces, made when asked for, against those of a short
+    // curve with the same first points (and so the same first spans)
+    let short = BSplineCurve::periodic(pts[..400].to_vec(), n).unwrap();
+    use casteljau::curve::ParamCurveBezier;
+    let (a, b) = (ParamCurveBezier::pieces(&c), ParamCurveBezier::pieces(&short));
+    for (p, q) in a.iter().zip(&b).take(100) {
+        assert_eq!(p.domain(), q.domain());
+        for (x, y) in p.weighted_points().iter().zip(q.weighted_points()) {
+            assert!((*x - *y).length() <= 1e-12, "{x} against {y}");
+        }
+    }
+}
+
+#[test]
 fn subnormal_weights_are_refused() {
     // Once NaN inside the domain: with weights of 5e-324 the denominator
     // underflowed to zero.

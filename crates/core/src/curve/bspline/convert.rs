@@ -88,15 +88,11 @@ impl<V: Vector> BSplineCurve<V> {
             });
         }
         let t = self.knots().knots();
-        let depth = (usize::BITS - (n + 1).leading_zeros()) as usize + 1;
-        let mut scratch = alloc::vec![V::zero(); (n + 1) * depth];
         let mut segments = Vec::new();
         for j in n..self.points().len() {
             if t[j] < t[j + 1] {
                 let mut pts = alloc::vec![V::zero(); n + 1];
-                let w = &self.points()[j - n..=j];
-                let ends = (t[j], t[j + 1]);
-                self.two_value_blossoms(j, w, ends, (0, n), &mut pts, &mut scratch);
+                self.bezier_points(j, &mut pts);
                 crate::vector::check_result("Bézier points", &pts)?;
                 segments.push(BezierCurve::with_interval(
                     pts,
@@ -105,6 +101,18 @@ impl<V: Vector> BSplineCurve<V> {
             }
         }
         BezierSpline::new(segments)
+    }
+
+    /// The Bézier points `f_j(t_j^(n−r), t_{j+1}^r)` of the non-empty span
+    /// `j` into `out` (`n + 1` of them; degree `n ≥ 1`).
+    pub(crate) fn bezier_points(&self, j: usize, out: &mut [V]) {
+        let n = self.degree();
+        let t = self.knots().knots();
+        let depth = (usize::BITS - (n + 1).leading_zeros()) as usize + 1;
+        crate::kernel::with_zeroed::<V, 64, ()>((n + 1) * depth, V::zero(), |scratch| {
+            let w = &self.points()[j - n..=j];
+            self.two_value_blossoms(j, w, (t[j], t[j + 1]), (0, n), out, scratch);
+        });
     }
 
     /// The blossoms `f_j(a^(n−r), b^r)` of span `j` for `r` in `lo..=hi`

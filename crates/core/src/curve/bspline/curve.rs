@@ -275,8 +275,8 @@ impl<V: Vector> BSplineCurve<V> {
             // the common case inline: one slice check, the cubic sum
             let k = j - 3;
             let pieces = self.pieces();
-            let x = self.local(j, u);
-            if let [p0, p1, p2, p3] = pieces.points[4 * k..4 * k + 4] {
+            if let Some(&[p0, p1, p2, p3]) = pieces.points.get(4 * k..4 * k + 4) {
+                let x = self.local(j, u);
                 return crate::kernel::cubic_bernstein(&[p0, p1, p2, p3], x);
             }
         }
@@ -337,6 +337,15 @@ impl<V: Vector> BSplineCurve<V> {
         let w = n + 1;
         let k = j - n;
         let pieces = self.pieces();
+        if pieces.direct {
+            // no table: the de Boor scheme at u (lecture Algorithm 4.1)
+            return crate::curve::bezier::with_scratch(&self.points[j - n..=j], |p| {
+                for level in 0..n {
+                    self.de_boor_step(j, p, level, u);
+                }
+                p[n]
+            });
+        }
         let x = self.local(j, u);
         let p = &pieces.points[k * w..(k + 1) * w];
         match n {
@@ -505,7 +514,7 @@ impl<V: Vector> BSplineCurve<V> {
             }
             return outside;
         }
-        if n == 3 {
+        if n == 3 && !self.pieces().direct {
             let pieces = self.pieces();
             // Runs of parameters in one span reuse its piece in power form,
             // derived once per run and kept in registers.
@@ -746,12 +755,28 @@ impl<V: Vector> BSplineCurve<V> {
 /// is and marked `plain`: it is evaluated by de Casteljau's scheme, whose
 /// convex combinations stay within its points. `plain` is empty when no
 /// piece is.
+///
+/// A table larger than [`MAX_PIECE_TABLE`] entries, or whose blossoms
+/// would take more than [`MAX_PIECE_TABLE_WORK`] steps to build, is not
+/// built (`direct`): the curve is then evaluated by the de Boor scheme at
+/// each parameter, and its pieces are made when they are asked for, so
+/// that one evaluation of a long curve of high degree costs O(n²) instead
+/// of a table of all its pieces.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct PieceTable<V: Vector> {
     pub(crate) points: Vec<V>,
     pub(crate) inv_len: Vec<f64>,
     plain: Vec<bool>,
+    pub(crate) direct: bool,
 }
+
+/// The most entries (`spans · (n + 1)` points) a B-spline's table of Bézier
+/// pieces may hold: 2^22, 64 MB of 2D points.
+pub const MAX_PIECE_TABLE: usize = 1 << 22;
+
+/// The most de Boor steps (`spans · (n + 1)³/6`) the table of Bézier
+/// pieces may take to build: 2^28.
+pub const MAX_PIECE_TABLE_WORK: usize = 1 << 28;
 
 impl<V: Vector> PieceTable<V> {
     /// The Bézier form of every piece of the curve with these knots and
@@ -759,6 +784,16 @@ impl<V: Vector> PieceTable<V> {
     fn build(knots: &KnotVector, points: &[V]) -> Self {
         let n = knots.degree();
         let spans = points.len() - n;
+        let entries = spans.saturating_mul(n + 1);
+        let work = entries.saturating_mul((n + 1) * (n + 1) / 6);
+        if entries > MAX_PIECE_TABLE || work > MAX_PIECE_TABLE_WORK {
+            return PieceTable {
+                points: Vec::new(),
+                inv_len: Vec::new(),
+                plain: Vec::new(),
+                direct: true,
+            };
+        }
         let mut table = PieceTable {
             points: if n == 0 {
                 Vec::new()
@@ -767,6 +802,7 @@ impl<V: Vector> PieceTable<V> {
             },
             inv_len: alloc::vec![1.0; spans],
             plain: Vec::new(),
+            direct: false,
         };
         let mut lattice = Vec::with_capacity((n + 1) * (n + 1));
         for j in n..points.len() {
@@ -997,6 +1033,9 @@ impl<V: Vector> ParamCurveBezier for BSplineCurve<V> {
             buf.clear();
             if n == 0 {
                 buf.push(self.points[j]);
+            } else if pieces.direct {
+                buf.resize(w, V::zero());
+                self.bezier_points(j, &mut buf);
             } else {
                 let stored = &pieces.points[(j - n) * w..(j - n + 1) * w];
                 match n {

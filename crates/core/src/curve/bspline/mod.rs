@@ -17,7 +17,7 @@ mod split;
 mod subdivide;
 
 pub(crate) use curve::SpanCache;
-pub use curve::{BSplineCurve, DeBoorScheme};
+pub use curve::{BSplineCurve, DeBoorScheme, MAX_PIECE_TABLE, MAX_PIECE_TABLE_WORK};
 pub use design::{DesignMatrix, MAX_DESIGN_ENTRIES};
 pub use element::BasisElement;
 pub use fit::{
