@@ -191,12 +191,15 @@ fn rational_op(c: &RationalBezierCurve<DVec2>, op: &ROp) -> Option<RationalBezie
             let mut out = vec![DVec2::ZERO; us.len()];
             if ok(c.eval_many(&us, &mut out)).is_some() {
                 finite("eval_many", &out);
-                let w = scale(c.weights())
+                let ratio = scale(c.weights())
                     / c.weights()
                         .iter()
                         .fold(f64::INFINITY, |m, w| m.min(w.abs()));
                 for (u, p) in us.iter().zip(&out) {
                     let q = c.eval(*u);
+                    // and the condition of the denominator at u,
+                    // Σ|w_i B_i| / |Σ w_i B_i| (weights of both signs cancel)
+                    let w = ratio * denominator_condition(c.weights(), d.local(*u));
                     let s = scale(c.points()) * w * growth(*u, d, c.degree());
                     assert!(
                         agree(*p, q, s),
@@ -325,4 +328,18 @@ fn nurbs_op(c: &NurbsCurve<DVec2>, op: &NOp) -> Option<NurbsCurve<DVec2>> {
         }
     }
     None
+}
+
+/// `Σ|w_i B_i(x)| / |Σ w_i B_i(x)|`, how much rounding in the weights'
+/// sum at the local parameter `x` is magnified (infinite where it vanishes).
+fn denominator_condition(w: &[f64], x: f64) -> f64 {
+    let mut b = vec![0.0; w.len()];
+    if casteljau::poly::bernstein_all(w.len() - 1, x, &mut b).is_err() {
+        return f64::INFINITY;
+    }
+    let (abs, sum) = w
+        .iter()
+        .zip(&b)
+        .fold((0.0, 0.0), |(a, s), (w, b)| (a + (w * b).abs(), s + w * b));
+    abs / sum.abs()
 }

@@ -738,6 +738,13 @@ fn splines_near_the_end_of_the_range_evaluate_finite_inside_their_domain() {
     let params: Vec<f64> = us.iter().map(|&x| d.global(x)).collect();
     c.eval_many(&params, &mut out).unwrap();
     assert!(out.iter().all(|p| p.is_finite()), "{out:?}");
+    // a derivative curve beyond the range is an error (it came back with
+    // an infinite point once such points were taken)
+    let mut pts = vec![DVec2::new(-2.625, 3.75); 12];
+    pts[11] = DVec2::new(-6.75, 1e308);
+    let c = BSplineCurve::new(KnotVector::uniform(12, 5, -6.0, -5.5).unwrap(), pts).unwrap();
+    assert!(c.eval(c.domain().global(0.5)).is_finite());
+    assert!(matches!(c.derivative_curve(), Err(Error::NumericOverflow { .. })));
     // degrees whose binomials overflow
     let pts: Vec<DVec2> = (0..1100)
         .map(|i| DVec2::new(i as f64, (i % 7) as f64))

@@ -13,7 +13,7 @@ use crate::curve::{BezierPiece, ParamCurve, ParamCurveBezier, ParamCurveDeriv};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::kernel::basis_derivs_on_span;
-use crate::vector::{Vector, check_finite, check_scalar, check_scalars};
+use crate::vector::{Vector, check_finite, check_result, check_scalar, check_scalars};
 
 /// A B-spline curve `F(u) = Σ_{i=0}^{m−1} N_i^n(u) d_i` with de Boor points
 /// `d_i` (lecture Def. 4.2, eq. 4.4), over any [`Vector`] type.
@@ -571,7 +571,8 @@ impl<V: Vector> BSplineCurve<V> {
     /// ```
     ///
     /// # Errors
-    /// [`Error::Knots`] for a C0 join, as above.
+    /// [`Error::Knots`] for a C0 join, as above; [`Error::NumericOverflow`]
+    /// for derivative points beyond the f64 range.
     pub fn derivative_curve(&self) -> Result<BSplineCurve<V>> {
         let n = self.degree();
         let t = self.knots.knots();
@@ -592,6 +593,7 @@ impl<V: Vector> BSplineCurve<V> {
                 }
             })
             .collect();
+        check_result("derivative control points", &points)?;
         Ok(BSplineCurve::from_parts(knots, points))
     }
 
