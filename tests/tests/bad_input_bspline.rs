@@ -111,13 +111,17 @@ fn knots_that_f64_cannot_tell_apart_and_points_that_overflow() {
     let c = BSplineCurve::new(t, vec![0.0, 1.5e308, -1.5e308, 0.0]).unwrap();
     let mut out = vec![0.0; us.len()];
     c.eval_many(&us, &mut out).unwrap();
-    assert!(us.iter().zip(&out).all(|(&u, v)| c.eval(u).is_finite() && v.is_finite()));
+    assert!(
+        us.iter()
+            .zip(&out)
+            .all(|(&u, v)| c.eval(u).is_finite() && v.is_finite())
+    );
     // and a NURBS weight that takes its homogeneous points there
     let circle = casteljau::NurbsCurve::circle(DVec2::new(-3.5, -4.0), 2.0).unwrap();
     let mut w = circle.weights().to_vec();
     w[3] = 1.9e307;
-    let c = casteljau::NurbsCurve::new(circle.knots().clone(), circle.points().to_vec(), w)
-        .unwrap();
+    let c =
+        casteljau::NurbsCurve::new(circle.knots().clone(), circle.points().to_vec(), w).unwrap();
     let mut out = vec![DVec2::ZERO; us.len()];
     c.eval_many(&us, &mut out).unwrap();
     assert!(out.iter().all(|p| p.is_finite()), "{out:?}");

@@ -744,7 +744,10 @@ fn splines_near_the_end_of_the_range_evaluate_finite_inside_their_domain() {
     pts[11] = DVec2::new(-6.75, 1e308);
     let c = BSplineCurve::new(KnotVector::uniform(12, 5, -6.0, -5.5).unwrap(), pts).unwrap();
     assert!(c.eval(c.domain().global(0.5)).is_finite());
-    assert!(matches!(c.derivative_curve(), Err(Error::NumericOverflow { .. })));
+    assert!(matches!(
+        c.derivative_curve(),
+        Err(Error::NumericOverflow { .. })
+    ));
     // degrees whose binomials overflow
     let pts: Vec<DVec2> = (0..1100)
         .map(|i| DVec2::new(i as f64, (i % 7) as f64))
@@ -784,13 +787,19 @@ fn one_evaluation_of_a_long_spline_of_high_degree_builds_no_table() {
     c.eval_many(&us, &mut batch).unwrap();
     for ((&u, p), q) in us.iter().zip(&got).zip(&batch) {
         let truth = c.de_boor(u).unwrap().point();
-        assert!((*p - truth).length() <= 1e-13 && p == q, "at {u}: {p} against {truth}");
+        assert!(
+            (*p - truth).length() <= 1e-13 && p == q,
+            "at {u}: {p} against {truth}"
+        );
     }
     // the first pieces, made when asked for, against those of a short
     // curve with the same first points (and so the same first spans)
     let short = BSplineCurve::periodic(pts[..400].to_vec(), n).unwrap();
     use casteljau::curve::ParamCurveBezier;
-    let (a, b) = (ParamCurveBezier::pieces(&c), ParamCurveBezier::pieces(&short));
+    let (a, b) = (
+        ParamCurveBezier::pieces(&c),
+        ParamCurveBezier::pieces(&short),
+    );
     for (p, q) in a.iter().zip(&b).take(100) {
         assert_eq!(p.domain(), q.domain());
         for (x, y) in p.weighted_points().iter().zip(q.weighted_points()) {
