@@ -738,6 +738,14 @@ fn splines_near_the_end_of_the_range_evaluate_finite_inside_their_domain() {
     let params: Vec<f64> = us.iter().map(|&x| d.global(x)).collect();
     c.eval_many(&params, &mut out).unwrap();
     assert!(out.iter().all(|p| p.is_finite()), "{out:?}");
+    // a circle that reaches past the range: its top is an error where
+    // asked for with a check
+    let c = NurbsCurve::circle(DVec2::new(93.09375, f64::MAX), 0.875).unwrap();
+    let top = (0..=64)
+        .map(|k| c.eval_checked(c.domain().global(f64::from(k) / 64.0)))
+        .filter(|p| matches!(p, Err(Error::NumericOverflow { .. })))
+        .count();
+    assert!(top > 0);
     // a derivative curve beyond the range is an error (it came back with
     // an infinite point once such points were taken)
     let mut pts = vec![DVec2::new(-2.625, 3.75); 12];
@@ -805,6 +813,30 @@ fn one_evaluation_of_a_long_spline_of_high_degree_builds_no_table() {
         for (x, y) in p.weighted_points().iter().zip(q.weighted_points()) {
             assert!((*x - *y).length() <= 1e-12, "{x} against {y}");
         }
+    }
+}
+
+#[test]
+fn basis_derivatives_beyond_their_work_bound_are_refused_at_once() {
+    // All 1001 derivatives of degree 1000 at three parameters took over ten
+    // seconds in the fuzz build; MAX_BASIS_WORK bounds a call.
+    use casteljau::kernel::MAX_BASIS_WORK;
+    let t = KnotVector::clamped_with_interior(&[], 1000, -5.5, 1.625).unwrap();
+    let r = terminates(move || t.design_matrix_derivs(&[-5.125; 3], 1000).map(|_| ()));
+    assert!(matches!(r, Err(Error::TooLarge { requested, .. }) if requested > MAX_BASIS_WORK));
+    let t = KnotVector::clamped_with_interior(&[], 1000, -5.5, 1.625).unwrap();
+    let mut out = vec![0.0; 1001 * 1001];
+    assert!(matches!(
+        t.basis_derivs(0.0, 1000, &mut out),
+        Err(Error::TooLarge { .. })
+    ));
+    // low orders of the same degree are fine, and right: the first
+    // derivatives of the Bernstein basis sum to zero
+    let m = t.design_matrix_derivs(&[-5.125, 0.0], 1).unwrap();
+    let d = m.dense(1).unwrap();
+    for r in 0..2 {
+        let sum: f64 = (0..d.cols()).map(|c| d.get(r, c)).sum();
+        assert!(sum.abs() < 1e-6, "row {r}: {sum}");
     }
 }
 

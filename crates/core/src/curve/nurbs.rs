@@ -228,9 +228,10 @@ impl<V: Projective> NurbsCurve<V> {
     /// [`NurbsCurve::eval`] refusing parameters outside the domain.
     ///
     /// # Errors
-    /// [`Error::ParameterOutOfRange`].
+    /// [`Error::ParameterOutOfRange`]; [`Error::NumericOverflow`] for a
+    /// point beyond the f64 range (a curve that reaches past it).
     pub fn eval_checked(&self, u: f64) -> Result<V> {
-        Ok(V::project(self.h.eval_checked(u)?))
+        crate::vector::check_point("NURBS point", V::project(self.h.eval_checked(u)?))
     }
 
     /// Batch evaluation into `out`: the homogeneous batch (with the

@@ -40,6 +40,27 @@ pub(crate) fn basis_on_span(
 /// values (2^26: degrees up to about 8190).
 pub const MAX_BASIS_TABLE: usize = 1 << 26;
 
+/// The most steps one call may spend on basis derivatives: about
+/// `(n + 1)((min(d, n) + 1)²/2 + n + 1)` for each parameter (2^28; the
+/// derivatives of order 1000 of degree 1000 at one parameter take 2^29).
+pub const MAX_BASIS_WORK: usize = 1 << 28;
+
+/// [`Error::TooLarge`] where the derivatives `0..=d` of degree `n` at
+/// `count` parameters would take more than [`MAX_BASIS_WORK`] steps.
+pub(crate) fn check_basis_work(n: usize, d: usize, count: usize) -> Result<()> {
+    let (w, k) = (n.saturating_add(1), d.min(n).saturating_add(1));
+    let work = w
+        .saturating_mul(k.saturating_mul(k) / 2 + w)
+        .saturating_mul(count);
+    if work > MAX_BASIS_WORK {
+        return Err(Error::TooLarge {
+            what: "basis derivative steps",
+            requested: work,
+        });
+    }
+    Ok(())
+}
+
 /// [`Error::TooLarge`] for a degree whose derivative table exceeds
 /// [`MAX_BASIS_TABLE`].
 pub(crate) fn check_basis_degree(n: usize) -> Result<()> {
@@ -259,7 +280,8 @@ pub fn basis_funs(knots: &[f64], n: usize, span: usize, u: f64, out: &mut [f64])
 /// # Errors
 /// As [`basis_funs`]; [`Error::LengthMismatch`] unless `out` has
 /// `(d + 1)(n + 1)` entries; [`Error::TooLarge`] for a degree whose table
-/// exceeds [`MAX_BASIS_TABLE`].
+/// exceeds [`MAX_BASIS_TABLE`], or orders and a degree beyond
+/// [`MAX_BASIS_WORK`].
 pub fn basis_derivs(
     knots: &[f64],
     n: usize,
@@ -270,6 +292,7 @@ pub fn basis_derivs(
 ) -> Result<()> {
     check_span(knots, n, span, u)?;
     check_basis_degree(n)?;
+    check_basis_work(n, d, 1)?;
     let len = d.saturating_add(1).saturating_mul(n.saturating_add(1));
     if out.len() != len {
         return Err(Error::LengthMismatch {

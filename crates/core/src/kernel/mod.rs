@@ -32,8 +32,10 @@ pub(crate) use bezier::{
     power_of_cubic, split_points, with_scratch,
 };
 pub use bezier::{blossom, de_casteljau, elevate, horner, subdivide};
-pub(crate) use bspline::check_basis_degree;
-pub use bspline::{MAX_BASIS_TABLE, basis_derivs, basis_funs, boehm, find_span, refine};
+pub use bspline::{
+    MAX_BASIS_TABLE, MAX_BASIS_WORK, basis_derivs, basis_funs, boehm, find_span, refine,
+};
 pub(crate) use bspline::{basis_derivs_on_span, basis_on_span, boehm_ratio, refine_points};
+pub(crate) use bspline::{check_basis_degree, check_basis_work};
 pub use lane::{Lane, LaneMut, Strided, StridedMut};
 pub(crate) use scratch::{with_gathered, with_zeroed};

@@ -64,7 +64,8 @@ impl KnotVector {
     /// # Errors
     /// [`Error::LengthMismatch`]; [`Error::ParameterOutOfRange`];
     /// [`Error::TooLarge`] for a degree whose table exceeds
-    /// [`MAX_BASIS_TABLE`](crate::kernel::MAX_BASIS_TABLE).
+    /// [`MAX_BASIS_TABLE`](crate::kernel::MAX_BASIS_TABLE), or orders and a
+    /// degree beyond [`MAX_BASIS_WORK`](crate::kernel::MAX_BASIS_WORK).
     pub fn basis_derivs(&self, u: f64, d: usize, out: &mut [f64]) -> Result<usize> {
         let n = self.degree();
         let len = d
@@ -83,6 +84,7 @@ impl KnotVector {
         }
         let j = self.span(u)?;
         crate::kernel::check_basis_degree(n)?;
+        crate::kernel::check_basis_work(n, d, 1)?;
         basis_derivs_on_span(self.knots(), n, j, u, d, out);
         Ok(j)
     }

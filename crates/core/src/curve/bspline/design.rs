@@ -108,12 +108,14 @@ impl KnotVector {
     ///
     /// # Errors
     /// [`Error::NonFinite`]; [`Error::ParameterOutOfRange`] outside the
-    /// domain; [`Error::TooLarge`] beyond [`MAX_DESIGN_ENTRIES`] or for a
+    /// domain; [`Error::TooLarge`] beyond [`MAX_DESIGN_ENTRIES`], for a
     /// degree whose derivative table exceeds
-    /// [`MAX_BASIS_TABLE`](crate::kernel::MAX_BASIS_TABLE).
+    /// [`MAX_BASIS_TABLE`](crate::kernel::MAX_BASIS_TABLE), or beyond
+    /// [`MAX_BASIS_WORK`](crate::kernel::MAX_BASIS_WORK) steps in all.
     pub fn design_matrix_derivs(&self, x: &[f64], order: usize) -> Result<DesignMatrix> {
         let n = self.degree();
         crate::kernel::check_basis_degree(n)?;
+        crate::kernel::check_basis_work(n, order, x.len())?;
         let w = n + 1;
         let per_row =
             order
