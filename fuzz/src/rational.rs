@@ -182,7 +182,9 @@ fn rational_op(c: &RationalBezierCurve<DVec2>, op: &ROp) -> Option<RationalBezie
             if let Some(p) = ok_point("rational de Casteljau", c.eval_rational_de_casteljau(u.0)) {
                 if d.contains(u.0) {
                     let q = c.eval(u.0);
-                    assert!(agree(p, q, scale(c.points())), "{p:?} vs {q:?}");
+                    let w = weight_ratio(c.weights())
+                        * denominator_condition(c.weights(), d.local(u.0));
+                    assert!(agree(p, q, scale(c.points()) * w), "{p:?} vs {q:?}");
                 }
             }
         }
@@ -191,10 +193,7 @@ fn rational_op(c: &RationalBezierCurve<DVec2>, op: &ROp) -> Option<RationalBezie
             let mut out = vec![DVec2::ZERO; us.len()];
             if ok(c.eval_many(&us, &mut out)).is_some() {
                 finite("eval_many", &out);
-                let ratio = scale(c.weights())
-                    / c.weights()
-                        .iter()
-                        .fold(f64::INFINITY, |m, w| m.min(w.abs()));
+                let ratio = weight_ratio(c.weights());
                 for (u, p) in us.iter().zip(&out) {
                     let q = c.eval(*u);
                     // and the condition of the denominator at u,
@@ -328,6 +327,11 @@ fn nurbs_op(c: &NurbsCurve<DVec2>, op: &NOp) -> Option<NurbsCurve<DVec2>> {
         }
     }
     None
+}
+
+/// `max|w_i| / min|w_i|`: how far apart the weights' scales are.
+fn weight_ratio(w: &[f64]) -> f64 {
+    scale(w) / w.iter().fold(f64::INFINITY, |m, w| m.min(w.abs()))
 }
 
 /// `Σ|w_i B_i(x)| / |Σ w_i B_i(x)|`, how much rounding in the weights'
