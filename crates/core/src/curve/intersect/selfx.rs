@@ -69,9 +69,6 @@ where
         core::mem::take(&mut clipper.candidates),
     );
     let same = 1e-7 * d.len();
-    for h in &hits {
-        std::eprintln!("raw {:e} {:e} {:e} closed {}", h.s, h.t, h.distance, closed);
-    }
     for h in &mut hits {
         // On a closed curve the end is the start.
         if closed && d.end() - h.t <= same {
