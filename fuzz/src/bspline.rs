@@ -289,7 +289,10 @@ fn apply(c: &BSplineCurve<DVec2>, op: &Op) -> Option<BSplineCurve<DVec2>> {
                 .for_each(|b| finite("Bézier pieces", b.points()));
             return ok(BSplineCurve::from_bezier_spline(&sp));
         }
-        Op::SubdivideUniform => return ok(c.subdivide_uniform()),
+        // each doubles the points: a chain of them grows past any time
+        // bound, so not beyond 2^16 points (as the mesh target bounds faces)
+        Op::SubdivideUniform if c.points().len() <= 1 << 16 => return ok(c.subdivide_uniform()),
+        Op::SubdivideUniform => {}
         Op::SetPoint(i, p) => {
             let mut e = c.clone();
             if ok(e.set_point(i.0, p.get())).is_some() {
