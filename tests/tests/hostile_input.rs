@@ -728,6 +728,20 @@ fn splines_near_the_end_of_the_range_evaluate_finite_inside_their_domain() {
             assert!(b.points().iter().all(|p| p.is_finite()), "degree {n}");
         }
     }
+    // a cubic with knot spans longer than 1 (its table's steps once scaled
+    // the points by the spans before dividing, and overflowed)
+    let mut pts: Vec<DVec2> = (0..7).map(|i| DVec2::new(i as f64, 1.0)).collect();
+    pts[2] = DVec2::new(1e308, 0.0);
+    let c = BSplineCurve::new(KnotVector::clamped(7, 3, 0.0, 4.0).unwrap(), pts).unwrap();
+    for k in 0..=32 {
+        let u = 4.0 * k as f64 / 32.0;
+        let truth = c.de_boor(u).unwrap().point();
+        assert!(
+            c.eval(u).is_finite() && close(c.eval(u), truth),
+            "at {u}: {}",
+            c.eval(u)
+        );
+    }
     // the fuzzer's circle, elevated
     let mut c = NurbsCurve::circle(DVec2::new(-4.75, 1.371_616_401_727_434e306), 4.875).unwrap();
     for _ in 0..6 {

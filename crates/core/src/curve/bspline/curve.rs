@@ -865,15 +865,16 @@ impl<V: Vector> PieceTable<V> {
             // d_{j−3} d_{j−2}; R = f(b,b,t_{j+2}) on d_{j−1} d_j; then b0, b3.
             let d = &points[k0..=j];
             let (tm2, tm1, tp2, tp3) = (t[j - 2], t[j - 1], t[j + 2], t[j + 3]);
-            // One division per step; at an end of the step's interval (a
-            // multiple knot) the point itself, exactly.
+            // One division per step, as a convex combination (which stays
+            // within its points at the end of the f64 range); at an end of
+            // the step's interval (a multiple knot) the point itself, exactly.
             let aff = |p: V, q: V, lo: f64, hi: f64, u: f64| {
                 if u == lo {
                     p
                 } else if u == hi {
                     q
                 } else {
-                    (p * (hi - u) + q * (u - lo)) * (1.0 / (hi - lo))
+                    V::lerp(p, q, (u - lo) / (hi - lo))
                 }
             };
             let b1 = aff(d[1], d[2], tm1, tp2, a);
