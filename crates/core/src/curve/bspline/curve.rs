@@ -777,8 +777,8 @@ pub(crate) struct PieceTable<V: Vector> {
 pub const MAX_PIECE_TABLE: usize = 1 << 22;
 
 /// The most de Boor steps (`spans · (n + 1)³/6`) the table of Bézier
-/// pieces may take to build: 2^28.
-pub const MAX_PIECE_TABLE_WORK: usize = 1 << 28;
+/// pieces may take to build: 2^24 (tens of milliseconds).
+pub const MAX_PIECE_TABLE_WORK: usize = 1 << 24;
 
 impl<V: Vector> PieceTable<V> {
     /// The Bézier form of every piece of the curve with these knots and
