@@ -275,9 +275,11 @@ impl<V: Vector> BSplineCurve<V> {
             // the common case inline: one slice check, the cubic sum
             let k = j - 3;
             let pieces = self.pieces();
-            if let Some(&[p0, p1, p2, p3]) = pieces.points.get(4 * k..4 * k + 4) {
+            if !pieces.direct {
                 let x = self.local(j, u);
-                return crate::kernel::cubic_bernstein(&[p0, p1, p2, p3], x);
+                if let [p0, p1, p2, p3] = pieces.points[4 * k..4 * k + 4] {
+                    return crate::kernel::cubic_bernstein(&[p0, p1, p2, p3], x);
+                }
             }
         }
         self.eval_on_span(j, u)
