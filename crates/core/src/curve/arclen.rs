@@ -350,14 +350,7 @@ pub fn sample_by_arc_length<C: ParamCurveDeriv + ?Sized>(
     count: usize,
     tol: f64,
 ) -> Result<Vec<f64>> {
-    if count < 2 {
-        return Err(Error::TooShort {
-            what: "samples",
-            needed: 2,
-            got: count,
-        });
-    }
-    crate::curve::check_samples(count)?;
+    crate::curve::check_sample_count(count)?;
     let total = arc_length(c, a, b, tol)?;
     let mut out = crate::vector::try_vec("samples", count, a)?;
     // Each sample's search starts from the one before, whose length it
@@ -495,14 +488,7 @@ pub(crate) fn piecewise_samples<C: ParamCurveBezier + ?Sized>(
     count: usize,
     tol: f64,
 ) -> Result<Vec<f64>> {
-    if count < 2 {
-        return Err(Error::TooShort {
-            what: "samples",
-            needed: 2,
-            got: count,
-        });
-    }
-    crate::curve::check_samples(count)?;
+    crate::curve::check_sample_count(count)?;
     crate::vector::check_tolerance(tol)?;
     let d = c.domain();
     let (parts, floor) = stretches(c, d.start(), d.end());

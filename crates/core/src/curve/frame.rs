@@ -110,14 +110,7 @@ pub fn curvature_comb<C: ParamCurveDeriv<Point = DVec2> + ?Sized>(
     scale: f64,
 ) -> Result<Vec<(DVec2, DVec2)>> {
     check_scalar("scale", scale)?;
-    if count < 2 {
-        return Err(Error::TooShort {
-            what: "samples",
-            needed: 2,
-            got: count,
-        });
-    }
-    crate::curve::check_samples(count)?;
+    crate::curve::check_sample_count(count)?;
     let d = c.domain();
     (0..count)
         .map(|k| {

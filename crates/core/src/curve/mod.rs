@@ -45,6 +45,18 @@ pub(crate) fn check_samples(count: usize) -> crate::Result<()> {
     }
     Ok(())
 }
+
+/// [`check_samples`] for samples that include both ends: at least two.
+pub(crate) fn check_sample_count(count: usize) -> crate::Result<()> {
+    if count < 2 {
+        return Err(crate::Error::TooShort {
+            what: "samples",
+            needed: 2,
+            got: count,
+        });
+    }
+    check_samples(count)
+}
 pub use piece::BezierPiece;
 pub use piecewise::Piecewise;
 pub use traits::{
