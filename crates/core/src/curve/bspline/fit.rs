@@ -358,9 +358,13 @@ pub struct Fit<V: Vector> {
 
 /// Least-squares fitting to a tolerance (lecture §4.6.3 with knot
 /// insertion, §4.5.3): starting from a single Bézier piece of degree `n`,
-/// a knot is inserted in the middle of the span holding the worst data
-/// point until every residual is at most `tol`. The parameters must not
-/// decrease (repeated ones are allowed).
+/// each round inserts a knot in the middle of every span that holds a data
+/// point farther than `tol`, and fits again, until every residual is at
+/// most `tol`. Where the data cannot carry all those knots (more control
+/// points than data, or a singular system), the worst half of the spans
+/// are split, then the worst quarter, down to the worst one. The spans
+/// double each round, so a fit of `N` points takes O(log N) rounds. The
+/// parameters must not decrease (repeated ones are allowed).
 ///
 /// ```
 /// use casteljau::curve::bspline::fit_to_tolerance;
@@ -405,40 +409,61 @@ pub fn fit_to_tolerance<V: Vector>(
         return Err(Error::InvalidInterval { start: a, end: b });
     }
     let mut interior: Vec<f64> = Vec::new();
+    let knots = KnotVector::clamped_with_interior(&interior, degree, a, b)?;
+    let mut curve = fit_least_squares(points, params, None, knots)?;
     loop {
-        let knots = KnotVector::clamped_with_interior(&interior, degree, a, b)?;
-        let curve = fit_least_squares(points, params, None, knots)?;
-        let (worst, max_residual) = params
-            .iter()
-            .zip(points)
-            .enumerate()
-            .map(|(k, (&x, c))| (k, (curve.eval(x) - *c).norm()))
-            .fold(
-                (0, 0.0f64),
-                |best, cur| if cur.1 > best.1 { cur } else { best },
-            );
+        // the worst residual of each span that holds one above tol
+        // (the parameters do not decrease, so a span's points are adjacent)
+        let mut bad: Vec<(f64, usize)> = Vec::new();
+        let mut max_residual = 0.0f64;
+        for (&x, c) in params.iter().zip(points) {
+            let r = (curve.eval(x) - *c).norm();
+            max_residual = max_residual.max(r);
+            if r > tol {
+                let j = curve.knots().span_clamped(x);
+                match bad.last_mut() {
+                    Some((worst, span)) if *span == j => *worst = worst.max(r),
+                    _ => bad.push((r, j)),
+                }
+            }
+        }
         if max_residual <= tol {
             return Ok(Fit {
                 curve,
                 max_residual,
             });
         }
-        // Split the span of the worst point at its middle, if the data can carry it.
+        // Split spans at their middles where f64 has one; worst first.
         let t = curve.knots().knots();
-        let j = curve.knots().span_clamped(params[worst]);
-        let mid = 0.5 * (t[j] + t[j + 1]);
-        let mut candidate = interior.clone();
-        candidate.insert(candidate.partition_point(|&v| v < mid), mid);
-        let ok = KnotVector::clamped_with_interior(&candidate, degree, a, b)
-            .ok()
-            .filter(|k| k.control_count() <= points.len())
-            .is_some_and(|k| fit_least_squares(points, params, None, k).is_ok());
-        if !ok {
-            return Err(Error::ToleranceNotMet {
-                achieved: max_residual,
-            });
+        let mut mids: Vec<(f64, f64)> = bad
+            .iter()
+            .map(|&(r, j)| (r, j, 0.5 * (t[j] + t[j + 1])))
+            .filter(|&(_, j, mid)| t[j] < mid && mid < t[j + 1])
+            .map(|(r, _, mid)| (r, mid))
+            .collect();
+        mids.sort_by(|p, q| q.0.total_cmp(&p.0));
+        let room = points.len().saturating_sub(curve.points().len());
+        let mut count = mids.len().min(room);
+        loop {
+            if count == 0 {
+                return Err(Error::ToleranceNotMet {
+                    achieved: max_residual,
+                });
+            }
+            let mut candidate = interior.clone();
+            candidate.extend(mids[..count].iter().map(|m| m.1));
+            candidate.sort_by(f64::total_cmp);
+            let fitted = KnotVector::clamped_with_interior(&candidate, degree, a, b)
+                .and_then(|k| fit_least_squares(points, params, None, k));
+            match fitted {
+                Ok(c) if c.points().len() <= points.len() => {
+                    interior = candidate;
+                    curve = c;
+                    break;
+                }
+                _ => count /= 2,
+            }
         }
-        interior = candidate;
     }
 }
 
