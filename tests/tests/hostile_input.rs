@@ -1771,3 +1771,60 @@ fn self_intersections_of_a_curve_that_dwells_on_a_point_are_few_and_real() {
         }
     }
 }
+
+#[test]
+fn monomial_form_of_a_degree_1061_curve_takes_quadratic_time() {
+    // A chain of elevations gave a curve of degree 1061 whose monomial
+    // form was built through the (n + 1)³ matrix: 20 s in the fuzz build.
+    // The conversions take O(n²) now, and the matrix has a work bound.
+    let n = 3000;
+    let p = DVec2::new(-5.125, -6.5);
+    let c = BezierCurve::new(vec![p; n + 1])
+        .unwrap()
+        .with_domain(Interval::new(2.0, 5.0).unwrap());
+    let m = terminates(move || c.to_monomial().unwrap());
+    assert_eq!(m.coeffs()[0], p);
+    assert!(m.coeffs()[1..].iter().all(|a| *a == DVec2::ZERO));
+    let back = terminates(move || {
+        BezierCurve::from_monomial(&m, Interval::new(2.0, 5.0).unwrap()).unwrap()
+    });
+    assert_eq!(back.degree(), n);
+    assert!(back.points().iter().all(|q| *q == p));
+    // a line of degree 30 keeps its two coefficients, and its values
+    let line: Vec<f64> = (0..=30).map(|i| i as f64 / 30.0).collect();
+    let m = terminates(move || BezierCurve::new(line).unwrap().to_monomial().unwrap());
+    assert!((m.coeffs()[1] - 1.0).abs() < 1e-9 && m.coeffs()[0] == 0.0);
+    for u in [0.25, 0.5, 0.75] {
+        assert!((m.eval(u) - u).abs() < 1e-9, "{u}: {}", m.eval(u));
+    }
+    for big in [645, 5000, usize::MAX] {
+        let e = casteljau::poly::bernstein_to_monomial(big, Interval::UNIT).unwrap_err();
+        assert!(matches!(e, Error::TooLarge { .. }), "{e:?}");
+        let e = casteljau::poly::monomial_to_bernstein(big, Interval::UNIT).unwrap_err();
+        assert!(matches!(e, Error::TooLarge { .. }), "{e:?}");
+    }
+    let nodes: Vec<f64> = (0..700).map(|i| i as f64).collect();
+    let e = casteljau::poly::lagrange_to_monomial(&nodes).unwrap_err();
+    assert!(matches!(e, Error::TooLarge { .. }), "{e:?}");
+    let e = casteljau::poly::lagrange_to_bernstein(&nodes, Interval::UNIT).unwrap_err();
+    assert!(matches!(e, Error::TooLarge { .. }), "{e:?}");
+    assert!(casteljau::poly::bernstein_to_monomial(40, Interval::UNIT).is_ok());
+}
+
+#[test]
+fn fit_to_a_zero_tolerance_of_a_thousand_points_takes_few_rounds() {
+    // 1009 points of degree 15 at tolerance 0 inserted one knot per round,
+    // each round two least-squares fits: about two thousand fits, 14 s in
+    // the fuzz build. Every span holding a point off the curve is split in
+    // one round now, so the spans double each round.
+    let x: Vec<f64> = (0..1009).map(|i| i as f64 / 1008.0).collect();
+    let y: Vec<DVec2> = (0..1009)
+        .map(|i| DVec2::new((0.037 * i as f64).sin(), (i % 7) as f64))
+        .collect();
+    let r = terminates(move || casteljau::curve::bspline::fit_to_tolerance(&y, &x, 15, 0.0));
+    match r {
+        Ok(f) => assert_eq!(f.max_residual, 0.0),
+        Err(Error::ToleranceNotMet { achieved }) => assert!(achieved.is_finite() && achieved > 0.0),
+        Err(e) => panic!("{e:?}"),
+    }
+}

@@ -11,6 +11,27 @@ use crate::math::powi;
 use crate::poly::binomial::{binomial, binomial_exact};
 use crate::poly::blossom::elementary_symmetric;
 
+/// The most steps one basis-change matrix may take to build: 2^28. The
+/// matrices between the monomial and the Bernstein or Lagrange forms take
+/// about `(n + 1)³` steps for `n + 1` coefficients, so up to degree 644
+/// (645 nodes); the curve conversions [`crate::BezierCurve::to_monomial`]
+/// and [`crate::BezierCurve::from_monomial`] build no matrix and take
+/// O(n²) at any degree.
+pub const MAX_BASIS_CHANGE_WORK: usize = 1 << 28;
+
+/// [`Error::TooLarge`] where a matrix of `size` coefficients would take
+/// more than [`MAX_BASIS_CHANGE_WORK`] steps.
+fn check_change_work(size: usize) -> Result<()> {
+    let work = size.saturating_mul(size).saturating_mul(size);
+    if work > MAX_BASIS_CHANGE_WORK {
+        return Err(Error::TooLarge {
+            what: "basis-change matrix (more than MAX_BASIS_CHANGE_WORK steps)",
+            requested: work,
+        });
+    }
+    Ok(())
+}
+
 /// `b = M a`: monomial coefficients `a_0..a_n` (ascending) to the Bézier
 /// points over `[s, t]`. Row `i` is the blossom `f(s^(n−i), t^i)` of each
 /// monomial (lecture Thm. 3.1 with eq. 2.11):
@@ -29,8 +50,9 @@ use crate::poly::blossom::elementary_symmetric;
 /// ```
 ///
 /// # Errors
-/// None today for a valid interval; the `Result` keeps room for size limits.
+/// [`Error::TooLarge`] past [`MAX_BASIS_CHANGE_WORK`].
 pub fn monomial_to_bernstein(n: usize, interval: Interval) -> Result<Matrix> {
+    check_change_work(n.saturating_add(1))?;
     let mut m = Matrix::try_zeros(n + 1, n + 1)?;
     let mut args = alloc::vec![0.0; n];
     let mut e = alloc::vec![0.0; n + 1];
@@ -63,8 +85,10 @@ pub fn monomial_to_bernstein(n: usize, interval: Interval) -> Result<Matrix> {
 /// ```
 ///
 /// # Errors
-/// [`Error::NumericOverflow`] if the entries overflow (very high degree on a tiny interval).
+/// [`Error::NumericOverflow`] if the entries overflow (very high degree on a tiny interval);
+/// [`Error::TooLarge`] past [`MAX_BASIS_CHANGE_WORK`].
 pub fn bernstein_to_monomial(n: usize, interval: Interval) -> Result<Matrix> {
+    check_change_work(n.saturating_add(1))?;
     let (s, t) = (interval.start(), interval.end());
     let h = powi(interval.len(), n);
     let mut m = Matrix::try_zeros(n + 1, n + 1)?;
@@ -132,9 +156,11 @@ pub fn monomial_to_lagrange(nodes: &[f64]) -> Result<Matrix> {
 /// ```
 ///
 /// # Errors
-/// [`Error::TooShort`], [`Error::NonFinite`], [`Error::Coincident`].
+/// [`Error::TooShort`], [`Error::NonFinite`], [`Error::Coincident`];
+/// [`Error::TooLarge`] past [`MAX_BASIS_CHANGE_WORK`].
 pub fn lagrange_to_monomial(nodes: &[f64]) -> Result<Matrix> {
     check_nodes(nodes)?;
+    check_change_work(nodes.len())?;
     let n = nodes.len();
     let mut m = Matrix::try_zeros(n, n)?;
     let mut poly = alloc::vec![0.0; n];
@@ -208,8 +234,10 @@ pub fn bernstein_to_lagrange(nodes: &[f64], interval: Interval) -> Result<Matrix
 ///
 /// # Errors
 /// As [`bernstein_to_lagrange`]; [`Error::Singular`] if the system is
-/// numerically singular.
+/// numerically singular; [`Error::TooLarge`] past
+/// [`MAX_BASIS_CHANGE_WORK`] (the inverse takes O(n³)).
 pub fn lagrange_to_bernstein(nodes: &[f64], interval: Interval) -> Result<Matrix> {
+    check_change_work(nodes.len())?;
     bernstein_to_lagrange(nodes, interval)?.inverse()
 }
 

@@ -14,8 +14,8 @@ mod lagrange;
 mod monomial;
 
 pub use basis_change::{
-    bernstein_to_lagrange, bernstein_to_monomial, chapter_basis_matrix, lagrange_to_bernstein,
-    lagrange_to_monomial, monomial_to_bernstein, monomial_to_lagrange,
+    MAX_BASIS_CHANGE_WORK, bernstein_to_lagrange, bernstein_to_monomial, chapter_basis_matrix,
+    lagrange_to_bernstein, lagrange_to_monomial, monomial_to_bernstein, monomial_to_lagrange,
 };
 pub(crate) use bernstein::{
     ProductRows, bernstein_all_unchecked, bernstein_product, bernstein_product_rows,

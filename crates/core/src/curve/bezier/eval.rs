@@ -7,7 +7,7 @@ use super::{BezierCurve, de_casteljau_in_place, with_scratch};
 use crate::error::{Error, Result};
 use crate::interval::Interval;
 use crate::kernel::{bernstein_horner, binomial_scaled, cubic_bernstein};
-use crate::poly::{MonomialCurve, bernstein_to_monomial, monomial_to_bernstein};
+use crate::poly::MonomialCurve;
 use crate::vector::{Vector, check_scalar, check_scalars};
 
 /// The whole de Casteljau scheme at one parameter (lecture Algorithm 3.1,
@@ -362,12 +362,56 @@ impl<V: Vector> BezierCurve<V> {
     /// # Ok::<(), casteljau::Error>(())
     /// ```
     ///
+    /// In O(n²): the coefficients in the local parameter are
+    /// `c_k = C(n, k) Δ^k b_0` (lecture §2.2.4; chapter eq. 6.9), which are
+    /// then divided by `h^k` for `h = t − s` and shifted by `s` (Horner's
+    /// Taylor shift), so no matrix of [`crate::poly::bernstein_to_monomial`]
+    /// is built.
+    ///
     /// # Errors
-    /// [`Error::NumericOverflow`] if the coefficients overflow.
+    /// [`Error::NumericOverflow`] if the coefficients overflow (or
+    /// underflow while the local ones do not vanish).
     pub fn to_monomial(&self) -> Result<MonomialCurve<V>> {
-        let m = bernstein_to_monomial(self.degree(), self.interval)?;
-        let coeffs = m.apply(&self.points)?;
-        crate::vector::check_result("monomial coefficients", &coeffs)?;
+        let n = self.degree();
+        let overflow = Error::NumericOverflow {
+            what: "monomial coefficients",
+        };
+        // the difference table in place: after step k, d[0] = Δ^k b_0
+        let mut d = self.points.clone();
+        let mut coeffs = Vec::with_capacity(n + 1);
+        coeffs.push(d[0]);
+        for k in 1..=n {
+            for i in 0..=n - k {
+                d[i] = d[i + 1] - d[i];
+            }
+            // (a vanishing difference stays 0 where the binomial overflows)
+            coeffs.push(if d[0] == V::zero() {
+                d[0]
+            } else {
+                d[0] * crate::poly::binomial(n, k)
+            });
+        }
+        let (s, h) = (self.interval.start(), self.interval.len());
+        if h != 1.0 {
+            let mut f = 1.0;
+            for c in coeffs.iter_mut().skip(1) {
+                f /= h;
+                if f == 0.0 && c.max_abs() != 0.0 {
+                    return Err(overflow);
+                }
+                *c = *c * f;
+            }
+        }
+        if s != 0.0 {
+            // Σ c_k (u − s)^k in powers of u
+            for i in 0..n {
+                for k in (i..n).rev() {
+                    let next = coeffs[k + 1];
+                    coeffs[k] -= next * s;
+                }
+            }
+        }
+        crate::vector::check_result("monomial coefficients", &coeffs).map_err(|_| overflow)?;
         MonomialCurve::new(coeffs)
     }
 
@@ -394,11 +438,35 @@ impl<V: Vector> BezierCurve<V> {
         };
         let points = match points {
             Some(p) => p,
-            None => monomial_to_bernstein(curve.degree(), interval)?.apply(curve.coeffs())?,
+            None => monomial_horner_bernstein(curve.coeffs(), interval),
         };
         crate::vector::check_result("control points", &points)?;
         Ok(BezierCurve::from_parts(points, interval))
     }
+}
+
+/// The Bézier points over `[s, t]` of `Σ a_k u^k` by Horner's scheme in
+/// Bernstein form, O(n²): `p ← u·p + a_k` from `k = n` down, where
+/// multiplying a form of degree `d` by `u = s(1 − x) + t x` gives degree
+/// `d + 1` with `r_i = (s (d + 1 − i) q_i + t i q_{i−1})/(d + 1)` (lecture
+/// Thm. 3.1: the blossom of `u·p` at `s` and `t` arguments).
+fn monomial_horner_bernstein<V: Vector>(a: &[V], interval: Interval) -> Vec<V> {
+    let (s, t) = (interval.start(), interval.end());
+    let n = a.len() - 1;
+    let mut q = Vec::with_capacity(n + 1);
+    q.push(a[n]);
+    for (d, &ak) in (0..n).zip(a[..n].iter().rev()) {
+        let e = (d + 1) as f64;
+        q.push(q[d] * (t * (d + 1) as f64 / e));
+        for i in (1..=d).rev() {
+            q[i] = q[i] * (s * (d + 1 - i) as f64 / e) + q[i - 1] * (t * i as f64 / e);
+        }
+        q[0] = q[0] * s;
+        for p in q.iter_mut() {
+            *p += ak;
+        }
+    }
+    q
 }
 
 /// Over `[0, 1]`, `b_i = Σ_k C(i,k)/C(n,k) a_k`. With `L` a common multiple
