@@ -272,14 +272,10 @@ impl<V: Vector> BSplineCurve<V> {
     pub fn eval(&self, u: f64) -> V {
         let j = self.knots.span_clamped(u);
         if self.degree() == 3 {
-            // the common case inline: one slice check, the cubic sum
-            let k = j - 3;
-            let pieces = self.pieces();
-            if !pieces.direct {
-                let x = self.local(j, u);
-                if let [p0, p1, p2, p3] = pieces.points[4 * k..4 * k + 4] {
-                    return crate::kernel::cubic_bernstein(&[p0, p1, p2, p3], x);
-                }
+            // the common case inline: the piece's record holds its points
+            // and span, so one index check reaches everything
+            if let Some(c) = self.pieces().cubic.get(j.wrapping_sub(3)) {
+                return c.eval(u);
             }
         }
         self.eval_on_span(j, u)
@@ -320,11 +316,7 @@ impl<V: Vector> BSplineCurve<V> {
     #[inline]
     fn local(&self, j: usize, u: f64) -> f64 {
         let t = self.knots.knots();
-        if u == t[j + 1] {
-            1.0
-        } else {
-            (u - t[j]) * self.pieces().inv_len[j - self.degree()]
-        }
+        local_parameter(u, t[j], t[j + 1], self.pieces().inv_len(j - self.degree()))
     }
 
     /// The point on span `j` (which must be non-empty) from its piece in
@@ -340,24 +332,33 @@ impl<V: Vector> BSplineCurve<V> {
         let k = j - n;
         let pieces = self.pieces();
         if pieces.direct {
-            // no table: the de Boor scheme at u (lecture Algorithm 4.1)
-            return crate::curve::bezier::with_scratch(&self.points[j - n..=j], |p| {
-                for level in 0..n {
-                    self.de_boor_step(j, p, level, u);
-                }
-                p[n]
-            });
+            return self.eval_by_de_boor(j, u);
+        }
+        if n == 3 {
+            return pieces.cubic[k].eval(u);
         }
         let x = self.local(j, u);
         let p = &pieces.points[k * w..(k + 1) * w];
         match n {
             1 => V::lerp(p[0], p[1], x),
-            3 => crate::kernel::cubic_bernstein(&[p[0], p[1], p[2], p[3]], x),
-            _ if pieces.is_plain(k) => {
-                crate::kernel::with_scratch(p, |w| crate::kernel::de_casteljau_in_place(w, x))
-            }
+            _ if pieces.is_plain(k) => plain_piece(p, x),
             _ => crate::kernel::bernstein_horner(p, x),
         }
+    }
+
+    /// The point on span `j` by the de Boor scheme (lecture Algorithm 4.1),
+    /// for curves without a table of pieces; out of line, so that the
+    /// evaluators that inline [`BSplineCurve::eval_on_span`] stay small.
+    #[cold]
+    #[inline(never)]
+    fn eval_by_de_boor(&self, j: usize, u: f64) -> V {
+        let n = self.degree();
+        crate::curve::bezier::with_scratch(&self.points[j - n..=j], |p| {
+            for level in 0..n {
+                self.de_boor_step(j, p, level, u);
+            }
+            p[n]
+        })
     }
 
     /// The whole de Boor scheme at `u` (for drawing the construction),
@@ -536,9 +537,9 @@ impl<V: Vector> BSplineCurve<V> {
                     }
                     continue;
                 }
-                let b = &pieces.points[(j - 3) * 4..(j - 2) * 4];
-                let c = crate::kernel::power_of_cubic([b[0], b[1], b[2], b[3]]);
-                let inv = pieces.inv_len[j - 3];
+                let piece = &pieces.cubic[j - 3];
+                let c = crate::kernel::power_of_cubic(piece.points);
+                let inv = piece.inv;
                 while i < params.len() && lo <= params[i] && params[i] < hi {
                     out[i] = map(crate::kernel::power_cubic(c, (params[i] - lo) * inv));
                     i += 1;
@@ -766,12 +767,56 @@ impl<V: Vector> BSplineCurve<V> {
 /// each parameter, and its pieces are made when they are asked for, so
 /// that one evaluation of a long curve of high degree costs O(n²) instead
 /// of a table of all its pieces.
+///
+/// Cubic pieces are kept apart, each in one record with its span
+/// ([`CubicPiece`]), so that a single evaluation reads one place.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct PieceTable<V: Vector> {
-    pub(crate) points: Vec<V>,
-    pub(crate) inv_len: Vec<f64>,
+    /// The points of piece `k` at `k(n + 1)..(k + 1)(n + 1)` (degrees
+    /// other than 0 and 3).
+    points: Vec<V>,
+    /// `1/(t_{j+1} − t_j)` of piece `k` at `k` (degrees other than 3).
+    inv_len: Vec<f64>,
+    /// The pieces of a cubic.
+    pub(crate) cubic: Vec<CubicPiece<V>>,
     plain: Vec<bool>,
     pub(crate) direct: bool,
+}
+
+/// One piece of a cubic B-spline: its Bézier points and its span
+/// `[lo, hi)` with `inv = 1/(hi − lo)`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct CubicPiece<V: Vector> {
+    pub(crate) points: [V; 4],
+    pub(crate) lo: f64,
+    pub(crate) hi: f64,
+    pub(crate) inv: f64,
+}
+
+impl<V: Vector> CubicPiece<V> {
+    /// The point at `u` by the Bernstein sum (exact at the span's ends).
+    #[inline]
+    pub(crate) fn eval(&self, u: f64) -> V {
+        let x = local_parameter(u, self.lo, self.hi, self.inv);
+        crate::kernel::cubic_bernstein(&self.points, x)
+    }
+}
+
+/// The point at `x` of a piece stored plain, by de Casteljau's scheme
+/// (out of line, as [`BSplineCurve::eval_by_de_boor`]).
+#[cold]
+#[inline(never)]
+fn plain_piece<V: Vector>(p: &[V], x: f64) -> V {
+    crate::kernel::with_scratch(p, |w| crate::kernel::de_casteljau_in_place(w, x))
+}
+
+/// The local parameter `(u − lo)·inv` of `u` on the span `[lo, hi]` with
+/// `inv = 1/(hi − lo)`, and exactly 1 at the span's end (where
+/// `(hi − lo)·inv` may round below 1, and a clamped end would miss its
+/// control point).
+#[inline]
+fn local_parameter(u: f64, lo: f64, hi: f64, inv: f64) -> f64 {
+    if u == hi { 1.0 } else { (u - lo) * inv }
 }
 
 /// The most entries (`spans · (n + 1)` points) a B-spline's table of Bézier
@@ -794,17 +839,34 @@ impl<V: Vector> PieceTable<V> {
             return PieceTable {
                 points: Vec::new(),
                 inv_len: Vec::new(),
+                cubic: Vec::new(),
                 plain: Vec::new(),
                 direct: true,
             };
         }
+        let cubic = n == 3;
+        let empty = CubicPiece {
+            points: [V::zero(); 4],
+            lo: 0.0,
+            hi: 0.0,
+            inv: 1.0,
+        };
         let mut table = PieceTable {
-            points: if n == 0 {
+            points: if n == 0 || cubic {
                 Vec::new()
             } else {
                 alloc::vec![V::zero(); spans * (n + 1)]
             },
-            inv_len: alloc::vec![1.0; spans],
+            inv_len: if cubic {
+                Vec::new()
+            } else {
+                alloc::vec![1.0; spans]
+            },
+            cubic: if cubic {
+                alloc::vec![empty; spans]
+            } else {
+                Vec::new()
+            },
             plain: Vec::new(),
             direct: false,
         };
@@ -825,9 +887,31 @@ impl<V: Vector> PieceTable<V> {
     /// Marks piece `k` plain.
     fn mark_plain(&mut self, k: usize) {
         if self.plain.is_empty() {
-            self.plain = alloc::vec![false; self.inv_len.len()];
+            let spans = self.inv_len.len().max(self.cubic.len());
+            self.plain = alloc::vec![false; spans];
         }
         self.plain[k] = true;
+    }
+
+    /// The stored points of piece `k` (of a table that is not `direct`,
+    /// degree at least 1).
+    #[inline]
+    pub(crate) fn piece(&self, k: usize) -> &[V] {
+        if self.cubic.is_empty() {
+            let w = self.points.len() / self.inv_len.len();
+            &self.points[k * w..(k + 1) * w]
+        } else {
+            &self.cubic[k].points
+        }
+    }
+
+    /// `1/(t_{j+1} − t_j)` of piece `k`.
+    #[inline]
+    pub(crate) fn inv_len(&self, k: usize) -> f64 {
+        match self.cubic.get(k) {
+            Some(c) => c.inv,
+            None => self.inv_len[k],
+        }
     }
 
     /// Whether sums of the points `p` weighted by up to `2^bits` could
@@ -855,10 +939,7 @@ impl<V: Vector> PieceTable<V> {
         let k0 = j - n;
         let w = n + 1;
         if a >= b {
-            for r in 0..=n {
-                self.points[k0 * w + r] = V::zero();
-            }
-            self.inv_len[k0] = 1.0;
+            // an empty span: the zeros of the new table stay
             return;
         }
         if n == 3 {
@@ -885,9 +966,12 @@ impl<V: Vector> PieceTable<V> {
             let rr = aff(d[2], d[3], a, tp3, b);
             let b0 = aff(pp, b1, tm1, b, a);
             let b3 = aff(b2, rr, a, tp2, b);
-            let out = &mut self.points[k0 * w..(k0 + 1) * w];
-            out.copy_from_slice(&[b0, b1, b2, b3]);
-            self.inv_len[k0] = 1.0 / (b - a);
+            self.cubic[k0] = CubicPiece {
+                points: [b0, b1, b2, b3],
+                lo: a,
+                hi: b,
+                inv: 1.0 / (b - a),
+            };
             // the Bernstein sum stays within the points; only the power
             // form of the batches (sums of up to 27 points) could not
             if Self::could_overflow(&[b0, b1, b2, b3], 5) {
@@ -1042,7 +1126,7 @@ impl<V: Vector> ParamCurveBezier for BSplineCurve<V> {
                 buf.resize(w, V::zero());
                 self.bezier_points(j, &mut buf);
             } else {
-                let stored = &pieces.points[(j - n) * w..(j - n + 1) * w];
+                let stored = pieces.piece(j - n);
                 match n {
                     1 | 3 => buf.extend_from_slice(stored),
                     _ if pieces.is_plain(j - n) => buf.extend_from_slice(stored),

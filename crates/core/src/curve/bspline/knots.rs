@@ -64,6 +64,8 @@ struct SpanLookup {
     scale: f64,
     /// `t_n`, the start of the domain.
     origin: f64,
+    /// The index of the last cell, `cells − 1`.
+    last: f64,
 }
 
 /// One cell of the span lookup: the span of the cell's parameters below
@@ -79,11 +81,20 @@ struct SpanCell {
 /// The mark of a lookup cell that holds more than one distinct knot.
 const SLOW_CELL: u32 = u32::MAX;
 
-/// The cell of `u` among `cells` equal cells from `origin`, `scale` cells
-/// per unit (a signed conversion is shorter than an unsigned one on x86-64).
+/// The cell of `u` among the cells `0..=last` from `origin`, `scale` cells
+/// per unit: `(u − origin)·scale` clamped to `[0, last]` (NaN gives 0) and
+/// rounded to the nearest integer by adding 1.5·2^52, which leaves the
+/// integer in the low bits of the sum (exact below 2^51; `last` is below
+/// 2^31). Any monotone map would do, since the table is built by this
+/// same expression; this one takes four instructions where a saturating
+/// conversion and an integer clamp take ten.
 #[inline]
-fn cell_index(u: f64, origin: f64, scale: f64, cells: usize) -> usize {
-    (((u - origin) * scale) as i64).min(cells as i64 - 1).max(0) as usize
+fn cell_index(u: f64, origin: f64, scale: f64, last: f64) -> usize {
+    let x = (u - origin) * scale;
+    let x = if x > 0.0 { x } else { 0.0 };
+    let x = if x < last { x } else { last };
+    // truncation keeps the low 32 bits, the integer
+    (x + 6_755_399_441_055_744.0).to_bits() as u32 as usize
 }
 
 /// The serialized form of a [`KnotVector`].
@@ -212,6 +223,7 @@ impl KnotVector {
         let (a, b) = (k[n], k[m]);
         let cells = (2 * (m - n)).clamp(1, u32::MAX as usize / 2);
         let scale = cells as f64 / (b - a);
+        let last = (cells - 1) as f64;
         // the first non-empty span (t_n < t_m, so there is one)
         let mut span = n;
         while k[span] == k[span + 1] {
@@ -230,7 +242,7 @@ impl KnotVector {
             }
             let j = next;
             next += 1;
-            Some((t, j, cell_index(t, a, scale, cells)))
+            Some((t, j, cell_index(t, a, scale, last)))
         };
         let mut pending = boundary();
         let mut lookup = Vec::with_capacity(cells);
@@ -259,11 +271,11 @@ impl KnotVector {
             cells: lookup,
             scale,
             origin: a,
+            last,
         }
     }
 
-    /// The lookup cell of `u` (NaN and values before the domain give cell 0,
-    /// since `as` saturates; values after it the last cell).
+    /// The span lookup table, built on first use.
     #[inline]
     fn lookup(&self) -> &SpanLookup {
         self.lookup.get_or_init(|| Box::new(self.build_lookup()))
@@ -504,7 +516,7 @@ impl KnotVector {
     #[inline]
     pub fn span_clamped(&self, u: f64) -> usize {
         let l = self.lookup();
-        let c = l.cells[cell_index(u, l.origin, l.scale, l.cells.len())];
+        let c = l.cells[cell_index(u, l.origin, l.scale, l.last)];
         if c.above != SLOW_CELL {
             // the span below or above the cell's knot, without a branch
             return if u >= c.threshold { c.above } else { c.below } as usize;
