@@ -123,6 +123,18 @@ fn compositions_beyond_the_degree_or_work_limit_are_refused() {
         terminates(move || f.compose(&phi)),
         Err(Error::TooLarge { .. })
     ));
+    // Degree 540 composed with a quadratic, 2.4e8 multiply-adds, took 7 s
+    // in the fuzz build: the bound is 2^26 now.
+    let f = BezierCurve::new(vec![DVec2::new(-3.125, 0.0); 541]).unwrap();
+    let phi = BezierCurve::new(vec![-68.3, -68.27, -68.27]).unwrap();
+    assert!(matches!(
+        terminates(move || f.compose(&phi)),
+        Err(Error::TooLarge { .. })
+    ));
+    let f = BezierCurve::new(vec![DVec2::new(-3.125, 0.0); 301]).unwrap();
+    let phi = BezierCurve::new(vec![0.0, 0.5, 1.0]).unwrap();
+    let g = terminates(move || f.compose(&phi)).unwrap();
+    assert_eq!(g.degree(), 600);
     // A composition within the limits is exact.
     let q = quartic();
     let phi = BezierCurve::new(vec![0.0, 0.3, 1.0]).unwrap();

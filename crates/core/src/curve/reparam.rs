@@ -8,9 +8,10 @@ use crate::error::{Error, Result};
 use crate::poly::{ProductRows, bernstein_product_rows};
 use crate::vector::Vector;
 
-/// The most multiply-adds [`BezierCurve::compose`] spends (2^28, a fraction
-/// of a second): larger compositions are refused with [`Error::TooLarge`].
-pub const MAX_COMPOSE_WORK: usize = 1 << 28;
+/// The most multiply-adds [`BezierCurve::compose`] spends (2^26, tens of
+/// milliseconds; about degree 350 composed with a quadratic): larger
+/// compositions are refused with [`Error::TooLarge`].
+pub const MAX_COMPOSE_WORK: usize = 1 << 26;
 
 impl<V: Vector> BezierCurve<V> {
     /// The composition `F ∘ φ` with a polynomial parameter map `φ` given as a
