@@ -334,6 +334,26 @@ proptest! {
     }
 
     #[test]
+    fn monomial_forms_agree_with_the_basis_change_matrices(c in curve2(9), x in 0.0..1.0f64) {
+        // The curve conversions build no matrix; they must agree with it.
+        let n = c.degree();
+        let d = c.domain();
+        let mono = c.to_monomial().unwrap();
+        let by_matrix = bernstein_to_monomial(n, d).unwrap().apply(c.points()).unwrap();
+        let scale = monomial_scale(&mono, &[d.start(), d.end()]);
+        for (a, b) in mono.coeffs().iter().zip(&by_matrix) {
+            prop_assert!((*a - *b).length() <= 1e-12 * scale, "{a} against {b}");
+        }
+        let back = BezierCurve::from_monomial(&mono, d).unwrap();
+        let by_matrix = monomial_to_bernstein(n, d).unwrap().apply(mono.coeffs()).unwrap();
+        for (a, b) in back.points().iter().zip(&by_matrix) {
+            prop_assert!((*a - *b).length() <= 1e-12 * scale, "{a} against {b}");
+        }
+        let u = d.global(x);
+        prop_assert!((back.eval(u) - mono.eval(u)).length() <= 1e-12 * scale);
+    }
+
+    #[test]
     fn lagrange_interpolates_and_reproduces_polynomials(coeffs in prop::collection::vec(pt2(), 1..8)) {
         let p = MonomialCurve::new(coeffs.clone()).unwrap();
         let n = coeffs.len();

@@ -456,10 +456,12 @@ fn monomial_horner_bernstein<V: Vector>(a: &[V], interval: Interval) -> Vec<V> {
     let mut q = Vec::with_capacity(n + 1);
     q.push(a[n]);
     for (d, &ak) in (0..n).zip(a[..n].iter().rev()) {
+        // the weights (d + 1 − i)/(d + 1) and i/(d + 1) are at most 1, so
+        // no product exceeds |s| or |t| times a point
         let e = (d + 1) as f64;
-        q.push(q[d] * (t * (d + 1) as f64 / e));
+        q.push(q[d] * t);
         for i in (1..=d).rev() {
-            q[i] = q[i] * (s * (d + 1 - i) as f64 / e) + q[i - 1] * (t * i as f64 / e);
+            q[i] = q[i] * (s * ((d + 1 - i) as f64 / e)) + q[i - 1] * (t * (i as f64 / e));
         }
         q[0] = q[0] * s;
         for p in q.iter_mut() {
