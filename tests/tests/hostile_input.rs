@@ -1809,13 +1809,13 @@ fn monomial_form_of_a_degree_1061_curve_takes_quadratic_time() {
     for u in [0.25, 0.5, 0.75] {
         assert!((m.eval(u) - u).abs() < 1e-9, "{u}: {}", m.eval(u));
     }
-    for big in [645, 5000, usize::MAX] {
+    for big in [406, 5000, usize::MAX] {
         let e = casteljau::poly::bernstein_to_monomial(big, Interval::UNIT).unwrap_err();
         assert!(matches!(e, Error::TooLarge { .. }), "{e:?}");
         let e = casteljau::poly::monomial_to_bernstein(big, Interval::UNIT).unwrap_err();
         assert!(matches!(e, Error::TooLarge { .. }), "{e:?}");
     }
-    let nodes: Vec<f64> = (0..700).map(|i| i as f64).collect();
+    let nodes: Vec<f64> = (0..407).map(|i| i as f64).collect();
     let e = casteljau::poly::lagrange_to_monomial(&nodes).unwrap_err();
     assert!(matches!(e, Error::TooLarge { .. }), "{e:?}");
     let e = casteljau::poly::lagrange_to_bernstein(&nodes, Interval::UNIT).unwrap_err();

@@ -11,13 +11,13 @@ use crate::math::powi;
 use crate::poly::binomial::{binomial, binomial_exact};
 use crate::poly::blossom::elementary_symmetric;
 
-/// The most steps one basis-change matrix may take to build: 2^28. The
-/// matrices between the monomial and the Bernstein or Lagrange forms take
-/// about `(n + 1)³` steps for `n + 1` coefficients, so up to degree 644
-/// (645 nodes); the curve conversions [`crate::BezierCurve::to_monomial`]
+/// The most steps one basis-change matrix may take to build: 2^26 (tens
+/// of milliseconds). The matrices between the monomial and the Bernstein
+/// or Lagrange forms take about `(n + 1)³` steps for `n + 1` coefficients,
+/// so up to degree 405 (406 nodes); the curve conversions [`crate::BezierCurve::to_monomial`]
 /// and [`crate::BezierCurve::from_monomial`] build no matrix and take
 /// O(n²) at any degree.
-pub const MAX_BASIS_CHANGE_WORK: usize = 1 << 28;
+pub const MAX_BASIS_CHANGE_WORK: usize = 1 << 26;
 
 /// [`Error::TooLarge`] where a matrix of `size` coefficients would take
 /// more than [`MAX_BASIS_CHANGE_WORK`] steps.
