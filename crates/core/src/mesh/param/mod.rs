@@ -173,46 +173,69 @@ pub fn parametrize_with(
     })
 }
 
-/// The flipped triangles and the distortion of the layout `uv` of `mesh`.
+/// The flipped triangles and the distortion of the layout `uv` of `mesh`,
+/// in one pass over the triangles.
 pub fn distortion(mesh: &HalfEdgeMesh, uv: &[DVec2]) -> (Vec<FaceId>, Distortion) {
     let nf = mesh.face_count();
     let mut flipped = Vec::new();
-    let (area3, area2): (f64, f64) = (0..nf as u32)
-        .map(|f| {
-            let [a, b, c] = mesh.face_vertices(FaceId(f)).map(|v| uv[v.0 as usize]);
-            (mesh.face_area(FaceId(f)), 0.5 * (b - a).perp_dot(c - a))
-        })
-        .fold((0.0, 0.0), |(x, y), (a, b)| (x + a, y + b));
-    let mut d = Distortion {
-        angle_mean: 0.0,
-        angle_max: 0.0,
-        area_ratio_min: f64::INFINITY,
-        area_ratio_max: f64::NEG_INFINITY,
-    };
+    let (mut area3, mut area2) = (0.0, 0.0);
+    // The ratio of a triangle's shares, (A2/ΣA2)/(A3/ΣA3), is (A2/A3) times
+    // ΣA3/ΣA2: the extremes of A2/A3 are scaled once the sums are known.
+    let (mut q_min, mut q_max) = (f64::INFINITY, f64::NEG_INFINITY);
+    let (mut angle_sum, mut angle_max) = (0.0, 0.0f64);
     for f in 0..nf as u32 {
         let f = FaceId(f);
         let corners = mesh.face_vertices(f);
-        let p3 = mesh.face_points(f);
+        let p3 = corners.map(|v| mesh.positions()[v.0 as usize]);
         let p2 = corners.map(|v| uv[v.0 as usize]);
+        let a3 = 0.5 * (p3[1] - p3[0]).cross(p3[2] - p3[0]).length();
         let signed = 0.5 * (p2[1] - p2[0]).perp_dot(p2[2] - p2[0]);
         if signed <= 0.0 {
             flipped.push(f);
         }
-        let ratio = (signed / area2) / (mesh.face_area(f) / area3);
-        d.area_ratio_min = d.area_ratio_min.min(ratio);
-        d.area_ratio_max = d.area_ratio_max.max(ratio);
+        area3 += a3;
+        area2 += signed;
+        let q = signed / a3;
+        q_min = q_min.min(q);
+        q_max = q_max.max(q);
         for k in 0..3 {
             let (o, a, b) = (k, (k + 1) % 3, (k + 2) % 3);
-            let t3 = super::query::corner_angle(p3[o], p3[a], p3[b]);
-            let t2 =
-                super::query::corner_angle(p2[o].extend(0.0), p2[a].extend(0.0), p2[b].extend(0.0));
-            let e = (t3 - t2).abs();
-            d.angle_mean += e;
-            d.angle_max = d.angle_max.max(e);
+            let e = angle_change(
+                (p3[a] - p3[o], p3[b] - p3[o]),
+                (p2[a] - p2[o], p2[b] - p2[o]),
+            );
+            angle_sum += e;
+            angle_max = angle_max.max(e);
         }
     }
-    d.angle_mean /= (3 * nf.max(1)) as f64;
+    let c = area3 / area2;
+    let (lo, hi) = if c >= 0.0 {
+        (q_min, q_max)
+    } else {
+        (q_max, q_min)
+    };
+    let d = Distortion {
+        angle_mean: angle_sum / (3 * nf.max(1)) as f64,
+        angle_max,
+        area_ratio_min: if nf == 0 { f64::INFINITY } else { c * lo },
+        area_ratio_max: if nf == 0 { f64::NEG_INFINITY } else { c * hi },
+    };
     (flipped, d)
+}
+
+/// `|θ_3D − θ_2D|` for the corner angles between the edge vectors `(u, v)`
+/// in space and in the plane, by one `atan2`: with `z = u·v + i |u × v|`
+/// (each scaled by its largest part, so the products cannot overflow),
+/// `θ_3D − θ_2D` is the argument of `z_3D · conj(z_2D)`. A corner with a
+/// vanishing edge has angle 0, as `atan2(0, 0)` gives.
+fn angle_change((u3, v3): (DVec3, DVec3), (u2, v2): (DVec2, DVec2)) -> f64 {
+    let unit = |x: f64, d: f64| {
+        let m = x.abs().max(d.abs());
+        if m > 0.0 { (x / m, d / m) } else { (0.0, 1.0) }
+    };
+    let (x3, d3) = unit(u3.cross(v3).length(), u3.dot(v3));
+    let (x2, d2) = unit(u2.perp_dot(v2).abs(), u2.dot(v2));
+    crate::math::atan2(x3 * d2 - d3 * x2, d3 * d2 + x3 * x2).abs()
 }
 
 #[cfg(test)]

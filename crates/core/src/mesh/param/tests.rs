@@ -223,3 +223,59 @@ fn bad_meshes_and_borders_are_refused() {
     };
     assert!(parametrize_with(&m, &BorderMap::Circle, uni, bad).is_err());
 }
+
+#[test]
+fn distortion_agrees_with_the_corner_angles_and_area_shares() {
+    // The one-pass measures against their definitions: two corner angles by
+    // atan2 each, and each triangle's share of the plane's area over its
+    // share of the space's, on a bumpy sheet laid out with a fold.
+    let m = sheet(6, |x, y| 0.3 * (5.0 * x).sin() * (3.0 * y).cos());
+    let mut uv: Vec<DVec2> = m
+        .positions()
+        .iter()
+        .map(|p| DVec2::new(p.x + 0.2 * p.z, p.y * (1.0 + p.x)))
+        .collect();
+    uv[8] = DVec2::new(0.9, 0.1); // folds the triangles round vertex 8
+    let (flipped, d) = distortion(&m, &uv);
+    let nf = m.face_count();
+    let plane = |f: FaceId| {
+        let [a, b, c] = m.face_vertices(f).map(|v| uv[v.0 as usize]);
+        0.5 * (b - a).perp_dot(c - a)
+    };
+    let (area3, area2): (f64, f64) = (0..nf as u32)
+        .map(|f| (m.face_area(FaceId(f)), plane(FaceId(f))))
+        .fold((0.0, 0.0), |(x, y), (a, b)| (x + a, y + b));
+    let (mut sum, mut max) = (0.0, 0.0f64);
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    let mut folds = Vec::new();
+    for f in (0..nf as u32).map(FaceId) {
+        let p3 = m.face_points(f);
+        let p2 = m.face_vertices(f).map(|v| uv[v.0 as usize].extend(0.0));
+        for k in 0..3 {
+            let (o, a, b) = (k, (k + 1) % 3, (k + 2) % 3);
+            let e = (crate::mesh::query::corner_angle(p3[o], p3[a], p3[b])
+                - crate::mesh::query::corner_angle(p2[o], p2[a], p2[b]))
+            .abs();
+            sum += e;
+            max = max.max(e);
+        }
+        let ratio = (plane(f) / area2) / (m.face_area(f) / area3);
+        lo = lo.min(ratio);
+        hi = hi.max(ratio);
+        if plane(f) <= 0.0 {
+            folds.push(f);
+        }
+    }
+    assert!(!folds.is_empty());
+    assert_eq!(flipped, folds);
+    assert!(
+        (d.angle_mean - sum / (3 * nf) as f64).abs() < 1e-14,
+        "{d:?}"
+    );
+    assert!((d.angle_max - max).abs() < 1e-14, "{d:?}");
+    assert!(
+        lo < 0.0 && (d.area_ratio_min - lo).abs() < 1e-13 * lo.abs(),
+        "{d:?} {lo}"
+    );
+    assert!((d.area_ratio_max - hi).abs() < 1e-13 * hi, "{d:?} {hi}");
+}
