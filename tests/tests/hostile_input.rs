@@ -553,6 +553,15 @@ fn deep_subdivision_of_a_high_degree_is_refused() {
         Err(Error::TooLarge { .. })
     ));
     assert_eq!(c.subdivide_to_depth(2).unwrap().len(), 4);
+    // Depth 19 of degree 23 stayed under the bound of 2^30 steps, 0.65 s
+    // a call in the fuzz build (an input made 23 such calls): it is 2^26.
+    let c = BezierCurve::new(vec![DVec2::new(-3.125, -6.5); 24]).unwrap();
+    assert!(matches!(
+        c.subdivide_to_depth(19),
+        Err(Error::TooLarge { .. })
+    ));
+    let cubic = BezierCurve::new(vec![DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y]).unwrap();
+    assert_eq!(cubic.subdivide_to_depth(12).unwrap().len(), 4096);
 }
 
 #[test]

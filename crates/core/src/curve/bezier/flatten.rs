@@ -14,9 +14,10 @@ use crate::vector::Vector;
 pub const MAX_SUBDIVISION_DEPTH: usize = 20;
 
 /// The most de Casteljau steps a uniform subdivision takes,
-/// `2^depth · (n + 1)²` (2^30, about a second): deeper subdivisions of
-/// high degrees are refused with [`Error::TooLarge`].
-pub const MAX_SUBDIVISION_WORK: usize = 1 << 30;
+/// `2^depth · (n + 1)²` (2^26, tens of milliseconds: depth 20 up to degree
+/// 7): deeper subdivisions of high degrees are refused with
+/// [`Error::TooLarge`].
+pub const MAX_SUBDIVISION_WORK: usize = 1 << 26;
 
 /// Lemma 3.1's bound on the distance between a Bézier curve over its own
 /// interval and its chord: `‖F − L‖ ≤ 1/8 · max‖F''‖ ≤ n(n−1)/8 · max_i ‖Δ²b_i‖`
