@@ -541,7 +541,7 @@ fn renders_with_impossible_options_are_refused() {
 }
 
 #[test]
-fn deep_subdivision_of_a_high_degree_is_refused() {
+fn deep_subdivision_and_dense_sampling_of_a_high_degree_are_refused() {
     // Once minutes and gigabytes: depth 17 of degree 1016.
     let c = BezierCurve::new(vec![DVec2::ONE; 1017]).unwrap();
     assert!(matches!(
@@ -562,6 +562,20 @@ fn deep_subdivision_of_a_high_degree_is_refused() {
     ));
     let cubic = BezierCurve::new(vec![DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y]).unwrap();
     assert_eq!(cubic.subdivide_to_depth(12).unwrap().len(), 4096);
+    // Uniform samples by de Casteljau's scheme have the same bound: 65,536
+    // samples of degree 4096 would take 5.5e11 steps.
+    let high = BezierCurve::new(vec![DVec2::ONE; 4097]).unwrap();
+    assert!(matches!(
+        terminates(move || high.sample_uniform(1 << 16)),
+        Err(Error::TooLarge { .. })
+    ));
+    let mut out = vec![DVec2::ZERO; 1 << 16];
+    let high = BezierCurve::new(vec![DVec2::ONE; 4097]).unwrap();
+    assert!(matches!(
+        high.sample_uniform_into(&mut out),
+        Err(Error::TooLarge { .. })
+    ));
+    assert_eq!(cubic.sample_uniform(1 << 16).unwrap().len(), 1 << 16);
 }
 
 #[test]

@@ -15,8 +15,9 @@ pub const MAX_SUBDIVISION_DEPTH: usize = 20;
 
 /// The most de Casteljau steps a uniform subdivision takes,
 /// `2^depth · (n + 1)²` (2^26, tens of milliseconds: depth 20 up to degree
-/// 7): deeper subdivisions of high degrees are refused with
-/// [`Error::TooLarge`].
+/// 7), or a uniform sampling, `count · n(n + 1)/2` (11 million points of a
+/// cubic): deeper subdivisions and denser samplings of high degrees are
+/// refused with [`Error::TooLarge`].
 pub const MAX_SUBDIVISION_WORK: usize = 1 << 26;
 
 /// Lemma 3.1's bound on the distance between a Bézier curve over its own
@@ -38,7 +39,8 @@ impl<V: Vector> BezierCurve<V> {
     /// (lecture Algorithm 3.2), into `out`.
     ///
     /// # Errors
-    /// [`Error::TooShort`] if `out.len() < 2`; [`Error::NumericOverflow`].
+    /// [`Error::TooShort`] if `out.len() < 2`; [`Error::NumericOverflow`];
+    /// [`Error::TooLarge`] for more than [`MAX_SUBDIVISION_WORK`] steps.
     pub fn sample_uniform_into(&self, out: &mut [V]) -> Result<()> {
         if out.len() < 2 {
             return Err(Error::TooShort {
@@ -47,6 +49,7 @@ impl<V: Vector> BezierCurve<V> {
                 got: out.len(),
             });
         }
+        self.check_sampling_work(out.len())?;
         let m = (out.len() - 1) as f64;
         for (j, o) in out.iter_mut().enumerate() {
             *o = self.eval(self.interval.global(j as f64 / m));
@@ -70,9 +73,24 @@ impl<V: Vector> BezierCurve<V> {
     /// be allocated.
     pub fn sample_uniform(&self, count: usize) -> Result<Vec<V>> {
         crate::curve::check_samples(count)?;
+        self.check_sampling_work(count)?; // before allocating
         let mut out = crate::vector::try_vec("sample points", count, V::zero())?;
         self.sample_uniform_into(&mut out)?;
         Ok(out)
+    }
+
+    /// [`Error::TooLarge`] where `count` points by de Casteljau's scheme
+    /// would take more than [`MAX_SUBDIVISION_WORK`] steps.
+    fn check_sampling_work(&self, count: usize) -> Result<()> {
+        let n = self.degree();
+        let work = count.saturating_mul(n.saturating_mul(n + 1) / 2);
+        if work > MAX_SUBDIVISION_WORK {
+            return Err(Error::TooLarge {
+                what: "uniform sampling work",
+                requested: work,
+            });
+        }
+        Ok(())
     }
 
     /// The `2^depth` pieces of recursive midpoint subdivision (lecture
