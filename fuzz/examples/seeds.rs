@@ -110,7 +110,7 @@ fn main() -> casteljau::Result<()> {
     obj.extend(write_obj(&ico).into_bytes());
     put("mesh_files", "icosphere.obj", &obj);
     let mut glb = vec![1u8];
-    glb.extend(write_glb(&shapes::disc(2, 6))?);
+    glb.extend(write_glb(&shapes::disc(2, 6).unwrap())?);
     put("mesh_files", "disc.glb", &glb);
     let mut tet = vec![2u8];
     tet.extend(write_obj(&shapes::tetrahedron()).into_bytes());

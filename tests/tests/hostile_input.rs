@@ -1863,3 +1863,34 @@ fn fit_to_a_zero_tolerance_of_a_thousand_points_takes_few_rounds() {
         Err(e) => panic!("{e:?}"),
     }
 }
+
+#[test]
+fn shapes_with_bad_radii_or_huge_counts_are_refused() {
+    // Once a panic (a torus of NaN radius failed the mesh's own check) and
+    // an allocation without end (a disc of usize::MAX rings).
+    use casteljau::mesh::shapes;
+    for (big, small) in [
+        (f64::NAN, 0.5),
+        (2.0, f64::INFINITY),
+        (1.0, 2.0),
+        (2.0, 0.0),
+        (1.5e308, 1e308),
+    ] {
+        let e = shapes::torus(8, 8, big, small).unwrap_err();
+        assert!(
+            matches!(e, Error::ParameterOutOfRange { .. }),
+            "{big} {small}: {e:?}"
+        );
+    }
+    let huge = [
+        shapes::torus(usize::MAX, 8, 2.0, 0.5),
+        shapes::torus(1 << 13, 1 << 12, 2.0, 0.5),
+        shapes::disc(usize::MAX, 3),
+        shapes::cylinder(usize::MAX, usize::MAX),
+        shapes::mobius(usize::MAX),
+    ];
+    for r in huge {
+        assert!(matches!(r, Err(Error::TooLarge { .. })), "{r:?}");
+    }
+    assert_eq!(shapes::mobius(0).unwrap().triangles().len(), 6);
+}

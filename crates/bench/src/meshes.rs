@@ -27,7 +27,7 @@ fn best_of<T>(runs: usize, mut f: impl FnMut() -> T) -> (f64, T) {
 
 /// A disc of about 100,000 vertices, lifted into a bump.
 fn big_disc() -> IndexedMesh {
-    let flat = shapes::disc(158, 633);
+    let flat = shapes::disc(158, 633).unwrap();
     let lifted: Vec<DVec3> = flat
         .positions()
         .iter()
@@ -92,7 +92,7 @@ pub fn param_disc(python: &std::path::Path) -> Result<(), String> {
 
 /// Half-edge construction from an indexed set of a million triangles.
 pub fn halfedge_build() {
-    let m = shapes::torus(1000, 500, 3.0, 1.0);
+    let m = shapes::torus(1000, 500, 3.0, 1.0).unwrap();
     let (s, h) = best_of(5, || HalfEdgeMesh::new(&m).expect("a valid torus"));
     println!(
         "mesh_halfedge_build_1000000 {:.1} ms, {:.1} M triangles/s ({} edges)",
@@ -105,7 +105,7 @@ pub fn halfedge_build() {
 /// Reading a million-triangle OBJ into the half-edge mesh, beside tobj's
 /// own load of the same text.
 pub fn obj_read() {
-    let m = shapes::torus(1000, 500, 3.0, 1.0);
+    let m = shapes::torus(1000, 500, 3.0, 1.0).unwrap();
     let text = io::write_obj(&m);
     let (ours, h) = best_of(3, || {
         let f = io::read_obj(text.as_bytes()).expect("a valid file");
@@ -135,7 +135,7 @@ pub fn obj_read() {
 /// libigl's `loop`.
 pub fn loop_step(python: &std::path::Path) -> Result<(), String> {
     use casteljau::mesh::subdiv::{LoopBeta, loop_subdivide};
-    let m = shapes::torus(1000, 500, 3.0, 1.0);
+    let m = shapes::torus(1000, 500, 3.0, 1.0).unwrap();
     let h = HalfEdgeMesh::new(&m).map_err(|e| e.to_string())?;
     let (ours, fine) = best_of(3, || loop_subdivide(&h, 1, LoopBeta::Warren));
     let fine = fine.map_err(|e| e.to_string())?;
@@ -168,7 +168,7 @@ pub fn loop_step(python: &std::path::Path) -> Result<(), String> {
 /// one), ours beside pymeshlab's, with the memory of each level.
 pub fn butterfly_levels(python: &std::path::Path) -> Result<(), String> {
     use casteljau::mesh::subdiv::{Options, Scheme, subdivide};
-    let m = shapes::torus(250, 200, 3.0, 1.0);
+    let m = shapes::torus(250, 200, 3.0, 1.0).unwrap();
     let h = HalfEdgeMesh::new(&m).map_err(|e| e.to_string())?;
     let mut memory = Vec::new();
     let mut cur = h.clone();

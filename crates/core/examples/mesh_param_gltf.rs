@@ -72,7 +72,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mesh = match args.next() {
         Some(path) => io::read_mesh(&std::fs::read(&path)?)?.mesh,
         None => {
-            let d = shapes::disc(12, 32);
+            let d = shapes::disc(12, 32)?;
             let lifted = d
                 .positions()
                 .iter()

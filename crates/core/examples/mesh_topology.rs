@@ -14,7 +14,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         Some(path) => io::read_mesh(&std::fs::read(&path)?)?.mesh,
         None => {
             // a torus without two of its faces: genus 1, one border
-            let t = shapes::torus(24, 12, 2.0, 0.6);
+            let t = shapes::torus(24, 12, 2.0, 0.6)?;
             IndexedMesh::new(t.positions().to_vec(), t.triangles()[2..].to_vec())?
         }
     };

@@ -115,7 +115,11 @@ fn meshes_are_imported_from_files_and_a_broken_one_refused() {
     let dir = std::env::temp_dir().join(format!("casteljau-meshes-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let obj = dir.join("torus.obj");
-    std::fs::write(&obj, io::write_obj(&shapes::torus(12, 6, 2.0, 0.5))).unwrap();
+    std::fs::write(
+        &obj,
+        io::write_obj(&shapes::torus(12, 6, 2.0, 0.5).unwrap()),
+    )
+    .unwrap();
     let glb = dir.join("sphere.glb");
     std::fs::write(&glb, io::write_glb(&shapes::icosphere(1)).unwrap()).unwrap();
     let bad = dir.join("broken.glb");

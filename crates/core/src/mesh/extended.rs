@@ -126,7 +126,7 @@ mod tests {
 
     #[test]
     fn border_triangles_have_no_neighbour_across_the_border() {
-        let m = SharedVertexMesh::new(&shapes::disc(2, 6)).unwrap();
+        let m = SharedVertexMesh::new(&shapes::disc(2, 6).unwrap()).unwrap();
         let n = m.triangles().len() as u32;
         assert_eq!(
             (0..n).filter(|t| m.neighbours(*t).contains(&None)).count(),

@@ -520,7 +520,7 @@ mod tests {
 
     #[test]
     fn a_disc_walks_round_its_border_vertices_from_the_border() {
-        let h = HalfEdgeMesh::new(&shapes::disc(3, 8)).unwrap();
+        let h = HalfEdgeMesh::new(&shapes::disc(3, 8).unwrap()).unwrap();
         let centre = VertexId(0);
         assert_eq!(h.valence(centre), 8);
         assert!(!h.is_border_vertex(centre));

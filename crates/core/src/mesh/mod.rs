@@ -12,7 +12,7 @@
 //!
 //! ```
 //! use casteljau::mesh::{HalfEdgeMesh, shapes};
-//! let torus = HalfEdgeMesh::new(&shapes::torus(16, 8, 2.0, 0.5))?;
+//! let torus = HalfEdgeMesh::new(&shapes::torus(16, 8, 2.0, 0.5)?)?;
 //! let t = torus.topology();
 //! // lecture Thm. 10.1: V − E + F = 2(1 − G) − B
 //! assert_eq!((t.euler, t.genus, t.borders), (0, 1, 0));

@@ -280,9 +280,9 @@ mod tests {
         let cases = [
             (shapes::tetrahedron(), 2, 1, 0, 0),
             (shapes::icosphere(2), 2, 1, 0, 0),
-            (shapes::torus(12, 8, 2.0, 0.5), 0, 1, 0, 1),
-            (shapes::disc(4, 10), 1, 1, 1, 0),
-            (shapes::cylinder(10, 3), 0, 1, 2, 0),
+            (shapes::torus(12, 8, 2.0, 0.5).unwrap(), 0, 1, 0, 1),
+            (shapes::disc(4, 10).unwrap(), 1, 1, 1, 0),
+            (shapes::cylinder(10, 3).unwrap(), 0, 1, 2, 0),
         ];
         for (m, chi, comp, borders, genus) in cases {
             let t = he(&m).topology();
@@ -299,7 +299,7 @@ mod tests {
 
     #[test]
     fn two_spheres_make_two_components_and_the_genus_adds_up() {
-        let (a, b) = (shapes::torus(9, 6, 2.0, 0.5), shapes::icosphere(1));
+        let (a, b) = (shapes::torus(9, 6, 2.0, 0.5).unwrap(), shapes::icosphere(1));
         let n = a.positions().len() as u32;
         let mut p = a.positions().to_vec();
         p.extend(b.positions().iter().map(|q| *q + DVec3::splat(9.0)));
@@ -311,7 +311,7 @@ mod tests {
 
     #[test]
     fn rings_fans_and_borders_of_a_disc() {
-        let h = he(&shapes::disc(3, 8));
+        let h = he(&shapes::disc(3, 8).unwrap());
         let rings = h.k_ring(VertexId(0), 3);
         assert_eq!(rings.iter().map(Vec::len).collect::<Vec<_>>(), [1, 8, 8, 8]);
         assert_eq!(h.k_ring_faces(VertexId(0), 1).len(), 8);
@@ -357,7 +357,7 @@ mod tests {
 
     #[test]
     fn the_mobius_strip_is_refused_and_not_orientable() {
-        let m = shapes::mobius(10);
+        let m = shapes::mobius(10).unwrap();
         assert!(!m.is_orientable().unwrap());
         assert!(!m.validate().inconsistent_edges.is_empty());
         assert!(HalfEdgeMesh::new(&m).is_err());

@@ -10,7 +10,26 @@ use core::f64::consts::TAU;
 use glam::DVec3;
 
 use super::indexed::IndexedMesh;
+use crate::error::{Error, Result};
 use crate::math::sin_cos;
+
+/// The most vertices a torus, disc, cylinder or Möbius strip of this module
+/// is built with (2^24): larger counts are refused with [`Error::TooLarge`]
+/// before anything is allocated.
+pub const MAX_SHAPE_VERTICES: usize = 1 << 24;
+
+/// [`Error::TooLarge`] for a shape of `a · b` vertices past
+/// [`MAX_SHAPE_VERTICES`].
+fn check_size(what: &'static str, a: usize, b: usize) -> Result<()> {
+    let count = a.saturating_mul(b);
+    if count > MAX_SHAPE_VERTICES {
+        return Err(Error::TooLarge {
+            what,
+            requested: count,
+        });
+    }
+    Ok(())
+}
 
 fn cos(x: f64) -> f64 {
     sin_cos(x).1
@@ -103,8 +122,26 @@ pub fn icosphere(levels: usize) -> IndexedMesh {
 
 /// A torus of radii `big > small > 0` about the z axis: `m ≥ 3` steps
 /// round the axis, `n ≥ 3` round the tube (genus 1, no border).
-pub fn torus(m: usize, n: usize, big: f64, small: f64) -> IndexedMesh {
+///
+/// ```
+/// let t = casteljau::mesh::shapes::torus(16, 8, 2.0, 0.5)?;
+/// assert_eq!(t.positions().len(), 128);
+/// assert!(casteljau::mesh::shapes::torus(16, 8, f64::NAN, 0.5).is_err());
+/// # Ok::<(), casteljau::Error>(())
+/// ```
+///
+/// # Errors
+/// [`Error::ParameterOutOfRange`] unless `big > small > 0` are finite (and
+/// `big + small` is); [`Error::TooLarge`] past [`MAX_SHAPE_VERTICES`].
+pub fn torus(m: usize, n: usize, big: f64, small: f64) -> Result<IndexedMesh> {
+    if !(small > 0.0 && big > small && (big + small).is_finite()) {
+        return Err(Error::ParameterOutOfRange {
+            what: "torus radii (big > small > 0)",
+            value: small,
+        });
+    }
     let (m, n) = (m.max(3), n.max(3));
+    check_size("torus vertices", m, n)?;
     let mut p = Vec::with_capacity(m * n);
     for i in 0..m {
         let a = TAU * i as f64 / m as f64;
@@ -122,13 +159,17 @@ pub fn torus(m: usize, n: usize, big: f64, small: f64) -> IndexedMesh {
             t.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
         }
     }
-    mesh(p, t)
+    Ok(mesh(p, t))
 }
 
 /// The unit disc in the plane z = 0: a centre vertex and `rings ≥ 1`
 /// rings of `sectors ≥ 3` vertices each (one border loop).
-pub fn disc(rings: usize, sectors: usize) -> IndexedMesh {
+///
+/// # Errors
+/// [`Error::TooLarge`] past [`MAX_SHAPE_VERTICES`].
+pub fn disc(rings: usize, sectors: usize) -> Result<IndexedMesh> {
     let (rings, sectors) = (rings.max(1), sectors.max(3));
+    check_size("disc vertices", rings, sectors)?;
     let mut p = vec![DVec3::ZERO];
     for r in 1..=rings {
         let rad = r as f64 / rings as f64;
@@ -156,13 +197,17 @@ pub fn disc(rings: usize, sectors: usize) -> IndexedMesh {
             t.push([a, d, b]);
         }
     }
-    mesh(p, t)
+    Ok(mesh(p, t))
 }
 
 /// An open cylinder of radius 1 and height 1 about the z axis: `m ≥ 3`
 /// steps round, `n ≥ 1` along (two border loops, genus 0).
-pub fn cylinder(m: usize, n: usize) -> IndexedMesh {
+///
+/// # Errors
+/// [`Error::TooLarge`] past [`MAX_SHAPE_VERTICES`].
+pub fn cylinder(m: usize, n: usize) -> Result<IndexedMesh> {
     let (m, n) = (m.max(3), n.max(1));
+    check_size("cylinder vertices", m, n.saturating_add(1))?;
     let mut p = Vec::new();
     for j in 0..=n {
         for i in 0..m {
@@ -178,13 +223,17 @@ pub fn cylinder(m: usize, n: usize) -> IndexedMesh {
             t.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
         }
     }
-    mesh(p, t)
+    Ok(mesh(p, t))
 }
 
 /// A Möbius strip of `n ≥ 3` quads (two triangles each) round a circle of
 /// radius 2: one border loop, not orientable.
-pub fn mobius(n: usize) -> IndexedMesh {
+///
+/// # Errors
+/// [`Error::TooLarge`] past [`MAX_SHAPE_VERTICES`].
+pub fn mobius(n: usize) -> Result<IndexedMesh> {
     let n = n.max(3);
+    check_size("Möbius strip vertices", n, 2)?;
     let mut p = Vec::new();
     for i in 0..n {
         let a = TAU * i as f64 / n as f64;
@@ -202,7 +251,7 @@ pub fn mobius(n: usize) -> IndexedMesh {
         t.push([a, c, d]);
         t.push([a, d, b]);
     }
-    mesh(p, t)
+    Ok(mesh(p, t))
 }
 
 /// Two triangles that share only vertex 0 (a bow-tie: not a manifold).

@@ -333,7 +333,7 @@ pub fn subdivision_surface() -> Result<SceneObject, crate::document::Refused> {
 /// # Errors
 /// None in practice (fixed data); the core's validation otherwise.
 pub fn mesh_disc() -> Result<SceneObject, crate::document::Refused> {
-    let d = casteljau::mesh::shapes::disc(8, 24);
+    let d = casteljau::mesh::shapes::disc(8, 24)?;
     let lifted = d
         .positions()
         .iter()

@@ -33,7 +33,10 @@ fn corners(m: &IndexedMesh) -> Vec<(DVec3, Option<DVec3>, Option<DVec2>)> {
 
 #[test]
 fn obj_round_trips_exactly_with_normals_and_texture_coordinates() {
-    for m in [shapes::torus(10, 6, 2.0, 0.7), shapes::disc(3, 7)] {
+    for m in [
+        shapes::torus(10, 6, 2.0, 0.7).unwrap(),
+        shapes::disc(3, 7).unwrap(),
+    ] {
         let m = with_attributes(&m);
         let back = read_obj(write_obj(&m).as_bytes()).unwrap();
         assert_eq!(corners(&back.mesh), corners(&m));
@@ -49,7 +52,7 @@ fn obj_round_trips_exactly_with_normals_and_texture_coordinates() {
 
 #[test]
 fn glb_round_trips_in_f32_and_keeps_the_topology() {
-    let m = with_attributes(&shapes::torus(12, 8, 2.0, 0.5));
+    let m = with_attributes(&shapes::torus(12, 8, 2.0, 0.5).unwrap());
     let bytes = write_glb(&m).unwrap();
     let back = read_gltf(&bytes).unwrap().mesh;
     assert_eq!(back.triangles(), m.triangles());
@@ -203,7 +206,7 @@ fn mutate(data: &[u8], rng: &mut Rng) -> Vec<u8> {
 
 #[test]
 fn mutated_files_never_panic() {
-    let m = with_attributes(&shapes::disc(2, 5));
+    let m = with_attributes(&shapes::disc(2, 5).unwrap());
     let obj = write_obj(&m).into_bytes();
     let glb = write_glb(&m).unwrap();
     let json = embedded(&m, [1.0, 2.0, 3.0]).into_bytes();
@@ -232,7 +235,7 @@ fn mutated_files_never_panic() {
 
 #[test]
 fn a_textured_glb_carries_its_image_and_reads_back() {
-    let m = with_attributes(&shapes::disc(2, 6));
+    let m = with_attributes(&shapes::disc(2, 6).unwrap());
     // the smallest PNG signature is enough for the file's structure
     let png = b"\x89PNG\r\n\x1a\nrest of the image".to_vec();
     let bytes = write_glb_textured(&m, &png).unwrap();
@@ -241,5 +244,5 @@ fn a_textured_glb_carries_its_image_and_reads_back() {
     assert_eq!(g.materials().count(), 1);
     assert_eq!(read_gltf(&bytes).unwrap().mesh.triangles(), m.triangles());
     assert!(write_glb_textured(&m, b"GIF89a").is_err());
-    assert!(write_glb_textured(&shapes::disc(2, 6), &png).is_err());
+    assert!(write_glb_textured(&shapes::disc(2, 6).unwrap(), &png).is_err());
 }

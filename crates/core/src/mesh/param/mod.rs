@@ -10,7 +10,7 @@
 //! ```
 //! use casteljau::mesh::{HalfEdgeMesh, shapes};
 //! use casteljau::mesh::param::{BorderMap, Weights, parametrize};
-//! let disc = HalfEdgeMesh::new(&shapes::disc(4, 12))?;
+//! let disc = HalfEdgeMesh::new(&shapes::disc(4, 12)?)?;
 //! let p = parametrize(&disc, &BorderMap::Circle, Weights::ShapePreserving)?;
 //! assert!(p.flipped.is_empty());
 //! // a planar mesh is reproduced by shape-preserving weights: the angles

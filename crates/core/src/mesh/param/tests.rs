@@ -81,7 +81,7 @@ fn reproducing_weights_reproduce_a_planar_mesh() {
 
 #[test]
 fn every_weight_lays_a_bumpy_disc_out_without_folds() {
-    let m = HalfEdgeMesh::new(&shapes::disc(5, 14)).unwrap();
+    let m = HalfEdgeMesh::new(&shapes::disc(5, 14).unwrap()).unwrap();
     let mut bumpy = m.clone();
     for v in 0..m.vertex_count() as u32 {
         let p = m.positions()[v as usize];
@@ -164,7 +164,7 @@ fn bad_meshes_and_borders_are_refused() {
             borders: 0
         }))
     ));
-    let tube = HalfEdgeMesh::new(&shapes::cylinder(8, 2)).unwrap();
+    let tube = HalfEdgeMesh::new(&shapes::cylinder(8, 2).unwrap()).unwrap();
     assert!(matches!(
         parametrize(&tube, &BorderMap::Circle, Weights::Uniform),
         Err(Error::Mesh(MeshError::NotADisc { borders: 2, .. }))

@@ -199,7 +199,7 @@ mod tests {
         weights_at(&m, Weights::Uniform, VertexId(0), &mut w);
         assert!(w.iter().all(|x| x.1 == 1.0) && w.len() == 6);
         assert!(Weights::Harmonic.is_symmetric() && !Weights::MeanValue.is_symmetric());
-        let _ = shapes::disc(1, 3);
+        let _ = shapes::disc(1, 3).unwrap();
     }
 
     #[test]

@@ -628,7 +628,7 @@ mod tests {
             ring_matrix(&h, &Sharpness::none(), VertexId(99), Scheme::BUTTERFLY),
             Err(Error::IndexOutOfRange { .. })
         ));
-        let t = HalfEdgeMesh::new(&shapes::torus(8, 8, 2.0, 0.7)).unwrap();
+        let t = HalfEdgeMesh::new(&shapes::torus(8, 8, 2.0, 0.7).unwrap()).unwrap();
         assert!(matches!(
             ring_matrix(&t, &Sharpness::none(), VertexId(0), Scheme::BUTTERFLY),
             Err(Error::TooShort { .. })

@@ -37,7 +37,7 @@ pub type Mask = Vec<(VertexId, f64)>;
 /// use casteljau::mesh::subdiv::limit::limit_stencil;
 /// use casteljau::mesh::subdiv::{LoopBeta, Sharpness};
 /// use casteljau::mesh::{HalfEdgeMesh, VertexId, shapes};
-/// let t = HalfEdgeMesh::new(&shapes::torus(8, 8, 2.0, 0.7))?;
+/// let t = HalfEdgeMesh::new(&shapes::torus(8, 8, 2.0, 0.7)?)?;
 /// let m = limit_stencil(&t, &Sharpness::none(), VertexId(9), LoopBeta::Warren)?;
 /// // lecture §11.3.2: ½ on the vertex, 1/12 on each of its six neighbours
 /// assert!((m[0].1 - 0.5).abs() < 1e-15 && (m[1].1 - 1.0 / 12.0).abs() < 1e-15);

@@ -178,9 +178,9 @@ mod tests {
         for m in [
             shapes::tetrahedron(),
             shapes::icosphere(1),
-            shapes::torus(6, 5, 2.0, 0.6),
-            shapes::disc(3, 7),
-            shapes::cylinder(9, 4),
+            shapes::torus(6, 5, 2.0, 0.6).unwrap(),
+            shapes::disc(3, 7).unwrap(),
+            shapes::cylinder(9, 4).unwrap(),
         ] {
             let h = HalfEdgeMesh::new(&m).unwrap();
             let e = Edges::new(&h);

@@ -19,7 +19,7 @@ fn the_regular_masks_are_the_lectures() {
     assert!((LoopBeta::Loop.beta(6) - 1.0 / 16.0).abs() < 1e-15);
     assert_eq!(LoopBeta::Warren.beta(6), 1.0 / 16.0);
     assert_eq!(LoopBeta::Warren.beta(3), 3.0 / 16.0);
-    let h = he(&shapes::torus(8, 8, 2.0, 0.7));
+    let h = he(&shapes::torus(8, 8, 2.0, 0.7).unwrap());
     let mut s = Vec::new();
     let none = Sharpness::none();
     Scheme::Loop(LoopBeta::Loop)
@@ -54,8 +54,8 @@ fn the_regular_masks_are_the_lectures() {
 fn a_step_keeps_the_topology_and_a_plane_stays_flat() {
     for m in [
         shapes::icosphere(1),
-        shapes::torus(6, 5, 2.0, 0.6),
-        shapes::disc(3, 7),
+        shapes::torus(6, 5, 2.0, 0.6).unwrap(),
+        shapes::disc(3, 7).unwrap(),
     ] {
         let h = he(&m);
         let t0 = h.topology();
@@ -72,7 +72,7 @@ fn a_step_keeps_the_topology_and_a_plane_stays_flat() {
         );
     }
     // a flat disc stays in its plane; its border on the polygon's hull
-    let f = loop_subdivide(&he(&shapes::disc(3, 7)), 1, LoopBeta::Warren).unwrap();
+    let f = loop_subdivide(&he(&shapes::disc(3, 7).unwrap()), 1, LoopBeta::Warren).unwrap();
     assert!(
         f.positions()
             .iter()
@@ -115,7 +115,7 @@ fn the_butterfly_weights_are_zorins_and_sum_to_a_quarter() {
 
 /// A disc lifted onto the plane `z = 0.3 x − 0.7 y + 2`.
 fn tilted_disc() -> HalfEdgeMesh {
-    let d = shapes::disc(3, 9);
+    let d = shapes::disc(3, 9).unwrap();
     let lifted: Vec<DVec3> = d
         .positions()
         .iter()
@@ -134,7 +134,10 @@ fn the_butterfly_interpolates_and_keeps_a_plane() {
     // every stencil's weights sum to 1, on a closed and an open mesh, for
     // both tensions
     let mut s = Vec::new();
-    for m in [shapes::torus(7, 5, 2.0, 0.6), shapes::disc(3, 7)] {
+    for m in [
+        shapes::torus(7, 5, 2.0, 0.6).unwrap(),
+        shapes::disc(3, 7).unwrap(),
+    ] {
         let h = he(&m);
         for w in [0.0, 0.03] {
             for e in 0..h.halfedge_count() as u32 {
@@ -329,7 +332,7 @@ fn texture_coordinates_travel_linearly_or_smoothly() {
 
 #[test]
 fn an_indexed_mesh_keeps_its_attributes() {
-    let d = shapes::disc(2, 6);
+    let d = shapes::disc(2, 6).unwrap();
     let uv: Vec<DVec2> = d.positions().iter().map(|p| p.truncate()).collect();
     let n = vec![DVec3::Z; uv.len()];
     let m = d.clone().with_uvs(uv).unwrap().with_normals(n).unwrap();
@@ -372,7 +375,7 @@ fn limit_points_are_where_the_steps_go() {
     for (h, c) in [
         (ico.clone(), Creases::new()),
         (ico, creases),
-        (he(&shapes::disc(3, 7)), Creases::new()),
+        (he(&shapes::disc(3, 7).unwrap()), Creases::new()),
     ] {
         let s = c.resolve(&h).unwrap();
         let lim = limit_positions(&h, &s, LoopBeta::Warren).unwrap();

@@ -496,7 +496,7 @@ mod tests {
 
     #[test]
     fn a_disc_has_its_topology_parametrization_and_rings() {
-        let o = MeshObject::new("d", shapes::disc(3, 8)).unwrap();
+        let o = MeshObject::new("d", shapes::disc(3, 8).unwrap()).unwrap();
         let t = o.topology().unwrap();
         assert_eq!((t.euler, t.borders, t.genus), (1, 1, 0));
         let p = o.derived().param.as_ref().unwrap();
@@ -537,7 +537,7 @@ mod tests {
         assert_eq!(bow.shape3().triangles.len(), 2);
         let empty = IndexedMesh::new(vec![DVec3::ZERO], vec![]).unwrap();
         assert!(MeshObject::new("e", empty).is_err());
-        let mut o = MeshObject::new("d", shapes::disc(2, 6)).unwrap();
+        let mut o = MeshObject::new("d", shapes::disc(2, 6).unwrap()).unwrap();
         assert!(o.move_point3(999, DVec3::ZERO).is_err());
         assert!(o.move_point3(0, DVec3::NAN).is_err());
         o.move_point3(0, DVec3::new(0.0, 0.0, 0.5)).unwrap();
