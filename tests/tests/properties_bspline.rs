@@ -320,6 +320,33 @@ proptest! {
         let f = f.unwrap();
         same(&c, &f, 1e-8)?;
     }
+
+    #[test]
+    fn fits_to_a_tolerance_meet_it_or_say_how_close_they_came(
+        count in 8usize..120,
+        freq in 0.5..12.0f64,
+        noise in 0.0..0.05f64,
+        degree in 1usize..5,
+        tol in 1e-6..0.5f64,
+    ) {
+        let x: Vec<f64> = (0..count).map(|i| i as f64 / (count - 1) as f64).collect();
+        let y: Vec<DVec2> = x
+            .iter()
+            .enumerate()
+            .map(|(i, &u)| DVec2::new((freq * u).sin(), (freq * u).cos() + noise * ((i * 7919) % 13) as f64 / 13.0))
+            .collect();
+        match casteljau::curve::bspline::fit_to_tolerance(&y, &x, degree, tol) {
+            Ok(f) => {
+                // the reported residual is the largest one, and within tol
+                let worst = x.iter().zip(&y).map(|(&u, p)| (f.curve.eval(u) - *p).length()).fold(0.0f64, f64::max);
+                prop_assert!((f.max_residual - worst).abs() <= 1e-15 * worst, "{} against {}", f.max_residual, worst);
+                prop_assert!(worst <= tol);
+                prop_assert!(f.curve.points().len() <= count);
+            }
+            Err(Error::ToleranceNotMet { achieved }) => prop_assert!(achieved > tol && achieved.is_finite()),
+            Err(e) => prop_assert!(false, "{e:?}"),
+        }
+    }
 }
 
 /// The span by definition: before the domain (or for NaN) the first
