@@ -309,14 +309,13 @@ impl<V: Vector> BSplineCurve<V> {
         self.eval(v)
     }
 
-    /// The local parameter of `u` on span `j` (non-empty), by the stored
-    /// reciprocal of its length, and exactly 1 at the span's end (where
-    /// `(b − a)·(1/(b − a))` may round below 1, and a clamped end would
-    /// miss its control point).
+    /// The local parameter of `u` on span `j` (non-empty) of a curve of
+    /// degree other than 3, by the stored reciprocal of its length
+    /// ([`local_parameter`]).
     #[inline]
     fn local(&self, j: usize, u: f64) -> f64 {
         let t = self.knots.knots();
-        local_parameter(u, t[j], t[j + 1], self.pieces().inv_len(j - self.degree()))
+        local_parameter(u, t[j], t[j + 1], self.pieces().inv_len[j - self.degree()])
     }
 
     /// The point on span `j` (which must be non-empty) from its piece in
@@ -902,15 +901,6 @@ impl<V: Vector> PieceTable<V> {
             &self.points[k * w..(k + 1) * w]
         } else {
             &self.cubic[k].points
-        }
-    }
-
-    /// `1/(t_{j+1} − t_j)` of piece `k`.
-    #[inline]
-    pub(crate) fn inv_len(&self, k: usize) -> f64 {
-        match self.cubic.get(k) {
-            Some(c) => c.inv,
-            None => self.inv_len[k],
         }
     }
 
