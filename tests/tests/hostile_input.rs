@@ -1894,3 +1894,58 @@ fn shapes_with_bad_radii_or_huge_counts_are_refused() {
     }
     assert_eq!(shapes::mobius(0).unwrap().triangles().len(), 6);
 }
+
+#[test]
+fn a_matrix_of_many_rows_and_no_columns_is_applied_without_an_abort() {
+    // {"rows":1500150990,"cols":0,"data":[]} is a valid empty matrix, and
+    // `apply` collected its 1.5e9 results: an allocation failure that
+    // aborted the process. The results are reserved fallibly now; and its
+    // `inverse` returned a matrix although it is not square.
+    let m: Matrix = serde_json::from_str(&format!(
+        r#"{{"rows":{},"cols":0,"data":[]}}"#,
+        usize::MAX / 8
+    ))
+    .unwrap();
+    assert!(matches!(m.apply::<f64>(&[]), Err(Error::TooLarge { .. })));
+    assert!(matches!(m.inverse(), Err(Error::LengthMismatch { .. })));
+    let m: Matrix = serde_json::from_str(r#"{"rows":3,"cols":0,"data":[]}"#).unwrap();
+    assert_eq!(m.apply::<f64>(&[]).unwrap(), vec![0.0; 3]);
+    // the inverse is one elimination, O(n³): a 300 × 300 matrix at once
+    let n = 300;
+    let data: Vec<f64> = (0..n * n)
+        .map(|k| {
+            if k % (n + 1) == 0 {
+                4.0
+            } else {
+                ((k * 7919) % 13) as f64 / 13.0 - 0.5
+            }
+        })
+        .collect();
+    let a = Matrix::from_rows(n, n, data).unwrap();
+    let inv = terminates(move || a.inverse()).unwrap();
+    let a = Matrix::from_rows(
+        n,
+        n,
+        (0..n * n)
+            .map(|k| {
+                if k % (n + 1) == 0 {
+                    4.0
+                } else {
+                    ((k * 7919) % 13) as f64 / 13.0 - 0.5
+                }
+            })
+            .collect(),
+    )
+    .unwrap();
+    let id = a.mul(&inv).unwrap();
+    for r in 0..n {
+        for c in 0..n {
+            let want = if r == c { 1.0 } else { 0.0 };
+            assert!(
+                (id.get(r, c) - want).abs() < 1e-12,
+                "({r}, {c}): {}",
+                id.get(r, c)
+            );
+        }
+    }
+}

@@ -138,7 +138,11 @@ proptest! {
             let mut d = [DVec2::ZERO; 3];
             q.derivs_checked(0.37, &mut d).unwrap();
             let k = d[1].perp_dot(d[2]).abs() / d[1].length().powi(3);
-            prop_assert!((k - 1.0 / r).abs() <= 1e-9 / r);
+            // F'' of a short arc is about r·sweep², while its rounding is
+            // that of the points, about ε·(|c| + r): the curvature's
+            // error grows as 1/sweep²
+            let conditioning = (c.length() + r) / (r * sweep * sweep);
+            prop_assert!((k - 1.0 / r).abs() <= (1e-9 + 64.0 * f64::EPSILON * conditioning) / r, "{}", k * r - 1.0);
         }
         let n = NurbsCurve::arc(c, r, start, sweep).unwrap();
         for k in 0..=40 {

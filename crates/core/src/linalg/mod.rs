@@ -201,7 +201,9 @@ impl Matrix {
     /// `self · x` for a column `x` of vectors (coefficients of a curve).
     ///
     /// # Errors
-    /// [`Error::LengthMismatch`] if `x.len() != cols`.
+    /// [`Error::LengthMismatch`] if `x.len() != cols`; [`Error::TooLarge`]
+    /// if the `rows` results cannot be allocated (a matrix of no columns
+    /// holds no entries, whatever its rows).
     pub fn apply<V: Vector>(&self, x: &[V]) -> Result<Vec<V>> {
         if x.len() != self.cols {
             return Err(Error::LengthMismatch {
@@ -210,14 +212,19 @@ impl Matrix {
                 got: x.len(),
             });
         }
-        Ok((0..self.rows)
-            .map(|r| {
-                self.row(r)
-                    .iter()
-                    .zip(x)
-                    .fold(V::zero(), |acc, (a, v)| acc + *v * *a)
-            })
-            .collect())
+        let mut out = Vec::new();
+        out.try_reserve_exact(self.rows)
+            .map_err(|_| Error::TooLarge {
+                what: "matrix times vector",
+                requested: self.rows,
+            })?;
+        out.extend((0..self.rows).map(|r| {
+            self.row(r)
+                .iter()
+                .zip(x)
+                .fold(V::zero(), |acc, (a, v)| acc + *v * *a)
+        }));
+        Ok(out)
     }
 
     /// Solves `self · X = B` for a column `B` of vectors by Gaussian
@@ -255,7 +262,8 @@ impl Matrix {
         Ok(x)
     }
 
-    /// The inverse, by [`Matrix::solve`] on the columns of the identity.
+    /// The inverse, by one elimination with partial pivoting applied to
+    /// the identity: O(n³).
     ///
     /// ```
     /// use casteljau::Matrix;
@@ -266,26 +274,75 @@ impl Matrix {
     /// ```
     ///
     /// # Errors
-    /// As [`Matrix::solve`].
+    /// [`Error::LengthMismatch`] if the matrix is not square;
+    /// [`Error::Singular`] as [`Matrix::solve`]; [`Error::NumericOverflow`]
+    /// if an entry of the inverse overflows.
     pub fn inverse(&self) -> Result<Matrix> {
+        if self.rows != self.cols {
+            return Err(Error::LengthMismatch {
+                what: "square matrix",
+                expected: self.rows,
+                got: self.cols,
+            });
+        }
         let n = self.rows;
-        let mut inv = Matrix::try_zeros(n, self.cols)?;
-        for c in 0..self.cols {
-            let mut e = alloc::vec![0.0; n];
-            if c < n {
-                e[c] = 1.0;
+        let mut a = self.data.clone();
+        let mut inv = Matrix::identity(n)?;
+        let b = &mut inv.data;
+        lu_in_place(&mut a, n, |op| match op {
+            RowOp::Swap(k, p) => {
+                for c in 0..n {
+                    b.swap(k * n + c, p * n + c);
+                }
             }
-            let col = self.solve(&e)?;
-            for (r, v) in col.into_iter().enumerate() {
-                inv.set(r, c, v);
+            RowOp::Subtract { row, pivot, factor } => {
+                for c in 0..n {
+                    b[row * n + c] -= factor * b[pivot * n + c];
+                }
+            }
+        })?;
+        // back substitution, a row of the inverse at a time
+        for k in (0..n).rev() {
+            for c in k + 1..n {
+                let f = a[k * n + c];
+                if f != 0.0 {
+                    for j in 0..n {
+                        b[k * n + j] -= f * b[c * n + j];
+                    }
+                }
+            }
+            let d = a[k * n + k];
+            for j in 0..n {
+                b[k * n + j] /= d;
             }
         }
-        Ok(inv)
+        if b.iter().all(|v| v.is_finite()) {
+            Ok(inv)
+        } else {
+            Err(Error::NumericOverflow {
+                what: "matrix inverse",
+            })
+        }
     }
 }
 
-/// Gaussian elimination with partial pivoting on a row-major `n × n` matrix.
-pub(crate) fn lu_solve_in_place<V: Vector>(a: &mut [f64], n: usize, x: &mut [V]) -> Result<()> {
+/// A row operation of the elimination, to be applied to the right-hand
+/// sides: swap rows `k` and `p`, or subtract `factor` times row `pivot`
+/// from row `row`.
+#[derive(Clone, Copy)]
+enum RowOp {
+    Swap(usize, usize),
+    Subtract {
+        row: usize,
+        pivot: usize,
+        factor: f64,
+    },
+}
+
+/// Gaussian elimination with partial pivoting of a row-major `n × n`
+/// matrix to upper triangular form in place, each row operation passed on
+/// to `rhs`.
+fn lu_in_place(a: &mut [f64], n: usize, mut rhs: impl FnMut(RowOp)) -> Result<()> {
     let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let tiny = scale * n as f64 * f64::EPSILON;
     if scale == 0.0 && n > 0 {
@@ -309,7 +366,7 @@ pub(crate) fn lu_solve_in_place<V: Vector>(a: &mut [f64], n: usize, x: &mut [V])
             for c in 0..n {
                 a.swap(k * n + c, p * n + c);
             }
-            x.swap(k, p);
+            rhs(RowOp::Swap(k, p));
         }
         let d = a[k * n + k];
         for r in k + 1..n {
@@ -318,11 +375,26 @@ pub(crate) fn lu_solve_in_place<V: Vector>(a: &mut [f64], n: usize, x: &mut [V])
                 for c in k..n {
                     a[r * n + c] -= f * a[k * n + c];
                 }
-                let xk = x[k];
-                x[r] -= xk * f;
+                rhs(RowOp::Subtract {
+                    row: r,
+                    pivot: k,
+                    factor: f,
+                });
             }
         }
     }
+    Ok(())
+}
+
+/// Gaussian elimination with partial pivoting on a row-major `n × n` matrix.
+pub(crate) fn lu_solve_in_place<V: Vector>(a: &mut [f64], n: usize, x: &mut [V]) -> Result<()> {
+    lu_in_place(a, n, |op| match op {
+        RowOp::Swap(k, p) => x.swap(k, p),
+        RowOp::Subtract { row, pivot, factor } => {
+            let xk = x[pivot];
+            x[row] -= xk * factor;
+        }
+    })?;
     for k in (0..n).rev() {
         let mut s = x[k];
         for c in k + 1..n {
