@@ -1897,18 +1897,25 @@ fn shapes_with_bad_radii_or_huge_counts_are_refused() {
 
 #[test]
 fn a_matrix_of_many_rows_and_no_columns_is_applied_without_an_abort() {
-    // {"rows":1500150990,"cols":0,"data":[]} is a valid empty matrix, and
+    // {"rows":1500150990,"cols":0,"data":[]} was a valid empty matrix, and
     // `apply` collected its 1.5e9 results: an allocation failure that
-    // aborted the process. The results are reserved fallibly now; and its
-    // `inverse` returned a matrix although it is not square.
-    let m: Matrix = serde_json::from_str(&format!(
-        r#"{{"rows":{},"cols":0,"data":[]}}"#,
-        usize::MAX / 8
-    ))
-    .unwrap();
-    assert!(matches!(m.apply::<f64>(&[]), Err(Error::TooLarge { .. })));
-    assert!(matches!(m.inverse(), Err(Error::LengthMismatch { .. })));
+    // aborted the process. Sides are at most MAX_MATRIX_SIDE now, and the
+    // results are reserved fallibly; `inverse` returned a matrix for a
+    // matrix that is not square.
+    for rows in [
+        1_500_150_990,
+        usize::MAX / 8,
+        casteljau::MAX_MATRIX_SIDE + 1,
+    ] {
+        let json = format!(r#"{{"rows":{rows},"cols":0,"data":[]}}"#);
+        assert!(serde_json::from_str::<Matrix>(&json).is_err(), "{json}");
+        assert!(matches!(
+            Matrix::from_rows(rows, 0, vec![]),
+            Err(Error::TooLarge { .. })
+        ));
+    }
     let m: Matrix = serde_json::from_str(r#"{"rows":3,"cols":0,"data":[]}"#).unwrap();
+    assert!(matches!(m.inverse(), Err(Error::LengthMismatch { .. })));
     assert_eq!(m.apply::<f64>(&[]).unwrap(), vec![0.0; 3]);
     // the inverse is one elimination, O(n³): a 300 × 300 matrix at once
     let n = 300;

@@ -226,7 +226,7 @@ pub use curve::{
 pub use error::{Error, KnotError, MeshError, Result};
 pub use glam;
 pub use interval::Interval;
-pub use linalg::{Eigenvalue, Matrix};
+pub use linalg::{Eigenvalue, MAX_MATRIX_SIDE, Matrix};
 pub use poly::{LagrangeBasis, LagrangeCurve, MonomialCurve};
 pub use vector::{Projective, Vector};
 

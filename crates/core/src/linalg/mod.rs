@@ -60,6 +60,23 @@ impl From<Matrix> for MatrixData {
     }
 }
 
+/// The most rows or columns a [`Matrix`] may have (2^24): a matrix of no
+/// entries may not stand for a product of millions of results.
+pub const MAX_MATRIX_SIDE: usize = 1 << 24;
+
+/// [`Error::TooLarge`] for a side past [`MAX_MATRIX_SIDE`] or a product of
+/// sides that overflows; the number of entries otherwise.
+fn check_sides(rows: usize, cols: usize) -> Result<usize> {
+    let too_large = |requested| Error::TooLarge {
+        what: "matrix side (at most MAX_MATRIX_SIDE)",
+        requested,
+    };
+    if rows > MAX_MATRIX_SIDE || cols > MAX_MATRIX_SIDE {
+        return Err(too_large(rows.max(cols)));
+    }
+    rows.checked_mul(cols).ok_or(too_large(usize::MAX))
+}
+
 impl Matrix {
     /// A `rows × cols` matrix of zeros (for sizes the crate has checked).
     pub(crate) fn zeros(rows: usize, cols: usize) -> Self {
@@ -72,10 +89,7 @@ impl Matrix {
 
     /// A `rows × cols` matrix of zeros, or [`Error::TooLarge`].
     pub(crate) fn try_zeros(rows: usize, cols: usize) -> Result<Self> {
-        let n = rows.checked_mul(cols).ok_or(Error::TooLarge {
-            what: "matrix",
-            requested: usize::MAX,
-        })?;
+        let n = check_sides(rows, cols)?;
         Ok(Matrix {
             rows,
             cols,
@@ -99,13 +113,11 @@ impl Matrix {
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] if `data.len() != rows·cols`;
-    /// [`Error::TooLarge`] if `rows·cols` overflows;
+    /// [`Error::TooLarge`] for more than [`MAX_MATRIX_SIDE`] rows or
+    /// columns, or if `rows·cols` overflows;
     /// [`Error::NonFinite`] for a NaN or infinite entry.
     pub fn from_rows(rows: usize, cols: usize, data: Vec<f64>) -> Result<Self> {
-        let expected = rows.checked_mul(cols).ok_or(Error::TooLarge {
-            what: "matrix",
-            requested: usize::MAX,
-        })?;
+        let expected = check_sides(rows, cols)?;
         if data.len() != expected {
             return Err(Error::LengthMismatch {
                 what: "matrix entries",
@@ -202,8 +214,7 @@ impl Matrix {
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] if `x.len() != cols`; [`Error::TooLarge`]
-    /// if the `rows` results cannot be allocated (a matrix of no columns
-    /// holds no entries, whatever its rows).
+    /// if the `rows` results cannot be allocated.
     pub fn apply<V: Vector>(&self, x: &[V]) -> Result<Vec<V>> {
         if x.len() != self.cols {
             return Err(Error::LengthMismatch {
