@@ -281,6 +281,19 @@ pub fn read_gltf(bytes: &[u8]) -> Result<MeshFile> {
     })
 }
 
+/// Checks that every one of `values` is finite in `f32` (a texture
+/// coordinate of 4e70 read from an OBJ file would be written as
+/// infinity).
+///
+/// # Errors
+/// [`crate::Error::NumericOverflow`] naming `what` otherwise.
+fn fits_f32(values: impl IntoIterator<Item = f64>, what: &'static str) -> Result<()> {
+    if values.into_iter().any(|v| !(v as f32).is_finite()) {
+        return Err(crate::Error::NumericOverflow { what });
+    }
+    Ok(())
+}
+
 /// The bytes of `values` as little-endian `f32`s.
 fn f32_bytes(out: &mut Vec<u8>, values: impl Iterator<Item = f64>) {
     for v in values {
@@ -293,8 +306,8 @@ fn f32_bytes(out: &mut Vec<u8>, values: impl Iterator<Item = f64>) {
 /// mesh's, or none), `f32` as glTF stores them, and `u32` indices.
 ///
 /// # Errors
-/// [`crate::Error::NumericOverflow`] for coordinates beyond `f32` or a
-/// file beyond 4 GiB; [`MeshError::File`] if the JSON cannot be written.
+/// [`crate::Error::NumericOverflow`] for positions, normals or texture
+/// coordinates beyond `f32` or a file beyond 4 GiB; [`MeshError::File`] if the JSON cannot be written.
 pub fn write_glb(m: &IndexedMesh) -> Result<Vec<u8>> {
     glb(m, None)
 }
@@ -321,14 +334,20 @@ pub fn write_glb_textured(m: &IndexedMesh, png: &[u8]) -> Result<Vec<u8>> {
 }
 
 fn glb(m: &IndexedMesh, texture: Option<&[u8]>) -> Result<Vec<u8>> {
-    let big = |v: f64| v.abs() > f64::from(f32::MAX);
-    if m.positions()
-        .iter()
-        .any(|p| big(p.x) || big(p.y) || big(p.z))
-    {
-        return Err(crate::Error::NumericOverflow {
-            what: "mesh positions in f32",
-        });
+    // every value stored must be finite in f32 (a texture coordinate of
+    // 4e70 read from an OBJ file would be written as infinity)
+    fits_f32(
+        m.positions().iter().flat_map(|p| p.to_array()),
+        "mesh positions in f32",
+    )?;
+    if let Some(n) = m.normals() {
+        fits_f32(n.iter().flat_map(|p| p.to_array()), "mesh normals in f32")?;
+    }
+    if let Some(t) = m.uvs() {
+        fits_f32(
+            t.iter().flat_map(|p| p.to_array()),
+            "mesh texture coordinates in f32",
+        )?;
     }
     let mut bin = Vec::new();
     let mut sections: Vec<(usize, usize)> = Vec::new();
