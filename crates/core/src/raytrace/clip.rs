@@ -21,7 +21,17 @@
 //!   than 2.5e-7 in both parameters, or at a cap on the boxes examined, its
 //!   centre then a candidate; every candidate is polished by Newton's
 //!   method on `(R, S) = 0`, and candidates within 1e-6 of each other are
-//!   one hit.
+//!   one hit;
+//! - beyond the text, a box mapped one to one by its net (every difference
+//!   of neighbours in `u` crosses every difference in `v` with one sign,
+//!   so that it holds at most one zero) stops as soon as Newton's method
+//!   from its centre converges to within the accuracy inside it; it is
+//!   tried before every round of clipping, and where it fails, clipping
+//!   goes on
+//!   (the same shortcut as in W. Martin et al., *Practical ray tracing of
+//!   trimmed NURBS surfaces*, JGT 5(1), 2000, after subdivision). While a
+//!   record is kept, it is not taken: the record shows the lecture's
+//!   clipping to convergence, with the same hits.
 
 use alloc::vec::Vec;
 use glam::{DVec2, DVec3, DVec4};
@@ -89,19 +99,64 @@ pub struct ClipRecord {
     pub capped: bool,
 }
 
+/// A patch's control net read as homogeneous points, a polynomial patch's
+/// with weight 1, so that tracing a polynomial patch copies nothing.
+pub(crate) trait Homogeneous {
+    /// The rows (in `u`) and columns (in `v`) of the net.
+    fn shape(&self) -> (usize, usize);
+    /// The point `i · cols + j`.
+    fn at(&self, k: usize) -> DVec4;
+    /// The unit normal's limit from inside at `(u, v)`, where `F_u × F_v`
+    /// vanishes (a collapsed edge).
+    fn limit_normal(&self, u: f64, v: f64) -> Option<DVec3>;
+}
+
+impl Homogeneous for BezierPatch<DVec4> {
+    fn shape(&self) -> (usize, usize) {
+        BezierPatch::shape(self)
+    }
+    #[inline]
+    fn at(&self, k: usize) -> DVec4 {
+        self.net()[k]
+    }
+    fn limit_normal(&self, u: f64, v: f64) -> Option<DVec3> {
+        surface_normal(&Projected(self), u, v).ok()
+    }
+}
+
+impl Homogeneous for BezierPatch<DVec3> {
+    fn shape(&self) -> (usize, usize) {
+        BezierPatch::shape(self)
+    }
+    #[inline]
+    fn at(&self, k: usize) -> DVec4 {
+        self.net()[k].extend(1.0)
+    }
+    fn limit_normal(&self, u: f64, v: f64) -> Option<DVec3> {
+        surface_normal(self, u, v).ok()
+    }
+}
+
 /// The projection of the homogeneous net `h` onto the ray's planes into
 /// `pts` (as many as the net has): `r_ij = ⟨n_1, P_ij⟩ + d_1 w_ij`, `s_ij`
 /// likewise.
 ///
 /// # Errors
 /// [`crate::Error::NonFinite`] where the projection overflows.
-pub(crate) fn project(h: &BezierPatch<DVec4>, ray: &Ray, pts: &mut [DVec2]) -> crate::Result<()> {
+pub(crate) fn project<H: Homogeneous + ?Sized>(
+    h: &H,
+    ray: &Ray,
+    pts: &mut [DVec2],
+) -> crate::Result<()> {
     let [(n1, d1), (n2, d2)] = ray.planes();
-    for (q, p) in pts.iter_mut().zip(h.net()) {
+    let (rows, cols) = h.shape();
+    let pts = &mut pts[..rows * cols];
+    for (k, q) in pts.iter_mut().enumerate() {
+        let p = h.at(k);
         let x = p.truncate();
         *q = DVec2::new(n1.dot(x) + d1 * p.w, n2.dot(x) + d2 * p.w);
     }
-    crate::vector::check_finite("projected control points", &pts[..h.net().len()])
+    crate::vector::check_finite("projected control points", pts)
 }
 
 /// The direction of the clipping line for `dir`: along the edges of the
@@ -134,12 +189,22 @@ fn clip<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
         Direction::U => (p.rows, p.cols),
         Direction::V => (p.cols, p.rows),
     };
-    let d = |a: usize, b: usize| {
-        let q = match dir {
-            Direction::U => p.at(a, b),
-            Direction::V => p.at(b, a),
-        };
-        l.perp_dot(q)
+    // the distances d_ij of the points to the line, in the lanes of dir
+    let mut dist = [0.0f64; 64];
+    let mut all = Vec::new();
+    let d: &mut [f64] = match p.points().len() {
+        n if n <= 64 => &mut dist[..n],
+        n => {
+            all.resize(n, 0.0);
+            &mut all
+        }
+    };
+    for (x, q) in d.iter_mut().zip(p.points()) {
+        *x = l.perp_dot(*q);
+    }
+    let d = |a: usize, b: usize| match dir {
+        Direction::U => d[a * other + b],
+        Direction::V => d[b * k + a],
     };
     let deg = k - 1;
     // the column maxima and minima, widened by the slack
@@ -172,9 +237,11 @@ fn clip<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
 }
 
 /// The candidate parameters of the zeros of the projected net `p` on the
-/// unit square: the centres of the boxes that converged to within `tol`
-/// of the origin (in the projection's units, the homogeneous distance).
-/// Records the steps into `record` when given.
+/// unit square, polished by Newton's method: from the centres of the
+/// boxes that converged to within `tol` of the origin (in the
+/// projection's units, the homogeneous distance), and the zeros that
+/// Newton's method found in boxes mapped one to one. Records the steps
+/// into `record` when given.
 pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
     p: &Net<P>,
     tol: f64,
@@ -182,118 +249,178 @@ pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
 ) -> Vec<DVec2> {
     let slack = 4.0 * f64::EPSILON * p.extent();
     let mut out = Vec::new();
-    let mut stack: Vec<(Net<P>, DomainBox)> = Vec::with_capacity(8);
-    stack.push((p.clone(), [0.0, 1.0, 0.0, 1.0]));
+    if !p.may_hold_origin(slack + tol) {
+        return out; // the ray misses the control box: no copy of the net
+    }
+    // the boxes still to examine (the second halves of splits); the box
+    // at hand is clipped in place
+    let mut stack: Vec<(Net<P>, DomainBox)> = Vec::new();
     let centre = |b: &DomainBox| DVec2::new(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]));
     let mut boxes = 0;
-    while let Some((mut q, mut b)) = stack.pop() {
-        boxes += 1;
-        if boxes > MAX_BOXES {
-            if let Some(r) = record.as_deref_mut() {
-                r.capped = true;
-            }
-            // what is left: each box's centre, where it is near the ray
-            if q.extent() <= crate::math::sqrt(tol) {
-                out.push(centre(&b));
-            }
-            continue;
-        }
-        if !q.may_hold_origin(slack + tol) {
-            continue;
-        }
-        let before = [b[1] - b[0], b[3] - b[2]];
-        let mut empty = false;
-        for dir in [Direction::U, Direction::V] {
-            let ext = q.extent();
-            if ext <= tol {
-                break;
-            }
-            let l = line(&q, dir);
-            let s = tol + 8.0 * f64::EPSILON * ext;
-            let range = match record.as_deref_mut() {
-                Some(r) => {
-                    let mut diagram = Vec::new();
-                    let range = clip(&q, dir, l, s, Some(&mut diagram));
-                    r.steps.push(ClipStep {
-                        domain: b,
-                        direction: dir,
-                        net: q.points().to_vec(),
-                        shape: (q.rows, q.cols),
-                        line: l,
-                        hull: convex_hull(&diagram),
-                        diagram,
-                        interval: range,
-                    });
-                    range
+    let mut next = Some((p.clone(), [0.0, 1.0, 0.0, 1.0]));
+    while let Some((mut q, mut b)) = next.take().or_else(|| stack.pop()) {
+        loop {
+            boxes += 1;
+            if boxes > MAX_BOXES {
+                if let Some(r) = record.as_deref_mut() {
+                    r.capped = true;
                 }
-                None => clip(&q, dir, l, s, None),
-            };
-            let Some((lo, hi)) = range else {
-                empty = true;
+                // what is left: each box's centre, where it is near the ray
+                if q.extent() <= crate::math::sqrt(tol) {
+                    out.push(polish(p, centre(&b)).0);
+                }
                 break;
+            }
+            // Newton's method first, on a box that holds at most one zero
+            // (not while recording: the record shows the lecture's
+            // clipping to convergence)
+            if record.is_none()
+                && let Some(uv) = newton_in_box(p, &q, &b, tol)
+            {
+                out.push(uv);
+                break;
+            }
+            match clip_box(&mut q, &mut b, tol, slack, record.as_deref_mut()) {
+                Clipped::Empty => break,
+                Clipped::Converged => {
+                    if let Some(r) = record.as_deref_mut() {
+                        r.converged.push(b);
+                    }
+                    out.push(polish(p, centre(&b)).0);
+                    break;
+                }
+                Clipped::Shrunk => continue,
+                Clipped::Stalled => {}
+            }
+            // less than 20 % clipped in each direction: split the longer
+            // side, go on with the first half and keep the second
+            if let Some(r) = record.as_deref_mut() {
+                r.splits.push(b);
+            }
+            let dir = if b[1] - b[0] >= b[3] - b[2] {
+                Direction::U
+            } else {
+                Direction::V
             };
-            // keep a hair of slack so that a hit on the cut is not lost
-            let pad = 1e-12;
-            let (lo, hi) = ((lo - pad).max(0.0), (hi + pad).min(1.0));
-            if lo > 0.0 || hi < 1.0 {
-                q.restrict(dir, lo, hi);
-                let (a, c) = match dir {
-                    Direction::U => (0, 1),
-                    Direction::V => (2, 3),
-                };
-                let w = b[c] - b[a];
-                (b[a], b[c]) = (b[a] + lo * w, b[a] + hi * w);
+            let mut second = q.clone();
+            q.restrict(dir, 0.0, 0.5);
+            second.restrict(dir, 0.5, 1.0);
+            let mut other = b;
+            match dir {
+                Direction::U => {
+                    let m = 0.5 * (b[0] + b[1]);
+                    (b[1], other[0]) = (m, m);
+                }
+                Direction::V => {
+                    let m = 0.5 * (b[2] + b[3]);
+                    (b[3], other[2]) = (m, m);
+                }
             }
+            stack.push((second, other));
         }
-        if empty {
-            continue;
-        }
-        let size = [b[1] - b[0], b[3] - b[2]];
-        if q.extent() <= tol || size[0].max(size[1]) <= SMALL_BOX {
-            if let Some(r) = record.as_deref_mut() {
-                r.converged.push(b);
-            }
-            out.push(centre(&b));
-            continue;
-        }
-        let shrunk = (size[0] * size[1]) <= 0.64 * (before[0] * before[1]);
-        if shrunk {
-            stack.push((q, b));
-            continue;
-        }
-        // clipping stalls on a box the ray passes within a few times the
-        // accuracy of: the rounding of its net, not another hit
-        if q.extent() <= STALLED * tol {
-            if let Some(r) = record.as_deref_mut() {
-                r.converged.push(b);
-            }
-            out.push(centre(&b));
-            continue;
-        }
-        // less than 20 % clipped in each direction: split the longer side
-        if let Some(r) = record.as_deref_mut() {
-            r.splits.push(b);
-        }
-        let dir = if size[0] >= size[1] {
-            Direction::U
-        } else {
-            Direction::V
-        };
-        let (x, y) = q.halves(dir);
-        let (bx, by) = match dir {
-            Direction::U => {
-                let m = 0.5 * (b[0] + b[1]);
-                ([b[0], m, b[2], b[3]], [m, b[1], b[2], b[3]])
-            }
-            Direction::V => {
-                let m = 0.5 * (b[2] + b[3]);
-                ([b[0], b[1], b[2], m], [b[0], b[1], m, b[3]])
-            }
-        };
-        stack.push((y, by));
-        stack.push((x, bx));
     }
     out
+}
+
+/// The zero of the projected net `p` in the box `b`, where `q` (the net
+/// on `b`) maps the box one to one, so that it holds at most one zero,
+/// and Newton's method from the centre converges to a point of the box
+/// within `tol` of the origin; `None` where any of that fails (clipping
+/// goes on).
+fn newton_in_box<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
+    p: &Net<P>,
+    q: &Net<P>,
+    b: &DomainBox,
+    tol: f64,
+) -> Option<DVec2> {
+    if !q.one_to_one() {
+        return None;
+    }
+    let (uv, r) = polish(p, DVec2::new(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])));
+    let inside = b[0] <= uv.x && uv.x <= b[1] && b[2] <= uv.y && uv.y <= b[3];
+    (r <= tol && inside).then_some(uv)
+}
+
+/// What one round of clipping did to a box.
+enum Clipped {
+    /// The box holds no hit.
+    Empty,
+    /// The box converged: its centre is a candidate.
+    Converged,
+    /// The box shrank by more than a fifth: clip it again.
+    Shrunk,
+    /// The box shrank too little: split it.
+    Stalled,
+}
+
+/// One round of clipping of the box `b` with the projected net `q`: in
+/// `u`, then in `v`, restricting both in place.
+fn clip_box<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
+    q: &mut Net<P>,
+    b: &mut DomainBox,
+    tol: f64,
+    slack: f64,
+    mut record: Option<&mut ClipRecord>,
+) -> Clipped {
+    if !q.may_hold_origin(slack + tol) {
+        return Clipped::Empty;
+    }
+    let before = [b[1] - b[0], b[3] - b[2]];
+    let mut ext = q.extent();
+    for dir in [Direction::U, Direction::V] {
+        if ext <= tol {
+            break;
+        }
+        let l = line(q, dir);
+        let s = tol + 8.0 * f64::EPSILON * ext;
+        let range = match record.as_deref_mut() {
+            Some(r) => {
+                let mut diagram = Vec::new();
+                let range = clip(q, dir, l, s, Some(&mut diagram));
+                r.steps.push(ClipStep {
+                    domain: *b,
+                    direction: dir,
+                    net: q.points().to_vec(),
+                    shape: (q.rows, q.cols),
+                    line: l,
+                    hull: convex_hull(&diagram),
+                    diagram,
+                    interval: range,
+                });
+                range
+            }
+            None => clip(q, dir, l, s, None),
+        };
+        let Some((lo, hi)) = range else {
+            return Clipped::Empty;
+        };
+        // keep a hair of slack so that a hit on the cut is not lost
+        let pad = 1e-12;
+        let (lo, hi) = ((lo - pad).max(0.0), (hi + pad).min(1.0));
+        if lo > 0.0 || hi < 1.0 {
+            q.restrict(dir, lo, hi);
+            let (a, c) = match dir {
+                Direction::U => (0, 1),
+                Direction::V => (2, 3),
+            };
+            let w = b[c] - b[a];
+            (b[a], b[c]) = (b[a] + lo * w, b[a] + hi * w);
+            ext = q.extent();
+        }
+    }
+    let size = [b[1] - b[0], b[3] - b[2]];
+    if ext <= tol || size[0].max(size[1]) <= SMALL_BOX {
+        return Clipped::Converged;
+    }
+    if size[0] * size[1] <= 0.64 * (before[0] * before[1]) {
+        return Clipped::Shrunk;
+    }
+    // clipping stalls on a box the ray passes within a few times the
+    // accuracy of: the rounding of its net, not another hit
+    if ext <= STALLED * tol {
+        return Clipped::Converged;
+    }
+    Clipped::Stalled
 }
 
 /// Newton's method on `(R, S)(u, v) = 0` from `start`, kept in the unit
@@ -356,12 +483,13 @@ impl ParamSurfaceDeriv for Projected<'_> {
 }
 
 /// The point and the unit normal `F_u × F_v` of the homogeneous patch `h`
-/// at `(u, v)` (first partials by the quotient rule); where they are
+/// at `(u, v)` (the point and first partials of the homogeneous net in one
+/// pass of Bernstein sums, then the quotient rule); where they are
 /// parallel (a collapsed edge), [`surface_normal`]'s limit from inside;
 /// zero where the surface has no normal.
-pub(crate) fn point_normal(h: &BezierPatch<DVec4>, u: f64, v: f64) -> (DVec3, DVec3) {
-    let a = h.eval(u, v);
-    let (au, av) = (h.deriv(u, v, 1, 0), h.deriv(u, v, 0, 1));
+pub(crate) fn point_normal<H: Homogeneous + ?Sized>(h: &H, u: f64, v: f64) -> (DVec3, DVec3) {
+    let (rows, cols) = h.shape();
+    let (a, au, av) = super::net::partials(rows, cols, |k| h.at(k), u, v);
     let p = DVec3::project(a);
     let fu = (au.truncate() - p * au.w) / a.w;
     let fv = (av.truncate() - p * av.w) / a.w;
@@ -369,8 +497,5 @@ pub(crate) fn point_normal(h: &BezierPatch<DVec4>, u: f64, v: f64) -> (DVec3, DV
     if n.length() > 1e-10 * fu.length() * fv.length() {
         return (p, n.normalize());
     }
-    (
-        p,
-        surface_normal(&Projected(h), u, v).unwrap_or(DVec3::ZERO),
-    )
+    (p, h.limit_normal(u, v).unwrap_or(DVec3::ZERO))
 }

@@ -88,8 +88,8 @@ pub trait RayIntersect {
 
 /// The hits of `ray` with the homogeneous patch `h` (its weights of one
 /// strict sign), with the clipping recorded into `record` when given.
-fn trace(
-    h: &BezierPatch<DVec4>,
+fn trace<H: clip::Homogeneous + ?Sized>(
+    h: &H,
     ray: &Ray,
     accuracy: f64,
     record: Option<&mut ClipRecord>,
@@ -135,8 +135,8 @@ fn trace(
 }
 
 /// [`trace`] with the projected net in `net`'s buffer.
-fn trace_in<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
-    h: &BezierPatch<DVec4>,
+fn trace_in<H: clip::Homogeneous + ?Sized, P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
+    h: &H,
     ray: &Ray,
     accuracy: f64,
     record: Option<&mut ClipRecord>,
@@ -145,15 +145,13 @@ fn trace_in<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
     clip::project(h, ray, net.pts.as_mut())?;
     // (R, S) is w(u, v) times the distance to the ray's line: its bound
     // is the accuracy times the smallest weight
-    let wmin = h
-        .net()
-        .iter()
-        .fold(f64::INFINITY, |m, q| m.min(q.w.abs()))
+    let (rows, cols) = h.shape();
+    let wmin = (0..rows * cols)
+        .fold(f64::INFINITY, |m, k| m.min(h.at(k).w.abs()))
         .max(f64::MIN_POSITIVE);
     let found = clip::candidates(&net, accuracy * wmin, record);
     let mut hits: Vec<Hit> = Vec::with_capacity(found.len());
-    for c in found {
-        let (uv, _) = clip::polish(&net, c);
+    for uv in found {
         let (point, normal) = clip::point_normal(h, uv.x, uv.y);
         let t = ray.param_of(point);
         let residual = (point - ray.at(t)).length();
@@ -233,7 +231,7 @@ fn lift(p: &BezierPatch<DVec3>) -> Result<BezierPatch<DVec4>> {
 
 impl RayIntersect for BezierPatch<DVec3> {
     fn intersect_ray(&self, ray: &Ray, accuracy: f64) -> Result<Vec<Hit>> {
-        trace(&lift(self)?, ray, accuracy, None)
+        trace(self, ray, accuracy, None)
     }
 }
 

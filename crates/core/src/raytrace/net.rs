@@ -8,6 +8,7 @@
 use glam::DVec2;
 
 use crate::surface::Direction;
+use crate::vector::Vector;
 
 /// A net of `rows × cols` points in `pts` (the first `rows · cols`).
 #[derive(Clone, Debug)]
@@ -40,45 +41,51 @@ impl<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone> Net<P> {
         }
     }
 
-    /// Restricts the net along `dir` to the local interval `[a, b]`.
+    /// Restricts the net along `dir` to the local interval `[a, b]`, lane
+    /// by lane on a contiguous copy (fixed-size for degrees up to 3, on
+    /// the stack up to 16 points).
     pub(crate) fn restrict(&mut self, dir: Direction, a: f64, b: f64) {
         let (count, len, stride, next) = self.lanes(dir);
-        let n = len - 1;
         let p = self.pts.as_mut();
-        for k in 0..count {
-            let s = k * next;
-            let idx = |i: usize| s + i * stride;
-            // the left part at b: c_i ← level-i point 0
-            if b < 1.0 {
-                for l in 1..=n {
-                    for i in (l..=n).rev() {
-                        p[idx(i)] = p[idx(i - 1)] * (1.0 - b) + p[idx(i)] * b;
+        match len {
+            4 => restrict_lanes::<4>(p, count, stride, next, a, b),
+            3 => restrict_lanes::<3>(p, count, stride, next, a, b),
+            2 => restrict_lanes::<2>(p, count, stride, next, a, b),
+            _ => {
+                let mut small = [DVec2::ZERO; 16];
+                let mut large = alloc::vec::Vec::new();
+                let lane: &mut [DVec2] = if len <= 16 {
+                    &mut small[..len]
+                } else {
+                    large.resize(len, DVec2::ZERO);
+                    &mut large
+                };
+                for k in 0..count {
+                    let s = k * next;
+                    for (i, c) in lane.iter_mut().enumerate() {
+                        *c = p[s + i * stride];
                     }
-                }
-            }
-            // then the right part at a / b
-            let t = if b > 0.0 { a / b } else { 0.0 };
-            if t > 0.0 {
-                for l in 1..=n {
-                    for i in 0..=n - l {
-                        p[idx(i)] = p[idx(i)] * (1.0 - t) + p[idx(i + 1)] * t;
+                    restrict_lane(lane, a, b);
+                    for (i, c) in lane.iter().enumerate() {
+                        p[s + i * stride] = *c;
                     }
                 }
             }
         }
     }
 
-    /// The two halves along `dir`.
-    pub(crate) fn halves(&self, dir: Direction) -> (Self, Self) {
-        let (mut x, mut y) = (self.clone(), self.clone());
-        x.restrict(dir, 0.0, 0.5);
-        y.restrict(dir, 0.5, 1.0);
-        (x, y)
-    }
-
     /// The largest distance of a point from the origin.
     pub(crate) fn extent(&self) -> f64 {
-        self.points().iter().fold(0.0f64, |m, q| m.max(q.length()))
+        let squared = self
+            .points()
+            .iter()
+            .fold(0.0f64, |m, q| m.max(q.length_squared()));
+        if squared.is_finite() && squared >= f64::MIN_POSITIVE {
+            crate::math::sqrt(squared)
+        } else {
+            // the squares overflow or underflow: the lengths themselves
+            self.points().iter().fold(0.0f64, |m, q| m.max(q.length()))
+        }
     }
 
     /// Whether the bounding box holds the origin, widened by `slack`.
@@ -91,44 +98,195 @@ impl<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone> Net<P> {
         lo.x <= slack && lo.y <= slack && hi.x >= -slack && hi.y >= -slack
     }
 
-    /// The point and the first partials at `(u, v)`, by the Bernstein sums
-    /// (on the stack for degrees below 16).
-    pub(crate) fn eval_partials(&self, u: f64, v: f64) -> (DVec2, DVec2, DVec2) {
-        let k = self.rows.max(self.cols);
-        if k <= 16 {
-            self.partials_with(u, v, &mut [0.0; 5 * 16][..5 * k])
-        } else {
-            self.partials_with(u, v, &mut alloc::vec![0.0; 5 * k])
+    /// Whether the net maps its box one to one: every difference of
+    /// neighbours along `u` crosses every difference along `v` with the
+    /// same strict sign. The partials `F_u` and `F_v` then lie in two
+    /// cones of which no vectors are parallel, and `F(q) − F(p) = Δu A +
+    /// Δv B` with `A` and `B` averages of them vanishes only for `p = q`.
+    pub(crate) fn one_to_one(&self) -> bool {
+        let (rows, cols) = (self.rows, self.cols);
+        let (nu, nv) = ((rows - 1) * cols, rows * (cols - 1));
+        if nu == 0 || nv == 0 || nu > 64 || nv > 64 {
+            return false; // a curve, or a net beyond the sizes traced fast
         }
+        let p = self.points();
+        let (mut du, mut dv) = ([DVec2::ZERO; 64], [DVec2::ZERO; 64]);
+        for (d, k) in du.iter_mut().zip(0..nu) {
+            *d = p[k + cols] - p[k];
+        }
+        for (d, k) in dv.iter_mut().zip(0..nv) {
+            let (i, j) = (k / (cols - 1), k % (cols - 1));
+            *d = p[i * cols + j + 1] - p[i * cols + j];
+        }
+        // a cross b is linear in b: its sign is one over the cone of the
+        // v differences where it is one on the cone's two edges
+        let Some((lo, hi)) = cone_edges(&dv[..nv]) else {
+            return false;
+        };
+        let sign = du[0].perp_dot(lo).signum();
+        du[..nu]
+            .iter()
+            .all(|a| a.perp_dot(lo) * sign > 0.0 && a.perp_dot(hi) * sign > 0.0)
     }
 
-    /// [`Net::eval_partials`] with `scratch` of five rows of
-    /// `max(rows, cols)` values.
-    fn partials_with(&self, u: f64, v: f64, scratch: &mut [f64]) -> (DVec2, DVec2, DVec2) {
-        let (n, m) = (self.rows - 1, self.cols - 1);
-        let k = scratch.len() / 5;
-        let (bu, rest) = scratch.split_at_mut(k);
-        let (du, rest) = rest.split_at_mut(k);
-        let (bv, rest) = rest.split_at_mut(k);
-        let (dv, low) = rest.split_at_mut(k);
-        bernstein_and_derivative(n, u, bu, du, low);
-        bernstein_and_derivative(m, v, bv, dv, low);
-        let (mut f, mut fu, mut fv) = (DVec2::ZERO, DVec2::ZERO, DVec2::ZERO);
-        for i in 0..=n {
-            for j in 0..=m {
-                let q = self.at(i, j);
-                f += q * (bu[i] * bv[j]);
-                fu += q * (du[i] * bv[j]);
-                fv += q * (bu[i] * dv[j]);
+    /// The point and the first partials at `(u, v)`, by the Bernstein sums.
+    pub(crate) fn eval_partials(&self, u: f64, v: f64) -> (DVec2, DVec2, DVec2) {
+        partials(self.rows, self.cols, |k| self.pts.as_ref()[k], u, v)
+    }
+}
+
+/// [`restrict_lane`] on the `count` lanes of `N` points of `p`, the lane
+/// `k` at `k · next + i · stride`, in fixed-size copies.
+fn restrict_lanes<const N: usize>(
+    p: &mut [DVec2],
+    count: usize,
+    stride: usize,
+    next: usize,
+    a: f64,
+    b: f64,
+) {
+    for k in 0..count {
+        let s = k * next;
+        let mut lane: [DVec2; N] = core::array::from_fn(|i| p[s + i * stride]);
+        restrict_lane(&mut lane, a, b);
+        for (i, c) in lane.into_iter().enumerate() {
+            p[s + i * stride] = c;
+        }
+    }
+}
+
+/// The two edges of the cone of the vectors `v`, its most clockwise and
+/// most counter-clockwise members, where the cone lies in an open half
+/// plane (every vector has a positive dot product with their sum); `None`
+/// otherwise (a zero or non-finite vector among them, a cone of 180° or
+/// more).
+fn cone_edges(v: &[DVec2]) -> Option<(DVec2, DVec2)> {
+    let sum = v.iter().fold(DVec2::ZERO, |s, b| s + *b);
+    let (mut lo, mut hi) = (*v.first()?, v[0]);
+    for b in v {
+        if b.dot(sum).partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
+            return None;
+        }
+        // within the half plane the sign of the cross product orders the
+        // directions
+        if lo.perp_dot(*b) < 0.0 {
+            lo = *b;
+        }
+        if hi.perp_dot(*b) > 0.0 {
+            hi = *b;
+        }
+    }
+    Some((lo, hi))
+}
+
+/// The de Casteljau restriction of the control points `c` of a curve on
+/// `[0, 1]` to `[a, b]` in place: the left part at `b`, then the right
+/// part of that at `a / b`.
+#[inline(always)]
+fn restrict_lane(c: &mut [DVec2], a: f64, b: f64) {
+    let n = c.len() - 1;
+    if b < 1.0 {
+        // c_i ← level-i point 0
+        for l in 1..=n {
+            for i in (l..=n).rev() {
+                c[i] = c[i - 1] * (1.0 - b) + c[i] * b;
             }
         }
-        (f, fu, fv)
     }
+    let t = if b > 0.0 { a / b } else { 0.0 };
+    if t > 0.0 {
+        for l in 1..=n {
+            for i in 0..=n - l {
+                c[i] = c[i] * (1.0 - t) + c[i + 1] * t;
+            }
+        }
+    }
+}
+
+/// The point and the first partials at `(u, v)` of the tensor-product
+/// Bézier net of `rows × cols` points `at(i · cols + j)`, by the Bernstein
+/// sums (scratch on the stack for degrees below 16).
+pub(crate) fn partials<V: Vector>(
+    rows: usize,
+    cols: usize,
+    at: impl Fn(usize) -> V,
+    u: f64,
+    v: f64,
+) -> (V, V, V) {
+    let k = rows.max(cols);
+    if (rows, cols) == (4, 4) {
+        partials_fixed::<V, 4, 4>(at, u, v)
+    } else if k <= 16 {
+        partials_with(rows, cols, at, u, v, &mut [0.0; 5 * 16][..5 * k])
+    } else {
+        partials_with(rows, cols, at, u, v, &mut alloc::vec![0.0; 5 * k])
+    }
+}
+
+/// [`partials`] of a net of `R × C` points, in fixed-size arrays.
+fn partials_fixed<V: Vector, const R: usize, const C: usize>(
+    at: impl Fn(usize) -> V,
+    u: f64,
+    v: f64,
+) -> (V, V, V) {
+    let (mut bu, mut du, mut bv, mut dv) = ([0.0; R], [0.0; R], [0.0; C], [0.0; C]);
+    let mut low = [0.0; 16];
+    bernstein_and_derivative(R - 1, u, &mut bu, &mut du, &mut low[..R]);
+    bernstein_and_derivative(C - 1, v, &mut bv, &mut dv, &mut low[..C]);
+    tensor_sums(C, at, [&bu, &du, &bv, &dv])
+}
+
+/// [`partials`] with `scratch` of five rows of `max(rows, cols)` values.
+fn partials_with<V: Vector>(
+    rows: usize,
+    cols: usize,
+    at: impl Fn(usize) -> V,
+    u: f64,
+    v: f64,
+    scratch: &mut [f64],
+) -> (V, V, V) {
+    let k = scratch.len() / 5;
+    let (bu, rest) = scratch.split_at_mut(k);
+    let (du, rest) = rest.split_at_mut(k);
+    let (bv, rest) = rest.split_at_mut(k);
+    let (dv, low) = rest.split_at_mut(k);
+    bernstein_and_derivative(rows - 1, u, bu, du, low);
+    bernstein_and_derivative(cols - 1, v, bv, dv, low);
+    tensor_sums(
+        cols,
+        at,
+        [&bu[..rows], &du[..rows], &bv[..cols], &dv[..cols]],
+    )
+}
+
+/// `Σ P_ij B_i B_j`, `Σ P_ij B'_i B_j` and `Σ P_ij B_i B'_j` over the net
+/// of `cols` columns `at(i · cols + j)`, from the values `[B_i, B'_i, B_j,
+/// B'_j]`: the sums along `v` of each row, then weighted in `u`.
+#[inline(always)]
+fn tensor_sums<V: Vector>(
+    cols: usize,
+    at: impl Fn(usize) -> V,
+    [bu, du, bv, dv]: [&[f64]; 4],
+) -> (V, V, V) {
+    let (mut f, mut fu, mut fv) = (V::default(), V::default(), V::default());
+    for (i, (&b, &d)) in bu.iter().zip(du).enumerate() {
+        let (mut r, mut rv) = (V::default(), V::default());
+        for (j, (&c, &e)) in bv.iter().zip(dv).enumerate() {
+            let q = at(i * cols + j);
+            r += q * c;
+            rv += q * e;
+        }
+        f += r * b;
+        fu += r * d;
+        fv += rv * b;
+    }
+    (f, fu, fv)
 }
 
 /// The Bernstein polynomials of degree `n` at `t` into `b` and their
 /// derivatives into `d` (`n + 1` values each), with `low` (as long) as
 /// scratch.
+#[inline(always)]
 fn bernstein_and_derivative(n: usize, t: f64, b: &mut [f64], d: &mut [f64], low: &mut [f64]) {
     if n == 0 {
         b[0] = 1.0;

@@ -291,4 +291,43 @@ proptest::proptest! {
             proptest::prop_assert!(h.residual < 1e-12, "{h:?}");
         }
     }
+
+    /// Newton's shortcut on boxes mapped one to one finds the hits that
+    /// clipping to convergence (the recorded path, which does not take
+    /// it) finds, on curved patches and rays from every side.
+    #[test]
+    fn newtons_shortcut_finds_what_clipping_finds(
+        d in proptest::collection::vec(-0.3f64..0.3, 48),
+        u in 0.0f64..1.0,
+        v in 0.0f64..1.0,
+        dir in (-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0),
+    ) {
+        let dir = DVec3::new(dir.0, dir.1, dir.2);
+        proptest::prop_assume!(dir.length() > 0.1);
+        let net: Vec<Vec<DVec3>> = (0..4)
+            .map(|i| {
+                (0..4)
+                    .map(|j| {
+                        let k = 3 * (4 * i + j);
+                        DVec3::new(i as f64 / 3.0 + d[k], j as f64 / 3.0 + d[k + 1], 3.0 * d[k + 2])
+                    })
+                    .collect()
+            })
+            .collect();
+        let p = BezierPatch::new(net.clone()).unwrap();
+        let r = RationalBezierPatch::new(net, vec![vec![1.0; 4]; 4]).unwrap();
+        let ray = Ray::new(p.eval(u, v) - dir * 2.0, dir).unwrap();
+        let fast = p.intersect_ray(&ray, 1e-10).unwrap();
+        let (slow, _) = intersect_recorded(&r, &ray, 1e-10).unwrap();
+        let near = |a: &Hit, list: &[Hit]| list.iter().any(|b| (a.point - b.point).length() < 1e-8);
+        // a grazing hit may be one hit or two close ones either way
+        let grazing = |h: &Hit| h.normal.dot(ray.direction().normalize()).abs() < 1e-3;
+        for h in &fast {
+            proptest::prop_assert!(near(h, &slow) || grazing(h), "{h:?} not in {slow:?}");
+        }
+        for h in &slow {
+            proptest::prop_assert!(near(h, &fast) || grazing(h), "{h:?} not in {fast:?}");
+        }
+        proptest::prop_assert!(fast.iter().any(|h| (h.t - 2.0).abs() < 1e-8), "{fast:?}");
+    }
 }
