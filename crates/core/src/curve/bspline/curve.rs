@@ -539,6 +539,18 @@ impl<V: Vector> BSplineCurve<V> {
                 let piece = &pieces.cubic[j - 3];
                 let c = crate::kernel::power_of_cubic(piece.points);
                 let inv = piece.inv;
+                // two points at a time (the sorted parameters between lo
+                // and hi), which the compiler evaluates side by side
+                while i + 1 < params.len() && lo <= params[i] && params[i + 1] < hi {
+                    let (x, y) = ((params[i] - lo) * inv, (params[i + 1] - lo) * inv);
+                    let (a, b) = (
+                        crate::kernel::power_cubic(c, x),
+                        crate::kernel::power_cubic(c, y),
+                    );
+                    out[i] = map(a);
+                    out[i + 1] = map(b);
+                    i += 2;
+                }
                 while i < params.len() && lo <= params[i] && params[i] < hi {
                     out[i] = map(crate::kernel::power_cubic(c, (params[i] - lo) * inv));
                     i += 1;
