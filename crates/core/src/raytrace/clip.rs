@@ -137,26 +137,67 @@ impl Homogeneous for BezierPatch<DVec3> {
     }
 }
 
+/// What the projection of a patch's net tells before any clipping.
+pub(crate) struct Projection {
+    /// The smallest weight of the net (at least the smallest normal).
+    pub(crate) wmin: f64,
+    /// The largest distance of a projected point from the origin.
+    pub(crate) extent: f64,
+    /// The bounding box of the projected points.
+    lo: DVec2,
+    hi: DVec2,
+}
+
+impl Projection {
+    /// Whether the bounding box holds the origin, widened by `slack`.
+    fn may_hold_origin(&self, slack: f64) -> bool {
+        let (lo, hi) = (self.lo, self.hi);
+        lo.x <= slack && lo.y <= slack && hi.x >= -slack && hi.y >= -slack
+    }
+}
+
 /// The projection of the homogeneous net `h` onto the ray's planes into
-/// `pts` (as many as the net has): `r_ij = ⟨n_1, P_ij⟩ + d_1 w_ij`, `s_ij`
-/// likewise.
+/// the points of `net` (as many as the net has): `r_ij = ⟨n_1, P_ij⟩ + d_1
+/// w_ij`, `s_ij` likewise; with the smallest weight, the extent and the
+/// bounding box of the projection, found in the same pass.
 ///
 /// # Errors
 /// [`crate::Error::NonFinite`] where the projection overflows.
-pub(crate) fn project<H: Homogeneous + ?Sized>(
+pub(crate) fn project<H: Homogeneous + ?Sized, P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
     h: &H,
     ray: &Ray,
-    pts: &mut [DVec2],
-) -> crate::Result<()> {
+    net: &mut Net<P>,
+) -> crate::Result<Projection> {
     let [(n1, d1), (n2, d2)] = ray.planes();
     let (rows, cols) = h.shape();
-    let pts = &mut pts[..rows * cols];
+    let pts = &mut net.pts.as_mut()[..rows * cols];
+    let (mut lo, mut hi) = (DVec2::INFINITY, DVec2::NEG_INFINITY);
+    let (mut wmin, mut squared, mut finite) = (f64::INFINITY, 0.0f64, true);
     for (k, q) in pts.iter_mut().enumerate() {
         let p = h.at(k);
         let x = p.truncate();
         *q = DVec2::new(n1.dot(x) + d1 * p.w, n2.dot(x) + d2 * p.w);
+        finite &= q.is_finite();
+        lo = lo.min(*q);
+        hi = hi.max(*q);
+        squared = squared.max(q.length_squared());
+        wmin = wmin.min(p.w.abs());
     }
-    crate::vector::check_finite("projected control points", pts)
+    if !finite {
+        // which point: the error names it
+        crate::vector::check_finite("projected control points", pts)?;
+    }
+    let extent = if squared.is_finite() && squared >= f64::MIN_POSITIVE {
+        crate::math::sqrt(squared)
+    } else {
+        net.extent() // the squares overflow or underflow
+    };
+    Ok(Projection {
+        wmin: wmin.max(f64::MIN_POSITIVE),
+        extent,
+        lo,
+        hi,
+    })
 }
 
 /// The direction of the clipping line for `dir`: along the edges of the
@@ -244,12 +285,13 @@ fn clip<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
 /// into `record` when given.
 pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
     p: &Net<P>,
+    projection: &Projection,
     tol: f64,
     mut record: Option<&mut ClipRecord>,
 ) -> Vec<DVec2> {
-    let slack = 4.0 * f64::EPSILON * p.extent();
+    let slack = 4.0 * f64::EPSILON * projection.extent;
     let mut out = Vec::new();
-    if !p.may_hold_origin(slack + tol) {
+    if !projection.may_hold_origin(slack + tol) {
         return out; // the ray misses the control box: no copy of the net
     }
     // the boxes still to examine (the second halves of splits); the box
@@ -267,7 +309,7 @@ pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
                 }
                 // what is left: each box's centre, where it is near the ray
                 if q.extent() <= crate::math::sqrt(tol) {
-                    out.push(polish(p, centre(&b)).0);
+                    out.push(polish(p, centre(&b), slack).0);
                 }
                 break;
             }
@@ -275,7 +317,7 @@ pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
             // (not while recording: the record shows the lecture's
             // clipping to convergence)
             if record.is_none()
-                && let Some(uv) = newton_in_box(p, &q, &b, tol)
+                && let Some(uv) = newton_in_box(p, &q, &b, tol, slack)
             {
                 out.push(uv);
                 break;
@@ -286,7 +328,7 @@ pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
                     if let Some(r) = record.as_deref_mut() {
                         r.converged.push(b);
                     }
-                    out.push(polish(p, centre(&b)).0);
+                    out.push(polish(p, centre(&b), slack).0);
                     break;
                 }
                 Clipped::Shrunk => continue,
@@ -324,21 +366,48 @@ pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
 
 /// The zero of the projected net `p` in the box `b`, where `q` (the net
 /// on `b`) maps the box one to one, so that it holds at most one zero,
-/// and Newton's method from the centre converges to a point of the box
-/// within `tol` of the origin; `None` where any of that fails (clipping
-/// goes on).
+/// and Newton's method from the zero of its corners' bilinear map (see
+/// [`bilinear_zero`]) converges to a point of the box
+/// within `tol` of the origin (polished down to `slack`, the rounding of
+/// the net); `None` where any of that fails (clipping goes on).
 fn newton_in_box<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
     p: &Net<P>,
     q: &Net<P>,
     b: &DomainBox,
     tol: f64,
+    slack: f64,
 ) -> Option<DVec2> {
     if !q.one_to_one() {
         return None;
     }
-    let (uv, r) = polish(p, DVec2::new(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3])));
+    let st = bilinear_zero(q);
+    let start = DVec2::new(b[0] + st.x * (b[1] - b[0]), b[2] + st.y * (b[3] - b[2]));
+    let (uv, r) = polish(p, start, slack);
     let inside = b[0] <= uv.x && uv.x <= b[1] && b[2] <= uv.y && uv.y <= b[3];
     (r <= tol && inside).then_some(uv)
+}
+
+/// The zero in the unit square of the bilinear map through the four
+/// corners of the net `q`, by three steps of Newton's method from the
+/// centre (the start of Newton's method on the net itself, which the
+/// corners approximate to first order); the centre where the steps fail.
+fn bilinear_zero<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(q: &Net<P>) -> DVec2 {
+    let (n, m) = (q.rows - 1, q.cols - 1);
+    let a = q.at(0, 0);
+    let (e, f) = (q.at(n, 0) - a, q.at(0, m) - a);
+    let g = q.at(n, m) - q.at(n, 0) - q.at(0, m) + a;
+    let mut x = DVec2::splat(0.5);
+    for _ in 0..3 {
+        let value = a + e * x.x + f * x.y + g * (x.x * x.y);
+        let (du, dv) = (e + g * x.y, f + g * x.x);
+        let det = du.perp_dot(dv);
+        if det == 0.0 || !det.is_finite() {
+            return DVec2::splat(0.5);
+        }
+        let step = DVec2::new(value.perp_dot(dv), du.perp_dot(value)) / -det;
+        x = (x + step).clamp(DVec2::ZERO, DVec2::ONE);
+    }
+    if x.is_finite() { x } else { DVec2::splat(0.5) }
 }
 
 /// What one round of clipping did to a box.
@@ -424,14 +493,20 @@ fn clip_box<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
 }
 
 /// Newton's method on `(R, S)(u, v) = 0` from `start`, kept in the unit
-/// square: the parameters, and the size of `(R, S)` there.
+/// square, until `(R, S)` stops shrinking or is within `floor` (the
+/// rounding of the net) of the origin: the parameters, and the size of
+/// `(R, S)` there.
 pub(crate) fn polish<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
     p: &Net<P>,
     start: DVec2,
+    floor: f64,
 ) -> (DVec2, f64) {
     let mut x = start;
     let (mut f, mut fu, mut fv) = p.eval_partials(x.x, x.y);
     for _ in 0..16 {
+        if f.length() <= floor {
+            break;
+        }
         let det = fu.perp_dot(fv);
         if det == 0.0 || !det.is_finite() {
             break;

@@ -142,14 +142,11 @@ fn trace_in<H: clip::Homogeneous + ?Sized, P: AsRef<[DVec2]> + AsMut<[DVec2]> + 
     record: Option<&mut ClipRecord>,
     mut net: net::Net<P>,
 ) -> Result<Vec<Hit>> {
-    clip::project(h, ray, net.pts.as_mut())?;
+    let projection = clip::project(h, ray, &mut net)?;
     // (R, S) is w(u, v) times the distance to the ray's line: its bound
     // is the accuracy times the smallest weight
-    let (rows, cols) = h.shape();
-    let wmin = (0..rows * cols)
-        .fold(f64::INFINITY, |m, k| m.min(h.at(k).w.abs()))
-        .max(f64::MIN_POSITIVE);
-    let found = clip::candidates(&net, accuracy * wmin, record);
+    let tol = accuracy * projection.wmin;
+    let found = clip::candidates(&net, &projection, tol, record);
     let mut hits: Vec<Hit> = Vec::with_capacity(found.len());
     for uv in found {
         let (point, normal) = clip::point_normal(h, uv.x, uv.y);

@@ -105,28 +105,36 @@ impl<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone> Net<P> {
     /// Δv B` with `A` and `B` averages of them vanishes only for `p = q`.
     pub(crate) fn one_to_one(&self) -> bool {
         let (rows, cols) = (self.rows, self.cols);
-        let (nu, nv) = ((rows - 1) * cols, rows * (cols - 1));
-        if nu == 0 || nv == 0 || nu > 64 || nv > 64 {
-            return false; // a curve, or a net beyond the sizes traced fast
+        if rows < 2 || cols < 2 {
+            return false; // a curve
         }
         let p = self.points();
-        let (mut du, mut dv) = ([DVec2::ZERO; 64], [DVec2::ZERO; 64]);
-        for (d, k) in du.iter_mut().zip(0..nu) {
-            *d = p[k + cols] - p[k];
+        // the cone of the v differences: its edges lo and hi, where every
+        // difference lies within 90° of the first (a cone of less than 180°)
+        let first = p[1] - p[0];
+        let (mut lo, mut hi) = (first, first);
+        for row in p.chunks_exact(cols) {
+            for w in row.windows(2) {
+                let b = w[1] - w[0];
+                if b.dot(first).partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
+                    return false; // also a zero or non-finite difference
+                }
+                // within the half plane the sign of the cross product
+                // orders the directions
+                if lo.perp_dot(b) < 0.0 {
+                    lo = b;
+                }
+                if hi.perp_dot(b) > 0.0 {
+                    hi = b;
+                }
+            }
         }
-        for (d, k) in dv.iter_mut().zip(0..nv) {
-            let (i, j) = (k / (cols - 1), k % (cols - 1));
-            *d = p[i * cols + j + 1] - p[i * cols + j];
-        }
-        // a cross b is linear in b: its sign is one over the cone of the
-        // v differences where it is one on the cone's two edges
-        let Some((lo, hi)) = cone_edges(&dv[..nv]) else {
-            return false;
-        };
-        let sign = du[0].perp_dot(lo).signum();
-        du[..nu]
-            .iter()
-            .all(|a| a.perp_dot(lo) * sign > 0.0 && a.perp_dot(hi) * sign > 0.0)
+        // a cross b is linear in b: its sign is one over the cone where it
+        // is one on the cone's two edges
+        let sign = (p[cols] - p[0]).perp_dot(lo).signum();
+        p.iter().zip(&p[cols..]).all(|(x, y)| {
+            (*y - *x).perp_dot(lo) * sign > 0.0 && (*y - *x).perp_dot(hi) * sign > 0.0
+        })
     }
 
     /// The point and the first partials at `(u, v)`, by the Bernstein sums.
@@ -153,30 +161,6 @@ fn restrict_lanes<const N: usize>(
             p[s + i * stride] = c;
         }
     }
-}
-
-/// The two edges of the cone of the vectors `v`, its most clockwise and
-/// most counter-clockwise members, where the cone lies in an open half
-/// plane (every vector has a positive dot product with their sum); `None`
-/// otherwise (a zero or non-finite vector among them, a cone of 180° or
-/// more).
-fn cone_edges(v: &[DVec2]) -> Option<(DVec2, DVec2)> {
-    let sum = v.iter().fold(DVec2::ZERO, |s, b| s + *b);
-    let (mut lo, mut hi) = (*v.first()?, v[0]);
-    for b in v {
-        if b.dot(sum).partial_cmp(&0.0) != Some(core::cmp::Ordering::Greater) {
-            return None;
-        }
-        // within the half plane the sign of the cross product orders the
-        // directions
-        if lo.perp_dot(*b) < 0.0 {
-            lo = *b;
-        }
-        if hi.perp_dot(*b) > 0.0 {
-            hi = *b;
-        }
-    }
-    Some((lo, hi))
 }
 
 /// The de Casteljau restriction of the control points `c` of a curve on
