@@ -266,6 +266,10 @@ fn apply(c: &BSplineCurve<DVec2>, op: &Op) -> Option<BSplineCurve<DVec2>> {
                 );
             }
         }
+        // elevation and the blossoms of the Bézier pieces take O(n²) de
+        // Boor steps a point: not beyond 2^24 (0.1 s in a release build,
+        // over 10 s in this one after a chain of subdivisions)
+        Op::Elevate | Op::ToBezierByBlossoms if blossom_work(c) > 1 << 24 => {}
         Op::Elevate => return ok(c.elevate()),
         Op::Split(u, left) => {
             let (l, r) = ok(c.split(u.0))?;
@@ -323,4 +327,12 @@ fn apply(c: &BSplineCurve<DVec2>, op: &Op) -> Option<BSplineCurve<DVec2>> {
         }
     }
     None
+}
+
+/// The de Boor steps of elevating `c` or of its Bézier pieces by
+/// blossoms, about `(n + 1)²` a control point.
+fn blossom_work(c: &BSplineCurve<DVec2>) -> usize {
+    c.points()
+        .len()
+        .saturating_mul((c.degree() + 1).saturating_mul(c.degree() + 1))
 }
