@@ -1963,23 +1963,21 @@ fn a_matrix_of_many_rows_and_no_columns_is_applied_without_an_abort() {
 #[test]
 fn glb_of_texture_coordinates_beyond_f32_is_refused_on_writing() {
     use casteljau::mesh::io::{read_gltf, read_obj, write_glb};
-    let obj = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 51 4e70\nvt 0 0\nvt 1 1\nf 1/1 2/2 3/3\n";
-    let m = read_obj(obj).unwrap().mesh;
-    assert!(m.uvs().is_some());
-    assert!(matches!(
-        write_glb(&m),
-        Err(casteljau::Error::NumericOverflow { what }) if what.contains("texture")
-    ));
-    let obj = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 51 4e70 0\nf 1//1 2//1 3//1\n";
-    let m = read_obj(obj).unwrap().mesh;
-    assert!(m.normals().is_some());
-    assert!(matches!(
-        write_glb(&m),
-        Err(casteljau::Error::NumericOverflow { what }) if what.contains("normals")
-    ));
+    let tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    for (rest, what) in [
+        ("vt 51 4e70\nvt 0 0\nvt 1 1\nf 1/1 2/2 3/3\n", "texture"),
+        ("vn 51 4e70 0\nf 1//1 2//1 3//1\n", "normals"),
+    ] {
+        let m = read_obj(format!("{tri}{rest}").as_bytes()).unwrap().mesh;
+        assert!(matches!(
+            write_glb(&m),
+            Err(casteljau::Error::NumericOverflow { what: w }) if w.contains(what)
+        ));
+    }
     // at the edge of f32 the file is written and reads back
-    let obj = b"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 3.4e38 0\nvt 0 0\nvt 1 1\nf 1/1 2/2 3/3\n";
-    let m = read_obj(obj).unwrap().mesh;
+    let obj = format!("{tri}vt 3.4e38 0\nvt 0 0\nvt 1 1\nf 1/1 2/2 3/3\n");
+    let m = read_obj(obj.as_bytes()).unwrap().mesh;
+    assert!(m.uvs().is_some());
     let back = read_gltf(&write_glb(&m).unwrap()).unwrap().mesh;
     assert_eq!(back.triangles().len(), 1);
 }
