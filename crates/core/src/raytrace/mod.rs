@@ -227,7 +227,13 @@ fn lift(p: &BezierPatch<DVec3>) -> Result<BezierPatch<DVec4>> {
 }
 
 impl RayIntersect for BezierPatch<DVec3> {
+    /// The hits (as [`RayIntersect::intersect_ray`]), none without
+    /// clipping where the ray misses the box of the control points.
     fn intersect_ray(&self, ray: &Ray, accuracy: f64) -> Result<Vec<Hit>> {
+        let accuracy = crate::curve::intersect::check_accuracy(accuracy)?;
+        if !may_meet(self.net().iter().copied(), ray, accuracy) {
+            return Ok(Vec::new());
+        }
         trace(self, ray, accuracy, None)
     }
 }
@@ -238,12 +244,11 @@ impl RayIntersect for RationalBezierPatch<DVec3> {
     }
 }
 
-/// Whether the ray meets the bounding box of the projected points of `h`
-/// widened by `slack` (its control points, whose hull holds the patch).
-fn may_meet(h: &BezierPatch<DVec4>, ray: &Ray, slack: f64) -> bool {
+/// Whether the ray meets the bounding box of the control points `net`
+/// (whose hull holds the patch) widened by `slack`.
+fn may_meet(net: impl Iterator<Item = DVec3>, ray: &Ray, slack: f64) -> bool {
     let (mut lo, mut hi) = (DVec3::INFINITY, DVec3::NEG_INFINITY);
-    for q in h.net() {
-        let p = q.truncate() / q.w;
+    for p in net {
         lo = lo.min(p);
         hi = hi.max(p);
     }
@@ -286,7 +291,7 @@ fn trace_spans(
 ) -> Result<Vec<Hit>> {
     let mut hits = Vec::new();
     for (a, b, h) in patches {
-        if !may_meet(h, ray, accuracy) {
+        if !may_meet(h.net().iter().map(|q| q.truncate() / q.w), ray, accuracy) {
             continue;
         }
         let (u0, u1) = (bu[*a], bu[*a + 1]);
