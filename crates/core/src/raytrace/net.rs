@@ -103,6 +103,9 @@ impl<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone> Net<P> {
     /// same strict sign. The partials `F_u` and `F_v` then lie in two
     /// cones of which no vectors are parallel, and `F(q) − F(p) = Δu A +
     /// Δv B` with `A` and `B` averages of them vanishes only for `p = q`.
+    /// The test is sufficient, not necessary: it also asks the `v`
+    /// differences to lie within 90° of the first of them, and says no
+    /// where a difference vanishes.
     pub(crate) fn one_to_one(&self) -> bool {
         let (rows, cols) = (self.rows, self.cols);
         if rows < 2 || cols < 2 {
