@@ -202,7 +202,8 @@ pub(crate) fn partials<V: Vector>(
 ) -> (V, V, V) {
     let k = rows.max(cols);
     if (rows, cols) == (4, 4) {
-        partials_fixed::<V, 4, 4>(at, u, v)
+        let ([bu, du], [bv, dv]) = (cubic_bernstein(u), cubic_bernstein(v));
+        tensor_sums(4, at, [&bu, &du, &bv, &dv])
     } else if k <= 16 {
         partials_with(rows, cols, at, u, v, &mut [0.0; 5 * 16][..5 * k])
     } else {
@@ -210,17 +211,22 @@ pub(crate) fn partials<V: Vector>(
     }
 }
 
-/// [`partials`] of a net of `R × C` points, in fixed-size arrays.
-fn partials_fixed<V: Vector, const R: usize, const C: usize>(
-    at: impl Fn(usize) -> V,
-    u: f64,
-    v: f64,
-) -> (V, V, V) {
-    let (mut bu, mut du, mut bv, mut dv) = ([0.0; R], [0.0; R], [0.0; C], [0.0; C]);
-    let mut low = [0.0; 16];
-    bernstein_and_derivative(R - 1, u, &mut bu, &mut du, &mut low[..R]);
-    bernstein_and_derivative(C - 1, v, &mut bv, &mut dv, &mut low[..C]);
-    tensor_sums(C, at, [&bu, &du, &bv, &dv])
+/// The cubic Bernstein polynomials at `t` and their derivatives, written
+/// out: `(1 − t)³, 3t(1 − t)², 3t²(1 − t), t³` and `−3(1 − t)², 3(1 −
+/// t)(1 − 3t), 3t(2 − 3t), 3t²`.
+#[inline(always)]
+fn cubic_bernstein(t: f64) -> [[f64; 4]; 2] {
+    let s = 1.0 - t;
+    let (ss, tt) = (s * s, t * t);
+    [
+        [ss * s, 3.0 * t * ss, 3.0 * tt * s, tt * t],
+        [
+            -3.0 * ss,
+            3.0 * s * (1.0 - 3.0 * t),
+            3.0 * t * (2.0 - 3.0 * t),
+            3.0 * tt,
+        ],
+    ]
 }
 
 /// [`partials`] with `scratch` of five rows of `max(rows, cols)` values.
