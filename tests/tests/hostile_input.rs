@@ -1981,3 +1981,25 @@ fn glb_of_texture_coordinates_beyond_f32_is_refused_on_writing() {
     let back = read_gltf(&write_glb(&m).unwrap()).unwrap().mesh;
     assert_eq!(back.triangles().len(), 1);
 }
+
+/// The blossom of a B-spline whose points are near the end of the f64
+/// range, at an argument of 1.8e308, returned `Ok(NaN)`; it is an
+/// overflow error now, and a blossom in range stays exact.
+#[test]
+fn bspline_blossom_that_overflows_is_an_error() {
+    let c = BSplineCurve::new(
+        KnotVector::clamped(2, 1, 0.0, 1.0).unwrap(),
+        vec![DVec2::new(f64::MAX, -1e308), DVec2::new(-1e308, f64::MAX)],
+    )
+    .unwrap();
+    assert!(matches!(
+        c.blossom(0.5, &[f64::MAX]),
+        Err(casteljau::Error::NumericOverflow { .. })
+    ));
+    let c = BSplineCurve::new(
+        KnotVector::clamped(2, 1, 0.0, 1.0).unwrap(),
+        vec![DVec2::ZERO, DVec2::new(2.0, 4.0)],
+    )
+    .unwrap();
+    assert_eq!(c.blossom(0.5, &[0.25]).unwrap(), DVec2::new(0.5, 1.0));
+}

@@ -721,7 +721,9 @@ impl<V: Vector> BSplineCurve<V> {
     ///
     /// # Errors
     /// [`Error::LengthMismatch`] unless `args.len() = n`; [`Error::NonFinite`];
-    /// [`Error::ParameterOutOfRange`] if `u_ref` is outside the domain.
+    /// [`Error::ParameterOutOfRange`] if `u_ref` is outside the domain;
+    /// [`Error::NumericOverflow`] where the value overflows (arguments far
+    /// outside the span, points near the end of the f64 range).
     pub fn blossom(&self, u_ref: f64, args: &[f64]) -> Result<V> {
         let n = self.degree();
         if args.len() != n {
@@ -734,7 +736,7 @@ impl<V: Vector> BSplineCurve<V> {
         check_scalars("blossom arguments", args)?;
         check_scalar("reference parameter", u_ref)?;
         let j = self.knots.span(u_ref)?;
-        Ok(self.blossom_on_span(j, args))
+        crate::vector::check_point("blossom", self.blossom_on_span(j, args))
     }
 
     /// The blossom of the piece on span `j` (non-empty), arguments unchecked.
