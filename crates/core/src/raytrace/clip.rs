@@ -25,13 +25,13 @@
 //! - beyond the text, a box mapped one to one by its net (every difference
 //!   of neighbours in `u` crosses every difference in `v` with one sign,
 //!   so that it holds at most one zero) stops as soon as Newton's method
-//!   from its centre converges to within the accuracy inside it; it is
-//!   tried before every round of clipping, and where it fails, clipping
-//!   goes on
-//!   (the same shortcut as in W. Martin et al., *Practical ray tracing of
-//!   trimmed NURBS surfaces*, JGT 5(1), 2000, after subdivision). While a
-//!   record is kept, it is not taken: the record shows the lecture's
-//!   clipping to convergence, with the same hits.
+//!   from the zero of its corners' bilinear map converges to within the
+//!   accuracy inside it; it is tried before every round of clipping (on at
+//!   most 64 boxes a ray), and where it fails, clipping goes on (Newton's
+//!   method after refinement, as in W. Martin et al., *Practical ray
+//!   tracing of trimmed NURBS surfaces*, JGT 5(1), 2000). While a record
+//!   is kept, it is not taken: the record shows the lecture's clipping to
+//!   convergence, with the same hits.
 
 use alloc::vec::Vec;
 use glam::{DVec2, DVec3, DVec4};
@@ -298,7 +298,7 @@ pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
     // at hand is clipped in place
     let mut stack: Vec<(Net<P>, DomainBox)> = Vec::new();
     let centre = |b: &DomainBox| DVec2::new(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]));
-    let mut boxes = 0;
+    let (mut boxes, mut newton_tries) = (0, 0);
     let mut next = Some((p.clone(), [0.0, 1.0, 0.0, 1.0]));
     while let Some((mut q, mut b)) = next.take().or_else(|| stack.pop()) {
         loop {
@@ -315,12 +315,13 @@ pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
             }
             // Newton's method first, on a box that holds at most one zero
             // (not while recording: the record shows the lecture's
-            // clipping to convergence)
-            if record.is_none()
-                && let Some(uv) = newton_in_box(p, &q, &b, tol, slack)
-            {
-                out.push(uv);
-                break;
+            // clipping to convergence), a bounded number of times a ray
+            if record.is_none() && newton_tries < MAX_NEWTON_TRIES {
+                newton_tries += 1;
+                if let Some(uv) = newton_in_box(p, &q, &b, tol, slack) {
+                    out.push(uv);
+                    break;
+                }
             }
             match clip_box(&mut q, &mut b, tol, slack, record.as_deref_mut()) {
                 Clipped::Empty => break,
@@ -363,6 +364,10 @@ pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
     }
     out
 }
+
+/// The most boxes of one ray on which Newton's method is tried (where it
+/// keeps failing, as near a grazing ray, clipping alone goes on).
+const MAX_NEWTON_TRIES: usize = 64;
 
 /// The zero of the projected net `p` in the box `b`, where `q` (the net
 /// on `b`) maps the box one to one, so that it holds at most one zero,
