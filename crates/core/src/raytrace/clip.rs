@@ -281,18 +281,18 @@ fn clip<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
 /// unit square, polished by Newton's method: from the centres of the
 /// boxes that converged to within `tol` of the origin (in the
 /// projection's units, the homogeneous distance), and the zeros that
-/// Newton's method found in boxes mapped one to one. Records the steps
-/// into `record` when given.
+/// Newton's method found in boxes mapped one to one, each to `found`.
+/// Records the steps into `record` when given.
 pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
     p: &Net<P>,
     projection: &Projection,
     tol: f64,
     mut record: Option<&mut ClipRecord>,
-) -> Vec<DVec2> {
+    mut found: impl FnMut(DVec2),
+) {
     let slack = 4.0 * f64::EPSILON * projection.extent;
-    let mut out = Vec::new();
     if !projection.may_hold_origin(slack + tol) {
-        return out; // the ray misses the control box: no copy of the net
+        return; // the ray misses the control box: no copy of the net
     }
     // the boxes still to examine (the second halves of splits); the box
     // at hand is clipped in place
@@ -309,7 +309,7 @@ pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
                 }
                 // what is left: each box's centre, where it is near the ray
                 if q.extent() <= crate::math::sqrt(tol) {
-                    out.push(polish(p, centre(&b), slack).0);
+                    found(polish(p, centre(&b), slack).0);
                 }
                 break;
             }
@@ -319,7 +319,7 @@ pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
             if record.is_none() && newton_tries < MAX_NEWTON_TRIES {
                 newton_tries += 1;
                 if let Some(uv) = newton_in_box(p, &q, &b, tol, slack) {
-                    out.push(uv);
+                    found(uv);
                     break;
                 }
             }
@@ -329,7 +329,7 @@ pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
                     if let Some(r) = record.as_deref_mut() {
                         r.converged.push(b);
                     }
-                    out.push(polish(p, centre(&b), slack).0);
+                    found(polish(p, centre(&b), slack).0);
                     break;
                 }
                 Clipped::Shrunk => continue,
@@ -362,7 +362,6 @@ pub(crate) fn candidates<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
             stack.push((second, other));
         }
     }
-    out
 }
 
 /// The most boxes of one ray on which Newton's method is tried (where it

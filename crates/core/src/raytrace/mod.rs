@@ -146,9 +146,8 @@ fn trace_in<H: clip::Homogeneous + ?Sized, P: AsRef<[DVec2]> + AsMut<[DVec2]> + 
     // (R, S) is w(u, v) times the distance to the ray's line: its bound
     // is the accuracy times the smallest weight
     let tol = accuracy * projection.wmin;
-    let found = clip::candidates(&net, &projection, tol, record);
-    let mut hits: Vec<Hit> = Vec::with_capacity(found.len());
-    for uv in found {
+    let mut hits: Vec<Hit> = Vec::new();
+    clip::candidates(&net, &projection, tol, record, |uv| {
         let (point, normal) = clip::point_normal(h, uv.x, uv.y);
         let t = ray.param_of(point);
         let residual = (point - ray.at(t)).length();
@@ -161,7 +160,7 @@ fn trace_in<H: clip::Homogeneous + ?Sized, P: AsRef<[DVec2]> + AsMut<[DVec2]> + 
                 residual,
             });
         }
-    }
+    });
     let mut out = merge(hits);
     out.sort_by(|a, b| a.t.total_cmp(&b.t));
     Ok(out)
