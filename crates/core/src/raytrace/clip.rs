@@ -151,8 +151,7 @@ pub(crate) struct Projection {
 impl Projection {
     /// Whether the bounding box holds the origin, widened by `slack`.
     fn may_hold_origin(&self, slack: f64) -> bool {
-        let (lo, hi) = (self.lo, self.hi);
-        lo.x <= slack && lo.y <= slack && hi.x >= -slack && hi.y >= -slack
+        super::net::box_holds_origin(self.lo, self.hi, slack)
     }
 }
 
@@ -187,14 +186,9 @@ pub(crate) fn project<H: Homogeneous + ?Sized, P: AsRef<[DVec2]> + AsMut<[DVec2]
         // which point: the error names it
         crate::vector::check_finite("projected control points", pts)?;
     }
-    let extent = if squared.is_finite() && squared >= f64::MIN_POSITIVE {
-        crate::math::sqrt(squared)
-    } else {
-        net.extent() // the squares overflow or underflow
-    };
     Ok(Projection {
         wmin: wmin.max(f64::MIN_POSITIVE),
-        extent,
+        extent: super::net::extent_from_squared(squared, pts),
         lo,
         hi,
     })
@@ -230,22 +224,23 @@ fn clip<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone>(
         Direction::U => (p.rows, p.cols),
         Direction::V => (p.cols, p.rows),
     };
-    // the distances d_ij of the points to the line, in the lanes of dir
+    // the distances d_ij of the points to the line, found once for the
+    // common sizes (on the fly beyond 64 points)
+    let pts = p.points();
     let mut dist = [0.0f64; 64];
-    let mut all = Vec::new();
-    let d: &mut [f64] = match p.points().len() {
-        n if n <= 64 => &mut dist[..n],
-        n => {
-            all.resize(n, 0.0);
-            &mut all
-        }
-    };
-    for (x, q) in d.iter_mut().zip(p.points()) {
+    for (x, q) in dist.iter_mut().zip(pts) {
         *x = l.perp_dot(*q);
     }
-    let d = |a: usize, b: usize| match dir {
-        Direction::U => d[a * other + b],
-        Direction::V => d[b * k + a],
+    let d = |a: usize, b: usize| {
+        let i = match dir {
+            Direction::U => a * other + b,
+            Direction::V => b * k + a,
+        };
+        if pts.len() <= 64 {
+            dist[i]
+        } else {
+            l.perp_dot(pts[i])
+        }
     };
     let deg = k - 1;
     // the column maxima and minima, widened by the slack

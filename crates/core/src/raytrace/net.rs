@@ -7,6 +7,7 @@
 
 use glam::DVec2;
 
+use crate::poly::bernstein_with_deriv_unchecked;
 use crate::surface::Direction;
 use crate::vector::Vector;
 
@@ -80,12 +81,7 @@ impl<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone> Net<P> {
             .points()
             .iter()
             .fold(0.0f64, |m, q| m.max(q.length_squared()));
-        if squared.is_finite() && squared >= f64::MIN_POSITIVE {
-            crate::math::sqrt(squared)
-        } else {
-            // the squares overflow or underflow: the lengths themselves
-            self.points().iter().fold(0.0f64, |m, q| m.max(q.length()))
-        }
+        extent_from_squared(squared, self.points())
     }
 
     /// Whether the bounding box holds the origin, widened by `slack`.
@@ -95,7 +91,7 @@ impl<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone> Net<P> {
             lo = lo.min(*q);
             hi = hi.max(*q);
         }
-        lo.x <= slack && lo.y <= slack && hi.x >= -slack && hi.y >= -slack
+        box_holds_origin(lo, hi, slack)
     }
 
     /// Whether the net maps its box one to one: every difference of
@@ -144,6 +140,22 @@ impl<P: AsRef<[DVec2]> + AsMut<[DVec2]> + Clone> Net<P> {
     pub(crate) fn eval_partials(&self, u: f64, v: f64) -> (DVec2, DVec2, DVec2) {
         partials(self.rows, self.cols, |k| self.pts.as_ref()[k], u, v)
     }
+}
+
+/// The largest distance from the origin of the points `pts`, from
+/// `squared`, the largest of their squared lengths (the lengths
+/// themselves where the squares overflow or underflow).
+pub(crate) fn extent_from_squared(squared: f64, pts: &[DVec2]) -> f64 {
+    if squared.is_finite() && squared >= f64::MIN_POSITIVE {
+        crate::math::sqrt(squared)
+    } else {
+        pts.iter().fold(0.0f64, |m, q| m.max(q.length()))
+    }
+}
+
+/// Whether the box `[lo, hi]` widened by `slack` holds the origin.
+pub(crate) fn box_holds_origin(lo: DVec2, hi: DVec2, slack: f64) -> bool {
+    lo.x <= slack && lo.y <= slack && hi.x >= -slack && hi.y >= -slack
 }
 
 /// [`restrict_lane`] on the `count` lanes of `N` points of `p`, the lane
@@ -205,14 +217,15 @@ pub(crate) fn partials<V: Vector>(
         let ([bu, du], [bv, dv]) = (cubic_bernstein(u), cubic_bernstein(v));
         tensor_sums(4, at, [&bu, &du, &bv, &dv])
     } else if k <= 16 {
-        partials_with(rows, cols, at, u, v, &mut [0.0; 5 * 16][..5 * k])
+        partials_with(rows, cols, at, u, v, &mut [0.0; 4 * 16][..4 * k])
     } else {
-        partials_with(rows, cols, at, u, v, &mut alloc::vec![0.0; 5 * k])
+        partials_with(rows, cols, at, u, v, &mut alloc::vec![0.0; 4 * k])
     }
 }
 
 /// The cubic Bernstein polynomials at `t` and their derivatives, written
-/// out: `(1 − t)³, 3t(1 − t)², 3t²(1 − t), t³` and `−3(1 − t)², 3(1 −
+/// out (a third fewer instructions for a hit than the recursion of
+/// [`bernstein_with_deriv_unchecked`] on four values): `(1 − t)³, 3t(1 − t)², 3t²(1 − t), t³` and `−3(1 − t)², 3(1 −
 /// t)(1 − 3t), 3t(2 − 3t), 3t²`.
 #[inline(always)]
 fn cubic_bernstein(t: f64) -> [[f64; 4]; 2] {
@@ -229,7 +242,8 @@ fn cubic_bernstein(t: f64) -> [[f64; 4]; 2] {
     ]
 }
 
-/// [`partials`] with `scratch` of five rows of `max(rows, cols)` values.
+/// [`partials`] with `scratch` of four rows of `max(rows, cols)` values
+/// (the Bernstein values and derivatives of [`bernstein_with_deriv_unchecked`]).
 fn partials_with<V: Vector>(
     rows: usize,
     cols: usize,
@@ -238,18 +252,19 @@ fn partials_with<V: Vector>(
     v: f64,
     scratch: &mut [f64],
 ) -> (V, V, V) {
-    let k = scratch.len() / 5;
+    let k = scratch.len() / 4;
     let (bu, rest) = scratch.split_at_mut(k);
     let (du, rest) = rest.split_at_mut(k);
-    let (bv, rest) = rest.split_at_mut(k);
-    let (dv, low) = rest.split_at_mut(k);
-    bernstein_and_derivative(rows - 1, u, bu, du, low);
-    bernstein_and_derivative(cols - 1, v, bv, dv, low);
-    tensor_sums(
-        cols,
-        at,
-        [&bu[..rows], &du[..rows], &bv[..cols], &dv[..cols]],
-    )
+    let (bv, dv) = rest.split_at_mut(k);
+    let (bu, du, bv, dv) = (
+        &mut bu[..rows],
+        &mut du[..rows],
+        &mut bv[..cols],
+        &mut dv[..cols],
+    );
+    bernstein_with_deriv_unchecked(u, bu, du);
+    bernstein_with_deriv_unchecked(v, bv, dv);
+    tensor_sums(cols, at, [bu, du, bv, dv])
 }
 
 /// `Σ P_ij B_i B_j`, `Σ P_ij B'_i B_j` and `Σ P_ij B_i B'_j` over the net
@@ -274,31 +289,4 @@ fn tensor_sums<V: Vector>(
         fv += rv * b;
     }
     (f, fu, fv)
-}
-
-/// The Bernstein polynomials of degree `n` at `t` into `b` and their
-/// derivatives into `d` (`n + 1` values each), with `low` (as long) as
-/// scratch.
-#[inline(always)]
-fn bernstein_and_derivative(n: usize, t: f64, b: &mut [f64], d: &mut [f64], low: &mut [f64]) {
-    if n == 0 {
-        b[0] = 1.0;
-        d[0] = 0.0;
-        return;
-    }
-    // degree n − 1 first, by the recurrence; then degree n and the
-    // derivative n (B_{i−1}^{n−1} − B_i^{n−1})
-    low.fill(0.0);
-    low[0] = 1.0;
-    for k in 1..n {
-        for i in (0..=k).rev() {
-            low[i] = low[i] * (1.0 - t) + if i > 0 { low[i - 1] * t } else { 0.0 };
-        }
-    }
-    for i in 0..=n {
-        let a = if i > 0 { low[i - 1] } else { 0.0 };
-        let c = if i < n { low[i] } else { 0.0 };
-        b[i] = a * t + c * (1.0 - t);
-        d[i] = n as f64 * (a - c);
-    }
 }
